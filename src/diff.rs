@@ -1,0 +1,1 @@
+//! Comparison of two run folders, the engine of `sphysics-diff`.

@@ -1,0 +1,13 @@
+//! sphysics-rs: a faithful Rust port of SPHysics 2D v2.2.000.
+//!
+//! * [`gen`] ports the generator SPHYSICSgen_2D (`sphysicsgen2d`);
+//! * [`fortran`] reproduces the gfortran I/O and arithmetic semantics both
+//!   programs depend on, bit for bit;
+//! * [`diff`] compares two run folders (`sphysics-diff`).
+
+pub mod diff;
+pub mod error;
+pub mod fortran;
+pub mod gen;
+
+pub use error::{Error, Result};
