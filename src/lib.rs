@@ -3,11 +3,13 @@
 //! * [`gen`] ports the generator SPHYSICSgen_2D (`sphysicsgen2d`);
 //! * [`fortran`] reproduces the gfortran I/O and arithmetic semantics both
 //!   programs depend on, bit for bit;
+//! * [`solver`] ports the solver SPHYSICS_2D (`sphysics2d`);
 //! * [`diff`] compares two run folders (`sphysics-diff`).
 
 pub mod diff;
 pub mod error;
 pub mod fortran;
 pub mod gen;
+pub mod solver;
 
 pub use error::{Error, Result};

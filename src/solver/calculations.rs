@@ -1,0 +1,371 @@
+//! Per-particle calculations: the equations of state (EoS_Tait/IdealGas/
+//! Morris_2D), energy_2D, check_limits_2D, correct_2D, variable_time_step_2D,
+//! and the pair helpers gradients_calc_basic_2D, vorticity_2D,
+//! periodicityCorrection_2D.
+#![allow(non_snake_case)]
+
+use super::calc_viscosity::Grad;
+use super::common::Common;
+use super::parameters::EquationOfState;
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use crate::fortran::edit;
+use crate::fortran::intrinsics::{fmax, fmin, int32, powc32, powi_rt32, powr32};
+use crate::fortran::listwrite::Item;
+
+impl<X: Real> Sph<X> {
+    /// `call equation_of_state(rho, TE, p, cs)`: returns (p, cs).
+    #[inline]
+    pub fn equation_of_state(&self, rho_EoS: f32, TE_EoS: f32) -> (f32, f32) {
+        equation_of_state(&self.c, self.opt.eos, rho_EoS, TE_EoS)
+    }
+
+    /// Port of energy_2D: one ENERGY record (kinetic, potential and thermal
+    /// energy of the fluid, then of the boundary).
+    pub fn energy(&mut self, g: f32) -> Result<()> {
+        let c = &self.c;
+        let mut Eki_b = 0f32;
+        let mut Epo_b = 0f32;
+        let mut TE_b = 0f32;
+        for i in c.nstart.max(1) as usize..=c.nb as usize {
+            Eki_b += 0.5 * c.pm[i] * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
+            Epo_b = (X::w(Epo_b) + X::w(g * c.pm[i]) * c.zp[i]).r4();
+            TE_b += c.TEp[i] * c.pm[i];
+        }
+        let mut Eki_p = 0f32;
+        let mut Epo_p = 0f32;
+        let mut TE_p = 0f32;
+        for i in c.nbp1 as usize..=c.np as usize {
+            Eki_p += 0.5 * c.pm[i] * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
+            Epo_p = (X::w(Epo_p) + X::w(g * c.pm[i]) * c.zp[i]).r4();
+            TE_p += c.TEp[i] * c.pm[i];
+        }
+        let rec: String = [c.time, Eki_p, Epo_p, TE_p, Eki_b, Epo_b, TE_b]
+            .iter()
+            .map(|v| edit::e32(*v, 16, 8))
+            .collect();
+        match self.io.energy.as_mut() {
+            Some(u) => u.rec(&rec),
+            None => Ok(()),
+        }
+    }
+
+    /// Port of check_limits_2D: fluid particles that left the box are
+    /// frozen at (xtrash, ztrash) (or wrapped round in X when periodic), and
+    /// the cell grid grows upwards with the highest particle.
+    pub fn check_limits_2D(&mut self) -> Result<()> {
+        let mut ncases = 0i32;
+        {
+            let c = &mut self.c;
+            c.zmax = 0.0;
+        }
+        for i in self.c.nbp1 as usize..=self.c.np as usize {
+            let c = &mut self.c;
+            if c.zp[i] > X::w(c.zmax) {
+                c.zmax = c.zp[i].r4();
+            }
+            if c.iflag[i] == 1
+                && (c.xp[i] > X::w(c.xmax_container)
+                    || c.xp[i] < X::w(c.xmin_container)
+                    || c.zp[i] < X::w(c.zmin_container))
+            {
+                if c.i_periodicOBs[0] == 1 && i as i32 > c.nb && c.zp[i] > X::w(c.zmin_container) {
+                    if c.xp[i] > X::w(c.xmax_container) {
+                        let dxp_dble = c.xp[i].dble() - c.xmax_container_double;
+                        c.xp[i] = X::w((dxp_dble + c.xmin_container_double) as f32);
+                    } else if c.xp[i] < X::w(c.xmin_container) {
+                        let dxp_dble = c.xmin_container_double - c.xp[i].dble();
+                        c.xp[i] = X::w((c.xmax_container_double - dxp_dble) as f32);
+                    }
+                } else {
+                    let l = [
+                        Item::S("Particle out of limits: "),
+                        Item::I(i as i32),
+                        Item::S("  last X position: "),
+                        c.xp[i].item(),
+                        Item::S("  last Z-position: "),
+                        c.zp[i].item(),
+                    ];
+                    self.io.both(&l)?;
+                    let c = &mut self.c;
+                    c.iflag[i] = 0;
+                    ncases += 1;
+                    c.xp[i] = X::w(c.xtrash);
+                    c.zp[i] = X::w(c.ztrash);
+                    c.up[i] = 0.0;
+                    c.wp[i] = 0.0;
+                    c.um1[i] = 0.0;
+                    c.uo[i] = 0.0;
+                    c.wm1[i] = 0.0;
+                    c.wo[i] = 0.0;
+                }
+            }
+        }
+
+        let c = &mut self.c;
+        if c.i_periodicOBs[0] == 1 {
+            for i in c.nbf as usize + 1..=c.nb as usize {
+                if c.zp[i] > X::w(c.zmax) {
+                    c.zmax = c.zp[i].r4();
+                }
+                if c.xp[i] > X::w(c.xmax_container) || c.xp[i] < X::w(c.xmin_container) {
+                    if c.xp[i] > X::w(c.xmax_container) {
+                        let dxp_dble = c.xp[i].dble() - c.xmax_container_double;
+                        c.xp[i] = X::w((dxp_dble + c.xmin_container_double) as f32);
+                    } else if c.xp[i] < X::w(c.xmin_container) {
+                        let dxp_dble = c.xmin_container_double - c.xp[i].dble();
+                        c.xp[i] = X::w((c.xmax_container_double - dxp_dble) as f32);
+                    }
+                }
+            }
+        }
+
+        let differ = c.zmax - c.zcontrol;
+        if differ > 0.0 {
+            let nn = int32(differ * c.one_over_2h) + 1;
+            c.zmax = c.zcontrol + c.two_h * (nn as f32);
+            c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
+            c.nct = c.ncx.wrapping_mul(c.ncz);
+            if c.ncz >= 1 && c.nct >= 1 {
+                let nct = c.nct as usize;
+                c.ensure_cells(nct);
+                for i in (c.nct_ini + 1) as usize..=nct {
+                    c.ibox[0][i].clear();
+                }
+            }
+        } else {
+            c.zmax = c.zcontrol;
+            c.nct = c.nct_ini;
+            c.ncz = c.ncz_ini;
+        }
+
+        if ncases != 0 {
+            let t = self.c.time;
+            self.io.both(&[
+                Item::S("Number "),
+                Item::I(ncases),
+                Item::S(" time"),
+                Item::R4(t),
+            ])?;
+        }
+        if ncases >= 100 {
+            return Err(Error::file(
+                "sph.out",
+                format!(
+                    "{} particles left the domain in one step at time {} (the original stops here)",
+                    ncases, self.c.time
+                ),
+            ));
+        }
+
+        let c = &self.c;
+        if c.ncz < 1 {
+            let lines: Vec<Vec<Item>> = vec![
+                vec![Item::S(" ")],
+                vec![Item::S("ERROR in check_limits_2D.f")],
+                vec![Item::S("nct.gt.nct_max.or.ncz.lt.1")],
+                vec![Item::S("ncx/z    = "), Item::I(c.ncx), Item::I(c.ncz)],
+                vec![Item::S("nct= "), Item::I(c.nct)],
+                vec![Item::S("itime  "), Item::I(c.itime)],
+            ];
+            for l in &lines {
+                self.io.log(l)?;
+            }
+            for l in &lines {
+                self.io.say(l);
+            }
+            return Err(Error::file(
+                "sph.out",
+                format!(
+                    "the cell grid collapsed (ncz = {}) at step {}",
+                    self.c.ncz, self.c.itime
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Port of correct_2D: gravity and the XSPH velocity.
+    pub fn correct(&mut self) {
+        let c = &mut self.c;
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.udot[i] += c.grx * (c.iflag[i] as f32);
+            c.wdot[i] += c.grz * (c.iflag[i] as f32);
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xdot[i] = c.up[i] + c.xcor[i];
+            c.zdot[i] = c.wp[i] + c.zcor[i];
+        }
+    }
+
+    /// Port of variable_time_step_2D (Monaghan 1989; Monaghan & Kos 1999):
+    /// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
+    pub fn variable_time_step(&mut self) {
+        let c = &mut self.c;
+        let mut Fa_max = -1000f32;
+        let mut cs_max = -1000f32;
+        let mut i_fa: i32 = -1000;
+        let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
+        for i in nstart_VTS.max(1) as usize..=c.np as usize {
+            let Fa = (c.ax[i] * c.ax[i] + c.az[i] * c.az[i]).sqrt();
+            if Fa >= Fa_max {
+                i_fa = i as i32;
+                Fa_max = Fa;
+            }
+            if c.cs[i] >= cs_max {
+                cs_max = c.cs[i];
+            }
+        }
+        if c.num_FB > 0 {
+            for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
+                let Fa = (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt() / c.pm[i];
+                if Fa >= Fa_max {
+                    i_fa = i as i32;
+                    Fa_max = Fa;
+                }
+                if c.cs[i] >= cs_max {
+                    cs_max = c.cs[i];
+                }
+                let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
+                if vel_magnitude >= cs_max {
+                    cs_max = vel_magnitude;
+                }
+            }
+            // NaN counts as "not > 0" here, as in the original.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
+            if !(Fa_max.abs() > 0.0) {
+                i_fa = 0;
+            }
+        }
+        let Fa_sqrt = if i_fa > 0 {
+            let k = i_fa as usize;
+            powr32(
+                powc32(c.ax[k] + c.grx, 2) + powc32(c.az[k] + c.grz, 2),
+                0.25,
+            )
+        } else {
+            powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
+        };
+        c.dt_1 = c.h.sqrt() / Fa_sqrt;
+        if cs_max > 0.0 {
+            c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
+        } else {
+            c.dt_2 = c.dt_1;
+        }
+        c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
+    }
+}
+
+/// Port of EoS_Tait_2D, EoS_IdealGas_2D and EoS_Morris_2D: (p, cs) for a
+/// density and thermal energy.
+#[inline(always)]
+pub fn equation_of_state<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    rho_EoS: f32,
+    TE_EoS: f32,
+) -> (f32, f32) {
+    match eos {
+        EquationOfState::Tait => {
+            let r = rho_EoS / c.rho0;
+            let press_EoS = c.B * (powi_rt32(r, c.i_gamma) - 1.0);
+            let cs_EoS = c.cs0 * powc32(r, 3);
+            (press_EoS, cs_EoS)
+        }
+        EquationOfState::IdealGas => {
+            let press_EoS = rho_EoS * (c.gamma - 1.0) * TE_EoS;
+            let cs_EoS = (c.gamma * press_EoS / rho_EoS).sqrt();
+            (press_EoS, cs_EoS)
+        }
+        EquationOfState::Morris => {
+            let cs_EoS = c.cs0;
+            let cs0_2 = powc32(cs_EoS, 2);
+            let backgroundPressure = 0.0f32;
+            let press_EoS = backgroundPressure + cs0_2 * (rho_EoS - c.rho0);
+            (press_EoS, cs_EoS)
+        }
+    }
+}
+
+/// Port of gradients_calc_basic_2D: the CSPH velocity, density and energy
+/// gradients of a pair.
+#[inline(always)]
+pub fn gradients_calc_basic<X: Real>(
+    c: &mut Common<X>,
+    i: usize,
+    j: usize,
+    dux: f32,
+    duz: f32,
+    g: &Grad,
+) {
+    let Vj = c.pVol[j];
+    let frx_norm_i = Vj * g.frxi;
+    let frz_norm_i = Vj * g.frzi;
+    c.dudx_CSPH[i] -= dux * frx_norm_i;
+    c.dudz_CSPH[i] -= dux * frz_norm_i;
+    c.dwdx_CSPH[i] -= duz * frx_norm_i;
+    c.dwdz_CSPH[i] -= duz * frz_norm_i;
+
+    let Vi = c.pVol[i];
+    let frx_norm_j = Vi * g.frxj;
+    let frz_norm_j = Vi * g.frzj;
+    c.dudx_CSPH[j] -= dux * frx_norm_j;
+    c.dudz_CSPH[j] -= dux * frz_norm_j;
+    c.dwdx_CSPH[j] -= duz * frx_norm_j;
+    c.dwdz_CSPH[j] -= duz * frz_norm_j;
+
+    let drho = c.rhop[i] - c.rhop[j];
+    c.drhodx_CSPH[i] -= drho * frx_norm_i;
+    c.drhodz_CSPH[i] -= drho * frz_norm_i;
+    c.drhodx_CSPH[j] -= drho * frx_norm_j;
+    c.drhodz_CSPH[j] -= drho * frz_norm_j;
+
+    let dTE = c.TEp[i] - c.TEp[j];
+    c.dTEdx_CSPH[i] -= dTE * frx_norm_i;
+    c.dTEdz_CSPH[i] -= dTE * frz_norm_i;
+    c.dTEdx_CSPH[j] -= dTE * frx_norm_j;
+    c.dTEdz_CSPH[j] -= dTE * frz_norm_j;
+}
+
+/// Port of vorticity_calc (vorticity_2D).
+#[inline]
+pub fn vorticity_calc<X: Real>(
+    c: &mut Common<X>,
+    i: usize,
+    j: usize,
+    dux: f32,
+    duz: f32,
+    g: &Grad,
+) {
+    let pmj_over_rhoi = c.pm[j] / c.rhop[i];
+    c.curl3y_a[i] += duz * g.frxi * pmj_over_rhoi;
+    c.curl3y_b[i] += dux * g.frzi * pmj_over_rhoi;
+    let pmi_over_rhoj = c.pm[i] / c.rhop[j];
+    c.curl3y_a[j] += duz * g.frxj * pmi_over_rhoj;
+    c.curl3y_b[j] += dux * g.frzj * pmi_over_rhoj;
+}
+
+/// Port of periodicityCorrection_2D: for a pair across the periodic X
+/// boundary, the distance through the boundary. `lx2` is the column the
+/// neighbour cell would have without periodicity.
+#[inline(always)]
+pub fn periodicityCorrection<X: Real>(c: &Common<X>, i: usize, j: usize, drx: &mut X, lx2: i32) {
+    if lx2 > c.ncx {
+        if *drx > X::w(c.four_h) {
+            let dxp_dble1 = c.xmax_container_double - c.xp[i].dble();
+            let dxp_dble2 = c.xp[j].dble() - c.xmin_container_double;
+            *drx = X::w(-((dxp_dble1 + dxp_dble2) as f32));
+        }
+    } else if lx2 < 3 && *drx < X::w(-c.four_h) {
+        let dxp_dble1 = c.xp[i].dble() - c.xmin_container_double;
+        let dxp_dble2 = c.xmax_container_double - c.xp[j].dble();
+        *drx = X::w((dxp_dble1 + dxp_dble2) as f32);
+    }
+}
+
+/// `max(a, b)` on REAL(4) as the pair routines use it for visc_dt.
+#[inline(always)]
+pub fn max4(a: f32, b: f32) -> f32 {
+    fmax(a, b)
+}

@@ -1,0 +1,1156 @@
+//! Port of getdata_2D: INDAT, the initial particles (IPART or the restart
+//! frame), NORMALS.init, the moving-object files, the kernel constants and
+//! the cell grid.
+#![allow(non_snake_case)]
+
+use super::parameters::Options;
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use crate::fortran::intrinsics::{int32, nint32, powc32};
+use crate::fortran::listread::{fixed_fields, parse_int, parse_real};
+use crate::fortran::listwrite::Item;
+use crate::fortran::{ListReader, Slot};
+
+impl<X: Real> Sph<X> {
+    fn open_input(&self, name: &str) -> Result<ListReader> {
+        let p = self.io.dir.join(name);
+        let bytes = std::fs::read(&p)
+            .map_err(|e| Error::file(name, format!("cannot open input file: {}", e)))?;
+        Ok(ListReader::new(name, &String::from_utf8_lossy(&bytes)))
+    }
+
+    /// Port of getdata.
+    pub fn getdata(&mut self) -> Result<()> {
+        let mut r = self.open_input("INDAT")?;
+        {
+            let c = &mut self.c;
+            macro_rules! rd {
+                (I $v:expr, $what:expr) => {
+                    r.read(&mut [Slot::I(&mut $v)], $what)?
+                };
+                (R $v:expr, $what:expr) => {
+                    r.read(&mut [Slot::R4(&mut $v)], $what)?
+                };
+            }
+            let mut coef = 0f32;
+            rd!(I c.i_kernel, "i_kernel");
+            rd!(I c.i_algorithm, "i_algorithm");
+            rd!(I c.i_DensityFilter, "i_densityFilter");
+            rd!(I c.i_viscos, "i_viscos");
+            rd!(I c.iBC, "iBC");
+            rd!(I c.i_periodicOBs[0], "i_periodicOBs(1)");
+            rd!(I c.i_periodicOBs[1], "i_periodicOBs(2)");
+            rd!(I c.i_periodicOBs[2], "i_periodicOBs(3)");
+            rd!(I c.lattice, "lattice");
+            rd!(I c.i_EoS, "i_EoS");
+            rd!(R c.h_SWL, "h_SWL");
+            rd!(R c.B, "B");
+            rd!(R c.gamma, "gamma");
+            rd!(R coef, "coef");
+            rd!(R c.eps, "eps");
+            rd!(R c.rho0, "rho0");
+            rd!(R c.viscos_val, "viscos_val");
+            rd!(R c.visc_wall, "visc_wall");
+            rd!(R c.vlx, "vlx");
+            let mut vly = 0f32;
+            rd!(R vly, "vly");
+            rd!(R c.vlz, "vlz");
+            let (mut dx0, mut dy0, mut dz0) = (0f32, 0f32, 0f32);
+            rd!(R dx0, "dx0");
+            rd!(R dy0, "dy0");
+            rd!(R dz0, "dz0");
+            rd!(R c.h, "h");
+            rd!(I c.np, "np");
+            rd!(I c.nb, "nb");
+            rd!(I c.nbf, "nbf");
+            rd!(I c.ivar_dt, "ivar_dt");
+            rd!(R c.dt, "dt");
+            rd!(R c.tmax, "tmax");
+            rd!(R c.out, "out");
+            rd!(R c.trec_ini, "trec_ini");
+            rd!(R c.dtrec_det, "dtrec_det");
+            rd!(R c.t_sta_det, "t_sta_det");
+            rd!(R c.t_end_det, "t_end_det");
+            rd!(I c.i_restartRun, "i_restartRun");
+            rd!(R c.CFL_number, "CFL_number");
+            rd!(R c.TE0, "TE0");
+            rd!(I c.i_kernelcorrection, "i_kernelcorrection");
+            rd!(I c.iRiemannSolver, "iRiemannSolver");
+            rd!(I c.iTVD, "iTVD");
+            rd!(R c.beta_lim, "beta_lim");
+            rd!(I c.i_vort, "i_vort");
+            rd!(I c.ndt_VerletPerform, "ndt_VerletPerform");
+            rd!(I c.ndt_FilterPerform, "ndt_FilterPerform");
+            rd!(I c.ndt_DBCPerform, "ndt_DBCPerform");
+            self.getdata_rest(coef, dx0, dy0, dz0)?;
+        }
+        Ok(())
+    }
+
+    fn getdata_rest(&mut self, coef: f32, dx0: f32, dy0: f32, dz0: f32) -> Result<()> {
+        // Everything else of getdata, once INDAT is read.
+        if self.c.np < 1 || self.c.nb < 0 || self.c.nb > self.c.np || self.c.nbf > self.c.nb {
+            return Err(Error::file(
+                "INDAT",
+                format!(
+                    "inconsistent particle counts np = {}, nb = {}, nbf = {} (need 0 <= nbf <= nb <= np, np >= 1)",
+                    self.c.np, self.c.nb, self.c.nbf
+                ),
+            ));
+        }
+        if self.c.i_DensityFilter > 0 && self.c.ndt_FilterPerform == 0 {
+            return Err(Error::file(
+                "INDAT",
+                "ndt_FilterPerform = 0 with a density filter: the filter period must not be 0",
+            ));
+        }
+        self.opt = Options::select(
+            self.c.i_kernel,
+            self.c.i_algorithm,
+            self.c.iBC,
+            0,
+            self.c.i_DensityFilter,
+            self.c.i_viscos,
+            self.c.i_EoS,
+            self.c.i_kernelcorrection,
+            self.c.iRiemannSolver,
+        )?;
+        self.check_ported()?;
+        if self.c.iBC == 2 && self.c.ndt_DBCPerform == 0 {
+            return Err(Error::file(
+                "INDAT",
+                "ndt_DBCPerform = 0 with the dynamic boundary (iBC = 2): the period must not be 0",
+            ));
+        }
+        self.c.alloc(self.c.np as usize);
+
+        let io = &mut self.io;
+        let c = &mut self.c;
+        io.log(&[Item::S(" ")])?;
+        io.log(&[Item::S("Periodicity ")])?;
+        io.log(&[Item::S("i_periodicOBs")])?;
+        io.log(&[Item::S("X-Direction: "), Item::I(c.i_periodicOBs[0])])?;
+        io.log(&[Item::S("Y-Direction: "), Item::I(c.i_periodicOBs[1])])?;
+        io.log(&[Item::S("Z-Direction: "), Item::I(c.i_periodicOBs[2])])?;
+        io.log(&[Item::S(" ")])?;
+        io.say(&[]);
+        io.say(&[Item::S("Periodicity ")]);
+        io.say(&[Item::S("i_periodicOBs")]);
+        io.say(&[Item::S("X-Direction: "), Item::I(c.i_periodicOBs[0])]);
+        io.say(&[Item::S("Y-Direction: "), Item::I(c.i_periodicOBs[1])]);
+        io.say(&[Item::S("Z-Direction: "), Item::I(c.i_periodicOBs[2])]);
+        io.say(&[]);
+
+        // (npar and nb_max limits of the original: arrays are sized to fit.)
+        let l1 = [
+            Item::S("np, nb, nbf, ivar_dt, dt "),
+            Item::I(c.np),
+            Item::I(c.nb),
+            Item::I(c.nbf),
+            Item::I(c.ivar_dt),
+            Item::R4(c.dt),
+        ];
+        let l2 = [Item::S("h = "), Item::R4(c.h)];
+        let l3 = [
+            Item::S("(dx0,dy0,dz0)="),
+            Item::R4(dx0),
+            Item::R4(dy0),
+            Item::R4(dz0),
+        ];
+        let l4 = [
+            Item::R4(c.B),
+            Item::R4(c.viscos_val),
+            Item::R4(c.gamma),
+            Item::R4(c.rho0),
+        ];
+        let l5 = [Item::S("Still Water Depth h_SWL = "), Item::R4(c.h_SWL)];
+        let l6 = [Item::S("CFL_number = "), Item::R4(c.CFL_number)];
+        let l7 = [Item::S("Using TVD, beta_lim =  "), Item::R4(c.beta_lim)];
+        for l in [&l1[..], &l2, &l3, &l4, &l5, &l6] {
+            io.log(l)?;
+        }
+        if c.iTVD == 1 {
+            io.log(&l7)?;
+        }
+        for l in [&l1[..], &l2, &l3, &l4, &l5, &l6] {
+            io.say(l);
+        }
+        if c.iTVD == 1 {
+            io.say(&l7);
+        }
+
+        c.nbfp1 = c.nbf + 1;
+        c.nbp1 = c.nb + 1;
+
+        if c.i_EoS == 1 {
+            c.cs0 = (c.gamma * c.B / c.rho0).sqrt();
+            io.both(&[Item::S("cs0=sqrt(gamma*B/rho0)= "), Item::R4(c.cs0)])?;
+            c.i_gamma = nint32(c.gamma);
+            io.both(&[
+                Item::S("Integer gamma, i_gamma = nint(gamma) = "),
+                Item::I(c.i_gamma),
+            ])?;
+        }
+
+        if c.i_algorithm == 2 {
+            c.nstep_verlet = 0;
+        }
+
+        if c.iBC == 2 {
+            c.nstep_DBC = 0;
+            io.both(&[Item::S("ndt_DBCPerform "), Item::I(c.ndt_DBCPerform)])?;
+        } else {
+            c.nstep_DBC = -1;
+        }
+
+        if c.lattice == 1 {
+            c.vnorm_mass = 1.0;
+        } else if c.lattice == 2 {
+            c.vnorm_mass = 0.5;
+        }
+        io.both(&[Item::S("lattice    "), Item::I(c.lattice)])?;
+        io.both(&[Item::S("vnorm_mass "), Item::R4(c.vnorm_mass)])?;
+        if c.iBC == 1 {
+            let beta_coef2 = powc32(coef / 10.0, 2);
+            let beta_coef = coef / 10.0;
+            c.one_over_beta_coef2 = 1.0 / beta_coef2;
+            c.one_over_beta_coef = 1.0 / beta_coef;
+        } else {
+            c.one_over_beta_coef2 = 0.0;
+            c.one_over_beta_coef = 0.0;
+        }
+
+        if c.i_DensityFilter > 0 {
+            io.both(&[
+                Item::S("Initialising ndt_FilterPerform "),
+                Item::I(c.ndt_FilterPerform),
+            ])?;
+        }
+
+        for i in 1..=c.np as usize {
+            c.TEp[i] = 0.0;
+        }
+
+        // Initial image: a new run reads IPART, a restart the last frame.
+        let (name_ini, MovingObjectsFile) = self.restart_choice()?;
+        let normals_ini = "NORMALS.init";
+        let io = &mut self.io;
+        let c = &self.c;
+        let l1 = [Item::S("i_restartRun "), Item::I(c.i_restartRun)];
+        let n40 = format!("{:<40}", name_ini);
+        let m40 = format!("{:<40}", normals_ini);
+        let l2 = [Item::S("Reading in "), Item::S(&n40), Item::S(&m40)];
+        let l3 = [Item::S("Using dt "), Item::R4(c.dt)];
+        io.log(&l1)?;
+        io.log(&l2)?;
+        io.log(&l3)?;
+        io.say(&[Item::S(" ")]);
+        io.say(&l1);
+        io.say(&l2);
+        io.say(&l3);
+
+        self.read_particles(&name_ini)?;
+
+        if self.c.iBC == 1 {
+            self.read_normals(normals_ini)?;
+        } else {
+            self.c.nstart = 1;
+        }
+        self.c.nstart_minus1 = self.c.nstart - 1;
+
+        self.read_moving_objects(&MovingObjectsFile)?;
+
+        let io = &mut self.io;
+        let c = &mut self.c;
+        // Sub-particle-scale constants.
+        c.dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
+        c.Smag = powc32(0.12 * c.dp, 2);
+        c.twoThirds = 2.0 / 3.0;
+        c.blin_const = c.twoThirds * 0.0066 * c.dp * c.dp;
+
+        io.both(&[
+            Item::S(" All "),
+            Item::I(c.np),
+            Item::S(" initial points read successfully"),
+        ])?;
+
+        // pi = 4.d0*datan(1.d0), stored in a REAL(4).
+        c.pi = (4.0f64 * 1.0f64.atan()) as f32;
+        c.twopi = 2.0 * c.pi;
+
+        io.log(&[Item::S(" ")])?;
+        io.log(&[Item::S(" -- Kernel Information --")])?;
+        io.log(&[Item::S("Kernel Choice = "), Item::I(c.i_kernel)])?;
+        io.log(&[Item::S(" ")])?;
+
+        c.two_h = 2.0 * c.h;
+        c.four_h = 4.0 * c.h;
+        c.six_h = 6.0 * c.h;
+        c.h_over_100 = 0.01 * c.h;
+        c.h_over_1000 = 0.001 * c.h;
+
+        c.h2 = c.h * c.h;
+        c.fourh2 = 4.0 * c.h2;
+
+        let pi = c.pi;
+        match c.i_kernel {
+            1 => {
+                let gauss = 1.0f32;
+                let gauss2 = gauss * gauss;
+                c.a1 = 1.0 / pi;
+                c.a2 = c.a1 / (c.h * c.h);
+                c.aa = c.a1 / (c.h * c.h * c.h);
+                c.adh = c.a2;
+                c.f1 = -2.0 * c.aa / gauss2;
+                io.log(&[Item::S("Gaussian kernel")])?;
+                io.log(&[Item::R4(c.a2), Item::R4(c.f1)])?;
+                let deltap2 = 0.5f32;
+                let Wdeltap = c.a2 * (-deltap2 / gauss2).exp();
+                c.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.od_Wdeltap)])?;
+            }
+            2 => {
+                c.a1 = 10.0 / (pi * 7.0);
+                c.a2 = c.a1 / c.h2;
+                c.aa = c.a1 / (c.h2 * c.h);
+                c.b1 = 21.0 * c.a2 / 20.0;
+                c.e1 = 21.0 * c.aa / 20.0;
+                c.adh = c.b1;
+                io.log(&[Item::S("Quadratic Kernel"), Item::R4(c.aa)])?;
+                io.log(&[Item::S("b1,e1 "), Item::R4(c.b1), Item::R4(c.e1)])?;
+            }
+            3 => {
+                c.a1 = 10.0 / (pi * 7.0);
+                c.a2 = c.a1 / c.h2;
+                c.aa = c.a1 / (c.h2 * c.h);
+                c.adh = c.a2;
+                c.a24 = 0.25 * c.a2;
+                c.c1 = -3.0 * c.aa;
+                c.d1 = 9.0 * c.aa / 4.0;
+                c.c2 = -3.0 * c.aa / 4.0;
+                io.log(&[Item::S("cubic spline"), Item::R4(c.aa), Item::R4(c.a24)])?;
+                io.log(&[Item::R4(c.c1), Item::R4(c.a2), Item::R4(c.d1)])?;
+                let deltap = 1.0f32 / 1.5;
+                let Wdeltap =
+                    c.a2 * (1.0 - 1.5 * deltap * deltap + 0.75 * deltap * deltap * deltap);
+                c.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.od_Wdeltap)])?;
+            }
+            5 => {
+                c.Awen = 0.557 / c.h2;
+                c.Bwen = -2.7852 / (c.h2 * c.h);
+                c.adh = c.Awen;
+                io.log(&[Item::S("Wendland kernel")])?;
+                io.log(&[Item::R4(c.Awen), Item::R4(c.Bwen)])?;
+                let deltap = 0.5f32;
+                // (1-deltap*0.5)**4.0 is a real exponent: powf.
+                let Wdeltap = c.Awen
+                    * crate::fortran::intrinsics::powr32(1.0 - deltap * 0.5, 4.0)
+                    * (2.0 * deltap + 1.0);
+                c.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.od_Wdeltap)])?;
+            }
+            _ => unreachable!("kernel validated by Options::select"),
+        }
+
+        c.eta = 0.1 * c.h;
+        c.eta2 = c.eta * c.eta;
+
+        // Domain limits from the boundary particles.
+        c.xmin = c.xp[1].r4();
+        c.xmax = c.xp[1].r4();
+        c.zmin = c.zp[1].r4();
+        c.zmax = c.zp[1].r4();
+        for i in 2..=c.nb as usize {
+            if c.xp[i] > X::w(c.xmax) {
+                c.xmax = c.xp[i].r4();
+            }
+            if c.xp[i] < X::w(c.xmin) {
+                c.xmin = c.xp[i].r4();
+            }
+            if c.zp[i] > X::w(c.zmax) {
+                c.zmax = c.zp[i].r4();
+            }
+            if c.zp[i] < X::w(c.zmin) {
+                c.zmin = c.zp[i].r4();
+            }
+        }
+
+        c.xmax_container = c.xmax;
+        c.xmin_container = c.xmin;
+        c.zmin_container = c.zmin;
+
+        if c.i_periodicOBs[0] == 1 {
+            c.xmax_container = c.xmax + c.vnorm_mass * dx0;
+        }
+        c.xmax_container_double = c.xmax_container as f64;
+        c.xmin_container_double = c.xmin_container as f64;
+
+        let l1 = [
+            Item::S("xmin_container, xmax_container = "),
+            Item::R4(c.xmin_container),
+            Item::R4(c.xmax_container),
+        ];
+        let l2 = [Item::S("zmin_container = "), Item::R4(c.zmin)];
+        io.log(&[Item::S(" ")])?;
+        io.log(&l1)?;
+        io.log(&l2)?;
+        io.log(&[Item::S(" ")])?;
+        io.say(&[Item::S(" ")]);
+        io.say(&l1);
+        io.say(&l2);
+        io.say(&[Item::S(" ")]);
+
+        for i in c.nbp1 as usize..=c.np as usize {
+            if c.xp[i] > X::w(c.xmax) {
+                c.xmax = c.xp[i].r4();
+            }
+            if c.xp[i] < X::w(c.xmin) {
+                c.xmin = c.xp[i].r4();
+            }
+            if c.zp[i] > X::w(c.zmax) {
+                c.zmax = c.zp[i].r4();
+            }
+            if c.zp[i] < X::w(c.zmin) {
+                c.zmin = c.zp[i].r4();
+            }
+        }
+
+        if c.i_periodicOBs[0] != 1 {
+            c.xmax += 0.1 * c.h;
+        }
+        c.xmin -= 0.1 * c.h;
+        c.zmax += 0.1 * c.h;
+        c.zmin -= 0.1 * c.h;
+
+        if c.iopt_wavemaker == 1 && c.i_paddleType == 2 {
+            io.say(&[Item::S("Correcting xmin for paddle ")]);
+            io.say(&[Item::S("Current xmin   = "), Item::R4(c.xmin)]);
+            io.say(&[Item::S("X_PaddleCentre = "), Item::R4(c.X_PaddleCentre)]);
+            io.say(&[Item::S("stroke         = "), Item::R4(c.stroke)]);
+            io.say(&[]);
+            let xmin_check = c.X_PaddleCentre - 1.5 * c.stroke;
+            if xmin_check < c.xmin {
+                c.xmin = xmin_check;
+            }
+        }
+
+        c.zmax_ini = c.zmax;
+        c.xtrash = 2.0 * c.xmax;
+        c.ztrash = 0.0;
+
+        c.one_over_h = 1.0 / c.h;
+        c.one_over_2h = 1.0 / (2.0 * c.h);
+
+        c.ncx = int32((c.xmax - c.xmin) * c.one_over_2h) + 1;
+        c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
+
+        c.zcontrol = c.zmin + ((c.ncz * 2) as f32) * c.h;
+        io.log(&[
+            Item::S("zcontrol "),
+            Item::R4(c.zcontrol),
+            Item::R4(c.zmax_ini),
+        ])?;
+
+        if c.i_periodicOBs[0] == 1 {
+            let ncx_min = int32((c.xmax_container - c.xmin) * c.one_over_2h);
+            if c.ncx > ncx_min {
+                c.ncx = ncx_min;
+            }
+            io.log(&[Item::S("Corrected ncx for X-Periodicity")])?;
+            io.say(&[Item::S("Corrected ncx for X-Periodicity")]);
+            io.say(&[Item::S("ncx, ncx_min"), Item::I(c.ncx), Item::I(ncx_min)]);
+            io.say(&[
+                Item::S("xmin, xmax_container"),
+                Item::R4(c.xmin),
+                Item::R4(c.xmax_container),
+            ]);
+            io.say(&[
+                Item::S("xmin_container_double, xmax_container_double "),
+                Item::R8(c.xmin_container_double),
+                Item::R8(c.xmax_container_double),
+            ]);
+        }
+
+        c.nct = c.ncx * c.ncz;
+        if c.ncx < 1 || c.ncz < 1 {
+            return Err(Error::file(
+                "IPART",
+                format!(
+                    "the particles span no cell (ncx = {}, ncz = {}): check the positions and h",
+                    c.ncx, c.ncz
+                ),
+            ));
+        }
+        c.ncz_ini = c.ncz;
+        c.nct_ini = c.nct;
+
+        io.log(&[Item::S("xmin, xmax = "), Item::R4(c.xmin), Item::R4(c.xmax)])?;
+        io.log(&[Item::S("zmin, zmax = "), Item::R4(c.zmin), Item::R4(c.zmax)])?;
+        io.log(&[Item::S("ncx/z    = "), Item::I(c.ncx), Item::I(c.ncz)])?;
+        io.log(&[Item::S("nct= "), Item::I(c.nct)])?;
+
+        c.ncall11 = 1 - c.ncx;
+        c.ncall12 = c.ncx - 1 + c.ncx;
+        c.ncall13 = c.ncx + 1 - c.ncx;
+
+        let nct = c.nct as usize;
+        c.ensure_cells(nct);
+        Ok(())
+    }
+
+    /// The restart logic of getdata: which particle file and which
+    /// floating-body file to read.
+    fn restart_choice(&mut self) -> Result<(String, String)> {
+        let fresh = |c: &mut super::Common<X>| {
+            c.itime = 0;
+            c.ngrab = 0;
+            c.grab_P = 0.0;
+            c.grab_E = 0.0;
+            ("IPART".to_string(), "Floating_Bodies.txt".to_string())
+        };
+        let r = if self.c.i_restartRun >= 1 {
+            let p = self.io.dir.join("RESTART");
+            let text = std::fs::read(&p).map_err(|e| {
+                Error::file(
+                    "RESTART",
+                    format!(
+                        "i_restartRun = {} but RESTART cannot be read: {}",
+                        self.c.i_restartRun, e
+                    ),
+                )
+            })?;
+            let text = String::from_utf8_lossy(&text);
+            let line = match text.split('\n').next() {
+                Some(l) if !text.is_empty() => l.trim_end_matches('\r').to_string(),
+                _ => {
+                    return Err(Error::at(
+                        "RESTART",
+                        1,
+                        "the file is empty (the original stops at end of file here)",
+                    ))
+                }
+            };
+            // (i8,e16.8,i8,e16.8): fields are stored as they are read; a bad
+            // field ends the READ (err=) with the earlier ones kept.
+            let field = |a: usize, b: usize| -> String {
+                line.chars()
+                    .skip(a)
+                    .take(b - a)
+                    .filter(|c| *c != ' ')
+                    .collect()
+            };
+            let mut ok = true;
+            let f = field(0, 8);
+            match if f.is_empty() { Some(0) } else { parse_int(&f) } {
+                Some(v) => self.c.itime = v,
+                None => ok = false,
+            }
+            if ok {
+                let f = field(8, 24);
+                match if f.is_empty() {
+                    Some(0.0)
+                } else {
+                    parse_real::<f32>(&f)
+                } {
+                    Some(v) => self.c.time = v,
+                    None => ok = false,
+                }
+            }
+            if ok {
+                let f = field(24, 32);
+                match if f.is_empty() { Some(0) } else { parse_int(&f) } {
+                    Some(v) => self.c.ngrab = v,
+                    None => ok = false,
+                }
+            }
+            if ok {
+                let f = field(32, 48);
+                match if f.is_empty() {
+                    Some(0.0)
+                } else {
+                    parse_real::<f32>(&f)
+                } {
+                    Some(v) => self.c.dt = v,
+                    None => ok = false,
+                }
+            }
+            if ok && self.c.itime > 0 {
+                let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
+                let name = format!("PART_{}", supp);
+                self.io.say(&[Item::S(&format!("{:<40}", name))]);
+                (name, "Floating_Bodies.RESTART".to_string())
+            } else {
+                let r = fresh(&mut self.c);
+                self.io.say(&[Item::S(&format!("{:<40}", r.0))]);
+                r
+            }
+        } else {
+            let r = fresh(&mut self.c);
+            self.io.say(&[Item::S(&format!("{:<40}", r.0))]);
+            r
+        };
+        Ok(r)
+    }
+
+    /// The particle loop of getdata: `(7e16.8)` records, the equation of
+    /// state, and the per-algorithm initial copies.
+    fn read_particles(&mut self, name: &str) -> Result<()> {
+        let p = self.io.dir.join(name);
+        let bytes = std::fs::read(&p)
+            .map_err(|e| Error::file(name, format!("cannot open particle file: {}", e)))?;
+        let text = String::from_utf8_lossy(&bytes);
+        let mut lines: Vec<&str> = text.split('\n').collect();
+        if text.ends_with('\n') {
+            lines.pop();
+        }
+        let np = self.c.np as usize;
+        if lines.len() < np {
+            return Err(Error::at(
+                name,
+                lines.len() + 1,
+                format!(
+                    "end of file after {} particle records, but INDAT says np = {}",
+                    lines.len(),
+                    np
+                ),
+            ));
+        }
+        for i in 1..=np {
+            let line = lines[i - 1].trim_end_matches('\r');
+            let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
+                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+            })?;
+            let rest_line: String = line.chars().skip(32).collect();
+            let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
+                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+            })?;
+            let c = &mut self.c;
+            c.xp[i] = pos[0];
+            c.zp[i] = pos[1];
+            c.up[i] = rest[0];
+            c.wp[i] = rest[1];
+            c.rhop[i] = rest[2];
+            c.p[i] = rest[3];
+            c.pm[i] = rest[4];
+            let (pp, cs) = self.equation_of_state(self.c.rhop[i], self.c.TEp[i]);
+            let c = &mut self.c;
+            c.p[i] = pp;
+            c.cs[i] = cs;
+
+            if c.i_algorithm == 2 {
+                c.xo[i] = c.xp[i];
+                c.zo[i] = c.zp[i];
+                c.rhoo[i] = c.rhop[i];
+                c.uo[i] = c.up[i];
+                c.wo[i] = c.wp[i];
+                c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
+                c.TEo[i] = c.TEp[i];
+            } else if c.i_algorithm == 4 {
+                c.udot[i] = 0.0;
+                c.wdot[i] = 0.0;
+                c.udoto[i] = 0.0;
+                c.wdoto[i] = 0.0;
+                c.udotm1[i] = 0.0;
+                c.wdotm1[i] = 0.0;
+                c.rdot[i] = 0.0;
+                c.rdoto[i] = 0.0;
+                c.rdotm1[i] = 0.0;
+            }
+
+            c.iflag[i] = 1;
+            c.pVol[i] = c.pm[i] / c.rhop[i];
+
+            if c.iRiemannSolver == 1 {
+                c.Volrho[i] = c.pm[i];
+                c.Volrhou[i] = c.pVol[i] * c.rhop[i] * c.up[i];
+                c.Volrhow[i] = c.pVol[i] * c.rhop[i] * c.wp[i];
+                c.TotalE[i] =
+                    c.rhop[i] * (c.TEp[i] + 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]));
+                c.VolTotalE[i] = c.pVol[i] * c.TotalE[i];
+            }
+        }
+        Ok(())
+    }
+
+    /// NORMALS.init of the repulsive-force boundary (iBC = 1).
+    fn read_normals(&mut self, name: &str) -> Result<()> {
+        let mut r = self.open_input(name)?;
+        for i in 1..=self.c.nb as usize {
+            let c = &mut self.c;
+            let [a, b, cc, d] = &mut c.iBP_Pointer_Info[i];
+            let [e, f] = &mut c.BP_xz_Data[i];
+            r.read(
+                &mut [
+                    Slot::R4(&mut c.xnb[i]),
+                    Slot::R4(&mut c.znb[i]),
+                    Slot::I(a),
+                    Slot::I(b),
+                    Slot::I(cc),
+                    Slot::I(d),
+                    Slot::R4(e),
+                    Slot::R4(f),
+                ],
+                "boundary normal record",
+            )?;
+            for k in [2usize, 3] {
+                let n = c.iBP_Pointer_Info[i][k];
+                if n < 1 || n > c.np {
+                    return Err(Error::at(
+                        name,
+                        r.line(),
+                        format!(
+                            "neighbour index {} of boundary particle {} is not a particle number",
+                            n, i
+                        ),
+                    ));
+                }
+            }
+        }
+        let c = &mut self.c;
+        c.nstart = c.nbp1;
+        self.updateNormals_2D(1, self.c.nb);
+        let c = &mut self.c;
+        c.two_alpha_h = 2.0 * 1.3;
+        c.rNum_h = 3.0 * c.h;
+        c.one_over_rNum_h = 1.0 / c.rNum_h;
+        c.one_over_r_ij_dot_n = 1.3 / c.h;
+        Ok(())
+    }
+
+    /// gate, wavemaker, Tsunami_Landslide.txt and the floating-body file.
+    fn read_moving_objects(&mut self, MovingObjectsFile: &str) -> Result<()> {
+        // --- gate ---
+        let mut r = self.open_input("gate")?;
+        let c = &mut self.c;
+        r.read(&mut [Slot::I(&mut c.iopt_gate)], "iopt_gate")?;
+        if c.iopt_gate == 1 {
+            r.read(&mut [Slot::I(&mut c.ngate_ini)], "ngate_ini")?;
+            r.read(&mut [Slot::I(&mut c.ngate_end)], "ngate_end")?;
+            r.read(
+                &mut [Slot::R4(&mut c.VXgate), Slot::R4(&mut c.VZgate)],
+                "VXgate,VZgate",
+            )?;
+            r.read(&mut [Slot::R4(&mut c.tgate)], "tgate")?;
+            check_range(
+                "gate",
+                r.line(),
+                "ngate_ini..ngate_end",
+                c.ngate_ini,
+                c.ngate_end,
+                c.np,
+            )?;
+        } else {
+            c.ngate_ini = 1;
+            c.ngate_end = 0;
+        }
+
+        // --- wavemaker ---
+        let mut r = self.open_input("wavemaker")?;
+        let c = &mut self.c;
+        r.read(&mut [Slot::I(&mut c.iopt_wavemaker)], "iopt_wavemaker")?;
+        if c.iopt_wavemaker == 1 {
+            let mut X_PaddleStart = 0f32;
+            r.read(&mut [Slot::I(&mut c.i_paddleType)], "i_paddleType")?;
+            r.read(&mut [Slot::I(&mut c.nwavemaker_ini)], "nwavemaker_ini")?;
+            r.read(&mut [Slot::I(&mut c.nwavemaker_end)], "nwavemaker_end")?;
+            r.read(&mut [Slot::R4(&mut c.X_PaddleCentre)], "X_PaddleCentre")?;
+            r.read(&mut [Slot::R4(&mut X_PaddleStart)], "X_PaddleStart")?;
+            r.read(&mut [Slot::R4(&mut c.paddle_SWL)], "paddle_SWL")?;
+            r.read(&mut [Slot::R4(&mut c.flap_length)], "flap_length")?;
+            r.read(&mut [Slot::R4(&mut c.stroke)], "stroke")?;
+            r.read(&mut [Slot::R4(&mut c.twavemaker)], "twavemaker")?;
+            let mut paddle_fileName = String::new();
+            r.read(&mut [Slot::S(&mut paddle_fileName)], "paddle_fileName")?;
+            // character(LEN=40): longer names are cut, as in the original.
+            let paddle_fileName: String = paddle_fileName.chars().take(40).collect();
+            r.read(&mut [Slot::I(&mut c.Nfreq)], "Nfreq")?;
+            check_range(
+                "wavemaker",
+                r.line(),
+                "nwavemaker_ini..nwavemaker_end",
+                c.nwavemaker_ini,
+                c.nwavemaker_end,
+                c.np,
+            )?;
+            let nf = c.Nfreq.max(0) as usize;
+            for v in [
+                &mut c.A_wavemaker,
+                &mut c.Period,
+                &mut c.phase,
+                &mut c.twinitial,
+            ] {
+                v.resize(nf + 2, 0.0);
+            }
+            for n in 1..=nf {
+                r.read(&mut [Slot::R4(&mut c.A_wavemaker[n])], "A_wavemaker")?;
+                r.read(&mut [Slot::R4(&mut c.Period[n])], "Period")?;
+                r.read(&mut [Slot::R4(&mut c.phase[n])], "phase")?;
+                r.read(&mut [Slot::R4(&mut c.twinitial[n])], "twinitial")?;
+            }
+            for i in 1..=c.nb as usize {
+                c.xp_ini[i] = c.xp[i].r4();
+            }
+            c.A_wavemaker[nf + 1] = c.A_wavemaker[nf];
+            c.Period[nf + 1] = c.Period[nf];
+            c.phase[nf + 1] = 0.0;
+            c.twinitial[nf + 1] = 100.0 * c.tmax;
+            c.ind_wm = 0;
+            c.ind1_wm = 1;
+
+            if c.i_paddleType == 3 {
+                self.read_paddle_file(&paddle_fileName)?;
+            }
+        } else {
+            c.nwavemaker_ini = 1;
+            c.nwavemaker_end = 0;
+        }
+
+        // --- Raichlen wedge ---
+        let mut r = self.open_input("Tsunami_Landslide.txt")?;
+        let c = &mut self.c;
+        r.read(
+            &mut [Slot::I(&mut c.iopt_RaichlenWedge)],
+            "iopt_RaichlenWedge",
+        )?;
+        if c.iopt_RaichlenWedge == 1 {
+            r.read(&mut [Slot::R4(&mut c.bslope)], "bslope")?;
+            let io = &mut self.io;
+            io.log(&[Item::S(" ")])?;
+            io.log(&[Item::S("-- Opening Raichlen Wedge Input Files --")])?;
+            io.log(&[Item::S(" ")])?;
+            io.say(&[Item::S(" ")]);
+            io.say(&[Item::S("-- Opening Raichlen Wedge Input Files --")]);
+            io.say(&[Item::S(" ")]);
+            let mut r78 = self.open_input("Benchmark_4_run30.txt")?;
+            let c = &mut self.c;
+            r78.read(&mut [Slot::I(&mut c.i_RBend)], "i_RBend")?;
+            self.io.both(&[
+                Item::S("Number of time measurements, i_RBend "),
+                Item::I(c.i_RBend),
+            ])?;
+            let n = c.i_RBend.max(0) as usize;
+            c.RBtime.resize(n + 1, 0.0);
+            c.RBxpos.resize(n + 1, 0.0);
+            for i in 1..=n {
+                r78.read(
+                    &mut [Slot::R4(&mut c.RBtime[i]), Slot::R4(&mut c.RBxpos[i])],
+                    "RBtime,RBxpos",
+                )?;
+                c.RBxpos[i] *= 0.01;
+            }
+            for i in c.nbf as usize + 1..=c.nb as usize {
+                c.xp_Wedge_initial[i - c.nbf as usize] = c.xp[i].r4();
+                c.zp_Wedge_initial[i - c.nbf as usize] = c.zp[i].r4();
+            }
+            let io = &mut self.io;
+            io.log(&[Item::S("Wedge info loaded")])?;
+            io.log(&[Item::S(" ")])?;
+            io.say(&[Item::S("Wedge info loaded")]);
+            io.say(&[Item::S(" ")]);
+        }
+
+        // --- floating bodies ---
+        let mut r = self.open_input(MovingObjectsFile)?;
+        let c = &mut self.c;
+        r.read(
+            &mut [Slot::I(&mut c.iopt_FloatingBodies)],
+            "iopt_FloatingBodies",
+        )?;
+        for v in c.i_FB_Pointer_Info.iter_mut() {
+            *v = 0;
+        }
+        if c.iopt_FloatingBodies == 1 {
+            r.read(&mut [Slot::I(&mut c.nbfm)], "nbfm")?;
+            self.io.say(&[]);
+            self.io
+                .say(&[Item::S("-- Opening Floating Body Input Files --")]);
+            let mut i_ini = self.c.nbfm + 1;
+            let mut num_FB_counter = 0;
+            loop {
+                let mut i_num_FB = 0i32;
+                if !read_or_end(&mut r, &mut [Slot::I(&mut i_num_FB)], "i_num_FB")? {
+                    // END=76: no more bodies.
+                    self.io.say(&[]);
+                    break;
+                }
+                let line = r.line();
+                if i_num_FB > super::common::NUM_FB_MAX || i_num_FB < 1 {
+                    self.io
+                        .say(&[Item::S("Number of floating Bodies exceeds max value")]);
+                    return Err(Error::at(
+                        MovingObjectsFile,
+                        line,
+                        format!(
+                            "floating body number {} is outside 1..{} (num_FB_max of the original)",
+                            i_num_FB,
+                            super::common::NUM_FB_MAX
+                        ),
+                    ));
+                }
+                let k = i_num_FB as usize;
+                let c = &mut self.c;
+                r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
+                r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
+                r.read(
+                    &mut [
+                        Slot::R4(&mut c.XcylinderDimension[k]),
+                        Slot::R4(&mut c.ZcylinderDimension[k]),
+                    ],
+                    "XcylinderDimension,ZcylinderDimension",
+                )?;
+                r.read(
+                    &mut [Slot::R4(&mut c.cylinderDensity[k])],
+                    "cylinderDensity",
+                )?;
+                r.read(
+                    &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
+                    "FB_SpecificWeight",
+                )?;
+                r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
+                read_pair_x(&mut r, &mut c.Box_XC[k], &mut c.Box_ZC[k], "Box_XC,Box_ZC")?;
+                r.read(
+                    &mut [
+                        Slot::R4(&mut c.bigU[k]),
+                        Slot::R4(&mut c.bigW[k]),
+                        Slot::R4(&mut c.bigOmegaY[k]),
+                    ],
+                    "bigU,bigW,bigOmegaY",
+                )?;
+                r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
+                if c.nb_FB[k] > c.np {
+                    return Err(Error::at(
+                        MovingObjectsFile,
+                        r.line(),
+                        format!("nb_FB = {} is beyond np = {}", c.nb_FB[k], c.np),
+                    ));
+                }
+                let io = &mut self.io;
+                io.say(&[Item::S("i_num_FB     "), Item::I(i_num_FB)]);
+                io.say(&[Item::S("bigMass      "), Item::R4(c.bigMass[k])]);
+                io.say(&[Item::S("bigInertiaYY "), Item::R4(c.bigInertiaYY[k])]);
+                io.say(&[
+                    Item::S("XcylinderDimension "),
+                    Item::R4(c.XcylinderDimension[k]),
+                ]);
+                io.say(&[
+                    Item::S("ZcylinderDimension "),
+                    Item::R4(c.ZcylinderDimension[k]),
+                ]);
+                io.say(&[
+                    Item::S("cylinderDensity    "),
+                    Item::R4(c.cylinderDensity[k]),
+                ]);
+                io.say(&[
+                    Item::S("SpecificWeight     "),
+                    Item::R4(c.FB_SpecificWeight[k]),
+                ]);
+                io.say(&[
+                    Item::S("friction_coeff     "),
+                    Item::R4(c.friction_coeff[k]),
+                ]);
+                io.say(&[Item::S("Initial Conditions:")]);
+                io.say(&[
+                    Item::S("Box_XC, Box_ZC    "),
+                    c.Box_XC[k].item(),
+                    c.Box_ZC[k].item(),
+                ]);
+                io.say(&[
+                    Item::S("bigU, bigW  "),
+                    Item::R4(c.bigU[k]),
+                    Item::R4(c.bigW[k]),
+                ]);
+                io.say(&[Item::S("OmegaY  "), Item::R4(c.bigOmegaY[k])]);
+                io.say(&[Item::S("nb_FB        "), Item::I(c.nb_FB[k])]);
+                for i in i_ini.max(1) as usize..=c.nb_FB[k].max(0) as usize {
+                    c.i_FB_Pointer_Info[i] = i_num_FB;
+                    c.xp_minus_R0[i] = c.xp[i] - c.Box_XC[k];
+                    c.zp_minus_R0[i] = c.zp[i] - c.Box_ZC[k];
+                }
+                c.BodyForce_x = 0.0;
+                c.BodyForce_z = 0.0;
+                for v in c.X_nonFriction.iter_mut() {
+                    *v = 0.0;
+                }
+                for v in c.Z_nonFriction.iter_mut() {
+                    *v = 0.0;
+                }
+                i_ini = c.nb_FB[k] + 1;
+                num_FB_counter += 1;
+                c.u_parallel_max = c.cs0 * 1.0e-4;
+                c.one_over_u_parallel_max = 1.0 / c.u_parallel_max;
+                self.io.say(&[]);
+            }
+            let c = &mut self.c;
+            c.num_FB = num_FB_counter;
+            let io = &mut self.io;
+            io.say(&[
+                Item::S("Number of Floating Bodies, num_FB "),
+                Item::I(c.num_FB),
+            ]);
+            io.say(&[Item::S("nbfm, nstart "), Item::I(c.nbfm), Item::I(c.nstart)]);
+            io.say(&[Item::S("--- Floating Body info loaded ---")]);
+            io.say(&[]);
+        }
+        self.opt.floating_bodies = self.c.iopt_FloatingBodies == 1;
+        self.check_ported()?;
+
+        let c = &mut self.c;
+        c.iopt_movingObject = if c.iopt_gate == 1
+            || c.iopt_wavemaker == 1
+            || c.iopt_RaichlenWedge == 1
+            || c.iopt_FloatingBodies == 1
+        {
+            1
+        } else {
+            0
+        };
+        let l = [
+            Item::S("Moving Objects:iopt_movingObject "),
+            Item::I(c.iopt_movingObject),
+        ];
+        self.io.log(&[Item::S(" ")])?;
+        self.io.log(&l)?;
+        self.io.log(&[Item::S(" ")])?;
+        self.io.say(&[Item::S(" ")]);
+        self.io.say(&l);
+        self.io.say(&[Item::S(" ")]);
+        Ok(())
+    }
+
+    /// The prescribed paddle motion file (i_paddleType = 3).
+    fn read_paddle_file(&mut self, paddle_fileName: &str) -> Result<()> {
+        self.io.say(&[]);
+        self.io.say(&[
+            Item::S("Opening prescribed paddle file = "),
+            Item::S(&format!("{:<40}", paddle_fileName)),
+        ]);
+        let mut r = self.open_input(paddle_fileName.trim_end())?;
+        let c = &mut self.c;
+        c.time_paddle = vec![0.0];
+        c.x_paddle = vec![0.0];
+        c.u_paddle = vec![0.0];
+        c.n_paddleData = 0;
+        loop {
+            c.n_paddleData += 1;
+            if c.n_paddleData > 20000 + 1 {
+                self.io
+                    .say(&[Item::S("Too many timesteps in prescribed paddle motion")]);
+                return Err(Error::file(
+                    paddle_fileName,
+                    "more than 20001 records of prescribed paddle motion (the original's limit)",
+                ));
+            }
+            let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
+            if !read_or_end(
+                &mut r,
+                &mut [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)],
+                "time_paddle,x_paddle,u_paddle",
+            )? {
+                break;
+            }
+            c.time_paddle.push(t);
+            c.x_paddle.push(x);
+            c.u_paddle.push(u);
+        }
+        c.n_paddleData -= 1;
+        // The sample print reads entries 1..10 whether or not they exist.
+        for v in [&mut c.time_paddle, &mut c.x_paddle, &mut c.u_paddle] {
+            if v.len() < 12 {
+                v.resize(12, 0.0);
+            }
+        }
+        let io = &mut self.io;
+        io.say(&[]);
+        io.say(&[Item::S("Sample print-out of prescribed paddle motion")]);
+        io.say(&[Item::S("  n_paddleData = "), Item::I(c.n_paddleData)]);
+        io.say(&[Item::S(
+            "  i,  time_paddle(i),    x_paddle(i),   u_paddle(i)",
+        )]);
+        for i in 1..=10usize {
+            io.say(&[
+                Item::I(i as i32),
+                Item::R4(c.time_paddle[i]),
+                Item::R4(c.x_paddle[i]),
+                Item::R4(c.u_paddle[i]),
+            ]);
+        }
+        io.say(&[]);
+        Ok(())
+    }
+
+    /// Refuse, before any numerics, a routine selection this port does not
+    /// have yet (a clear error instead of a wrong run).
+    pub fn check_ported(&self) -> Result<()> {
+        use super::parameters::*;
+        let o = &self.opt;
+        let mut missing: Vec<&str> = Vec::new();
+        if o.bc == Boundary::Monaghan {
+            missing.push("repulsive-force walls (iBC = 1)");
+        }
+        if o.stepping != TimeStepping::PredictorCorrector {
+            missing.push("time stepping other than predictor-corrector (i_algorithm != 1)");
+        }
+        if o.viscosity != ViscosityKind::Artificial {
+            missing.push("laminar / SPS viscosity (i_viscos != 1)");
+        }
+        if o.correction != KernelCorrection::None {
+            missing.push("kernel corrections (i_kernelcorrection != 0)");
+        }
+        if o.riemann != Riemann::None {
+            missing.push("Riemann solvers (iRiemannSolver != 0)");
+        }
+        if missing.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::file(
+                "INDAT",
+                format!("not ported to Rust yet: {}", missing.join("; ")),
+            ))
+        }
+    }
+}
+
+/// A READ with `END=`: false at end of file (only blank records left).
+fn read_or_end(r: &mut ListReader, slots: &mut [Slot], what: &str) -> Result<bool> {
+    match r.read(slots, what) {
+        Ok(()) => Ok(true),
+        Err(e) if r.remaining() == 0 && e.message.starts_with("unexpected end of file") => {
+            Ok(false)
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// Two REAL(kind_XZ) values of one list-directed READ.
+fn read_pair_x<X: Real>(r: &mut ListReader, a: &mut X, b: &mut X, what: &str) -> Result<()> {
+    if X::KIND == 8 {
+        let (mut x, mut z) = (0f64, 0f64);
+        r.read(&mut [Slot::R8(&mut x), Slot::R8(&mut z)], what)?;
+        *a = X::of_f64(x);
+        *b = X::of_f64(z);
+    } else {
+        let (mut x, mut z) = (0f32, 0f32);
+        r.read(&mut [Slot::R4(&mut x), Slot::R4(&mut z)], what)?;
+        *a = X::w(x);
+        *b = X::w(z);
+    }
+    Ok(())
+}
+
+/// A particle index range read from a moving-object file must lie in 1..np
+/// (an empty range is fine).
+fn check_range(file: &str, line: usize, what: &str, a: i32, b: i32, np: i32) -> Result<()> {
+    if a <= b && (a < 1 || b > np) {
+        return Err(Error::at(
+            file,
+            line,
+            format!(
+                "{} = {}..{} is not within the particles 1..{}",
+                what, a, b, np
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! The smoothing kernels (kernel_gaussian/quadratic/cubic/wendland5_2D) and
+//! the no-op kernel correction (kernel_correction_NC_2D).
+//!
+//! Each kernel is a zero-sized type so the pair loops are compiled once per
+//! kernel and the choice is made outside them. `kernel` returns the COMMON
+//! values it sets: (Wab, frx, frz).
+#![allow(non_snake_case)]
+
+use super::common::Common;
+use super::real::Real;
+
+/// A smoothing kernel.
+pub trait Kernel {
+    /// The `index_tensile` value the kernel routine sets (1: the pair
+    /// routines add Monaghan's tensile correction).
+    const TENSILE: bool;
+    /// W(r) and grad W for the pair vector (drx, drz) with r^2 = rr2.
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32);
+}
+
+/// Port of kernel_gaussian_2D.
+pub struct Gaussian;
+impl Kernel for Gaussian {
+    const TENSILE: bool = true;
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let gauss = 1.0f32;
+        let gauss2 = gauss * gauss;
+        let rad = rr2.sqrt();
+        let qq = rad / c.h;
+        let Wab = c.a2 * (-qq * qq / gauss2).exp();
+        let fac = c.f1 * qq * (-qq * qq / gauss2).exp() / rad;
+        let frx = (X::w(fac) * drx).r4();
+        let frz = (X::w(fac) * drz).r4();
+        (Wab, frx, frz)
+    }
+}
+
+/// Port of kernel_quadratic_2D.
+pub struct Quadratic;
+impl Kernel for Quadratic {
+    const TENSILE: bool = false;
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let rad = rr2.sqrt();
+        let qq = rad / c.h;
+        let Wab = c.b1 * (0.25 * qq * qq - qq + 1.0);
+        let fac = c.e1 * (0.5 * qq - 1.0) / rad;
+        let frx = (X::w(fac) * drx).r4();
+        let frz = (X::w(fac) * drz).r4();
+        (Wab, frx, frz)
+    }
+}
+
+/// Port of kernel_cubic_2D.
+pub struct Cubic;
+impl Kernel for Cubic {
+    const TENSILE: bool = true;
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let rad = rr2.sqrt();
+        let qq = rad / c.h;
+        if rr2 > c.h2 {
+            let tmq = 2.0 - qq;
+            let tm2 = tmq * tmq;
+            let tm3 = tm2 * tmq;
+            let Wab = c.a24 * tm3;
+            let fac = c.c2 * tm2 / rad;
+            let frx = (X::w(fac) * drx).r4();
+            let frz = (X::w(fac) * drz).r4();
+            (Wab, frx, frz)
+        } else {
+            let q2 = qq * qq;
+            let q3 = q2 * qq;
+            let Wab = c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3);
+            let fac = (c.c1 * qq + c.d1 * q2) / rad;
+            let frx = (X::w(fac) * drx).r4();
+            let frz = (X::w(fac) * drz).r4();
+            (Wab, frx, frz)
+        }
+    }
+}
+
+/// Port of kernel_wendland5_2D.
+pub struct Wendland5;
+impl Kernel for Wendland5 {
+    const TENSILE: bool = false;
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let rad = rr2.sqrt();
+        let qq = rad / c.h;
+        let wqq = 2.0 * qq + 1.0;
+        let wqq1 = 1.0 - 0.5 * qq;
+        let wqq2 = wqq1 * wqq1;
+        let wqq3 = wqq2 * wqq1;
+        let wqq4 = wqq3 * wqq1;
+        let Wab = c.Awen * wqq * wqq4;
+        let fac = c.Bwen * qq * wqq3 / rad;
+        let frx = (X::w(fac) * drx).r4();
+        let frz = (X::w(fac) * drz).r4();
+        (Wab, frx, frz)
+    }
+}
+
+/// Port of kernel_correction_NC_2D: the gradients used for i and j are the
+/// plain kernel gradient. Returns (frxi, frzi, frxj, frzj).
+#[inline(always)]
+pub fn kernel_correction_NC(frx: f32, frz: f32) -> (f32, f32, f32, f32) {
+    (frx, frz, frx, frz)
+}
+
+/// Run `$body` with the type alias `$K` bound to the kernel type chosen by
+/// `$kind` (a [`super::parameters::KernelKind`]).
+#[macro_export]
+macro_rules! with_kernel {
+    ($kind:expr, $K:ident => $body:expr) => {
+        match $kind {
+            $crate::solver::parameters::KernelKind::Gaussian => {
+                type $K = $crate::solver::kernels::Gaussian;
+                $body
+            }
+            $crate::solver::parameters::KernelKind::Quadratic => {
+                type $K = $crate::solver::kernels::Quadratic;
+                $body
+            }
+            $crate::solver::parameters::KernelKind::Cubic => {
+                type $K = $crate::solver::kernels::Cubic;
+                $body
+            }
+            $crate::solver::parameters::KernelKind::Wendland5 => {
+                type $K = $crate::solver::kernels::Wendland5;
+                $body
+            }
+        }
+    };
+}

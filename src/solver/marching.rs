@@ -1,0 +1,185 @@
+//! Time marching: the `step` routine of the chosen scheme
+//! (step_predictor_corrector_2D here; the other schemes are selected here
+//! too).
+#![allow(non_snake_case)]
+
+use super::parameters::TimeStepping;
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use crate::fortran::intrinsics::{fmin, int32};
+use crate::fortran::listwrite::Item;
+
+impl<X: Real> Sph<X> {
+    /// `call step`.
+    pub fn step(&mut self) -> Result<()> {
+        match self.opt.stepping {
+            TimeStepping::PredictorCorrector => self.step_predictor_corrector(),
+            s => Err(Error::file(
+                "INDAT",
+                format!("time stepping {:?} is not ported yet", s),
+            )),
+        }
+    }
+
+    /// The neighbour lists for the current positions (the block every step
+    /// routine starts its half steps with).
+    pub fn rebuild_lists(&mut self) -> Result<()> {
+        self.check_limits_2D()?;
+        self.ini_divide(2);
+        self.divide(self.c.nbp1, self.c.np, 2)?;
+        if self.c.iopt_movingObject == 1 {
+            self.recover_list();
+            self.divide(self.c.nbfp1, self.c.nb, 1)?;
+        }
+        Ok(())
+    }
+
+    /// The "In step" line printed when time/1000 is a whole number (in
+    /// practice at time 0).
+    pub fn step_banner(&mut self) -> Result<()> {
+        let t = self.c.time * 1.0 / 1000.0;
+        if t == int32(t) as f32 {
+            let (time, itime) = (self.c.time, self.c.itime);
+            self.io.both(&[
+                Item::S("In step:   time = "),
+                Item::R4(time),
+                Item::S(" itime = "),
+                Item::I(itime),
+            ])?;
+        }
+        Ok(())
+    }
+
+    /// Port of step_predictor_corrector_2D.
+    pub fn step_predictor_corrector(&mut self) -> Result<()> {
+        self.c.dt2 = 0.5 * self.c.dt;
+        self.step_banner()?;
+
+        // Predictor.
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_p = self.c.dt_new;
+        }
+
+        let c = &mut self.c;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.xo[i] = c.xp[i];
+            c.zo[i] = c.zp[i];
+            c.uo[i] = c.up[i];
+            c.wo[i] = c.wp[i];
+            c.po[i] = c.p[i];
+            c.rhoo[i] = c.rhop[i];
+            c.TEo[i] = c.TEp[i];
+        }
+
+        let eos = self.opt.eos;
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
+            c.pVol[i] = c.pm[i] / c.rhop[i];
+            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+            let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+            c.p[i] = p;
+            c.cs[i] = cs;
+        }
+
+        // iDBC is set only for the dynamic boundary; 0 otherwise (see
+        // PORTING.md: an uninitialised slot that reads 0).
+        let mut iDBC = 0;
+        if c.iBC == 2 {
+            c.nstep_DBC += 1;
+            iDBC = 0;
+            if c.nstep_DBC % c.ndt_DBCPerform == 0 {
+                for i in 1..=c.nb as usize {
+                    c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
+                    if c.rhop[i] < c.rho0 {
+                        c.rhop[i] = c.rho0;
+                    }
+                    c.pVol[i] = c.pm[i] / c.rhop[i];
+                    c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+                    let (p, cs) =
+                        super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+                    c.p[i] = p;
+                    c.cs[i] = cs;
+                }
+                iDBC = 1;
+                c.nstep_DBC = 0;
+            }
+        }
+
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
+            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
+            c.up[i] = c.uo[i] + c.dt2 * c.udot[i];
+            c.wp[i] = c.wo[i] + c.dt2 * c.wdot[i];
+        }
+
+        self.movingObjects(0)?;
+
+        // Corrector.
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_c = self.c.dt_new;
+            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+        }
+
+        let c = &mut self.c;
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
+            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+        }
+        if iDBC == 1 {
+            for i in 1..=c.nb as usize {
+                c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
+                if c.rhop[i] < c.rho0 {
+                    c.rhop[i] = c.rho0;
+                }
+                c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+            }
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
+            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
+            c.up[i] = c.uo[i] + c.dt2 * c.udot[i];
+            c.wp[i] = c.wo[i] + c.dt2 * c.wdot[i];
+        }
+
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.rhop[i] = 2.0 * c.rhop[i] - c.rhoo[i];
+            c.pVol[i] = c.pm[i] / c.rhop[i];
+            c.TEp[i] = 2.0 * c.TEp[i] - c.TEo[i];
+            let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+            c.p[i] = p;
+            c.cs[i] = cs;
+        }
+        if iDBC == 1 {
+            for i in 1..=c.nb as usize {
+                c.rhop[i] = 2.0 * c.rhop[i] - c.rhoo[i];
+                if c.rhop[i] < c.rho0 {
+                    c.rhop[i] = c.rho0;
+                }
+                c.pVol[i] = c.pm[i] / c.rhop[i];
+                c.TEp[i] = 2.0 * c.TEp[i] - c.TEo[i];
+                let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+                c.p[i] = p;
+                c.cs[i] = cs;
+            }
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = X::w(2.0) * c.xp[i] - c.xo[i];
+            c.zp[i] = X::w(2.0) * c.zp[i] - c.zo[i];
+            c.up[i] = 2.0 * c.up[i] - c.uo[i];
+            c.wp[i] = 2.0 * c.wp[i] - c.wo[i];
+        }
+
+        self.movingObjects(1)?;
+        Ok(())
+    }
+}

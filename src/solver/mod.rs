@@ -1,0 +1,310 @@
+//! Port of SPHYSICS_2D, the solver of SPHysics 2D v2.2.000, in faithful mode:
+//! run in a case folder it reads INDAT, IPART and the companion files and
+//! writes the same files as the original, bit for bit.
+//!
+//! The original links one routine file per option (kernel, time stepping,
+//! boundary condition, filter, ...); here the choice is made once at
+//! start-up ([`parameters::Options`]) and matched outside the hot pair loop.
+//! The modules follow the documented F95 rewrite of SPHysics:
+//! [`parameters`], [`getdata`], [`linklist`], [`kernels`],
+//! [`calc_viscosity`], [`calculations`], [`density_filter`], [`marching`],
+//! [`particle_interaction`], [`moving_obj`], [`output`].
+//!
+//! The state is [`common::Common`], generic over the position type
+//! ([`real::Real`]: f32 for kind_XZ = 4, f64 for 8), chosen by [`run`].
+#![allow(non_snake_case)]
+// Ported loops keep the Fortran index form and argument lists so the two
+// read side by side.
+#![allow(
+    clippy::too_many_arguments,
+    clippy::needless_range_loop,
+    clippy::manual_range_contains
+)]
+
+pub mod calc_viscosity;
+pub mod calculations;
+pub mod common;
+pub mod density_filter;
+pub mod getdata;
+pub mod kernels;
+pub mod linklist;
+pub mod marching;
+pub mod moving_obj;
+pub mod output;
+pub mod parameters;
+pub mod particle_interaction;
+pub mod real;
+
+use crate::error::{Error, Result};
+use crate::fortran::listwrite::Item;
+use crate::fortran::{ListReader, Slot};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+pub use common::Common;
+pub use parameters::Options;
+pub use real::Real;
+
+/// The solver: COMMON state, the routine selection and the output units.
+pub struct Sph<X: Real> {
+    /// All COMMON blocks.
+    pub c: Common<X>,
+    /// Routine selection (set by getdata).
+    pub opt: Options,
+    /// Output units.
+    pub io: output::Io,
+    /// Locals of the step routine that live across steps in the original
+    /// (`ddt_p`, `ddt_c` are assigned before use in every step; kept here
+    /// so the step routines can be split into functions).
+    pub ddt_p: f32,
+    pub ddt_c: f32,
+}
+
+impl<X: Real> Sph<X> {
+    /// A solver working in `dir`, screen output to `scr`.
+    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write>) -> Self {
+        Sph {
+            c: Common::new(),
+            opt: Options {
+                kernel: parameters::KernelKind::Wendland5,
+                stepping: parameters::TimeStepping::PredictorCorrector,
+                bc: parameters::Boundary::Dalrymple,
+                floating_bodies: false,
+                filter: parameters::DensityFilter::None,
+                viscosity: parameters::ViscosityKind::Artificial,
+                eos: parameters::EquationOfState::Tait,
+                correction: parameters::KernelCorrection::None,
+                riemann: parameters::Riemann::None,
+                conservative: false,
+            },
+            io: output::Io::new(dir, scr),
+            ddt_p: 0.0,
+            ddt_c: 0.0,
+        }
+    }
+
+    /// Port of the main program SPHYSICS (SPHYSICS_2D.f), without the CPU
+    /// timing, which the caller adds.
+    pub fn main_program(&mut self) -> Result<()> {
+        self.io.open_sph()?;
+        for s in [
+            " ",
+            "<SPHYSICS>  Copyright (C) <2009>",
+            "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
+            "Dr Benedict Rogers, Dr Alejandro Crespo, ",
+            "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
+            "This program comes with ABSOLUTELY NO WARRANTY;    ",
+            "This is free software, and you are welcome to      ",
+            "redistribute it under conditions stated in         ",
+            "the GPL License;                                   ",
+            " ",
+            " ---     SPHYSICS_2D.F       ---",
+            " ---   Distributed under     ---",
+            " ---    the GPL License      ---",
+        ] {
+            self.io.log(&[Item::S(s)])?;
+        }
+        self.io.log(&[])?;
+        self.io.say(&[]);
+        for s in [
+            "<SPHYSICS>  Copyright (C) <2009>",
+            "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
+            "Dr Benedict Rogers, Dr Alejandro Crespo, ",
+            "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
+            "This program comes with ABSOLUTELY NO WARRANTY;    ",
+            "This is free software, and you are welcome to      ",
+            "redistribute it under conditions stated in         ",
+            "the GPL License;                                   ",
+            " ",
+            " ---     SPHYSICS_2D.F       ---",
+            " ---   Distributed under     ---",
+            " ---    the GPL License      ---",
+            " ",
+        ] {
+            self.io.say(&[Item::S(s)]);
+        }
+
+        // DT is (re)opened below; ENERGY and MovingBodyHistory.out now.
+        self.io.open_energy()?;
+        self.io.open_unit_keep(54, "MovingBodyHistory.out")?;
+
+        self.c.pi = 4.0f32 * 1.0f32.atan();
+        let g = 9.81f32;
+
+        self.getdata()?;
+        self.energy(g)?;
+
+        self.ini_divide(1);
+        self.divide(1, self.c.nbf, 1)?;
+        self.keep_list();
+
+        if self.c.i_restartRun == 1 || self.c.i_restartRun == 3 {
+            self.io.dt_unit()?;
+        } else {
+            let rec = crate::fortran::listwrite::record(&[Item::S("time dt1 dt2 dt_new")]);
+            self.io.dt_new()?.rec(&rec)?;
+        }
+
+        // Main loop.
+        let mut tdetail = 0.0f32;
+        let mut ngrabdet = 0i32;
+        self.c.grab_P = 0.0;
+        self.c.grab_E = 0.0;
+        self.c.grx = 0.0;
+        let _gry = 0.0f32;
+        self.c.grz = -g;
+
+        while self.c.time < self.c.tmax {
+            self.c.visc_dt = 0.0;
+            let c = &mut self.c;
+            c.ipoute = if (c.time - c.trec_ini) - c.out * (c.ngrab as f32) >= c.out {
+                1
+            } else {
+                0
+            };
+
+            self.step()?;
+
+            self.c.itime += 1;
+            self.c.time += self.c.dt;
+
+            if self.c.ipoute == 1 {
+                self.c.ngrab += 1;
+                let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
+                let name = format!("PART_{}", supp);
+                let name40 = format!("{:<40}", name);
+                self.io.log(&[Item::S(&name40)])?;
+                self.io.say(&[Item::S(&name40)]);
+                if self.c.i_vort == 1 {
+                    self.io.open_unit(24, &format!("VORT_{}", supp))?;
+                }
+                self.poute(23, &name)?;
+                self.io.close_unit(24)?;
+
+                let restart = format!(
+                    "{}{}{}{}\n",
+                    crate::fortran::edit::i(self.c.itime, 8),
+                    crate::fortran::edit::e32(self.c.time, 16, 8),
+                    crate::fortran::edit::i(self.c.ngrab, 8),
+                    crate::fortran::edit::e32(self.c.dt, 16, 8)
+                );
+                self.io.write_file("RESTART", restart.as_bytes())?;
+                self.c.grab_P = 0.0;
+            } else {
+                self.c.grab_P += self.c.dt;
+            }
+
+            if self.c.i_DensityFilter > 0
+                && self.c.itime / self.c.ndt_FilterPerform * self.c.ndt_FilterPerform
+                    == self.c.itime
+            {
+                self.density_filter()?;
+            }
+
+            if self.c.grab_E > self.c.out || self.c.time == self.c.trec_ini {
+                self.energy(g)?;
+                self.c.grab_E = 0.0;
+            } else {
+                self.c.grab_E += self.c.dt;
+            }
+
+            tdetail += self.c.dt;
+            if self.c.time >= self.c.t_sta_det
+                && self.c.time <= self.c.t_end_det
+                && tdetail >= self.c.dtrec_det
+            {
+                tdetail = 0.0;
+                ngrabdet += 1;
+                let name = format!("DETPART_{}", crate::fortran::edit::im(ngrabdet, 4, 4));
+                self.io.say(&[Item::S(&format!("{:<40}", name))]);
+                self.poute(53, &name)?;
+            }
+        }
+
+        self.poute(33, "EPART")?;
+        self.io.both(&[Item::S("End ")])?;
+        Ok(())
+    }
+
+    /// The closing CPU-time lines (`time_begin`, `time_end`, `Time of
+    /// operation`) to sph.out and the screen.
+    pub fn cpu_time_lines(&mut self, time_begin: f32, time_end: f32) -> Result<()> {
+        let lines: [(&str, f32); 3] = [
+            ("time_begin", time_begin),
+            ("time_end", time_end),
+            ("Time of operation was", time_end - time_begin),
+        ];
+        for (s, t) in lines {
+            self.io
+                .log(&[Item::S(s), Item::R4(t), Item::S("seconds")])?;
+        }
+        for (s, t) in lines {
+            self.io.say(&[Item::S(s), Item::R4(t), Item::S("seconds")]);
+        }
+        Ok(())
+    }
+}
+
+/// kind_XZ of a case: `--precision` if given, else the first record of the
+/// case's `PRECISION` file (read list-directed).
+pub fn precision_of(dir: &Path, cli: Option<i32>) -> Result<i32> {
+    let k = match cli {
+        Some(k) => k,
+        None => {
+            let p = dir.join("PRECISION");
+            if !p.exists() {
+                return Err(Error::file(
+                    "PRECISION",
+                    "no PRECISION file in the case folder and no --precision 4|8 given: \
+                     the position precision (kind_XZ) is unknown (the generator \
+                     sphysicsgen2d writes PRECISION)",
+                ));
+            }
+            let mut r = ListReader::open(&p)?;
+            let mut k = 0i32;
+            r.read(&mut [Slot::I(&mut k)], "kind_XZ (4 or 8)")
+                .map_err(|e| Error {
+                    file: "PRECISION".into(),
+                    ..e
+                })?;
+            k
+        }
+    };
+    if k != 4 && k != 8 {
+        return Err(Error::file(
+            "PRECISION",
+            format!("kind_XZ = {} is not a valid precision (4 or 8)", k),
+        ));
+    }
+    Ok(k)
+}
+
+fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>) -> Result<()> {
+    let start = std::time::Instant::now();
+    let mut s: Sph<X> = Sph::new(dir, scr);
+    let r = s.main_program();
+    match r {
+        Ok(()) => {
+            let t_end = start.elapsed().as_secs_f32();
+            s.cpu_time_lines(0.0, t_end)?;
+            s.io.flush_all()
+        }
+        Err(e) => {
+            let _ = s.io.flush_all();
+            Err(e)
+        }
+    }
+}
+
+/// Run the solver in the case folder `dir`, with position precision
+/// `kind_xz` (4 or 8), screen output to `scr`.
+pub fn run(dir: &Path, kind_xz: i32, scr: Box<dyn Write>) -> Result<()> {
+    match kind_xz {
+        4 => run_kind::<f32>(dir, scr),
+        8 => run_kind::<f64>(dir, scr),
+        k => Err(Error::file(
+            "PRECISION",
+            format!("kind_XZ = {} is not a valid precision (4 or 8)", k),
+        )),
+    }
+}

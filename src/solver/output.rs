@@ -1,0 +1,306 @@
+//! Output units of SPHYSICS_2D and the frame writer `poute`.
+//!
+//! Units: 80 = sph.out (log), `*` = the screen, 19 = DT (appended per
+//! frame), 50 = ENERGY, 54 = MovingBodyHistory.out (opened, never written
+//! except by the i_vort quirk below), 23/33/53 = PART_nnnn / EPART /
+//! DETPART_nnnn, 24 = VORT_nnnn, nf+2 = Floating_Bodies.RESTART.
+#![allow(non_snake_case)]
+
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use crate::fortran::edit;
+use crate::fortran::listwrite::{self, Item};
+use std::collections::BTreeMap;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// A file opened for writing, with its name for error messages.
+pub struct Unit {
+    name: String,
+    w: BufWriter<File>,
+}
+
+impl Unit {
+    fn create(dir: &Path, name: &str) -> Result<Unit> {
+        let p = dir.join(name);
+        let f = File::create(&p).map_err(|e| Error::io(&p, e))?;
+        Ok(Unit {
+            name: name.to_string(),
+            w: BufWriter::with_capacity(1 << 16, f),
+        })
+    }
+
+    fn append(dir: &Path, name: &str) -> Result<Unit> {
+        let p = dir.join(name);
+        let f = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&p)
+            .map_err(|e| Error::io(&p, e))?;
+        Ok(Unit {
+            name: name.to_string(),
+            w: BufWriter::with_capacity(1 << 16, f),
+        })
+    }
+
+    /// One record (the newline is added).
+    pub fn rec(&mut self, s: &str) -> Result<()> {
+        self.w
+            .write_all(s.as_bytes())
+            .and_then(|_| self.w.write_all(b"\n"))
+            .map_err(|e| Error::file(&self.name, e.to_string()))
+    }
+
+    /// Raw bytes (several records already terminated).
+    pub fn raw(&mut self, s: &[u8]) -> Result<()> {
+        self.w
+            .write_all(s)
+            .map_err(|e| Error::file(&self.name, e.to_string()))
+    }
+
+    /// Flush and close.
+    pub fn close(mut self) -> Result<()> {
+        self.w
+            .flush()
+            .map_err(|e| Error::file(&self.name, e.to_string()))
+    }
+}
+
+/// The open units of a run.
+pub struct Io {
+    /// Case folder.
+    pub dir: PathBuf,
+    /// Screen (`write(*,*)`, `print*`).
+    pub scr: Box<dyn Write>,
+    /// Unit 80, sph.out.
+    pub sph: Option<Unit>,
+    /// Unit 19, DT (kept open in append mode between frames).
+    pub dt: Option<Unit>,
+    /// Unit 50, ENERGY.
+    pub energy: Option<Unit>,
+    /// Other units opened by number (VORT_nnnn on 24, MovingBodyHistory.out
+    /// on 54, and `fort.N` for a unit written without an OPEN).
+    pub units: BTreeMap<i32, Unit>,
+}
+
+impl Io {
+    /// Units for a run in `dir`, screen output to `scr`.
+    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write>) -> Self {
+        Io {
+            dir: dir.into(),
+            scr,
+            sph: None,
+            dt: None,
+            energy: None,
+            units: BTreeMap::new(),
+        }
+    }
+
+    /// `open(80,file='sph.out')`.
+    pub fn open_sph(&mut self) -> Result<()> {
+        self.sph = Some(Unit::create(&self.dir, "sph.out")?);
+        Ok(())
+    }
+
+    /// `open(n,file=name)` of a numbered unit, a new file.
+    pub fn open_unit(&mut self, n: i32, name: &str) -> Result<()> {
+        let u = Unit::create(&self.dir, name)?;
+        if let Some(old) = self.units.insert(n, u) {
+            old.close()?;
+        }
+        Ok(())
+    }
+
+    /// `open(n,file=name)` of a file that is kept as it is if it exists.
+    pub fn open_unit_keep(&mut self, n: i32, name: &str) -> Result<()> {
+        let u = Unit::append(&self.dir, name)?;
+        if let Some(old) = self.units.insert(n, u) {
+            old.close()?;
+        }
+        Ok(())
+    }
+
+    /// `close(n)` (no-op for a unit that is not open).
+    pub fn close_unit(&mut self, n: i32) -> Result<()> {
+        match self.units.remove(&n) {
+            Some(u) => u.close(),
+            None => Ok(()),
+        }
+    }
+
+    /// A record on a numbered unit; a unit never opened gets `fort.N`, as
+    /// gfortran does.
+    pub fn unit_rec(&mut self, n: i32, s: &str) -> Result<()> {
+        if !self.units.contains_key(&n) {
+            let u = Unit::create(&self.dir, &format!("fort.{}", n))?;
+            self.units.insert(n, u);
+        }
+        self.units.get_mut(&n).expect("just opened").rec(s)
+    }
+
+    /// `write(80,*) list`.
+    pub fn log(&mut self, items: &[Item]) -> Result<()> {
+        let rec = listwrite::record(items);
+        match self.sph.as_mut() {
+            Some(u) => u.rec(&rec),
+            None => Ok(()),
+        }
+    }
+
+    /// `write(*,*) list` / `print*, list`.
+    pub fn say(&mut self, items: &[Item]) {
+        let rec = listwrite::record(items);
+        let _ = writeln!(self.scr, "{}", rec);
+    }
+
+    /// The same list to sph.out and to the screen (the original writes most
+    /// messages twice).
+    pub fn both(&mut self, items: &[Item]) -> Result<()> {
+        self.log(items)?;
+        self.say(items);
+        Ok(())
+    }
+
+    /// Flush everything (at the end, or before reporting an error).
+    pub fn flush_all(&mut self) -> Result<()> {
+        let _ = self.scr.flush();
+        for u in [self.sph.take(), self.dt.take(), self.energy.take()]
+            .into_iter()
+            .flatten()
+        {
+            u.close()?;
+        }
+        for (_, u) in std::mem::take(&mut self.units) {
+            u.close()?;
+        }
+        Ok(())
+    }
+
+    /// Open DT for appending (poute's `open(19,...,POSITION='append')`).
+    pub fn dt_unit(&mut self) -> Result<&mut Unit> {
+        if self.dt.is_none() {
+            self.dt = Some(Unit::append(&self.dir, "DT")?);
+        }
+        Ok(self.dt.as_mut().expect("just opened"))
+    }
+
+    /// Start DT afresh (new run): `open(19,file='DT')` + header record.
+    pub fn dt_new(&mut self) -> Result<&mut Unit> {
+        if let Some(u) = self.dt.take() {
+            u.close()?;
+        }
+        self.dt = Some(Unit::create(&self.dir, "DT")?);
+        Ok(self.dt.as_mut().expect("just opened"))
+    }
+
+    /// `open(50,file='ENERGY')`.
+    pub fn open_energy(&mut self) -> Result<()> {
+        self.energy = Some(Unit::create(&self.dir, "ENERGY")?);
+        Ok(())
+    }
+
+    /// Write a whole file at once (PART_nnnn, RESTART, ...).
+    pub fn write_file(&self, name: &str, data: &[u8]) -> Result<()> {
+        let p = self.dir.join(name);
+        std::fs::write(&p, data).map_err(|e| Error::io(&p, e))
+    }
+}
+
+/// Append one `(7e16.8)` record of a particle to `buf`.
+#[inline]
+fn push_e168<X: Real>(buf: &mut String, x: X, z: X, rest: [f32; 5]) {
+    buf.push_str(&x.e(16, 8));
+    buf.push_str(&z.e(16, 8));
+    for v in rest {
+        buf.push_str(&edit::e32(v, 16, 8));
+    }
+    buf.push('\n');
+}
+
+impl<X: Real> Sph<X> {
+    /// Port of poute_2D: the frame on unit `nf` (file `name`), a DT line,
+    /// the vorticity (i_vort = 1) on unit nf+1, Floating_Bodies.RESTART and
+    /// the sph.out / screen lines.
+    pub fn poute(&mut self, nf: i32, name: &str) -> Result<()> {
+        let c = &self.c;
+        let mut buf = String::with_capacity((c.np as usize) * 113);
+        for i in 1..=c.np as usize {
+            push_e168(
+                &mut buf,
+                c.xp[i],
+                c.zp[i],
+                [c.up[i], c.wp[i], c.rhop[i], c.p[i], c.pm[i]],
+            );
+        }
+        self.io.write_file(name, buf.as_bytes())?;
+
+        let rec = listwrite::record(&[
+            Item::R4(c.time),
+            Item::R4(c.dt_1),
+            Item::R4(c.dt_2),
+            Item::R4(c.dt_new),
+        ]);
+        self.io.dt_unit()?.rec(&rec)?;
+
+        if self.c.i_vort == 1 {
+            let mut v = String::new();
+            for _ in 1..=self.c.nb {
+                let vorty_temp = 0.0f32;
+                v.push_str(&edit::e32(vorty_temp, 16, 8));
+                v.push('\n');
+            }
+            for i in self.c.nbp1 as usize..=self.c.np as usize {
+                let vorty_temp = self.c.curl3y_a[i] - self.c.curl3y_b[i];
+                v.push_str(&edit::e32(vorty_temp, 16, 8));
+                v.push('\n');
+            }
+            let v = v.trim_end_matches('\n').to_string();
+            for line in v.split('\n') {
+                self.io.unit_rec(nf + 1, line)?;
+            }
+        }
+
+        let c = &self.c;
+        let mut fb = String::new();
+        let mut put = |items: &[Item]| {
+            fb.push_str(&listwrite::record(items));
+            fb.push('\n');
+        };
+        put(&[Item::I(c.iopt_FloatingBodies)]);
+        put(&[Item::I(c.nbfm)]);
+        for k in 1..=c.num_FB as usize {
+            put(&[Item::I(k as i32)]);
+            put(&[Item::R4(c.bigMass[k])]);
+            put(&[Item::R4(c.bigInertiaYY[k])]);
+            put(&[
+                Item::R4(c.XcylinderDimension[k]),
+                Item::R4(c.ZcylinderDimension[k]),
+            ]);
+            put(&[Item::R4(c.cylinderDensity[k])]);
+            put(&[Item::R4(c.FB_SpecificWeight[k])]);
+            put(&[Item::R4(c.friction_coeff[k])]);
+            put(&[c.Box_XC[k].item(), c.Box_ZC[k].item()]);
+            put(&[
+                Item::R4(c.bigU[k]),
+                Item::R4(c.bigW[k]),
+                Item::R4(c.bigOmegaY[k]),
+            ]);
+            put(&[Item::I(c.nb_FB[k])]);
+        }
+        self.io
+            .write_file("Floating_Bodies.RESTART", fb.as_bytes())?;
+
+        let (itime, time, dt) = (self.c.itime, self.c.time, self.c.dt);
+        self.io
+            .both(&[Item::S("In poute_2D, itime = "), Item::I(itime)])?;
+        self.io.both(&[
+            Item::S("time, dt  "),
+            Item::R4(time),
+            Item::R4(dt),
+            Item::S("  ok"),
+        ])?;
+        Ok(())
+    }
+}

@@ -1,0 +1,206 @@
+//! The options the original fixed at link time (the routine files that
+//! SPHYSICS.mak names), chosen here once at start-up from INDAT's option
+//! numbers and the moving-object files, with the same mapping the generator
+//! uses when it writes SPHYSICS.mak.
+#![allow(non_snake_case)]
+
+use crate::error::{Error, Result};
+
+/// Smoothing kernel (`kernel_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KernelKind {
+    Gaussian,
+    Quadratic,
+    Cubic,
+    Wendland5,
+}
+
+/// Time stepping (`step_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeStepping {
+    PredictorCorrector,
+    Verlet,
+    Symplectic,
+    Beeman,
+}
+
+/// Boundary condition and the pair routines (`self_BC_*`, `celij_BC_*`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Boundary {
+    /// Repulsive-force walls (iBC = 1).
+    Monaghan,
+    /// Dynamic boundary particles (iBC = 2).
+    Dalrymple,
+}
+
+/// Density filter (`densityFilter_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DensityFilter {
+    None,
+    Shepard,
+    Mls,
+}
+
+/// Viscosity (`viscosity_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ViscosityKind {
+    Artificial,
+    Laminar,
+    LaminarSps,
+}
+
+/// Equation of state (`EoS_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EquationOfState {
+    Tait,
+    IdealGas,
+    Morris,
+}
+
+/// Kernel correction (`kernel_correction_*_2D.f`, `ac_*_2D.f`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KernelCorrection {
+    None,
+    Kc,
+    Kgc,
+}
+
+/// Approximate Riemann solver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Riemann {
+    None,
+    Conservative,
+    NonConservative,
+}
+
+/// The routine selection for a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Options {
+    pub kernel: KernelKind,
+    pub stepping: TimeStepping,
+    pub bc: Boundary,
+    /// `*_FloatingBodies_*` pair/BC routines (floating bodies present).
+    pub floating_bodies: bool,
+    pub filter: DensityFilter,
+    pub viscosity: ViscosityKind,
+    pub eos: EquationOfState,
+    pub correction: KernelCorrection,
+    pub riemann: Riemann,
+    /// The `*_Conservative_*` family (ac, poute, gradients, steps...),
+    /// chosen by the generator when the Riemann solver is the conservative one.
+    pub conservative: bool,
+}
+
+fn bad(what: &str, v: i32, valid: &str) -> Error {
+    Error::file(
+        "INDAT",
+        format!(
+            "{} = {} is not an option SPHYSICS_2D implements (valid: {})",
+            what, v, valid
+        ),
+    )
+}
+
+impl Options {
+    /// The selection SPHYSICS.mak would make for these option numbers.
+    /// Numbers the makefile has no routine for are errors (the original
+    /// would not link).
+    #[allow(clippy::too_many_arguments)]
+    pub fn select(
+        i_kernel: i32,
+        i_algorithm: i32,
+        iBC: i32,
+        iopt_FloatingBodies: i32,
+        i_densityFilter: i32,
+        i_viscos: i32,
+        i_EoS: i32,
+        i_kernelcorrection: i32,
+        iRiemannSolver: i32,
+    ) -> Result<Options> {
+        let kernel = match i_kernel {
+            1 => KernelKind::Gaussian,
+            2 => KernelKind::Quadratic,
+            3 => KernelKind::Cubic,
+            5 => KernelKind::Wendland5,
+            v => {
+                return Err(bad(
+                    "i_kernel",
+                    v,
+                    "1 Gaussian, 2 quadratic, 3 cubic, 5 Wendland",
+                ))
+            }
+        };
+        let riemann = match iRiemannSolver {
+            v if v < 1 => Riemann::None,
+            1 => Riemann::Conservative,
+            2 => Riemann::NonConservative,
+            v => {
+                return Err(bad(
+                    "iRiemannSolver",
+                    v,
+                    "0 none, 1 conservative, 2 non-conservative",
+                ))
+            }
+        };
+        let conservative = riemann == Riemann::Conservative;
+        let stepping = match i_algorithm {
+            1 => TimeStepping::PredictorCorrector,
+            2 => TimeStepping::Verlet,
+            3 => TimeStepping::Symplectic,
+            _ => TimeStepping::Beeman,
+        };
+        if conservative && matches!(stepping, TimeStepping::Verlet | TimeStepping::Beeman) {
+            return Err(bad(
+                "i_algorithm",
+                i_algorithm,
+                "1 predictor-corrector or 3 symplectic with the conservative Riemann solver",
+            ));
+        }
+        let bc = if iBC == 1 {
+            Boundary::Monaghan
+        } else {
+            Boundary::Dalrymple
+        };
+        let filter = match i_densityFilter {
+            1 => DensityFilter::Shepard,
+            2 => DensityFilter::Mls,
+            _ => DensityFilter::None,
+        };
+        let viscosity = match i_viscos {
+            1 => ViscosityKind::Artificial,
+            2 => ViscosityKind::Laminar,
+            _ => ViscosityKind::LaminarSps,
+        };
+        if conservative && viscosity == ViscosityKind::LaminarSps {
+            return Err(bad(
+                "i_viscos",
+                i_viscos,
+                "1 or 2 with the conservative Riemann solver",
+            ));
+        }
+        let eos = match i_EoS {
+            1 => EquationOfState::Tait,
+            2 => EquationOfState::IdealGas,
+            3 => EquationOfState::Morris,
+            v => return Err(bad("i_EoS", v, "1 Tait, 2 ideal gas, 3 Morris")),
+        };
+        let correction = match i_kernelcorrection {
+            0 => KernelCorrection::None,
+            1 => KernelCorrection::Kc,
+            2 => KernelCorrection::Kgc,
+            v => return Err(bad("i_kernelcorrection", v, "0 none, 1 KC, 2 KGC")),
+        };
+        Ok(Options {
+            kernel,
+            stepping,
+            bc,
+            floating_bodies: iopt_FloatingBodies == 1,
+            filter,
+            viscosity,
+            eos,
+            correction,
+            riemann,
+            conservative,
+        })
+    }
+}
