@@ -1,37 +1,42 @@
 //! `sphysicsgen2d < case.txt`: the SPHYSICSgen_2D drop-in. Reads the case
-//! file on stdin, writes the case files into the current folder.
+//! file on stdin (or from a path given as the only argument) and writes the
+//! case files into the current folder.
 
 use std::io::Read;
 use std::process::ExitCode;
 
+fn read_case(arg: Option<String>) -> Result<(String, String), String> {
+    match arg {
+        Some(path) => std::fs::read(&path)
+            .map(|b| (path.clone(), String::from_utf8_lossy(&b).into_owned()))
+            .map_err(|e| format!("{}: {}", path, e)),
+        None => {
+            let mut b = Vec::new();
+            std::io::stdin()
+                .read_to_end(&mut b)
+                .map_err(|e| format!("<stdin>: {}", e))?;
+            Ok((
+                "<stdin>".to_string(),
+                String::from_utf8_lossy(&b).into_owned(),
+            ))
+        }
+    }
+}
+
 fn main() -> ExitCode {
-    let mut args = std::env::args().skip(1);
-    let mut case_name = String::from("<stdin>");
-    let mut text = String::new();
-    if let Some(a) = args.next() {
-        if a == "-h" || a == "--help" {
-            println!("usage: sphysicsgen2d < case.txt   (or: sphysicsgen2d case.txt)");
-            println!(
-                "Writes INDAT, IPART, matlabin and the companion files into the current folder."
-            );
-            return ExitCode::SUCCESS;
-        }
-        match std::fs::read(&a) {
-            Ok(b) => text = String::from_utf8_lossy(&b).into_owned(),
-            Err(e) => {
-                eprintln!("sphysicsgen2d: {}: {}", a, e);
-                return ExitCode::FAILURE;
-            }
-        }
-        case_name = a;
-    } else {
-        let mut b = Vec::new();
-        if let Err(e) = std::io::stdin().read_to_end(&mut b) {
-            eprintln!("sphysicsgen2d: <stdin>: {}", e);
+    let arg = std::env::args().nth(1);
+    if matches!(arg.as_deref(), Some("-h" | "--help")) {
+        println!("usage: sphysicsgen2d < case.txt   (or: sphysicsgen2d case.txt)");
+        println!("Writes INDAT, IPART, matlabin and the companion files into the current folder.");
+        return ExitCode::SUCCESS;
+    }
+    let (case_name, text) = match read_case(arg) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!("sphysicsgen2d: error: {}", e);
             return ExitCode::FAILURE;
         }
-        text = String::from_utf8_lossy(&b).into_owned();
-    }
+    };
     let out = Box::new(std::io::BufWriter::new(std::io::stdout()));
     match sphysics::gen::run(&case_name, &text, out, std::path::Path::new(".")) {
         Ok(()) => ExitCode::SUCCESS,

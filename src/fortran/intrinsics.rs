@@ -84,7 +84,7 @@ pub fn nint32(x: f32) -> i32 {
 
 /// `nint(x)` of a REAL(8) value: round half away from zero.
 pub fn nint64(x: f64) -> i32 {
-    if x.is_nan() || x.abs() >= 9.223_372_036_854_775_808e18 {
+    if x.is_nan() || x.abs() >= 9.223_372_036_854_776e18 {
         0
     } else {
         (x.round() as i64) as i32

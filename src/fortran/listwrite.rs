@@ -67,6 +67,7 @@ pub(crate) fn sci_digits(s: &str) -> (String, i32) {
     (digits, exp.parse().expect("exponent"))
 }
 
+#[allow(clippy::too_many_arguments)]
 fn real_generic(
     neg: bool,
     digits: &str,
@@ -120,7 +121,7 @@ pub fn real4(x: f32) -> String {
         return format!("{:>12}    ", s);
     }
     let (digits, e10) = sci_digits(&format!("{:.8e}", a));
-    let fixed = a >= 0.1f32 && a < 1.0e9f32;
+    let fixed = (0.1f32..1.0e9f32).contains(&a);
     real_generic(neg, &digits, e10, fixed, 9, 12, 16, 2, 4)
 }
 
@@ -200,8 +201,14 @@ mod tests {
     #[test]
     fn simple_records() {
         assert_eq!(record(&[Item::I(5)]), "           5");
-        assert_eq!(record(&[Item::R4(3.000_044_1)]), "   3.00004411    ");
-        assert_eq!(record(&[Item::R4(1.711_084_3e-4)]), "   1.71108433E-04");
+        assert_eq!(
+            record(&[Item::R4("3.00004411".parse().unwrap())]),
+            "   3.00004411    "
+        );
+        assert_eq!(
+            record(&[Item::R4("1.71108433E-04".parse().unwrap())]),
+            "   1.71108433E-04"
+        );
         assert_eq!(
             record(&[Item::S("a"), Item::S("b"), Item::I(1)]),
             " ab           1"
