@@ -1,10 +1,38 @@
 //! Obstacles: port of wall, obstacle, trapezoid.
+//!
+//! All three add fixed boundary particles after the box or beach walls.
+//! `obstacle` records its block in the companion file `obstacle` (unit 55,
+//! opened by box/beach); `trapezoid` stores its corners in COMMON, where
+//! fill_part reads them to keep water out of the trapezoid.
+//!
+//! Types follow the original's implicit typing: `dx`, `dz`, the local
+//! `XXmin..ZZmax` and the `x1, z1` positions are REAL(8); every other real
+//! (`dy`, `dx1`, `hk`, `ZZinf`, `slope`, ...) is REAL(4), so each assignment
+//! to one of them rounds, and every mixed operation widens exactly.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use super::Gen;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::fortran::intrinsics::{fmax, nint32, nint64};
+use crate::fortran::{Item, Slot};
+
+/// An error about the value just read from the case file (where the
+/// original printed a message and stopped).
+pub(crate) fn bad_input(g: &Gen, msg: impl Into<String>) -> Error {
+    Error::at(g.inp.name(), g.inp.line().max(1), msg)
+}
 
 impl Gen {
+    /// Store the two neighbours (i-1, i+1) of boundary particle `nn` that the
+    /// repulsive-force boundary uses to build its normals
+    /// (`iBP_Pointer_Info(nn,3)` and `(nn,4)`).
+    pub(crate) fn set_bp_neighbours(&mut self, nn: i32, i_minus1: i32, i_plus1: i32) {
+        let n = nn.max(0) as usize;
+        self.c.ensure_boundary(n);
+        self.c.iBP_Pointer_Info[n][3] = i_minus1;
+        self.c.iBP_Pointer_Info[n][4] = i_plus1;
+    }
+
     /// Port of wall.
     pub fn wall(
         &mut self,
@@ -15,8 +43,50 @@ impl Gen {
         beta: f32,
         theta: f32,
     ) -> Result<()> {
-        let _ = (nn, dx, dy, dz, beta, theta);
-        todo!("wall")
+        let mut Xwall = 0f64;
+        let mut Zwall = 0f64;
+        self.say_str(" Wall position in X coordinates ??");
+        self.say_str(" X Wall ??");
+        self.read(&mut [Slot::R8(&mut Xwall)], "X Wall")?;
+
+        self.say_str(" Wall height ??");
+        self.say_str(" Zwall ??");
+        self.read(&mut [Slot::R8(&mut Zwall)], "Zwall")?;
+
+        let YYmax = 0f32;
+        let M_ini = 0i32;
+        let M_end = 0i32;
+
+        let L_end = nint64(Zwall / dz);
+        // L_ini is printed before it is first set; the reference build shows 0.
+        let mut L_ini = 0i32;
+
+        self.say(&[
+            Item::I(M_end),
+            Item::I(M_ini),
+            Item::I(L_end),
+            Item::I(L_ini),
+        ]);
+        self.say(&[Item::S("Begining of wall at "), Item::I(*nn + 1)]);
+
+        for j in M_ini..=M_end {
+            let hk = (Xwall * beta.tan() as f64 + (((j as f32) * dy) * theta.tan()) as f64) as f32;
+            L_ini = nint64(hk as f64 / dz);
+            for k in L_ini..=L_end {
+                *nn += 1;
+                self.pos_veloc(*nn, Xwall, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+
+                let yj = (j as f32 + 0.5) * dy;
+                let zk = (k as f32 + 0.5) as f64 * dz;
+                if yj <= YYmax && zk <= Zwall {
+                    *nn += 1;
+                    self.pos_veloc(*nn, Xwall + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
+                }
+            }
+        }
+
+        self.say(&[Item::S("End of wall at "), Item::I(*nn)]);
+        Ok(())
     }
 
     /// Port of obstacle (rectangular obstacle; unit 55 'obstacle' is open).
@@ -30,11 +100,282 @@ impl Gen {
         theta: f32,
         iopt_obst: i32,
     ) -> Result<()> {
-        let _ = (nn, dx, dy, dz, beta, theta, iopt_obst);
-        todo!("obstacle")
+        self.say_str(" Which kind of obstacle");
+        self.say_str(" (1) Solid ");
+        self.say_str(" (2) With Solid Walls");
+        let mut iopt_kind = 0i32;
+        self.read(&mut [Slot::I(&mut iopt_kind)], "Which kind of obstacle")?;
+        self.say(&[Item::I(iopt_kind)]);
+
+        if self.c.iBC == 1 && iopt_kind == 1 {
+            self.say(&[]);
+            self.say_str("Invalid Option with Monaghan BC");
+            return Err(bad_input(
+                self,
+                "obstacle kind 1 (solid) is not valid with the repulsive-force boundary (iBC = 1)",
+            ));
+        }
+
+        self.say_str(" Density of points");
+        let mut ndens = 0i32;
+        self.read(&mut [Slot::I(&mut ndens)], "Density of points")?;
+        self.say(&[Item::I(ndens)]);
+        if ndens < 1 {
+            return Err(bad_input(
+                self,
+                format!(
+                    "density of points (ndens) must be at least 1, found {}",
+                    ndens
+                ),
+            ));
+        }
+        let dx1 = (dx / ndens as f64) as f32;
+        let dy1 = dy / ndens as f32;
+        let dz1 = (dz / ndens as f64) as f32;
+
+        let mut XXmin = 0f64;
+        let mut XXmax = 0f64;
+        let mut ZZmin = 0f64;
+        let mut ZZmax = 0f64;
+        self.say_str(" Cube containing particles");
+        self.say_str(" XMin, Xmax ??");
+        self.read(
+            &mut [Slot::R8(&mut XXmin), Slot::R8(&mut XXmax)],
+            "obstacle XMin, Xmax",
+        )?;
+        self.say(&[Item::R8(XXmin), Item::R8(XXmax)]);
+
+        let YYmin = 0f32;
+        let YYmax = 0f32;
+
+        self.say_str(" ZMin, Zmax ??");
+        self.read(
+            &mut [Slot::R8(&mut ZZmin), Slot::R8(&mut ZZmax)],
+            "obstacle ZMin, Zmax",
+        )?;
+        self.say(&[Item::R8(ZZmin), Item::R8(ZZmax)]);
+
+        self.say_str(" slope in X direction??");
+        let mut slope = 0f32;
+        self.read(&mut [Slot::R4(&mut slope)], "obstacle slope in X direction")?;
+        self.say(&[Item::R4(slope)]);
+        let pi = self.c.pi;
+        slope = slope * pi / 180.0;
+
+        let valtan_inv: f32;
+        let Xtop: f32;
+        if slope == pi / 2.0 {
+            valtan_inv = 0.0;
+            Xtop = (1.01f32 as f64 * XXmax) as f32;
+        } else {
+            valtan_inv = 1.0 / slope.tan();
+            let kmax = nint64(ZZmax / dz1 as f64);
+            Xtop = (1.01f32 as f64 * (XXmax + ((kmax as f32 * dx1) * valtan_inv) as f64)) as f32;
+        }
+
+        let Nstepsx = nint64((XXmax - XXmin) / dx1 as f64) + 1;
+        let Nstepsy = 1i32;
+        let Nstepsz = nint64((ZZmax - ZZmin) / dz1 as f64) + 1;
+
+        self.say(&[
+            Item::S("Npnts x/y/z"),
+            Item::I(Nstepsx),
+            Item::I(Nstepsy),
+            Item::I(Nstepsz),
+        ]);
+        self.say(&[Item::S("Beginning of obstacle at "), Item::I(*nn + 1)]);
+
+        let N_ini = nint64(XXmin / dx1 as f64);
+        let N_end = nint64(XXmax / dx1 as f64);
+        let i0 = nint32(self.c.vlx1 / dx1);
+
+        let M_ini = 0i32;
+        let M_end = 0i32;
+
+        // ZZinf is written to the obstacle file after the loops; it keeps the
+        // last bottom computed (0 if no column was generated).
+        let mut ZZinf = 0f32;
+
+        // x of a particle of column i, row k (k counted from the bottom L_ini),
+        // shifted along the slope.
+        let x_at = |i: i32, k: i32, L_ini: i32, half: bool| -> f64 {
+            let ci = if half {
+                (i - N_ini) as f32 - 0.5
+            } else {
+                (i - N_ini) as f32
+            };
+            XXmin + (ci * dx1) as f64 + (((k - L_ini) as f32 * valtan_inv) * dx1) as f64
+        };
+
+        if self.c.iBC == 2 {
+            for i in N_ini..=N_end {
+                for j in 1..=Nstepsy {
+                    let hk =
+                        (((i - i0) as f32 * dx1) * beta.tan()) + ((j as f32 * dy1) * theta.tan());
+                    ZZinf = fmax(ZZmin, hk as f64) as f32;
+
+                    let L_ini = nint32(ZZinf / dz1);
+                    let L_end = nint64(ZZmax / dz1 as f64);
+
+                    for k in L_ini..=L_end {
+                        if iopt_kind == 1 {
+                            let x1 = x_at(i, k, L_ini, false);
+                            let y1 = YYmin + (j - 1) as f32 * dy1;
+                            let z1 = (ZZinf + (k - L_ini) as f32 * dz1) as f64;
+                            *nn += 1;
+                            self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+
+                            let x1 = x_at(i, k, L_ini, true);
+                            let y1 = YYmin + (j as f32 - 0.5) * dy1;
+                            let z1 = (ZZinf + ((k - L_ini) as f32 - 0.5) * dz1) as f64;
+                            // The 1.01 factors absorb round-off at the top and right.
+                            if x1 <= Xtop as f64
+                                && y1 <= 1.01 * YYmax
+                                && z1 <= 1.01f32 as f64 * ZZmax
+                            {
+                                *nn += 1;
+                                self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                            }
+                        } else if iopt_kind == 2 {
+                            if i == N_ini || i == N_end || k == L_ini || k == L_end {
+                                let x1 = x_at(i, k, L_ini, false);
+                                let y1 = YYmin + (j - 1) as f32 * dy1;
+                                let z1 = (ZZinf + (k - L_ini) as f32 * dz1) as f64;
+                                *nn += 1;
+                                self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+
+                                let x1 = x_at(i, k, L_ini, true);
+                                let y1 = YYmin + (j as f32 - 0.5) * dy1;
+                                let z1 = (ZZinf + ((k - L_ini) as f32 - 0.5) * dz1) as f64;
+                                *nn += 1;
+                                self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                            }
+                        } else {
+                            self.say_str(" Not a valid option");
+                            return Err(bad_input(
+                                self,
+                                format!(
+                                    "obstacle kind must be 1 (solid) or 2 (with solid walls), found {}",
+                                    iopt_kind
+                                ),
+                            ));
+                        }
+                    }
+                }
+            }
+        } else if self.c.iBC == 1 {
+            // Repulsive-force boundary: one layer on each of the four faces,
+            // each particle linked to its neighbours along the outline.
+            let mut L_ini = 0i32;
+
+            // Face 1: the left side, x = N_ini*dx1, bottom to top.
+            let i = N_ini;
+            for j in M_ini..=M_end {
+                let hk = (((i - i0) as f32 * dx1) * beta.tan()) + ((j as f32 * dy1) * theta.tan());
+                ZZinf = fmax(ZZmin, hk as f64) as f32;
+                L_ini = nint32(ZZinf / dz1);
+                let L_end = nint64(ZZmax / dz1 as f64);
+                for k in L_ini..=L_end {
+                    *nn += 1;
+                    let x1 = x_at(i, k, L_ini, false);
+                    let y1 = j as f32 * dy1;
+                    let z1 = (k as f32 * dz1) as f64;
+                    self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                    let (m, p) = if k == L_ini {
+                        (*nn, *nn + 1)
+                    } else if k == L_end {
+                        (*nn - 1, *nn)
+                    } else {
+                        (*nn - 1, *nn + 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+            }
+
+            // Face 2: the right side, x = N_end*dx1, linked the other way round.
+            let i = N_end;
+            for j in M_ini..=M_end {
+                let hk = (((i - i0) as f32 * dx1) * beta.tan()) + ((j as f32 * dy1) * theta.tan());
+                ZZinf = fmax(ZZmin, hk as f64) as f32;
+                L_ini = nint32(ZZinf / dz1);
+                let L_end = nint64(ZZmax / dz1 as f64);
+                for k in L_ini..=L_end {
+                    *nn += 1;
+                    let x1 = x_at(i, k, L_ini, false);
+                    let y1 = j as f32 * dy1;
+                    let z1 = (k as f32 * dz1) as f64;
+                    self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                    let (m, p) = if k == L_ini {
+                        (*nn + 1, *nn)
+                    } else if k == L_end {
+                        (*nn, *nn - 1)
+                    } else {
+                        (*nn + 1, *nn - 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+            }
+
+            // Face 3: the bottom, z = ZZmin. The slope shift uses the L_ini
+            // left over from face 2, as in the original.
+            let k = nint64(ZZmin / dz1 as f64);
+            for i in N_ini..=N_end {
+                for j in M_ini..=M_end {
+                    *nn += 1;
+                    let x1 = x_at(i, k, L_ini, false);
+                    let y1 = j as f32 * dy1;
+                    let z1 = (k as f32 * dz1) as f64;
+                    self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                    let (m, p) = if i == N_ini {
+                        (*nn + 1, *nn)
+                    } else if i == N_end {
+                        (*nn, *nn - 1)
+                    } else {
+                        (*nn + 1, *nn - 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+            }
+
+            // Face 4: the top, z = ZZmax.
+            let k = nint64(ZZmax / dz1 as f64);
+            for i in N_ini..=N_end {
+                for j in M_ini..=M_end {
+                    *nn += 1;
+                    let x1 = x_at(i, k, L_ini, false);
+                    let y1 = j as f32 * dy1;
+                    let z1 = (k as f32 * dz1) as f64;
+                    self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                    let (m, p) = if i == N_ini {
+                        (*nn, *nn + 1)
+                    } else if i == N_end {
+                        (*nn - 1, *nn)
+                    } else {
+                        (*nn - 1, *nn + 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+            }
+        }
+
+        self.say(&[Item::S("End of obstacle at "), Item::I(*nn)]);
+
+        self.wr(55, &[Item::I(iopt_obst)]);
+        self.wr(55, &[Item::R8(XXmin)]);
+        self.wr(55, &[Item::R8(XXmax)]);
+        self.wr(55, &[Item::R4(YYmin)]);
+        self.wr(55, &[Item::R4(YYmax)]);
+        self.wr(55, &[Item::R4(ZZinf)]);
+        self.wr(55, &[Item::R8(ZZmax)]);
+        self.wr(55, &[Item::R4(slope)]);
+        Ok(())
     }
 
     /// Port of trapezoid (unit 55 'obstacle' is open).
+    ///
+    /// The original keeps at most two trapezoids (its limit check compares the
+    /// limit with itself, so a third one overwrote other COMMON data); here
+    /// the corner tables grow, so any number of trapezoids is kept intact.
     pub fn trapezoid(
         &mut self,
         nn: &mut i32,
@@ -45,7 +386,129 @@ impl Gen {
         theta: f32,
         iopt_obst: i32,
     ) -> Result<()> {
-        let _ = (nn, dx, dy, dz, beta, theta, iopt_obst);
-        todo!("trapezoid")
+        let _ = (beta, theta, iopt_obst);
+        self.c.n_trapezoid += 1;
+        let nt = self.c.n_trapezoid.max(1) as usize;
+        while self.c.x_trapezoid.len() <= nt {
+            self.c.x_trapezoid.push([0.0; 5]);
+        }
+        while self.c.z_trapezoid.len() <= nt {
+            self.c.z_trapezoid.push([0.0; 5]);
+        }
+        self.say(&[Item::S("Trapezoid Number = "), Item::I(self.c.n_trapezoid)]);
+
+        let prompts = [
+            " Enter (x,z)-start  of trapezoid",
+            " Enter (x,z)-start  of trapezoid top",
+            " Enter (x,z)-finish of trapezoid top",
+            " Enter (x,z)-finish of trapezoid",
+        ];
+        for (c, prompt) in prompts.iter().enumerate() {
+            let c = c + 1;
+            self.say_str(prompt);
+            let mut xt = self.c.x_trapezoid[nt][c];
+            let mut zt = self.c.z_trapezoid[nt][c];
+            self.read(&mut [Slot::R4(&mut xt), Slot::R4(&mut zt)], prompt)?;
+            self.c.x_trapezoid[nt][c] = xt;
+            self.c.z_trapezoid[nt][c] = zt;
+            self.say(&[Item::R4(xt), Item::R4(zt)]);
+        }
+        let xt = self.c.x_trapezoid[nt];
+        let zt = self.c.z_trapezoid[nt];
+        let iBC = self.c.iBC;
+
+        // Positions of the last particle placed; the faces chain on from them.
+        let mut x1 = 0f64;
+        let mut z1 = 0f64;
+
+        // One particle of a face, its neighbour links (repulsive boundary) or
+        // its staggered twin (Dalrymple boundary).
+        let face_particle = |g: &mut Gen,
+                             nn: &mut i32,
+                             i: i32,
+                             N_start: i32,
+                             N_finish: i32,
+                             x1: f64,
+                             y1: f32,
+                             z1: f64| {
+            *nn += 1;
+            g.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+            if iBC == 1 {
+                let (m, p) = if i == N_start {
+                    (*nn, *nn + 1)
+                } else if i == N_finish {
+                    (*nn - 1, *nn)
+                } else {
+                    (*nn - 1, *nn + 1)
+                };
+                g.set_bp_neighbours(*nn, m, p);
+            }
+            if iBC != 1 {
+                let x2 = x1 + 0.5f32 as f64 * dx;
+                let y2 = y1 + 0.5 * dy;
+                let z2 = z1 + 0.5f32 as f64 * dz;
+                *nn += 1;
+                g.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
+            }
+        };
+        // The corner particles of a face point at themselves on the open side.
+        let close_face = |g: &mut Gen, ntemp: i32, nn: i32| {
+            if iBC == 1 {
+                g.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
+                g.set_bp_neighbours(nn, nn - 1, nn);
+            }
+        };
+
+        // Face 1: the up-slope.
+        let y1 = 0f32;
+        let N_start = nint64(xt[1] as f64 / dx);
+        let N_finish = nint64(xt[2] as f64 / dx);
+        let trapezoid_slope1 = (zt[2] - zt[1]) / (xt[2] - xt[1]);
+        let ntemp = *nn;
+        for i in N_start..=N_finish {
+            x1 = i as f64 * dx;
+            z1 = zt[1] as f64 + (x1 - xt[1] as f64) * trapezoid_slope1 as f64;
+            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+            if i == N_start {
+                self.say(&[Item::S("Start of Trap, x1,z1 "), Item::R8(x1), Item::R8(z1)]);
+            }
+        }
+        let z_lastPoint = z1 as f32;
+        close_face(self, ntemp, *nn);
+
+        // Face 2: the flat top, at the height the up-slope ended.
+        let N_start = nint64(xt[2] as f64 / dx);
+        let N_finish = nint64(xt[3] as f64 / dx);
+        z1 = z_lastPoint as f64;
+        let ntemp = *nn;
+        for i in N_start..=N_finish {
+            x1 = i as f64 * dx;
+            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+        }
+        let x_TopFinish = x1 as f32;
+        close_face(self, ntemp, *nn);
+
+        // Face 3: the down-slope, starting from the end of the top.
+        let N_start = nint64(xt[3] as f64 / dx);
+        let N_finish = nint64(xt[4] as f64 / dx);
+        let trapezoid_slope1 = (zt[4] - zt[3]) / (xt[4] - xt[3]);
+        self.say(&[Item::S("x_TopFinish "), Item::R4(x_TopFinish)]);
+        self.say(&[Item::S("N_start*dx "), Item::R8(N_start as f64 * dx)]);
+        let ntemp = *nn;
+        for i in N_start..=N_finish {
+            x1 = i as f64 * dx;
+            z1 = z_lastPoint as f64 + (x1 - x_TopFinish as f64) * trapezoid_slope1 as f64;
+            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+        }
+        close_face(self, ntemp, *nn);
+        self.say(&[Item::S("End of Trap, x1,z1 "), Item::R8(x1), Item::R8(z1)]);
+
+        self.say(&[
+            Item::S("End of trapezoid, n_trapezoid= "),
+            Item::I(self.c.n_trapezoid),
+            Item::S(" at nn="),
+            Item::I(*nn),
+        ]);
+        Ok(())
     }
 }
