@@ -120,6 +120,12 @@ impl Gen {
         b.push(b'\n');
     }
 
+    /// Whether `unit` is open (a routine that closes a unit it did not open
+    /// needs this to reproduce what gfortran does on the next write).
+    pub fn is_open(&self, unit: i32) -> bool {
+        self.open_units.contains_key(&unit)
+    }
+
     /// `close(unit)`.
     pub fn close(&mut self, unit: i32) {
         if let Some(f) = self.open_units.remove(&unit) {

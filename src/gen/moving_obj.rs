@@ -1,8 +1,34 @@
 //! MovingObj: port of gate, wavemaker, RaichlenWedge_Particles, FloatingBodies_Particles, FloatingSquare_Particles, Antifer_Particles, Tetrapod_Particles.
+//!
+//! The moving boundaries: a gate and a wavemaker paddle (prescribed motion,
+//! parameters in the files `gate` and `wavemaker`), the sliding wedge of the
+//! Raichlen benchmark (`Tsunami_Landslide.txt`) and the floating bodies
+//! (`Floating_Bodies.txt`). Their particles are boundary particles, so their
+//! density and pressure are set later for all of them by p_boundaries or
+//! correct_p_boundaries.
+//!
+//! Types follow the original's implicit typing: `dx`, `dz`, the local
+//! `ZZmin/ZZmax`, `XX_extra`, `Xwall`, `dxW/dyW/dzW` and the `x1, z1` positions
+//! are REAL(8); the body tables, `dy` and the other locals (`x`, `z`, `hk`,
+//! `dx_Box`, `u1`, ...) are REAL(4).
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
+use super::common::NUM_FB_MAX;
+use super::obstacles::bad_input;
 use super::Gen;
 use crate::error::Result;
+use crate::fortran::edit::e64;
+use crate::fortran::intrinsics::{int64, nint64, powc32};
+use crate::fortran::{Item, Slot};
+
+/// Declared length of the paddle file name (CHARACTER(LEN=40)) in both
+/// programs; the solver reads it back with the same length.
+const PADDLE_NAME_LEN: usize = 40;
+
+/// The name as a CHARACTER(LEN=40) variable holds and prints it.
+fn padded_name(s: &str) -> String {
+    format!("{:<width$}", s, width = PADDLE_NAME_LEN)
+}
 
 impl Gen {
     /// Port of gate (unit 77 'gate' is open).
@@ -15,11 +41,92 @@ impl Gen {
         beta: f32,
         theta: f32,
     ) -> Result<()> {
-        let _ = (nn, dx, dy, dz, beta, theta);
-        todo!("gate")
+        let _ = (beta, theta);
+        let mut Xwall = 0f64;
+        self.say_str(" Gate position in X coordinates ??");
+        self.say_str(" X Wall ??");
+        self.read(
+            &mut [Slot::R8(&mut Xwall)],
+            "Gate position in X coordinates",
+        )?;
+        self.say(&[Item::R8(Xwall)]);
+
+        let YYmax = 0f32;
+
+        let mut ZZmin = 0f64;
+        let mut ZZmax = 0f64;
+        self.say_str(" Start and end of the gate in Z ??");
+        self.say_str(" ZZMin, ZZmax ??");
+        self.read(
+            &mut [Slot::R8(&mut ZZmin), Slot::R8(&mut ZZmax)],
+            "gate ZZMin, ZZmax",
+        )?;
+        self.say(&[Item::R8(ZZmin), Item::R8(ZZmax)]);
+
+        self.say_str(" GATE Velocity  ?? ");
+        self.say_str(" Vx,Vz??");
+        let (mut vx, mut vz) = (self.c.VXgate, self.c.VZgate);
+        self.read(
+            &mut [Slot::R4(&mut vx), Slot::R4(&mut vz)],
+            "GATE Velocity Vx,Vz",
+        )?;
+        self.c.VXgate = vx;
+        self.c.VZgate = vz;
+        self.say(&[Item::R4(vx), Item::R4(vz)]);
+
+        self.say_str(" Initial time to start gate movement??");
+        self.say_str(" tgate ??");
+        let mut tgate = self.c.tgate;
+        self.read(&mut [Slot::R4(&mut tgate)], "tgate")?;
+        self.c.tgate = tgate;
+        self.say(&[Item::R4(tgate)]);
+
+        let M_end = 0i32;
+        let M_ini = 0i32;
+
+        let L_end = nint64(ZZmax / dz);
+        let L_ini = nint64(ZZmin / dz);
+
+        self.say(&[
+            Item::I(M_end),
+            Item::I(M_ini),
+            Item::I(L_end),
+            Item::I(L_ini),
+        ]);
+        self.say(&[Item::S("Begining of gate at "), Item::I(*nn + 1)]);
+
+        self.c.ngate_ini = *nn + 1;
+
+        for j in M_ini..=M_end {
+            for k in L_ini..=L_end {
+                *nn += 1;
+                self.pos_veloc(*nn, Xwall, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+
+                let yj = (j as f32 + 0.5) * dy;
+                let zk = (k as f32 + 0.5) as f64 * dz;
+                if yj <= YYmax && zk <= ZZmax {
+                    *nn += 1;
+                    self.pos_veloc(*nn, Xwall + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
+                }
+            }
+        }
+
+        self.say(&[Item::S("End of gate at "), Item::I(*nn)]);
+
+        self.c.ngate_end = *nn;
+
+        self.wr(77, &[Item::I(self.c.ngate_ini)]);
+        self.wr(77, &[Item::I(self.c.ngate_end)]);
+        self.wr(77, &[Item::R4(self.c.VXgate), Item::R4(self.c.VZgate)]);
+        self.wr(77, &[Item::R4(self.c.tgate)]);
+        Ok(())
     }
 
     /// Port of wavemaker (unit 66 'wavemaker' is open).
+    ///
+    /// Like the original, it closes unit 66 when done. A second wavemaker
+    /// therefore writes to a fresh `fort.66` (what gfortran does for a write
+    /// to a closed unit); the solver reads only the first one.
     pub fn wavemaker(
         &mut self,
         nn: &mut i32,
@@ -29,11 +136,286 @@ impl Gen {
         beta: f32,
         theta: f32,
     ) -> Result<()> {
-        let _ = (nn, dx, dy, dz, beta, theta);
-        todo!("wavemaker")
+        let _ = (beta, theta);
+        self.say(&[]);
+        self.say_str("--- Generating Wavemaker ---");
+        self.say(&[]);
+        self.say_str(" Enter Paddle Type  ??");
+        self.say_str(" 1: Piston ");
+        self.say_str(" 2: Piston-Flap (see Schafer et al. 1996)");
+        self.say_str(" 3: Piston with prescribed motion");
+        let mut i_paddleType = self.c.i_paddleType;
+        self.read(&mut [Slot::I(&mut i_paddleType)], "Paddle Type")?;
+        self.c.i_paddleType = i_paddleType;
+        self.say(&[Item::I(i_paddleType)]);
+        if i_paddleType != 1 && i_paddleType != 2 && i_paddleType != 3 {
+            self.say_str("Incorrect Paddle Type");
+            return Err(bad_input(
+                self,
+                format!(
+                    "paddle type must be 1 (piston), 2 (piston-flap) or 3 (prescribed motion), found {}",
+                    i_paddleType
+                ),
+            ));
+        }
+
+        self.say_str(" Wavemaker Centre position in X coordinates ??");
+        self.say_str(" (Generally X_PaddleCentre = 0.5*stroke)");
+        let mut X_PaddleCentre = self.c.X_PaddleCentre;
+        self.read(&mut [Slot::R4(&mut X_PaddleCentre)], "X_PaddleCentre")?;
+        self.c.X_PaddleCentre = X_PaddleCentre;
+        self.say(&[Item::R4(X_PaddleCentre)]);
+
+        let paddle_fileName: String;
+        if i_paddleType == 2 {
+            self.say_str(" Info Needed for piston-flap paddle ");
+            self.say_str(" Enter paddle Still Water Level (SWL)");
+            let mut v = self.c.paddle_SWL;
+            self.read(&mut [Slot::R4(&mut v)], "paddle Still Water Level (SWL)")?;
+            self.c.paddle_SWL = v;
+            self.say(&[Item::R4(v)]);
+            self.say_str(" Enter piston-flap flap_length");
+            self.say_str(" (distance under the bed of the pivot point");
+            let mut v = self.c.flap_length;
+            self.read(&mut [Slot::R4(&mut v)], "piston-flap flap_length")?;
+            self.c.flap_length = v;
+            self.say(&[Item::R4(v)]);
+            paddle_fileName = padded_name("noPaddleFileName");
+        } else if i_paddleType == 3 {
+            self.say(&[]);
+            self.say_str(" Info Needed for piston-flap paddle ");
+            self.say_str(" Enter filename of prescribed motion");
+            self.say_str(" NOTE file format must be: time, x-position, u-velocity");
+            let mut name = String::new();
+            self.read(&mut [Slot::S(&mut name)], "filename of prescribed motion")?;
+            if name.chars().count() > PADDLE_NAME_LEN {
+                return Err(bad_input(
+                    self,
+                    format!(
+                        "the paddle motion file name '{}' is longer than {} characters \
+                         (the solver keeps only {}); rename the file",
+                        name, PADDLE_NAME_LEN, PADDLE_NAME_LEN
+                    ),
+                ));
+            }
+            paddle_fileName = padded_name(&name);
+            self.say(&[Item::S(" paddle_fileName = "), Item::S(&paddle_fileName)]);
+            // The paddle particles start where the prescribed motion starts.
+            let motion = self.read_paddle_motion(&name)?;
+            self.c.X_PaddleStart_3 = motion.x[0];
+            self.say(&[]);
+            self.say(&[
+                Item::S("X_PaddleStart_3 = "),
+                Item::R4(self.c.X_PaddleStart_3),
+            ]);
+            self.say(&[]);
+            self.say_str(" Enter paddle Still Water Level (SWL)");
+            let mut v = self.c.paddle_SWL;
+            self.read(&mut [Slot::R4(&mut v)], "paddle Still Water Level (SWL)")?;
+            self.c.paddle_SWL = v;
+            self.say(&[Item::R4(v)]);
+            self.c.flap_length = 0.0;
+        } else {
+            self.c.paddle_SWL = 0.0;
+            self.c.flap_length = 0.0;
+            paddle_fileName = padded_name("noPaddleFileName");
+        }
+
+        let YYmax = 0f32;
+
+        let mut ZZmin = 0f64;
+        let mut ZZmax = 0f64;
+        self.say_str(" Start and end of the wavemaker in Z ??");
+        self.say_str(" ZZMin, ZZmax ??");
+        self.read(
+            &mut [Slot::R8(&mut ZZmin), Slot::R8(&mut ZZmax)],
+            "wavemaker ZZMin, ZZmax",
+        )?;
+        self.say(&[Item::R8(ZZmin), Item::R8(ZZmax)]);
+
+        self.say_str(" Initial time of wavemaker ??");
+        self.say_str(" twavemaker ??");
+        let mut twavemaker = 0f32;
+        self.read(&mut [Slot::R4(&mut twavemaker)], "twavemaker")?;
+        self.say(&[Item::R4(twavemaker)]);
+
+        self.say_str(" Number of frequencies  ?? ");
+        let mut Nfreq = self.c.Nfreq;
+        self.read(&mut [Slot::I(&mut Nfreq)], "Number of frequencies")?;
+        self.c.Nfreq = Nfreq;
+        self.say(&[Item::I(Nfreq)]);
+
+        // The original's tables hold 100 frequencies (and the solver uses one
+        // more slot); these grow instead.
+        let need = Nfreq.max(0) as usize + 2;
+        for v in [
+            &mut self.c.Period,
+            &mut self.c.A_wavemaker,
+            &mut self.c.Phase,
+            &mut self.c.twinitial,
+        ] {
+            if v.len() < need {
+                v.resize(need, 0.0);
+            }
+        }
+
+        for n in 1..=Nfreq.max(0) as usize {
+            if i_paddleType == 2 || i_paddleType == 3 {
+                if i_paddleType == 2 {
+                    self.say_str(" Wavemaker Stroke = 2*Amplitude   ?? ");
+                } else {
+                    self.say_str(" Enter ZERO Wavemaker Stroke = 2*Amplitude   ?? ");
+                }
+                let mut v = self.c.stroke;
+                self.read(&mut [Slot::R4(&mut v)], "Wavemaker Stroke")?;
+                self.c.stroke = v;
+                self.say(&[Item::R4(v)]);
+            } else {
+                self.say_str(" Amplitude   ?? ");
+                let mut v = self.c.A_wavemaker[n];
+                self.read(&mut [Slot::R4(&mut v)], "wavemaker Amplitude")?;
+                self.c.A_wavemaker[n] = v;
+                self.say(&[Item::R4(v)]);
+                self.c.stroke = 2.0 * v;
+            }
+
+            self.say_str(" Period  ?? ");
+            let mut v = self.c.Period[n];
+            self.read(&mut [Slot::R4(&mut v)], "wavemaker Period")?;
+            self.c.Period[n] = v;
+            self.say(&[Item::R4(v)]);
+
+            self.say_str(" Phase  ?? ");
+            let mut v = self.c.Phase[n];
+            self.read(&mut [Slot::R4(&mut v)], "wavemaker Phase")?;
+            self.c.Phase[n] = v;
+            self.say(&[Item::R4(v)]);
+
+            self.say_str(" twinitial  ?? ");
+            let mut v = self.c.twinitial[n];
+            self.read(&mut [Slot::R4(&mut v)], "wavemaker twinitial")?;
+            self.c.twinitial[n] = v;
+            self.say(&[Item::R4(v)]);
+        }
+
+        let M_start = 0i32;
+        let M_finish = 0i32;
+
+        let L_end = nint64(ZZmax / dz);
+        let L_ini = nint64(ZZmin / dz);
+        let L_start = L_ini;
+        let L_finish = L_end;
+
+        self.say(&[
+            Item::S("M_start, M_finish "),
+            Item::I(M_start),
+            Item::I(M_finish),
+        ]);
+        self.say(&[
+            Item::S("L_start, L_finish "),
+            Item::I(L_start),
+            Item::I(L_finish),
+        ]);
+        self.say(&[Item::S("Start of wavemaker at "), Item::I(*nn + 1)]);
+
+        self.c.nwavemaker_ini = *nn + 1;
+
+        let stroke = self.c.stroke;
+        let X_PaddleStart = 0.5 * stroke;
+        let paddle_SWL = self.c.paddle_SWL;
+        let flap_length = self.c.flap_length;
+        let X_PaddleStart_3 = self.c.X_PaddleStart_3;
+
+        // Initial x of the paddle particle at height k*dz: the flap leans
+        // about its pivot below the bed, the pistons stand upright.
+        let paddle_x = |k: i32| -> f64 {
+            if i_paddleType == 2 {
+                X_PaddleCentre as f64
+                    + 0.5f32 as f64
+                        * (1.0f32 as f64
+                            + (k as f64 * dz - paddle_SWL as f64)
+                                / (flap_length + paddle_SWL) as f64)
+                        * stroke as f64
+            } else if i_paddleType == 3 {
+                X_PaddleStart_3 as f64
+            } else {
+                X_PaddleCentre as f64
+            }
+        };
+
+        if self.c.iBC == 2 {
+            // Dalrymple boundary: two staggered layers. The staggered particle
+            // of a row below ZZmin reuses the previous x; before the first
+            // one is computed that x reads 0 in the reference build.
+            let mut XX_extra = 0f64;
+            for j in M_start..=M_finish {
+                for k in L_start..=L_finish {
+                    if k as f64 * dz > ZZmin {
+                        XX_extra = paddle_x(k);
+                        *nn += 1;
+                        self.pos_veloc(*nn, XX_extra, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+                    }
+                    let yj = (j as f32 + 0.5) * dy;
+                    let zk = (k as f32 + 0.5) as f64 * dz;
+                    if yj <= YYmax && zk <= ZZmax {
+                        *nn += 1;
+                        self.pos_veloc(*nn, XX_extra + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
+                    }
+                }
+            }
+        } else if self.c.iBC == 1 {
+            // Repulsive boundary: one layer, linked top to bottom.
+            for k in L_start..=L_finish {
+                for j in M_start..=M_finish {
+                    let XX_extra = paddle_x(k);
+                    *nn += 1;
+                    self.pos_veloc(*nn, XX_extra, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+                    let (m, p) = if k == L_start {
+                        (*nn + 1, *nn)
+                    } else if k == L_finish {
+                        (*nn, *nn - 1)
+                    } else {
+                        (*nn + 1, *nn - 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+            }
+        }
+
+        self.say(&[Item::S("  End of wavemaker at "), Item::I(*nn)]);
+
+        self.c.nwavemaker_end = *nn;
+
+        if !self.is_open(66) {
+            self.open(66, "fort.66");
+        }
+        self.wr(66, &[Item::I(i_paddleType)]);
+        self.wr(66, &[Item::I(self.c.nwavemaker_ini)]);
+        self.wr(66, &[Item::I(self.c.nwavemaker_end)]);
+        self.wr(66, &[Item::R4(X_PaddleCentre)]);
+        self.wr(66, &[Item::R4(X_PaddleStart)]);
+        self.wr(66, &[Item::R4(self.c.paddle_SWL)]);
+        self.wr(66, &[Item::R4(self.c.flap_length)]);
+        self.wr(66, &[Item::R4(self.c.stroke)]);
+        self.wr(66, &[Item::R4(twavemaker)]);
+        self.wr(66, &[Item::S(&paddle_fileName)]);
+        self.wr(66, &[Item::I(Nfreq)]);
+
+        for n in 1..=Nfreq.max(0) as usize {
+            self.wr(66, &[Item::R4(self.c.A_wavemaker[n])]);
+            self.wr(66, &[Item::R4(self.c.Period[n])]);
+            self.wr(66, &[Item::R4(self.c.Phase[n])]);
+            self.wr(66, &[Item::R4(self.c.twinitial[n])]);
+        }
+
+        self.close(66);
+        Ok(())
     }
 
     /// Port of RaichlenWedge_Particles (unit 88 'Tsunami_Landslide.txt' is open).
+    ///
+    /// Also writes `Benchmark_4_initialPositions.dat`, the initial wedge
+    /// particle positions the solver compares the sliding motion with.
     pub fn RaichlenWedge_Particles(
         &mut self,
         nn: &mut i32,
@@ -45,8 +427,175 @@ impl Gen {
         dz: f64,
         beta: f32,
     ) -> Result<()> {
-        let _ = (nn, N1, N, M, dx, dy, dz, beta);
-        todo!("RaichlenWedge_Particles")
+        let _ = N;
+        let mut bigDelta = 0f32;
+        let mut specificWeight = 0f32;
+        self.say_str("Enter block-top elevation above SWL");
+        self.read(
+            &mut [Slot::R4(&mut bigDelta)],
+            "block-top elevation above SWL",
+        )?;
+        self.say(&[Item::R4(bigDelta)]);
+        self.say_str("Enter specific Weight");
+        self.read(
+            &mut [Slot::R4(&mut specificWeight)],
+            "wedge specific Weight",
+        )?;
+        self.say(&[Item::R4(specificWeight)]);
+        self.say_str("Enter block_length, block_height, block_width");
+        let (mut bl, mut bh, mut bw) =
+            (self.c.block_length, self.c.block_height, self.c.block_width);
+        self.read(
+            &mut [Slot::R4(&mut bl), Slot::R4(&mut bh), Slot::R4(&mut bw)],
+            "block_length, block_height, block_width",
+        )?;
+        self.c.block_length = bl;
+        self.c.block_height = bh;
+        self.c.block_width = bw;
+        self.say(&[Item::R4(bl), Item::R4(bh), Item::R4(bw)]);
+
+        let h_SWL = self.c.h_SWL;
+        let bslope = beta.tan();
+        let x_beach_start = ((int64(self.c.vlx1 as f64 / dx) + 1) as f64 * dx) as f32;
+        let shoreline_position = x_beach_start + h_SWL / bslope;
+        let block_top = h_SWL + bigDelta;
+        let block_xstart_point = shoreline_position - ((bh - bigDelta) / bslope);
+        let block_xfinish_point = block_xstart_point + bl;
+        let block_ystart_point = (0.5 * M as f32) * dy - 0.5 * bw;
+        let block_yfinish_point = (0.5 * M as f32) * dy + 0.5 * bw;
+        let block_zstart_point = (block_xstart_point - x_beach_start) * bslope;
+        self.c.bslope = bslope;
+        self.c.x_beach_start = x_beach_start;
+        self.c.block_top = block_top;
+        self.c.block_xstart_point = block_xstart_point;
+        self.c.block_xfinish_point = block_xfinish_point;
+        self.c.block_ystart_point = block_ystart_point;
+        self.c.block_yfinish_point = block_yfinish_point;
+
+        let iBC = self.c.iBC;
+        let mut dxW = 0f64;
+        let mut dzW = 0f64;
+        // With the repulsive boundary dyW is never set; it only multiplies
+        // j = 0 for a y coordinate the 2-D generator discards, so 0 serves.
+        let dyW: f64;
+        if iBC == 1 {
+            self.say_str("Enter block discretisation size");
+            self.read(
+                &mut [Slot::R8(&mut dxW), Slot::R8(&mut dzW)],
+                "block discretisation size dxW, dzW",
+            )?;
+            self.say(&[Item::R8(dxW), Item::R8(dzW)]);
+            dyW = 0.0;
+        } else {
+            dxW = dx;
+            dyW = dy as f64;
+            dzW = dz;
+        }
+        self.say(&[]);
+        self.say_str("-- Generating Sliding Wedge --");
+        self.say(&[Item::S("N1 "), Item::I(N1)]);
+        self.say(&[Item::S("N1*dx "), Item::R8(N1 as f64 * dx)]);
+        self.say(&[Item::S("x_beach_start "), Item::R4(x_beach_start)]);
+        self.say(&[Item::S("bslope "), Item::R4(bslope)]);
+        self.say(&[Item::S("h_SWL  "), Item::R4(h_SWL)]);
+        self.say(&[Item::S("shoreline_position"), Item::R4(shoreline_position)]);
+        self.say(&[Item::S("block_top"), Item::R4(block_top)]);
+        self.say(&[Item::S("block_xstart_point "), Item::R4(block_xstart_point)]);
+        self.say(&[
+            Item::S("block_xfinish_point"),
+            Item::R4(block_xfinish_point),
+        ]);
+        self.say(&[Item::S("block_ystart_point"), Item::R4(block_ystart_point)]);
+        self.say(&[
+            Item::S("block_yfinish_point"),
+            Item::R4(block_yfinish_point),
+        ]);
+        self.say(&[Item::S("block_zstart_point"), Item::R4(block_zstart_point)]);
+        self.say(&[Item::S("dxW"), Item::R8(dxW)]);
+        self.say(&[Item::S("dzW"), Item::R8(dzW)]);
+        self.say(&[]);
+
+        let nn_initial = *nn;
+
+        // Face 3: the seaward face, a column at the first grid x past the
+        // block's start, from the slope up to the block top.
+        let x1 = (int64(block_xstart_point as f64 / dxW) + 1) as f32 as f64 * dxW;
+        let M_start = 0i32;
+        let M_finish = 0i32;
+        let L_start = int64(block_zstart_point as f64 / dzW) + 1;
+        let L_finish = int64(block_top as f64 / dzW) + 1;
+        // The loop index survives the loop (Fortran DO semantics) and face 4
+        // compares it, not its own index, with the end columns.
+        let mut k = L_start;
+        for j in M_start..=M_finish {
+            k = L_start;
+            while k <= L_finish {
+                *nn += 1;
+                let y1 = (j as f64 * dyW) as f32;
+                let z1 = k as f64 * dzW;
+                self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                if iBC == 1 {
+                    let (m, p) = if k == L_start {
+                        (*nn, *nn + 1)
+                    } else if k == L_finish {
+                        (*nn - 1, *nn)
+                    } else {
+                        (*nn - 1, *nn + 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+                if iBC != 1 {
+                    let x2 = x1 + 0.5f32 as f64 * dxW;
+                    let y2 = (y1 as f64 + 0.5f32 as f64 * dyW) as f32;
+                    let z2 = z1 + 0.5f32 as f64 * dzW;
+                    *nn += 1;
+                    self.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
+                }
+                k += 1;
+            }
+        }
+
+        // Face 4: the top, z = SWL + bigDelta rounded up to the grid.
+        let z1 = (int64(block_top as f64 / dzW) + 1) as f64 * dzW;
+        let N_start = int64(block_xstart_point as f64 / dxW) + 1;
+        let N_finish = int64(block_xfinish_point as f64 / dxW) + 1;
+        for i in N_start..=N_finish {
+            for j in M_start..=M_finish {
+                *nn += 1;
+                let x1 = i as f64 * dxW;
+                let y1 = (j as f64 * dyW) as f32;
+                self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                if iBC == 1 {
+                    let (m, p) = if k == N_start {
+                        (*nn, *nn + 1)
+                    } else if k == N_finish {
+                        (*nn - 1, *nn)
+                    } else {
+                        (*nn - 1, *nn + 1)
+                    };
+                    self.set_bp_neighbours(*nn, m, p);
+                }
+                if iBC != 1 {
+                    let x2 = x1 + 0.5f32 as f64 * dxW;
+                    let y2 = (y1 as f64 + 0.5f32 as f64 * dyW) as f32;
+                    let z2 = z1 + 0.5f32 as f64 * dzW;
+                    *nn += 1;
+                    self.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
+                }
+            }
+        }
+
+        self.say(&[Item::S("no. of Wedge particles: "), Item::I(*nn)]);
+
+        self.wr(88, &[Item::R4(bslope)]);
+        self.open(87, "Benchmark_4_initialPositions.dat");
+        for i in (nn_initial + 1)..=*nn {
+            let i = i as usize;
+            let rec = format!("{}{}", e64(self.c.xp[i], 18, 10), e64(self.c.zp[i], 18, 10));
+            self.wr_raw(87, &rec);
+        }
+        self.close(87);
+        Ok(())
     }
 
     /// Port of FloatingBodies_Particles (unit 88 'Floating_Bodies.txt' is open).
@@ -62,7 +611,691 @@ impl Gen {
         dz: &mut f64,
         beta: f32,
     ) -> Result<()> {
+        self.say(&[]);
+        self.say_str(" Which type of Floating Object");
+        self.say_str(" (1) Square ");
+        self.say_str(" (2) Antifer");
+        self.say_str(" (3) Tetrapod (In 2-D a Tripod)");
+        let mut iopt_FloatingObject_temp = 0i32;
+        self.read(
+            &mut [Slot::I(&mut iopt_FloatingObject_temp)],
+            "type of Floating Object",
+        )?;
+        self.say(&[Item::I(iopt_FloatingObject_temp)]);
+
+        if iopt_FloatingObject_temp == 1 {
+            self.FloatingSquare_Particles(nn, N1, N, M, dx, dy, dz, beta)
+        } else if iopt_FloatingObject_temp == 2 {
+            self.Antifer_Particles(nn, N1, N, M, dx, dy, dz, beta)
+        } else if iopt_FloatingObject_temp == 4 {
+            self.say(&[]);
+            self.say_str("ERROR: Invalid Option");
+            self.say_str("You will need to write your own subroutine ");
+            self.say_str("for a new shape");
+            Err(bad_input(
+                self,
+                "floating object type 4 (another shape) has no generator routine",
+            ))
+        } else {
+            // Type 3 (tetrapod) lands here too: the original never calls
+            // Tetrapod_Particles.
+            self.say(&[]);
+            self.say_str("Invalid Option ");
+            self.say_str("Not yet coded");
+            Err(bad_input(
+                self,
+                format!(
+                    "floating object type must be 1 (square) or 2 (antifer), found {}",
+                    iopt_FloatingObject_temp
+                ),
+            ))
+        }
+    }
+
+    /// Start a new floating body: count it and check the table size.
+    fn new_floating_body(&mut self, kind: i32) -> Result<usize> {
+        self.c.num_FB += 1;
+        if self.c.num_FB as usize > NUM_FB_MAX {
+            self.say_str("Number of floating Bodies exceeds max value");
+            self.say_str("num_FB.gt.num_FB_max");
+            return Err(bad_input(
+                self,
+                format!(
+                    "too many floating bodies: at most {} are supported",
+                    NUM_FB_MAX
+                ),
+            ));
+        }
+        let nb = self.c.num_FB as usize;
+        self.c.iopt_FloatingObject_type[nb] = kind;
+        Ok(nb)
+    }
+
+    /// The inputs both body types share after their dimensions: specific
+    /// weight, bottom-left corner, centre-of-gravity shift, initial velocity,
+    /// angle (converted to radians) and rate, friction coefficient.
+    /// Returns (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG).
+    fn floating_body_inputs(&mut self, nb: usize) -> Result<(f32, f32, f32, f32)> {
+        self.say(&[]);
+        self.say_str("Enter specific Weight");
+        let mut v = self.c.FB_SpecificWeight[nb];
+        self.read(&mut [Slot::R4(&mut v)], "floating body specific Weight")?;
+        self.c.FB_SpecificWeight[nb] = v;
+        self.say(&[Item::R4(v)]);
+        self.say(&[]);
+        self.say_str("Enter x,z of Bottom Left Corner");
+        let (mut x_BottomLeft, mut z_BottomLeft) = (0f32, 0f32);
+        self.read(
+            &mut [Slot::R4(&mut x_BottomLeft), Slot::R4(&mut z_BottomLeft)],
+            "x,z of Bottom Left Corner",
+        )?;
+        self.say(&[Item::R4(x_BottomLeft), Item::R4(z_BottomLeft)]);
+        self.say(&[]);
+        self.say_str("Enter (x,z) shift of Centre of Gravity ");
+        self.say_str("for use in Parallel Axis Theorem ");
+        let (mut xdiff_CofG, mut zdiff_CofG) = (0f32, 0f32);
+        self.read(
+            &mut [Slot::R4(&mut xdiff_CofG), Slot::R4(&mut zdiff_CofG)],
+            "(x,z) shift of Centre of Gravity",
+        )?;
+        self.say(&[Item::R4(xdiff_CofG), Item::R4(zdiff_CofG)]);
+        self.say(&[]);
+        self.say_str("Enter initial U,W velocity of Object");
+        let (mut u, mut w) = (self.c.bigU[nb], self.c.bigW[nb]);
+        self.read(
+            &mut [Slot::R4(&mut u), Slot::R4(&mut w)],
+            "initial U,W velocity of Object",
+        )?;
+        self.c.bigU[nb] = u;
+        self.c.bigW[nb] = w;
+        self.say(&[Item::R4(u), Item::R4(w)]);
+        self.say(&[]);
+        self.say_str("Enter initial Body Angle (deg) and Rotation Rate (Omega)");
+        let (mut a, mut om) = (self.c.body_Angle[nb], self.c.bigOmega[nb]);
+        self.read(
+            &mut [Slot::R4(&mut a), Slot::R4(&mut om)],
+            "initial Body Angle (deg) and Rotation Rate (Omega)",
+        )?;
+        self.c.bigOmega[nb] = om;
+        self.say(&[Item::R4(a), Item::R4(om)]);
+        if a > 180.0 {
+            a -= 360.0;
+        }
+        self.c.body_Angle[nb] = a * self.c.pi / 180.0;
+
+        self.say(&[]);
+        self.say_str("Enter coefficient of Friction");
+        let mut v = self.c.friction_coeff[nb];
+        self.read(&mut [Slot::R4(&mut v)], "coefficient of Friction")?;
+        self.c.friction_coeff[nb] = v;
+        self.say(&[Item::R4(v)]);
+
+        self.say(&[]);
+        Ok((x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG))
+    }
+
+    /// One particle of a floating body outline: the grid point (x, z) rotated
+    /// by the body angle about (xc, zc), moving with the body's translation
+    /// and rotation. The velocity always refers to the centre of gravity.
+    fn floating_body_particle(
+        &mut self,
+        nn: &mut i32,
+        nb: usize,
+        x: f32,
+        z: f32,
+        xc: f32,
+        zc: f32,
+        dx: f64,
+        dy: f32,
+        dz: f64,
+    ) {
+        let angle = self.c.body_Angle[nb];
+        let (Box_XC, Box_ZC) = (self.c.Box_XC[nb], self.c.Box_ZC[nb]);
+        let (bigU, bigW, bigOmega) = (self.c.bigU[nb], self.c.bigW[nb], self.c.bigOmega[nb]);
+        *nn += 1;
+        let dx_Box = x - xc;
+        let dz_Box = z - zc;
+        let xp_temp = dx_Box * angle.cos() - dz_Box * angle.sin();
+        let zp_temp = dx_Box * angle.sin() + dz_Box * angle.cos();
+        let x1 = (xc + xp_temp) as f64;
+        let z1 = (zc + zp_temp) as f64;
+        let u1 = (bigU as f64 - bigOmega as f64 * (z1 - Box_ZC as f64)) as f32;
+        let w1 = (bigW as f64 + bigOmega as f64 * (x1 - Box_XC as f64)) as f32;
+        let y1 = 0f32;
+        let v1 = 0f32;
+        self.pos_veloc(*nn, x1, y1, z1, u1, v1, w1);
+        // The original passes its own never-set ZZmax, expont and g here; the
+        // density and pressure it computes are overwritten for every boundary
+        // particle by p_boundaries / correct_p_boundaries, so zeros serve.
+        self.pressure(*nn, 0.0, dx, dy, dz, 0.0, 0.0);
+    }
+
+    /// Neighbour links of the particle just placed on a side running from
+    /// index `first` to `last` (repulsive boundary only).
+    fn side_links(&mut self, nn: i32, idx: i32, first: i32, last: i32) {
+        if self.c.iBC == 1 {
+            let (m, p) = if idx == first {
+                (nn, nn + 1)
+            } else if idx == last {
+                (nn - 1, nn)
+            } else {
+                (nn - 1, nn + 1)
+            };
+            self.set_bp_neighbours(nn, m, p);
+        }
+    }
+
+    /// The corner particles of a side point at themselves on the open side.
+    fn close_side(&mut self, ntemp: i32, nn: i32) {
+        if self.c.iBC == 1 {
+            self.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
+            self.set_bp_neighbours(nn, nn - 1, nn);
+        }
+    }
+
+    /// The record of one body in `Floating_Bodies.txt`.
+    fn write_floating_body(&mut self, nb: usize) {
+        self.wr(88, &[Item::I(self.c.num_FB)]);
+        self.wr(88, &[Item::R4(self.c.bigMass[nb])]);
+        self.wr(88, &[Item::R4(self.c.bigInertiaYY[nb])]);
+        self.wr(
+            88,
+            &[
+                Item::R4(self.c.XcylinderDimension[nb]),
+                Item::R4(self.c.ZcylinderDimension[nb]),
+            ],
+        );
+        self.wr(88, &[Item::R4(self.c.cylinderDensity[nb])]);
+        self.wr(88, &[Item::R4(self.c.FB_SpecificWeight[nb])]);
+        self.wr(88, &[Item::R4(self.c.friction_coeff[nb])]);
+        self.wr(
+            88,
+            &[Item::R4(self.c.Box_XC[nb]), Item::R4(self.c.Box_ZC[nb])],
+        );
+        self.wr(
+            88,
+            &[
+                Item::R4(self.c.bigU[nb]),
+                Item::R4(self.c.bigW[nb]),
+                Item::R4(self.c.bigOmega[nb]),
+            ],
+        );
+        self.wr(88, &[Item::I(self.c.nb_FB[nb])]);
+    }
+
+    /// Port of FloatingSquare_Particles: a rectangular floating body, one
+    /// layer of particles round its outline.
+    pub fn FloatingSquare_Particles(
+        &mut self,
+        nn: &mut i32,
+        N1: i32,
+        N: i32,
+        M: i32,
+        dx: f64,
+        dy: f32,
+        dz: &mut f64,
+        beta: f32,
+    ) -> Result<()> {
+        let _ = (N1, N, M, beta);
+        let dz_v = *dz;
+        let nb = self.new_floating_body(1)?;
+        self.say_str("Enter square cylinder X & Z Dimensions");
+        let (mut X, mut Z) = (self.c.XcylinderDimension[nb], self.c.ZcylinderDimension[nb]);
+        self.read(
+            &mut [Slot::R4(&mut X), Slot::R4(&mut Z)],
+            "square cylinder X & Z Dimensions",
+        )?;
+        self.c.XcylinderDimension[nb] = X;
+        self.c.ZcylinderDimension[nb] = Z;
+        self.say(&[Item::R4(X), Item::R4(Z)]);
+        let (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG) = self.floating_body_inputs(nb)?;
+
+        let c = &mut self.c;
+        c.cylinderDensity[nb] = c.rho0 * c.FB_SpecificWeight[nb];
+        c.bigMass[nb] = c.cylinderDensity[nb] * (X * Z);
+        c.bigInertiaYY[nb] = c.bigMass[nb] * (powc32(X, 2) + powc32(Z, 2)) / 12.0;
+        c.Box_XC[nb] = x_BottomLeft + 0.5 * X;
+        c.Box_ZC[nb] = z_BottomLeft + 0.5 * Z;
+        c.Box_XC[nb] += xdiff_CofG;
+        c.Box_ZC[nb] += zdiff_CofG;
+        // Parallel axis theorem for the shifted centre of gravity.
+        c.bigInertiaYY[nb] += c.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
+
+        self.say(&[]);
+        self.say_str("-- Generating Floating Body --");
+        self.say(&[Item::S("Floating Body Number : "), Item::I(self.c.num_FB)]);
+        self.say_str("Initial Conditions:");
+        let c = self.c.body_report(nb);
+        self.say(&[Item::S("XcylinderDimension   "), Item::R4(X)]);
+        self.say(&[Item::S("ZcylinderDimension   "), Item::R4(Z)]);
+        self.say(&[Item::S("cylinderDensity      "), Item::R4(c.density)]);
+        self.say(&[Item::S("bigMass              "), Item::R4(c.mass)]);
+        self.say(&[Item::S("bigInertiaYY         "), Item::R4(c.inertia)]);
+        self.say(&[Item::S("xdiff_CofG           "), Item::R4(xdiff_CofG)]);
+        self.say(&[Item::S("zdiff_CofG           "), Item::R4(zdiff_CofG)]);
+        self.say(&[
+            Item::S("Box_XC, Box_ZC       "),
+            Item::R4(c.xc),
+            Item::R4(c.zc),
+        ]);
+        self.say(&[
+            Item::S("bigU, bigW           "),
+            Item::R4(c.u),
+            Item::R4(c.w),
+        ]);
+        self.say(&[
+            Item::S("body_Angle, bigOmega "),
+            Item::R4(c.angle),
+            Item::R4(c.omega),
+        ]);
+
+        self.c.x_cyl_min[nb] = x_BottomLeft;
+        self.c.x_cyl_max[nb] = x_BottomLeft + X;
+        self.c.z_cyl_min[nb] = z_BottomLeft;
+        self.c.z_cyl_max[nb] = z_BottomLeft + Z;
+        let (x_cyl_min, z_cyl_min) = (self.c.x_cyl_min[nb], self.c.z_cyl_min[nb]);
+        self.say(&[
+            Item::S("x_cyl_min, x_cyl_max    "),
+            Item::R4(x_cyl_min),
+            Item::R4(self.c.x_cyl_max[nb]),
+        ]);
+        self.say(&[
+            Item::S("z_cyl_min, z_cyl_max    "),
+            Item::R4(z_cyl_min),
+            Item::R4(self.c.z_cyl_max[nb]),
+        ]);
+
+        let N_start = nint64(x_cyl_min as f64 / dx) + 1;
+        let N_finish = nint64((x_cyl_min + X) as f64 / dx) + 1;
+        let L_start = nint64(z_cyl_min as f64 / dz_v) + 1;
+        let L_finish = nint64((z_cyl_min + Z) as f64 / dz_v) + 1;
+        self.say(&[
+            Item::S("N_start, N_finish       "),
+            Item::I(N_start),
+            Item::I(N_finish),
+        ]);
+        self.say(&[
+            Item::S("L_start, L_finish       "),
+            Item::I(L_start),
+            Item::I(L_finish),
+        ]);
+
+        let mut x = ((N_start - 1) as f64 * dx) as f32;
+        let mut z = ((L_start - 1) as f64 * dz_v) as f32;
+
+        if z < z_cyl_min {
+            self.say(&[]);
+            self.say_str("Adjusting z_min of object");
+            z = z_cyl_min;
+            self.say(&[]);
+        }
+
+        z = (z as f64 - dz_v) as f32;
+
+        self.say(&[Item::S("Initial x,z "), Item::R4(x), Item::R4(z)]);
+
+        let (xc, zc) = (self.c.Box_XC[nb], self.c.Box_ZC[nb]);
+
+        // Side 1: the left side, upwards.
+        let ntemp = *nn;
+        for k in L_start..=L_finish {
+            z = (z as f64 + dz_v) as f32;
+            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
+            self.side_links(*nn, k, L_start, L_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 2: the top, rightwards.
+        x = (x as f64 - dx) as f32;
+        let ntemp = *nn;
+        for i in N_start..=N_finish {
+            x = (x as f64 + dx) as f32;
+            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
+            self.side_links(*nn, i, N_start, N_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 3: the right side, downwards.
+        z = (z as f64 + dz_v) as f32;
+        let ntemp = *nn;
+        for k in L_start..=L_finish {
+            z = (z as f64 - dz_v) as f32;
+            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
+            self.side_links(*nn, k, L_start, L_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 4: the bottom, leftwards.
+        x = (x as f64 + dx) as f32;
+        let ntemp = *nn;
+        for i in N_start..=N_finish {
+            x = (x as f64 - dx) as f32;
+            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
+            self.side_links(*nn, i, N_start, N_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        self.c.nb_FB[nb] = *nn;
+        self.say(&[Item::S("Object number: "), Item::I(self.c.num_FB)]);
+        self.say(&[
+            Item::S("no. of Object particles: nb_FB"),
+            Item::I(self.c.nb_FB[nb]),
+        ]);
+
+        self.write_floating_body(nb);
+        Ok(())
+    }
+
+    /// Port of Antifer_Particles: a symmetric trapezoidal (antifer) floating
+    /// body, snapped to whole grid steps, one layer round its outline.
+    pub fn Antifer_Particles(
+        &mut self,
+        nn: &mut i32,
+        N1: i32,
+        N: i32,
+        M: i32,
+        dx: f64,
+        dy: f32,
+        dz: &mut f64,
+        beta: f32,
+    ) -> Result<()> {
+        let _ = (N1, N, M, beta);
+        let dz_v = *dz;
+        let nb = self.new_floating_body(2)?;
+        self.say_str("Enter square Antifer Dimensions");
+        self.say_str("Lengths: Bottom, Top, Height");
+        let (mut bot, mut top, mut hei) = (
+            self.c.antiferBottom[nb],
+            self.c.antiferTop[nb],
+            self.c.antiferHeight[nb],
+        );
+        self.read(
+            &mut [Slot::R4(&mut bot), Slot::R4(&mut top), Slot::R4(&mut hei)],
+            "Antifer Lengths: Bottom, Top, Height",
+        )?;
+        self.say(&[Item::R4(bot), Item::R4(top), Item::R4(hei)]);
+        {
+            let c = &mut self.c;
+            c.antiferBottom[nb] = bot;
+            c.antiferTop[nb] = top;
+            c.antiferHeight[nb] = hei;
+            c.Antifer_HeightRatio[nb] = hei / bot;
+            c.Antifer_XRatio[nb] = 0.5 * (1.0 - top / bot);
+            c.XcylinderDimension[nb] = bot;
+            c.ZcylinderDimension[nb] = hei;
+        }
+        self.say(&[Item::R4(bot), Item::R4(hei)]);
+        let (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG) = self.floating_body_inputs(nb)?;
+
+        self.c.x_cyl_min[nb] = x_BottomLeft;
+        self.c.x_cyl_max[nb] = x_BottomLeft + bot;
+        self.c.z_cyl_min[nb] = z_BottomLeft;
+        self.c.z_cyl_max[nb] = z_BottomLeft + hei;
+        self.say(&[
+            Item::S("x_cyl_min, x_cyl_max    "),
+            Item::R4(self.c.x_cyl_min[nb]),
+            Item::R4(self.c.x_cyl_max[nb]),
+        ]);
+        self.say(&[
+            Item::S("z_cyl_min, z_cyl_max    "),
+            Item::R4(self.c.z_cyl_min[nb]),
+            Item::R4(self.c.z_cyl_max[nb]),
+        ]);
+
+        let x_cyl_min = self.c.x_cyl_min[nb];
+        let z_cyl_min = self.c.z_cyl_min[nb];
+        let XRatio = self.c.Antifer_XRatio[nb];
+        let Xdim = self.c.XcylinderDimension[nb];
+        let N_start_top = nint64((x_cyl_min + XRatio * bot) as f64 / dx);
+        let N_finish_top = nint64(((x_cyl_min + Xdim) - XRatio * bot) as f64 / dx);
+        let N_start_bottom = nint64(x_cyl_min as f64 / dx);
+        let N_finish_bottom = nint64((x_cyl_min + bot) as f64 / dx);
+        let L_start = nint64(z_cyl_min as f64 / dz_v);
+        let L_finish = nint64((z_cyl_min + hei) as f64 / dz_v);
+
+        self.say(&[
+            Item::S("N_start_top, N_finish_top        "),
+            Item::I(N_start_top),
+            Item::I(N_finish_top),
+        ]);
+        self.say(&[
+            Item::S("N_start_bottom, N_finish_bottom  "),
+            Item::I(N_start_bottom),
+            Item::I(N_finish_bottom),
+        ]);
+        self.say(&[
+            Item::S("L_start, L_finish       "),
+            Item::I(L_start),
+            Item::I(L_finish),
+        ]);
+        if L_finish == L_start {
+            return Err(bad_input(
+                self,
+                format!(
+                    "the antifer height {} is less than one particle layer (dz = {}): \
+                     its sides cannot be generated",
+                    hei, dz_v
+                ),
+            ));
+        }
+
+        self.say(&[]);
+        self.say_str("Correcting antifer sizes to be integer dx & dz");
+        {
+            let c = &mut self.c;
+            c.antiferBottom[nb] = ((N_finish_bottom - N_start_bottom) as f64 * dx) as f32;
+            c.antiferTop[nb] = ((N_finish_top - N_start_top) as f64 * dx) as f32;
+            c.antiferHeight[nb] = ((L_finish - L_start) as f64 * dz_v) as f32;
+            c.x_cyl_min[nb] = (N_start_bottom as f64 * dx) as f32;
+            c.x_cyl_max[nb] = (N_finish_bottom as f64 * dx) as f32;
+            c.z_cyl_min[nb] = (L_start as f64 * dz_v) as f32;
+            c.z_cyl_max[nb] = (L_finish as f64 * dz_v) as f32;
+        }
+        self.say(&[
+            Item::S("x_cyl_min, x_cyl_max    "),
+            Item::R4(self.c.x_cyl_min[nb]),
+            Item::R4(self.c.x_cyl_max[nb]),
+        ]);
+        self.say(&[
+            Item::S("z_cyl_min, z_cyl_max    "),
+            Item::R4(self.c.z_cyl_min[nb]),
+            Item::R4(self.c.z_cyl_max[nb]),
+        ]);
+        self.say(&[]);
+
+        let (x_CoG_temp, z_CoG_temp);
+        {
+            let c = &mut self.c;
+            c.cylinderDensity[nb] = c.rho0 * c.FB_SpecificWeight[nb];
+            c.bigMass[nb] = ((c.cylinderDensity[nb] * 0.5) * c.antiferHeight[nb])
+                * (c.antiferBottom[nb] + c.antiferTop[nb]);
+            let a_temp = c.antiferTop[nb];
+            let b_temp = c.antiferBottom[nb];
+            let h_temp = c.antiferHeight[nb];
+            let a2_temp = powc32(a_temp, 2);
+            let b2_temp = powc32(b_temp, 2);
+            let h2_temp = powc32(h_temp, 2);
+            let ab_temp = a_temp * b_temp;
+            // Moment of inertia of a symmetric trapezoid about its centroid.
+            let sum = 16.0 * h2_temp * ab_temp
+                + 4.0 * h2_temp * b2_temp
+                + 4.0 * h2_temp * a2_temp
+                + 3.0 * a2_temp * a2_temp
+                + 6.0 * a2_temp * b2_temp
+                + 6.0 * ab_temp * a_temp
+                + 6.0 * ab_temp * b_temp
+                + 3.0 * b2_temp * b2_temp;
+            c.bigInertiaYY[nb] = c.cylinderDensity[nb] * sum / (144.0 * (a_temp + b_temp));
+            c.Antifer_CoG_Z_ratio[nb] = (2.0 * c.antiferTop[nb] + c.antiferBottom[nb])
+                / (3.0 * (c.antiferBottom[nb] + c.antiferTop[nb]));
+            x_CoG_temp = 0.5 * c.antiferBottom[nb];
+            z_CoG_temp = c.antiferHeight[nb] * c.Antifer_CoG_Z_ratio[nb];
+            let ang = c.body_Angle[nb];
+            c.Box_XC[nb] = c.x_cyl_min[nb] + x_CoG_temp * ang.cos() - z_CoG_temp * ang.sin();
+            c.Box_ZC[nb] = c.z_cyl_min[nb] + x_CoG_temp * ang.sin() + z_CoG_temp * ang.cos();
+            c.Box_XC[nb] += xdiff_CofG;
+            c.Box_ZC[nb] += zdiff_CofG;
+            // Parallel axis theorem for the shifted centre of gravity.
+            c.bigInertiaYY[nb] += c.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
+        }
+
+        self.say(&[]);
+        self.say_str("-- Generating Antifer --");
+        self.say(&[Item::S("Floating Body Number : "), Item::I(self.c.num_FB)]);
+        self.say_str("Initial Conditions:");
+        self.say(&[
+            Item::S("antiferBottom  "),
+            Item::R4(self.c.antiferBottom[nb]),
+        ]);
+        self.say(&[Item::S("antiferTop     "), Item::R4(self.c.antiferTop[nb])]);
+        self.say(&[
+            Item::S("antiferHeight  "),
+            Item::R4(self.c.antiferHeight[nb]),
+        ]);
+        let c = self.c.body_report(nb);
+        self.say(&[Item::S("cylinderDensity         "), Item::R4(c.density)]);
+        self.say(&[Item::S("bigMass                 "), Item::R4(c.mass)]);
+        self.say(&[Item::S("bigInertiaYY            "), Item::R4(c.inertia)]);
+        self.say(&[Item::S("xdiff_CofG              "), Item::R4(xdiff_CofG)]);
+        self.say(&[Item::S("zdiff_CofG              "), Item::R4(zdiff_CofG)]);
+        self.say(&[
+            Item::S("Box_XC, Box_ZC          "),
+            Item::R4(c.xc),
+            Item::R4(c.zc),
+        ]);
+        self.say(&[
+            Item::S("bigU, bigW              "),
+            Item::R4(c.u),
+            Item::R4(c.w),
+        ]);
+        self.say(&[
+            Item::S("body_Angle, bigOmega    "),
+            Item::R4(c.angle),
+            Item::R4(c.omega),
+        ]);
+        self.say(&[
+            Item::S("x_CoG_temp, z_CoG_temp "),
+            Item::R4(x_CoG_temp),
+            Item::R4(z_CoG_temp),
+        ]);
+
+        let x_cyl_min = self.c.x_cyl_min[nb];
+        let z_cyl_min = self.c.z_cyl_min[nb];
+        let bot = self.c.antiferBottom[nb];
+        // Horizontal step of a sloping side per layer.
+        let step = || XRatio * bot / (L_finish - L_start) as f32;
+
+        let mut x = (N_start_bottom as f64 * dx - step() as f64) as f32;
+        let mut z = ((L_start - 1) as f64 * dz_v) as f32;
+
+        self.say(&[Item::S("Initial x,z "), Item::R4(x), Item::R4(z)]);
+
+        // Points rotate about the bottom-left corner.
+        let (xo, zo) = (x_cyl_min, z_cyl_min);
+
+        // Side 1: the left slope, upwards.
+        let ntemp = *nn;
+        for k in L_start..=L_finish {
+            x += step();
+            z = (z as f64 + dz_v) as f32;
+            self.floating_body_particle(nn, nb, x, z, xo, zo, dx, dy, dz_v);
+            self.side_links(*nn, k, L_start, L_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 2: the top, rightwards.
+        x = (x as f64 - dx) as f32;
+        let ntemp = *nn;
+        for i in N_start_top..=N_finish_top {
+            x = (x as f64 + dx) as f32;
+            self.floating_body_particle(nn, nb, x, z, xo, zo, dx, dy, dz_v);
+            self.side_links(*nn, i, N_start_top, N_finish_top);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 3: the right slope, downwards.
+        x -= step();
+        z = (z as f64 + dz_v) as f32;
+        let ntemp = *nn;
+        for k in (L_start..=L_finish).rev() {
+            x += step();
+            z = (z as f64 - dz_v) as f32;
+            self.floating_body_particle(nn, nb, x, z, xo, zo, dx, dy, dz_v);
+            self.side_links(*nn, k, L_start, L_finish);
+        }
+        self.close_side(ntemp, *nn);
+
+        // Side 4: the bottom, leftwards, leaving out the corner side 1 placed.
+        x = (x as f64 + dx) as f32;
+        let ntemp = *nn;
+        for i in (N_start_bottom..=N_finish_bottom).rev() {
+            x = (x as f64 - dx) as f32;
+            if x > x_cyl_min {
+                self.floating_body_particle(nn, nb, x, z, xo, zo, dx, dy, dz_v);
+                self.side_links(*nn, i, N_start_bottom, N_finish_bottom);
+            }
+        }
+        self.close_side(ntemp, *nn);
+
+        self.c.nb_FB[nb] = *nn;
+        self.say(&[Item::S("Object number: "), Item::I(self.c.num_FB)]);
+        self.say(&[
+            Item::S("no. of Object particles: nb_FB"),
+            Item::I(self.c.nb_FB[nb]),
+        ]);
+
+        self.write_floating_body(nb);
+        Ok(())
+    }
+
+    /// Port of Tetrapod_Particles: not implemented in the original either.
+    pub fn Tetrapod_Particles(
+        &mut self,
+        nn: &mut i32,
+        N1: i32,
+        N: i32,
+        M: i32,
+        dx: f64,
+        dy: f32,
+        dz: &mut f64,
+        beta: f32,
+    ) -> Result<()> {
         let _ = (nn, N1, N, M, dx, dy, dz, beta);
-        todo!("FloatingBodies_Particles")
+        self.say(&[]);
+        self.say_str("Invalid Option ");
+        self.say_str(" Not yet coded");
+        Err(bad_input(
+            self,
+            "tetrapod floating bodies are not implemented (nor in the original)",
+        ))
+    }
+}
+
+/// The per-body values the screen report prints.
+struct BodyReport {
+    density: f32,
+    mass: f32,
+    inertia: f32,
+    xc: f32,
+    zc: f32,
+    u: f32,
+    w: f32,
+    angle: f32,
+    omega: f32,
+}
+
+impl super::common::Common {
+    fn body_report(&self, nb: usize) -> BodyReport {
+        BodyReport {
+            density: self.cylinderDensity[nb],
+            mass: self.bigMass[nb],
+            inertia: self.bigInertiaYY[nb],
+            xc: self.Box_XC[nb],
+            zc: self.Box_ZC[nb],
+            u: self.bigU[nb],
+            w: self.bigW[nb],
+            angle: self.body_Angle[nb],
+            omega: self.bigOmega[nb],
+        }
     }
 }
