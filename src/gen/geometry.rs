@@ -1,7 +1,630 @@
 //! Geometry: port of box, beach and external_geometry.
+//!
+//! `dx`, `dz` are DOUBLE PRECISION dummies of the main program; they are
+//! `&mut` here because box and beach read them (and a floating square body
+//! may change `dz`), which flows back to INDAT.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
+use super::fluid_particles::Extent;
 use super::Gen;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::fortran::intrinsics::{fmax, fmin, nint64};
+use crate::fortran::{Item, Slot};
 
-impl Gen {}
+impl Gen {
+    /// Port of box: a rectangular tank with walls, obstacles, moving objects
+    /// and fluid.
+    pub fn box_(
+        &mut self,
+        g: f32,
+        expont: f32,
+        dx: &mut f64,
+        dy: &mut f32,
+        dz: &mut f64,
+    ) -> Result<()> {
+        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.say(&[]);
+        self.say_str("--- Generating 2-D Box ---");
+        self.say(&[]);
+
+        self.say_str(" Box dimension LX,LZ?");
+        let (mut vlx, mut vlz) = (self.c.vlx, self.c.vlz);
+        self.read(
+            &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
+            "Box dimension LX,LZ?",
+        )?;
+        self.c.vlx = vlx;
+        self.c.vlz = vlz;
+        self.say(&[Item::R4(vlx), Item::R4(vlz)]);
+        self.c.vly = 0.0;
+
+        self.say_str(" Spacing dx,dz?");
+        self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
+        self.say(&[Item::R8(*dx), Item::R8(*dz)]);
+        *dy = 0.0;
+        self.check_spacing(*dx, *dz)?;
+
+        self.say_str(" Inclination of floor in X ( beta ) ?? ");
+        let mut beta_deg = 0f32;
+        self.read(
+            &mut [Slot::R4(&mut beta_deg)],
+            "Inclination of floor in X ( beta ) ??",
+        )?;
+        self.say(&[Item::R4(beta_deg)]);
+        let beta = beta_deg * self.c.pi / 180.0;
+        let theta: f32 = 0.0;
+
+        let N = nint64(vlx as f64 / *dx);
+        let M = 0;
+        let L = nint64(vlz as f64 / *dz);
+        // N1 is never set in box; only the Raichlen wedge (never built in a
+        // box) would print it.
+        let N1 = 0;
+
+        self.say(&[
+            Item::S(" Dimension (pixels)"),
+            Item::I(N),
+            Item::I(M),
+            Item::I(L),
+        ]);
+        self.read_periodicity()?;
+        let per = self.c.i_periodicOBs;
+        if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
+            self.say(&[]);
+            self.say_str("Not a valid Periodic Boundaries Option");
+            self.say(&[]);
+            return Err(self.bad_line(format!(
+                "not a valid periodic boundaries option: {} {} {} (each must be 0 or 1)",
+                per[1], per[2], per[3]
+            )));
+        }
+
+        let mut nn = 0;
+        if per[1] != 1 {
+            self.boundaries_left(&mut nn, 0, N1, M, L, *dx, *dy, *dz, beta, theta);
+            self.boundaries_right(&mut nn, 0, N, M, L, *dx, *dy, *dz, beta, theta);
+        }
+        if per[3] != 1 {
+            self.boundaries_bottom(&mut nn, 0, N, M, L, *dx, *dy, *dz, beta, theta);
+        }
+
+        self.say_str(" Add wall inside the box (1=y)");
+        let mut iopt_addwall = 0;
+        self.read(
+            &mut [Slot::I(&mut iopt_addwall)],
+            "Add wall inside the box (1=y)",
+        )?;
+        self.say(&[Item::I(iopt_addwall)]);
+        while iopt_addwall == 1 {
+            self.wall(&mut nn, *dx, *dy, *dz, beta, theta)?;
+            self.say_str(" Add another wall inside the box (1=y)");
+            self.read(
+                &mut [Slot::I(&mut iopt_addwall)],
+                "Add another wall inside the box (1=y)",
+            )?;
+            self.say(&[Item::I(iopt_addwall)]);
+        }
+
+        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "box", "inside the box")?;
+        self.c.nbf = nn;
+        let nbf = self.c.nbf;
+        self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nbf)]);
+
+        self.open(66, "wavemaker");
+        self.say_str(" Add wavemaker inside the box (1=y)");
+        let mut iw = 0;
+        self.read(
+            &mut [Slot::I(&mut iw)],
+            "Add wavemaker inside the box (1=y)",
+        )?;
+        self.c.iopt_wavemaker = iw;
+        self.say(&[Item::I(iw)]);
+        self.wr(66, &[Item::I(iw)]);
+        while self.c.iopt_wavemaker == 1 {
+            self.say_str(" Just in Y direction");
+            self.wavemaker(&mut nn, *dx, *dy, *dz, beta, theta)?;
+            self.say_str(" Add another wavemaker inside the box (1=y)");
+            let mut iw = self.c.iopt_wavemaker;
+            self.read(
+                &mut [Slot::I(&mut iw)],
+                "Add another wavemaker inside the box (1=y)",
+            )?;
+            self.c.iopt_wavemaker = iw;
+            self.say(&[Item::I(iw)]);
+        }
+        self.close(66);
+
+        self.gates(&mut nn, *dx, *dy, *dz, beta, theta, "inside the box")?;
+
+        self.open(88, "Tsunami_Landslide.txt");
+        self.c.iopt_RaichlenWedge = 0;
+        self.wr(88, &[Item::I(0)]);
+        self.close(88);
+
+        self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
+        self.c.nb = nn;
+        let nb = nn;
+        self.say(&[Item::S("No of B. Particles"), Item::I(nb)]);
+
+        let mut i_correct_pb = 0;
+        let mut e = Extent::default();
+        self.fluid_particles(
+            &mut nn,
+            N,
+            M,
+            L,
+            *dx,
+            *dy,
+            *dz,
+            expont,
+            g,
+            &mut i_correct_pb,
+            &mut e,
+            beta,
+            theta,
+        )?;
+        self.c.np = nn;
+        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
+        if i_correct_pb == 1 {
+            self.correct_p_boundaries(
+                expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
+            );
+        } else {
+            self.p_boundaries(*dx, *dy, *dz);
+        }
+        self.say_str("End");
+        Ok(())
+    }
+
+    /// Port of beach: a flat bed of length vlx1 followed by a slope of
+    /// `beta` degrees, with optional wavemaker, obstacles, gate, Raichlen
+    /// wedge, floating bodies, water on both parts and a solitary wave.
+    pub fn beach(
+        &mut self,
+        g: f32,
+        expont: f32,
+        dx: &mut f64,
+        dy: &mut f32,
+        dz: &mut f64,
+    ) -> Result<()> {
+        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.say(&[]);
+        self.say_str("--- Generating 2-D Beach ---");
+        self.say(&[]);
+        self.say_str(" Box dimension LX,LZ?");
+        let (mut vlx, mut vlz) = (self.c.vlx, self.c.vlz);
+        self.read(
+            &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
+            "Box dimension LX,LZ?",
+        )?;
+        self.c.vlx = vlx;
+        self.c.vlz = vlz;
+        self.say(&[Item::R4(vlx), Item::R4(vlz)]);
+
+        self.say_str(" Spacing dx,dz?");
+        self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
+        self.say(&[Item::R8(*dx), Item::R8(*dz)]);
+        *dy = 0.0;
+        self.check_spacing(*dx, *dz)?;
+
+        self.say_str(" Length of the flat bed before beach ?? ");
+        let mut vlx1 = self.c.vlx1;
+        self.read(
+            &mut [Slot::R4(&mut vlx1)],
+            "Length of the flat bed before beach ??",
+        )?;
+        self.c.vlx1 = vlx1;
+        self.say(&[Item::R4(vlx1)]);
+        self.c.vlx2 = self.c.vlx - self.c.vlx1;
+        let (v1, v2, v) = (self.c.vlx1, self.c.vlx2, self.c.vlx);
+        self.say(&[Item::S("vlx1 "), Item::R4(v1)]);
+        self.say(&[Item::S("vlx2 "), Item::R4(v2)]);
+        self.say(&[Item::S("vlx  "), Item::R4(v)]);
+
+        self.say_str(" Slope (deg) of the inclined plane ( beta ) ?? ");
+        let mut beta_deg = 0f32;
+        self.read(
+            &mut [Slot::R4(&mut beta_deg)],
+            "Slope (deg) of the inclined plane ( beta ) ??",
+        )?;
+        self.say(&[Item::S("beta_deg "), Item::R4(beta_deg)]);
+        let beta = beta_deg * self.c.pi / 180.0f32;
+
+        let N = nint64(vlx as f64 / *dx);
+        let N1 = nint64(vlx1 as f64 / *dx);
+        let _N2 = nint64(v2 as f64 / *dx);
+        let M = 0;
+        let L = nint64(vlz as f64 / *dz);
+
+        self.read_periodicity()?;
+        let per = self.c.i_periodicOBs;
+        if per[1] == 1 || per[3] == 1 {
+            self.say(&[]);
+            self.say_str("Periodic Boundaries in X & Z-Directions");
+            self.say_str("Not yet activated in code");
+            self.say(&[]);
+            return Err(self.bad_line(format!(
+                "periodic boundaries in X or Z ({} {} {}) are not available for a beach",
+                per[1], per[2], per[3]
+            )));
+        } else if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
+            self.say(&[]);
+            self.say_str("Not a valid Periodic Boundaries Option");
+            self.say(&[]);
+            return Err(self.bad_line(format!(
+                "not a valid periodic boundaries option: {} {} {} (each must be 0 or 1)",
+                per[1], per[2], per[3]
+            )));
+        }
+
+        self.say(&[
+            Item::S(" Dimension (pixels)"),
+            Item::I(N),
+            Item::I(M),
+            Item::I(L),
+        ]);
+        let mut nn = 0;
+
+        self.say_str(" If wavemaker will be added, left wall is not needed");
+        let mut iw = 0;
+        self.read(
+            &mut [Slot::I(&mut iw)],
+            "If wavemaker will be added, left wall is not needed",
+        )?;
+        self.c.iopt_wavemaker = iw;
+        self.say(&[Item::I(iw)]);
+
+        if per[1] != 1 && iw != 1 {
+            self.boundaries_left(&mut nn, 0, N1, M, L, *dx, *dy, *dz, 0.0, 0.0);
+        }
+        if per[1] != 1 {
+            self.boundaries_right(&mut nn, N1, N, M, L, *dx, *dy, *dz, beta, 0.0);
+        }
+        if per[3] != 1 {
+            self.boundaries_bottom(&mut nn, 0, N1, M, L, *dx, *dy, *dz, 0.0, 0.0);
+            if beta > 0.0 {
+                self.boundaries_bottom(&mut nn, N1, N, M, L, *dx, *dy, *dz, beta, 0.0);
+            }
+        }
+
+        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "beach", "inside the beach")?;
+        self.c.nbf = nn;
+        self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
+
+        self.open(66, "wavemaker");
+        self.wr(66, &[Item::I(iw)]);
+        // a copy: fill_part still needs iopt_wavemaker
+        let mut iopt_wavemaker_temp = iw;
+        while iopt_wavemaker_temp == 1 {
+            self.say_str(" Just in Y direction");
+            self.wavemaker(&mut nn, *dx, *dy, *dz, beta, 0.0)?;
+            self.say_str(" Add another wavemaker For beach (1=y)");
+            self.read(
+                &mut [Slot::I(&mut iopt_wavemaker_temp)],
+                "Add another wavemaker For beach (1=y)",
+            )?;
+            self.say(&[Item::I(iopt_wavemaker_temp)]);
+        }
+        self.close(66);
+
+        self.gates(&mut nn, *dx, *dy, *dz, beta, 0.0, "inside the beach")?;
+
+        self.open(88, "Tsunami_Landslide.txt");
+        self.say_str(" Add slidingWedge ?");
+        let mut irw = 0;
+        self.read(&mut [Slot::I(&mut irw)], "Add slidingWedge ?")?;
+        self.c.iopt_RaichlenWedge = irw;
+        self.say(&[Item::I(irw)]);
+        self.wr(88, &[Item::I(irw)]);
+        if irw == 1 && self.c.iopt_wavemaker == 1 {
+            self.say_str("Cannot have Raichlen Wedge and wavemaker");
+            self.say_str(" at the same time");
+            return Err(self.bad_line(
+                "cannot have a Raichlen wedge and a wavemaker at the same time".to_string(),
+            ));
+        }
+        if irw == 1 {
+            self.RaichlenWedge_Particles(&mut nn, N1, N, M, *dx, *dy, *dz, beta)?;
+        }
+        self.close(88);
+
+        self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
+        self.c.nb = nn;
+        self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
+
+        let i_correct_pb = 1;
+        // The water box of the last region filled; with no region filled the
+        // original hands uninitialised locals to correct_p_boundaries.
+        let mut e = Extent::default();
+
+        self.say_str(" Add water in the flat region ?? (1=y)");
+        let mut i_water = 0;
+        self.read(
+            &mut [Slot::I(&mut i_water)],
+            "Add water in the flat region ?? (1=y)",
+        )?;
+        self.say(&[Item::I(i_water)]);
+        if i_water == 1 {
+            self.fill_part(&mut nn, &mut e, g, *dx, *dy, *dz, expont, 0.0, 0.0)?;
+        }
+
+        self.say_str(" Add water in the inclined region ?? (1=y)");
+        let mut i_water2 = 0;
+        self.read(
+            &mut [Slot::I(&mut i_water2)],
+            "Add water in the inclined region ?? (1=y)",
+        )?;
+        self.say(&[Item::I(i_water2)]);
+        if i_water2 == 1 {
+            self.fill_part(&mut nn, &mut e, g, *dx, *dy, *dz, expont, beta, 0.0)?;
+        }
+
+        self.say_str(" Add a solitary wave ?? (1=y)");
+        let mut i_wave = 0;
+        self.read(&mut [Slot::I(&mut i_wave)], "Add a solitary wave ?? (1=y)")?;
+        self.say(&[Item::I(i_wave)]);
+        if i_wave == 1 {
+            self.wave(&mut nn, &mut e, g, *dx, *dy, *dz, expont)?;
+        }
+
+        self.c.np = nn;
+        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
+        if i_correct_pb == 1 {
+            self.correct_p_boundaries(
+                expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
+            );
+        } else {
+            self.p_boundaries(*dx, *dy, *dz);
+        }
+        Ok(())
+    }
+
+    /// Port of external_geometry: particles read from INI_POS_VEL in the
+    /// case folder (`np nb nbf`, `dx dz`, `lattice`, then `x z u w` for each
+    /// particle, boundary particles first).
+    pub fn external_geometry(&mut self, dx: &mut f64, dy: &mut f32, dz: &mut f64) -> Result<()> {
+        let _ = dy;
+        let i_correct_pb = 1;
+        // expont and g are never set in the original routine; the reference
+        // build reads both as 0 (see fill_ini_pos_vel test notes), so the
+        // boundary density stays rho0.
+        let expont: f32 = 0.0;
+        let g: f32 = 0.0;
+        let name = "INI_POS_VEL";
+        if !self.path(name).exists() {
+            return Err(Error::file(
+                name,
+                format!(
+                    "geometry 3 (externally fixed geometry) reads the particles from {} in the case folder ({}), which does not exist",
+                    name,
+                    self.path(name).display()
+                ),
+            ));
+        }
+        let mut f = self.open_input(name)?;
+        let (mut np, mut nb, mut nbf) = (0, 0, 0);
+        f.read(
+            &mut [Slot::I(&mut np), Slot::I(&mut nb), Slot::I(&mut nbf)],
+            "np, nb, nbf",
+        )?;
+        f.read(&mut [Slot::R8(dx), Slot::R8(dz)], "dx, dz")?;
+        let mut lattice = 0;
+        f.read(&mut [Slot::I(&mut lattice)], "lattice (1 = SC, 2 = BCC)")?;
+        if np < 0 || nb < 0 || nbf < 0 || nb > np || nbf > nb {
+            return Err(Error::at(
+                name,
+                1,
+                format!(
+                    "particle counts np = {}, nb = {}, nbf = {} must satisfy 0 <= nbf <= nb <= np",
+                    np, nb, nbf
+                ),
+            ));
+        }
+        self.c.np = np;
+        self.c.nb = nb;
+        self.c.nbf = nbf;
+        self.c.lattice = lattice;
+        self.c.vnorm_mass = if lattice == 1 { 1.0 } else { 0.5 };
+        self.c.ensure_particle(np as usize);
+        for n in 1..=np {
+            let k = n as usize;
+            let (mut x, mut z) = (self.c.xp[k], self.c.zp[k]);
+            let (mut u, mut w) = (self.c.up[k], self.c.wp[k]);
+            f.read(
+                &mut [
+                    Slot::R8(&mut x),
+                    Slot::R8(&mut z),
+                    Slot::R4(&mut u),
+                    Slot::R4(&mut w),
+                ],
+                &format!("x z u w of particle {}", n),
+            )?;
+            self.c.xp[k] = x;
+            self.c.zp[k] = z;
+            self.c.up[k] = u;
+            self.c.wp[k] = w;
+            self.pressure(n, z, *dx, 0.0, *dz, expont, g);
+        }
+
+        // extent of the boundary
+        let mut XXmax: f64 = -1.0e10f32 as f64;
+        let mut ZZmax: f64 = -1.0e10f32 as f64;
+        let mut XXmin: f64 = 1.0e10f32 as f64;
+        let mut ZZmin: f64 = 1.0e10f32 as f64;
+        for im in 1..=nb as usize {
+            XXmax = fmax(XXmax, self.c.xp[im]);
+            XXmin = fmin(XXmin, self.c.xp[im]);
+            ZZmax = fmax(ZZmax, self.c.zp[im]);
+            ZZmin = fmin(ZZmin, self.c.zp[im]);
+        }
+        if i_correct_pb == 1 {
+            self.correct_p_boundaries(
+                expont, g, XXmin, XXmax, 0.0, 0.0, ZZmin, ZZmax, *dx, 0.0, *dz,
+            );
+        } else {
+            self.p_boundaries(*dx, *dy, *dz);
+        }
+        Ok(())
+    }
+
+    /// The periodicity prompt and read shared by box and beach.
+    fn read_periodicity(&mut self) -> Result<()> {
+        self.say(&[]);
+        self.say_str(" Enter Periodicity Information:");
+        self.say_str(" Add Periodic Lateral boundaries");
+        self.say_str(" in X, Y, & Z-Directions ? (1=yes)");
+        let mut p = self.c.i_periodicOBs;
+        {
+            let [_, a, b, c] = &mut p;
+            self.read(
+                &mut [Slot::I(a), Slot::I(b), Slot::I(c)],
+                "Periodic Lateral boundaries in X, Y, & Z-Directions ? (1=yes)",
+            )?;
+        }
+        self.c.i_periodicOBs = p;
+        self.say(&[]);
+        self.say_str("i_periodicOBs");
+        self.say(&[Item::S("X-Direction: "), Item::I(p[1])]);
+        self.say(&[Item::S("Y-Direction: "), Item::I(p[2])]);
+        self.say(&[Item::S("Z-Direction: "), Item::I(p[3])]);
+        Ok(())
+    }
+
+    /// dx and dz must be positive: every lattice count divides by them.
+    fn check_spacing(&self, dx: f64, dz: f64) -> Result<()> {
+        if dx.is_nan() || dz.is_nan() || dx <= 0.0 || dz <= 0.0 {
+            return Err(self.bad_line(format!(
+                "spacing dx, dz must be positive, found {} {}",
+                dx, dz
+            )));
+        }
+        Ok(())
+    }
+
+    /// The obstacle loop of box and beach (unit 55 'obstacle').
+    fn obstacles(
+        &mut self,
+        nn: &mut i32,
+        dx: f64,
+        dy: f32,
+        dz: f64,
+        beta: f32,
+        kind: &str,
+        inside: &str,
+    ) -> Result<()> {
+        self.open(55, "obstacle");
+        let prompt = format!(" Add obstacle {} (1=y)", inside);
+        self.say_str(&prompt);
+        let mut iopt_obst = 0;
+        self.read(&mut [Slot::I(&mut iopt_obst)], prompt.trim())?;
+        self.say(&[Item::I(iopt_obst)]);
+        self.wr(55, &[Item::I(iopt_obst)]);
+        self.c.n_trapezoid = 0;
+        while iopt_obst == 1 {
+            self.c.i_obstacleShape = 0;
+            self.say_str("Choose rectangular (1) or trapezoid (2) ");
+            let mut shape = 0;
+            self.read(
+                &mut [Slot::I(&mut shape)],
+                "Choose rectangular (1) or trapezoid (2)",
+            )?;
+            self.c.i_obstacleShape = shape;
+            self.say(&[Item::S("i_obstacleShape "), Item::I(shape)]);
+            if shape == 1 {
+                self.obstacle(nn, dx, dy, dz, beta, 0.0, iopt_obst)?;
+            } else if shape == 2 {
+                self.trapezoid(nn, dx, dy, dz, beta, 0.0, iopt_obst)?;
+            } else {
+                self.say_str("Invalid option");
+                return Err(self.bad_option(
+                    "obstacle shape",
+                    shape,
+                    "1 (rectangular) or 2 (trapezoid)",
+                ));
+            }
+            // the original asks "inside the beach" in both geometries
+            let _ = kind;
+            self.say_str(" Add another obstacle inside the beach (1=y)");
+            self.read(
+                &mut [Slot::I(&mut iopt_obst)],
+                "Add another obstacle inside the beach (1=y)",
+            )?;
+            self.say(&[Item::I(iopt_obst)]);
+        }
+        self.close(55);
+        Ok(())
+    }
+
+    /// The gate loop of box and beach (unit 77 'gate').
+    fn gates(
+        &mut self,
+        nn: &mut i32,
+        dx: f64,
+        dy: f32,
+        dz: f64,
+        beta: f32,
+        theta: f32,
+        inside: &str,
+    ) -> Result<()> {
+        self.open(77, "gate");
+        let prompt = format!(" Add gate {} (1=y)", inside);
+        self.say_str(&prompt);
+        let mut ig = 0;
+        self.read(&mut [Slot::I(&mut ig)], prompt.trim())?;
+        self.c.iopt_gate = ig;
+        self.say(&[Item::I(ig)]);
+        self.wr(77, &[Item::I(ig)]);
+        while self.c.iopt_gate == 1 {
+            self.say_str(" Just in Y direction");
+            self.gate(nn, dx, dy, dz, beta, theta)?;
+            let prompt = format!(" Add another gate {} (1=y)", inside);
+            self.say_str(&prompt);
+            let mut ig = self.c.iopt_gate;
+            self.read(&mut [Slot::I(&mut ig)], prompt.trim())?;
+            self.c.iopt_gate = ig;
+            self.say(&[Item::I(ig)]);
+        }
+        self.close(77);
+        Ok(())
+    }
+
+    /// The floating-body loop of box and beach (unit 88
+    /// 'Floating_Bodies.txt'); `dz` may be changed by a body.
+    fn floating_bodies(
+        &mut self,
+        nn: &mut i32,
+        N1: i32,
+        N: i32,
+        M: i32,
+        dx: f64,
+        dy: f32,
+        dz: &mut f64,
+        beta: f32,
+    ) -> Result<()> {
+        self.say(&[]);
+        self.c.num_FB = 0;
+        self.open(88, "Floating_Bodies.txt");
+        self.say_str(" Add Floating Bodies (1=yes) ?");
+        let mut ifb = 0;
+        self.read(&mut [Slot::I(&mut ifb)], "Add Floating Bodies (1=yes) ?")?;
+        self.c.iopt_FloatingBodies = ifb;
+        self.say(&[Item::I(ifb)]);
+        self.wr(88, &[Item::I(ifb)]);
+        self.c.nbfm = *nn;
+        self.say(&[Item::S("nbfm "), Item::I(*nn)]);
+        self.wr(88, &[Item::I(*nn)]);
+        while self.c.iopt_FloatingBodies == 1 {
+            self.FloatingBodies_Particles(nn, N1, N, M, dx, dy, dz, beta)?;
+            self.say_str(" Add another Floating Body (1=yes)");
+            let mut ifb = self.c.iopt_FloatingBodies;
+            self.read(
+                &mut [Slot::I(&mut ifb)],
+                "Add another Floating Body (1=yes)",
+            )?;
+            self.c.iopt_FloatingBodies = ifb;
+            self.say(&[Item::I(ifb)]);
+        }
+        self.close(88);
+        Ok(())
+    }
+}

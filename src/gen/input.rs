@@ -1,12 +1,740 @@
 //! Port of the main program SPHYSICSgen_2D (Input): the option prompts, INDAT, IPART, matlabin, RESTART and the precision record, and precisionWrite.
+//!
+//! The prompts are printed and the answers read in the original's order, so
+//! any case file made for the original drives this port the same way.
+//! Where the original stops on a bad answer this port returns an error
+//! naming the line of the case file and the value; it also rejects the
+//! option values the original accepts silently but that give a case the
+//! solver cannot run (a kernel 4, a boundary type 3, ...).
+//!
+//! Deviations, all about files other than the case data: no SPHYSICS.mak is
+//! written (the compiler choice is read and accepted), and instead of the
+//! solver's precision include file a one-record file `PRECISION` is written
+//! in the case folder.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use super::Gen;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::fortran::edit::{e32, e64, es32, es64, f32_, i as ifmt};
+use crate::fortran::intrinsics::{fmax, fmin, powc64, powr32};
+use crate::fortran::{Item, Slot};
+
+/// Name of the precision record written into the case folder.
+pub const PRECISION_FILE: &str = "PRECISION";
+
+/// The single record of [`PRECISION_FILE`] for kind 4 or 8.
+pub fn precision_record(kind_XZ: i32) -> String {
+    format!(
+        "{}  kind_XZ: 4 = single, 8 = double precision positions (written by sphysicsgen2d)",
+        kind_XZ
+    )
+}
 
 impl Gen {
+    /// An error at the case-file line just read.
+    pub(crate) fn bad_line(&self, message: String) -> Error {
+        Error::at(self.inp.name(), self.inp.line().max(1), message)
+    }
+
+    /// An option read from the case file that is out of range.
+    pub(crate) fn bad_option(&self, what: &str, value: i32, allowed: &str) -> Error {
+        self.bad_line(format!(
+            "{} = {} is not a valid option (expected {})",
+            what, value, allowed
+        ))
+    }
+
+    /// Read one INTEGER option and check it against `allowed`.
+    fn read_option(
+        &mut self,
+        prompt: &str,
+        what: &str,
+        allowed: &[i32],
+        names: &str,
+    ) -> Result<i32> {
+        let mut v = 0;
+        self.read(&mut [Slot::I(&mut v)], prompt)?;
+        if !allowed.contains(&v) {
+            return Err(self.bad_option(what, v, names));
+        }
+        Ok(v)
+    }
+
     /// Port of the main program SPHYSICSgen_2D.
     pub fn main_program(&mut self) -> Result<()> {
-        todo!("main program")
+        self.say(&[]);
+        self.say_str("<SPHYSICS>  Copyright (C) <2009>");
+        self.say_str("<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ");
+        self.say_str("Dr Benedict Rogers, Dr Alejandro Crespo, ");
+        self.say_str("Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >");
+        self.say_str("This program comes with ABSOLUTELY NO WARRANTY;    ");
+        self.say_str("This is free software, and you are welcome to      ");
+        self.say_str("redistribute it under conditions stated in         ");
+        self.say_str("the GPL License;                                   ");
+        self.say(&[]);
+        self.say_str(" ---    SPHYSICSgen_2D.F     ---");
+        self.say_str(" ---   GENERATING GEOMETRY   ---");
+        self.say_str(" ---   Distributed under     ---");
+        self.say_str(" ---    the GPL License      ---");
+        self.say(&[]);
+
+        self.say_str("Choose Starting options:   Start new RUN = 0 ");
+        self.say_str("                       : Restart old RUN = 1 ");
+        self.say_str("     with CheckPointing:   Start new RUN = 2 ");
+        self.say_str("                       : Restart old RUN = 3 ");
+        self.c.i_restartRun = self.read_option(
+            "Choose Starting options",
+            "starting option",
+            &[0, 1, 2, 3],
+            "0 new run, 1 restart, 2 new run with checkpointing, 3 restart with checkpointing",
+        )?;
+        self.say(&[Item::I(self.c.i_restartRun)]);
+
+        self.say_str("Choose KERNEL");
+        self.say_str("Gaussian        = 1");
+        self.say_str("Quadratic       = 2");
+        self.say_str("Cubic- Spline   = 3");
+        self.say_str("Quintic Wendland= 5");
+        self.c.i_kernel = self.read_option(
+            "Choose KERNEL",
+            "kernel",
+            &[1, 2, 3, 5],
+            "1 Gaussian, 2 quadratic, 3 cubic spline or 5 quintic Wendland",
+        )?;
+        self.say(&[Item::I(self.c.i_kernel)]);
+
+        self.say_str("Choose ALGORITHM");
+        self.say_str("Predictor- Corrector = 1");
+        self.say_str("Verlet               = 2");
+        self.say_str("Symplectic           = 3");
+        self.say_str("Beeman               = 4");
+        self.c.i_algorithm = self.read_option(
+            "Choose ALGORITHM",
+            "time-stepping algorithm",
+            &[1, 2, 3, 4],
+            "1 predictor-corrector, 2 Verlet, 3 symplectic or 4 Beeman",
+        )?;
+        self.say(&[Item::I(self.c.i_algorithm)]);
+
+        let mut ndt_VerletPerform = 0;
+        if self.c.i_algorithm == 2 {
+            self.say_str(" ndt_VerletPerform ? ");
+            self.read(
+                &mut [Slot::I(&mut ndt_VerletPerform)],
+                "ndt_VerletPerform ?",
+            )?;
+            if ndt_VerletPerform == 0 {
+                return Err(self.bad_option(
+                    "ndt_VerletPerform",
+                    0,
+                    "a non-zero number of steps between Verlet corrections",
+                ));
+            }
+            self.say(&[Item::I(ndt_VerletPerform)]);
+        }
+
+        self.say_str(" Use Density filter (0=no, 1=Shepard, 2=MLS) ??");
+        self.c.i_DensityFilter = self.read_option(
+            "Use Density filter (0=no, 1=Shepard, 2=MLS) ??",
+            "density filter",
+            &[0, 1, 2],
+            "0 none, 1 Shepard or 2 MLS",
+        )?;
+        self.say(&[Item::I(self.c.i_DensityFilter)]);
+        let mut ndt_FilterPerform = 0;
+        if self.c.i_DensityFilter > 0 {
+            self.say_str(" ndt_FilterPerform ? ");
+            self.read(
+                &mut [Slot::I(&mut ndt_FilterPerform)],
+                "ndt_FilterPerform ?",
+            )?;
+            if ndt_FilterPerform == 0 {
+                return Err(self.bad_option(
+                    "ndt_FilterPerform",
+                    0,
+                    "a non-zero number of steps between density filter passes",
+                ));
+            }
+            self.say(&[Item::I(ndt_FilterPerform)]);
+        }
+
+        self.say_str(" Use kernel & gradient correction ??");
+        self.say_str(
+            " 0=no, 1= Kernel correction,                           2= Gradient kernel correction",
+        );
+        self.c.i_kernelcorrection = self.read_option(
+            "Use kernel & gradient correction ??",
+            "kernel correction",
+            &[0, 1, 2],
+            "0 none, 1 kernel correction or 2 gradient kernel correction",
+        )?;
+        self.say(&[Item::I(self.c.i_kernelcorrection)]);
+
+        let g: f32 = 9.81;
+        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.c.i_periodicOBs = [0; 4];
+
+        self.say_str("Kind of viscosity  ??");
+        self.say_str(" (1) Artificial (2) Laminar (3) Laminar +SPS");
+        self.c.i_viscos = self.read_option(
+            "Kind of viscosity  ??",
+            "viscosity treatment",
+            &[1, 2, 3],
+            "1 artificial, 2 laminar or 3 laminar + SPS",
+        )?;
+        self.say(&[Item::I(self.c.i_viscos)]);
+        let mut viscos_val = self.c.viscos_val;
+        if self.c.i_viscos == 1 {
+            self.say_str("Alpha  ??");
+            self.read(&mut [Slot::R4(&mut viscos_val)], "Alpha  ??")?;
+        } else {
+            self.say_str("Laminar Viscosity Nu  ??");
+            self.read(&mut [Slot::R4(&mut viscos_val)], "Laminar Viscosity Nu  ??")?;
+        }
+        self.c.viscos_val = viscos_val;
+        self.say(&[Item::R4(viscos_val)]);
+
+        self.say_str("vorticity printing ? (1=yes)");
+        let mut i_vort = 0;
+        self.read(&mut [Slot::I(&mut i_vort)], "vorticity printing ? (1=yes)")?;
+        self.say(&[Item::I(i_vort)]);
+
+        self.say(&[]);
+        self.say_str(" Choose Equation of State (EoS)");
+        self.say_str(" 1: Weakly Compressible Fluid (Taits equation)");
+        self.say_str(" 2: Ideal Gas Equation");
+        self.say_str(" 3: Weakly Compressible Fluid (Morris equation)");
+        self.say_str(" 4: Incompressible Fluid (Poissons equation)");
+        let mut i_EoS = 0;
+        self.read(&mut [Slot::I(&mut i_EoS)], "Choose Equation of State (EoS)")?;
+        self.c.i_EoS = i_EoS;
+        self.say(&[Item::S("i_EoS"), Item::I(i_EoS)]);
+        if i_EoS > 3 {
+            self.say_str("It is not avaliable yet");
+        }
+        if !(1..=3).contains(&i_EoS) {
+            return Err(self.bad_option(
+                "equation of state",
+                i_EoS,
+                "1 Tait, 2 ideal gas or 3 Morris; 4 (Poisson) is not available",
+            ));
+        }
+
+        self.say_str(" Maximum Depth in the simulation, h_SWL");
+        let mut h_SWL = self.c.h_SWL;
+        self.read(
+            &mut [Slot::R4(&mut h_SWL)],
+            "Maximum Depth in the simulation, h_SWL",
+        )?;
+        self.c.h_SWL = h_SWL;
+        self.say(&[Item::R4(h_SWL)]);
+
+        let coef: f32;
+        let expont: f32;
+        let mut TE0: f32 = 0.0;
+        if i_EoS == 1 || i_EoS == 3 {
+            self.say_str(" Coefficient of Speed of sound ( 10 , 40 ) ??");
+            let mut cf = 0f32;
+            self.read(
+                &mut [Slot::R4(&mut cf)],
+                "Coefficient of Speed of sound ( 10 , 40 ) ??",
+            )?;
+            coef = cf;
+            self.say(&[Item::R4(coef)]);
+            let coef2 = coef * coef;
+            self.c.rho0 = 1000.0;
+            self.c.gamma = 7.0;
+            expont = 1.0 / self.c.gamma;
+            TE0 = 0.0;
+            // B from the depth and the sound-speed coefficient
+            self.c.B = coef2 * self.c.rho0 * g * self.c.h_SWL / 7.0;
+            let Co = powr32((self.c.B * 7.0) / self.c.rho0, 0.5);
+            let B = self.c.B;
+            self.say(&[Item::S(" B=coef2*rho0*g*(h_SWL)/7.0 ="), Item::R4(B)]);
+            self.say(&[
+                Item::S(" Co="),
+                Item::R4(coef),
+                Item::S("*V="),
+                Item::R4(Co),
+            ]);
+        } else {
+            self.say_str(" B and coefficient of speed of sound are not used ");
+            coef = 0.0;
+            self.c.rho0 = 1.0;
+            self.c.gamma = 1.4;
+            expont = 1.0 / self.c.gamma;
+            self.say_str(" Set an intial value for TE ");
+            self.read(&mut [Slot::R4(&mut TE0)], "Set an intial value for TE")?;
+            self.say(&[Item::R4(TE0)]);
+        }
+
+        self.say_str("Choose Boundary Type");
+        self.say_str("Monaghan & Kos (1999) = 1");
+        self.say_str("Dalrymple & Knio (2001) = 2");
+        self.c.iBC = self.read_option(
+            "Choose Boundary Type",
+            "boundary type",
+            &[1, 2],
+            "1 repulsive force (Monaghan & Kos) or 2 dynamic (Dalrymple & Knio)",
+        )?;
+        self.say(&[Item::I(self.c.iBC)]);
+        let visc_wall: f32;
+        let mut ndt_DBCPerform = 0;
+        if self.c.iBC == 1 {
+            self.say_str(" Enter wall viscosity value for Monaghan & Kos (1999) ");
+            let mut v = 0f32;
+            self.read(
+                &mut [Slot::R4(&mut v)],
+                "Enter wall viscosity value for Monaghan & Kos (1999)",
+            )?;
+            visc_wall = v;
+            self.say(&[Item::S(" visc_wall = "), Item::R4(visc_wall)]);
+        } else {
+            visc_wall = 0.0;
+            self.say_str(" Use Hughes & Graham (2009) correction ?  ");
+            self.say_str(" ndt_DBCPerform ? (1 means no correction) ");
+            self.read(
+                &mut [Slot::I(&mut ndt_DBCPerform)],
+                "ndt_DBCPerform ? (1 means no correction)",
+            )?;
+            if ndt_DBCPerform == 0 {
+                ndt_DBCPerform = 1;
+            }
+            self.say(&[Item::I(ndt_DBCPerform)]);
+            if self.c.i_algorithm == 2 && ndt_DBCPerform != 1 {
+                self.say_str(
+                    "Hughes & Graham (2009) correction is not          going to work for Verlet algorithm",
+                );
+                return Err(self.bad_line(format!(
+                    "ndt_DBCPerform = {}: the Hughes & Graham correction does not work with the Verlet algorithm (use 1)",
+                    ndt_DBCPerform
+                )));
+            } else if self.c.i_algorithm == 2 {
+                self.say_str(
+                    "Hughes & Graham (2009) correction is not          avaliable for Verlet algorithm",
+                );
+            }
+        }
+
+        self.say_str(" Geometry of the zone");
+        self.say_str(" (1) BOX ");
+        self.say_str(" (2) BEACH ");
+        self.say_str(" (3) EXTERNALLY FIXED GEOMETRY ");
+        let mut i_geometry = 0;
+        self.read(&mut [Slot::I(&mut i_geometry)], "Geometry of the zone")?;
+        self.c.i_geometry = i_geometry;
+        self.say(&[Item::I(i_geometry)]);
+        if !(1..=3).contains(&i_geometry) {
+            self.say(&[Item::I(i_geometry), Item::S(" is not a valid Geometry")]);
+            return Err(self.bad_option(
+                "geometry of the zone",
+                i_geometry,
+                "1 box, 2 beach or 3 externally fixed geometry",
+            ));
+        }
+        if i_geometry != 3 {
+            self.say_str("Fluid Particle Lattice Structure ??");
+            self.say_str(" (1) SC; (2) BCC");
+            self.c.lattice = self.read_option(
+                "Fluid Particle Lattice Structure ??",
+                "lattice",
+                &[1, 2],
+                "1 SC or 2 BCC",
+            )?;
+            self.say(&[Item::S("Lattice Type = "), Item::I(self.c.lattice)]);
+            self.c.vnorm_mass = if self.c.lattice == 1 { 1.0 } else { 0.5 };
+        }
+
+        let mut dx = 0f64;
+        let mut dy = 0f32;
+        let mut dz = 0f64;
+        match i_geometry {
+            1 => self.box_(g, expont, &mut dx, &mut dy, &mut dz)?,
+            2 => self.beach(g, expont, &mut dx, &mut dy, &mut dz)?,
+            _ => self.external_geometry(&mut dx, &mut dy, &mut dz)?,
+        }
+
+        let eps: f32 = 0.5;
+
+        self.say_str(" please input the tmax and out:");
+        let (mut tmax, mut out) = (0f32, 0f32);
+        self.read(
+            &mut [Slot::R4(&mut tmax), Slot::R4(&mut out)],
+            "please input the tmax and out:",
+        )?;
+        self.c.tmax = tmax;
+        self.c.out = out;
+        self.say(&[Item::R4(tmax), Item::R4(out)]);
+        self.say_str(" initial recording time");
+        let mut trec_ini = 0f32;
+        self.read(&mut [Slot::R4(&mut trec_ini)], "initial recording time")?;
+        self.c.trec_ini = trec_ini;
+        self.say(&[Item::R4(trec_ini)]);
+        self.say_str(" For detailed recording during RUN");
+        self.say_str(" step, start, end");
+        let (mut dtrec_det, mut t_sta_det, mut t_end_det) = (0f32, 0f32, 0f32);
+        self.read(
+            &mut [
+                Slot::R4(&mut dtrec_det),
+                Slot::R4(&mut t_sta_det),
+                Slot::R4(&mut t_end_det),
+            ],
+            "For detailed recording during RUN: step, start, end",
+        )?;
+        self.say(&[
+            Item::R4(dtrec_det),
+            Item::R4(t_sta_det),
+            Item::R4(t_end_det),
+        ]);
+
+        self.c.time = 0.0;
+        self.say_str("input dt:, Variable time step (1=y)");
+        let mut dt = 0f32;
+        let mut ivar_dt = 0;
+        self.read(
+            &mut [Slot::R4(&mut dt), Slot::I(&mut ivar_dt)],
+            "input dt:, Variable time step (1=y)",
+        )?;
+        self.c.dt = dt;
+        self.say(&[Item::R4(dt), Item::I(ivar_dt)]);
+
+        self.say_str("CFL number (0.1 - 0.5)");
+        let mut CFL_number = 0f32;
+        self.read(&mut [Slot::R4(&mut CFL_number)], "CFL number (0.1 - 0.5)")?;
+        self.c.CFL_number = CFL_number;
+        self.say(&[Item::R4(CFL_number)]);
+
+        self.say_str(" h=coefficient*sqrt(dx*dx+dy*dy+dz*dz)");
+        self.say_str(" Coefficient ??");
+        let mut coefficient = 0f32;
+        self.read(
+            &mut [Slot::R4(&mut coefficient)],
+            "h=coefficient*sqrt(dx*dx+dy*dy+dz*dz): Coefficient ??",
+        )?;
+        self.say(&[Item::R4(coefficient)]);
+
+        // time step stability checks (advice only)
+        let (B, gamma, rho0) = (self.c.B, self.c.gamma, self.c.rho0);
+        let mut Cr = CFL_number;
+        let mut Cmax = (B * gamma / rho0).sqrt();
+        let mut Vmax = fmax(1.1f32 * Cmax, Cmax);
+        let mut dtmax = ((Cr as f64 * fmin(dx, dz)) / Vmax as f64) as f32;
+        self.say(&[]);
+        self.say_str("--- Courant Stability Check ---");
+        self.say(&[Item::S("Courant No. Cr = "), Item::R4(Cr)]);
+        self.say(&[Item::S("B    =           "), Item::R4(B)]);
+        self.say(&[Item::S("Cmax =           "), Item::R4(Cmax)]);
+        self.say(&[Item::S("dtmax: "), Item::R4(dtmax)]);
+        if dtmax < dt {
+            self.say_str("dt is TOO big!!!!");
+            self.say(&[Item::S("suggest: "), Item::R4(dtmax)]);
+        }
+        self.say(&[]);
+        self.say_str("--- Viscous Stability Check ---");
+        self.say(&[Item::S("Kinematic Viscosity"), Item::R4(1.0e-6)]);
+        self.say(&[Item::S("Visc =           "), Item::R4(1.0e-6)]);
+        dtmax = ((Cr as f64 * powc64(fmin(dx, dz), 2)) / (101.0f32 * 1.0e-6f32) as f64) as f32;
+        self.say(&[Item::S("dtmax: "), Item::R4(dtmax)]);
+        if dtmax < dt {
+            self.say_str("dt is TOO big!!!!");
+            self.say(&[Item::S("suggest: "), Item::R4(dtmax)]);
+        }
+        self.say(&[]);
+        self.say(&[Item::S("dt: "), Item::R4(dt)]);
+        self.say(&[]);
+
+        self.say_str(" Choose Riemann Solver");
+        self.say_str(" 0: None ");
+        self.say_str(" 1: Conservative (Vila 1999)");
+        self.say_str(" 2: Non-Conservative (Parshikov et al. 2000)");
+        self.c.iRiemannSolver = self.read_option(
+            "Choose Riemann Solver",
+            "Riemann solver",
+            &[0, 1, 2],
+            "0 none, 1 conservative (Vila) or 2 non-conservative (Parshikov)",
+        )?;
+        let iR = self.c.iRiemannSolver;
+        self.say(&[Item::S("iRiemannSolver "), Item::I(iR)]);
+        self.c.i_ConservativeFormulation = if iR == 1 { 1 } else { 0 };
+        let mut beta_lim: f32 = 0.0;
+        if iR > 0 {
+            if self.c.i_viscos == 1 {
+                self.say_str("Cannot have Riemann Solver and Artificial Viscosity");
+                return Err(self.bad_line(format!(
+                    "Riemann solver {} cannot be used with artificial viscosity (viscosity treatment 1)",
+                    iR
+                )));
+            }
+            if self.c.i_DensityFilter > 0 {
+                self.say(&[]);
+                self.say_str("It is not advised to have a density filter");
+                self.say_str("AND a Riemann Solver simultaneously");
+                self.say_str("DISABLING density filter ");
+                self.c.i_DensityFilter = 0;
+                self.say(&[Item::S("i_densityFilter ="), Item::I(0)]);
+            }
+            self.say_str(" Use TVD, slope limiter (beta_lim)?");
+            let mut iTVD = 0;
+            self.read(
+                &mut [Slot::I(&mut iTVD), Slot::R4(&mut beta_lim)],
+                "Use TVD, slope limiter (beta_lim)?",
+            )?;
+            self.c.iTVD = iTVD;
+            self.say(&[
+                Item::S("iTVD, beta_lim "),
+                Item::I(iTVD),
+                Item::R4(beta_lim),
+            ]);
+            Cr = CFL_number;
+            Cmax = (B * gamma / rho0).sqrt();
+            Vmax = fmax(1.1f32 * Cmax, Cmax);
+            let dtmax_Riemann = ((Cr as f64 * fmin(dx, dz)) / Vmax as f64) as f32;
+            self.say(&[]);
+            self.say_str("--- Riemann Courant Stability Check ---");
+            self.say(&[Item::S("Courant No. Cr = "), Item::R4(Cr)]);
+            self.say(&[Item::S("B    =           "), Item::R4(B)]);
+            self.say(&[Item::S("Cmax =           "), Item::R4(Cmax)]);
+            self.say(&[Item::S("dtmax_Riemann:   "), Item::R4(dtmax_Riemann)]);
+            if dtmax_Riemann < dt {
+                self.say_str("dt is TOO big!!!!");
+                self.say(&[Item::S("suggest: "), Item::R4(dtmax_Riemann)]);
+            }
+        } else {
+            self.c.iTVD = 0;
+            beta_lim = 0.0;
+        }
+
+        dy = 0.0;
+        self.c.dpx = dx as f32;
+        self.c.dpy = dy;
+        self.c.dpz = dz as f32;
+
+        // INDAT: 47 values, one a record, in the order getdata reads them
+        self.open(11, "INDAT");
+        let c = &self.c;
+        let head = [
+            Item::I(c.i_kernel),
+            Item::I(c.i_algorithm),
+            Item::I(c.i_DensityFilter),
+            Item::I(c.i_viscos),
+            Item::I(c.iBC),
+            Item::I(c.i_periodicOBs[1]),
+            Item::I(c.i_periodicOBs[2]),
+            Item::I(c.i_periodicOBs[3]),
+            Item::I(c.lattice),
+            Item::I(c.i_EoS),
+            Item::R4(c.h_SWL),
+            Item::R4(c.B),
+            Item::R4(c.gamma),
+            Item::R4(coef),
+            Item::R4(eps),
+            Item::R4(c.rho0),
+            Item::R4(c.viscos_val),
+            Item::R4(visc_wall),
+            Item::R4(c.vlx),
+            Item::R4(c.vly),
+            Item::R4(c.vlz),
+        ];
+        for it in head {
+            self.wr(11, &[it]);
+        }
+        self.wr_raw(11, &es64(dx, 13, 7));
+        self.wr_raw(11, &es32(dy, 13, 7));
+        self.wr_raw(11, &es64(dz, 13, 7));
+        self.c.h = (coefficient as f64 * (dx * dx + dz * dz).sqrt()) as f32;
+        let c = &self.c;
+        let tail = [
+            Item::R4(c.h),
+            Item::I(c.np),
+            Item::I(c.nb),
+            Item::I(c.nbf),
+            Item::I(ivar_dt),
+            Item::R4(c.dt),
+            Item::R4(c.tmax),
+            Item::R4(c.out),
+            Item::R4(c.trec_ini),
+            Item::R4(dtrec_det),
+            Item::R4(t_sta_det),
+            Item::R4(t_end_det),
+            Item::I(c.i_restartRun),
+            Item::R4(c.CFL_number),
+            Item::R4(TE0),
+            Item::I(c.i_kernelcorrection),
+            Item::I(c.iRiemannSolver),
+            Item::I(c.iTVD),
+            Item::R4(beta_lim),
+            Item::I(i_vort),
+            Item::I(ndt_VerletPerform),
+            Item::I(ndt_FilterPerform),
+            Item::I(ndt_DBCPerform),
+        ];
+        for it in tail {
+            self.wr(11, &[it]);
+        }
+        self.close(11);
+
+        self.c.xb_min = 0.0;
+        self.c.xb_max = self.c.vlx;
+        self.c.yb_min = 0.0;
+        self.c.yb_max = self.c.vly;
+        self.c.zb_min = 0.0;
+        self.c.zb_max = self.c.vlz;
+
+        self.position_check(dx, dz)?;
+
+        if self.c.iBC == 1 {
+            self.normals_Calc_2D();
+            self.normals_FileWrite_2D();
+        }
+        self.say(&[]);
+        self.say_str("Writing IPART file ...");
+        self.say(&[]);
+
+        self.open(13, "IPART");
+        let np = self.c.np.max(0) as usize;
+        self.c.ensure_particle(np);
+        let mut ipart = String::with_capacity(np * 113);
+        for i in 1..=np {
+            let c = &self.c;
+            ipart.push_str(&e64(c.xp[i], 16, 8));
+            ipart.push_str(&e64(c.zp[i], 16, 8));
+            for v in [c.up[i], c.wp[i], c.rhop[i], c.p[i], c.pm[i]] {
+                ipart.push_str(&e32(v, 16, 8));
+            }
+            ipart.push('\n');
+        }
+        self.unit(13).extend_from_slice(ipart.as_bytes());
+        self.close(13);
+        self.say_str("IPART file written");
+        self.say(&[]);
+
+        self.open(18, "matlabin");
+        let c = &self.c;
+        let m = [
+            Item::I(c.np),
+            Item::R4(c.vlx),
+            Item::R4(c.vly),
+            Item::R4(c.vlz),
+            Item::R4(c.out),
+            Item::I(c.nb),
+            Item::I(c.nbf),
+        ];
+        for it in m {
+            self.wr(18, &[it]);
+        }
+        self.close(18);
+
+        // a new run with checkpointing starts from step 0
+        if self.c.i_restartRun == 2 {
+            self.open(44, "RESTART");
+            let rec = format!(
+                "{}{}{}{}",
+                ifmt(0, 8),
+                e32(0.0, 16, 8),
+                ifmt(0, 8),
+                e32(self.c.dt, 16, 8)
+            );
+            self.wr_raw(44, &rec);
+            self.close(44);
+        }
+
+        self.say_str("Which compiler is desired? ");
+        self.say_str("Linux: 1 = gfortran, 2 = ifort");
+        self.say_str("Windows: 3 = ifort, 4 = Silverfrost FTN95");
+        let mut i_compile_opt = 0;
+        self.read(
+            &mut [Slot::I(&mut i_compile_opt)],
+            "Which compiler is desired?",
+        )?;
+        self.say(&[Item::I(i_compile_opt)]);
+        self.check_routine_choice()?;
+
+        self.precisionWrite(i_compile_opt)?;
+
+        let c = &self.c;
+        let (nbf, nbfm, nb, np) = (c.nbf, c.nbfm, c.nb, c.np);
+        self.say(&[Item::S("nbf  "), Item::I(nbf)]);
+        self.say(&[Item::S("nbfm "), Item::I(nbfm)]);
+        self.say(&[Item::S("nb   "), Item::I(nb)]);
+        self.say(&[Item::S("np   "), Item::I(np)]);
+        // the generation time is not measured: it could never match
+        let line = format!(
+            "{:<15} {}{:<14} {}{:<8}",
+            "Generated np = ",
+            ifmt(np, 9),
+            " particles in ",
+            f32_(0.0, 5, 2),
+            " seconds"
+        );
+        self.say_raw(&line);
+        Ok(())
+    }
+
+    /// The option combinations for which the original's routine selection
+    /// (tocompile_*) stops: the conservative (Vila) formulation has no SPS,
+    /// Verlet or Beeman variant.
+    fn check_routine_choice(&mut self) -> Result<()> {
+        if self.c.i_ConservativeFormulation != 1 {
+            return Ok(());
+        }
+        let what = if self.c.i_viscos == 3 {
+            "the laminar + SPS viscosity"
+        } else if self.c.i_algorithm == 2 {
+            "the Verlet algorithm"
+        } else if self.c.i_algorithm == 4 {
+            "the Beeman algorithm"
+        } else {
+            return Ok(());
+        };
+        self.say(&[]);
+        self.say_str("Not a valid Option : ");
+        self.say_str(&format!("{} in Conservative formulation", what));
+        Err(Error::file(
+            self.inp.name(),
+            format!(
+                "the conservative Riemann solver (Riemann solver 1) is not available with {}",
+                what
+            ),
+        ))
+    }
+
+    /// Port of precisionWrite: the precision of the positions for the
+    /// solver, written as the record of [`PRECISION_FILE`] in the case
+    /// folder instead of the original's include file.
+    pub fn precisionWrite(&mut self, i_compile_opt: i32) -> Result<()> {
+        let _ = i_compile_opt;
+        self.say(&[]);
+        self.say_str("Enter Desired Precision of XYZ variables");
+        self.say_str("1 = Single Precision ");
+        self.say_str("2 = Double Precision ");
+        let mut i_Precision = 0;
+        self.read(
+            &mut [Slot::I(&mut i_Precision)],
+            "Enter Desired Precision of XYZ variables",
+        )?;
+        self.say(&[Item::I(i_Precision)]);
+        let kind_XZ = if i_Precision == 1 {
+            self.say(&[Item::S("Single Precision kind number is "), Item::I(4)]);
+            4
+        } else if i_Precision == 2 {
+            self.say(&[Item::S("Double Precision kind number is "), Item::I(8)]);
+            8
+        } else {
+            self.say_str("Invalid Choice for XYZ Precision");
+            return Err(self.bad_option(
+                "precision of XYZ variables",
+                i_Precision,
+                "1 single or 2 double",
+            ));
+        };
+        self.say_str(&format!(
+            "Writing {} (kind_XZ = {})",
+            PRECISION_FILE, kind_XZ
+        ));
+        self.open(19, PRECISION_FILE);
+        self.wr_raw(19, &precision_record(kind_XZ));
+        self.close(19);
+        self.say(&[]);
+        Ok(())
     }
 }

@@ -1,0 +1,195 @@
+//! Bad case files: the generator must stop with exit status 1 (not a panic's
+//! 101), a message on stderr that names the problem (line, prompt, value or
+//! file), and leave no IPART behind.
+//!
+//! Most cases are made from golden case files; without the golden data the
+//! tests that need it skip loudly.
+
+mod common;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static COUNTER: AtomicUsize = AtomicUsize::new(0);
+
+fn fresh_dir(tag: &str) -> PathBuf {
+    let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+    let d = std::env::temp_dir().join(format!(
+        "sphysics-gen-bad-{}-{}-{}",
+        tag,
+        std::process::id(),
+        n
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Run the generator in `dir` with `case` on stdin; return (status code,
+/// stderr).
+fn run_in(dir: &Path, case: &str) -> (Option<i32>, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sphysicsgen2d"))
+        .current_dir(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start sphysicsgen2d");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(case.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// The run must fail cleanly with every `needles` in its message.
+fn expect_failure(tag: &str, dir: &Path, case: &str, needles: &[&str]) {
+    let (code, err) = run_in(dir, case);
+    assert_eq!(
+        code,
+        Some(1),
+        "{}: expected exit status 1, got {:?}; stderr:\n{}",
+        tag,
+        code,
+        err
+    );
+    assert!(!err.contains("panicked"), "{}: panicked:\n{}", tag, err);
+    for n in needles {
+        assert!(
+            err.contains(n),
+            "{}: stderr should mention {:?}:\n{}",
+            tag,
+            n,
+            err
+        );
+    }
+    assert!(
+        !dir.join("IPART").exists(),
+        "{}: IPART was left in {}",
+        tag,
+        dir.display()
+    );
+    assert!(
+        !dir.join("INDAT").exists(),
+        "{}: INDAT was left in {}",
+        tag,
+        dir.display()
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// A golden case file, CRLF kept.
+fn golden_case(n: u32) -> Option<String> {
+    let p = common::require(common::golden_dir().join(format!("case{}/case.txt", n)))?;
+    Some(String::from_utf8_lossy(&std::fs::read(p).unwrap()).into_owned())
+}
+
+/// `text` with its 1-based line `line` replaced by `new` (line ends kept).
+fn replace_line(text: &str, line: usize, new: &str) -> String {
+    let mut out = String::new();
+    for (k, l) in text.split_inclusive('\n').enumerate() {
+        if k + 1 == line {
+            let end = if l.ends_with("\r\n") {
+                "\r\n"
+            } else if l.ends_with('\n') {
+                "\n"
+            } else {
+                ""
+            };
+            out.push_str(new);
+            out.push_str(end);
+        } else {
+            out.push_str(l);
+        }
+    }
+    out
+}
+
+#[test]
+fn empty_case_file() {
+    let d = fresh_dir("empty");
+    expect_failure("empty", &d, "", &["empty"]);
+    let d = fresh_dir("blank");
+    expect_failure("blank", &d, "\r\n  \n", &["empty"]);
+}
+
+#[test]
+fn non_number_names_line_and_prompt() {
+    let Some(case) = golden_case(1) else { return };
+    // line 2 is the kernel choice
+    let bad = replace_line(&case, 2, "five  \t\t\tKernel: 1=gaussian");
+    let d = fresh_dir("nan");
+    expect_failure("non-number", &d, &bad, &[":2:", "KERNEL", "'five'"]);
+    // a real where an integer is expected (Fortran rejects "2." too)
+    let bad = replace_line(&case, 3, "1.5   Time-stepping algorithm");
+    let d = fresh_dir("real-for-int");
+    expect_failure("real-for-int", &d, &bad, &[":3:", "ALGORITHM", "'1.5'"]);
+    // a word in a pair of reals: the box size
+    let bad = replace_line(&case, 17, "4.0,four   Box dimension LX,LZ?");
+    let d = fresh_dir("pair");
+    expect_failure("pair", &d, &bad, &[":17:", "Box dimension", "'four'"]);
+}
+
+#[test]
+fn option_out_of_range() {
+    let Some(case) = golden_case(1) else { return };
+    let bad = replace_line(&case, 2, "4  \t\t\tKernel: 1=gaussian");
+    let d = fresh_dir("kernel4");
+    expect_failure("kernel 4", &d, &bad, &[":2:", "kernel = 4"]);
+
+    let bad = replace_line(&case, 3, "7  \t\t\tTime-stepping algorithm");
+    let d = fresh_dir("alg7");
+    expect_failure("algorithm 7", &d, &bad, &[":3:", "algorithm = 7"]);
+
+    let bad = replace_line(&case, 13, "3    \t\t\tBoundary Conditions");
+    let d = fresh_dir("bc3");
+    expect_failure("boundary 3", &d, &bad, &[":13:", "boundary type = 3"]);
+
+    // the last line: precision 3
+    let n = case.lines().count();
+    let bad = replace_line(&case, n, "3  \t\t\tPrecision of XYZ Variables");
+    let d = fresh_dir("prec3");
+    expect_failure(
+        "precision 3",
+        &d,
+        &bad,
+        &[&format!(":{}:", n), "precision", "= 3"],
+    );
+}
+
+#[test]
+fn truncated_case_file() {
+    let Some(case) = golden_case(1) else { return };
+    let cut: String = case.split_inclusive('\n').take(20).collect();
+    let d = fresh_dir("trunc");
+    expect_failure("truncated", &d, &cut, &["end of file", "Add wall"]);
+}
+
+#[test]
+fn missing_paddle_series_file() {
+    // case7 reads the paddle motion from FocusWavePaddle.dat beside the
+    // case file; here it is absent
+    let Some(case) = golden_case(7) else { return };
+    let d = fresh_dir("nopaddle");
+    expect_failure("missing paddle file", &d, &case, &["FocusWavePaddle.dat"]);
+}
+
+#[test]
+fn missing_external_geometry_file() {
+    let Some(case) = golden_case(1) else { return };
+    // geometry 3 reads INI_POS_VEL; it has no lattice prompt
+    let lines: Vec<&str> = case.split_inclusive('\n').collect();
+    let mut bad: String = lines[..14].concat();
+    bad.push_str("3  \t\t\tGeometry of the zone\r\n");
+    bad.push_str(&lines[30..].concat());
+    let d = fresh_dir("noini");
+    expect_failure("missing INI_POS_VEL", &d, &bad, &["INI_POS_VEL"]);
+}
