@@ -1299,3 +1299,202 @@ impl super::common::Common {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    /// A fresh folder for a test's input files.
+    fn temp_dir(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!(
+            "sphysics-moving-obj-{}-{}",
+            tag,
+            std::process::id()
+        ));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// A generator reading `input` with the state box/beach leave behind.
+    fn gen(input: &str, dir: &std::path::Path, iBC: i32) -> Gen {
+        let mut g = Gen::new("case.txt", input, Box::new(std::io::sink()), dir);
+        g.c.pi = 4.0 * 1f32.atan();
+        g.c.iBC = iBC;
+        g.c.rho0 = 1000.0;
+        g
+    }
+
+    fn file(g: &Gen, name: &str) -> String {
+        let (_, b) = g.files().filter(|(n, _)| *n == name).last().unwrap();
+        String::from_utf8(b.to_vec()).unwrap()
+    }
+
+    const PADDLE_INPUT: &str = "3  paddle type\n0.0  centre\npaddle.dat  file\n0.5  SWL\n\
+        0.0,0.1  ZZmin ZZmax\n0.0  twavemaker\n1  Nfreq\n0.0  stroke\n0\n0\n0\n";
+
+    #[test]
+    fn prescribed_paddle_starts_at_first_row() {
+        let d = temp_dir("paddle");
+        std::fs::write(
+            d.join("paddle.dat"),
+            "0.00\t0.125\t-0.03\n0.05\t0.1279\t-0.02\n",
+        )
+        .unwrap();
+        let mut g = gen(PADDLE_INPUT, &d, 1);
+        g.open(66, "wavemaker");
+        let mut nn = 10;
+        g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
+        // L = 0..=5: one repulsive layer of six particles at x = 0.125.
+        assert_eq!(nn, 16);
+        assert_eq!(g.c.X_PaddleStart_3, 0.125);
+        for k in 11..=16 {
+            assert_eq!(g.c.xp[k], 0.125f32 as f64);
+            assert_eq!(g.c.zp[k], (k - 11) as f64 * 0.02);
+        }
+        assert_eq!(g.c.iBP_Pointer_Info[11][3..], [12, 11]);
+        assert_eq!(g.c.iBP_Pointer_Info[16][3..], [16, 15]);
+        let w = file(&g, "wavemaker");
+        let lines: Vec<&str> = w.lines().collect();
+        assert_eq!(lines[0], "           3");
+        assert_eq!(lines[1], "          11");
+        assert_eq!(lines[2], "          16");
+        assert_eq!(lines[9], format!(" {:<40}", "paddle.dat"));
+        assert!(!g.is_open(66), "the wavemaker closes its unit");
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn missing_paddle_file_is_named() {
+        let d = temp_dir("nofile");
+        let mut g = gen(PADDLE_INPUT, &d, 1);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        let e = g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap_err();
+        assert_eq!(e.file, "paddle.dat");
+        assert!(e.message.contains("prescribed paddle motion"), "{}", e);
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn non_numeric_paddle_row_names_file_and_line() {
+        let d = temp_dir("badrow");
+        std::fs::write(d.join("paddle.dat"), "\n0 0.1 0\n0.05 0.2 x1\n").unwrap();
+        let mut g = gen(PADDLE_INPUT, &d, 1);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        let e = g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap_err();
+        assert_eq!((e.file.as_str(), e.line), ("paddle.dat", Some(3)));
+        assert!(e.message.contains("x1"), "{}", e);
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn bad_paddle_type_is_an_error() {
+        let d = std::env::temp_dir();
+        let mut g = gen("4  paddle type\n", &d, 1);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        let e = g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap_err();
+        assert_eq!((e.file.as_str(), e.line), ("case.txt", Some(1)));
+        assert!(e.message.contains("found 4"), "{}", e);
+    }
+
+    #[test]
+    fn second_wavemaker_goes_to_fort_66() {
+        let d = std::env::temp_dir();
+        let one = "1\n0.1\n0.0,0.04\n0.0\n1\n0.05\n1.4\n0\n0\n";
+        let mut g = gen(&format!("{one}{one}"), &d, 1);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
+        g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
+        assert_eq!(nn, 6);
+        assert!(file(&g, "wavemaker").starts_with("           1\n           1\n           3\n"));
+        assert!(file(&g, "fort.66").starts_with("           1\n           4\n           6\n"));
+    }
+
+    #[test]
+    fn more_than_100_frequencies() {
+        let d = std::env::temp_dir();
+        let mut s = String::from("1\n0.1\n0.0,0.02\n0.0\n150\n");
+        for n in 0..150 {
+            s.push_str(&format!("{}\n1.0\n0\n0\n", n as f32 * 0.001));
+        }
+        let mut g = gen(&s, &d, 2);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
+        assert_eq!(g.c.A_wavemaker[150], 149.0f32 * 0.001);
+        assert_eq!(file(&g, "wavemaker").lines().count(), 11 + 4 * 150);
+    }
+
+    #[test]
+    fn dalrymple_paddle_first_staggered_x_is_zero_based() {
+        // Below ZZmin no paddle particle is placed, but the staggered one is,
+        // at the x the reference build reads for the not yet set XX_extra (0).
+        let d = std::env::temp_dir();
+        let mut g = gen("1\n0.1\n0.0,0.04\n0.0\n1\n0.05\n1.4\n0\n0\n", &d, 2);
+        g.open(66, "wavemaker");
+        let mut nn = 0;
+        g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
+        assert_eq!(nn, 4);
+        assert_eq!(g.c.xp[1], 0.5f32 as f64 * 0.02);
+        assert_eq!(g.c.xp[2], 0.1f32 as f64);
+        assert_eq!(g.c.xp[3], 0.1f32 as f64 + 0.5f32 as f64 * 0.02);
+    }
+
+    #[test]
+    fn gate_record() {
+        let d = std::env::temp_dir();
+        let mut g = gen("0.388\n0.,0.02\n0.,1.5\n0\n", &d, 2);
+        g.open(77, "gate");
+        let mut nn = 100;
+        g.gate(&mut nn, 0.005, 0.0, 0.005, 0.0, 0.0).unwrap();
+        g.close(77);
+        // k = 0..=4 plus four staggered particles below ZZmax.
+        assert_eq!(nn, 109);
+        assert_eq!(
+            file(&g, "gate"),
+            "         101\n         109\n   0.00000000       1.50000000    \n   0.00000000    \n"
+        );
+    }
+
+    #[test]
+    fn floating_square_record_and_outline() {
+        let d = temp_dir("square");
+        let input = "1\n0.06,0.06\n1.0\n2.38,0.16\n0.0,0.0\n0.0,0.0\n0.0,0.0\n0.20\n";
+        let mut g = gen(input, &d, 1);
+        g.open(88, "Floating_Bodies.txt");
+        let mut nn = 518;
+        let mut dz = 0.01;
+        g.FloatingBodies_Particles(&mut nn, 200, 475, 0, 0.01, 0.0, &mut dz, 0.0)
+            .unwrap();
+        g.close(88);
+        // Four sides of seven points each.
+        assert_eq!(nn, 546);
+        assert_eq!(dz, 0.01, "the original never changes dz here");
+        let f = file(&g, "Floating_Bodies.txt");
+        let want = "           1\n   3.59999990    \n   2.15999992E-03\n   \
+            5.99999987E-02   5.99999987E-02\n   1000.00000    \n   1.00000000    \n  \
+            0.200000003    \n   2.41000009      0.189999998    \n   0.00000000       \
+            0.00000000       0.00000000    \n         546\n";
+        assert_eq!(f, want);
+    }
+
+    #[test]
+    fn unsupported_floating_types_are_errors() {
+        let d = std::env::temp_dir();
+        for t in [0, 3, 4, 7] {
+            let mut g = gen(&format!("{t}\n"), &d, 1);
+            g.open(88, "Floating_Bodies.txt");
+            let mut nn = 0;
+            let mut dz = 0.01;
+            let e = g
+                .FloatingBodies_Particles(&mut nn, 0, 0, 0, 0.01, 0.0, &mut dz, 0.0)
+                .unwrap_err();
+            assert_eq!(e.line, Some(1), "type {t}: {e}");
+        }
+    }
+}

@@ -512,3 +512,77 @@ impl Gen {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn gen(input: &str, iBC: i32) -> Gen {
+        let mut g = Gen::new("case.txt", input, Box::new(std::io::sink()), ".");
+        g.c.pi = 4.0 * 1f32.atan();
+        g.c.iBC = iBC;
+        g
+    }
+
+    #[test]
+    fn wall_two_layers() {
+        let mut g = gen("0.5\n0.02\n", 2);
+        let mut nn = 0;
+        g.wall(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0).unwrap();
+        // k = 0..=2 and the two staggered particles below the top.
+        assert_eq!(nn, 5);
+        assert_eq!(g.c.xp[2], 0.5 + 0.5f32 as f64 * 0.01);
+        assert_eq!(g.c.zp[2], 0.5f32 as f64 * 0.01);
+    }
+
+    #[test]
+    fn solid_obstacle_needs_dalrymple() {
+        let mut g = gen("1\n", 1);
+        g.open(55, "obstacle");
+        let mut nn = 0;
+        let e = g
+            .obstacle(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0, 1)
+            .unwrap_err();
+        assert_eq!(e.line, Some(1));
+    }
+
+    #[test]
+    fn zero_density_of_points_is_an_error() {
+        let mut g = gen("2\n0\n", 2);
+        g.open(55, "obstacle");
+        let mut nn = 0;
+        let e = g
+            .obstacle(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0, 1)
+            .unwrap_err();
+        assert_eq!(e.line, Some(2));
+        assert!(e.message.contains("ndens"), "{e}");
+    }
+
+    #[test]
+    fn repulsive_obstacle_faces_are_linked() {
+        let mut g = gen("2\n1\n0.1,0.13\n0.0,0.02\n90\n", 1);
+        g.open(55, "obstacle");
+        let mut nn = 0;
+        g.obstacle(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0, 1).unwrap();
+        // Two sides of three, bottom and top of four.
+        assert_eq!(nn, 14);
+        assert_eq!(g.c.iBP_Pointer_Info[1][3..], [1, 2]);
+        assert_eq!(g.c.iBP_Pointer_Info[4][3..], [5, 4]);
+        assert_eq!(g.c.iBP_Pointer_Info[14][3..], [13, 14]);
+    }
+
+    #[test]
+    fn three_trapezoids_are_kept() {
+        let one = "1.0,0.0\n1.1,0.1\n1.2,0.1\n1.3,0.0\n";
+        let mut g = gen(&format!("{one}{one}{one}"), 2);
+        let mut nn = 0;
+        for _ in 0..3 {
+            g.trapezoid(&mut nn, 0.05, 0.0, 0.05, 0.0, 0.0, 1).unwrap();
+        }
+        assert_eq!(g.c.n_trapezoid, 3);
+        assert_eq!(g.c.x_trapezoid[3][4], 1.3);
+        assert_eq!(g.c.x_trapezoid[1][1], 1.0);
+        // Each face: 3 grid points, each with its staggered twin.
+        assert_eq!(nn, 3 * 3 * 3 * 2);
+    }
+}
