@@ -256,9 +256,11 @@ impl Gen {
         }
         let _ = L_end;
 
-        // Only ever assigned hk at i = N_ini, which is 0 there; the original
-        // leaves it unset when ZZmin <= 0 and the reference build then reads
-        // 0 (checked against it with ZZmin = 0 and ZZmin < 0).
+        // ZZmin_BC1 is only assigned hk at i = N_ini, where hk is 0, and only
+        // when 0 < ZZmin. For ZZmin <= 0 the original reads a stack slot it
+        // never wrote: in the reference build that slot holds 0 in most runs,
+        // but not all (a few runs of the same case gave a tiny negative
+        // value, or crashed), so 0 is the only defined reading of it.
         let mut ZZmin_BC1: f32 = 0.0;
         // above the bed by a quarter cell, below the surface, inside the box
         // as given (the 1.001 and 0.999 absorb round-off)
@@ -279,7 +281,8 @@ impl Gen {
                     ZZmin_BC1 = hk;
                 }
                 // MIN keeps the lattice continuous from the first column
-                let ZZinf = fmin(ZZmin_BC1, hk);
+                // min(ZZmin_BC1, hk) compiles to minss with hk first
+                let ZZinf = fmin(hk, ZZmin_BC1);
                 let L_ini = int64(ZZinf as f64 / dz);
                 let mut L_end = int64(e.ZZmax / dz);
                 if (L_end as f64 * dz) < ZZmax_initial as f64 {

@@ -385,9 +385,10 @@ impl Gen {
     pub fn external_geometry(&mut self, dx: &mut f64, dy: &mut f32, dz: &mut f64) -> Result<()> {
         let _ = dy;
         let i_correct_pb = 1;
-        // expont and g are never set in the original routine; the reference
-        // build reads both as 0 (see fill_ini_pos_vel test notes), so the
-        // boundary density stays rho0.
+        // expont and g are never set in the original routine: they are two
+        // stack slots the reference build never writes, and they read as 0
+        // there (with any INI_POS_VEL tried, every boundary particle gets
+        // exactly rho0 and p = 0), so 0 it is here.
         let expont: f32 = 0.0;
         let g: f32 = 0.0;
         let name = "INI_POS_VEL";
