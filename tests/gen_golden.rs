@@ -68,31 +68,14 @@ fn last_lines(s: &str, n: usize) -> String {
     v[v.len().saturating_sub(n)..].join("\n")
 }
 
-/// None when equal, else a description of the first difference.
-fn first_difference(want: &[u8], got: &[u8]) -> Option<String> {
-    if want == got {
-        return None;
+/// None when the files are byte-identical, else the diff tool's account
+/// of how they differ (first differing line, numeric column statistics).
+fn difference(want: &Path, got: &Path) -> Option<String> {
+    let r = sphysics::diff::compare_files(want, got);
+    match r.outcome {
+        sphysics::diff::Outcome::Identical { .. } => None,
+        _ => Some(r.to_string()),
     }
-    let w: Vec<&[u8]> = want.split(|b| *b == b'\n').collect();
-    let g: Vec<&[u8]> = got.split(|b| *b == b'\n').collect();
-    for k in 0..w.len().max(g.len()) {
-        let (a, b) = (w.get(k), g.get(k));
-        if a != b {
-            let show = |x: Option<&&[u8]>| match x {
-                Some(l) => format!("{:?}", String::from_utf8_lossy(l)),
-                None => "<end of file>".to_string(),
-            };
-            return Some(format!(
-                "first difference at line {} ({} lines expected, {} found)\n  expected: {}\n  found:    {}",
-                k + 1,
-                w.len() - 1,
-                g.len() - 1,
-                show(a),
-                show(b)
-            ));
-        }
-    }
-    Some("files differ".to_string())
 }
 
 /// The kind number in a golden precision.txt (`kind_XZ = 4|8`).
@@ -122,14 +105,10 @@ fn check_case(n: u32) {
         .collect();
     names.sort();
     for name in &names {
-        let want = std::fs::read(gen.join(name)).unwrap();
-        match std::fs::read(dir.join(name)) {
-            Err(_) => failures.push(format!("{}: not written", name)),
-            Ok(got) => {
-                if let Some(d) = first_difference(&want, &got) {
-                    failures.push(format!("{}: {}", name, d));
-                }
-            }
+        if !dir.join(name).exists() {
+            failures.push(format!("{}: not written", name));
+        } else if let Some(d) = difference(&gen.join(name), &dir.join(name)) {
+            failures.push(d);
         }
     }
 
@@ -185,10 +164,8 @@ fn check_case(n: u32) {
         let (dir, _) = run_generator(&tag, &case_dir, &steps.join("case.txt"));
         let mut failures = Vec::new();
         for name in ["INDAT", "matlabin"] {
-            let want = std::fs::read(steps.join(name)).unwrap();
-            let got = std::fs::read(dir.join(name)).unwrap_or_default();
-            if let Some(d) = first_difference(&want, &got) {
-                failures.push(format!("steps/{}: {}", name, d));
+            if let Some(d) = difference(&steps.join(name), &dir.join(name)) {
+                failures.push(format!("steps/{}", d));
             }
         }
         assert!(
