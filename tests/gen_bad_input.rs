@@ -193,3 +193,22 @@ fn missing_external_geometry_file() {
     let d = fresh_dir("noini");
     expect_failure("missing INI_POS_VEL", &d, &bad, &["INI_POS_VEL"]);
 }
+
+#[test]
+fn external_geometry_bad_lattice() {
+    // geometry 3 with an INI_POS_VEL whose lattice record (line 3) is 3
+    let case = "0\n5\n1\n2\n30\n0\n1\n0.3\n0\n1\n2\n10\n2\n15\n3\n\
+                3.0,0.02\n0.\n0.0005,1.0,-1.0\n0.0001,1\n0.2\n0.92\n0\n1\n1\n";
+    let d = fresh_dir("badlattice");
+    std::fs::write(
+        d.join("INI_POS_VEL"),
+        "2 1 1\n0.1 0.1\n3\n0.0 0.0 0. 0.\n0.1 0.1 0. 0.\n",
+    )
+    .unwrap();
+    expect_failure(
+        "external lattice 3",
+        &d,
+        case,
+        &["INI_POS_VEL:3:", "lattice = 3"],
+    );
+}

@@ -213,3 +213,90 @@ fn case7_beach_paddle_series_trapezoid() {
 fn case8_periodic_box_obstacle_bodies() {
     check_case(8);
 }
+
+/// The first 37 answers of case1 up to the geometry, then geometry 3 and
+/// the time settings: a case file the golden set has no example of.
+const EXTERNAL_CASE: &str = "0\n5\n1\n2\n30\n0\n1\n0.3\n0\n1\n2\n10\n2\n15\n3\n\
+3.0,0.02\n0.\n0.0005,1.0,-1.0\n0.0001,1\n0.2\n0.92\n0\n1\n1\n";
+
+/// Geometry 3 reads the particles from INI_POS_VEL. The expected IPART and
+/// matlabin are what the reference build of the original wrote for this
+/// input (boundary particles at rest density with a full cell's mass, fluid
+/// particles with half of it for the BCC lattice).
+#[test]
+fn external_geometry_ini_pos_vel() {
+    let d = fresh_dir("external");
+    std::fs::write(
+        d.join("INI_POS_VEL"),
+        "5 3 3\n0.1 0.1\n2\n0.0 0.0 0. 0.\n0.1 0.0 0. 0.\n0.2 0.05 0. 0.\n\
+         0.1 0.1 0.5 0.25\n0.15 0.2 0. -0.5\n",
+    )
+    .unwrap();
+    std::fs::write(d.join("case.txt"), EXTERNAL_CASE).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysicsgen2d"))
+        .current_dir(&d)
+        .stdin(Stdio::from(
+            std::fs::File::open(d.join("case.txt")).unwrap(),
+        ))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let ipart = std::fs::read_to_string(d.join("IPART")).unwrap();
+    let want: String = [
+        "  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.10000000E+04  0.00000000E+00  0.10000000E+02",
+        "  0.10000000E+00  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.10000000E+04  0.00000000E+00  0.10000000E+02",
+        "  0.20000000E+00  0.50000000E-01  0.00000000E+00  0.00000000E+00  0.10000000E+04  0.00000000E+00  0.10000000E+02",
+        "  0.10000000E+00  0.10000000E+00  0.50000000E+00  0.25000000E+00  0.10000000E+04  0.00000000E+00  0.50000000E+01",
+        "  0.15000000E+00  0.20000000E+00  0.00000000E+00 -0.50000000E+00  0.10000000E+04  0.00000000E+00  0.50000000E+01",
+    ]
+    .iter()
+    .map(|l| format!("{}\n", l))
+    .collect();
+    assert_eq!(ipart, want);
+    let matlabin = std::fs::read_to_string(d.join("matlabin")).unwrap();
+    assert_eq!(
+        matlabin,
+        "           5\n   0.00000000    \n   0.00000000    \n   0.00000000    \n   1.99999996E-02\n           3\n           3\n"
+    );
+    let indat = std::fs::read_to_string(d.join("INDAT")).unwrap();
+    let lines: Vec<&str> = indat.lines().collect();
+    assert_eq!(lines.len(), 47);
+    assert_eq!(
+        lines[21..25],
+        [
+            "1.0000000E-01",
+            "0.0000000E+00",
+            "1.0000000E-01",
+            "  0.130107656    "
+        ]
+    );
+    assert!(!d.join("obstacle").exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A new run with checkpointing (starting option 2) also writes RESTART:
+/// step 0, time 0, frame 0 and the input dt, as the reference build does.
+#[test]
+fn restart_file_for_checkpointing_run() {
+    let Some(case_dir) = common::require(common::golden_dir().join("case1")) else {
+        return;
+    };
+    let text =
+        String::from_utf8_lossy(&std::fs::read(case_dir.join("case.txt")).unwrap()).into_owned();
+    let text = text.replacen('0', "2", 1);
+    let d = fresh_dir("restart");
+    std::fs::write(d.join("case.txt"), &text).unwrap();
+    let (dir, _) = run_generator("restart", &d, &d.join("case.txt"));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("RESTART")).unwrap(),
+        "       0  0.00000000E+00       0  0.99999997E-04\n"
+    );
+    let indat = std::fs::read_to_string(dir.join("INDAT")).unwrap();
+    assert_eq!(indat.lines().nth(36), Some("           2"));
+    let _ = std::fs::remove_dir_all(&d);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -637,7 +637,7 @@ impl Gen {
         let Nstepsy = 1;
         let N_end = nint64(e.XXmax / dx);
         let N_ini = nint64(e.XXmin / dx);
-        for j in 1..=Nstepsy {
+        for _j in 1..=Nstepsy {
             for i in N_ini..=N_end {
                 let x = (i as f64 * dx) as f32;
                 let alt = A / (((x - x0) / vlong).cosh() * ((x - x0) / vlong).cosh());
@@ -648,7 +648,7 @@ impl Gen {
                 let L_end = nint64(self.c.h as f64 / dz);
                 for k in L_ini..=L_end {
                     let x1 = e.XXmin + (i - N_ini) as f64 * dx;
-                    let _ = (e.YYmin + (j - 1) as f32 * dy, j);
+                    // y1 = YYmin+(j-1)*dy is overwritten with 0 at once
                     let y1: f32 = 0.0;
                     let z1 = e.ZZmin + (k - L_ini) as f64 * dz;
                     *nn += 1;

@@ -105,7 +105,7 @@ impl Gen {
             self.say(&[Item::I(iopt_addwall)]);
         }
 
-        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "box", "inside the box")?;
+        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the box")?;
         self.c.nbf = nn;
         let nbf = self.c.nbf;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nbf)]);
@@ -287,7 +287,7 @@ impl Gen {
             }
         }
 
-        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "beach", "inside the beach")?;
+        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the beach")?;
         self.c.nbf = nn;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
 
@@ -421,14 +421,26 @@ impl Gen {
                 ),
             ));
         }
+        if lattice != 1 && lattice != 2 {
+            return Err(Error::at(
+                name,
+                f.line(),
+                format!(
+                    "lattice = {} is not a valid option (expected 1 SC or 2 BCC)",
+                    lattice
+                ),
+            ));
+        }
         self.c.np = np;
         self.c.nb = nb;
         self.c.nbf = nbf;
         self.c.lattice = lattice;
         self.c.vnorm_mass = if lattice == 1 { 1.0 } else { 0.5 };
-        self.c.ensure_particle(np as usize);
         for n in 1..=np {
             let k = n as usize;
+            // grown as the records come, so a wrong count ends in a clear
+            // end-of-file error rather than a huge allocation
+            self.c.ensure_particle(k);
             let (mut x, mut z) = (self.c.xp[k], self.c.zp[k]);
             let (mut u, mut w) = (self.c.up[k], self.c.wp[k]);
             f.read(
@@ -510,7 +522,6 @@ impl Gen {
         dy: f32,
         dz: f64,
         beta: f32,
-        kind: &str,
         inside: &str,
     ) -> Result<()> {
         self.open(55, "obstacle");
@@ -544,7 +555,6 @@ impl Gen {
                 ));
             }
             // the original asks "inside the beach" in both geometries
-            let _ = kind;
             self.say_str(" Add another obstacle inside the beach (1=y)");
             self.read(
                 &mut [Slot::I(&mut iopt_obst)],
