@@ -188,6 +188,9 @@ impl<X: Real> Sph<X> {
 
     /// Port of correct_2D: gravity and the XSPH velocity.
     pub fn correct(&mut self) {
+        if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
+            return self.correct_SPS();
+        }
         let c = &mut self.c;
         for i in c.nbp1 as usize..=c.np as usize {
             c.udot[i] += c.grx * (c.iflag[i] as f32);

@@ -1086,17 +1086,10 @@ impl<X: Real> Sph<X> {
         use super::parameters::*;
         let o = &self.opt;
         let mut missing: Vec<&str> = Vec::new();
-        if o.bc == Boundary::Monaghan {
-            missing.push("repulsive-force walls (iBC = 1)");
-        }
-        if o.stepping != TimeStepping::PredictorCorrector {
-            missing.push("time stepping other than predictor-corrector (i_algorithm != 1)");
-        }
-        if o.viscosity != ViscosityKind::Artificial {
-            missing.push("laminar / SPS viscosity (i_viscos != 1)");
-        }
-        if o.correction != KernelCorrection::None {
-            missing.push("kernel corrections (i_kernelcorrection != 0)");
+        if o.correction != KernelCorrection::None && o.bc == Boundary::Dalrymple {
+            missing.push(
+                "kernel corrections with the dynamic boundary (i_kernelcorrection != 0, iBC = 2)",
+            );
         }
         if o.riemann != Riemann::None {
             missing.push("Riemann solvers (iRiemannSolver != 0)");

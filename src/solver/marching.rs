@@ -6,7 +6,7 @@
 use super::parameters::TimeStepping;
 use super::real::Real;
 use super::Sph;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::fortran::intrinsics::{fmin, int32};
 use crate::fortran::listwrite::Item;
 
@@ -15,10 +15,9 @@ impl<X: Real> Sph<X> {
     pub fn step(&mut self) -> Result<()> {
         match self.opt.stepping {
             TimeStepping::PredictorCorrector => self.step_predictor_corrector(),
-            s => Err(Error::file(
-                "INDAT",
-                format!("time stepping {:?} is not ported yet", s),
-            )),
+            TimeStepping::Symplectic => self.step_symplectic(),
+            TimeStepping::Verlet => self.step_verlet(),
+            TimeStepping::Beeman => self.step_beeman(),
         }
     }
 

@@ -24,11 +24,16 @@
 pub mod calc_viscosity;
 pub mod calculations;
 pub mod common;
+pub mod correct_sps;
 pub mod density_filter;
 pub mod getdata;
+pub mod kernel_correction;
 pub mod kernels;
 pub mod linklist;
 pub mod marching;
+pub mod marching_beeman;
+pub mod marching_symplectic;
+pub mod marching_verlet;
 pub mod moving_obj;
 pub mod output;
 pub mod parameters;
@@ -76,6 +81,7 @@ impl<X: Real> Sph<X> {
                 correction: parameters::KernelCorrection::None,
                 riemann: parameters::Riemann::None,
                 conservative: false,
+                monaghan_ang_mom: false,
             },
             io: output::Io::new(dir, scr),
             ddt_p: 0.0,

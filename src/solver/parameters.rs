@@ -89,6 +89,9 @@ pub struct Options {
     /// The `*_Conservative_*` family (ac, poute, gradients, steps...),
     /// chosen by the generator when the Riemann solver is the conservative one.
     pub conservative: bool,
+    /// The angular-momentum-correction forms of monaghanBC (never chosen
+    /// by the original's generator; `--monaghan-ang-mom-correction`).
+    pub monaghan_ang_mom: bool,
 }
 
 fn bad(what: &str, v: i32, valid: &str) -> Error {
@@ -201,6 +204,7 @@ impl Options {
             correction,
             riemann,
             conservative,
+            monaghan_ang_mom: false,
         })
     }
 }

@@ -11,12 +11,14 @@
 
 pub mod dalrymple;
 pub mod dalrymple_fb;
+pub mod monaghan;
+pub mod monaghan_bc;
 
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection};
 use super::real::Real;
 use super::Sph;
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// The cell lists, `ibox[kind-1][cell]` (see [`Common::ibox`]).
 pub type Ibox = [Vec<Vec<u32>>; 2];
@@ -162,10 +164,8 @@ impl<X: Real> Sph<X> {
     pub fn ac(&mut self) -> Result<()> {
         match self.opt.correction {
             KernelCorrection::None => self.ac_main(),
-            k => Err(Error::file(
-                "INDAT",
-                format!("kernel correction {:?} is not ported yet", k),
-            )),
+            KernelCorrection::Kc => self.ac_KC(),
+            KernelCorrection::Kgc => self.ac_KGC(),
         }
     }
 
@@ -243,10 +243,10 @@ impl<X: Real> Sph<X> {
                 }));
                 Ok(())
             }
-            Boundary::Monaghan => Err(Error::file(
-                "INDAT",
-                "the repulsive-force boundary (iBC = 1) is not ported yet",
-            )),
+            Boundary::Monaghan => {
+                monaghan::sweep_monaghan(&mut self.c, &ibox, &self.opt);
+                Ok(())
+            }
         };
         self.c.ibox = ibox;
         r?;

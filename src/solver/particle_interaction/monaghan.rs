@@ -1,0 +1,321 @@
+//! The pair routines of the repulsive-force boundary (iBC = 1):
+//! self_BC_Monaghan_2D, celij_BC_Monaghan_2D and their floating-body forms
+//! self_BC_Monaghan_FloatingBodies_2D, celij_BC_Monaghan_FloatingBodies_2D.
+//!
+//! Fluid-fluid pairs get the full SPH terms; a fluid particle near a wall
+//! particle gets the wall force of the chosen `monaghanBC` routine
+//! ([`super::monaghan_bc`]) and the wall viscosity. In the floating-body
+//! form a floating wall particle also gets the opposite force (mass
+//! weighted), and wall particles of different bodies repel each other.
+//!
+//! The floating-body self and celij routines of the original differ in
+//! three slips, kept here (`CELIJ` selects): self adds `term2j` to aTE(i);
+//! celij weighs the XSPH term of j with pm(j) and the wall viscosity on a
+//! floating j with pVol(i).
+//!
+//! The angular-momentum-correction forms of monaghanBC exist in the
+//! original's sources but no generated makefile links them (the lines are
+//! commented out in the generator); they are selected here only by
+//! [`crate::solver::parameters::Options`]' `monaghan_ang_mom` (the
+//! `--monaghan-ang-mom-correction` switch of sphysics2d).
+#![allow(non_snake_case)]
+
+use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
+use super::{cell_sweep, CellPairs, Ibox};
+use crate::fortran::intrinsics::fmax;
+use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
+use crate::solver::calculations::{gradients_calc_basic, periodicityCorrection, vorticity_calc};
+use crate::solver::common::Common;
+use crate::solver::kernel_correction::kernel_correction;
+use crate::solver::kernels::Kernel;
+use crate::solver::parameters::{KernelCorrection, Options};
+use crate::solver::real::Real;
+
+/// `p_v` with Monaghan's tensile correction when the kernel asks for it.
+#[inline(always)]
+fn pressure_term<X: Real, K: Kernel>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> f32 {
+    let mut p_v = c.pr[i] + c.pr[j];
+    if K::TENSILE {
+        let mut fab = Wab * c.od_Wdeltap;
+        fab = fab * fab;
+        fab = fab * fab;
+        let Ra = if c.p[i] > 0.0 {
+            0.01 * c.pr[i]
+        } else {
+            0.2 * c.pr[i].abs()
+        };
+        let Rb = if c.p[j] > 0.0 {
+            0.01 * c.pr[j]
+        } else {
+            0.2 * c.pr[j].abs()
+        };
+        p_v += (Ra + Rb) * fab;
+    }
+    p_v
+}
+
+/// The wall viscosity coefficient `pVol(k)*visc_wall*((drx*frx+drz*frz)/(rr2+eta2))`.
+#[inline(always)]
+fn wall_visc<X: Real>(
+    c: &Common<X>,
+    k: usize,
+    drx: X,
+    drz: X,
+    frx: f32,
+    frz: f32,
+    rr2: f32,
+) -> f32 {
+    (X::w(c.pVol[k] * c.visc_wall) * ((drx * X::w(frx) + drz * X::w(frz)) / X::w(rr2 + c.eta2)))
+        .r4()
+}
+
+/// `call MonaghanBC(...)`: the variant for the floating-body flag and the
+/// angular-momentum switch.
+#[inline(always)]
+fn wall_force<X: Real, const FB: bool>(
+    c: &mut Common<X>,
+    amc: bool,
+    iip: usize,
+    jjp: usize,
+    drx: X,
+    drz: X,
+    duxp: f32,
+    duzp: f32,
+) -> (f32, f32) {
+    match (FB, amc) {
+        (false, false) => Plain::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (false, true) => AngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (true, false) => FloatingBodies::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (true, true) => FloatingBodiesAngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
+    }
+}
+
+/// The body of the pair loops. `FB`: floating-body form; `CELIJ`: the
+/// celij form of the floating-body routine (see the module doc). The
+/// kernel correction and the monaghanBC variant are chosen at run time
+/// (`corr`, `amc`) to keep the number of compiled loops small.
+#[inline(always)]
+fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: bool>(
+    c: &mut Common<X>,
+    corr: KernelCorrection,
+    amc: bool,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) {
+    let dux = c.up[i] - c.up[j];
+    let duz = c.wp[i] - c.wp[j];
+
+    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
+    let g: Grad = kernel_correction(c, corr, i, j, Wab, frx, frz);
+    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+
+    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
+    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
+    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+
+    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
+    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
+
+    let p_v = pressure_term::<X, K>(c, i, j, Wab);
+
+    let nb = c.nb as usize;
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nb && j > nb {
+        c.ax[i] -= c.pm[j] * p_v * frxi;
+        c.az[i] -= c.pm[j] * p_v * frzi;
+        c.ax[j] += c.pm[i] * p_v * frxj;
+        c.az[j] += c.pm[i] * p_v * frzj;
+
+        gradients_calc_basic(c, i, j, dux, duz, &g);
+
+        let a = ViscArgs {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+        };
+        let (term2i, term2j) = V::viscosity(c, &a, i, j, &g);
+
+        let dot2i = dux * frxi + duz * frzi;
+        let dot2j = dux * frxj + duz * frzj;
+        c.ar[i] += c.pm[j] * dot2i;
+        c.ar[j] += c.pm[i] * dot2j;
+
+        let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
+        let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
+        // The floating-body self routine adds term2j to particle i.
+        let t2i = if FB && !CELIJ { term2j } else { term2i };
+        c.aTE[i] += c.pm[j] * (term1i + t2i);
+        c.aTE[j] += c.pm[i] * (term1j + term2j);
+
+        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
+        c.ux[i] -= dux * pmj_Wab_over_rhobar;
+        c.wx[i] -= duz * pmj_Wab_over_rhobar;
+
+        // The floating-body celij routine weighs j's term with pm(j).
+        let pmi = if FB && CELIJ { c.pm[j] } else { c.pm[i] };
+        let pmi_Wab_over_rhobar = pmi * Wab * one_over_rhobar;
+        c.ux[j] += dux * pmi_Wab_over_rhobar;
+        c.wx[j] += duz * pmi_Wab_over_rhobar;
+
+        if c.ipoute == 1 && c.i_vort == 1 && i > nb && j > nb {
+            vorticity_calc(c, i, j, dux, duz, &g);
+        }
+    } else if i > nb && j <= nb {
+        let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
+        c.ax[i] += fxbMON;
+        c.az[i] += fzbMON;
+        let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
+        c.ax[i] += temp * dux;
+        c.az[i] += temp * duz;
+        if FB && j > nbfm {
+            // The opposite force on the floating body (not per unit mass).
+            c.ax[j] -= fxbMON * c.pm[i];
+            c.az[j] -= fzbMON * c.pm[i];
+            let k = if CELIJ { i } else { j };
+            let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
+            c.ax[j] -= temp * dux * c.pm[i];
+            c.az[j] -= temp * duz * c.pm[i];
+        }
+    } else if j > nb && i <= nb {
+        let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, j, i, -drx, -drz, -dux, -duz);
+        c.ax[j] += fxbMON;
+        c.az[j] += fzbMON;
+        let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
+        c.ax[j] -= temp * dux;
+        c.az[j] -= temp * duz;
+        if FB && i > nbfm {
+            c.ax[i] -= fxbMON * c.pm[j];
+            c.az[i] -= fzbMON * c.pm[j];
+            let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
+            c.ax[i] += temp * dux * c.pm[j];
+            c.az[i] += temp * duz * c.pm[j];
+        }
+    } else if FB && i <= nb && j <= nb {
+        // Wall particles of a floating body against other walls.
+        if i > nbfm {
+            if j > nbfm {
+                // Two floating bodies: only particles of different bodies.
+                if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
+                    let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
+                    c.ax[i] += fxbMON * c.pm[j];
+                    c.az[i] += fzbMON * c.pm[j];
+                    c.ax[j] -= fxbMON * c.pm[j];
+                    c.az[j] -= fzbMON * c.pm[j];
+                }
+            } else {
+                let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
+                c.ax[i] += fxbMON * c.pm[j];
+                c.az[i] += fzbMON * c.pm[j];
+            }
+        } else if j > nbfm {
+            let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, j, i, -drx, -drz, -dux, -duz);
+            c.ax[j] += fxbMON * c.pm[i];
+            c.az[j] += fzbMON * c.pm[i];
+        }
+    }
+}
+
+/// The Monaghan pair routines as a [`CellPairs`] for the shared sweep.
+pub struct MonaghanPairs<K, V, const FB: bool> {
+    corr: KernelCorrection,
+    amc: bool,
+    _t: std::marker::PhantomData<(K, V)>,
+}
+
+impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> CellPairs<X> for MonaghanPairs<K, V, FB> {
+    /// Port of celij_BC_Monaghan_2D / celij_BC_Monaghan_FloatingBodies_2D.
+    #[inline(always)]
+    fn celij(
+        &mut self,
+        c: &mut Common<X>,
+        ibox: &Ibox,
+        j1: i32,
+        j2: i32,
+        kind_p1: i32,
+        ini_kind_p2: i32,
+        lx2: i32,
+    ) {
+        let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
+        for kind_p2 in kind_p2_start..=2 {
+            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
+            if l2.is_empty() {
+                continue;
+            }
+            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+            for &iu in l1.iter() {
+                let i = iu as usize;
+                let (xi, zi) = (c.xp[i], c.zp[i]);
+                for &ju in l2.iter() {
+                    let j = ju as usize;
+                    let mut drx = xi - c.xp[j];
+                    let drz = zi - c.zp[j];
+                    periodicityCorrection(c, i, j, &mut drx, lx2);
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        pair_monaghan::<X, K, V, FB, true>(
+                            c, self.corr, self.amc, i, j, drx, drz, rr2,
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// Port of self_BC_Monaghan_2D / self_BC_Monaghan_FloatingBodies_2D.
+    #[inline(always)]
+    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
+        let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
+        for kind_p2 in kind_p2_start..=2 {
+            // kind_p1 > kind_p2: the original starts past nplink_max,
+            // so nothing is done.
+            if kind_p1 > kind_p2 {
+                continue;
+            }
+            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
+            let mut jj_start = 0usize;
+            for &iu in l1.iter() {
+                if kind_p1 == kind_p2 {
+                    jj_start += 1;
+                }
+                let i = iu as usize;
+                let (xi, zi) = (c.xp[i], c.zp[i]);
+                for &ju in &l2[jj_start.min(l2.len())..] {
+                    let j = ju as usize;
+                    let drx = xi - c.xp[j];
+                    let drz = zi - c.zp[j];
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        pair_monaghan::<X, K, V, FB, false>(
+                            c, self.corr, self.amc, i, j, drx, drz, rr2,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The pair sweep of ac_2D with the repulsive-force routines the options
+/// select.
+pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, ibox: &Ibox, opt: &Options) {
+    let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
+    crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
+        if opt.floating_bodies {
+            let mut p = MonaghanPairs::<K, V, true> { corr, amc, _t: std::marker::PhantomData };
+            cell_sweep(c, ibox, &mut p);
+        } else {
+            let mut p = MonaghanPairs::<K, V, false> { corr, amc, _t: std::marker::PhantomData };
+            cell_sweep(c, ibox, &mut p);
+        }
+    }));
+}
