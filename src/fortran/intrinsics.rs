@@ -13,7 +13,7 @@ const POWI_TABLE: [u32; 32] = [
 
 macro_rules! powc {
     ($name:ident, $t:ty) => {
-        /// `x**n` for a compile-time constant integer n, as gfortran -O3
+        /// `x**n` for a compile-time constant integer n, as the optimised gfortran build
         /// expands it (a chain of multiplications chosen by GCC's power tree).
         pub fn $name(x: $t, n: i32) -> $t {
             fn rec(x: $t, n: u32) -> $t {
