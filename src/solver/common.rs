@@ -4,8 +4,10 @@
 //! * every variable keeps its Fortran name and type (implicit typing: i..n
 //!   INTEGER(4), others REAL(4); positions REAL(kind_XZ) = `X`);
 //! * particle arrays are 1-based: index 0 is an unused slot, so `xp[i]` is
-//!   `xp(i)`; they are allocated to np+1 by [`Common::alloc`] (no npar or
-//!   nb_max limit);
+//!   `xp(i)`; they are [`PArr`]s allocated to np+1 by [`Common::alloc`] (no
+//!   npar or nb_max limit); the few arrays that grow with an input file
+//!   (wavemaker frequencies, paddle and wedge records) and the per-body
+//!   arrays (num_FB_max + 1 slots) are plain `Vec`s;
 //! * the cell lists `nc`/`ibox` are one growable list per cell and kind
 //!   (`ibox[kind-1][ii]`, cells 1-based), so there is no nct_max or
 //!   nplink_max limit; `nc(ii,kind)` is the length of that list;
@@ -14,52 +16,120 @@
 #![allow(non_snake_case)]
 
 use super::real::Real;
+use std::ops::{Deref, DerefMut, Index, IndexMut};
+
+/// A per-particle array of fixed length (np + 1, slot 0 unused).
+///
+/// Indexing is branch-free: the storage is rounded up to a power of two and
+/// an index is masked into it, so an access can never leave the allocation
+/// (the hot pair loops index some 50 arrays per pair, and the bounds checks
+/// of `Vec` cost more than a tenth of the run time). An index beyond the
+/// logical length is a port bug: debug builds (and the tests) catch it with
+/// an assertion. `Deref` gives the logical slice, so iteration and `len()`
+/// work as on a `Vec`.
+#[derive(Clone, Debug)]
+pub struct PArr<T> {
+    data: Box<[T]>,
+    len: usize,
+    mask: usize,
+}
+
+impl<T: Copy + Default> PArr<T> {
+    /// `n` zero (default) values.
+    pub fn zeroed(n: usize) -> Self {
+        let cap = n.max(1).next_power_of_two();
+        PArr {
+            data: vec![T::default(); cap].into_boxed_slice(),
+            len: n,
+            mask: cap - 1,
+        }
+    }
+}
+
+impl<T: Copy + Default> Default for PArr<T> {
+    fn default() -> Self {
+        Self::zeroed(0)
+    }
+}
+
+impl<T> Index<usize> for PArr<T> {
+    type Output = T;
+    #[inline(always)]
+    fn index(&self, i: usize) -> &T {
+        debug_assert!(i < self.len, "particle index {} out of 0..{}", i, self.len);
+        // SAFETY: data.len() == mask + 1 (a power of two, set in `zeroed`
+        // and never changed), so `i & mask` is always in bounds.
+        unsafe { self.data.get_unchecked(i & self.mask) }
+    }
+}
+
+impl<T> IndexMut<usize> for PArr<T> {
+    #[inline(always)]
+    fn index_mut(&mut self, i: usize) -> &mut T {
+        debug_assert!(i < self.len, "particle index {} out of 0..{}", i, self.len);
+        // SAFETY: as in `index`.
+        unsafe { self.data.get_unchecked_mut(i & self.mask) }
+    }
+}
+
+impl<T> Deref for PArr<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.data[..self.len]
+    }
+}
+
+impl<T> DerefMut for PArr<T> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        &mut self.data[..self.len]
+    }
+}
 
 /// All COMMON blocks of common.2D.
 #[derive(Debug, Clone, Default)]
 pub struct Common<X: Real> {
     // /ccloc/
-    pub xp: Vec<X>,
-    pub zp: Vec<X>,
-    pub xo: Vec<X>,
-    pub zo: Vec<X>,
+    pub xp: PArr<X>,
+    pub zp: PArr<X>,
+    pub xo: PArr<X>,
+    pub zo: PArr<X>,
     // /ccloc2/
-    pub up: Vec<f32>,
-    pub wp: Vec<f32>,
-    pub rhop: Vec<f32>,
-    pub p: Vec<f32>,
-    pub pm: Vec<f32>,
-    pub cs: Vec<f32>,
-    pub TEp: Vec<f32>,
+    pub up: PArr<f32>,
+    pub wp: PArr<f32>,
+    pub rhop: PArr<f32>,
+    pub p: PArr<f32>,
+    pub pm: PArr<f32>,
+    pub cs: PArr<f32>,
+    pub TEp: PArr<f32>,
     // /ccold/
-    pub uo: Vec<f32>,
-    pub wo: Vec<f32>,
-    pub rhoo: Vec<f32>,
-    pub po: Vec<f32>,
-    pub pr: Vec<f32>,
-    pub TEo: Vec<f32>,
+    pub uo: PArr<f32>,
+    pub wo: PArr<f32>,
+    pub rhoo: PArr<f32>,
+    pub po: PArr<f32>,
+    pub pr: PArr<f32>,
+    pub TEo: PArr<f32>,
     // /cdot/
-    pub xdot: Vec<f32>,
-    pub zdot: Vec<f32>,
-    pub udot: Vec<f32>,
-    pub wdot: Vec<f32>,
-    pub rdot: Vec<f32>,
-    pub TEdot: Vec<f32>,
+    pub xdot: PArr<f32>,
+    pub zdot: PArr<f32>,
+    pub udot: PArr<f32>,
+    pub wdot: PArr<f32>,
+    pub rdot: PArr<f32>,
+    pub TEdot: PArr<f32>,
     // /cdot2/ (conservative formulation)
-    pub Volrudot: Vec<f32>,
-    pub Volrwdot: Vec<f32>,
-    pub Volrdot: Vec<f32>,
-    pub VolrTotalEdot: Vec<f32>,
-    pub Volrhou: Vec<f32>,
-    pub Volrhow: Vec<f32>,
-    pub Volrho: Vec<f32>,
-    pub VolTotalE: Vec<f32>,
-    pub Volrhoo: Vec<f32>,
-    pub Volrhouo: Vec<f32>,
-    pub Volrhowo: Vec<f32>,
-    pub VolTotalEo: Vec<f32>,
-    pub Volo: Vec<f32>,
-    pub TotalE: Vec<f32>,
+    pub Volrudot: PArr<f32>,
+    pub Volrwdot: PArr<f32>,
+    pub Volrdot: PArr<f32>,
+    pub VolrTotalEdot: PArr<f32>,
+    pub Volrhou: PArr<f32>,
+    pub Volrhow: PArr<f32>,
+    pub Volrho: PArr<f32>,
+    pub VolTotalE: PArr<f32>,
+    pub Volrhoo: PArr<f32>,
+    pub Volrhouo: PArr<f32>,
+    pub Volrhowo: PArr<f32>,
+    pub VolTotalEo: PArr<f32>,
+    pub Volo: PArr<f32>,
+    pub TotalE: PArr<f32>,
     // /cctime/
     pub time: f32,
     pub dt: f32,
@@ -144,8 +214,8 @@ pub struct Common<X: Real> {
     pub gg: f32,
     pub damp: f32,
     // /xsph/
-    pub xcor: Vec<f32>,
-    pub zcor: Vec<f32>,
+    pub xcor: PArr<f32>,
+    pub zcor: PArr<f32>,
     pub eps: f32,
     // /body/
     pub grx: f32,
@@ -162,21 +232,21 @@ pub struct Common<X: Real> {
     pub xamp: f32,
     pub xfreq: f32,
     pub h0: f32,
-    pub xorig: Vec<f32>,
+    pub xorig: PArr<f32>,
     pub iwmcase: i32,
     // /newac/, /newac2/
-    pub ax: Vec<f32>,
-    pub az: Vec<f32>,
-    pub ar: Vec<f32>,
-    pub ux: Vec<f32>,
-    pub wx: Vec<f32>,
-    pub zx: Vec<f32>,
-    pub aTE: Vec<f32>,
-    pub aVol: Vec<f32>,
+    pub ax: PArr<f32>,
+    pub az: PArr<f32>,
+    pub ar: PArr<f32>,
+    pub ux: PArr<f32>,
+    pub wx: PArr<f32>,
+    pub zx: PArr<f32>,
+    pub aTE: PArr<f32>,
+    pub aVol: PArr<f32>,
     // /val_kernel/ (Wab, frx, frz travel as values between the kernel and
     // the pair routines; the fields are kept for completeness)
-    pub sum_wab: Vec<f32>,
-    pub rhop_sum: Vec<f32>,
+    pub sum_wab: PArr<f32>,
+    pub rhop_sum: PArr<f32>,
     pub Wab: f32,
     pub frx: f32,
     pub fry: f32,
@@ -196,35 +266,35 @@ pub struct Common<X: Real> {
     pub ncall12: i32,
     pub ncall13: i32,
     // /CSPH/
-    pub dudx_CSPH: Vec<f32>,
-    pub dudz_CSPH: Vec<f32>,
-    pub dwdx_CSPH: Vec<f32>,
-    pub dwdz_CSPH: Vec<f32>,
-    pub drhodx_CSPH: Vec<f32>,
-    pub drhodz_CSPH: Vec<f32>,
-    pub dTEdx_CSPH: Vec<f32>,
-    pub dTEdz_CSPH: Vec<f32>,
-    pub drhoudx_CSPH: Vec<f32>,
-    pub drhoudz_CSPH: Vec<f32>,
-    pub drhowdx_CSPH: Vec<f32>,
-    pub drhowdz_CSPH: Vec<f32>,
-    pub dTotalEdx_CSPH: Vec<f32>,
-    pub dTotalEdz_CSPH: Vec<f32>,
+    pub dudx_CSPH: PArr<f32>,
+    pub dudz_CSPH: PArr<f32>,
+    pub dwdx_CSPH: PArr<f32>,
+    pub dwdz_CSPH: PArr<f32>,
+    pub drhodx_CSPH: PArr<f32>,
+    pub drhodz_CSPH: PArr<f32>,
+    pub dTEdx_CSPH: PArr<f32>,
+    pub dTEdz_CSPH: PArr<f32>,
+    pub drhoudx_CSPH: PArr<f32>,
+    pub drhoudz_CSPH: PArr<f32>,
+    pub drhowdx_CSPH: PArr<f32>,
+    pub drhowdz_CSPH: PArr<f32>,
+    pub dTotalEdx_CSPH: PArr<f32>,
+    pub dTotalEdz_CSPH: PArr<f32>,
     // /CSPHo/
-    pub dudx_CSPHo: Vec<f32>,
-    pub dudz_CSPHo: Vec<f32>,
-    pub dwdx_CSPHo: Vec<f32>,
-    pub dwdz_CSPHo: Vec<f32>,
-    pub drhodx_CSPHo: Vec<f32>,
-    pub drhodz_CSPHo: Vec<f32>,
-    pub dTEdx_CSPHo: Vec<f32>,
-    pub dTEdz_CSPHo: Vec<f32>,
-    pub drhoudx_CSPHo: Vec<f32>,
-    pub drhoudz_CSPHo: Vec<f32>,
-    pub drhowdx_CSPHo: Vec<f32>,
-    pub drhowdz_CSPHo: Vec<f32>,
-    pub dTotalEdx_CSPHo: Vec<f32>,
-    pub dTotalEdz_CSPHo: Vec<f32>,
+    pub dudx_CSPHo: PArr<f32>,
+    pub dudz_CSPHo: PArr<f32>,
+    pub dwdx_CSPHo: PArr<f32>,
+    pub dwdz_CSPHo: PArr<f32>,
+    pub drhodx_CSPHo: PArr<f32>,
+    pub drhodz_CSPHo: PArr<f32>,
+    pub dTEdx_CSPHo: PArr<f32>,
+    pub dTEdz_CSPHo: PArr<f32>,
+    pub drhoudx_CSPHo: PArr<f32>,
+    pub drhoudz_CSPHo: PArr<f32>,
+    pub drhowdx_CSPHo: PArr<f32>,
+    pub drhowdz_CSPHo: PArr<f32>,
+    pub dTotalEdx_CSPHo: PArr<f32>,
+    pub dTotalEdz_CSPHo: PArr<f32>,
     // /SPS/
     pub twoThirds: f32,
     pub blin_const: f32,
@@ -233,47 +303,47 @@ pub struct Common<X: Real> {
     pub dpx: f32,
     pub dpy: f32,
     pub dpz: f32,
-    pub tau_xx_uno_rho2: Vec<f32>,
-    pub tau_xz_uno_rho2: Vec<f32>,
-    pub tau_zz_uno_rho2: Vec<f32>,
+    pub tau_xx_uno_rho2: PArr<f32>,
+    pub tau_xz_uno_rho2: PArr<f32>,
+    pub tau_zz_uno_rho2: PArr<f32>,
     pub visc_SPS_max: f32,
     // /vorticity/
     pub i_vort: i32,
-    pub curl3y_a: Vec<f32>,
-    pub curl3y_b: Vec<f32>,
+    pub curl3y_a: PArr<f32>,
+    pub curl3y_b: PArr<f32>,
     // /savedata/
     pub ipoute: i32,
     // /DBC/
     pub nstep_DBC: i32,
     pub ndt_DBCPerform: i32,
     // /verlet/
-    pub rhom1: Vec<f32>,
+    pub rhom1: PArr<f32>,
     pub ndt_VerletPerform: i32,
-    pub um1: Vec<f32>,
-    pub wm1: Vec<f32>,
+    pub um1: PArr<f32>,
+    pub wm1: PArr<f32>,
     pub dtsq: f32,
-    pub TEm1: Vec<f32>,
+    pub TEm1: PArr<f32>,
     pub nstep_verlet: i32,
     // /density_filter/
     pub index_tensile: i32,
     pub adh: f32,
-    pub pVol: Vec<f32>,
+    pub pVol: PArr<f32>,
     pub ndt_FilterPerform: i32,
-    pub one_over_rhop: Vec<f32>,
+    pub one_over_rhop: PArr<f32>,
     // /BP_Normals/
     pub nstart: i32,
     pub nstart_minus1: i32,
-    pub xnb: Vec<f32>,
-    pub znb: Vec<f32>,
-    pub xtb: Vec<f32>,
-    pub ztb: Vec<f32>,
+    pub xnb: PArr<f32>,
+    pub znb: PArr<f32>,
+    pub xtb: PArr<f32>,
+    pub ztb: PArr<f32>,
     /// `deltaptb(i,1:2)` as `deltaptb[i][0..2]`.
-    pub deltaptb: Vec<[f32; 2]>,
+    pub deltaptb: PArr<[f32; 2]>,
     // /BP_normalInfo/
     /// `iBP_Pointer_Info(i,1:4)` as `iBP_Pointer_Info[i][0..4]`.
-    pub iBP_Pointer_Info: Vec<[i32; 4]>,
+    pub iBP_Pointer_Info: PArr<[i32; 4]>,
     /// `BP_xz_Data(i,1:2)` as `BP_xz_Data[i][0..2]`.
-    pub BP_xz_Data: Vec<[f32; 2]>,
+    pub BP_xz_Data: PArr<[f32; 2]>,
     // /BP_correctionInfo/
     pub two_alpha_h: f32,
     pub rNum_h: f32,
@@ -308,7 +378,7 @@ pub struct Common<X: Real> {
     pub paddle_SWL: f32,
     pub stroke: f32,
     pub X_PaddleCentre: f32,
-    pub xp_ini: Vec<f32>,
+    pub xp_ini: PArr<f32>,
     pub n_paddleData: i32,
     pub time_paddle: Vec<f32>,
     pub x_paddle: Vec<f32>,
@@ -319,13 +389,13 @@ pub struct Common<X: Real> {
     pub i_RBend: i32,
     pub RBtime: Vec<f32>,
     pub RBxpos: Vec<f32>,
-    pub xp_Wedge_initial: Vec<f32>,
-    pub zp_Wedge_initial: Vec<f32>,
+    pub xp_Wedge_initial: PArr<f32>,
+    pub zp_Wedge_initial: PArr<f32>,
     // /rigidbody/ (per-body arrays 1-based, sized num_FB_max + 1)
     pub iopt_FloatingBodies: i32,
     pub num_FB: i32,
     pub nb_FB: Vec<i32>,
-    pub i_FB_Pointer_Info: Vec<i32>,
+    pub i_FB_Pointer_Info: PArr<i32>,
     pub XcylinderDimension: Vec<f32>,
     pub ZcylinderDimension: Vec<f32>,
     pub bigMass: Vec<f32>,
@@ -361,10 +431,10 @@ pub struct Common<X: Real> {
     pub Box_ZC: Vec<X>,
     pub Box_XC_old: Vec<X>,
     pub Box_ZC_old: Vec<X>,
-    pub xp_minus_R0: Vec<X>,
-    pub zp_minus_R0: Vec<X>,
-    pub rp_minus_R0_2: Vec<X>,
-    pub rp_minus_R0_2_init: Vec<X>,
+    pub xp_minus_R0: PArr<X>,
+    pub zp_minus_R0: PArr<X>,
+    pub rp_minus_R0_2: PArr<X>,
+    pub rp_minus_R0_2_init: PArr<X>,
     // /mobilparticles/
     pub nbf: i32,
     pub nbfp1: i32,
@@ -387,7 +457,7 @@ pub struct Common<X: Real> {
     pub xmax_container: f32,
     pub xmin_container: f32,
     pub zmin_container: f32,
-    pub iflag: Vec<i32>,
+    pub iflag: PArr<i32>,
     pub xtrash: f32,
     pub ytrash: f32,
     pub ztrash: f32,
@@ -414,32 +484,32 @@ pub struct Common<X: Real> {
     // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`
     pub nstart_MLS: i32,
     pub i_MLS_part: i32,
-    pub beta0_MLS: Vec<f32>,
-    pub beta1x_MLS: Vec<f32>,
-    pub beta1z_MLS: Vec<f32>,
-    pub rhop_sum_MLS: Vec<f32>,
-    pub A_MLS: Vec<[[f32; 3]; 3]>,
+    pub beta0_MLS: PArr<f32>,
+    pub beta1x_MLS: PArr<f32>,
+    pub beta1z_MLS: PArr<f32>,
+    pub rhop_sum_MLS: PArr<f32>,
+    pub A_MLS: PArr<[[f32; 3]; 3]>,
     // /Beeman/
-    pub udotm1: Vec<f32>,
-    pub wdotm1: Vec<f32>,
-    pub udoto: Vec<f32>,
-    pub wdoto: Vec<f32>,
-    pub rdotm1: Vec<f32>,
-    pub rdoto: Vec<f32>,
+    pub udotm1: PArr<f32>,
+    pub wdotm1: PArr<f32>,
+    pub udoto: PArr<f32>,
+    pub wdoto: PArr<f32>,
+    pub rdotm1: PArr<f32>,
+    pub rdoto: PArr<f32>,
     // /KGC/ (frxi.. travel as values between the kernel correction and the
     // pair routines; the fields are kept for completeness)
     pub frxi: f32,
     pub frzi: f32,
     pub frxj: f32,
     pub frzj: f32,
-    pub aM_a11: Vec<f32>,
-    pub aM_a12: Vec<f32>,
-    pub aM_a21: Vec<f32>,
-    pub aM_a22: Vec<f32>,
-    pub aL_a11: Vec<f32>,
-    pub aL_a12: Vec<f32>,
-    pub aL_a21: Vec<f32>,
-    pub aL_a22: Vec<f32>,
+    pub aM_a11: PArr<f32>,
+    pub aM_a12: PArr<f32>,
+    pub aM_a21: PArr<f32>,
+    pub aM_a22: PArr<f32>,
+    pub aL_a11: PArr<f32>,
+    pub aL_a12: PArr<f32>,
+    pub aL_a21: PArr<f32>,
+    pub aL_a22: PArr<f32>,
     // /Riemann/
     pub iRiemannSolver: i32,
     pub iTVD: i32,
@@ -456,6 +526,12 @@ macro_rules! zeroed {
     };
 }
 
+macro_rules! zeroed_p {
+    ($self:ident, $n:expr, $($f:ident),* $(,)?) => {
+        $( $self.$f = PArr::zeroed($n); )*
+    };
+}
+
 impl<X: Real> Common<X> {
     /// Zero-initialised state (no particles yet).
     pub fn new() -> Self {
@@ -467,7 +543,7 @@ impl<X: Real> Common<X> {
     /// boundary index is valid.
     pub fn alloc(&mut self, np: usize) {
         let n = np + 1;
-        zeroed!(
+        zeroed_p!(
             self,
             n,
             xp,
