@@ -1,5 +1,6 @@
 //! Per-particle calculations: the equations of state (EoS_Tait/IdealGas/
-//! Morris_2D), energy_2D, check_limits_2D, correct_2D, variable_time_step_2D,
+//! Morris_2D), energy_2D, check_limits_2D, correct_2D, correct_SPS_2D,
+//! variable_time_step_2D,
 //! and the pair helpers gradients_calc_basic_2D, vorticity_2D,
 //! periodicityCorrection_2D.
 #![allow(non_snake_case)]
@@ -186,8 +187,42 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// Port of correct_2D: gravity and the XSPH velocity.
+    /// `call correct`: correct_SPS_2D with the SPS viscosity, else correct_2D.
     pub fn correct(&mut self) {
+        if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
+            self.correct_SPS();
+        } else {
+            self.correct_2D();
+        }
+    }
+
+    /// Port of correct_SPS_2D: correct_2D plus the sub-particle-scale
+    /// stresses (Smagorinsky eddy viscosity, Blin et al. isotropic part).
+    pub fn correct_SPS(&mut self) {
+        self.correct_2D();
+        let c = &mut self.c;
+        for i in c.nbp1 as usize..=c.np as usize {
+            let Prr = 2.0 * (powc32(c.dudx_CSPH[i], 2) + powc32(c.dwdz_CSPH[i], 2))
+                + powc32(c.dudz_CSPH[i] + c.dwdx_CSPH[i], 2);
+            let visc_SPS = c.Smag * Prr.sqrt();
+            let div_u = c.dudx_CSPH[i] + c.dwdz_CSPH[i];
+            let sps_k = c.twoThirds * visc_SPS * div_u;
+            let sps_Blin_etal = c.blin_const * Prr;
+            let tau_xx = 2.0 * visc_SPS * c.dudx_CSPH[i] - sps_k - sps_Blin_etal;
+            let tau_xz = visc_SPS * (c.dudz_CSPH[i] + c.dwdx_CSPH[i]);
+            let tau_zz = 2.0 * visc_SPS * c.dwdz_CSPH[i] - sps_k - sps_Blin_etal;
+            let uno_rho2 = 1.0 / c.rhop[i];
+            c.tau_xx_uno_rho2[i] = tau_xx * uno_rho2;
+            c.tau_xz_uno_rho2[i] = tau_xz * uno_rho2;
+            c.tau_zz_uno_rho2[i] = tau_zz * uno_rho2;
+            if visc_SPS > c.visc_SPS_max {
+                c.visc_SPS_max = visc_SPS;
+            }
+        }
+    }
+
+    /// Port of correct_2D: gravity and the XSPH velocity.
+    pub fn correct_2D(&mut self) {
         let c = &mut self.c;
         for i in c.nbp1 as usize..=c.np as usize {
             c.udot[i] += c.grx * (c.iflag[i] as f32);

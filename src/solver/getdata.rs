@@ -1092,9 +1092,6 @@ impl<X: Real> Sph<X> {
         if o.stepping != TimeStepping::PredictorCorrector {
             missing.push("time stepping other than predictor-corrector (i_algorithm != 1)");
         }
-        if o.viscosity != ViscosityKind::Artificial {
-            missing.push("laminar / SPS viscosity (i_viscos != 1)");
-        }
         if o.correction != KernelCorrection::None {
             missing.push("kernel corrections (i_kernelcorrection != 0)");
         }

@@ -279,14 +279,30 @@ pub fn precision_of(dir: &Path, cli: Option<i32>) -> Result<i32> {
     Ok(k)
 }
 
+/// `CPU_TIME`: the CPU seconds (user + system) of this process. Linux:
+/// from /proc/self/stat (clock ticks of 1/100 s); elsewhere the wall-clock
+/// time since `start`.
+fn cpu_time(start: std::time::Instant) -> f32 {
+    let from_proc = || -> Option<f32> {
+        let s = std::fs::read_to_string("/proc/self/stat").ok()?;
+        let rest = &s[s.rfind(')')? + 1..];
+        let f: Vec<&str> = rest.split_whitespace().collect();
+        let utime: u64 = f.get(11)?.parse().ok()?;
+        let stime: u64 = f.get(12)?.parse().ok()?;
+        Some((utime + stime) as f32 / 100.0)
+    };
+    from_proc().unwrap_or_else(|| start.elapsed().as_secs_f32())
+}
+
 fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>) -> Result<()> {
     let start = std::time::Instant::now();
+    let time_begin = cpu_time(start);
     let mut s: Sph<X> = Sph::new(dir, scr);
     let r = s.main_program();
     match r {
         Ok(()) => {
-            let t_end = start.elapsed().as_secs_f32();
-            s.cpu_time_lines(0.0, t_end)?;
+            let time_end = cpu_time(start);
+            s.cpu_time_lines(time_begin, time_end)?;
             s.io.flush_all()
         }
         Err(e) => {
