@@ -31,6 +31,7 @@
 //! - DT is appended to after the first run's last line, which is its EPART
 //!   record: the restarted DT holds one line more (the state at step 15)
 //!   than the uninterrupted one.
+//!
 //! (The boundary-correction counter nstep_DBC also restarts at 0; with
 //! ndt_DBCPerform = 15 and a restart after step 15 that matches the
 //! uninterrupted run, whose counter is reset at step 15.)
