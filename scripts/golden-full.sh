@@ -24,24 +24,27 @@ else
 fi
 summary=()
 failed=0
+TIMEFORMAT='%R %U'
+exec 3>&1
 for t in "${tests[@]}"; do
   echo "=== $t"
-  start=$(date +%s)
   log=$(mktemp)
-  if cargo test --release --test solver_run -- --ignored --exact "$t" --nocapture 2>&1 | tee "$log"; then
-    status=ok
-  else
-    status=FAILED
-    failed=1
-  fi
-  grep -q "SKIPPED" "$log" && status="SKIPPED (not ported)"
+  # `time` reports wall and user CPU seconds (the test process and the
+  # generator and solver it waits for); the test's output goes to the
+  # terminal through fd 3 and to $log.
+  times=$( { time (cargo test --release --test solver_run -- --ignored --exact "$t" --nocapture 2>&1 |
+    tee "$log" >&3; exit "${PIPESTATUS[0]}"); } 2>&1 )
+  rc=$?
+  wall=${times%% *}
+  user=${times##* }
+  if [ $rc -eq 0 ]; then status=ok; else status=FAILED; failed=1; fi
+  grep -q "SKIPPED" "$log" && status="SKIPPED (not ported yet)"
   grep -q "running 0 tests" "$log" && { status="FAILED (no such test)"; failed=1; }
   rm -f "$log"
-  secs=$(( $(date +%s) - start ))
-  summary+=("$(printf '%-16s %6d s  %s' "$t" "$secs" "$status")")
-  echo "=== $t: $status, ${secs} s wall"
+  summary+=("$(printf '%-16s %8s s wall %8s s user  %s' "$t" "$wall" "$user" "$status")")
+  echo "=== $t: $status, ${wall} s wall, ${user} s user CPU"
 done
 echo
-echo "golden-full summary (wall time per case):"
+echo "golden-full summary (per case):"
 printf '%s\n' "${summary[@]}"
 exit $failed
