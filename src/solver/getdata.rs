@@ -116,7 +116,27 @@ impl<X: Real> Sph<X> {
             self.c.i_kernelcorrection,
             self.c.iRiemannSolver,
         )?;
+        if self.switches.monaghan_ang_mom {
+            if self.c.iBC != 1 {
+                return Err(Error::file(
+                    "INDAT",
+                    format!(
+                        "the angular-momentum correction of monaghanBC needs the repulsive-force \
+                         boundary, but iBC = {}",
+                        self.c.iBC
+                    ),
+                ));
+            }
+            self.opt.monaghan_ang_mom = true;
+        }
         self.check_ported()?;
+        if self.c.i_algorithm == 2 && self.c.ndt_VerletPerform == 0 {
+            return Err(Error::file(
+                "INDAT",
+                "ndt_VerletPerform = 0 with Verlet time stepping (i_algorithm = 2): the Euler-step \
+                 period must not be 0 (the original divides by it)",
+            ));
+        }
         if self.c.iBC == 2 && self.c.ndt_DBCPerform == 0 {
             return Err(Error::file(
                 "INDAT",
@@ -1086,11 +1106,6 @@ impl<X: Real> Sph<X> {
         use super::parameters::*;
         let o = &self.opt;
         let mut missing: Vec<&str> = Vec::new();
-        if o.correction != KernelCorrection::None && o.bc == Boundary::Dalrymple {
-            missing.push(
-                "kernel corrections with the dynamic boundary (i_kernelcorrection != 0, iBC = 2)",
-            );
-        }
         if o.riemann != Riemann::None {
             missing.push("Riemann solvers (iRiemannSolver != 0)");
         }

@@ -126,6 +126,24 @@ pub fn kernel_correction<X: Real>(
     }
 }
 
+/// `call kernel_correction(i,j)` for the routine i_kernelcorrection
+/// selects (the dynamic-boundary pair routines use this form).
+#[inline(always)]
+pub fn kernel_correction_of<X: Real>(
+    c: &mut Common<X>,
+    i: usize,
+    j: usize,
+    Wab: f32,
+    frx: f32,
+    frz: f32,
+) -> Grad {
+    match c.i_kernelcorrection {
+        1 => Kc::kernel_correction(c, i, j, Wab, frx, frz),
+        2 => Kgc::kernel_correction(c, i, j, Wab, frx, frz),
+        _ => Nc::kernel_correction(c, i, j, Wab, frx, frz),
+    }
+}
+
 /// Run `$body` with the type alias `$C` bound to the correction type chosen
 /// by `$kind` (a [`super::parameters::KernelCorrection`]).
 #[macro_export]

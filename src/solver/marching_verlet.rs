@@ -50,7 +50,7 @@ impl<X: Real> Sph<X> {
 
         c.nstep_verlet += 1;
         let mut imix = 0;
-        // ndt_VerletPerform = 0 is refused by getdata (mod by zero).
+        // (ndt_VerletPerform = 0 is refused by getdata.)
         if c.nstep_verlet % c.ndt_VerletPerform == 0 {
             imix = 1;
             c.nstep_verlet = 0;

@@ -62,6 +62,8 @@ pub struct Sph<X: Real> {
     /// so the step routines can be split into functions).
     pub ddt_p: f32,
     pub ddt_c: f32,
+    /// Run switches beyond the case files (see [`parameters::Switches`]).
+    pub switches: parameters::Switches,
 }
 
 impl<X: Real> Sph<X> {
@@ -85,6 +87,7 @@ impl<X: Real> Sph<X> {
             io: output::Io::new(dir, scr),
             ddt_p: 0.0,
             ddt_c: 0.0,
+            switches: parameters::Switches::default(),
         }
     }
 
@@ -299,10 +302,11 @@ fn cpu_time(start: std::time::Instant) -> f32 {
     from_proc().unwrap_or_else(|| start.elapsed().as_secs_f32())
 }
 
-fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>) -> Result<()> {
+fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>, sw: parameters::Switches) -> Result<()> {
     let start = std::time::Instant::now();
     let time_begin = cpu_time(start);
     let mut s: Sph<X> = Sph::new(dir, scr);
+    s.switches = sw;
     let r = s.main_program();
     match r {
         Ok(()) => {
@@ -320,9 +324,19 @@ fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>) -> Result<()> {
 /// Run the solver in the case folder `dir`, with position precision
 /// `kind_xz` (4 or 8), screen output to `scr`.
 pub fn run(dir: &Path, kind_xz: i32, scr: Box<dyn Write>) -> Result<()> {
+    run_with(dir, kind_xz, scr, parameters::Switches::default())
+}
+
+/// [`run`] with run switches (see [`parameters::Switches`]).
+pub fn run_with(
+    dir: &Path,
+    kind_xz: i32,
+    scr: Box<dyn Write>,
+    sw: parameters::Switches,
+) -> Result<()> {
     match kind_xz {
-        4 => run_kind::<f32>(dir, scr),
-        8 => run_kind::<f64>(dir, scr),
+        4 => run_kind::<f32>(dir, scr, sw),
+        8 => run_kind::<f64>(dir, scr, sw),
         k => Err(Error::file(
             "PRECISION",
             format!("kind_XZ = {} is not a valid precision (4 or 8)", k),

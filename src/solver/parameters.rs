@@ -73,6 +73,16 @@ pub enum Riemann {
     NonConservative,
 }
 
+/// Choices the original made only by editing its makefile, given on the
+/// sphysics2d command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Switches {
+    /// Link the angular-momentum-correction forms of monaghanBC
+    /// (monaghanBC_AngMomCorrection_2D, monaghanBC_FloatingBodies_
+    /// AngMomCorrection_2D) instead of the ones the generator names.
+    pub monaghan_ang_mom: bool,
+}
+
 /// The routine selection for a run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Options {

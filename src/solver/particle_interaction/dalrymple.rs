@@ -9,7 +9,7 @@ use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{ViscArgs, Viscosity};
 use crate::solver::calculations::{gradients_calc_basic, periodicityCorrection, vorticity_calc};
 use crate::solver::common::Common;
-use crate::solver::kernels::{kernel_correction_NC, Kernel};
+use crate::solver::kernels::Kernel;
 use crate::solver::real::Real;
 
 /// The body of the pair loop of self/celij_BC_Dalrymple(_FloatingBodies):
@@ -29,13 +29,10 @@ pub fn pair_dalrymple<X: Real, K: Kernel, V: Viscosity, const FB: bool>(
     let duz = c.wp[i] - c.wp[j];
 
     let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let (frxi, frzi, frxj, frzj) = kernel_correction_NC(frx, frz);
-    let g = crate::solver::calc_viscosity::Grad {
-        frxi,
-        frzi,
-        frxj,
-        frzj,
-    };
+    // kernel_correction_NC/KC/KGC by i_kernelcorrection (see
+    // crate::solver::kernel_correction).
+    let g = crate::solver::kernel_correction::kernel_correction_of(c, i, j, Wab, frx, frz);
+    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
 
     let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
     let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
