@@ -538,8 +538,11 @@ impl MonaghanBc for FloatingBodiesAngMom {
                 let cs2_diff = 1.0 * (cs_i * cs_i).abs();
                 let q2 = q_r * q_r;
                 let f_of_q = -2.0 * (q_r * q2) + 3.0 * q2;
+                // The original writes the factor as lo + (hi - lo) * ..., with
+                // hi = lo; the product is kept so NaN/Inf behave the same.
+                let (hi, lo) = (10.0f32, 10.0f32);
                 let repulsion_factor =
-                    10.0 + std::hint::black_box(10.0f32 - 10.0) * (1.0 - f_of_q) / f_of_q.sqrt();
+                    lo + std::hint::black_box(hi - lo) * (1.0 - f_of_q) / f_of_q.sqrt();
                 (0.01 * cs2_diff * c.one_over_beta_coef2
                     + repulsion_factor * cs_i * u_normal * c.one_over_beta_coef)
                     * c.one_over_h
