@@ -187,9 +187,12 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// `call correct`: correct_SPS_2D with the SPS viscosity, else correct_2D.
+    /// `call correct`: correct_Conservative_2D in the conservative formulation,
+    /// else correct_SPS_2D with the SPS viscosity, else correct_2D.
     pub fn correct(&mut self) {
-        if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
+        if self.opt.conservative {
+            self.correct_Conservative();
+        } else if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
             self.correct_SPS();
         } else {
             self.correct_2D();
@@ -237,6 +240,9 @@ impl<X: Real> Sph<X> {
     /// Port of variable_time_step_2D (Monaghan 1989; Monaghan & Kos 1999):
     /// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
     pub fn variable_time_step(&mut self) {
+        if self.opt.conservative {
+            return self.variable_time_step_Conservative();
+        }
         let c = &mut self.c;
         let mut Fa_max = -1000f32;
         let mut cs_max = -1000f32;

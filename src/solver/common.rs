@@ -514,6 +514,15 @@ pub struct Common<X: Real> {
     pub iRiemannSolver: i32,
     pub iTVD: i32,
     pub beta_lim: f32,
+
+    // Beyond the COMMON blocks: what a pair routine hands to the caller.
+    /// Records the non-conservative Riemann self routine writes to unit 146
+    /// (`fort.146`, a debugging write left in the original), appended to
+    /// that file after the sweep.
+    pub fort146: Vec<String>,
+    /// The first pair (itime, i, j) for which the Riemann solver found no
+    /// wave pattern (the original prints diagnostics and stops).
+    pub riemann_problem: Option<(i32, usize, usize)>,
 }
 
 /// The original's fixed number of floating bodies (`num_FB_max`): the body

@@ -129,7 +129,6 @@ impl<X: Real> Sph<X> {
             }
             self.opt.monaghan_ang_mom = true;
         }
-        self.check_ported()?;
         if self.c.i_algorithm == 2 && self.c.ndt_VerletPerform == 0 {
             return Err(Error::file(
                 "INDAT",
@@ -1014,7 +1013,6 @@ impl<X: Real> Sph<X> {
             io.say(&[]);
         }
         self.opt.floating_bodies = self.c.iopt_FloatingBodies == 1;
-        self.check_ported()?;
 
         let c = &mut self.c;
         c.iopt_movingObject = if c.iopt_gate == 1
@@ -1098,25 +1096,6 @@ impl<X: Real> Sph<X> {
         }
         io.say(&[]);
         Ok(())
-    }
-
-    /// Refuse, before any numerics, a routine selection this port does not
-    /// have yet (a clear error instead of a wrong run).
-    pub fn check_ported(&self) -> Result<()> {
-        use super::parameters::*;
-        let o = &self.opt;
-        let mut missing: Vec<&str> = Vec::new();
-        if o.riemann != Riemann::None {
-            missing.push("Riemann solvers (iRiemannSolver != 0)");
-        }
-        if missing.is_empty() {
-            Ok(())
-        } else {
-            Err(Error::file(
-                "INDAT",
-                format!("not ported to Rust yet: {}", missing.join("; ")),
-            ))
-        }
     }
 }
 

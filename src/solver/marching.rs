@@ -13,6 +13,13 @@ use crate::fortran::listwrite::Item;
 impl<X: Real> Sph<X> {
     /// `call step`.
     pub fn step(&mut self) -> Result<()> {
+        if self.opt.conservative {
+            // Options::select admits only these two schemes here.
+            return match self.opt.stepping {
+                TimeStepping::Symplectic => self.step_symplectic_Conservative(),
+                _ => self.step_predictor_corrector_Conservative(),
+            };
+        }
         match self.opt.stepping {
             TimeStepping::PredictorCorrector => self.step_predictor_corrector(),
             TimeStepping::Symplectic => self.step_symplectic(),

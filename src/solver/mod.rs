@@ -31,6 +31,7 @@ pub mod kernels;
 pub mod linklist;
 pub mod marching;
 pub mod marching_beeman;
+pub mod marching_conservative;
 pub mod marching_symplectic;
 pub mod marching_verlet;
 pub mod moving_obj;

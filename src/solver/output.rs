@@ -113,6 +113,11 @@ impl Io {
         Ok(())
     }
 
+    /// Whether unit `n` is connected.
+    pub fn has_unit(&self, n: i32) -> bool {
+        self.units.contains_key(&n)
+    }
+
     /// `open(n,file=name)` of a file that is kept as it is if it exists.
     pub fn open_unit_keep(&mut self, n: i32, name: &str) -> Result<()> {
         let u = Unit::append(&self.dir, name)?;
@@ -220,18 +225,25 @@ fn push_e168<X: Real>(buf: &mut String, x: X, z: X, rest: [f32; 5]) {
 }
 
 impl<X: Real> Sph<X> {
-    /// Port of poute_2D: the frame on unit `nf` (file `name`), a DT line,
+    /// Port of poute_2D and poute_Conservative_2D: the frame on unit `nf` (file `name`), a DT line,
     /// the vorticity (i_vort = 1) on unit nf+1, Floating_Bodies.RESTART and
     /// the sph.out / screen lines.
     pub fn poute(&mut self, nf: i32, name: &str) -> Result<()> {
         let c = &self.c;
         let mut buf = String::with_capacity((c.np as usize) * 113);
+        // poute_Conservative_2D writes the mass of the conservative
+        // variables (Volrho) in the last column, poute_2D pm.
+        let m = if self.opt.conservative {
+            &c.Volrho
+        } else {
+            &c.pm
+        };
         for i in 1..=c.np as usize {
             push_e168(
                 &mut buf,
                 c.xp[i],
                 c.zp[i],
-                [c.up[i], c.wp[i], c.rhop[i], c.p[i], c.pm[i]],
+                [c.up[i], c.wp[i], c.rhop[i], c.p[i], m[i]],
             );
         }
         self.io.write_file(name, buf.as_bytes())?;

@@ -174,6 +174,18 @@ impl Options {
         } else {
             Boundary::Dalrymple
         };
+        // The generator links the conservative routines with the dynamic
+        // boundary's pair routines here, whose gradient call does not match
+        // the conservative gradient routine's arguments: the original run is
+        // undefined, so there is nothing to reproduce.
+        if conservative && bc == Boundary::Dalrymple {
+            return Err(bad(
+                "iBC",
+                iBC,
+                "1 (repulsive-force walls) with the conservative Riemann solver \
+                 (iRiemannSolver = 1)",
+            ));
+        }
         let filter = match i_densityFilter {
             1 => DensityFilter::Shepard,
             2 => DensityFilter::Mls,

@@ -13,12 +13,13 @@ pub mod dalrymple;
 pub mod dalrymple_fb;
 pub mod monaghan;
 pub mod monaghan_bc;
+pub mod riemann;
 
 use super::common::Common;
-use super::parameters::{Boundary, KernelCorrection};
+use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
 use super::Sph;
-use crate::error::Result;
+use crate::error::{Error, Result};
 
 /// The cell lists, `ibox[kind-1][cell]` (see [`Common::ibox`]).
 pub type Ibox = [Vec<Vec<u32>>; 2];
@@ -172,6 +173,9 @@ impl<X: Real> Sph<X> {
     /// Port of ac_2D (`ac_main`): zero the accumulators, sweep all pairs,
     /// and hand the accelerations to the time stepping.
     pub fn ac_main(&mut self) -> Result<()> {
+        if self.opt.conservative {
+            return self.ac_main_Conservative();
+        }
         let c = &mut self.c;
         for v in [
             &mut c.BigUdot,
@@ -244,12 +248,17 @@ impl<X: Real> Sph<X> {
                 Ok(())
             }
             Boundary::Monaghan => {
-                monaghan::sweep_monaghan(&mut self.c, &ibox, &self.opt);
+                if self.opt.riemann == Riemann::None {
+                    monaghan::sweep_monaghan(&mut self.c, &ibox, &self.opt);
+                } else {
+                    riemann::sweep_riemann(&mut self.c, &ibox, &self.opt);
+                }
                 Ok(())
             }
         };
         self.c.ibox = ibox;
         r?;
+        self.after_riemann_sweep()?;
 
         let c = &mut self.c;
         for i in c.nstart.max(1) as usize..=c.np as usize {
@@ -259,6 +268,127 @@ impl<X: Real> Sph<X> {
             c.xcor[i] = c.eps * c.ux[i];
             c.zcor[i] = c.eps * c.wx[i];
             c.TEdot[i] = c.aTE[i];
+        }
+        Ok(())
+    }
+
+    /// What the Riemann pair routines leave for the caller: the unit-146
+    /// debugging records, and the stop when the solver found no wave
+    /// pattern for a pair.
+    fn after_riemann_sweep(&mut self) -> Result<()> {
+        if !self.c.fort146.is_empty() {
+            let recs = std::mem::take(&mut self.c.fort146);
+            // gfortran opens an unconnected unit as fort.<n> on first use,
+            // from the start of the file.
+            if !self.io.has_unit(146) {
+                self.io.open_unit(146, "fort.146")?;
+            }
+            for r in recs {
+                self.io.unit_rec(146, &r)?;
+            }
+        }
+        if let Some((itime, i, j)) = self.c.riemann_problem.take() {
+            self.io.say(&[]);
+            self.io.say(&[crate::fortran::listwrite::Item::S(
+                "Problem in Riemann Solver",
+            )]);
+            return Err(Error::file(
+                "sphysics2d",
+                format!(
+                "Problem in Riemann Solver at itime {}: no HLLC wave pattern for particles {} and {} \
+                 (NaN in the pair state); the original stops here too",
+                    itime, i, j
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Port of ac_main of ac_Conservative_2D: zero the accumulators of the
+    /// conservative variables (aVol and the momentum/energy gradients too),
+    /// sweep all pairs with the conservative Riemann routines, and the XSPH
+    /// correction. The rates stay in ax, az, ar, aVol, aTE for
+    /// correct_Conservative.
+    pub fn ac_main_Conservative(&mut self) -> Result<()> {
+        let c = &mut self.c;
+        for v in [
+            &mut c.BigUdot,
+            &mut c.BigWdot,
+            &mut c.X_Friction,
+            &mut c.Z_Friction,
+        ] {
+            v.iter_mut().for_each(|x| *x = 0.0);
+        }
+        c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
+
+        for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
+            c.ax[i] = 0.0;
+            c.az[i] = 0.0;
+            c.ar[i] = 0.0;
+            c.aVol[i] = 0.0;
+            c.aTE[i] = 0.0;
+        }
+        let clear_vort = c.ipoute == 1 && c.i_vort == 1;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.ax[i] = 0.0;
+            c.az[i] = 0.0;
+            c.ar[i] = 0.0;
+            c.aVol[i] = 0.0;
+            c.aTE[i] = 0.0;
+            c.ux[i] = 0.0;
+            c.wx[i] = 0.0;
+            c.sum_wab[i] = 0.0;
+            c.rhop_sum[i] = 0.0;
+
+            c.dudx_CSPHo[i] = c.dudx_CSPH[i];
+            c.dudz_CSPHo[i] = c.dudz_CSPH[i];
+            c.dwdx_CSPHo[i] = c.dwdx_CSPH[i];
+            c.dwdz_CSPHo[i] = c.dwdz_CSPH[i];
+            c.dTEdx_CSPHo[i] = c.dTEdx_CSPH[i];
+            c.dTEdz_CSPHo[i] = c.dTEdz_CSPH[i];
+            c.drhodx_CSPHo[i] = c.drhodx_CSPH[i];
+            c.drhodz_CSPHo[i] = c.drhodz_CSPH[i];
+            c.drhoudx_CSPHo[i] = c.drhoudx_CSPH[i];
+            c.drhoudz_CSPHo[i] = c.drhoudz_CSPH[i];
+            c.drhowdx_CSPHo[i] = c.drhowdx_CSPH[i];
+            c.drhowdz_CSPHo[i] = c.drhowdz_CSPH[i];
+            c.dTotalEdx_CSPHo[i] = c.dTotalEdx_CSPH[i];
+            c.dTotalEdz_CSPHo[i] = c.dTotalEdz_CSPH[i];
+
+            c.dudx_CSPH[i] = 0.0;
+            c.dudz_CSPH[i] = 0.0;
+            c.dwdx_CSPH[i] = 0.0;
+            c.dwdz_CSPH[i] = 0.0;
+            c.dTEdx_CSPH[i] = 0.0;
+            c.dTEdz_CSPH[i] = 0.0;
+            c.drhodx_CSPH[i] = 0.0;
+            c.drhodz_CSPH[i] = 0.0;
+            c.drhoudx_CSPH[i] = 0.0;
+            c.drhoudz_CSPH[i] = 0.0;
+            c.drhowdx_CSPH[i] = 0.0;
+            c.drhowdz_CSPH[i] = 0.0;
+            c.dTotalEdx_CSPH[i] = 0.0;
+            c.dTotalEdz_CSPH[i] = 0.0;
+
+            if clear_vort {
+                c.curl3y_a[i] = 0.0;
+                c.curl3y_b[i] = 0.0;
+            }
+        }
+
+        // getdata refuses the dynamic boundary with this formulation, so
+        // the sweep is always the repulsive-force Riemann one.
+        let ibox = std::mem::take(&mut self.c.ibox);
+        riemann::sweep_riemann(&mut self.c, &ibox, &self.opt);
+        self.c.ibox = ibox;
+        self.after_riemann_sweep()?;
+
+        let c = &mut self.c;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            // The original computes 1/sum_wab here but leaves the XSPH
+            // term unnormalised.
+            c.xcor[i] = c.eps * c.ux[i];
+            c.zcor[i] = c.eps * c.wx[i];
         }
         Ok(())
     }

@@ -1,0 +1,273 @@
+//! Time marching of the conservative formulation (iRiemannSolver = 1):
+//! step_symplectic_Conservative_2D, step_predictor_corrector_Conservative_2D,
+//! and the routines they call, correct_Conservative_2D and
+//! variable_time_step_Conservative_2D.
+//!
+//! The fluid state is advanced in its conservative variables: volume pVol,
+//! mass Volrho, momentum Volrhou/Volrhow and total energy VolTotalE; density,
+//! velocity, thermal energy and pressure are derived from them after each
+//! update. Positions move with the XSPH velocity as in the other schemes.
+#![allow(non_snake_case)]
+
+use super::calculations::equation_of_state;
+use super::real::Real;
+use super::Sph;
+use crate::error::Result;
+use crate::fortran::intrinsics::{fmin, powc32, powr32};
+
+impl<X: Real> Sph<X> {
+    /// Port of correct (correct_Conservative_2D): the rates per volume to
+    /// rates of the particle's conservative variables, with gravity on the
+    /// momentum, and the XSPH position rate.
+    /// (Multiplication commutes bit for bit, so `*=` is the same product.)
+    pub fn correct_Conservative(&mut self) {
+        let c = &mut self.c;
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.aVol[i] *= c.pVol[i];
+            c.ar[i] *= c.pVol[i];
+            c.ax[i] = c.pVol[i] * c.ax[i] + c.Volrho[i] * c.grx * (c.iflag[i] as f32);
+            c.az[i] = c.pVol[i] * c.az[i] + c.Volrho[i] * c.grz * (c.iflag[i] as f32);
+            c.aTE[i] *= c.pVol[i];
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xdot[i] = c.up[i] + c.xcor[i];
+            c.zdot[i] = c.wp[i] + c.zcor[i];
+        }
+    }
+
+    /// Port of variable_time_step (variable_time_step_Conservative_2D): as
+    /// variable_time_step_2D, with the force taken per unit mass (the rates
+    /// here are momentum rates).
+    pub fn variable_time_step_Conservative(&mut self) {
+        let c = &mut self.c;
+        let mut Fa_max = -1000.0f32;
+        let mut cs_max = -1000.0f32;
+        let mut i_fa: i32 = -1000;
+        let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
+        for i in nstart_VTS.max(1) as usize..=c.np as usize {
+            let Fa = (powc32(c.ax[i] - c.Volrho[i] * c.grx, 2)
+                + powc32(c.az[i] - c.Volrho[i] * c.grz, 2))
+            .sqrt();
+            if Fa >= Fa_max {
+                i_fa = i as i32;
+                Fa_max = Fa;
+            }
+            if c.cs[i] >= cs_max {
+                cs_max = c.cs[i];
+            }
+        }
+        if c.num_FB > 0 {
+            for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
+                let Fa = (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt();
+                if Fa >= Fa_max {
+                    i_fa = i as i32;
+                    Fa_max = Fa;
+                }
+                if c.cs[i] >= cs_max {
+                    cs_max = c.cs[i];
+                }
+                let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
+                if vel_magnitude >= cs_max {
+                    cs_max = vel_magnitude;
+                }
+            }
+            // NaN counts as "not > 0" here, as in the original.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
+            if !(Fa_max.abs() > 0.0) {
+                i_fa = 0;
+            }
+        }
+        let Fa_sqrt = if i_fa > 0 {
+            let k = i_fa as usize;
+            powr32(powc32(c.ax[k], 2) + powc32(c.az[k], 2), 0.25) / c.Volrho[k].sqrt()
+        } else {
+            powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
+        };
+        c.dt_1 = c.h.sqrt() / Fa_sqrt;
+        if cs_max > 0.0 {
+            c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
+        } else {
+            c.dt_2 = c.dt_1;
+        }
+        c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
+    }
+
+    /// The start-of-step copies of both step routines.
+    fn save_old_Conservative(&mut self) {
+        let c = &mut self.c;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.xo[i] = c.xp[i];
+            c.zo[i] = c.zp[i];
+            c.uo[i] = c.up[i];
+            c.wo[i] = c.wp[i];
+            c.po[i] = c.p[i];
+            c.rhoo[i] = c.rhop[i];
+            c.TEo[i] = c.TEp[i];
+
+            c.Volo[i] = c.pVol[i];
+            c.Volrhoo[i] = c.Volrho[i];
+            c.Volrhouo[i] = c.Volrhou[i];
+            c.Volrhowo[i] = c.Volrhow[i];
+            c.VolTotalEo[i] = c.VolTotalE[i];
+        }
+    }
+
+    /// Half a step from the saved state with the current rates (the
+    /// predictor of both schemes).
+    fn half_step_Conservative(&mut self) {
+        let eos = self.opt.eos;
+        let c = &mut self.c;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.pVol[i] = c.Volo[i] + c.dt2 * c.aVol[i];
+            c.Volrho[i] = c.Volrhoo[i] + c.dt2 * c.ar[i];
+            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
+            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
+            c.Volrhou[i] = c.Volrhouo[i] + c.dt2 * c.ax[i];
+            c.Volrhow[i] = c.Volrhowo[i] + c.dt2 * c.az[i];
+            c.up[i] = c.Volrhou[i] / c.Volrho[i];
+            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+        }
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.VolTotalE[i] = c.VolTotalEo[i] + c.dt2 * c.aTE[i];
+            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
+            c.TEp[i] = (c.TotalE[i] / c.rhop[i]) - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+            c.p[i] = p;
+            c.cs[i] = cs;
+        }
+    }
+
+    /// Port of step (step_symplectic_Conservative_2D).
+    pub fn step_symplectic_Conservative(&mut self) -> Result<()> {
+        self.c.dt2 = 0.5 * self.c.dt;
+        self.step_banner()?;
+
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_p = self.c.dt_new;
+        }
+
+        self.save_old_Conservative();
+        self.half_step_Conservative();
+
+        self.movingObjects(0)?;
+
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+
+        // The full step: volume and mass in the implicit (exponential-like)
+        // form of the symplectic scheme, momentum explicitly.
+        let eos = self.opt.eos;
+        let c = &mut self.c;
+        let dt = c.dt;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            let epsilon_Voldot = c.aVol[i] / c.pVol[i];
+            c.pVol[i] = c.Volo[i] * (2.0 + epsilon_Voldot * dt) / (2.0 - epsilon_Voldot * dt);
+            c.Volrho[i] = c.Volrhoo[i] * (2.0 * c.Volrho[i] + c.ar[i] * dt)
+                / (2.0 * c.Volrho[i] - c.ar[i] * dt);
+            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.Volrhou[i] = c.Volrhouo[i] + dt * c.ax[i];
+            c.Volrhow[i] = c.Volrhowo[i] + dt * c.az[i];
+            c.up[i] = c.Volrhou[i] / c.Volrho[i];
+            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+
+            c.xp[i] = c.xo[i] + X::w(c.dt2 * (c.uo[i] + c.up[i]));
+            c.zp[i] = c.zo[i] + X::w(c.dt2 * (c.wo[i] + c.wp[i]));
+        }
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            // From the mid-step energy, not the saved one (as the original).
+            c.VolTotalE[i] += c.dt2 * c.aTE[i];
+            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
+            c.TEp[i] = c.TotalE[i] / c.rhop[i] - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+            c.p[i] = p;
+            c.cs[i] = cs;
+        }
+
+        self.movingObjects(1)?;
+
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_c = self.c.dt_new;
+            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+        }
+        Ok(())
+    }
+
+    /// Port of step (step_predictor_corrector_Conservative_2D).
+    pub fn step_predictor_corrector_Conservative(&mut self) -> Result<()> {
+        self.c.dt2 = 0.5 * self.c.dt;
+        self.step_banner()?;
+
+        // Predictor.
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_p = self.c.dt_new;
+        }
+
+        self.save_old_Conservative();
+        self.half_step_Conservative();
+
+        self.movingObjects(0)?;
+
+        // Corrector.
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_c = self.c.dt_new;
+            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+        }
+
+        let eos = self.opt.eos;
+        let c = &mut self.c;
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.pVol[i] = c.Volo[i] + c.dt2 * c.aVol[i];
+            c.Volrho[i] = c.Volrhoo[i] + c.dt2 * c.ar[i];
+            c.VolTotalE[i] = c.VolTotalEo[i] + c.dt2 * c.aTE[i];
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
+            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
+            c.Volrhou[i] = c.Volrhouo[i] + c.dt2 * c.ax[i];
+            c.Volrhow[i] = c.Volrhowo[i] + c.dt2 * c.az[i];
+        }
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.pVol[i] = 2.0 * c.pVol[i] - c.Volo[i];
+            c.Volrho[i] = 2.0 * c.Volrho[i] - c.Volrhoo[i];
+            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        }
+        for i in c.nbp1 as usize..=c.np as usize {
+            c.xp[i] = X::w(2.0) * c.xp[i] - c.xo[i];
+            c.zp[i] = X::w(2.0) * c.zp[i] - c.zo[i];
+            c.Volrhou[i] = 2.0 * c.Volrhou[i] - c.Volrhouo[i];
+            c.Volrhow[i] = 2.0 * c.Volrhow[i] - c.Volrhowo[i];
+            c.up[i] = c.Volrhou[i] / c.Volrho[i];
+            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+        }
+        for i in c.nstart.max(1) as usize..=c.np as usize {
+            c.VolTotalE[i] = 2.0 * c.VolTotalE[i] - c.VolTotalEo[i];
+            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
+            c.TEp[i] = c.TotalE[i] / c.rhop[i] - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
+            c.p[i] = p;
+            c.cs[i] = cs;
+        }
+
+        self.movingObjects(1)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,893 @@
+//! The approximate Riemann solvers and the repulsive-force pair routines
+//! that use them (iRiemannSolver = 1, 2):
+//!
+//! - approx_RiemannSolver_Conservative_2D (Vila 1999) with the
+//!   self/celij_BC_Monaghan_RiemannConservative_2D routines and their
+//!   `_FloatingBodies_` forms: the fluid carries volume, mass, momentum and
+//!   total energy (pVol, Volrho, Volrhou, Volrhow, VolTotalE), and the pair
+//!   terms are fluxes through the mid-point interface;
+//! - approx_RiemannSolver_NonConservative_2D (Parshikov et al. 2000) with
+//!   self/celij_BC_Monaghan_RiemannNonConservative_2D and their
+//!   `_FloatingBodies_` forms: the usual SPH variables, with the interface
+//!   pressure and velocity of the Riemann problem in the pressure and
+//!   continuity terms;
+//! - limiter_betaMinMod_2D, the beta-MinMod slope limiter of the MUSCL
+//!   reconstruction (iTVD = 1).
+//!
+//! Both solvers are HLLC solvers in the frame of the pair axis. Slips of the
+//! original kept here: the non-floating self routine of the
+//! non-conservative form writes a debugging record to unit 146 (`fort.146`)
+//! for the pair (8496, 8504) from step 29 on; the floating-body self routine
+//! of that form computes the vorticity whether or not i_vort is set; in the
+//! floating-body celij routine of that form the wall viscosity on a
+//! floating wall particle takes the volume of the fluid particle, in the
+//! self routine that of the wall particle.
+//!
+//! The kernel is a type parameter (the hot loop is compiled per kernel);
+//! the viscosity and the floating-body form are chosen per pair at run time
+//! to keep the number of compiled loops small.
+#![allow(non_snake_case)]
+
+use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
+use super::{cell_sweep, CellPairs, Ibox};
+use crate::fortran::intrinsics::{fmax, fmin, powi_rt32, powr32};
+use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
+use crate::solver::calculations::{
+    equation_of_state, gradients_calc_basic, periodicityCorrection, vorticity_calc,
+};
+use crate::solver::common::Common;
+use crate::solver::kernel_correction::kernel_correction;
+use crate::solver::kernels::Kernel;
+use crate::solver::parameters::{
+    EquationOfState, KernelCorrection, Options, Riemann, ViscosityKind,
+};
+use crate::solver::real::Real;
+
+/// Port of limiter_betaMinMod_2D: the limited increments of one variable at
+/// the two sides of the interface, `(del_phi_lim_i, del_phi_lim_j)`.
+#[inline(always)]
+pub fn limiter(beta_lim: f32, delphi_i: f32, delphi_j: f32, d_phi_ij: f32) -> (f32, f32) {
+    let diff_factor = 0.5f32;
+    if delphi_j > 0.0 {
+        let del_phi_lim = fmax(
+            fmax(0.0, fmin(beta_lim * delphi_i, delphi_j)),
+            fmin(delphi_i, beta_lim * delphi_j),
+        );
+        if del_phi_lim > d_phi_ij && del_phi_lim.abs() > 0.0 {
+            let (fi, fj) = if delphi_i > delphi_j {
+                (diff_factor, 0.0)
+            } else {
+                (0.0, diff_factor)
+            };
+            (d_phi_ij * fi, d_phi_ij * fj)
+        } else {
+            (del_phi_lim, del_phi_lim)
+        }
+    } else {
+        let del_phi_lim = fmin(
+            fmin(0.0, fmax(beta_lim * delphi_i, delphi_j)),
+            fmax(delphi_i, beta_lim * delphi_j),
+        );
+        if del_phi_lim < d_phi_ij && del_phi_lim.abs() > 0.0 {
+            let (fi, fj) = if delphi_i < delphi_j {
+                (diff_factor, 0.0)
+            } else {
+                (0.0, diff_factor)
+            };
+            (d_phi_ij * fi, d_phi_ij * fj)
+        } else {
+            (del_phi_lim, del_phi_lim)
+        }
+    }
+}
+
+/// `delphi = d/dx * dx + d/dz * dz` with the f64 distances of kind_XZ = 8.
+#[inline(always)]
+fn slope<X: Real>(ddx: f32, ddz: f32, dx: X, dz: X) -> f32 {
+    (X::w(ddx) * dx + X::w(ddz) * dz).r4()
+}
+
+/// The interface offsets of the MUSCL reconstruction: (dx_i, dz_i, dx_j, dz_j).
+#[inline(always)]
+fn muscl_offsets<X: Real>(c: &Common<X>, i: usize, j: usize) -> (X, X, X, X) {
+    let x_ij_av = X::w(0.5) * (c.xp[i] + c.xp[j]);
+    let z_ij_av = X::w(0.5) * (c.zp[i] + c.zp[j]);
+    let dx_i = x_ij_av - c.xp[i];
+    let dz_i = z_ij_av - c.zp[i];
+    let dx_j = -(x_ij_av - c.xp[j]);
+    let dz_j = -(z_ij_av - c.zp[j]);
+    (dx_i, dz_i, dx_j, dz_j)
+}
+
+/// The state of the left and right sides in the pair frame.
+struct Sides {
+    u_L: f32,
+    w_L: f32,
+    u_R: f32,
+    w_R: f32,
+    rho_L: f32,
+    rho_R: f32,
+    /// Total energy per volume of each side.
+    E_L: f32,
+    E_R: f32,
+    /// Thermal energy the equation of state is called with on each side.
+    TE_L: f32,
+    TE_R: f32,
+    u_0_R: f32,
+}
+
+/// The HLLC state at x/t = u_0_R, rotated back: (rho_a, u_a, w_a, E_a, p_a, TE_a)
+/// after the star-region estimate of the chosen equation of state. `None`
+/// where no wave pattern matches (NaN input): the original stops there.
+#[inline(always)]
+fn hllc<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    s: &Sides,
+    cos_theta: f32,
+    sin_theta: f32,
+) -> Option<(f32, f32, f32, f32, f32, f32)> {
+    let (u_L, w_L, u_R, w_R) = (s.u_L, s.w_L, s.u_R, s.w_R);
+    let (rho_L, rho_R, E_L, E_R) = (s.rho_L, s.rho_R, s.E_L, s.E_R);
+    let (p_L, cs_L) = equation_of_state(c, eos, rho_L, s.TE_L);
+    let (p_R, cs_R) = equation_of_state(c, eos, rho_R, s.TE_R);
+    let mut rho_star = 0.0f32;
+    let (u_star, p_star) = match eos {
+        EquationOfState::Tait => {
+            let u_star = 0.5 * (u_L + u_R) + (cs_L - cs_R) / (c.gamma - 1.0);
+            let cs_star = 0.5 * (cs_L + cs_R) + 0.25 * (c.gamma - 1.0) * (u_L - u_R);
+            let rho_star_over_rho0 = powr32(cs_star / c.cs0, 1.0f32 / 3.0f32);
+            rho_star = rho_star_over_rho0 * c.rho0;
+            let p_star = c.B * (powi_rt32(rho_star_over_rho0, c.i_gamma) - 1.0);
+            (u_star, p_star)
+        }
+        EquationOfState::Morris => {
+            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
+                / (rho_L * cs_L + rho_R * cs_R);
+            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
+                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
+                / (rho_L * cs_L + rho_R * cs_R);
+            rho_star = ((p_star - 0.0) / (c.cs0 * c.cs0)) + c.rho0;
+            (u_star, p_star)
+        }
+        EquationOfState::IdealGas => {
+            // The original first takes the mean-value estimate and then
+            // overwrites it with the acoustic one; only the latter counts.
+            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
+                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
+                / (rho_L * cs_L + rho_R * cs_R);
+            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
+                / (rho_L * cs_L + rho_R * cs_R);
+            (u_star, p_star)
+        }
+    };
+    let wave = |p_K: f32, rho_K: f32, cs_K: f32| -> f32 {
+        if p_star < p_K {
+            1.0
+        } else if p_star > 1.0 * p_K {
+            if eos == EquationOfState::IdealGas {
+                let rho_starK = rho_K * powr32(p_star / p_K, 1.0 / c.gamma);
+                (((p_K - p_star) / ((rho_K / rho_starK) - 1.0)) / (c.gamma * p_K)).sqrt()
+            } else {
+                let d_rho_starK = rho_K - rho_star;
+                if d_rho_starK > 0.0 {
+                    ((rho_star / rho_K) * (p_star - p_K) / d_rho_starK).sqrt() / cs_K
+                } else {
+                    1.0
+                }
+            }
+        } else {
+            1.0
+        }
+    };
+    let q_L = wave(p_L, rho_L, cs_L);
+    let S_L = u_L - cs_L * q_L;
+    let q_R = wave(p_R, rho_R, cs_R);
+    let S_R = u_R + cs_R * q_R;
+    let S_star = u_star;
+    let x_over_t = s.u_0_R;
+    let star = |rho_K: f32, u_K: f32, w_K: f32, E_K: f32, p_K: f32, S_K: f32| {
+        let Q_factor = rho_K * ((S_K - u_K) / (S_K - S_star));
+        let rho_HLLC = Q_factor;
+        let rho_u_HLLC = S_star * Q_factor;
+        let rho_w_HLLC = w_K * Q_factor;
+        let E_HLLC =
+            Q_factor * ((E_K / rho_K) + (S_star - u_K) * (S_star + p_K / (rho_K * (S_K - u_K))));
+        (
+            rho_HLLC,
+            rho_u_HLLC / rho_HLLC,
+            rho_w_HLLC / rho_HLLC,
+            E_HLLC,
+        )
+    };
+    let (rho_HLLC, u_HLLC, w_HLLC, E_HLLC) = if S_L > x_over_t {
+        (rho_L, u_L, w_L, E_L)
+    } else if S_star >= x_over_t {
+        star(rho_L, u_L, w_L, E_L, p_L, S_L)
+    } else if S_R >= x_over_t {
+        star(rho_R, u_R, w_R, E_R, p_R, S_R)
+    } else if S_R < x_over_t {
+        (rho_R, u_R, w_R, E_R)
+    } else {
+        return None;
+    };
+    let rho_a = rho_HLLC;
+    let u_a = u_HLLC * cos_theta - w_HLLC * sin_theta;
+    let w_a = u_HLLC * sin_theta + w_HLLC * cos_theta;
+    let E_a = E_HLLC;
+    let TE_a = E_a / rho_a - 0.5 * (u_a * u_a + w_a * w_a);
+    let (p_a, _cs_a) = equation_of_state(c, eos, rho_a, TE_a);
+    Some((rho_a, u_a, w_a, E_a, p_a, TE_a))
+}
+
+/// The pair axis: (cos_theta, sin_theta) of the direction from i to j.
+#[inline(always)]
+fn axis<X: Real>(drx: X, drz: X, rr2: f32) -> (f32, f32) {
+    let one_over_rad = 1.0 / rr2.sqrt();
+    let sin_theta = (-(drz * X::w(one_over_rad))).r4();
+    let cos_theta = (-(drx * X::w(one_over_rad))).r4();
+    (cos_theta, sin_theta)
+}
+
+/// Port of approx_RiemannSolver (approx_RiemannSolver_Conservative_2D):
+/// (u_a, w_a, rho_a, p_a, E_a, u_0, w_0) at the interface of i and j.
+#[inline(always)]
+pub fn approx_RiemannSolver_Conservative<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    drho: f32,
+    drhou: f32,
+    drhow: f32,
+    dTotalE: f32,
+) -> Option<[f32; 7]> {
+    let (cos_theta, sin_theta) = axis(drx, drz, rr2);
+    let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, E_ij, E_ji);
+    if c.iTVD != 1 {
+        u_ij = c.up[i];
+        w_ij = c.wp[i];
+        u_ji = c.up[j];
+        w_ji = c.wp[j];
+        rho_ij = c.rhop[i];
+        rho_ji = c.rhop[j];
+        E_ij = c.TotalE[i];
+        E_ji = c.TotalE[j];
+    } else {
+        let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
+        let delrhou_i = slope(c.drhoudx_CSPHo[i], c.drhoudz_CSPHo[i], dx_i, dz_i);
+        let delrhow_i = slope(c.drhowdx_CSPHo[i], c.drhowdz_CSPHo[i], dx_i, dz_i);
+        let delrho_i = slope(c.drhodx_CSPHo[i], c.drhodz_CSPHo[i], dx_i, dz_i);
+        let delrhou_j = slope(c.drhoudx_CSPHo[j], c.drhoudz_CSPHo[j], dx_j, dz_j);
+        let delrhow_j = slope(c.drhowdx_CSPHo[j], c.drhowdz_CSPHo[j], dx_j, dz_j);
+        let delrho_j = slope(c.drhodx_CSPHo[j], c.drhodz_CSPHo[j], dx_j, dz_j);
+        let delE_i = slope(c.dTotalEdx_CSPHo[i], c.dTotalEdz_CSPHo[i], dx_i, dz_i);
+        let delE_j = slope(c.dTotalEdx_CSPHo[j], c.dTotalEdz_CSPHo[j], dx_j, dz_j);
+        let b = c.beta_lim;
+        let (rhou_i, rhou_j) = limiter(b, delrhou_i, delrhou_j, -drhou);
+        let (rhow_i, rhow_j) = limiter(b, delrhow_i, delrhow_j, -drhow);
+        let (e_i, e_j) = limiter(b, delE_i, delE_j, -dTotalE);
+        let (r_i, r_j) = limiter(b, delrho_i, delrho_j, -drho);
+        rho_ij = c.rhop[i] + r_i;
+        rho_ji = c.rhop[j] - r_j;
+        u_ij = c.up[i] + rhou_i / rho_ij;
+        w_ij = c.wp[i] + rhow_i / rho_ij;
+        u_ji = c.up[j] - rhou_j / rho_ji;
+        w_ji = c.wp[j] - rhow_j / rho_ji;
+        E_ij = c.TotalE[i] + e_i;
+        E_ji = c.TotalE[j] - e_j;
+    }
+    let u_L = u_ij * cos_theta + w_ij * sin_theta;
+    let w_L = -u_ij * sin_theta + w_ij * cos_theta;
+    let u_R = u_ji * cos_theta + w_ji * sin_theta;
+    let w_R = -u_ji * sin_theta + w_ji * cos_theta;
+    let (rho_L, rho_R, E_L, E_R) = (rho_ij, rho_ji, E_ij, E_ji);
+    let u_0 = 0.5 * (u_ij + u_ji);
+    let w_0 = 0.5 * (w_ij + w_ji);
+    let u_0_R = u_0 * cos_theta + w_0 * sin_theta;
+    // Water: the equation of state is called with the total energy in the
+    // thermal-energy slot (the Tait and Morris forms ignore it); the ideal
+    // gas gets the thermal energy of each side.
+    let (TE_L, TE_R) = if eos != EquationOfState::IdealGas {
+        (E_L, E_R)
+    } else {
+        (
+            E_L / rho_L - 0.5 * (u_L * u_L + w_L * w_L),
+            E_R / rho_R - 0.5 * (u_R * u_R + w_R * w_R),
+        )
+    };
+    let s = Sides {
+        u_L,
+        w_L,
+        u_R,
+        w_R,
+        rho_L,
+        rho_R,
+        E_L,
+        E_R,
+        TE_L,
+        TE_R,
+        u_0_R,
+    };
+    let (rho_a, u_a, w_a, E_a, p_a, _TE_a) = hllc(c, eos, &s, cos_theta, sin_theta)?;
+    Some([u_a, w_a, rho_a, p_a, E_a, u_0, w_0])
+}
+
+/// Port of approx_RiemannSolver (approx_RiemannSolver_NonConservative_2D):
+/// (u_a, w_a, rho_a, p_a, TE_a) at the interface of i and j.
+#[inline(always)]
+pub fn approx_RiemannSolver_NonConservative<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) -> Option<[f32; 5]> {
+    let (cos_theta, sin_theta) = axis(drx, drz, rr2);
+    let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, TE_ij, TE_ji);
+    if c.iTVD != 1 {
+        u_ij = c.up[i];
+        w_ij = c.wp[i];
+        u_ji = c.up[j];
+        w_ji = c.wp[j];
+        rho_ij = c.rhop[i];
+        rho_ji = c.rhop[j];
+        TE_ij = c.TEp[i];
+        TE_ji = c.TEp[j];
+    } else {
+        let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
+        let delu_i = slope(c.dudx_CSPHo[i], c.dudz_CSPHo[i], dx_i, dz_i);
+        let delw_i = slope(c.dwdx_CSPHo[i], c.dwdz_CSPHo[i], dx_i, dz_i);
+        let delrho_i = slope(c.drhodx_CSPHo[i], c.drhodz_CSPHo[i], dx_i, dz_i);
+        let delu_j = slope(c.dudx_CSPHo[j], c.dudz_CSPHo[j], dx_j, dz_j);
+        let delw_j = slope(c.dwdx_CSPHo[j], c.dwdz_CSPHo[j], dx_j, dz_j);
+        let delrho_j = slope(c.drhodx_CSPHo[j], c.drhodz_CSPHo[j], dx_j, dz_j);
+        let delTE_i = slope(c.dTEdx_CSPHo[i], c.dTEdz_CSPHo[i], dx_i, dz_i);
+        let delTE_j = slope(c.dTEdx_CSPHo[j], c.dTEdz_CSPHo[j], dx_j, dz_j);
+        let d_rho_ij = c.rhop[j] - c.rhop[i];
+        let d_u_ij = c.up[j] - c.up[i];
+        let d_w_ij = c.wp[j] - c.wp[i];
+        let d_TE_ij = c.TEp[j] - c.TEp[i];
+        let b = c.beta_lim;
+        let (u_i, u_j) = limiter(b, delu_i, delu_j, d_u_ij);
+        let (w_i, w_j) = limiter(b, delw_i, delw_j, d_w_ij);
+        let (te_i, te_j) = limiter(b, delTE_i, delTE_j, d_TE_ij);
+        let (r_i, r_j) = limiter(b, delrho_i, delrho_j, d_rho_ij);
+        rho_ij = c.rhop[i] + r_i;
+        rho_ji = c.rhop[j] - r_j;
+        u_ij = c.up[i] + u_i;
+        w_ij = c.wp[i] + w_i;
+        u_ji = c.up[j] - u_j;
+        w_ji = c.wp[j] - w_j;
+        TE_ij = c.TEp[i] + te_i;
+        TE_ji = c.TEp[j] - te_j;
+    }
+    let u_L = u_ij * cos_theta + w_ij * sin_theta;
+    let w_L = -u_ij * sin_theta + w_ij * cos_theta;
+    let u_R = u_ji * cos_theta + w_ji * sin_theta;
+    let w_R = -u_ji * sin_theta + w_ji * cos_theta;
+    let (rho_L, rho_R, TE_L, TE_R) = (rho_ij, rho_ji, TE_ij, TE_ji);
+    let TotalE_L = rho_L * (TE_L + 0.5 * (u_L * u_L + w_L * w_L));
+    let TotalE_R = rho_R * (TE_R + 0.5 * (u_R * u_R + w_R * w_R));
+    let u_0 = 0.5 * (u_ij + u_ji);
+    let w_0 = 0.5 * (w_ij + w_ji);
+    let u_0_R = u_0 * cos_theta + w_0 * sin_theta;
+    let s = Sides {
+        u_L,
+        w_L,
+        u_R,
+        w_R,
+        rho_L,
+        rho_R,
+        E_L: TotalE_L,
+        E_R: TotalE_R,
+        TE_L,
+        TE_R,
+        u_0_R,
+    };
+    let (rho_a, u_a, w_a, _TotalE_a, p_a, TE_a) = hllc(c, eos, &s, cos_theta, sin_theta)?;
+    Some([u_a, w_a, rho_a, p_a, TE_a])
+}
+
+/// `call viscosity(...)` with the model chosen at run time.
+#[inline(always)]
+fn viscosity<X: Real>(
+    kind: ViscosityKind,
+    c: &mut Common<X>,
+    a: &ViscArgs<X>,
+    i: usize,
+    j: usize,
+    g: &Grad,
+) -> (f32, f32) {
+    match kind {
+        ViscosityKind::Artificial => Artificial::viscosity(c, a, i, j, g),
+        ViscosityKind::Laminar => Laminar::viscosity(c, a, i, j, g),
+        ViscosityKind::LaminarSps => LaminarSps::viscosity(c, a, i, j, g),
+    }
+}
+
+/// `call MonaghanBC(...)`: the variant for the floating-body flag and the
+/// angular-momentum switch.
+#[inline(always)]
+fn wall_force<X: Real>(
+    c: &mut Common<X>,
+    fb: bool,
+    amc: bool,
+    iip: usize,
+    jjp: usize,
+    drx: X,
+    drz: X,
+    duxp: f32,
+    duzp: f32,
+) -> (f32, f32) {
+    match (fb, amc) {
+        (false, false) => Plain::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (false, true) => AngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (true, false) => FloatingBodies::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (true, true) => FloatingBodiesAngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
+    }
+}
+
+/// The wall viscosity coefficient `pVol(k)*visc_wall*((drx*frx+drz*frz)/(rr2+eta2))`.
+#[inline(always)]
+fn wall_visc<X: Real>(
+    c: &Common<X>,
+    k: usize,
+    drx: X,
+    drz: X,
+    frx: f32,
+    frz: f32,
+    rr2: f32,
+) -> f32 {
+    (X::w(c.pVol[k] * c.visc_wall) * ((drx * X::w(frx) + drz * X::w(frz)) / X::w(rr2 + c.eta2)))
+        .r4()
+}
+
+/// Wall particles of floating bodies against other wall particles (the
+/// same in every floating-body pair routine): `scale` is the mass factor
+/// the routine applies to the pair force.
+#[inline(always)]
+fn wall_wall<X: Real>(
+    c: &mut Common<X>,
+    amc: bool,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    dux: f32,
+    duz: f32,
+) {
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nbfm {
+        if j > nbfm {
+            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
+                let (fxbMON, fzbMON) = wall_force(c, true, amc, i, j, drx, drz, dux, duz);
+                c.ax[i] += fxbMON * c.pm[j];
+                c.az[i] += fzbMON * c.pm[j];
+                c.ax[j] -= fxbMON * c.pm[j];
+                c.az[j] -= fzbMON * c.pm[j];
+            }
+        } else {
+            let (fxbMON, fzbMON) = wall_force(c, true, amc, i, j, drx, drz, dux, duz);
+            c.ax[i] += fxbMON * c.pm[j];
+            c.az[i] += fzbMON * c.pm[j];
+        }
+    } else if j > nbfm {
+        let (fxbMON, fzbMON) = wall_force(c, true, amc, j, i, -drx, -drz, -dux, -duz);
+        c.ax[j] += fxbMON * c.pm[i];
+        c.az[j] += fzbMON * c.pm[i];
+    }
+}
+
+/// Run-time choices of a Riemann sweep.
+#[derive(Clone, Copy)]
+struct Choice {
+    corr: KernelCorrection,
+    amc: bool,
+    fb: bool,
+    eos: EquationOfState,
+    visc: ViscosityKind,
+}
+
+/// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannConservative_2D.
+#[inline(always)]
+fn pair_conservative<X: Real, K: Kernel>(
+    c: &mut Common<X>,
+    ch: Choice,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) {
+    let dux = c.up[i] - c.up[j];
+    let duz = c.wp[i] - c.wp[j];
+
+    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
+    let g: Grad = kernel_correction(c, ch.corr, i, j, Wab, frx, frz);
+    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+
+    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
+    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
+    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+
+    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
+    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
+    // The tensile-correction terms the original computes here are never
+    // used by these routines.
+
+    let nb = c.nb as usize;
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nb && j > nb {
+        let drho = c.rhop[i] - c.rhop[j];
+        let drhou = c.Volrhou[i] / c.pVol[i] - c.Volrhou[j] / c.pVol[j];
+        let drhow = c.Volrhow[i] / c.pVol[i] - c.Volrhow[j] / c.pVol[j];
+        let dTotalE = c.TotalE[i] - c.TotalE[j];
+        let Some([u_a, w_a, rho_a, p_a, TotalE_a, u_0, w_0]) = approx_RiemannSolver_Conservative(
+            c, ch.eos, i, j, drx, drz, rr2, drho, drhou, drhow, dTotalE,
+        ) else {
+            c.riemann_problem.get_or_insert((c.itime, i, j));
+            return;
+        };
+        let p_v_x1 = rho_a * u_a * (u_a - u_0) + p_a;
+        let p_v_x3 = rho_a * w_a * (u_a - u_0);
+        let p_v_z1 = rho_a * u_a * (w_a - w_0);
+        let p_v_z3 = rho_a * w_a * (w_a - w_0) + p_a;
+        let frx_tmpj = c.pVol[j] * 2.0 * frxi;
+        let frz_tmpj = c.pVol[j] * 2.0 * frzi;
+        let frx_tmpi = c.pVol[i] * 2.0 * frxj;
+        let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+        c.ax[i] -= p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj;
+        c.az[i] -= p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj;
+        c.ax[j] += p_v_x1 * frx_tmpi + p_v_x3 * frz_tmpi;
+        c.az[j] += p_v_z1 * frx_tmpi + p_v_z3 * frz_tmpi;
+
+        gradients_calc_Conservative(c, i, j, drho, drhou, drhow, dTotalE, &g);
+
+        let a = ViscArgs {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+        };
+        let _ = viscosity(ch.visc, c, &a, i, j, &g);
+
+        let dot2ai = (u_a - u_0) * frx_tmpi + (w_a - w_0) * frz_tmpi;
+        let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
+        c.ar[i] -= rho_a * dot2aj;
+        c.ar[j] += rho_a * dot2ai;
+        let dot2i = dux * frxi + duz * frzi;
+        let dot2j = dux * frxj + duz * frzj;
+        c.aVol[i] -= dot2i * c.pVol[j];
+        c.aVol[j] -= dot2j * c.pVol[i];
+        c.aTE[i] -= TotalE_a * dot2aj + p_a * (u_a * frx_tmpj + w_a * frz_tmpj);
+        c.aTE[j] += TotalE_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi);
+
+        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
+        c.ux[i] -= dux * pmj_Wab_over_rhobar;
+        c.wx[i] -= duz * pmj_Wab_over_rhobar;
+        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
+        c.ux[j] += dux * pmi_Wab_over_rhobar;
+        c.wx[j] += duz * pmi_Wab_over_rhobar;
+
+        if c.ipoute == 1 && c.i_vort == 1 {
+            vorticity_calc(c, i, j, dux, duz, &g);
+        }
+    } else if i > nb && j <= nb {
+        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+        c.ax[i] += fxbMON * c.rhop[i];
+        c.az[i] += fzbMON * c.rhop[i];
+        if ch.fb && j > nbfm {
+            c.ax[j] -= fxbMON * c.Volrho[i];
+            c.az[j] -= fzbMON * c.Volrho[i];
+        }
+    } else if j > nb && i <= nb {
+        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+        c.ax[j] += fxbMON * c.rhop[j];
+        c.az[j] += fzbMON * c.rhop[j];
+        if ch.fb && i > nbfm {
+            c.ax[i] -= fxbMON * c.Volrho[j];
+            c.az[i] -= fzbMON * c.Volrho[j];
+        }
+    } else if ch.fb {
+        wall_wall(c, ch.amc, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannNonConservative_2D
+/// (`CELIJ`: the celij form, see the module doc).
+#[inline(always)]
+fn pair_nonconservative<X: Real, K: Kernel, const CELIJ: bool>(
+    c: &mut Common<X>,
+    ch: Choice,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) {
+    let dux = c.up[i] - c.up[j];
+    let duz = c.wp[i] - c.wp[j];
+
+    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
+    let g: Grad = kernel_correction(c, ch.corr, i, j, Wab, frx, frz);
+    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+
+    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
+    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
+    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+
+    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
+    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
+
+    if !CELIJ && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504 {
+        let rec = crate::fortran::listwrite::record(&[
+            crate::fortran::listwrite::Item::S("antes"),
+            crate::fortran::listwrite::Item::I(c.itime),
+            crate::fortran::listwrite::Item::R4(c.rhop[i]),
+            crate::fortran::listwrite::Item::R4(c.rhop[j]),
+        ]);
+        c.fort146.push(rec);
+    }
+
+    let nb = c.nb as usize;
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nb && j > nb {
+        let Some([u_a, w_a, _rho_a, p_a, _TE_a]) =
+            approx_RiemannSolver_NonConservative(c, ch.eos, i, j, drx, drz, rr2)
+        else {
+            c.riemann_problem.get_or_insert((c.itime, i, j));
+            return;
+        };
+        let frx_tmpj = c.pVol[j] * 2.0 * frxi;
+        let frz_tmpj = c.pVol[j] * 2.0 * frzi;
+        let frx_tmpi = c.pVol[i] * 2.0 * frxj;
+        let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+        let p_v_x1 = p_a;
+        let p_v_z1 = p_a;
+        c.ax[i] -= p_v_x1 * frx_tmpj * c.one_over_rhop[i];
+        c.az[i] -= p_v_z1 * frz_tmpj * c.one_over_rhop[i];
+        c.ax[j] += p_v_x1 * frx_tmpi * c.one_over_rhop[j];
+        c.az[j] += p_v_z1 * frz_tmpi * c.one_over_rhop[j];
+
+        gradients_calc_basic(c, i, j, dux, duz, &g);
+
+        let a = ViscArgs {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+        };
+        let _ = viscosity(ch.visc, c, &a, i, j, &g);
+
+        let dot2ai = (u_a - c.up[j]) * frx_tmpi + (w_a - c.wp[j]) * frz_tmpi;
+        let dot2aj = (u_a - c.up[i]) * frx_tmpj + (w_a - c.wp[i]) * frz_tmpj;
+        c.ar[i] -= c.rhop[i] * dot2aj;
+        c.ar[j] += c.rhop[j] * dot2ai;
+        c.aTE[i] -= p_a * dot2aj * c.one_over_rhop[i];
+        c.aTE[j] += p_a * dot2ai * c.one_over_rhop[j];
+
+        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
+        c.ux[i] -= dux * pmj_Wab_over_rhobar;
+        c.wx[i] -= duz * pmj_Wab_over_rhobar;
+        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
+        c.ux[j] += dux * pmi_Wab_over_rhobar;
+        c.wx[j] += duz * pmi_Wab_over_rhobar;
+
+        // The floating-body self routine skips the i_vort test.
+        let vort = if ch.fb && !CELIJ {
+            c.ipoute == 1
+        } else {
+            c.ipoute == 1 && c.i_vort == 1
+        };
+        if vort {
+            vorticity_calc(c, i, j, dux, duz, &g);
+        }
+    } else if i > nb && j <= nb {
+        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+        c.ax[i] += fxbMON;
+        c.az[i] += fzbMON;
+        let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
+        c.ax[i] += temp * dux;
+        c.az[i] += temp * duz;
+        if ch.fb && j > nbfm {
+            c.ax[j] -= fxbMON * c.pm[i];
+            c.az[j] -= fzbMON * c.pm[i];
+            let k = if CELIJ { i } else { j };
+            let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
+            c.ax[j] -= temp * dux * c.pm[i];
+            c.az[j] -= temp * duz * c.pm[i];
+        }
+    } else if j > nb && i <= nb {
+        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+        c.ax[j] += fxbMON;
+        c.az[j] += fzbMON;
+        let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
+        c.ax[j] -= temp * dux;
+        c.az[j] -= temp * duz;
+        if ch.fb && i > nbfm {
+            c.ax[i] -= fxbMON * c.pm[j];
+            c.az[i] -= fzbMON * c.pm[j];
+            let k = if CELIJ { j } else { i };
+            let temp = wall_visc(c, k, drx, drz, frxi, frzi, rr2);
+            c.ax[i] += temp * dux * c.pm[j];
+            c.az[i] += temp * duz * c.pm[j];
+        }
+    } else if ch.fb {
+        wall_wall(c, ch.amc, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Port of gradients_calc (gradients_calc_Conservative_2D): the CSPH
+/// gradients of density, momentum and total energy per volume.
+#[inline(always)]
+pub fn gradients_calc_Conservative<X: Real>(
+    c: &mut Common<X>,
+    i: usize,
+    j: usize,
+    drho: f32,
+    drhou: f32,
+    drhow: f32,
+    dTotalE: f32,
+    g: &Grad,
+) {
+    let Vj = c.pVol[j];
+    let frx_norm_i = Vj * g.frxi;
+    let frz_norm_i = Vj * g.frzi;
+    let Vi = c.pVol[i];
+    let frx_norm_j = Vi * g.frxj;
+    let frz_norm_j = Vi * g.frzj;
+    c.drhodx_CSPH[i] -= drho * frx_norm_i;
+    c.drhodz_CSPH[i] -= drho * frz_norm_i;
+    c.drhoudx_CSPH[i] -= drhou * frx_norm_i;
+    c.drhoudz_CSPH[i] -= drhou * frz_norm_i;
+    c.drhowdx_CSPH[i] -= drhow * frx_norm_i;
+    c.drhowdz_CSPH[i] -= drhow * frz_norm_i;
+    c.drhodx_CSPH[j] -= drho * frx_norm_j;
+    c.drhodz_CSPH[j] -= drho * frz_norm_j;
+    c.drhoudx_CSPH[j] -= drhou * frx_norm_j;
+    c.drhoudz_CSPH[j] -= drhou * frz_norm_j;
+    c.drhowdx_CSPH[j] -= drhow * frx_norm_j;
+    c.drhowdz_CSPH[j] -= drhow * frz_norm_j;
+    c.dTotalEdx_CSPH[i] -= dTotalE * frx_norm_i;
+    c.dTotalEdz_CSPH[i] -= dTotalE * frz_norm_i;
+    c.dTotalEdx_CSPH[j] -= dTotalE * frx_norm_j;
+    c.dTotalEdz_CSPH[j] -= dTotalE * frz_norm_j;
+}
+
+/// The Riemann pair routines as a [`CellPairs`] for the shared sweep.
+struct RiemannPairs<K, const CONSERVATIVE: bool> {
+    ch: Choice,
+    _k: std::marker::PhantomData<K>,
+}
+
+impl<K: Kernel, const CONSERVATIVE: bool> RiemannPairs<K, CONSERVATIVE> {
+    #[inline(always)]
+    fn pair<X: Real, const CELIJ: bool>(
+        &self,
+        c: &mut Common<X>,
+        i: usize,
+        j: usize,
+        drx: X,
+        drz: X,
+        rr2: f32,
+    ) {
+        if CONSERVATIVE {
+            pair_conservative::<X, K>(c, self.ch, i, j, drx, drz, rr2)
+        } else {
+            pair_nonconservative::<X, K, CELIJ>(c, self.ch, i, j, drx, drz, rr2)
+        }
+    }
+}
+
+impl<X: Real, K: Kernel, const CONSERVATIVE: bool> CellPairs<X> for RiemannPairs<K, CONSERVATIVE> {
+    /// Port of celij_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D.
+    #[inline(always)]
+    fn celij(
+        &mut self,
+        c: &mut Common<X>,
+        ibox: &Ibox,
+        j1: i32,
+        j2: i32,
+        kind_p1: i32,
+        ini_kind_p2: i32,
+        lx2: i32,
+    ) {
+        let kind_p2_start = if self.ch.fb && kind_p1 == 1 {
+            1
+        } else {
+            ini_kind_p2
+        };
+        for kind_p2 in kind_p2_start..=2 {
+            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
+            if l2.is_empty() {
+                continue;
+            }
+            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+            for &iu in l1.iter() {
+                let i = iu as usize;
+                for &ju in l2.iter() {
+                    let j = ju as usize;
+                    let mut drx = c.xp[i] - c.xp[j];
+                    let drz = c.zp[i] - c.zp[j];
+                    periodicityCorrection(c, i, j, &mut drx, lx2);
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        self.pair::<X, true>(c, i, j, drx, drz, rr2);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Port of self_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D.
+    #[inline(always)]
+    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
+        let kind_p2_start = if self.ch.fb && kind_p1 == 1 {
+            1
+        } else {
+            ini_kind_p2
+        };
+        for kind_p2 in kind_p2_start..=2 {
+            // kind_p1 > kind_p2: the original starts past nplink_max,
+            // so nothing is done.
+            if kind_p1 > kind_p2 {
+                continue;
+            }
+            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
+            let mut jj_start = 0usize;
+            for &iu in l1.iter() {
+                if kind_p1 == kind_p2 {
+                    jj_start += 1;
+                }
+                let i = iu as usize;
+                for &ju in &l2[jj_start.min(l2.len())..] {
+                    let j = ju as usize;
+                    let drx = c.xp[i] - c.xp[j];
+                    let drz = c.zp[i] - c.zp[j];
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        self.pair::<X, false>(c, i, j, drx, drz, rr2);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The pair sweep of ac_2D / ac_Conservative_2D with the Riemann routines
+/// the options select (repulsive-force walls).
+pub fn sweep_riemann<X: Real>(c: &mut Common<X>, ibox: &Ibox, opt: &Options) {
+    let ch = Choice {
+        corr: opt.correction,
+        amc: opt.monaghan_ang_mom,
+        fb: opt.floating_bodies,
+        eos: opt.eos,
+        visc: opt.viscosity,
+    };
+    crate::with_kernel!(opt.kernel, K => {
+        if opt.riemann == Riemann::Conservative {
+            let mut p = RiemannPairs::<K, true> { ch, _k: std::marker::PhantomData };
+            cell_sweep(c, ibox, &mut p);
+        } else {
+            let mut p = RiemannPairs::<K, false> { ch, _k: std::marker::PhantomData };
+            cell_sweep(c, ibox, &mut p);
+        }
+    });
+}
