@@ -2,7 +2,12 @@
 //! (symplectic, cubic spline, laminar + SPS, piston-flap paddle, double
 //! precision) and case4 (predictor-corrector, quadratic kernel, laminar +
 //! SPS, sliding Raichlen wedge from Benchmark_4_run30.txt, double
-//! precision), both with Shepard filtering every 30 steps.
+//! precision), both with Shepard filtering every 30 steps; case6 and case7,
+//! the conservative formulation with the Vila Riemann solver (symplectic,
+//! MUSCL reconstruction with the beta-MinMod limiter, laminar viscosity,
+//! double precision): case6 with three floating boxes and a piston-flap
+//! paddle (quadratic kernel), case7 with the prescribed piston motion of
+//! FocusWavePaddle.dat and a trapezoid obstacle (cubic spline).
 //!
 //! Each run starts from the case file alone: the built generator writes the
 //! case folder from `caseN/steps/case.txt` (with the extra input files that
@@ -140,4 +145,14 @@ fn case3_steps_byte_identical() {
 #[test]
 fn case4_steps_byte_identical() {
     check_steps(4);
+}
+
+#[test]
+fn case6_steps_byte_identical() {
+    check_steps(6);
+}
+
+#[test]
+fn case7_steps_byte_identical() {
+    check_steps(7);
 }

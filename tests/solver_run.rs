@@ -20,11 +20,6 @@
 //!   byte for byte, and every frame (also those not kept) and output file
 //!   against run/SHA256SUMS.
 //!
-//! A case whose solver options are not ported yet is refused by the solver
-//! before any step ("not ported to Rust yet: ..."); its tests then print a
-//! loud `SKIPPED` line naming the case and pass (the README lists those
-//! cases). Any other failure fails.
-//!
 //! Measured here (release test build, the 2-core machine shared with other
 //! jobs, so rough; wall seconds of the solver alone):
 //!
@@ -189,10 +184,7 @@ fn prefix_frames(n: u32) {
             nfreq
         );
     }
-    let Some(r) = common::run_solver_or_skip(&d, &format!("case{} (run prefix)", n)) else {
-        common::cleanup(&d);
-        return;
-    };
+    let r = common::run_solver_named(&d, &format!("case{} (run prefix)", n));
 
     // Exactly frames 1..k, each the original's.
     let ours = common::frames_in(&d);
@@ -283,10 +275,7 @@ fn full_run(n: u32) {
     };
     let what = format!("case{} full run", n);
     let d = common::generate_file(&case, &run.join("case.txt"), &format!("run-full-case{}", n));
-    let Some(r) = common::run_solver_or_skip(&d, &format!("case{} (full run)", n)) else {
-        common::cleanup(&d);
-        return;
-    };
+    let r = common::run_solver_named(&d, &format!("case{} (full run)", n));
     let report = common::assert_same_dirs(&run, &d, &common::solver_options(), &what);
     common::assert_compared(
         &report,

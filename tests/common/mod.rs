@@ -179,18 +179,6 @@ pub struct SolverRun {
     pub seconds: f64,
 }
 
-impl SolverRun {
-    /// The solver's refusal of an option it does not have yet
-    /// (`check_ported`: "not ported to Rust yet: ..."), if that is why it
-    /// failed.
-    pub fn not_ported(&self) -> Option<&str> {
-        if self.status.success() {
-            return None;
-        }
-        self.stderr.lines().find(|l| l.contains("not ported"))
-    }
-}
-
 /// Runs `sphysics2d` in `d` and returns how it ended; its screen output
 /// goes to `d/run.stdout` (as the golden folders keep it).
 pub fn try_run_solver(d: &Path) -> SolverRun {
@@ -221,19 +209,10 @@ pub fn run_solver(d: &Path) -> SolverRun {
     r
 }
 
-/// Runs the solver in `d`; when it refuses the case as not ported yet,
-/// prints a loud SKIPPED line naming `what` and returns None (the case is
-/// listed as not ported in the README). Any other failure panics.
-pub fn run_solver_or_skip(d: &Path, what: &str) -> Option<SolverRun> {
+/// Runs the solver in `d`, which must succeed (`what` names the run in the
+/// failure message).
+pub fn run_solver_named(d: &Path, what: &str) -> SolverRun {
     let r = try_run_solver(d);
-    if let Some(line) = r.not_ported() {
-        eprintln!(
-            "\n*** SKIPPED: {} - the solver options of this case are not ported yet ({}) ***\n",
-            what,
-            line.trim()
-        );
-        return None;
-    }
     assert!(
         r.status.success(),
         "{}: sphysics2d failed in {} ({}):\n{}",
@@ -242,7 +221,7 @@ pub fn run_solver_or_skip(d: &Path, what: &str) -> Option<SolverRun> {
         r.status,
         r.stderr
     );
-    Some(r)
+    r
 }
 
 /// The comparison options for a solver run folder against a golden one:
