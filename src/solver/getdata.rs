@@ -783,6 +783,7 @@ impl<X: Real> Sph<X> {
             r.read(&mut [Slot::R4(&mut c.twavemaker)], "twavemaker")?;
             let mut paddle_fileName = String::new();
             r.read(&mut [Slot::S(&mut paddle_fileName)], "paddle_fileName")?;
+            let paddle_line = r.line();
             // character(LEN=40): longer names are cut, as in the original.
             let paddle_fileName: String = paddle_fileName.chars().take(40).collect();
             r.read(&mut [Slot::I(&mut c.Nfreq)], "Nfreq")?;
@@ -820,7 +821,7 @@ impl<X: Real> Sph<X> {
             c.ind1_wm = 1;
 
             if c.i_paddleType == 3 {
-                self.read_paddle_file(&paddle_fileName)?;
+                self.read_paddle_file(&paddle_fileName, paddle_line)?;
             }
         } else {
             c.nwavemaker_ini = 1;
@@ -843,23 +844,8 @@ impl<X: Real> Sph<X> {
             io.say(&[Item::S(" ")]);
             io.say(&[Item::S("-- Opening Raichlen Wedge Input Files --")]);
             io.say(&[Item::S(" ")]);
-            let mut r78 = self.open_input("Benchmark_4_run30.txt")?;
+            self.read_wedge_file()?;
             let c = &mut self.c;
-            r78.read(&mut [Slot::I(&mut c.i_RBend)], "i_RBend")?;
-            self.io.both(&[
-                Item::S("Number of time measurements, i_RBend "),
-                Item::I(c.i_RBend),
-            ])?;
-            let n = c.i_RBend.max(0) as usize;
-            c.RBtime.resize(n + 1, 0.0);
-            c.RBxpos.resize(n + 1, 0.0);
-            for i in 1..=n {
-                r78.read(
-                    &mut [Slot::R4(&mut c.RBtime[i]), Slot::R4(&mut c.RBxpos[i])],
-                    "RBtime,RBxpos",
-                )?;
-                c.RBxpos[i] *= 0.01;
-            }
             for i in c.nbf as usize + 1..=c.nb as usize {
                 c.xp_Wedge_initial[i - c.nbf as usize] = c.xp[i].r4();
                 c.zp_Wedge_initial[i - c.nbf as usize] = c.zp[i].r4();
@@ -1039,43 +1025,71 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// The prescribed paddle motion file (i_paddleType = 3).
-    fn read_paddle_file(&mut self, paddle_fileName: &str) -> Result<()> {
+    /// The prescribed paddle motion file (i_paddleType = 3), unit 67 of the
+    /// original: one READ of (time, x, u) per record until end of file.
+    ///
+    /// As in the original, each READ is list-directed (a record with too few
+    /// values continues on the next one, text after the third value is
+    /// ignored) and the end of file may fall inside a READ: the values read
+    /// before it stay in the slot after the last record, where the sample
+    /// print below shows them, but are not counted in n_paddleData.
+    ///
+    /// Deliberate differences: the original stops once the file has more than
+    /// 20000 records (its arrays hold 20001); here the series grows with the
+    /// file, so any length works and shorter files give the same run. A
+    /// missing file is an error naming it; the original's OPEN would create
+    /// an empty file and run with a paddle that never moves.
+    fn read_paddle_file(&mut self, paddle_fileName: &str, wavemaker_line: usize) -> Result<()> {
         self.io.say(&[]);
         self.io.say(&[
             Item::S("Opening prescribed paddle file = "),
             Item::S(&format!("{:<40}", paddle_fileName)),
         ]);
-        let mut r = self.open_input(paddle_fileName.trim_end())?;
+        // gfortran drops the trailing blanks of a file name.
+        let name = paddle_fileName.trim_end();
+        let mut r = self.open_input(name).map_err(|e| {
+            Error::file(
+                name,
+                format!(
+                    "{} (the prescribed paddle motion file that wavemaker names on line {} \
+                     for i_paddleType = 3)",
+                    e.message, wavemaker_line
+                ),
+            )
+        })?;
         let c = &mut self.c;
+        // Index 0 is unused: the Fortran arrays start at 1.
         c.time_paddle = vec![0.0];
         c.x_paddle = vec![0.0];
         c.u_paddle = vec![0.0];
-        c.n_paddleData = 0;
         loop {
-            c.n_paddleData += 1;
-            if c.n_paddleData > 20000 + 1 {
-                self.io
-                    .say(&[Item::S("Too many timesteps in prescribed paddle motion")]);
-                return Err(Error::file(
-                    paddle_fileName,
-                    "more than 20001 records of prescribed paddle motion (the original's limit)",
-                ));
-            }
             let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
-            if !read_or_end(
+            let more = read_or_end(
                 &mut r,
                 &mut [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)],
-                "time_paddle,x_paddle,u_paddle",
-            )? {
-                break;
-            }
+                "time_paddle,x_paddle,u_paddle (prescribed paddle motion)",
+            )?;
+            // At the end of file this is the partly read (or untouched, 0)
+            // slot after the data, as in the original's arrays.
             c.time_paddle.push(t);
             c.x_paddle.push(x);
             c.u_paddle.push(u);
+            if !more {
+                break;
+            }
         }
-        c.n_paddleData -= 1;
-        // The sample print reads entries 1..10 whether or not they exist.
+        let records = c.time_paddle.len() - 2;
+        c.n_paddleData = i32::try_from(records).map_err(|_| {
+            Error::file(
+                name,
+                format!(
+                    "{} records of prescribed paddle motion are more than an INTEGER(4) counts",
+                    records
+                ),
+            )
+        })?;
+        // The sample print reads entries 1..10 whether or not they exist;
+        // the original's arrays are zero there.
         for v in [&mut c.time_paddle, &mut c.x_paddle, &mut c.u_paddle] {
             if v.len() < 12 {
                 v.resize(12, 0.0);
@@ -1097,6 +1111,79 @@ impl<X: Real> Sph<X> {
             ]);
         }
         io.say(&[]);
+        Ok(())
+    }
+
+    /// The sliding wedge's measured motion, Benchmark_4_run30.txt (unit 78
+    /// of the original, a fixed name): i_RBend on the first READ, then one
+    /// READ of (time, x in cm) per measurement; x is stored in m.
+    ///
+    /// The original's tables hold 1000 measurements and a longer file
+    /// overwrites the memory after them; here they grow with i_RBend, so any
+    /// count works (for counts up to 1000 the run is the same). They grow as
+    /// the records are read, so a wrong, huge count is reported as a short
+    /// file instead of exhausting memory. An empty, missing or short file is
+    /// an error naming the file (the original stops with a bare end-of-file
+    /// error, after creating the file when it is missing).
+    fn read_wedge_file(&mut self) -> Result<()> {
+        const NAME: &str = "Benchmark_4_run30.txt";
+        let why = "the sliding wedge's motion, read because Tsunami_Landslide.txt has \
+                   iopt_RaichlenWedge = 1";
+        let mut r78 = self
+            .open_input(NAME)
+            .map_err(|e| Error::file(NAME, format!("{} ({})", e.message, why)))?;
+        let c = &mut self.c;
+        r78.read(&mut [Slot::I(&mut c.i_RBend)], "i_RBend")
+            .map_err(|e| {
+                if is_eof(&e) {
+                    Error::file(
+                        NAME,
+                        format!(
+                            "the file is empty: its first value must be i_RBend, the number of \
+                             time measurements that follow ({})",
+                            why
+                        ),
+                    )
+                } else {
+                    e
+                }
+            })?;
+        let i_RBend = c.i_RBend;
+        self.io.both(&[
+            Item::S("Number of time measurements, i_RBend "),
+            Item::I(i_RBend),
+        ])?;
+        let c = &mut self.c;
+        // Index 0 is unused: the Fortran arrays start at 1.
+        c.RBtime = vec![0.0];
+        c.RBxpos = vec![0.0];
+        for i in 1..=i_RBend.max(0) {
+            let (mut t, mut x) = (0f32, 0f32);
+            r78.read(
+                &mut [Slot::R4(&mut t), Slot::R4(&mut x)],
+                "RBtime,RBxpos (time, wedge position in cm)",
+            )
+            .map_err(|e| {
+                if is_eof(&e) {
+                    Error::at(
+                        NAME,
+                        e.line.unwrap_or(0),
+                        format!(
+                            "unexpected end of file: i_RBend = {} on the first line announces {} \
+                             time measurements, but the file ends after {}",
+                            i_RBend,
+                            i_RBend,
+                            i - 1
+                        ),
+                    )
+                } else {
+                    e
+                }
+            })?;
+            c.RBtime.push(t);
+            // conversion from cm to m
+            c.RBxpos.push(x * 0.01);
+        }
         Ok(())
     }
 
@@ -1124,11 +1211,14 @@ impl<X: Real> Sph<X> {
 fn read_or_end(r: &mut ListReader, slots: &mut [Slot], what: &str) -> Result<bool> {
     match r.read(slots, what) {
         Ok(()) => Ok(true),
-        Err(e) if r.remaining() == 0 && e.message.starts_with("unexpected end of file") => {
-            Ok(false)
-        }
+        Err(e) if r.remaining() == 0 && is_eof(&e) => Ok(false),
         Err(e) => Err(e),
     }
+}
+
+/// The list reader's end-of-file error (the READ ran out of records).
+fn is_eof(e: &Error) -> bool {
+    e.message.starts_with("unexpected end of file")
 }
 
 /// Two REAL(kind_XZ) values of one list-directed READ.
