@@ -230,6 +230,8 @@ impl<X: Real> Sph<X> {
 
     /// Port of rigid_body_motion_2D: the floating bodies move as rigid
     /// bodies under the summed forces of their particles (half step dt2).
+    /// Also the port of rigid_body_motion_Conservative_2D, which computes the
+    /// same and differs only in diagnostic prints gated on itime >= 10^9.
     pub fn rigid_body_motion(&mut self, _i_midPoint: i32) {
         let c = &mut self.c;
         let mut BodyForce_x_total = 0f32;
