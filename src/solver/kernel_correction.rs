@@ -12,11 +12,10 @@ use super::calc_viscosity::Grad;
 use super::common::Common;
 use super::kernels::Kernel;
 use super::parameters::KernelCorrection;
-use super::particle_interaction::{cell_sweep, CellPairs, Ibox};
+use super::particle_interaction::{celij_loop, cell_sweep, self_loop, CellPairs, Ibox};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
-use crate::solver::calculations::periodicityCorrection;
 
 /// The `kernel_correction(i,j)` routine the pair routines call after the
 /// kernel: the gradients used for i and for j.
@@ -202,54 +201,13 @@ impl<X: Real, K: Kernel> CellPairs<X> for KgcPairs<K> {
         ini_kind_p2: i32,
         lx2: i32,
     ) {
-        for kind_p2 in ini_kind_p2..=2 {
-            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-            if l2.is_empty() {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            for &iu in l1.iter() {
-                let i = iu as usize;
-                for &ju in l2.iter() {
-                    let j = ju as usize;
-                    let mut drx = c.xp[i] - c.xp[j];
-                    let drz = c.zp[i] - c.zp[j];
-                    periodicityCorrection(c, i, j, &mut drx, lx2);
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        kgc_pair::<X, K>(c, i, j, drx, drz, rr2);
-                    }
-                }
-            }
-        }
+        celij_loop(c, ibox, j1, j2, kind_p1, ini_kind_p2, lx2, kgc_pair::<X, K>);
     }
 
     /// Port of pre_self_KGC_2D.
     #[inline(always)]
     fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        for kind_p2 in ini_kind_p2..=2 {
-            if kind_p1 > kind_p2 {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-            let mut jj_start = 0usize;
-            for &iu in l1.iter() {
-                if kind_p1 == kind_p2 {
-                    jj_start += 1;
-                }
-                let i = iu as usize;
-                for &ju in &l2[jj_start.min(l2.len())..] {
-                    let j = ju as usize;
-                    let drx = c.xp[i] - c.xp[j];
-                    let drz = c.zp[i] - c.zp[j];
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        kgc_pair::<X, K>(c, i, j, drx, drz, rr2);
-                    }
-                }
-            }
-        }
+        self_loop(c, ibox, j1, kind_p1, ini_kind_p2, kgc_pair::<X, K>);
     }
 }
 

@@ -47,6 +47,83 @@ fn nc(ibox: &Ibox, ii: i32, kind: i32) -> usize {
     ibox[(kind - 1) as usize][ii as usize].len()
 }
 
+/// The pair loop of a celij routine: every particle of cell j1 (kind
+/// kind_p1) with every particle of cell j2 of the kinds kind_p2_start..2,
+/// the distance corrected through a periodic boundary, `pair(c, i, j, drx,
+/// drz, rr2)` for the pairs inside the kernel support (2h).
+#[inline(always)]
+pub fn celij_loop<X: Real>(
+    c: &mut Common<X>,
+    ibox: &Ibox,
+    j1: i32,
+    j2: i32,
+    kind_p1: i32,
+    kind_p2_start: i32,
+    lx2: i32,
+    mut pair: impl FnMut(&mut Common<X>, usize, usize, X, X, f32),
+) {
+    for kind_p2 in kind_p2_start..=2 {
+        let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
+        if l2.is_empty() {
+            continue;
+        }
+        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+        for &iu in l1.iter() {
+            let i = iu as usize;
+            let (xi, zi) = (c.xp[i], c.zp[i]);
+            for &ju in l2.iter() {
+                let j = ju as usize;
+                let mut drx = xi - c.xp[j];
+                let drz = zi - c.zp[j];
+                super::calculations::periodicityCorrection(c, i, j, &mut drx, lx2);
+                let rr2 = (drx * drx + drz * drz).r4();
+                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                    pair(c, i, j, drx, drz, rr2);
+                }
+            }
+        }
+    }
+}
+
+/// The pair loop of a self routine: the pairs inside cell j1, each once
+/// (for equal kinds the partner index starts past i's place in the list;
+/// kind_p1 > kind_p2 does nothing, as the original starts that loop past
+/// nplink_max).
+#[inline(always)]
+pub fn self_loop<X: Real>(
+    c: &mut Common<X>,
+    ibox: &Ibox,
+    j1: i32,
+    kind_p1: i32,
+    kind_p2_start: i32,
+    mut pair: impl FnMut(&mut Common<X>, usize, usize, X, X, f32),
+) {
+    for kind_p2 in kind_p2_start..=2 {
+        if kind_p1 > kind_p2 {
+            continue;
+        }
+        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
+        let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
+        let mut jj_start = 0usize;
+        for &iu in l1.iter() {
+            if kind_p1 == kind_p2 {
+                jj_start += 1;
+            }
+            let i = iu as usize;
+            let (xi, zi) = (c.xp[i], c.zp[i]);
+            for &ju in &l2[jj_start.min(l2.len())..] {
+                let j = ju as usize;
+                let drx = xi - c.xp[j];
+                let drz = zi - c.zp[j];
+                let rr2 = (drx * drx + drz * drz).r4();
+                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                    pair(c, i, j, drx, drz, rr2);
+                }
+            }
+        }
+    }
+}
+
 /// The cell sweep of ac_2D, ac_MLS_2D and ac_Shepard_2D.
 pub fn cell_sweep<X: Real, P: CellPairs<X>>(c: &mut Common<X>, ibox: &Ibox, p: &mut P) {
     let ncx = c.ncx;

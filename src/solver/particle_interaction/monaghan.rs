@@ -21,10 +21,10 @@
 #![allow(non_snake_case)]
 
 use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
-use super::{cell_sweep, CellPairs, Ibox};
+use super::{celij_loop, cell_sweep, self_loop, CellPairs, Ibox};
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
-use crate::solver::calculations::{gradients_calc_basic, periodicityCorrection, vorticity_calc};
+use crate::solver::calculations::{gradients_calc_basic, vorticity_calc};
 use crate::solver::common::Common;
 use crate::solver::kernel_correction::kernel_correction;
 use crate::solver::kernels::Kernel;
@@ -56,7 +56,7 @@ fn pressure_term<X: Real, K: Kernel>(c: &Common<X>, i: usize, j: usize, Wab: f32
 
 /// The wall viscosity coefficient `pVol(k)*visc_wall*((drx*frx+drz*frz)/(rr2+eta2))`.
 #[inline(always)]
-fn wall_visc<X: Real>(
+pub(super) fn wall_visc<X: Real>(
     c: &Common<X>,
     k: usize,
     drx: X,
@@ -72,7 +72,7 @@ fn wall_visc<X: Real>(
 /// `call MonaghanBC(...)`: the variant for the floating-body flag and the
 /// angular-momentum switch.
 #[inline(always)]
-fn wall_force<X: Real, const FB: bool>(
+pub(super) fn wall_force<X: Real, const FB: bool>(
     c: &mut Common<X>,
     amc: bool,
     iip: usize,
@@ -201,26 +201,43 @@ fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: 
         }
     } else if FB && i <= nb && j <= nb {
         // Wall particles of a floating body against other walls.
-        if i > nbfm {
-            if j > nbfm {
-                // Two floating bodies: only particles of different bodies.
-                if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
-                    let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
-                    c.ax[i] += fxbMON * c.pm[j];
-                    c.az[i] += fzbMON * c.pm[j];
-                    c.ax[j] -= fxbMON * c.pm[j];
-                    c.az[j] -= fzbMON * c.pm[j];
-                }
-            } else {
-                let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
+        wall_wall(c, amc, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Wall particles of floating bodies against other wall particles (the
+/// same in every repulsive-force floating-body pair routine, Riemann forms
+/// included): the pair force weighted with the partner's mass.
+#[inline(always)]
+pub(super) fn wall_wall<X: Real>(
+    c: &mut Common<X>,
+    amc: bool,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    dux: f32,
+    duz: f32,
+) {
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nbfm {
+        if j > nbfm {
+            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
+                let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, i, j, drx, drz, dux, duz);
                 c.ax[i] += fxbMON * c.pm[j];
                 c.az[i] += fzbMON * c.pm[j];
+                c.ax[j] -= fxbMON * c.pm[j];
+                c.az[j] -= fzbMON * c.pm[j];
             }
-        } else if j > nbfm {
-            let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, j, i, -drx, -drz, -dux, -duz);
-            c.ax[j] += fxbMON * c.pm[i];
-            c.az[j] += fzbMON * c.pm[i];
+        } else {
+            let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, i, j, drx, drz, dux, duz);
+            c.ax[i] += fxbMON * c.pm[j];
+            c.az[i] += fzbMON * c.pm[j];
         }
+    } else if j > nbfm {
+        let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, j, i, -drx, -drz, -dux, -duz);
+        c.ax[j] += fxbMON * c.pm[i];
+        c.az[j] += fzbMON * c.pm[i];
     }
 }
 
@@ -245,63 +262,36 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> CellPairs<X> for Monaghan
         lx2: i32,
     ) {
         let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
-        for kind_p2 in kind_p2_start..=2 {
-            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-            if l2.is_empty() {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            for &iu in l1.iter() {
-                let i = iu as usize;
-                let (xi, zi) = (c.xp[i], c.zp[i]);
-                for &ju in l2.iter() {
-                    let j = ju as usize;
-                    let mut drx = xi - c.xp[j];
-                    let drz = zi - c.zp[j];
-                    periodicityCorrection(c, i, j, &mut drx, lx2);
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        pair_monaghan::<X, K, V, FB, true>(
-                            c, self.corr, self.amc, i, j, drx, drz, rr2,
-                        );
-                    }
-                }
-            }
-        }
+        let (corr, amc) = (self.corr, self.amc);
+        celij_loop(
+            c,
+            ibox,
+            j1,
+            j2,
+            kind_p1,
+            kind_p2_start,
+            lx2,
+            |c, i, j, drx, drz, rr2| {
+                pair_monaghan::<X, K, V, FB, true>(c, corr, amc, i, j, drx, drz, rr2)
+            },
+        );
     }
 
     /// Port of self_BC_Monaghan_2D / self_BC_Monaghan_FloatingBodies_2D.
     #[inline(always)]
     fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
         let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
-        for kind_p2 in kind_p2_start..=2 {
-            // kind_p1 > kind_p2: the original starts past nplink_max,
-            // so nothing is done.
-            if kind_p1 > kind_p2 {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-            let mut jj_start = 0usize;
-            for &iu in l1.iter() {
-                if kind_p1 == kind_p2 {
-                    jj_start += 1;
-                }
-                let i = iu as usize;
-                let (xi, zi) = (c.xp[i], c.zp[i]);
-                for &ju in &l2[jj_start.min(l2.len())..] {
-                    let j = ju as usize;
-                    let drx = xi - c.xp[j];
-                    let drz = zi - c.zp[j];
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        pair_monaghan::<X, K, V, FB, false>(
-                            c, self.corr, self.amc, i, j, drx, drz, rr2,
-                        );
-                    }
-                }
-            }
-        }
+        let (corr, amc) = (self.corr, self.amc);
+        self_loop(
+            c,
+            ibox,
+            j1,
+            kind_p1,
+            kind_p2_start,
+            |c, i, j, drx, drz, rr2| {
+                pair_monaghan::<X, K, V, FB, false>(c, corr, amc, i, j, drx, drz, rr2)
+            },
+        );
     }
 }
 

@@ -28,13 +28,11 @@
 //! to keep the number of compiled loops small.
 #![allow(non_snake_case)]
 
-use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
-use super::{cell_sweep, CellPairs, Ibox};
+use super::monaghan::{self, wall_visc, wall_wall};
+use super::{celij_loop, cell_sweep, self_loop, CellPairs, Ibox};
 use crate::fortran::intrinsics::{fmax, fmin, powi_rt32, powr32};
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
-use crate::solver::calculations::{
-    equation_of_state, gradients_calc_basic, periodicityCorrection, vorticity_calc,
-};
+use crate::solver::calculations::{equation_of_state, gradients_calc_basic, vorticity_calc};
 use crate::solver::common::Common;
 use crate::solver::kernel_correction::kernel_correction;
 use crate::solver::kernels::Kernel;
@@ -411,8 +409,7 @@ fn viscosity<X: Real>(
     }
 }
 
-/// `call MonaghanBC(...)`: the variant for the floating-body flag and the
-/// angular-momentum switch.
+/// `call MonaghanBC(...)` of the floating-body form chosen at run time.
 #[inline(always)]
 fn wall_force<X: Real>(
     c: &mut Common<X>,
@@ -425,62 +422,10 @@ fn wall_force<X: Real>(
     duxp: f32,
     duzp: f32,
 ) -> (f32, f32) {
-    match (fb, amc) {
-        (false, false) => Plain::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (false, true) => AngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (true, false) => FloatingBodies::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (true, true) => FloatingBodiesAngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
-    }
-}
-
-/// The wall viscosity coefficient `pVol(k)*visc_wall*((drx*frx+drz*frz)/(rr2+eta2))`.
-#[inline(always)]
-fn wall_visc<X: Real>(
-    c: &Common<X>,
-    k: usize,
-    drx: X,
-    drz: X,
-    frx: f32,
-    frz: f32,
-    rr2: f32,
-) -> f32 {
-    (X::w(c.pVol[k] * c.visc_wall) * ((drx * X::w(frx) + drz * X::w(frz)) / X::w(rr2 + c.eta2)))
-        .r4()
-}
-
-/// Wall particles of floating bodies against other wall particles (the
-/// same in every floating-body pair routine): `scale` is the mass factor
-/// the routine applies to the pair force.
-#[inline(always)]
-fn wall_wall<X: Real>(
-    c: &mut Common<X>,
-    amc: bool,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    dux: f32,
-    duz: f32,
-) {
-    let nbfm = c.nbfm.max(0) as usize;
-    if i > nbfm {
-        if j > nbfm {
-            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
-                let (fxbMON, fzbMON) = wall_force(c, true, amc, i, j, drx, drz, dux, duz);
-                c.ax[i] += fxbMON * c.pm[j];
-                c.az[i] += fzbMON * c.pm[j];
-                c.ax[j] -= fxbMON * c.pm[j];
-                c.az[j] -= fzbMON * c.pm[j];
-            }
-        } else {
-            let (fxbMON, fzbMON) = wall_force(c, true, amc, i, j, drx, drz, dux, duz);
-            c.ax[i] += fxbMON * c.pm[j];
-            c.az[i] += fzbMON * c.pm[j];
-        }
-    } else if j > nbfm {
-        let (fxbMON, fzbMON) = wall_force(c, true, amc, j, i, -drx, -drz, -dux, -duz);
-        c.ax[j] += fxbMON * c.pm[i];
-        c.az[j] += fzbMON * c.pm[i];
+    if fb {
+        monaghan::wall_force::<X, true>(c, amc, iip, jjp, drx, drz, duxp, duzp)
+    } else {
+        monaghan::wall_force::<X, false>(c, amc, iip, jjp, drx, drz, duxp, duzp)
     }
 }
 
@@ -808,66 +753,34 @@ impl<X: Real, K: Kernel, const CONSERVATIVE: bool> CellPairs<X> for RiemannPairs
         ini_kind_p2: i32,
         lx2: i32,
     ) {
-        let kind_p2_start = if self.ch.fb && kind_p1 == 1 {
+        let start = if self.ch.fb && kind_p1 == 1 {
             1
         } else {
             ini_kind_p2
         };
-        for kind_p2 in kind_p2_start..=2 {
-            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-            if l2.is_empty() {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            for &iu in l1.iter() {
-                let i = iu as usize;
-                for &ju in l2.iter() {
-                    let j = ju as usize;
-                    let mut drx = c.xp[i] - c.xp[j];
-                    let drz = c.zp[i] - c.zp[j];
-                    periodicityCorrection(c, i, j, &mut drx, lx2);
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        self.pair::<X, true>(c, i, j, drx, drz, rr2);
-                    }
-                }
-            }
-        }
+        celij_loop(
+            c,
+            ibox,
+            j1,
+            j2,
+            kind_p1,
+            start,
+            lx2,
+            |c, i, j, drx, drz, rr2| self.pair::<X, true>(c, i, j, drx, drz, rr2),
+        );
     }
 
     /// Port of self_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D.
     #[inline(always)]
     fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        let kind_p2_start = if self.ch.fb && kind_p1 == 1 {
+        let start = if self.ch.fb && kind_p1 == 1 {
             1
         } else {
             ini_kind_p2
         };
-        for kind_p2 in kind_p2_start..=2 {
-            // kind_p1 > kind_p2: the original starts past nplink_max,
-            // so nothing is done.
-            if kind_p1 > kind_p2 {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-            let mut jj_start = 0usize;
-            for &iu in l1.iter() {
-                if kind_p1 == kind_p2 {
-                    jj_start += 1;
-                }
-                let i = iu as usize;
-                for &ju in &l2[jj_start.min(l2.len())..] {
-                    let j = ju as usize;
-                    let drx = c.xp[i] - c.xp[j];
-                    let drz = c.zp[i] - c.zp[j];
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        self.pair::<X, false>(c, i, j, drx, drz, rr2);
-                    }
-                }
-            }
-        }
+        self_loop(c, ibox, j1, kind_p1, start, |c, i, j, drx, drz, rr2| {
+            self.pair::<X, false>(c, i, j, drx, drz, rr2)
+        });
     }
 }
 
