@@ -47,6 +47,74 @@ fn nc(ibox: &Ibox, ii: i32, kind: i32) -> usize {
     ibox[(kind - 1) as usize][ii as usize].len()
 }
 
+/// What the repulsive-force pair routines (plain and Riemann) compute
+/// first for a pair within 2h: the velocity difference, the kernel and its
+/// corrected gradients, the mean density and sound speed, and the
+/// viscosity arguments; `visc_dt` is updated on the way.
+pub struct PairStart<X: Real> {
+    pub dux: f32,
+    pub duz: f32,
+    pub Wab: f32,
+    pub g: super::calc_viscosity::Grad,
+    pub one_over_rhobar: f32,
+    pub visc: super::calc_viscosity::ViscArgs<X>,
+}
+
+/// See [`PairStart`].
+#[inline(always)]
+pub fn pair_start<X: Real, K: super::kernels::Kernel>(
+    c: &mut Common<X>,
+    corr: KernelCorrection,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) -> PairStart<X> {
+    let dux = c.up[i] - c.up[j];
+    let duz = c.wp[i] - c.wp[j];
+
+    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
+    let g = super::kernel_correction::kernel_correction(c, corr, i, j, Wab, frx, frz);
+
+    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
+    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
+    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+
+    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
+    c.visc_dt = crate::fortran::intrinsics::fmax(dot / (rr2 + c.eta2), c.visc_dt);
+    PairStart {
+        dux,
+        duz,
+        Wab,
+        g,
+        one_over_rhobar,
+        visc: super::calc_viscosity::ViscArgs {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+        },
+    }
+}
+
+/// The XSPH sums of a fluid pair: i's with pm(j), j's with `pmi` (pm(i),
+/// except where a routine of the original weighs it otherwise).
+#[inline(always)]
+pub fn xsph_pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, s: &PairStart<X>, pmi: f32) {
+    let pmj_Wab_over_rhobar = c.pm[j] * s.Wab * s.one_over_rhobar;
+    c.ux[i] -= s.dux * pmj_Wab_over_rhobar;
+    c.wx[i] -= s.duz * pmj_Wab_over_rhobar;
+    let pmi_Wab_over_rhobar = pmi * s.Wab * s.one_over_rhobar;
+    c.ux[j] += s.dux * pmi_Wab_over_rhobar;
+    c.wx[j] += s.duz * pmi_Wab_over_rhobar;
+}
+
 /// The pair loop of a celij routine: every particle of cell j1 (kind
 /// kind_p1) with every particle of cell j2 of the kinds kind_p2_start..2,
 /// the distance corrected through a periodic boundary, `pair(c, i, j, drx,

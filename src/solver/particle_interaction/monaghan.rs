@@ -21,12 +21,10 @@
 #![allow(non_snake_case)]
 
 use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
-use super::{celij_loop, cell_sweep, self_loop, CellPairs, Ibox};
-use crate::fortran::intrinsics::fmax;
-use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
+use super::{celij_loop, cell_sweep, pair_start, self_loop, xsph_pair, CellPairs, Ibox};
+use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_calc_basic, vorticity_calc};
 use crate::solver::common::Common;
-use crate::solver::kernel_correction::kernel_correction;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
 use crate::solver::real::Real;
@@ -105,19 +103,9 @@ fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: 
     drz: X,
     rr2: f32,
 ) {
-    let dux = c.up[i] - c.up[j];
-    let duz = c.wp[i] - c.wp[j];
-
-    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let g: Grad = kernel_correction(c, corr, i, j, Wab, frx, frz);
+    let st = pair_start::<X, K>(c, corr, i, j, drx, drz, rr2);
+    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
     let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-
-    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
-
-    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
 
     let p_v = pressure_term::<X, K>(c, i, j, Wab);
 
@@ -131,18 +119,7 @@ fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: 
 
         gradients_calc_basic(c, i, j, dux, duz, &g);
 
-        let a = ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-        };
-        let (term2i, term2j) = V::viscosity(c, &a, i, j, &g);
+        let (term2i, term2j) = V::viscosity(c, &st.visc, i, j, &g);
 
         let dot2i = dux * frxi + duz * frzi;
         let dot2j = dux * frxj + duz * frzj;
@@ -156,15 +133,9 @@ fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: 
         c.aTE[i] += c.pm[j] * (term1i + t2i);
         c.aTE[j] += c.pm[i] * (term1j + term2j);
 
-        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
-        c.ux[i] -= dux * pmj_Wab_over_rhobar;
-        c.wx[i] -= duz * pmj_Wab_over_rhobar;
-
         // The floating-body celij routine weighs j's term with pm(j).
         let pmi = if FB && CELIJ { c.pm[j] } else { c.pm[i] };
-        let pmi_Wab_over_rhobar = pmi * Wab * one_over_rhobar;
-        c.ux[j] += dux * pmi_Wab_over_rhobar;
-        c.wx[j] += duz * pmi_Wab_over_rhobar;
+        xsph_pair(c, i, j, &st, pmi);
 
         if c.ipoute == 1 && c.i_vort == 1 && i > nb && j > nb {
             vorticity_calc(c, i, j, dux, duz, &g);

@@ -29,12 +29,11 @@
 #![allow(non_snake_case)]
 
 use super::monaghan::{self, wall_visc, wall_wall};
-use super::{celij_loop, cell_sweep, self_loop, CellPairs, Ibox};
+use super::{celij_loop, cell_sweep, pair_start, self_loop, xsph_pair, CellPairs, Ibox};
 use crate::fortran::intrinsics::{fmax, fmin, powi_rt32, powr32};
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
 use crate::solver::calculations::{equation_of_state, gradients_calc_basic, vorticity_calc};
 use crate::solver::common::Common;
-use crate::solver::kernel_correction::kernel_correction;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{
     EquationOfState, KernelCorrection, Options, Riemann, ViscosityKind,
@@ -450,19 +449,9 @@ fn pair_conservative<X: Real, K: Kernel>(
     drz: X,
     rr2: f32,
 ) {
-    let dux = c.up[i] - c.up[j];
-    let duz = c.wp[i] - c.wp[j];
-
-    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let g: Grad = kernel_correction(c, ch.corr, i, j, Wab, frx, frz);
+    let st = pair_start::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
+    let (dux, duz, g) = (st.dux, st.duz, st.g);
     let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-
-    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
-
-    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
     // The tensile-correction terms the original computes here are never
     // used by these routines.
 
@@ -494,18 +483,7 @@ fn pair_conservative<X: Real, K: Kernel>(
 
         gradients_calc_Conservative(c, i, j, drho, drhou, drhow, dTotalE, &g);
 
-        let a = ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-        };
-        let _ = viscosity(ch.visc, c, &a, i, j, &g);
+        let _ = viscosity(ch.visc, c, &st.visc, i, j, &g);
 
         let dot2ai = (u_a - u_0) * frx_tmpi + (w_a - w_0) * frz_tmpi;
         let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
@@ -518,12 +496,7 @@ fn pair_conservative<X: Real, K: Kernel>(
         c.aTE[i] -= TotalE_a * dot2aj + p_a * (u_a * frx_tmpj + w_a * frz_tmpj);
         c.aTE[j] += TotalE_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi);
 
-        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
-        c.ux[i] -= dux * pmj_Wab_over_rhobar;
-        c.wx[i] -= duz * pmj_Wab_over_rhobar;
-        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
-        c.ux[j] += dux * pmi_Wab_over_rhobar;
-        c.wx[j] += duz * pmi_Wab_over_rhobar;
+        xsph_pair(c, i, j, &st, c.pm[i]);
 
         if c.ipoute == 1 && c.i_vort == 1 {
             vorticity_calc(c, i, j, dux, duz, &g);
@@ -561,19 +534,9 @@ fn pair_nonconservative<X: Real, K: Kernel, const CELIJ: bool>(
     drz: X,
     rr2: f32,
 ) {
-    let dux = c.up[i] - c.up[j];
-    let duz = c.wp[i] - c.wp[j];
-
-    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let g: Grad = kernel_correction(c, ch.corr, i, j, Wab, frx, frz);
+    let st = pair_start::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
+    let (dux, duz, g) = (st.dux, st.duz, st.g);
     let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-
-    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
-
-    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
 
     if !CELIJ && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504 {
         let rec = crate::fortran::listwrite::record(&[
@@ -607,18 +570,7 @@ fn pair_nonconservative<X: Real, K: Kernel, const CELIJ: bool>(
 
         gradients_calc_basic(c, i, j, dux, duz, &g);
 
-        let a = ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-        };
-        let _ = viscosity(ch.visc, c, &a, i, j, &g);
+        let _ = viscosity(ch.visc, c, &st.visc, i, j, &g);
 
         let dot2ai = (u_a - c.up[j]) * frx_tmpi + (w_a - c.wp[j]) * frz_tmpi;
         let dot2aj = (u_a - c.up[i]) * frx_tmpj + (w_a - c.wp[i]) * frz_tmpj;
@@ -627,12 +579,7 @@ fn pair_nonconservative<X: Real, K: Kernel, const CELIJ: bool>(
         c.aTE[i] -= p_a * dot2aj * c.one_over_rhop[i];
         c.aTE[j] += p_a * dot2ai * c.one_over_rhop[j];
 
-        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
-        c.ux[i] -= dux * pmj_Wab_over_rhobar;
-        c.wx[i] -= duz * pmj_Wab_over_rhobar;
-        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
-        c.ux[j] += dux * pmi_Wab_over_rhobar;
-        c.wx[j] += duz * pmi_Wab_over_rhobar;
+        xsph_pair(c, i, j, &st, c.pm[i]);
 
         // The floating-body self routine skips the i_vort test.
         let vort = if ch.fb && !CELIJ {
