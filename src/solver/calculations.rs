@@ -243,13 +243,49 @@ impl<X: Real> Sph<X> {
         if self.opt.conservative {
             return self.variable_time_step_Conservative();
         }
-        let c = &mut self.c;
-        let mut Fa_max = -1000f32;
-        let mut cs_max = -1000f32;
-        let mut i_fa: i32 = -1000;
-        let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
-        for i in nstart_VTS.max(1) as usize..=c.np as usize {
-            let Fa = (c.ax[i] * c.ax[i] + c.az[i] * c.az[i]).sqrt();
+        variable_time_step_with(
+            &mut self.c,
+            |c, i| (c.ax[i] * c.ax[i] + c.az[i] * c.az[i]).sqrt(),
+            |c, i| (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt() / c.pm[i],
+            |c, k| {
+                powr32(
+                    powc32(c.ax[k] + c.grx, 2) + powc32(c.az[k] + c.grz, 2),
+                    0.25,
+                )
+            },
+        );
+    }
+}
+
+/// The body of variable_time_step_2D and variable_time_step_Conservative_2D,
+/// which differ only in how they measure the force: `fluid_fa(c, i)` for
+/// the fluid (and the walls with repulsive-force boundaries),
+/// `body_fa(c, i)` for floating-body particles, and `fa_sqrt(c, k)`, the
+/// fourth root of the force per mass of the particle k with the largest one.
+#[inline(always)]
+pub fn variable_time_step_with<X: Real>(
+    c: &mut Common<X>,
+    fluid_fa: impl Fn(&Common<X>, usize) -> f32,
+    body_fa: impl Fn(&Common<X>, usize) -> f32,
+    fa_sqrt: impl Fn(&Common<X>, usize) -> f32,
+) {
+    let mut Fa_max = -1000f32;
+    let mut cs_max = -1000f32;
+    let mut i_fa: i32 = -1000;
+    let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
+    for i in nstart_VTS.max(1) as usize..=c.np as usize {
+        let Fa = fluid_fa(c, i);
+        if Fa >= Fa_max {
+            i_fa = i as i32;
+            Fa_max = Fa;
+        }
+        if c.cs[i] >= cs_max {
+            cs_max = c.cs[i];
+        }
+    }
+    if c.num_FB > 0 {
+        for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
+            let Fa = body_fa(c, i);
             if Fa >= Fa_max {
                 i_fa = i as i32;
                 Fa_max = Fa;
@@ -257,45 +293,29 @@ impl<X: Real> Sph<X> {
             if c.cs[i] >= cs_max {
                 cs_max = c.cs[i];
             }
-        }
-        if c.num_FB > 0 {
-            for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
-                let Fa = (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt() / c.pm[i];
-                if Fa >= Fa_max {
-                    i_fa = i as i32;
-                    Fa_max = Fa;
-                }
-                if c.cs[i] >= cs_max {
-                    cs_max = c.cs[i];
-                }
-                let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
-                if vel_magnitude >= cs_max {
-                    cs_max = vel_magnitude;
-                }
-            }
-            // NaN counts as "not > 0" here, as in the original.
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if !(Fa_max.abs() > 0.0) {
-                i_fa = 0;
+            let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
+            if vel_magnitude >= cs_max {
+                cs_max = vel_magnitude;
             }
         }
-        let Fa_sqrt = if i_fa > 0 {
-            let k = i_fa as usize;
-            powr32(
-                powc32(c.ax[k] + c.grx, 2) + powc32(c.az[k] + c.grz, 2),
-                0.25,
-            )
-        } else {
-            powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
-        };
-        c.dt_1 = c.h.sqrt() / Fa_sqrt;
-        if cs_max > 0.0 {
-            c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
-        } else {
-            c.dt_2 = c.dt_1;
+        // NaN counts as "not > 0" here, as in the original.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(Fa_max.abs() > 0.0) {
+            i_fa = 0;
         }
-        c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
     }
+    let Fa_sqrt = if i_fa > 0 {
+        fa_sqrt(c, i_fa as usize)
+    } else {
+        powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
+    };
+    c.dt_1 = c.h.sqrt() / Fa_sqrt;
+    if cs_max > 0.0 {
+        c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
+    } else {
+        c.dt_2 = c.dt_1;
+    }
+    c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
 }
 
 /// Port of EoS_Tait_2D, EoS_IdealGas_2D and EoS_Morris_2D: (p, cs) for a

@@ -9,7 +9,7 @@
 //! update. Positions move with the XSPH velocity as in the other schemes.
 #![allow(non_snake_case)]
 
-use super::calculations::equation_of_state;
+use super::calculations::{equation_of_state, variable_time_step_with};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
@@ -39,57 +39,16 @@ impl<X: Real> Sph<X> {
     /// variable_time_step_2D, with the force taken per unit mass (the rates
     /// here are momentum rates).
     pub fn variable_time_step_Conservative(&mut self) {
-        let c = &mut self.c;
-        let mut Fa_max = -1000.0f32;
-        let mut cs_max = -1000.0f32;
-        let mut i_fa: i32 = -1000;
-        let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
-        for i in nstart_VTS.max(1) as usize..=c.np as usize {
-            let Fa = (powc32(c.ax[i] - c.Volrho[i] * c.grx, 2)
-                + powc32(c.az[i] - c.Volrho[i] * c.grz, 2))
-            .sqrt();
-            if Fa >= Fa_max {
-                i_fa = i as i32;
-                Fa_max = Fa;
-            }
-            if c.cs[i] >= cs_max {
-                cs_max = c.cs[i];
-            }
-        }
-        if c.num_FB > 0 {
-            for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
-                let Fa = (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt();
-                if Fa >= Fa_max {
-                    i_fa = i as i32;
-                    Fa_max = Fa;
-                }
-                if c.cs[i] >= cs_max {
-                    cs_max = c.cs[i];
-                }
-                let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
-                if vel_magnitude >= cs_max {
-                    cs_max = vel_magnitude;
-                }
-            }
-            // NaN counts as "not > 0" here, as in the original.
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if !(Fa_max.abs() > 0.0) {
-                i_fa = 0;
-            }
-        }
-        let Fa_sqrt = if i_fa > 0 {
-            let k = i_fa as usize;
-            powr32(powc32(c.ax[k], 2) + powc32(c.az[k], 2), 0.25) / c.Volrho[k].sqrt()
-        } else {
-            powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
-        };
-        c.dt_1 = c.h.sqrt() / Fa_sqrt;
-        if cs_max > 0.0 {
-            c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
-        } else {
-            c.dt_2 = c.dt_1;
-        }
-        c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
+        variable_time_step_with(
+            &mut self.c,
+            |c, i| {
+                (powc32(c.ax[i] - c.Volrho[i] * c.grx, 2)
+                    + powc32(c.az[i] - c.Volrho[i] * c.grz, 2))
+                .sqrt()
+            },
+            |c, i| (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt(),
+            |c, k| powr32(powc32(c.ax[k], 2) + powc32(c.az[k], 2), 0.25) / c.Volrho[k].sqrt(),
+        );
     }
 
     /// The start-of-step copies of both step routines.

@@ -115,6 +115,53 @@ pub fn xsph_pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, s: &PairStart<X
     c.wx[j] += s.duz * pmi_Wab_over_rhobar;
 }
 
+/// The floating-body sums the pair routines accumulate, zeroed at the
+/// start of each ac sweep.
+fn clear_body_sums<X: Real>(c: &mut Common<X>) {
+    for v in [
+        &mut c.BigUdot,
+        &mut c.BigWdot,
+        &mut c.X_Friction,
+        &mut c.Z_Friction,
+    ] {
+        v.iter_mut().for_each(|x| *x = 0.0);
+    }
+    c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
+}
+
+/// Keep particle i's CSPH gradients of the last sweep (the `_CSPHo` arrays
+/// the MUSCL reconstruction reads) and clear them for the next one;
+/// `conservative`: also those of momentum and total energy.
+#[inline(always)]
+fn save_and_clear_gradients<X: Real>(c: &mut Common<X>, i: usize, conservative: bool) {
+    macro_rules! keep_clear {
+        ($($now:ident => $old:ident),* $(,)?) => {
+            $( c.$old[i] = c.$now[i]; )*
+            $( c.$now[i] = 0.0; )*
+        };
+    }
+    keep_clear!(
+        dudx_CSPH => dudx_CSPHo,
+        dudz_CSPH => dudz_CSPHo,
+        dwdx_CSPH => dwdx_CSPHo,
+        dwdz_CSPH => dwdz_CSPHo,
+        dTEdx_CSPH => dTEdx_CSPHo,
+        dTEdz_CSPH => dTEdz_CSPHo,
+        drhodx_CSPH => drhodx_CSPHo,
+        drhodz_CSPH => drhodz_CSPHo,
+    );
+    if conservative {
+        keep_clear!(
+            drhoudx_CSPH => drhoudx_CSPHo,
+            drhoudz_CSPH => drhoudz_CSPHo,
+            drhowdx_CSPH => drhowdx_CSPHo,
+            drhowdz_CSPH => drhowdz_CSPHo,
+            dTotalEdx_CSPH => dTotalEdx_CSPHo,
+            dTotalEdz_CSPH => dTotalEdz_CSPHo,
+        );
+    }
+}
+
 /// The pair loop of a celij routine: every particle of cell j1 (kind
 /// kind_p1) with every particle of cell j2 of the kinds kind_p2_start..2,
 /// the distance corrected through a periodic boundary, `pair(c, i, j, drx,
@@ -322,15 +369,7 @@ impl<X: Real> Sph<X> {
             return self.ac_main_Conservative();
         }
         let c = &mut self.c;
-        for v in [
-            &mut c.BigUdot,
-            &mut c.BigWdot,
-            &mut c.X_Friction,
-            &mut c.Z_Friction,
-        ] {
-            v.iter_mut().for_each(|x| *x = 0.0);
-        }
-        c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
+        clear_body_sums(c);
 
         for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
             c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
@@ -355,23 +394,7 @@ impl<X: Real> Sph<X> {
             c.sum_wab[i] = 0.0;
             c.rhop_sum[i] = 0.0;
 
-            c.dudx_CSPHo[i] = c.dudx_CSPH[i];
-            c.dudz_CSPHo[i] = c.dudz_CSPH[i];
-            c.dwdx_CSPHo[i] = c.dwdx_CSPH[i];
-            c.dwdz_CSPHo[i] = c.dwdz_CSPH[i];
-            c.dTEdx_CSPHo[i] = c.dTEdx_CSPH[i];
-            c.dTEdz_CSPHo[i] = c.dTEdz_CSPH[i];
-            c.drhodx_CSPHo[i] = c.drhodx_CSPH[i];
-            c.drhodz_CSPHo[i] = c.drhodz_CSPH[i];
-
-            c.dudx_CSPH[i] = 0.0;
-            c.dudz_CSPH[i] = 0.0;
-            c.dwdx_CSPH[i] = 0.0;
-            c.dwdz_CSPH[i] = 0.0;
-            c.dTEdx_CSPH[i] = 0.0;
-            c.dTEdz_CSPH[i] = 0.0;
-            c.drhodx_CSPH[i] = 0.0;
-            c.drhodz_CSPH[i] = 0.0;
+            save_and_clear_gradients(c, i, false);
 
             if clear_vort {
                 c.curl3y_a[i] = 0.0;
@@ -456,15 +479,7 @@ impl<X: Real> Sph<X> {
     /// correct_Conservative.
     pub fn ac_main_Conservative(&mut self) -> Result<()> {
         let c = &mut self.c;
-        for v in [
-            &mut c.BigUdot,
-            &mut c.BigWdot,
-            &mut c.X_Friction,
-            &mut c.Z_Friction,
-        ] {
-            v.iter_mut().for_each(|x| *x = 0.0);
-        }
-        c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
+        clear_body_sums(c);
 
         for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
             c.ax[i] = 0.0;
@@ -485,35 +500,7 @@ impl<X: Real> Sph<X> {
             c.sum_wab[i] = 0.0;
             c.rhop_sum[i] = 0.0;
 
-            c.dudx_CSPHo[i] = c.dudx_CSPH[i];
-            c.dudz_CSPHo[i] = c.dudz_CSPH[i];
-            c.dwdx_CSPHo[i] = c.dwdx_CSPH[i];
-            c.dwdz_CSPHo[i] = c.dwdz_CSPH[i];
-            c.dTEdx_CSPHo[i] = c.dTEdx_CSPH[i];
-            c.dTEdz_CSPHo[i] = c.dTEdz_CSPH[i];
-            c.drhodx_CSPHo[i] = c.drhodx_CSPH[i];
-            c.drhodz_CSPHo[i] = c.drhodz_CSPH[i];
-            c.drhoudx_CSPHo[i] = c.drhoudx_CSPH[i];
-            c.drhoudz_CSPHo[i] = c.drhoudz_CSPH[i];
-            c.drhowdx_CSPHo[i] = c.drhowdx_CSPH[i];
-            c.drhowdz_CSPHo[i] = c.drhowdz_CSPH[i];
-            c.dTotalEdx_CSPHo[i] = c.dTotalEdx_CSPH[i];
-            c.dTotalEdz_CSPHo[i] = c.dTotalEdz_CSPH[i];
-
-            c.dudx_CSPH[i] = 0.0;
-            c.dudz_CSPH[i] = 0.0;
-            c.dwdx_CSPH[i] = 0.0;
-            c.dwdz_CSPH[i] = 0.0;
-            c.dTEdx_CSPH[i] = 0.0;
-            c.dTEdz_CSPH[i] = 0.0;
-            c.drhodx_CSPH[i] = 0.0;
-            c.drhodz_CSPH[i] = 0.0;
-            c.drhoudx_CSPH[i] = 0.0;
-            c.drhoudz_CSPH[i] = 0.0;
-            c.drhowdx_CSPH[i] = 0.0;
-            c.drhowdz_CSPH[i] = 0.0;
-            c.dTotalEdx_CSPH[i] = 0.0;
-            c.dTotalEdz_CSPH[i] = 0.0;
+            save_and_clear_gradients(c, i, true);
 
             if clear_vort {
                 c.curl3y_a[i] = 0.0;
