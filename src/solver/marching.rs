@@ -41,6 +41,39 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
+    /// Lists, pair sweep and `correct`: the rates at the current state (the
+    /// block each half step of every scheme starts with).
+    pub fn rates(&mut self) -> Result<()> {
+        self.rebuild_lists()?;
+        self.ac()?;
+        self.correct();
+        Ok(())
+    }
+
+    /// The start of the predictor-corrector and symplectic steps (plain and
+    /// conservative): dt2, the banner, the rates, and the first time-step
+    /// estimate ddt_p.
+    pub fn predictor_rates(&mut self) -> Result<()> {
+        self.c.dt2 = 0.5 * self.c.dt;
+        self.step_banner()?;
+        self.rates()?;
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_p = self.c.dt_new;
+        }
+        Ok(())
+    }
+
+    /// The second time-step estimate ddt_c and the dt of the next step,
+    /// the smaller of the two.
+    pub fn corrector_dt(&mut self) {
+        if self.c.ivar_dt == 1 {
+            self.variable_time_step();
+            self.ddt_c = self.c.dt_new;
+            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+        }
+    }
+
     /// The "In step" line printed when time/1000 is a whole number (in
     /// practice at time 0).
     pub fn step_banner(&mut self) -> Result<()> {
@@ -59,17 +92,8 @@ impl<X: Real> Sph<X> {
 
     /// Port of step_predictor_corrector_2D.
     pub fn step_predictor_corrector(&mut self) -> Result<()> {
-        self.c.dt2 = 0.5 * self.c.dt;
-        self.step_banner()?;
-
         // Predictor.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
-        }
+        self.predictor_rates()?;
 
         let c = &mut self.c;
         for i in c.nstart.max(1) as usize..=c.np as usize {
@@ -126,15 +150,9 @@ impl<X: Real> Sph<X> {
         self.movingObjects(0)?;
 
         // Corrector.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
+        self.rates()?;
 
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
-        }
+        self.corrector_dt();
 
         let c = &mut self.c;
         for i in c.nbp1 as usize..=c.np as usize {

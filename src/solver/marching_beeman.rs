@@ -100,9 +100,7 @@ impl<X: Real> Sph<X> {
         }
 
         // Corrector.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
+        self.rates()?;
         if self.c.ivar_dt == 1 {
             self.variable_time_step();
             self.ddt_c = self.c.dt_new;

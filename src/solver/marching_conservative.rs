@@ -13,7 +13,7 @@ use super::calculations::{equation_of_state, variable_time_step_with};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
-use crate::fortran::intrinsics::{fmin, powc32, powr32};
+use crate::fortran::intrinsics::{powc32, powr32};
 
 impl<X: Real> Sph<X> {
     /// Port of correct (correct_Conservative_2D): the rates per volume to
@@ -101,25 +101,14 @@ impl<X: Real> Sph<X> {
 
     /// Port of step (step_symplectic_Conservative_2D).
     pub fn step_symplectic_Conservative(&mut self) -> Result<()> {
-        self.c.dt2 = 0.5 * self.c.dt;
-        self.step_banner()?;
-
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
-        }
+        self.predictor_rates()?;
 
         self.save_old_Conservative();
         self.half_step_Conservative();
 
         self.movingObjects(0)?;
 
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
+        self.rates()?;
 
         // The full step: volume and mass in the implicit (exponential-like)
         // form of the symplectic scheme, momentum explicitly.
@@ -154,27 +143,14 @@ impl<X: Real> Sph<X> {
 
         self.movingObjects(1)?;
 
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
-        }
+        self.corrector_dt();
         Ok(())
     }
 
     /// Port of step (step_predictor_corrector_Conservative_2D).
     pub fn step_predictor_corrector_Conservative(&mut self) -> Result<()> {
-        self.c.dt2 = 0.5 * self.c.dt;
-        self.step_banner()?;
-
         // Predictor.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
-        }
+        self.predictor_rates()?;
 
         self.save_old_Conservative();
         self.half_step_Conservative();
@@ -182,14 +158,8 @@ impl<X: Real> Sph<X> {
         self.movingObjects(0)?;
 
         // Corrector.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
-        }
+        self.rates()?;
+        self.corrector_dt();
 
         let eos = self.opt.eos;
         let c = &mut self.c;

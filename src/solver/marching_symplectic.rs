@@ -8,22 +8,12 @@ use super::calculations::equation_of_state;
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
-use crate::fortran::intrinsics::fmin;
 
 impl<X: Real> Sph<X> {
     /// Port of step_symplectic_2D.
     pub fn step_symplectic(&mut self) -> Result<()> {
-        self.c.dt2 = 0.5 * self.c.dt;
-        self.step_banner()?;
-
         // First half step.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
-        }
+        self.predictor_rates()?;
 
         let eos = self.opt.eos;
         let c = &mut self.c;
@@ -77,9 +67,7 @@ impl<X: Real> Sph<X> {
         self.movingObjects(0)?;
 
         // Accelerations at the midpoint.
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
+        self.rates()?;
 
         // Full step.
         let c = &mut self.c;
@@ -115,11 +103,7 @@ impl<X: Real> Sph<X> {
 
         self.movingObjects(1)?;
 
-        if self.c.ivar_dt == 1 {
-            self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
-        }
+        self.corrector_dt();
         Ok(())
     }
 }

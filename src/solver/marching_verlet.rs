@@ -23,9 +23,7 @@ impl<X: Real> Sph<X> {
                 .say(&[Item::S("In step:   time = "), Item::R4(time)]);
         }
 
-        self.rebuild_lists()?;
-        self.ac()?;
-        self.correct();
+        self.rates()?;
         if self.c.ivar_dt == 1 {
             self.variable_time_step();
             self.c.dt = self.c.dt_new;
