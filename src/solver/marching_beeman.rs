@@ -10,6 +10,12 @@
 //! or always with ivar_dt = 0) it stays as INDAT or RESTART gave it. This is
 //! what the original computes when ddt_p and ddt_c are SAVEd and the first
 //! `dt = min(...)` is skipped while they are unset.
+//!
+//! `tests/solver_beeman.rs` holds this choice in place: two own cases, one
+//! with the variable and one with a fixed time step, recorded after they
+//! were found byte-identical to an original patched exactly that way in
+//! step_beeman_2D alone (golden/README.md), with checks that the first step
+//! uses the INDAT dt and that time advances every step.
 #![allow(non_snake_case)]
 
 use super::calculations::equation_of_state;
