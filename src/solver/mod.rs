@@ -58,9 +58,10 @@ pub struct Sph<X: Real> {
     pub opt: Options,
     /// Output units.
     pub io: output::Io,
-    /// Locals of the step routine that live across steps in the original
-    /// (`ddt_p`, `ddt_c` are assigned before use in every step; kept here
-    /// so the step routines can be split into functions).
+    /// Locals of the step routines, kept here so those routines can be split
+    /// into functions. The predictor-corrector, symplectic and Verlet steps
+    /// assign them before use in every step; Beeman reads them from the step
+    /// before (see [`marching_beeman`] for that deliberate deviation).
     pub ddt_p: f32,
     pub ddt_c: f32,
     /// Run switches beyond the case files (see [`parameters::Switches`]).
