@@ -12,6 +12,11 @@
 //! - `wedge_trapezoid_dbc` (gen-matrix's case): Gaussian kernel with a sliding
 //!   wedge, a trapezoid obstacle and a floating block on dynamic boundaries;
 //!   its own horizon (0.02 s, 1 frame).
+//! - `morris_gauss_dbc`: `gauss_pc_dbc` with the Morris equation of state
+//!   (3). The original's getdata sets the sound speed cs0 only for the Tait
+//!   equation, so with Morris cs0 stays 0: every pressure and sound speed is
+//!   0, the time step falls back to the force limit (0.0103 s) and the run
+//!   ends after one step. We reproduce that, frame and logs alike.
 //!
 //! Each case runs as a user runs it (our generator on case.txt, then the
 //! solver) in a fresh folder; the generator's files must equal `expected/`
@@ -34,10 +39,11 @@ use sphysics::solver::kernels::{Cubic, Gaussian, Kernel, Quadratic, Wendland5};
 use sphysics::solver::Sph;
 
 /// (case, kernel it selects, frames it writes).
-const RECORDED: [(&str, i32, usize); 3] = [
+const RECORDED: [(&str, i32, usize); 4] = [
     ("gauss_pc_dbc", 1, 25),
     ("quadratic_pc_dbc", 2, 25),
     ("wedge_trapezoid_dbc", 1, 1),
+    ("morris_gauss_dbc", 1, 1),
 ];
 
 /// The first value of a generated INDAT, i_kernel.
@@ -223,4 +229,10 @@ fn kernels_are_normalised() {
         common::cleanup(&d);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn morris_gauss_dbc_matches_recorded_run() {
+    let (n, k, f) = RECORDED[3];
+    check_recorded(n, k, f);
 }
