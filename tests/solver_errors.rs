@@ -155,6 +155,21 @@ fn option_not_ported_yet_is_an_error() {
     assert!(e.contains("INDAT") && e.contains("i_algorithm"), "{}", e);
 }
 
+/// The conservative Riemann solver with dynamic boundary particles: the
+/// original's link of those routines passes mismatched arguments, so the
+/// solver refuses it before any step.
+#[test]
+fn conservative_riemann_with_dynamic_boundary_is_refused() {
+    let Some(d) = case1("vila_dbc") else { return };
+    set_line(&d.join("INDAT"), 41, "           1"); // iRiemannSolver
+    let e = fails(&d, &[]);
+    assert!(
+        e.contains("INDAT") && e.contains("iBC = 2") && e.contains("iRiemannSolver = 1"),
+        "{}",
+        e
+    );
+}
+
 #[test]
 fn missing_companion_file() {
     let Some(d) = case1("nogate") else { return };
