@@ -333,6 +333,23 @@ fn wedge_file_huge_count_is_a_short_file() {
 }
 
 #[test]
+fn wavemaker_huge_nfreq_is_a_short_file() {
+    // Nfreq (line 12 of the wavemaker file) counts the sinusoid records that
+    // follow; a wrong, huge count ends at the end of the file with its line,
+    // instead of reserving memory for the tables.
+    let d = own_case(PADDLE_CASE, "nfreq-huge");
+    set_line(&d.join("wavemaker"), 12, "  2000000000");
+    let e = fails(&d, &[]);
+    assert!(
+        e.contains("wavemaker:17") && e.contains("end of file") && e.contains("A_wavemaker"),
+        "{}",
+        e
+    );
+    assert_no_run_outputs(&d);
+    common::cleanup(&d);
+}
+
+#[test]
 fn wedge_file_non_numeric_measurement() {
     let d = own_case(WEDGE_CASE, "wedge-nonnum");
     set_line(&d.join(WEDGE_FILE), 4, "0.010 1.25e-4cm");

@@ -795,19 +795,36 @@ impl<X: Real> Sph<X> {
                 c.np,
             )?;
             let nf = c.Nfreq.max(0) as usize;
+            // Index 0 is unused (the Fortran arrays start at 1); the tables
+            // grow as the records are read, so a wrong, huge Nfreq ends as a
+            // short-file error, not as an attempt to reserve the memory.
             for v in [
                 &mut c.A_wavemaker,
                 &mut c.Period,
                 &mut c.phase,
                 &mut c.twinitial,
             ] {
-                v.resize(nf + 2, 0.0);
+                v.clear();
+                v.push(0.0);
             }
-            for n in 1..=nf {
-                r.read(&mut [Slot::R4(&mut c.A_wavemaker[n])], "A_wavemaker")?;
-                r.read(&mut [Slot::R4(&mut c.Period[n])], "Period")?;
-                r.read(&mut [Slot::R4(&mut c.phase[n])], "phase")?;
-                r.read(&mut [Slot::R4(&mut c.twinitial[n])], "twinitial")?;
+            for _ in 1..=nf {
+                let (mut a, mut per, mut ph, mut tw) = (0f32, 0f32, 0f32, 0f32);
+                r.read(&mut [Slot::R4(&mut a)], "A_wavemaker")?;
+                r.read(&mut [Slot::R4(&mut per)], "Period")?;
+                r.read(&mut [Slot::R4(&mut ph)], "phase")?;
+                r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
+                c.A_wavemaker.push(a);
+                c.Period.push(per);
+                c.phase.push(ph);
+                c.twinitial.push(tw);
+            }
+            for v in [
+                &mut c.A_wavemaker,
+                &mut c.Period,
+                &mut c.phase,
+                &mut c.twinitial,
+            ] {
+                v.push(0.0);
             }
             for i in 1..=c.nb as usize {
                 c.xp_ini[i] = c.xp[i].r4();
