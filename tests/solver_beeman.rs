@@ -133,12 +133,6 @@ fn run_solver_bounded(d: &Path) {
 fn check_case(case: &Case) {
     let name = case.name;
     let dir = common::own_golden_dir().join(name);
-    let expected_run = dir.join("expected_run");
-    assert!(
-        expected_run.is_dir(),
-        "{}: no expected_run/ (see golden/README.md)",
-        name
-    );
     let case_txt = std::fs::read(dir.join("case.txt")).unwrap();
     let d = common::generate(&dir, &case_txt, &format!("beeman-{}", name));
     common::assert_same_dirs(
@@ -167,47 +161,7 @@ fn check_case(case: &Case) {
 
     run_solver_bounded(&d);
     let what = format!("{} solver", name);
-    let report = common::assert_same_dirs(&expected_run, &d, &common::solver_options(), &what);
-    common::assert_compared(
-        &report,
-        &[
-            "EPART",
-            "DT",
-            "ENERGY",
-            "RESTART",
-            "Floating_Bodies.RESTART",
-            "MovingBodyHistory.out",
-            "sph.out",
-            "run.stdout",
-        ],
-        &what,
-    );
-    assert_eq!(
-        common::frames_in(&d).len(),
-        case.frames,
-        "{}: frames written",
-        what
-    );
-    // Nothing the solver wrote is left unrecorded: beyond expected_run/ the
-    // folder holds only the case file and the generator's files.
-    let generated: Vec<String> = std::fs::read_dir(dir.join("expected"))
-        .unwrap()
-        .map(|e| {
-            let n = e.unwrap().file_name().to_string_lossy().into_owned();
-            n.trim_end_matches(".gz").to_string()
-        })
-        .collect();
-    let unrecorded: Vec<&String> = report
-        .only_in_b
-        .iter()
-        .filter(|f| !generated.contains(f) && f.as_str() != "gen.stdout")
-        .collect();
-    assert!(
-        unrecorded.is_empty(),
-        "{}: written but not recorded in expected_run/: {:?}",
-        what,
-        unrecorded
-    );
+    common::assert_recorded_run(&dir, &d, case.frames, &what);
 
     // Time: one DT line per frame (time after that step), then EPART's.
     let times = dt_times(&d);

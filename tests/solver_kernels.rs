@@ -54,12 +54,6 @@ fn indat_kernel(d: &Path) -> i32 {
 
 fn check_recorded(name: &str, kernel: i32, frames: usize) {
     let case = common::own_golden_dir().join(name);
-    let expected_run = case.join("expected_run");
-    assert!(
-        expected_run.is_dir(),
-        "{}: no expected_run/ (see golden/README.md)",
-        name
-    );
     let case_txt = std::fs::read(case.join("case.txt")).unwrap();
     let d = common::generate(&case, &case_txt, &format!("kernels-{}", name));
     assert_eq!(indat_kernel(&d), kernel, "{}: kernel", name);
@@ -70,48 +64,7 @@ fn check_recorded(name: &str, kernel: i32, frames: usize) {
         &format!("{} generator", name),
     );
     common::run_solver(&d);
-    let what = format!("{} solver", name);
-    let report = common::assert_same_dirs(&expected_run, &d, &common::solver_options(), &what);
-    common::assert_compared(
-        &report,
-        &[
-            "EPART",
-            "DT",
-            "ENERGY",
-            "RESTART",
-            "Floating_Bodies.RESTART",
-            "MovingBodyHistory.out",
-            "sph.out",
-            "run.stdout",
-        ],
-        &what,
-    );
-    let ours = common::frames_in(&d);
-    assert_eq!(ours.len(), frames, "{}: frames written", what);
-    // Nothing the solver wrote is left unrecorded: what B has beyond
-    // expected_run/ is the case's inputs and the generator's files.
-    let generated: Vec<String> = std::fs::read_dir(case.join("expected"))
-        .unwrap()
-        .map(|e| {
-            let n = e.unwrap().file_name().to_string_lossy().into_owned();
-            n.trim_end_matches(".gz").to_string()
-        })
-        .collect();
-    let inputs: Vec<String> = common::case_inputs(&case)
-        .iter()
-        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
-        .collect();
-    let unrecorded: Vec<&String> = report
-        .only_in_b
-        .iter()
-        .filter(|f| !generated.contains(f) && !inputs.contains(f) && f.as_str() != "gen.stdout")
-        .collect();
-    assert!(
-        unrecorded.is_empty(),
-        "{}: written but not recorded in expected_run/: {:?}",
-        what,
-        unrecorded
-    );
+    common::assert_recorded_run(&case, &d, frames, &format!("{} solver", name));
     common::cleanup(&d);
 }
 

@@ -332,12 +332,6 @@ fn check_mass(c: &Case, d: &Path) {
 
 fn check_recorded(c: &Case) {
     let case = common::own_golden_dir().join(c.name);
-    let expected_run = case.join("expected_run");
-    assert!(
-        expected_run.is_dir(),
-        "{}: no expected_run/ (see golden/README.md)",
-        c.name
-    );
     let case_txt = std::fs::read(case.join("case.txt")).unwrap();
     let d = common::generate(&case, &case_txt, &format!("riemann-{}", c.name));
     check_options(c, &d);
@@ -348,43 +342,7 @@ fn check_recorded(c: &Case) {
         &format!("{} generator", c.name),
     );
     common::run_solver(&d);
-    let what = format!("{} solver", c.name);
-    let report = common::assert_same_dirs(&expected_run, &d, &common::solver_options(), &what);
-    common::assert_compared(
-        &report,
-        &[
-            "EPART",
-            "DT",
-            "ENERGY",
-            "RESTART",
-            "Floating_Bodies.RESTART",
-            "MovingBodyHistory.out",
-            "sph.out",
-            "run.stdout",
-        ],
-        &what,
-    );
-    assert_eq!(common::frames_in(&d).len(), c.frames, "{}: frames", what);
-    // Everything the solver wrote is recorded: what the run folder has
-    // beyond expected_run/ is the generator's files and its screen output.
-    let generated: Vec<String> = std::fs::read_dir(case.join("expected"))
-        .unwrap()
-        .map(|e| {
-            let n = e.unwrap().file_name().to_string_lossy().into_owned();
-            n.trim_end_matches(".gz").to_string()
-        })
-        .collect();
-    let unrecorded: Vec<&String> = report
-        .only_in_b
-        .iter()
-        .filter(|f| !generated.contains(f) && !matches!(f.as_str(), "gen.stdout" | "case.txt"))
-        .collect();
-    assert!(
-        unrecorded.is_empty(),
-        "{}: written but not recorded in expected_run/: {:?}",
-        what,
-        unrecorded
-    );
+    common::assert_recorded_run(&case, &d, c.frames, &format!("{} solver", c.name));
     check_mass(c, &d);
     common::cleanup(&d);
 }

@@ -258,6 +258,63 @@ pub fn assert_same_dirs(want: &Path, got: &Path, opts: &Options, what: &str) -> 
 }
 
 /// Asserts that `names` were among the files a report compared.
+/// The solver run in `d` of the own recorded case `case` (a folder of
+/// `golden/`) against its `expected_run/`: every recorded file byte for byte
+/// (CPU times masked), the run's main outputs among them, `frames` frames,
+/// and nothing the solver wrote left unrecorded (beyond `expected_run/` the
+/// folder may only hold the case's inputs and the generator's files).
+pub fn assert_recorded_run(case: &Path, d: &Path, frames: usize, what: &str) -> Report {
+    let expected_run = case.join("expected_run");
+    assert!(
+        expected_run.is_dir(),
+        "{}: no expected_run/ (see golden/README.md)",
+        what
+    );
+    let report = assert_same_dirs(&expected_run, d, &solver_options(), what);
+    assert_compared(
+        &report,
+        &[
+            "EPART",
+            "DT",
+            "ENERGY",
+            "RESTART",
+            "Floating_Bodies.RESTART",
+            "MovingBodyHistory.out",
+            "sph.out",
+            "run.stdout",
+        ],
+        what,
+    );
+    assert_eq!(frames_in(d).len(), frames, "{}: frames written", what);
+    let generated: Vec<String> = std::fs::read_dir(case.join("expected"))
+        .unwrap()
+        .map(|e| {
+            let n = e.unwrap().file_name().to_string_lossy().into_owned();
+            n.trim_end_matches(".gz").to_string()
+        })
+        .collect();
+    let inputs: Vec<String> = case_inputs(case)
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    let unrecorded: Vec<&String> = report
+        .only_in_b
+        .iter()
+        .filter(|f| {
+            !generated.contains(f)
+                && !inputs.contains(f)
+                && !matches!(f.as_str(), "gen.stdout" | "case.txt")
+        })
+        .collect();
+    assert!(
+        unrecorded.is_empty(),
+        "{}: written but not recorded in expected_run/: {:?}",
+        what,
+        unrecorded
+    );
+    report
+}
+
 pub fn assert_compared(report: &Report, names: &[&str], what: &str) {
     for n in names {
         assert!(
