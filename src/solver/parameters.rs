@@ -81,6 +81,9 @@ pub struct Switches {
     /// (monaghanBC_AngMomCorrection_2D, monaghanBC_FloatingBodies_
     /// AngMomCorrection_2D) instead of the ones the generator names.
     pub monaghan_ang_mom: bool,
+    /// Worker threads for the pair sweeps (0: all cores; 1: the serial
+    /// path). The output bytes do not depend on it.
+    pub threads: usize,
 }
 
 /// The routine selection for a run.

@@ -1,0 +1,54 @@
+//! `sphysics`: one command for the whole workflow. Subcommands: `gen` (the
+//! generator), `run` (the solver), `diff`, `vtu`, `plot`, and the wave-flume
+//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`
+//! and `sphysics2d` stay as they are.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+mod post;
+mod solve;
+mod waves;
+
+#[derive(Parser)]
+#[command(name = "sphysics", version, about = "SPHysics 2D in Rust: generate, run, compare and look at SPH cases")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Generate a case folder from a case file (as sphysicsgen2d)
+    Gen(solve::GenArgs),
+    /// Run the solver in a case folder (as sphysics2d)
+    Run(solve::RunArgs),
+    /// Compare two run folders byte for byte (as sphysics-diff)
+    Diff(solve::DiffArgs),
+    /// Write ParaView .vtu/.pvd files from a run folder
+    Vtu(post::VtuArgs),
+    /// Plot energies, particle snapshots and probe series to PNG
+    Plot(post::PlotArgs),
+    /// Design a paddle position series
+    #[command(subcommand)]
+    Paddle(waves::PaddleCmd),
+    /// Separate incident and reflected waves from three or more gauges
+    Reflect(waves::ReflectArgs),
+    /// The AAU wave flume: write a description file, build a case folder
+    #[command(subcommand)]
+    Flume(waves::FlumeCmd),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.cmd {
+        Cmd::Gen(a) => solve::gen(a),
+        Cmd::Run(a) => solve::run(a),
+        Cmd::Diff(a) => solve::diff(a),
+        Cmd::Vtu(a) => post::vtu(a),
+        Cmd::Plot(a) => post::plot(a),
+        Cmd::Paddle(a) => waves::paddle(a),
+        Cmd::Reflect(a) => waves::reflect(a),
+        Cmd::Flume(a) => waves::flume(a),
+    }
+}
