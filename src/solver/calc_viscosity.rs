@@ -1,6 +1,7 @@
 //! The viscous pair terms: viscosity_artificial_2D, viscosity_laminar_2D,
-//! viscosity_laminar+SPS_2D. Each adds its force to ax/az of both particles
-//! and returns (term2i, term2j) for the thermal-energy equation.
+//! viscosity_laminar+SPS_2D. Each gives its force on both particles (added
+//! to ax/az in the original's order) and (term2i, term2j) for the
+//! thermal-energy equation.
 #![allow(non_snake_case)]
 
 use super::common::Common;
@@ -29,21 +30,21 @@ pub struct ViscArgs<X: Real> {
     pub one_over_rhobar: f32,
 }
 
-/// A viscosity model.
-pub trait Viscosity {
-    /// The pair term for particles i and j.
-    fn viscosity<X: Real>(
-        c: &mut Common<X>,
-        a: &ViscArgs<X>,
-        i: usize,
-        j: usize,
-        g: &Grad,
-    ) -> (f32, f32);
-}
+/// A viscosity model, in two parts: the pair's terms from the state
+/// (`terms`), and how they are added to ax/az of i and of j (`add_i`,
+/// `add_j`, in the original's statement order for each particle).
+pub trait Viscosity: Send + Sync {
+    /// The force terms of one pair.
+    type T: Copy + Send + Sync;
+    /// The terms, and (term2i, term2j) for the thermal-energy equation.
+    fn terms<X: Real>(c: &Common<X>, a: &ViscArgs<X>, i: usize, j: usize, g: &Grad)
+        -> (Self::T, f32, f32);
+    /// Add the terms to particle i's acceleration.
+    fn add_i(ax: &mut f32, az: &mut f32, t: &Self::T);
+    /// Add the terms to particle j's acceleration.
+    fn add_j(ax: &mut f32, az: &mut f32, t: &Self::T);
 
-/// Port of viscosity_artificial_2D (Monaghan 1994).
-pub struct Artificial;
-impl Viscosity for Artificial {
+    /// The whole routine on [`Common`]: terms, then both particles.
     #[inline(always)]
     fn viscosity<X: Real>(
         c: &mut Common<X>,
@@ -52,19 +53,51 @@ impl Viscosity for Artificial {
         j: usize,
         g: &Grad,
     ) -> (f32, f32) {
+        let (t, term2i, term2j) = Self::terms(c, a, i, j, g);
+        Self::add_i(&mut c.ax[i], &mut c.az[i], &t);
+        Self::add_j(&mut c.ax[j], &mut c.az[j], &t);
+        (term2i, term2j)
+    }
+}
+
+/// Port of viscosity_artificial_2D (Monaghan 1994).
+pub struct Artificial;
+impl Viscosity for Artificial {
+    /// (ax_i, az_i, ax_j, az_j) magnitudes: i loses them, j gains them.
+    type T = [f32; 4];
+    #[inline(always)]
+    fn terms<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        i: usize,
+        j: usize,
+        g: &Grad,
+    ) -> ([f32; 4], f32, f32) {
         let pi_visc = if a.dot <= 0.0 {
             let amubar = c.h * a.dot / (a.rr2 + c.eta2);
             -c.viscos_val * a.cbar * amubar / a.robar
         } else {
             0.0
         };
-        c.ax[i] -= c.pm[j] * pi_visc * g.frxi;
-        c.az[i] -= c.pm[j] * pi_visc * g.frzi;
-        c.ax[j] += c.pm[i] * pi_visc * g.frxj;
-        c.az[j] += c.pm[i] * pi_visc * g.frzj;
+        let t = [
+            c.pm[j] * pi_visc * g.frxi,
+            c.pm[j] * pi_visc * g.frzi,
+            c.pm[i] * pi_visc * g.frxj,
+            c.pm[i] * pi_visc * g.frzj,
+        ];
         let term2i = 0.5 * pi_visc * (g.frxi * a.dux + g.frzi * a.duz);
         let term2j = 0.5 * pi_visc * (g.frxj * a.dux + g.frzj * a.duz);
-        (term2i, term2j)
+        (t, term2i, term2j)
+    }
+    #[inline(always)]
+    fn add_i(ax: &mut f32, az: &mut f32, t: &[f32; 4]) {
+        *ax -= t[0];
+        *az -= t[1];
+    }
+    #[inline(always)]
+    fn add_j(ax: &mut f32, az: &mut f32, t: &[f32; 4]) {
+        *ax += t[2];
+        *az += t[3];
     }
 }
 
@@ -78,52 +111,72 @@ fn laminar_temps<X: Real>(c: &Common<X>, a: &ViscArgs<X>, g: &Grad) -> (f32, f32
     (tempi, tempj)
 }
 
+/// The laminar force terms (i gains, j loses).
+#[inline(always)]
+fn laminar_force<X: Real>(c: &Common<X>, a: &ViscArgs<X>, i: usize, j: usize, tempi: f32, tempj: f32) -> [f32; 4] {
+    [
+        c.pm[j] * tempi * a.dux,
+        c.pm[j] * tempi * a.duz,
+        c.pm[i] * tempj * a.dux,
+        c.pm[i] * tempj * a.duz,
+    ]
+}
+
 /// Port of viscosity_laminar_2D.
 pub struct Laminar;
 impl Viscosity for Laminar {
+    /// (ax_i, az_i, ax_j, az_j) magnitudes: i gains them, j loses them.
+    type T = [f32; 4];
     #[inline(always)]
-    fn viscosity<X: Real>(
-        c: &mut Common<X>,
+    fn terms<X: Real>(
+        c: &Common<X>,
         a: &ViscArgs<X>,
         i: usize,
         j: usize,
         g: &Grad,
-    ) -> (f32, f32) {
+    ) -> ([f32; 4], f32, f32) {
         let (tempi, tempj) = laminar_temps(c, a, g);
-        c.ax[i] += c.pm[j] * tempi * a.dux;
-        c.az[i] += c.pm[j] * tempi * a.duz;
-        c.ax[j] -= c.pm[i] * tempj * a.dux;
-        c.az[j] -= c.pm[i] * tempj * a.duz;
+        let t = laminar_force(c, a, i, j, tempi, tempj);
         let term2i = -0.5 * tempi * (a.dux * a.dux + a.duz * a.duz);
         let term2j = -0.5 * tempj * (a.dux * a.dux + a.duz * a.duz);
-        (term2i, term2j)
+        (t, term2i, term2j)
+    }
+    #[inline(always)]
+    fn add_i(ax: &mut f32, az: &mut f32, t: &[f32; 4]) {
+        *ax += t[0];
+        *az += t[1];
+    }
+    #[inline(always)]
+    fn add_j(ax: &mut f32, az: &mut f32, t: &[f32; 4]) {
+        *ax -= t[2];
+        *az -= t[3];
     }
 }
 
 /// Port of viscosity_laminar+SPS_2D.
 pub struct LaminarSps;
 impl Viscosity for LaminarSps {
+    /// The SPS stress terms, then the laminar ones (i gains, j loses).
+    type T = [[f32; 4]; 2];
     #[inline(always)]
-    fn viscosity<X: Real>(
-        c: &mut Common<X>,
+    fn terms<X: Real>(
+        c: &Common<X>,
         a: &ViscArgs<X>,
         i: usize,
         j: usize,
         g: &Grad,
-    ) -> (f32, f32) {
+    ) -> ([[f32; 4]; 2], f32, f32) {
         let tau_xx_c = c.tau_xx_uno_rho2[i] + c.tau_xx_uno_rho2[j];
         let tau_xz_c = c.tau_xz_uno_rho2[i] + c.tau_xz_uno_rho2[j];
         let tau_zz_c = c.tau_zz_uno_rho2[i] + c.tau_zz_uno_rho2[j];
-        c.ax[i] += c.pm[j] * (tau_xx_c * g.frxi + tau_xz_c * g.frzi);
-        c.az[i] += c.pm[j] * (tau_xz_c * g.frxi + tau_zz_c * g.frzi);
-        c.ax[j] -= c.pm[i] * (tau_xx_c * g.frxj + tau_xz_c * g.frzj);
-        c.az[j] -= c.pm[i] * (tau_xz_c * g.frxj + tau_zz_c * g.frzj);
-
+        let sps = [
+            c.pm[j] * (tau_xx_c * g.frxi + tau_xz_c * g.frzi),
+            c.pm[j] * (tau_xz_c * g.frxi + tau_zz_c * g.frzi),
+            c.pm[i] * (tau_xx_c * g.frxj + tau_xz_c * g.frzj),
+            c.pm[i] * (tau_xz_c * g.frxj + tau_zz_c * g.frzj),
+        ];
         let (tempi, tempj) = laminar_temps(c, a, g);
-        c.ax[i] += c.pm[j] * tempi * a.dux;
-        c.az[i] += c.pm[j] * tempi * a.duz;
-        c.ax[j] -= c.pm[i] * tempj * a.dux;
-        c.az[j] -= c.pm[i] * tempj * a.duz;
+        let lam = laminar_force(c, a, i, j, tempi, tempj);
 
         let term2i = -0.5 * tempi * (a.dux * a.dux + a.duz * a.duz)
             - 0.5
@@ -133,7 +186,21 @@ impl Viscosity for LaminarSps {
             - 0.5
                 * (a.dux * (tau_xx_c * g.frxj + tau_xz_c * g.frzj)
                     + a.duz * (tau_xz_c * g.frxj + tau_zz_c * g.frzj));
-        (term2i, term2j)
+        ([sps, lam], term2i, term2j)
+    }
+    #[inline(always)]
+    fn add_i(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
+        *ax += t[0][0];
+        *az += t[0][1];
+        *ax += t[1][0];
+        *az += t[1][1];
+    }
+    #[inline(always)]
+    fn add_j(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
+        *ax -= t[0][2];
+        *az -= t[0][3];
+        *ax -= t[1][2];
+        *az -= t[1][3];
     }
 }
 

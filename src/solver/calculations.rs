@@ -349,6 +349,94 @@ pub fn equation_of_state<X: Real>(
     }
 }
 
+/// The CSPH gradient terms of a pair, for i and for j, in the order
+/// dudx, dudz, dwdx, dwdz, drhodx, drhodz, dTEdx, dTEdz; each is
+/// subtracted from the particle's sum.
+#[inline(always)]
+pub fn gradients_terms<X: Real>(
+    c: &Common<X>,
+    i: usize,
+    j: usize,
+    dux: f32,
+    duz: f32,
+    g: &Grad,
+) -> [[f32; 8]; 2] {
+    let Vj = c.pVol[j];
+    let frx_norm_i = Vj * g.frxi;
+    let frz_norm_i = Vj * g.frzi;
+    let Vi = c.pVol[i];
+    let frx_norm_j = Vi * g.frxj;
+    let frz_norm_j = Vi * g.frzj;
+    let drho = c.rhop[i] - c.rhop[j];
+    let dTE = c.TEp[i] - c.TEp[j];
+    [
+        [
+            dux * frx_norm_i,
+            dux * frz_norm_i,
+            duz * frx_norm_i,
+            duz * frz_norm_i,
+            drho * frx_norm_i,
+            drho * frz_norm_i,
+            dTE * frx_norm_i,
+            dTE * frz_norm_i,
+        ],
+        [
+            dux * frx_norm_j,
+            dux * frz_norm_j,
+            duz * frx_norm_j,
+            duz * frz_norm_j,
+            drho * frx_norm_j,
+            drho * frz_norm_j,
+            dTE * frx_norm_j,
+            dTE * frz_norm_j,
+        ],
+    ]
+}
+
+/// The eight CSPH gradient sums of one particle.
+pub struct GradSums<'a> {
+    pub dudx: &'a mut f32,
+    pub dudz: &'a mut f32,
+    pub dwdx: &'a mut f32,
+    pub dwdz: &'a mut f32,
+    pub drhodx: &'a mut f32,
+    pub drhodz: &'a mut f32,
+    pub dTEdx: &'a mut f32,
+    pub dTEdz: &'a mut f32,
+}
+
+impl GradSums<'_> {
+    /// Subtract one side of [`gradients_terms`].
+    #[inline(always)]
+    pub fn sub(self, t: &[f32; 8]) {
+        *self.dudx -= t[0];
+        *self.dudz -= t[1];
+        *self.dwdx -= t[2];
+        *self.dwdz -= t[3];
+        *self.drhodx -= t[4];
+        *self.drhodz -= t[5];
+        *self.dTEdx -= t[6];
+        *self.dTEdz -= t[7];
+    }
+}
+
+/// Particle k's gradient sums in `c`.
+#[macro_export]
+macro_rules! grad_sums {
+    ($c:expr, $k:expr) => {
+        $crate::solver::calculations::GradSums {
+            dudx: &mut $c.dudx_CSPH[$k],
+            dudz: &mut $c.dudz_CSPH[$k],
+            dwdx: &mut $c.dwdx_CSPH[$k],
+            dwdz: &mut $c.dwdz_CSPH[$k],
+            drhodx: &mut $c.drhodx_CSPH[$k],
+            drhodz: &mut $c.drhodz_CSPH[$k],
+            dTEdx: &mut $c.dTEdx_CSPH[$k],
+            dTEdz: &mut $c.dTEdz_CSPH[$k],
+        }
+    };
+}
+
 /// Port of gradients_calc_basic_2D: the CSPH velocity, density and energy
 /// gradients of a pair.
 #[inline(always)]
@@ -360,33 +448,30 @@ pub fn gradients_calc_basic<X: Real>(
     duz: f32,
     g: &Grad,
 ) {
-    let Vj = c.pVol[j];
-    let frx_norm_i = Vj * g.frxi;
-    let frz_norm_i = Vj * g.frzi;
-    c.dudx_CSPH[i] -= dux * frx_norm_i;
-    c.dudz_CSPH[i] -= dux * frz_norm_i;
-    c.dwdx_CSPH[i] -= duz * frx_norm_i;
-    c.dwdz_CSPH[i] -= duz * frz_norm_i;
+    let t = gradients_terms(c, i, j, dux, duz, g);
+    crate::grad_sums!(c, i).sub(&t[0]);
+    crate::grad_sums!(c, j).sub(&t[1]);
+}
 
-    let Vi = c.pVol[i];
-    let frx_norm_j = Vi * g.frxj;
-    let frz_norm_j = Vi * g.frzj;
-    c.dudx_CSPH[j] -= dux * frx_norm_j;
-    c.dudz_CSPH[j] -= dux * frz_norm_j;
-    c.dwdx_CSPH[j] -= duz * frx_norm_j;
-    c.dwdz_CSPH[j] -= duz * frz_norm_j;
-
-    let drho = c.rhop[i] - c.rhop[j];
-    c.drhodx_CSPH[i] -= drho * frx_norm_i;
-    c.drhodz_CSPH[i] -= drho * frz_norm_i;
-    c.drhodx_CSPH[j] -= drho * frx_norm_j;
-    c.drhodz_CSPH[j] -= drho * frz_norm_j;
-
-    let dTE = c.TEp[i] - c.TEp[j];
-    c.dTEdx_CSPH[i] -= dTE * frx_norm_i;
-    c.dTEdz_CSPH[i] -= dTE * frz_norm_i;
-    c.dTEdx_CSPH[j] -= dTE * frx_norm_j;
-    c.dTEdz_CSPH[j] -= dTE * frz_norm_j;
+/// The vorticity terms of a pair: (curl3y_a, curl3y_b) of i, then of j,
+/// each added to the particle's sum.
+#[inline(always)]
+pub fn vorticity_terms<X: Real>(
+    c: &Common<X>,
+    i: usize,
+    j: usize,
+    dux: f32,
+    duz: f32,
+    g: &Grad,
+) -> [f32; 4] {
+    let pmj_over_rhoi = c.pm[j] / c.rhop[i];
+    let pmi_over_rhoj = c.pm[i] / c.rhop[j];
+    [
+        duz * g.frxi * pmj_over_rhoi,
+        dux * g.frzi * pmj_over_rhoi,
+        duz * g.frxj * pmi_over_rhoj,
+        dux * g.frzj * pmi_over_rhoj,
+    ]
 }
 
 /// Port of vorticity_calc (vorticity_2D).
@@ -399,12 +484,11 @@ pub fn vorticity_calc<X: Real>(
     duz: f32,
     g: &Grad,
 ) {
-    let pmj_over_rhoi = c.pm[j] / c.rhop[i];
-    c.curl3y_a[i] += duz * g.frxi * pmj_over_rhoi;
-    c.curl3y_b[i] += dux * g.frzi * pmj_over_rhoi;
-    let pmi_over_rhoj = c.pm[i] / c.rhop[j];
-    c.curl3y_a[j] += duz * g.frxj * pmi_over_rhoj;
-    c.curl3y_b[j] += dux * g.frzj * pmi_over_rhoj;
+    let t = vorticity_terms(c, i, j, dux, duz, g);
+    c.curl3y_a[i] += t[0];
+    c.curl3y_b[i] += t[1];
+    c.curl3y_a[j] += t[2];
+    c.curl3y_b[j] += t[3];
 }
 
 /// Port of periodicityCorrection_2D: for a pair across the periodic X

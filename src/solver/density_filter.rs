@@ -3,93 +3,21 @@
 //! pre_self/pre_celij_MLS_2D, LU_decomposition_2D), densityFilter_NONE_2D.
 #![allow(non_snake_case)]
 
-use super::calculations::{equation_of_state, periodicityCorrection};
+use super::calculations::equation_of_state;
 use super::common::Common;
 use super::kernels::Kernel;
 use super::parameters::DensityFilter;
-use super::particle_interaction::{cell_sweep, CellPairs, Ibox};
 use super::real::Real;
+use super::sweep::{pair_list, serial, Kinds};
 use super::Sph;
 use crate::error::{Error, Result};
 use crate::fortran::listwrite::Item;
-use std::marker::PhantomData;
 
 /// What a density-filter pair does with W(r) for particles i and j.
 trait FilterPair {
     /// The first particle taking part (nstart_MLS / nstart_Shepard).
     fn nstart<X: Real>(c: &Common<X>) -> usize;
     fn pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32);
-}
-
-/// pre_self_* and pre_celij_* of one filter, with the kernel as a type.
-struct FilterPairs<K, F>(PhantomData<(K, F)>);
-
-impl<X: Real, K: Kernel, F: FilterPair> CellPairs<X> for FilterPairs<K, F> {
-    #[inline(always)]
-    fn celij(
-        &mut self,
-        c: &mut Common<X>,
-        ibox: &Ibox,
-        j1: i32,
-        j2: i32,
-        kind_p1: i32,
-        ini_kind_p2: i32,
-        lx2: i32,
-    ) {
-        let ns = F::nstart(c);
-        for kind_p2 in ini_kind_p2..=2 {
-            let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-            if !l2.is_empty() {
-                for &iu in ibox[(kind_p1 - 1) as usize][j1 as usize].iter() {
-                    let i = iu as usize;
-                    for &ju in l2.iter() {
-                        let j = ju as usize;
-                        if i >= ns && j >= ns {
-                            let mut drx = c.xp[i] - c.xp[j];
-                            let drz = c.zp[i] - c.zp[j];
-                            periodicityCorrection(c, i, j, &mut drx, lx2);
-                            let rr2 = (drx * drx + drz * drz).r4();
-                            if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                                let (Wab, _, _) = K::kernel(c, drx, drz, rr2);
-                                F::pair(c, i, j, drx, drz, Wab);
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-
-    #[inline(always)]
-    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        let ns = F::nstart(c);
-        for kind_p2 in ini_kind_p2..=2 {
-            if kind_p1 > kind_p2 {
-                continue;
-            }
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-            let mut jj_start = 0usize;
-            for &iu in l1.iter() {
-                if kind_p1 == kind_p2 {
-                    jj_start += 1;
-                }
-                let i = iu as usize;
-                for &ju in &l2[jj_start.min(l2.len())..] {
-                    let j = ju as usize;
-                    if i >= ns && j >= ns {
-                        let drx = c.xp[i] - c.xp[j];
-                        let drz = c.zp[i] - c.zp[j];
-                        let rr2 = (drx * drx + drz * drz).r4();
-                        if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                            let (Wab, _, _) = K::kernel(c, drx, drz, rr2);
-                            F::pair(c, i, j, drx, drz, Wab);
-                        }
-                    }
-                }
-            }
-        }
-    }
 }
 
 /// Port of the pair body of pre_self_Shepard_2D / pre_celij_Shepard_2D.
@@ -179,12 +107,20 @@ impl<X: Real> Sph<X> {
         }
     }
 
+    /// The sweep of pre_self_* / pre_celij_* of one filter: the pairs of
+    /// particles from the filter's first one on.
     fn filter_sweep<F: FilterPair>(&mut self) {
-        let ibox = std::mem::take(&mut self.c.ibox);
+        let pairs = pair_list(&self.c, Kinds::default(), &self.par);
+        let ns = F::nstart(&self.c);
         crate::with_kernel!(self.opt.kernel, K => {
-            cell_sweep(&mut self.c, &ibox, &mut FilterPairs::<K, F>(PhantomData));
+            serial(&mut self.c, &pairs, |c, p| {
+                let (i, j) = (p.i as usize, p.j as usize);
+                if i >= ns && j >= ns {
+                    let (Wab, _, _) = K::kernel(c, p.drx, p.drz, p.rr2);
+                    F::pair(c, i, j, p.drx, p.drz, Wab);
+                }
+            });
         });
-        self.c.ibox = ibox;
     }
 
     /// Port of ac_Shepard_2D.

@@ -1,5 +1,4 @@
-//! The smoothing kernels (kernel_gaussian/quadratic/cubic/wendland5_2D) and
-//! the no-op kernel correction (kernel_correction_NC_2D).
+//! The smoothing kernels (kernel_gaussian/quadratic/cubic/wendland5_2D).
 //!
 //! Each kernel is a zero-sized type so the pair loops are compiled once per
 //! kernel and the choice is made outside them. `kernel` returns the COMMON
@@ -10,7 +9,7 @@ use super::common::Common;
 use super::real::Real;
 
 /// A smoothing kernel.
-pub trait Kernel {
+pub trait Kernel: Send + Sync {
     /// The `index_tensile` value the kernel routine sets (1: the pair
     /// routines add Monaghan's tensile correction).
     const TENSILE: bool;
@@ -100,13 +99,6 @@ impl Kernel for Wendland5 {
         let frz = (X::w(fac) * drz).r4();
         (Wab, frx, frz)
     }
-}
-
-/// Port of kernel_correction_NC_2D: the gradients used for i and j are the
-/// plain kernel gradient. Returns (frxi, frzi, frxj, frzj).
-#[inline(always)]
-pub fn kernel_correction_NC(frx: f32, frz: f32) -> (f32, f32, f32, f32) {
-    (frx, frz, frx, frz)
 }
 
 /// Run `$body` with the type alias `$K` bound to the kernel type chosen by

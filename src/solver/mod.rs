@@ -39,6 +39,7 @@ pub mod output;
 pub mod parameters;
 pub mod particle_interaction;
 pub mod real;
+pub mod sweep;
 
 use crate::error::{Error, Result};
 use crate::fortran::listwrite::Item;
@@ -66,6 +67,8 @@ pub struct Sph<X: Real> {
     pub ddt_c: f32,
     /// Run switches beyond the case files (see [`parameters::Switches`]).
     pub switches: parameters::Switches,
+    /// The worker threads of the pair sweeps (see [`sweep`]).
+    pub par: sweep::Par,
 }
 
 impl<X: Real> Sph<X> {
@@ -90,6 +93,7 @@ impl<X: Real> Sph<X> {
             ddt_p: 0.0,
             ddt_c: 0.0,
             switches: parameters::Switches::default(),
+            par: sweep::Par::serial(),
         }
     }
 
@@ -309,6 +313,7 @@ fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>, sw: parameters::Switches) 
     let time_begin = cpu_time(start);
     let mut s: Sph<X> = Sph::new(dir, scr);
     s.switches = sw;
+    s.par = sweep::Par::new(sw.threads).map_err(|e| Error::file("sphysics2d", e))?;
     let r = s.main_program();
     match r {
         Ok(()) => {

@@ -1,221 +1,277 @@
 //! The pair routines of the dynamic boundary (Dalrymple & Knio 2001):
-//! self_BC_Dalrymple_2D, celij_BC_Dalrymple_2D, and the pair body they
-//! share (also used by the floating-body variants in
-//! [`super::dalrymple_fb`]).
+//! self_BC_Dalrymple_2D, celij_BC_Dalrymple_2D and their floating-body
+//! forms self/celij_BC_Dalrymple_FloatingBodies_2D, which share one pair
+//! body ([`DalrympleTerms`]) in the two-phase form of
+//! [`crate::solver::sweep`].
+//!
+//! The self and celij routines of the original have the same body; the
+//! floating-body forms also pair boundary particles with each other
+//! ([`crate::solver::sweep::Kinds`]) and apply the pressure force only to
+//! fluid particles and, mass-weighted, to floating ones.
 #![allow(non_snake_case)]
 
-use super::Ibox;
+use super::correction::{corrected_gradient, kc_terms};
+use crate::accumulators;
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{ViscArgs, Viscosity};
-use crate::solver::calculations::{gradients_calc_basic, periodicityCorrection, vorticity_calc};
+use crate::solver::calculations::{gradients_terms, vorticity_terms, GradSums};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
+use crate::solver::parameters::KernelCorrection;
 use crate::solver::real::Real;
+use crate::solver::sweep::{Col, Pair, PairTerms};
 
-/// The body of the pair loop of self/celij_BC_Dalrymple(_FloatingBodies):
-/// momentum, energy, continuity and XSPH terms of particles i and j.
-/// `FB` selects the floating-body form of the pressure force (none on
-/// fixed boundaries, mass-weighted on floating ones).
+/// The pair body of self/celij_BC_Dalrymple(_FloatingBodies): momentum,
+/// energy, continuity and XSPH terms of particles i and j. `FB` selects the
+/// floating-body form of the pressure force.
+pub struct DalrympleTerms<K, V, const FB: bool> {
+    pub corr: KernelCorrection,
+    pub _t: std::marker::PhantomData<(K, V)>,
+}
+
+/// What one pair adds (see [`DalrympleTerms`]); `*_i` to i, `*_j` to j.
+#[derive(Clone, Copy)]
+pub struct DalrympleT<VT> {
+    /// Pressure force (ax, az) taken from i, given to j; absent on the
+    /// fixed boundary particles of the floating-body form.
+    press_i: Option<(f32, f32)>,
+    press_j: Option<(f32, f32)>,
+    visc: VT,
+    grad: [[f32; 8]; 2],
+    aTE: [f32; 2],
+    ar: [f32; 2],
+    /// XSPH (ux, wx): taken from i, given to j.
+    xsph_i: (f32, f32),
+    xsph_j: (f32, f32),
+    curl: Option<[f32; 4]>,
+    kc: [Option<(f32, f32)>; 2],
+    visc_dt: f32,
+}
+
+accumulators!(
+    /// The sums the dynamic-boundary pair body adds to.
+    DalrympleAcc {
+        ax, az, ar, aTE, ux, wx,
+        dudx_CSPH, dudz_CSPH, dwdx_CSPH, dwdz_CSPH,
+        drhodx_CSPH, drhodz_CSPH, dTEdx_CSPH, dTEdz_CSPH,
+        curl3y_a, curl3y_b, sum_wab, rhop_sum,
+    }
+);
+
+impl DalrympleAcc {
+    /// Particle k's gradient sums.
+    ///
+    /// # Safety
+    /// The caller owns index k.
+    #[inline(always)]
+    unsafe fn grads(&self, k: usize) -> GradSums<'_> {
+        GradSums {
+            dudx: self.dudx_CSPH.at(k),
+            dudz: self.dudz_CSPH.at(k),
+            dwdx: self.dwdx_CSPH.at(k),
+            dwdz: self.dwdz_CSPH.at(k),
+            drhodx: self.drhodx_CSPH.at(k),
+            drhodz: self.drhodz_CSPH.at(k),
+            dTEdx: self.dTEdx_CSPH.at(k),
+            dTEdz: self.dTEdz_CSPH.at(k),
+        }
+    }
+}
+
+/// Add `v` to `col[k]` when there is one.
+///
+/// # Safety
+/// The caller owns index k.
 #[inline(always)]
-pub fn pair_dalrymple<X: Real, K: Kernel, V: Viscosity, const FB: bool>(
-    c: &mut Common<X>,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) {
-    let dux = c.up[i] - c.up[j];
-    let duz = c.wp[i] - c.wp[j];
+unsafe fn add_pair(a: &Col<f32>, b: &Col<f32>, k: usize, v: Option<(f32, f32)>) {
+    if let Some((x, y)) = v {
+        *a.at(k) += x;
+        *b.at(k) += y;
+    }
+}
 
-    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    // kernel_correction_NC/KC/KGC by i_kernelcorrection (see
-    // crate::solver::kernel_correction).
-    let g = crate::solver::kernel_correction::kernel_correction_of(c, i, j, Wab, frx, frz);
-    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
+    for DalrympleTerms<K, V, FB>
+{
+    type T = DalrympleT<V::T>;
+    type Acc = DalrympleAcc;
+    /// The largest visc_dt term.
+    type G = f32;
 
-    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
-
-    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-    c.visc_dt = fmax(dot / (rr2 + c.eta2), c.visc_dt);
-
-    let mut p_v = c.pr[i] + c.pr[j];
-
-    if K::TENSILE {
-        let mut fab = Wab * c.od_Wdeltap;
-        fab = fab * fab;
-        fab = fab * fab;
-        let Ra = if c.p[i] > 0.0 {
-            0.01 * c.pr[i]
-        } else {
-            0.2 * c.pr[i].abs()
-        };
-        let Rb = if c.p[j] > 0.0 {
-            0.01 * c.pr[j]
-        } else {
-            0.2 * c.pr[j].abs()
-        };
-        p_v += (Ra + Rb) * fab;
+    fn take(&self, c: &mut Common<X>) -> DalrympleAcc {
+        DalrympleAcc::take(c)
+    }
+    fn restore(&self, c: &mut Common<X>, acc: DalrympleAcc) {
+        acc.restore(c)
+    }
+    fn new_global(&self) -> f32 {
+        f32::NEG_INFINITY
     }
 
-    if FB {
+    #[inline(always)]
+    fn compute(&self, c: &Common<X>, p: &Pair<X>) -> DalrympleT<V::T> {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let (drx, drz, rr2) = (p.drx, p.drz, p.rr2);
+        let dux = c.up[i] - c.up[j];
+        let duz = c.wp[i] - c.wp[j];
+
+        let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
+        let kc = if self.corr == KernelCorrection::Kc {
+            kc_terms(c, i, j, Wab)
+        } else {
+            [None, None]
+        };
+        let g = corrected_gradient(c, self.corr, i, j, frx, frz);
+        let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+
+        let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
+        let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
+        let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+
+        let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
+        let visc_dt = dot / (rr2 + c.eta2);
+
+        let mut p_v = c.pr[i] + c.pr[j];
+        if K::TENSILE {
+            let mut fab = Wab * c.od_Wdeltap;
+            fab = fab * fab;
+            fab = fab * fab;
+            let Ra = if c.p[i] > 0.0 {
+                0.01 * c.pr[i]
+            } else {
+                0.2 * c.pr[i].abs()
+            };
+            let Rb = if c.p[j] > 0.0 {
+                0.01 * c.pr[j]
+            } else {
+                0.2 * c.pr[j].abs()
+            };
+            p_v += (Ra + Rb) * fab;
+        }
+
+        let plain_i = (c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
+        let plain_j = (c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
+        let (press_i, press_j) = if FB {
+            let nb = c.nb as usize;
+            let nbfm = c.nbfm as usize;
+            let side = |k: usize, plain: (f32, f32), fx: f32, fz: f32, pmo: f32| {
+                if k > nb {
+                    Some(plain)
+                } else if k > nbfm {
+                    Some((pmo * p_v * fx * c.pm[k], pmo * p_v * fz * c.pm[k]))
+                } else {
+                    None
+                }
+            };
+            (
+                side(i, plain_i, frxi, frzi, c.pm[j]),
+                side(j, plain_j, frxj, frzj, c.pm[i]),
+            )
+        } else {
+            (Some(plain_i), Some(plain_j))
+        };
+
+        let grad = gradients_terms(c, i, j, dux, duz, &g);
+
+        let a = ViscArgs {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+        };
+        let (visc, term2i, term2j) = V::terms(c, &a, i, j, &g);
+
+        let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
+        let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
+        let aTE = [c.pm[j] * (term1i + term2i), c.pm[i] * (term1j + term2j)];
+
+        let dot2i = dux * frxi + duz * frzi;
+        let dot2j = dux * frxj + duz * frzj;
+        let ar = [c.pm[j] * dot2i, c.pm[i] * dot2j];
+
+        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
+        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
+
         let nb = c.nb as usize;
-        let nbfm = c.nbfm as usize;
-        if i > nb {
-            c.ax[i] -= c.pm[j] * p_v * frxi;
-            c.az[i] -= c.pm[j] * p_v * frzi;
-        } else if i > nbfm {
-            c.ax[i] -= c.pm[j] * p_v * frxi * c.pm[i];
-            c.az[i] -= c.pm[j] * p_v * frzi * c.pm[i];
-        }
-        if j > nb {
-            c.ax[j] += c.pm[i] * p_v * frxj;
-            c.az[j] += c.pm[i] * p_v * frzj;
-        } else if j > nbfm {
-            c.ax[j] += c.pm[i] * p_v * frxj * c.pm[j];
-            c.az[j] += c.pm[i] * p_v * frzj * c.pm[j];
-        }
-    } else {
-        c.ax[i] -= c.pm[j] * p_v * frxi;
-        c.az[i] -= c.pm[j] * p_v * frzi;
-        c.ax[j] += c.pm[i] * p_v * frxj;
-        c.az[j] += c.pm[i] * p_v * frzj;
-    }
-
-    gradients_calc_basic(c, i, j, dux, duz, &g);
-
-    let a = ViscArgs {
-        dot,
-        drx,
-        drz,
-        dux,
-        duz,
-        rr2,
-        cbar,
-        robar,
-        one_over_rhobar,
-    };
-    let (term2i, term2j) = V::viscosity(c, &a, i, j, &g);
-
-    let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
-    let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
-    c.aTE[i] += c.pm[j] * (term1i + term2i);
-    c.aTE[j] += c.pm[i] * (term1j + term2j);
-
-    let dot2i = dux * frxi + duz * frzi;
-    let dot2j = dux * frxj + duz * frzj;
-    c.ar[i] += c.pm[j] * dot2i;
-    c.ar[j] += c.pm[i] * dot2j;
-
-    let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
-    c.ux[i] -= dux * pmj_Wab_over_rhobar;
-    c.wx[i] -= duz * pmj_Wab_over_rhobar;
-
-    let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
-    c.ux[j] += dux * pmi_Wab_over_rhobar;
-    c.wx[j] += duz * pmi_Wab_over_rhobar;
-
-    if c.ipoute == 1 && c.i_vort == 1 && i > c.nb as usize && j > c.nb as usize {
-        vorticity_calc(c, i, j, dux, duz, &g);
-    }
-}
-
-/// The pairs inside cell j1 (shared by the plain and floating-body
-/// variants, which differ in the first kind_p2 and in the pair body).
-#[inline(always)]
-pub(super) fn self_loop<X: Real, K: Kernel, V: Viscosity, const FB: bool>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    kind_p1: i32,
-    kind_p2_start: i32,
-) {
-    for kind_p2 in kind_p2_start..=2 {
-        // kind_p1 > kind_p2: the original starts jj past nplink_max, so
-        // there is nothing to do.
-        if kind_p1 > kind_p2 {
-            continue;
-        }
-        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-        let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-        let mut jj_start = 0usize; // 0-based: the original's jj_start - 1
-        for &iu in l1.iter() {
-            if kind_p1 == kind_p2 {
-                jj_start += 1;
-            }
-            let i = iu as usize;
-            let (xi, zi) = (c.xp[i], c.zp[i]);
-            for &ju in &l2[jj_start.min(l2.len())..] {
-                let j = ju as usize;
-                let drx = xi - c.xp[j];
-                let drz = zi - c.zp[j];
-                let rr2 = (drx * drx + drz * drz).r4();
-                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                    pair_dalrymple::<X, K, V, FB>(c, i, j, drx, drz, rr2);
-                }
-            }
+        let curl = if c.ipoute == 1 && c.i_vort == 1 && i > nb && j > nb {
+            Some(vorticity_terms(c, i, j, dux, duz, &g))
+        } else {
+            None
+        };
+        DalrympleT {
+            press_i,
+            press_j,
+            visc,
+            grad,
+            aTE,
+            ar,
+            xsph_i: (dux * pmj_Wab_over_rhobar, duz * pmj_Wab_over_rhobar),
+            xsph_j: (dux * pmi_Wab_over_rhobar, duz * pmi_Wab_over_rhobar),
+            curl,
+            kc,
+            visc_dt,
         }
     }
-}
 
-/// The pairs of cell j1 with neighbour cell j2.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub(super) fn celij_loop<X: Real, K: Kernel, V: Viscosity, const FB: bool>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    j2: i32,
-    kind_p1: i32,
-    kind_p2_start: i32,
-    lx2: i32,
-) {
-    for kind_p2 in kind_p2_start..=2 {
-        let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-        if !l2.is_empty() {
-            let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-            for &iu in l1.iter() {
-                let i = iu as usize;
-                let (xi, zi) = (c.xp[i], c.zp[i]);
-                for &ju in l2.iter() {
-                    let j = ju as usize;
-                    let mut drx = xi - c.xp[j];
-                    let drz = zi - c.zp[j];
-                    periodicityCorrection(c, i, j, &mut drx, lx2);
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        pair_dalrymple::<X, K, V, FB>(c, i, j, drx, drz, rr2);
-                    }
-                }
-            }
+    #[inline(always)]
+    unsafe fn apply_i(&self, a: &DalrympleAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
+        let i = p.i as usize;
+        let (ax, az) = (a.ax.at(i), a.az.at(i));
+        if let Some((x, z)) = t.press_i {
+            *ax -= x;
+            *az -= z;
+        }
+        a.grads(i).sub(&t.grad[0]);
+        V::add_i(ax, az, &t.visc);
+        *a.aTE.at(i) += t.aTE[0];
+        *a.ar.at(i) += t.ar[0];
+        *a.ux.at(i) -= t.xsph_i.0;
+        *a.wx.at(i) -= t.xsph_i.1;
+        if let Some(cu) = t.curl {
+            *a.curl3y_a.at(i) += cu[0];
+            *a.curl3y_b.at(i) += cu[1];
+        }
+        add_pair(&a.sum_wab, &a.rhop_sum, i, t.kc[0]);
+    }
+
+    #[inline(always)]
+    unsafe fn apply_j(&self, a: &DalrympleAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
+        let j = p.j as usize;
+        let (ax, az) = (a.ax.at(j), a.az.at(j));
+        if let Some((x, z)) = t.press_j {
+            *ax += x;
+            *az += z;
+        }
+        a.grads(j).sub(&t.grad[1]);
+        V::add_j(ax, az, &t.visc);
+        *a.aTE.at(j) += t.aTE[1];
+        *a.ar.at(j) += t.ar[1];
+        *a.ux.at(j) += t.xsph_j.0;
+        *a.wx.at(j) += t.xsph_j.1;
+        if let Some(cu) = t.curl {
+            *a.curl3y_a.at(j) += cu[2];
+            *a.curl3y_b.at(j) += cu[3];
+        }
+        add_pair(&a.sum_wab, &a.rhop_sum, j, t.kc[1]);
+    }
+
+    #[inline(always)]
+    fn global(&self, g: &mut f32, _k: usize, _p: &Pair<X>, t: &DalrympleT<V::T>) {
+        *g = fmax(t.visc_dt, *g);
+    }
+
+    fn finish(&self, c: &mut Common<X>, gs: Vec<f32>) {
+        // The maximum does not depend on the order its terms arrive in: a
+        // NaN term never wins `fmax`, equal non-zero floats have the same
+        // bits, and visc_dt starts every step at +0, which a -0 term cannot
+        // displace.
+        for g in gs {
+            c.visc_dt = fmax(g, c.visc_dt);
         }
     }
-}
-
-/// Port of self_BC_Dalrymple_2D.
-#[inline(always)]
-pub fn self_BC_Dalrymple<X: Real, K: Kernel, V: Viscosity>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    kind_p1: i32,
-    ini_kind_p2: i32,
-) {
-    self_loop::<X, K, V, false>(c, ibox, j1, kind_p1, ini_kind_p2);
-}
-
-/// Port of celij_BC_Dalrymple_2D.
-#[inline(always)]
-pub fn celij_BC_Dalrymple<X: Real, K: Kernel, V: Viscosity>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    j2: i32,
-    kind_p1: i32,
-    ini_kind_p2: i32,
-    lx2: i32,
-) {
-    celij_loop::<X, K, V, false>(c, ibox, j1, j2, kind_p1, ini_kind_p2, lx2);
 }

@@ -1,16 +1,15 @@
-//! The particle interactions: ac_NONE_2D / ac_2D (`ac`, `ac_main`), the
-//! cell sweep they share with the density filters (ac_MLS_2D,
-//! ac_Shepard_2D), and the pair routines of each boundary condition
-//! ([`dalrymple`], [`dalrymple_fb`]).
+//! The particle interactions: ac_NONE_2D / ac_2D (`ac`, `ac_main`),
+//! ac_Conservative_2D, and the pair routines of each boundary condition
+//! ([`dalrymple`], [`monaghan`], [`riemann`]) with their shared pieces
+//! ([`correction`], [`monaghan_bc`]).
 //!
-//! The sweep replays the original's order exactly: for kind_p1 = 1, 2 the
-//! cells row by row with the East, North, North-West, North-East
-//! neighbours, then every cell with itself, then the periodic columns.
-//! Inside a pair routine the i/j updates keep the original's order too.
+//! Every sweep enumerates its pairs in the original's order with
+//! [`crate::solver::sweep::pair_list`]; see that module for how the terms
+//! are then added, on threads, in the same order for every particle.
 #![allow(non_snake_case)]
 
+pub mod correction;
 pub mod dalrymple;
-pub mod dalrymple_fb;
 pub mod monaghan;
 pub mod monaghan_bc;
 pub mod riemann;
@@ -18,34 +17,9 @@ pub mod riemann;
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
+use super::sweep::{pair_list, parallel, Kinds};
 use super::Sph;
 use crate::error::{Error, Result};
-
-/// The cell lists, `ibox[kind-1][cell]` (see [`Common::ibox`]).
-pub type Ibox = [Vec<Vec<u32>>; 2];
-
-/// The pair routines a sweep calls (celij / self of one variant).
-pub trait CellPairs<X: Real> {
-    /// `call celij(j1,j2,kind_p1,ini_kind_p2,lx2)`: particles of cell j1
-    /// with those of the neighbour cell j2.
-    fn celij(
-        &mut self,
-        c: &mut Common<X>,
-        ibox: &Ibox,
-        j1: i32,
-        j2: i32,
-        kind_p1: i32,
-        ini_kind_p2: i32,
-        lx2: i32,
-    );
-    /// `call self(j1,kind_p1,ini_kind_p2)`: the pairs inside cell j1.
-    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32);
-}
-
-#[inline(always)]
-fn nc(ibox: &Ibox, ii: i32, kind: i32) -> usize {
-    ibox[(kind - 1) as usize][ii as usize].len()
-}
 
 /// What the repulsive-force pair routines (plain and Riemann) compute
 /// first for a pair within 2h: the velocity difference, the kernel and its
@@ -75,7 +49,7 @@ pub fn pair_start<X: Real, K: super::kernels::Kernel>(
     let duz = c.wp[i] - c.wp[j];
 
     let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let g = super::kernel_correction::kernel_correction(c, corr, i, j, Wab, frx, frz);
+    let g = correction::kernel_correction(c, corr, i, j, Wab, frx, frz);
 
     let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
     let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
@@ -162,195 +136,6 @@ fn save_and_clear_gradients<X: Real>(c: &mut Common<X>, i: usize, conservative: 
     }
 }
 
-/// The pair loop of a celij routine: every particle of cell j1 (kind
-/// kind_p1) with every particle of cell j2 of the kinds kind_p2_start..2,
-/// the distance corrected through a periodic boundary, `pair(c, i, j, drx,
-/// drz, rr2)` for the pairs inside the kernel support (2h).
-#[inline(always)]
-pub fn celij_loop<X: Real>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    j2: i32,
-    kind_p1: i32,
-    kind_p2_start: i32,
-    lx2: i32,
-    mut pair: impl FnMut(&mut Common<X>, usize, usize, X, X, f32),
-) {
-    for kind_p2 in kind_p2_start..=2 {
-        let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-        if l2.is_empty() {
-            continue;
-        }
-        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-        for &iu in l1.iter() {
-            let i = iu as usize;
-            let (xi, zi) = (c.xp[i], c.zp[i]);
-            for &ju in l2.iter() {
-                let j = ju as usize;
-                let mut drx = xi - c.xp[j];
-                let drz = zi - c.zp[j];
-                super::calculations::periodicityCorrection(c, i, j, &mut drx, lx2);
-                let rr2 = (drx * drx + drz * drz).r4();
-                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                    pair(c, i, j, drx, drz, rr2);
-                }
-            }
-        }
-    }
-}
-
-/// The pair loop of a self routine: the pairs inside cell j1, each once
-/// (for equal kinds the partner index starts past i's place in the list;
-/// kind_p1 > kind_p2 does nothing, as the original starts that loop past
-/// nplink_max).
-#[inline(always)]
-pub fn self_loop<X: Real>(
-    c: &mut Common<X>,
-    ibox: &Ibox,
-    j1: i32,
-    kind_p1: i32,
-    kind_p2_start: i32,
-    mut pair: impl FnMut(&mut Common<X>, usize, usize, X, X, f32),
-) {
-    for kind_p2 in kind_p2_start..=2 {
-        if kind_p1 > kind_p2 {
-            continue;
-        }
-        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-        let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-        let mut jj_start = 0usize;
-        for &iu in l1.iter() {
-            if kind_p1 == kind_p2 {
-                jj_start += 1;
-            }
-            let i = iu as usize;
-            let (xi, zi) = (c.xp[i], c.zp[i]);
-            for &ju in &l2[jj_start.min(l2.len())..] {
-                let j = ju as usize;
-                let drx = xi - c.xp[j];
-                let drz = zi - c.zp[j];
-                let rr2 = (drx * drx + drz * drz).r4();
-                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                    pair(c, i, j, drx, drz, rr2);
-                }
-            }
-        }
-    }
-}
-
-/// The cell sweep of ac_2D, ac_MLS_2D and ac_Shepard_2D.
-pub fn cell_sweep<X: Real, P: CellPairs<X>>(c: &mut Common<X>, ibox: &Ibox, p: &mut P) {
-    let ncx = c.ncx;
-    let ncz = c.ncz;
-    let nct = c.nct;
-    for kind_p1 in 1..=2 {
-        let ini_kind_p2 = kind_p1 % 2 + 1;
-        for lz in 1..=ncz {
-            for lx in 1..=ncx {
-                let j1 = lx + (lz - 1) * ncx;
-                if nc(ibox, j1, kind_p1) > 0 {
-                    let mut lx2 = lx + 1;
-                    if lx2 <= ncx {
-                        p.celij(c, ibox, j1, j1 + 1, kind_p1, ini_kind_p2, lx2);
-                        // East
-                    }
-                    let lz2 = lz + 1;
-                    if lz2 <= ncz {
-                        p.celij(c, ibox, j1, j1 + ncx, kind_p1, ini_kind_p2, lx2); // North
-                        lx2 = lx + 1;
-                        if lx2 > 2 {
-                            p.celij(c, ibox, j1, j1 + ncx - 1, kind_p1, ini_kind_p2, lx2);
-                            // North-West
-                        }
-                        lx2 = lx + 1;
-                        if lx2 <= ncx {
-                            p.celij(c, ibox, j1, j1 + ncx + 1, kind_p1, ini_kind_p2, lx2);
-                            // North-East
-                        }
-                    }
-                }
-            }
-        }
-
-        for j1 in 1..=nct {
-            if nc(ibox, j1, kind_p1) > 0 {
-                p.self_(c, ibox, j1, kind_p1, ini_kind_p2);
-            }
-        }
-
-        if c.i_periodicOBs[0] == 1 {
-            // Right column: East and North-East through the boundary.
-            let mut lx = ncx;
-            let mut lx2 = lx + 1;
-            for lz in 1..=ncz - 1 {
-                let j1 = lx + (lz - 1) * ncx;
-                p.celij(c, ibox, j1, j1 + c.ncall11, kind_p1, ini_kind_p2, lx2);
-                p.celij(c, ibox, j1, j1 + c.ncall13, kind_p1, ini_kind_p2, lx2);
-            }
-            // Top right corner: East only.
-            let lz = ncz;
-            let j1 = lx + (lz - 1) * ncx;
-            p.celij(c, ibox, j1, j1 + c.ncall11, kind_p1, ini_kind_p2, lx2);
-            // Left column: North-West through the boundary.
-            lx = 1;
-            lx2 = lx + 1;
-            for lz in 1..=ncz - 1 {
-                let j1 = lx + (lz - 1) * ncx;
-                p.celij(c, ibox, j1, j1 + c.ncall12, kind_p1, ini_kind_p2, lx2);
-            }
-        }
-    }
-}
-
-/// Pair-routine selection for `ac_main`, with the kernel and viscosity as
-/// type parameters so the hot loops are compiled per choice.
-struct AcPairs<K, V, const FB: bool>(std::marker::PhantomData<(K, V)>);
-
-impl<X: Real, K: super::kernels::Kernel, V: super::calc_viscosity::Viscosity, const FB: bool>
-    CellPairs<X> for AcPairs<K, V, FB>
-{
-    #[inline(always)]
-    fn celij(
-        &mut self,
-        c: &mut Common<X>,
-        ibox: &Ibox,
-        j1: i32,
-        j2: i32,
-        kind_p1: i32,
-        ini_kind_p2: i32,
-        lx2: i32,
-    ) {
-        if FB {
-            dalrymple_fb::celij_BC_Dalrymple_FloatingBodies::<X, K, V>(
-                c,
-                ibox,
-                j1,
-                j2,
-                kind_p1,
-                ini_kind_p2,
-                lx2,
-            )
-        } else {
-            dalrymple::celij_BC_Dalrymple::<X, K, V>(c, ibox, j1, j2, kind_p1, ini_kind_p2, lx2)
-        }
-    }
-    #[inline(always)]
-    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        if FB {
-            dalrymple_fb::self_BC_Dalrymple_FloatingBodies::<X, K, V>(
-                c,
-                ibox,
-                j1,
-                kind_p1,
-                ini_kind_p2,
-            )
-        } else {
-            dalrymple::self_BC_Dalrymple::<X, K, V>(c, ibox, j1, kind_p1, ini_kind_p2)
-        }
-    }
-}
-
 impl<X: Real> Sph<X> {
     /// Port of ac_NONE_2D (`ac` without kernel correction); the corrected
     /// variants (ac_KC, ac_KGC) are selected here too.
@@ -402,30 +187,35 @@ impl<X: Real> Sph<X> {
             }
         }
 
-        let ibox = std::mem::take(&mut self.c.ibox);
         let fb = self.opt.floating_bodies;
-        let r = match self.opt.bc {
+        let pairs = pair_list(
+            &self.c,
+            Kinds {
+                boundary_boundary: fb,
+            },
+            &self.par,
+        );
+        match self.opt.bc {
             Boundary::Dalrymple => {
+                let corr = self.opt.correction;
                 crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
                     if fb {
-                        cell_sweep(&mut self.c, &ibox, &mut AcPairs::<K, V, true>(Default::default()));
+                        let p = dalrymple::DalrympleTerms::<K, V, true> { corr, _t: Default::default() };
+                        parallel(&mut self.c, &pairs, &p, &self.par);
                     } else {
-                        cell_sweep(&mut self.c, &ibox, &mut AcPairs::<K, V, false>(Default::default()));
+                        let p = dalrymple::DalrympleTerms::<K, V, false> { corr, _t: Default::default() };
+                        parallel(&mut self.c, &pairs, &p, &self.par);
                     }
                 }));
-                Ok(())
             }
             Boundary::Monaghan => {
                 if self.opt.riemann == Riemann::None {
-                    monaghan::sweep_monaghan(&mut self.c, &ibox, &self.opt);
+                    monaghan::sweep_monaghan(&mut self.c, &pairs, &self.opt);
                 } else {
-                    riemann::sweep_riemann(&mut self.c, &ibox, &self.opt);
+                    riemann::sweep_riemann(&mut self.c, &pairs, &self.opt);
                 }
-                Ok(())
             }
-        };
-        self.c.ibox = ibox;
-        r?;
+        }
         self.after_riemann_sweep()?;
 
         let c = &mut self.c;
@@ -510,9 +300,14 @@ impl<X: Real> Sph<X> {
 
         // getdata refuses the dynamic boundary with this formulation, so
         // the sweep is always the repulsive-force Riemann one.
-        let ibox = std::mem::take(&mut self.c.ibox);
-        riemann::sweep_riemann(&mut self.c, &ibox, &self.opt);
-        self.c.ibox = ibox;
+        let pairs = pair_list(
+            &self.c,
+            Kinds {
+                boundary_boundary: self.opt.floating_bodies,
+            },
+            &self.par,
+        );
+        riemann::sweep_riemann(&mut self.c, &pairs, &self.opt);
         self.after_riemann_sweep()?;
 
         let c = &mut self.c;

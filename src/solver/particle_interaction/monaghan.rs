@@ -21,7 +21,8 @@
 #![allow(non_snake_case)]
 
 use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
-use super::{celij_loop, cell_sweep, pair_start, self_loop, xsph_pair, CellPairs, Ibox};
+use super::{pair_start, xsph_pair};
+use crate::solver::sweep::{serial, Pair};
 use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_calc_basic, vorticity_calc};
 use crate::solver::common::Common;
@@ -212,71 +213,25 @@ pub(super) fn wall_wall<X: Real>(
     }
 }
 
-/// The Monaghan pair routines as a [`CellPairs`] for the shared sweep.
-pub struct MonaghanPairs<K, V, const FB: bool> {
-    corr: KernelCorrection,
-    amc: bool,
-    _t: std::marker::PhantomData<(K, V)>,
-}
-
-impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> CellPairs<X> for MonaghanPairs<K, V, FB> {
-    /// Port of celij_BC_Monaghan_2D / celij_BC_Monaghan_FloatingBodies_2D.
-    #[inline(always)]
-    fn celij(
-        &mut self,
-        c: &mut Common<X>,
-        ibox: &Ibox,
-        j1: i32,
-        j2: i32,
-        kind_p1: i32,
-        ini_kind_p2: i32,
-        lx2: i32,
-    ) {
-        let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
-        let (corr, amc) = (self.corr, self.amc);
-        celij_loop(
-            c,
-            ibox,
-            j1,
-            j2,
-            kind_p1,
-            kind_p2_start,
-            lx2,
-            |c, i, j, drx, drz, rr2| {
-                pair_monaghan::<X, K, V, FB, true>(c, corr, amc, i, j, drx, drz, rr2)
-            },
-        );
-    }
-
-    /// Port of self_BC_Monaghan_2D / self_BC_Monaghan_FloatingBodies_2D.
-    #[inline(always)]
-    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        let kind_p2_start = if FB && kind_p1 == 1 { 1 } else { ini_kind_p2 };
-        let (corr, amc) = (self.corr, self.amc);
-        self_loop(
-            c,
-            ibox,
-            j1,
-            kind_p1,
-            kind_p2_start,
-            |c, i, j, drx, drz, rr2| {
-                pair_monaghan::<X, K, V, FB, false>(c, corr, amc, i, j, drx, drz, rr2)
-            },
-        );
-    }
-}
-
 /// The pair sweep of ac_2D with the repulsive-force routines the options
-/// select.
-pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, ibox: &Ibox, opt: &Options) {
+/// select: self_BC_Monaghan_2D / celij_BC_Monaghan_2D and their
+/// floating-body forms (the pair's `celij` flag picks the routine).
+pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
     crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
         if opt.floating_bodies {
-            let mut p = MonaghanPairs::<K, V, true> { corr, amc, _t: std::marker::PhantomData };
-            cell_sweep(c, ibox, &mut p);
+            serial(c, pairs, |c, p| {
+                let (i, j) = (p.i as usize, p.j as usize);
+                if p.celij {
+                    pair_monaghan::<X, K, V, true, true>(c, corr, amc, i, j, p.drx, p.drz, p.rr2)
+                } else {
+                    pair_monaghan::<X, K, V, true, false>(c, corr, amc, i, j, p.drx, p.drz, p.rr2)
+                }
+            });
         } else {
-            let mut p = MonaghanPairs::<K, V, false> { corr, amc, _t: std::marker::PhantomData };
-            cell_sweep(c, ibox, &mut p);
+            serial(c, pairs, |c, p| {
+                pair_monaghan::<X, K, V, false, false>(c, corr, amc, p.i as usize, p.j as usize, p.drx, p.drz, p.rr2)
+            });
         }
     }));
 }

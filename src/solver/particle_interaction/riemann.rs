@@ -29,7 +29,8 @@
 #![allow(non_snake_case)]
 
 use super::monaghan::{self, wall_visc, wall_wall};
-use super::{celij_loop, cell_sweep, pair_start, self_loop, xsph_pair, CellPairs, Ibox};
+use super::{pair_start, xsph_pair};
+use crate::solver::sweep::{serial, Pair};
 use crate::fortran::intrinsics::{fmax, fmin, powi_rt32, powr32};
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
 use crate::solver::calculations::{equation_of_state, gradients_calc_basic, vorticity_calc};
@@ -662,78 +663,11 @@ pub fn gradients_calc_Conservative<X: Real>(
     c.dTotalEdz_CSPH[j] -= dTotalE * frz_norm_j;
 }
 
-/// The Riemann pair routines as a [`CellPairs`] for the shared sweep.
-struct RiemannPairs<K, const CONSERVATIVE: bool> {
-    ch: Choice,
-    _k: std::marker::PhantomData<K>,
-}
-
-impl<K: Kernel, const CONSERVATIVE: bool> RiemannPairs<K, CONSERVATIVE> {
-    #[inline(always)]
-    fn pair<X: Real, const CELIJ: bool>(
-        &self,
-        c: &mut Common<X>,
-        i: usize,
-        j: usize,
-        drx: X,
-        drz: X,
-        rr2: f32,
-    ) {
-        if CONSERVATIVE {
-            pair_conservative::<X, K>(c, self.ch, i, j, drx, drz, rr2)
-        } else {
-            pair_nonconservative::<X, K, CELIJ>(c, self.ch, i, j, drx, drz, rr2)
-        }
-    }
-}
-
-impl<X: Real, K: Kernel, const CONSERVATIVE: bool> CellPairs<X> for RiemannPairs<K, CONSERVATIVE> {
-    /// Port of celij_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D.
-    #[inline(always)]
-    fn celij(
-        &mut self,
-        c: &mut Common<X>,
-        ibox: &Ibox,
-        j1: i32,
-        j2: i32,
-        kind_p1: i32,
-        ini_kind_p2: i32,
-        lx2: i32,
-    ) {
-        let start = if self.ch.fb && kind_p1 == 1 {
-            1
-        } else {
-            ini_kind_p2
-        };
-        celij_loop(
-            c,
-            ibox,
-            j1,
-            j2,
-            kind_p1,
-            start,
-            lx2,
-            |c, i, j, drx, drz, rr2| self.pair::<X, true>(c, i, j, drx, drz, rr2),
-        );
-    }
-
-    /// Port of self_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D.
-    #[inline(always)]
-    fn self_(&mut self, c: &mut Common<X>, ibox: &Ibox, j1: i32, kind_p1: i32, ini_kind_p2: i32) {
-        let start = if self.ch.fb && kind_p1 == 1 {
-            1
-        } else {
-            ini_kind_p2
-        };
-        self_loop(c, ibox, j1, kind_p1, start, |c, i, j, drx, drz, rr2| {
-            self.pair::<X, false>(c, i, j, drx, drz, rr2)
-        });
-    }
-}
-
 /// The pair sweep of ac_2D / ac_Conservative_2D with the Riemann routines
-/// the options select (repulsive-force walls).
-pub fn sweep_riemann<X: Real>(c: &mut Common<X>, ibox: &Ibox, opt: &Options) {
+/// the options select (repulsive-force walls):
+/// self/celij_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D
+/// (the pair's `celij` flag picks the routine).
+pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options) {
     let ch = Choice {
         corr: opt.correction,
         amc: opt.monaghan_ang_mom,
@@ -743,11 +677,18 @@ pub fn sweep_riemann<X: Real>(c: &mut Common<X>, ibox: &Ibox, opt: &Options) {
     };
     crate::with_kernel!(opt.kernel, K => {
         if opt.riemann == Riemann::Conservative {
-            let mut p = RiemannPairs::<K, true> { ch, _k: std::marker::PhantomData };
-            cell_sweep(c, ibox, &mut p);
+            serial(c, pairs, |c, p| {
+                pair_conservative::<X, K>(c, ch, p.i as usize, p.j as usize, p.drx, p.drz, p.rr2)
+            });
         } else {
-            let mut p = RiemannPairs::<K, false> { ch, _k: std::marker::PhantomData };
-            cell_sweep(c, ibox, &mut p);
+            serial(c, pairs, |c, p| {
+                let (i, j) = (p.i as usize, p.j as usize);
+                if p.celij {
+                    pair_nonconservative::<X, K, true>(c, ch, i, j, p.drx, p.drz, p.rr2)
+                } else {
+                    pair_nonconservative::<X, K, false>(c, ch, i, j, p.drx, p.drz, p.rr2)
+                }
+            });
         }
     });
 }

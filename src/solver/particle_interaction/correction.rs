@@ -1,0 +1,84 @@
+//! The per-pair part of the kernel corrections, called by every pair body
+//! after the kernel: kernel_correction_NC_2D (the plain gradient),
+//! kernel_correction_KC_2D (the plain gradient, and the Shepard sums of the
+//! fluid neighbours), kernel_correction_KGC_2D (each particle's gradient
+//! times its correction matrix L). The sweeps that build L and use the
+//! Shepard sums are in [`crate::solver::kernel_correction`].
+#![allow(non_snake_case)]
+
+use crate::solver::calc_viscosity::Grad;
+use crate::solver::common::Common;
+use crate::solver::parameters::KernelCorrection;
+use crate::solver::real::Real;
+
+/// The gradients used for i and for j: the plain kernel gradient (NC, KC),
+/// or each multiplied by the particle's L (KGC; zero for particles whose L
+/// the pre-sweep never set, as in the original).
+#[inline(always)]
+pub fn corrected_gradient<X: Real>(
+    c: &Common<X>,
+    corr: KernelCorrection,
+    i: usize,
+    j: usize,
+    frx: f32,
+    frz: f32,
+) -> Grad {
+    match corr {
+        KernelCorrection::Kgc => Grad {
+            frxi: c.aL_a11[i] * frx + c.aL_a12[i] * frz,
+            frzi: c.aL_a21[i] * frx + c.aL_a22[i] * frz,
+            frxj: c.aL_a11[j] * frx + c.aL_a12[j] * frz,
+            frzj: c.aL_a21[j] * frx + c.aL_a22[j] * frz,
+        },
+        _ => Grad {
+            frxi: frx,
+            frzi: frz,
+            frxj: frx,
+            frzj: frz,
+        },
+    }
+}
+
+/// KC's Shepard terms (sum_wab, rhop_sum) to add to i (when j is fluid)
+/// and to j (when i is fluid); `None` where nothing is added.
+#[inline(always)]
+pub fn kc_terms<X: Real>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> [Option<(f32, f32)>; 2] {
+    let nb = c.nb as usize;
+    let ti = if j > nb {
+        Some((Wab * c.pVol[j], c.pm[j] * Wab))
+    } else {
+        None
+    };
+    let tj = if i > nb {
+        Some((Wab * c.pVol[i], c.pm[i] * Wab))
+    } else {
+        None
+    };
+    [ti, tj]
+}
+
+/// Port of kernel_correction_NC_2D / _KC_2D / _KGC_2D on [`Common`]: the
+/// gradients used for i and j, with KC's Shepard sums added on the way.
+#[inline(always)]
+pub fn kernel_correction<X: Real>(
+    c: &mut Common<X>,
+    corr: KernelCorrection,
+    i: usize,
+    j: usize,
+    Wab: f32,
+    frx: f32,
+    frz: f32,
+) -> Grad {
+    if corr == KernelCorrection::Kc {
+        let [ti, tj] = kc_terms(c, i, j, Wab);
+        if let Some((w, r)) = ti {
+            c.sum_wab[i] += w;
+            c.rhop_sum[i] += r;
+        }
+        if let Some((w, r)) = tj {
+            c.sum_wab[j] += w;
+            c.rhop_sum[j] += r;
+        }
+    }
+    corrected_gradient(c, corr, i, j, frx, frz)
+}
