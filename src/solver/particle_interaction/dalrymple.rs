@@ -11,15 +11,14 @@
 #![allow(non_snake_case)]
 
 use super::correction::{corrected_gradient, kc_terms};
-use crate::accumulators;
-use crate::fortran::intrinsics::fmax;
+use super::{AcGlobal, SphAcc};
 use crate::solver::calc_viscosity::{ViscArgs, Viscosity};
-use crate::solver::calculations::{gradients_terms, vorticity_terms, GradSums};
+use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
 use crate::solver::real::Real;
-use crate::solver::sweep::{Col, Pair, PairTerms};
+use crate::solver::sweep::{Pair, PairTerms};
 
 /// The pair body of self/celij_BC_Dalrymple(_FloatingBodies): momentum,
 /// energy, continuity and XSPH terms of particles i and j. `FB` selects the
@@ -48,64 +47,21 @@ pub struct DalrympleT<VT> {
     visc_dt: f32,
 }
 
-accumulators!(
-    /// The sums the dynamic-boundary pair body adds to.
-    DalrympleAcc {
-        ax, az, ar, aTE, ux, wx,
-        dudx_CSPH, dudz_CSPH, dwdx_CSPH, dwdz_CSPH,
-        drhodx_CSPH, drhodz_CSPH, dTEdx_CSPH, dTEdz_CSPH,
-        curl3y_a, curl3y_b, sum_wab, rhop_sum,
-    }
-);
-
-impl DalrympleAcc {
-    /// Particle k's gradient sums.
-    ///
-    /// # Safety
-    /// The caller owns index k.
-    #[inline(always)]
-    unsafe fn grads(&self, k: usize) -> GradSums<'_> {
-        GradSums {
-            dudx: self.dudx_CSPH.at(k),
-            dudz: self.dudz_CSPH.at(k),
-            dwdx: self.dwdx_CSPH.at(k),
-            dwdz: self.dwdz_CSPH.at(k),
-            drhodx: self.drhodx_CSPH.at(k),
-            drhodz: self.drhodz_CSPH.at(k),
-            dTEdx: self.dTEdx_CSPH.at(k),
-            dTEdz: self.dTEdz_CSPH.at(k),
-        }
-    }
-}
-
-/// Add `v` to `col[k]` when there is one.
-///
-/// # Safety
-/// The caller owns index k.
-#[inline(always)]
-unsafe fn add_pair(a: &Col<f32>, b: &Col<f32>, k: usize, v: Option<(f32, f32)>) {
-    if let Some((x, y)) = v {
-        *a.at(k) += x;
-        *b.at(k) += y;
-    }
-}
-
 impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
     for DalrympleTerms<K, V, FB>
 {
     type T = DalrympleT<V::T>;
-    type Acc = DalrympleAcc;
-    /// The largest visc_dt term.
-    type G = f32;
+    type Acc = SphAcc;
+    type G = AcGlobal;
 
-    fn take(&self, c: &mut Common<X>) -> DalrympleAcc {
-        DalrympleAcc::take(c)
+    fn take(&self, c: &mut Common<X>) -> SphAcc {
+        SphAcc::take(c)
     }
-    fn restore(&self, c: &mut Common<X>, acc: DalrympleAcc) {
+    fn restore(&self, c: &mut Common<X>, acc: SphAcc) {
         acc.restore(c)
     }
-    fn new_global(&self) -> f32 {
-        f32::NEG_INFINITY
+    fn new_global(&self) -> AcGlobal {
+        AcGlobal::default()
     }
 
     #[inline(always)]
@@ -219,7 +175,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
     }
 
     #[inline(always)]
-    unsafe fn apply_i(&self, a: &DalrympleAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
+    unsafe fn apply_i(&self, a: &SphAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
         let i = p.i as usize;
         let (ax, az) = (a.ax.at(i), a.az.at(i));
         if let Some((x, z)) = t.press_i {
@@ -236,11 +192,11 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
             *a.curl3y_a.at(i) += cu[0];
             *a.curl3y_b.at(i) += cu[1];
         }
-        add_pair(&a.sum_wab, &a.rhop_sum, i, t.kc[0]);
+        a.add_kc(i, t.kc[0]);
     }
 
     #[inline(always)]
-    unsafe fn apply_j(&self, a: &DalrympleAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
+    unsafe fn apply_j(&self, a: &SphAcc, p: &Pair<X>, t: &DalrympleT<V::T>) {
         let j = p.j as usize;
         let (ax, az) = (a.ax.at(j), a.az.at(j));
         if let Some((x, z)) = t.press_j {
@@ -257,21 +213,15 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
             *a.curl3y_a.at(j) += cu[2];
             *a.curl3y_b.at(j) += cu[3];
         }
-        add_pair(&a.sum_wab, &a.rhop_sum, j, t.kc[1]);
+        a.add_kc(j, t.kc[1]);
     }
 
     #[inline(always)]
-    fn global(&self, g: &mut f32, _k: usize, _p: &Pair<X>, t: &DalrympleT<V::T>) {
-        *g = fmax(t.visc_dt, *g);
+    fn global(&self, g: &mut AcGlobal, k: usize, _p: &Pair<X>, t: &DalrympleT<V::T>) {
+        g.add(k, t.visc_dt, &Default::default());
     }
 
-    fn finish(&self, c: &mut Common<X>, gs: Vec<f32>) {
-        // The maximum does not depend on the order its terms arrive in: a
-        // NaN term never wins `fmax`, equal non-zero floats have the same
-        // bits, and visc_dt starts every step at +0, which a -0 term cannot
-        // displace.
-        for g in gs {
-            c.visc_dt = fmax(g, c.visc_dt);
-        }
+    fn finish(&self, c: &mut Common<X>, gs: Vec<AcGlobal>) {
+        AcGlobal::finish(c, gs)
     }
 }

@@ -17,14 +17,54 @@ pub mod riemann;
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
+use super::calculations::GradSums;
 use super::sweep::{pair_list, parallel, Kinds};
 use super::Sph;
+use crate::accumulators;
 use crate::error::{Error, Result};
+
+/// The ordered (ax, az) updates of one particle in one pair, for the pair
+/// bodies whose updates depend on the pair's branch (fluid-wall, wall-wall):
+/// each entry is added or subtracted in turn, as the original's statements
+/// do.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AxOps {
+    n: u8,
+    ops: [(bool, f32, f32); 4],
+}
+
+impl AxOps {
+    /// `ax += x; az += z`.
+    #[inline(always)]
+    pub fn add(&mut self, x: f32, z: f32) {
+        self.ops[self.n as usize] = (false, x, z);
+        self.n += 1;
+    }
+    /// `ax -= x; az -= z`.
+    #[inline(always)]
+    pub fn sub(&mut self, x: f32, z: f32) {
+        self.ops[self.n as usize] = (true, x, z);
+        self.n += 1;
+    }
+    /// Apply the updates in order.
+    #[inline(always)]
+    pub fn apply(&self, ax: &mut f32, az: &mut f32) {
+        for &(sub, x, z) in &self.ops[..self.n as usize] {
+            if sub {
+                *ax -= x;
+                *az -= z;
+            } else {
+                *ax += x;
+                *az += z;
+            }
+        }
+    }
+}
 
 /// What the repulsive-force pair routines (plain and Riemann) compute
 /// first for a pair within 2h: the velocity difference, the kernel and its
-/// corrected gradients, the mean density and sound speed, and the
-/// viscosity arguments; `visc_dt` is updated on the way.
+/// corrected gradients, the mean density and sound speed, the viscosity
+/// arguments, KC's Shepard terms and the pair's visc_dt term.
 pub struct PairStart<X: Real> {
     pub dux: f32,
     pub duz: f32,
@@ -32,12 +72,14 @@ pub struct PairStart<X: Real> {
     pub g: super::calc_viscosity::Grad,
     pub one_over_rhobar: f32,
     pub visc: super::calc_viscosity::ViscArgs<X>,
+    pub kc: [Option<(f32, f32)>; 2],
+    pub visc_dt: f32,
 }
 
-/// See [`PairStart`].
+/// See [`PairStart`]; reads the state only.
 #[inline(always)]
-pub fn pair_start<X: Real, K: super::kernels::Kernel>(
-    c: &mut Common<X>,
+pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
+    c: &Common<X>,
     corr: KernelCorrection,
     i: usize,
     j: usize,
@@ -49,14 +91,18 @@ pub fn pair_start<X: Real, K: super::kernels::Kernel>(
     let duz = c.wp[i] - c.wp[j];
 
     let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let g = correction::kernel_correction(c, corr, i, j, Wab, frx, frz);
+    let kc = if corr == KernelCorrection::Kc {
+        correction::kc_terms(c, i, j, Wab)
+    } else {
+        [None, None]
+    };
+    let g = correction::corrected_gradient(c, corr, i, j, frx, frz);
 
     let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
     let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
     let cbar = 0.5 * (c.cs[i] + c.cs[j]);
 
     let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-    c.visc_dt = crate::fortran::intrinsics::fmax(dot / (rr2 + c.eta2), c.visc_dt);
     PairStart {
         dux,
         duz,
@@ -74,19 +120,145 @@ pub fn pair_start<X: Real, K: super::kernels::Kernel>(
             robar,
             one_over_rhobar,
         },
+        kc,
+        visc_dt: dot / (rr2 + c.eta2),
     }
 }
 
-/// The XSPH sums of a fluid pair: i's with pm(j), j's with `pmi` (pm(i),
-/// except where a routine of the original weighs it otherwise).
+/// [`pair_start_terms`] with KC's sums and visc_dt updated in `c` (for the
+/// pair bodies that still write into [`Common`]).
+#[inline(always)]
+pub fn pair_start<X: Real, K: super::kernels::Kernel>(
+    c: &mut Common<X>,
+    corr: KernelCorrection,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) -> PairStart<X> {
+    let st = pair_start_terms::<X, K>(c, corr, i, j, drx, drz, rr2);
+    for (k, t) in [(i, st.kc[0]), (j, st.kc[1])] {
+        if let Some((w, r)) = t {
+            c.sum_wab[k] += w;
+            c.rhop_sum[k] += r;
+        }
+    }
+    c.visc_dt = crate::fortran::intrinsics::fmax(st.visc_dt, c.visc_dt);
+    st
+}
+
+/// The XSPH terms of a fluid pair: (ux, wx) taken from i, weighed with
+/// pm(j), and given to j, weighed with `pmi` (pm(i), except where a
+/// routine of the original weighs it otherwise).
+#[inline(always)]
+pub fn xsph_terms<X: Real>(c: &Common<X>, j: usize, s: &PairStart<X>, pmi: f32) -> [f32; 4] {
+    let pmj_Wab_over_rhobar = c.pm[j] * s.Wab * s.one_over_rhobar;
+    let pmi_Wab_over_rhobar = pmi * s.Wab * s.one_over_rhobar;
+    [
+        s.dux * pmj_Wab_over_rhobar,
+        s.duz * pmj_Wab_over_rhobar,
+        s.dux * pmi_Wab_over_rhobar,
+        s.duz * pmi_Wab_over_rhobar,
+    ]
+}
+
+/// The XSPH sums of a fluid pair on [`Common`] (see [`xsph_terms`]).
 #[inline(always)]
 pub fn xsph_pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, s: &PairStart<X>, pmi: f32) {
-    let pmj_Wab_over_rhobar = c.pm[j] * s.Wab * s.one_over_rhobar;
-    c.ux[i] -= s.dux * pmj_Wab_over_rhobar;
-    c.wx[i] -= s.duz * pmj_Wab_over_rhobar;
-    let pmi_Wab_over_rhobar = pmi * s.Wab * s.one_over_rhobar;
-    c.ux[j] += s.dux * pmi_Wab_over_rhobar;
-    c.wx[j] += s.duz * pmi_Wab_over_rhobar;
+    let t = xsph_terms(c, j, s, pmi);
+    c.ux[i] -= t[0];
+    c.wx[i] -= t[1];
+    c.ux[j] += t[2];
+    c.wx[j] += t[3];
+}
+
+accumulators!(
+    /// The per-particle sums of the ac sweep's pair bodies (dynamic and
+    /// repulsive-force boundaries).
+    SphAcc {
+        ax, az, ar, aTE, ux, wx,
+        dudx_CSPH, dudz_CSPH, dwdx_CSPH, dwdz_CSPH,
+        drhodx_CSPH, drhodz_CSPH, dTEdx_CSPH, dTEdz_CSPH,
+        curl3y_a, curl3y_b, sum_wab, rhop_sum,
+    }
+);
+
+impl SphAcc {
+    /// Particle k's gradient sums.
+    ///
+    /// # Safety
+    /// The caller owns index k.
+    #[inline(always)]
+    pub unsafe fn grads(&self, k: usize) -> GradSums<'_> {
+        GradSums {
+            dudx: self.dudx_CSPH.at(k),
+            dudz: self.dudz_CSPH.at(k),
+            dwdx: self.dwdx_CSPH.at(k),
+            dwdz: self.dwdz_CSPH.at(k),
+            drhodx: self.drhodx_CSPH.at(k),
+            drhodz: self.drhodz_CSPH.at(k),
+            dTEdx: self.dTEdx_CSPH.at(k),
+            dTEdz: self.dTEdz_CSPH.at(k),
+        }
+    }
+
+    /// Add KC's Shepard terms to particle k when there are some.
+    ///
+    /// # Safety
+    /// The caller owns index k.
+    #[inline(always)]
+    pub unsafe fn add_kc(&self, k: usize, t: Option<(f32, f32)>) {
+        if let Some((w, r)) = t {
+            *self.sum_wab.at(k) += w;
+            *self.rhop_sum.at(k) += r;
+        }
+    }
+}
+
+/// What a thread collects in the ac sweep besides the particle sums: the
+/// largest visc_dt term, and the floating-body additions of its pairs with
+/// their place in the pair list.
+pub struct AcGlobal {
+    pub visc_dt: f32,
+    pub bodies: Vec<(usize, monaghan_bc::BodyOps)>,
+}
+
+impl Default for AcGlobal {
+    fn default() -> Self {
+        AcGlobal {
+            visc_dt: f32::NEG_INFINITY,
+            bodies: Vec::new(),
+        }
+    }
+}
+
+impl AcGlobal {
+    /// Fold one pair in.
+    #[inline(always)]
+    pub fn add(&mut self, k: usize, visc_dt: f32, body: &monaghan_bc::BodyOps) {
+        self.visc_dt = crate::fortran::intrinsics::fmax(visc_dt, self.visc_dt);
+        if !body.is_empty() {
+            self.bodies.push((k, *body));
+        }
+    }
+
+    /// Combine the threads' collections into `c`: the body additions in
+    /// pair order. The visc_dt maximum does not depend on the order its
+    /// terms arrive in: a NaN term never wins `fmax`, equal non-zero floats
+    /// have the same bits, and visc_dt starts every step at +0, which a -0
+    /// term cannot displace.
+    pub fn finish<X: Real>(c: &mut Common<X>, gs: Vec<AcGlobal>) {
+        let mut bodies = Vec::new();
+        for g in gs {
+            c.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.visc_dt);
+            bodies.extend(g.bodies);
+        }
+        bodies.sort_by_key(|b| b.0);
+        for (_, b) in bodies {
+            b.apply(c);
+        }
+    }
 }
 
 /// The floating-body sums the pair routines accumulate, zeroed at the
@@ -210,7 +382,7 @@ impl<X: Real> Sph<X> {
             }
             Boundary::Monaghan => {
                 if self.opt.riemann == Riemann::None {
-                    monaghan::sweep_monaghan(&mut self.c, &pairs, &self.opt);
+                    monaghan::sweep_monaghan(&mut self.c, &pairs, &self.opt, &self.par);
                 } else {
                     riemann::sweep_riemann(&mut self.c, &pairs, &self.opt);
                 }

@@ -20,11 +20,13 @@
 //! `--monaghan-ang-mom-correction` switch of sphysics2d).
 #![allow(non_snake_case)]
 
-use super::monaghan_bc::{AngMom, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain};
-use super::{pair_start, xsph_pair};
-use crate::solver::sweep::{serial, Pair};
+use super::monaghan_bc::{
+    AngMom, BodyOps, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain,
+};
+use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, SphAcc};
 use crate::solver::calc_viscosity::Viscosity;
-use crate::solver::calculations::{gradients_calc_basic, vorticity_calc};
+use crate::solver::calculations::{gradients_terms, vorticity_terms};
+use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
@@ -69,10 +71,11 @@ pub(super) fn wall_visc<X: Real>(
 }
 
 /// `call MonaghanBC(...)`: the variant for the floating-body flag and the
-/// angular-momentum switch.
+/// angular-momentum switch; the floating-body friction goes to `fr`.
 #[inline(always)]
 pub(super) fn wall_force<X: Real, const FB: bool>(
-    c: &mut Common<X>,
+    c: &Common<X>,
+    fr: &mut BodyOps,
     amc: bool,
     iip: usize,
     jjp: usize,
@@ -82,104 +85,240 @@ pub(super) fn wall_force<X: Real, const FB: bool>(
     duzp: f32,
 ) -> (f32, f32) {
     match (FB, amc) {
-        (false, false) => Plain::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (false, true) => AngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (true, false) => FloatingBodies::bc(c, iip, jjp, drx, drz, duxp, duzp),
-        (true, true) => FloatingBodiesAngMom::bc(c, iip, jjp, drx, drz, duxp, duzp),
+        (false, false) => Plain::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
+        (false, true) => AngMom::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
+        (true, false) => FloatingBodies::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
+        (true, true) => FloatingBodiesAngMom::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
     }
 }
 
-/// The body of the pair loops. `FB`: floating-body form; `CELIJ`: the
+/// What one pair of the repulsive-force routines adds: the ordered (ax,
+/// az) updates of i and j, the fluid-fluid sums, KC's terms, the visc_dt
+/// term and the floating-body additions.
+#[derive(Clone, Copy)]
+pub struct MonaghanT<VT> {
+    ops_i: AxOps,
+    ops_j: AxOps,
+    fluid: Option<FluidT<VT>>,
+    kc: [Option<(f32, f32)>; 2],
+    visc_dt: f32,
+    body: BodyOps,
+}
+
+/// The fluid-fluid part of [`MonaghanT`] (after the pressure force, which
+/// is in the (ax, az) updates).
+#[derive(Clone, Copy)]
+struct FluidT<VT> {
+    visc: VT,
+    grad: [[f32; 8]; 2],
+    ar: [f32; 2],
+    aTE: [f32; 2],
+    /// XSPH: (ux, wx) taken from i, then given to j.
+    xsph: [f32; 4],
+    curl: Option<[f32; 4]>,
+}
+
+/// The pair body of self/celij_BC_Monaghan_2D and their floating-body
+/// forms. `FB`: floating-body form; the pair's `celij` flag selects the
 /// celij form of the floating-body routine (see the module doc). The
 /// kernel correction and the monaghanBC variant are chosen at run time
 /// (`corr`, `amc`) to keep the number of compiled loops small.
-#[inline(always)]
-fn pair_monaghan<X: Real, K: Kernel, V: Viscosity, const FB: bool, const CELIJ: bool>(
-    c: &mut Common<X>,
-    corr: KernelCorrection,
-    amc: bool,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) {
-    let st = pair_start::<X, K>(c, corr, i, j, drx, drz, rr2);
-    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
-    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+pub struct MonaghanTerms<K, V, const FB: bool> {
+    pub corr: KernelCorrection,
+    pub amc: bool,
+    pub _t: std::marker::PhantomData<(K, V)>,
+}
 
-    let p_v = pressure_term::<X, K>(c, i, j, Wab);
+impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for MonaghanTerms<K, V, FB> {
+    type T = MonaghanT<V::T>;
+    type Acc = SphAcc;
+    type G = AcGlobal;
 
-    let nb = c.nb as usize;
-    let nbfm = c.nbfm.max(0) as usize;
-    if i > nb && j > nb {
-        c.ax[i] -= c.pm[j] * p_v * frxi;
-        c.az[i] -= c.pm[j] * p_v * frzi;
-        c.ax[j] += c.pm[i] * p_v * frxj;
-        c.az[j] += c.pm[i] * p_v * frzj;
+    fn take(&self, c: &mut Common<X>) -> SphAcc {
+        SphAcc::take(c)
+    }
+    fn restore(&self, c: &mut Common<X>, acc: SphAcc) {
+        acc.restore(c)
+    }
+    fn new_global(&self) -> AcGlobal {
+        AcGlobal::default()
+    }
 
-        gradients_calc_basic(c, i, j, dux, duz, &g);
+    #[inline(always)]
+    fn compute(&self, c: &Common<X>, p: &Pair<X>) -> MonaghanT<V::T> {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let (drx, drz, rr2) = (p.drx, p.drz, p.rr2);
+        let amc = self.amc;
+        let st = pair_start_terms::<X, K>(c, self.corr, i, j, drx, drz, rr2);
+        let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
+        let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
 
-        let (term2i, term2j) = V::viscosity(c, &st.visc, i, j, &g);
+        let p_v = pressure_term::<X, K>(c, i, j, Wab);
 
-        let dot2i = dux * frxi + duz * frzi;
-        let dot2j = dux * frxj + duz * frzj;
-        c.ar[i] += c.pm[j] * dot2i;
-        c.ar[j] += c.pm[i] * dot2j;
+        let mut t = MonaghanT {
+            ops_i: AxOps::default(),
+            ops_j: AxOps::default(),
+            fluid: None,
+            kc: st.kc,
+            visc_dt: st.visc_dt,
+            body: BodyOps::default(),
+        };
+        let nb = c.nb as usize;
+        let nbfm = c.nbfm.max(0) as usize;
+        if i > nb && j > nb {
+            t.ops_i.sub(c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
+            t.ops_j.add(c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
 
-        let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
-        let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
-        // The floating-body self routine adds term2j to particle i.
-        let t2i = if FB && !CELIJ { term2j } else { term2i };
-        c.aTE[i] += c.pm[j] * (term1i + t2i);
-        c.aTE[j] += c.pm[i] * (term1j + term2j);
+            let grad = gradients_terms(c, i, j, dux, duz, &g);
 
-        // The floating-body celij routine weighs j's term with pm(j).
-        let pmi = if FB && CELIJ { c.pm[j] } else { c.pm[i] };
-        xsph_pair(c, i, j, &st, pmi);
+            let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
 
-        if c.ipoute == 1 && c.i_vort == 1 && i > nb && j > nb {
-            vorticity_calc(c, i, j, dux, duz, &g);
-        }
-    } else if i > nb && j <= nb {
-        let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, i, j, drx, drz, dux, duz);
-        c.ax[i] += fxbMON;
-        c.az[i] += fzbMON;
-        let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-        c.ax[i] += temp * dux;
-        c.az[i] += temp * duz;
-        if FB && j > nbfm {
-            // The opposite force on the floating body (not per unit mass).
-            c.ax[j] -= fxbMON * c.pm[i];
-            c.az[j] -= fzbMON * c.pm[i];
-            let k = if CELIJ { i } else { j };
-            let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-            c.ax[j] -= temp * dux * c.pm[i];
-            c.az[j] -= temp * duz * c.pm[i];
-        }
-    } else if j > nb && i <= nb {
-        let (fxbMON, fzbMON) = wall_force::<X, FB>(c, amc, j, i, -drx, -drz, -dux, -duz);
-        c.ax[j] += fxbMON;
-        c.az[j] += fzbMON;
-        let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
-        c.ax[j] -= temp * dux;
-        c.az[j] -= temp * duz;
-        if FB && i > nbfm {
-            c.ax[i] -= fxbMON * c.pm[j];
-            c.az[i] -= fzbMON * c.pm[j];
+            let dot2i = dux * frxi + duz * frzi;
+            let dot2j = dux * frxj + duz * frzj;
+            let ar = [c.pm[j] * dot2i, c.pm[i] * dot2j];
+
+            let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
+            let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
+            // The floating-body self routine adds term2j to particle i.
+            let t2i = if FB && !p.celij { term2j } else { term2i };
+            let aTE = [c.pm[j] * (term1i + t2i), c.pm[i] * (term1j + term2j)];
+
+            // The floating-body celij routine weighs j's term with pm(j).
+            let pmi = if FB && p.celij { c.pm[j] } else { c.pm[i] };
+            let xsph = xsph_terms(c, j, &st, pmi);
+
+            let curl = if c.ipoute == 1 && c.i_vort == 1 {
+                Some(vorticity_terms(c, i, j, dux, duz, &g))
+            } else {
+                None
+            };
+            t.fluid = Some(FluidT {
+                visc,
+                grad,
+                ar,
+                aTE,
+                xsph,
+                curl,
+            });
+        } else if i > nb && j <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force::<X, FB>(c, &mut t.body, amc, i, j, drx, drz, dux, duz);
+            t.ops_i.add(fxbMON, fzbMON);
             let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-            c.ax[i] += temp * dux * c.pm[j];
-            c.az[i] += temp * duz * c.pm[j];
+            t.ops_i.add(temp * dux, temp * duz);
+            if FB && j > nbfm {
+                // The opposite force on the floating body (not per unit mass).
+                t.ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                let k = if p.celij { i } else { j };
+                let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
+                t.ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+            }
+        } else if j > nb && i <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force::<X, FB>(c, &mut t.body, amc, j, i, -drx, -drz, -dux, -duz);
+            t.ops_j.add(fxbMON, fzbMON);
+            let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
+            t.ops_j.sub(temp * dux, temp * duz);
+            if FB && i > nbfm {
+                t.ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
+                t.ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+            }
+        } else if FB && i <= nb && j <= nb {
+            // Wall particles of a floating body against other walls.
+            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, amc, i, j, drx, drz, dux, duz);
         }
-    } else if FB && i <= nb && j <= nb {
-        // Wall particles of a floating body against other walls.
-        wall_wall(c, amc, i, j, drx, drz, dux, duz);
+        t
+    }
+
+    #[inline(always)]
+    unsafe fn apply_i(&self, a: &SphAcc, p: &Pair<X>, t: &MonaghanT<V::T>) {
+        let i = p.i as usize;
+        let (ax, az) = (a.ax.at(i), a.az.at(i));
+        t.ops_i.apply(ax, az);
+        if let Some(f) = &t.fluid {
+            a.grads(i).sub(&f.grad[0]);
+            V::add_i(ax, az, &f.visc);
+            *a.ar.at(i) += f.ar[0];
+            *a.aTE.at(i) += f.aTE[0];
+            *a.ux.at(i) -= f.xsph[0];
+            *a.wx.at(i) -= f.xsph[1];
+            if let Some(cu) = f.curl {
+                *a.curl3y_a.at(i) += cu[0];
+                *a.curl3y_b.at(i) += cu[1];
+            }
+        }
+        a.add_kc(i, t.kc[0]);
+    }
+
+    #[inline(always)]
+    unsafe fn apply_j(&self, a: &SphAcc, p: &Pair<X>, t: &MonaghanT<V::T>) {
+        let j = p.j as usize;
+        let (ax, az) = (a.ax.at(j), a.az.at(j));
+        t.ops_j.apply(ax, az);
+        if let Some(f) = &t.fluid {
+            a.grads(j).sub(&f.grad[1]);
+            V::add_j(ax, az, &f.visc);
+            *a.ar.at(j) += f.ar[1];
+            *a.aTE.at(j) += f.aTE[1];
+            *a.ux.at(j) += f.xsph[2];
+            *a.wx.at(j) += f.xsph[3];
+            if let Some(cu) = f.curl {
+                *a.curl3y_a.at(j) += cu[2];
+                *a.curl3y_b.at(j) += cu[3];
+            }
+        }
+        a.add_kc(j, t.kc[1]);
+    }
+
+    #[inline(always)]
+    fn global(&self, g: &mut AcGlobal, k: usize, _p: &Pair<X>, t: &MonaghanT<V::T>) {
+        g.add(k, t.visc_dt, &t.body);
+    }
+
+    fn finish(&self, c: &mut Common<X>, gs: Vec<AcGlobal>) {
+        AcGlobal::finish(c, gs)
     }
 }
 
 /// Wall particles of floating bodies against other wall particles (the
 /// same in every repulsive-force floating-body pair routine, Riemann forms
-/// included): the pair force weighted with the partner's mass.
+/// included): the pair force weighted with the partner's mass, as the
+/// ordered (ax, az) updates of i and of j.
+#[inline(always)]
+pub(super) fn wall_wall_terms<X: Real>(
+    c: &Common<X>,
+    fr: &mut BodyOps,
+    amc: bool,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    dux: f32,
+    duz: f32,
+) -> (AxOps, AxOps) {
+    let (mut oi, mut oj) = (AxOps::default(), AxOps::default());
+    let nbfm = c.nbfm.max(0) as usize;
+    if i > nbfm {
+        if j > nbfm {
+            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
+                let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, i, j, drx, drz, dux, duz);
+                oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                oj.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+            }
+        } else {
+            let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, i, j, drx, drz, dux, duz);
+            oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+        }
+    } else if j > nbfm {
+        let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, j, i, -drx, -drz, -dux, -duz);
+        oj.add(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+    }
+    (oi, oj)
+}
+
+/// [`wall_wall_terms`] applied to [`Common`] (for the pair bodies that
+/// still write into it).
 #[inline(always)]
 pub(super) fn wall_wall<X: Real>(
     c: &mut Common<X>,
@@ -191,47 +330,25 @@ pub(super) fn wall_wall<X: Real>(
     dux: f32,
     duz: f32,
 ) {
-    let nbfm = c.nbfm.max(0) as usize;
-    if i > nbfm {
-        if j > nbfm {
-            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
-                let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, i, j, drx, drz, dux, duz);
-                c.ax[i] += fxbMON * c.pm[j];
-                c.az[i] += fzbMON * c.pm[j];
-                c.ax[j] -= fxbMON * c.pm[j];
-                c.az[j] -= fzbMON * c.pm[j];
-            }
-        } else {
-            let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, i, j, drx, drz, dux, duz);
-            c.ax[i] += fxbMON * c.pm[j];
-            c.az[i] += fzbMON * c.pm[j];
-        }
-    } else if j > nbfm {
-        let (fxbMON, fzbMON) = wall_force::<X, true>(c, amc, j, i, -drx, -drz, -dux, -duz);
-        c.ax[j] += fxbMON * c.pm[i];
-        c.az[j] += fzbMON * c.pm[i];
-    }
+    let mut fr = BodyOps::default();
+    let (oi, oj) = wall_wall_terms(c, &mut fr, amc, i, j, drx, drz, dux, duz);
+    fr.apply(c);
+    oi.apply(&mut c.ax[i], &mut c.az[i]);
+    oj.apply(&mut c.ax[j], &mut c.az[j]);
 }
 
 /// The pair sweep of ac_2D with the repulsive-force routines the options
 /// select: self_BC_Monaghan_2D / celij_BC_Monaghan_2D and their
 /// floating-body forms (the pair's `celij` flag picks the routine).
-pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options) {
+pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options, par: &Par) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
     crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
         if opt.floating_bodies {
-            serial(c, pairs, |c, p| {
-                let (i, j) = (p.i as usize, p.j as usize);
-                if p.celij {
-                    pair_monaghan::<X, K, V, true, true>(c, corr, amc, i, j, p.drx, p.drz, p.rr2)
-                } else {
-                    pair_monaghan::<X, K, V, true, false>(c, corr, amc, i, j, p.drx, p.drz, p.rr2)
-                }
-            });
+            let p = MonaghanTerms::<K, V, true> { corr, amc, _t: std::marker::PhantomData };
+            parallel(c, pairs, &p, par);
         } else {
-            serial(c, pairs, |c, p| {
-                pair_monaghan::<X, K, V, false, false>(c, corr, amc, p.i as usize, p.j as usize, p.drx, p.drz, p.rr2)
-            });
+            let p = MonaghanTerms::<K, V, false> { corr, amc, _t: std::marker::PhantomData };
+            parallel(c, pairs, &p, par);
         }
     }));
 }

@@ -9,17 +9,76 @@
 //! the force per unit mass on `iip` from the wall particle `jjp`; drx, drz
 //! point from jjp to iip (REAL(kind_XZ), as in the original), duxp, duzp are
 //! the velocity differences. The floating-body variants also add friction to
-//! the COMMON accumulators (X_Friction, nb_inFriction, ...).
+//! the per-body sums (X_Friction, nb_inFriction, ...): they record those
+//! additions in a [`BodyOps`], which the sweep applies in pair order.
 #![allow(non_snake_case)]
 
 use crate::fortran::intrinsics::fmin;
 use crate::solver::common::Common;
 use crate::solver::real::Real;
 
+/// A per-body sum the floating-body wall routines add to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BodySum {
+    #[default]
+    XFriction,
+    ZFriction,
+    BigWdot,
+    /// nb_inFriction (counts one per push).
+    NbInFriction,
+}
+
+/// The per-body additions of one wall-routine call, in the order the
+/// original makes them: they are applied to [`Common`] later, in pair
+/// order, so the pair terms can be computed on any thread.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BodyOps {
+    n: u8,
+    ops: [(BodySum, u32, bool, f32); 6],
+}
+
+impl BodyOps {
+    /// Record `sum[body] += v` (or `-= v` when `sub`).
+    #[inline(always)]
+    pub fn push(&mut self, sum: BodySum, body: usize, sub: bool, v: f32) {
+        // One wall call adds to at most two bodies, three sums each.
+        self.ops[self.n as usize] = (sum, body as u32, sub, v);
+        self.n += 1;
+    }
+
+    /// Whether nothing was recorded.
+    #[inline(always)]
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// Add the recorded values to the body sums.
+    pub fn apply<X: Real>(&self, c: &mut Common<X>) {
+        for &(sum, body, sub, v) in &self.ops[..self.n as usize] {
+            let b = body as usize;
+            let target = match sum {
+                BodySum::XFriction => &mut c.X_Friction[b],
+                BodySum::ZFriction => &mut c.Z_Friction[b],
+                BodySum::BigWdot => &mut c.BigWdot[b],
+                BodySum::NbInFriction => {
+                    c.nb_inFriction[b] += 1;
+                    continue;
+                }
+            };
+            if sub {
+                *target -= v;
+            } else {
+                *target += v;
+            }
+        }
+    }
+}
+
 /// A repulsive-force wall routine (`subroutine monaghanBC`).
 pub trait MonaghanBc {
     fn bc<X: Real>(
-        c: &mut Common<X>,
+        c: &Common<X>,
+        fr: &mut BodyOps,
         iip: usize,
         jjp: usize,
         drx: X,
@@ -115,7 +174,8 @@ impl MonaghanBc for Plain {
     // (inlining them into each loop multiplied the build time).
     #[inline(never)]
     fn bc<X: Real>(
-        c: &mut Common<X>,
+        c: &Common<X>,
+        _fr: &mut BodyOps,
         iip: usize,
         jjp: usize,
         drx: X,
@@ -180,7 +240,8 @@ impl MonaghanBc for AngMom {
     // (inlining them into each loop multiplied the build time).
     #[inline(never)]
     fn bc<X: Real>(
-        c: &mut Common<X>,
+        c: &Common<X>,
+        _fr: &mut BodyOps,
         iip: usize,
         jjp: usize,
         drx: X,
@@ -254,7 +315,8 @@ impl MonaghanBc for FloatingBodies {
     // (inlining them into each loop multiplied the build time).
     #[inline(never)]
     fn bc<X: Real>(
-        c: &mut Common<X>,
+        c: &Common<X>,
+        fr: &mut BodyOps,
         iip: usize,
         jjp: usize,
         drx: X,
@@ -348,19 +410,19 @@ impl MonaghanBc for FloatingBodies {
                 };
                 let F_fb_x_i = f_temp * xtb_r;
                 let F_fb_z_i = f_temp * ztb_r;
-                c.X_Friction[id_num_FB_i] += F_fb_x_i;
-                c.Z_Friction[id_num_FB_i] += F_fb_z_i;
+                fr.push(BodySum::XFriction, id_num_FB_i, false, F_fb_x_i);
+                fr.push(BodySum::ZFriction, id_num_FB_i, false, F_fb_z_i);
                 fxbp += F_fb_x_i / c.pm[iip];
                 fzbp += F_fb_z_i / c.pm[iip];
                 if chi_X > 0.5 && abs_t_dot_t > 0.6 {
-                    c.nb_inFriction[id_num_FB_i] += 1;
+                    fr.push(BodySum::NbInFriction, id_num_FB_i, false, 0.0);
                 }
                 if jjp > nbfm {
                     let id_num_FB_j = c.i_FB_Pointer_Info[jjp] as usize;
-                    c.X_Friction[id_num_FB_j] -= F_fb_x_i;
-                    c.Z_Friction[id_num_FB_j] -= F_fb_z_i;
+                    fr.push(BodySum::XFriction, id_num_FB_j, true, F_fb_x_i);
+                    fr.push(BodySum::ZFriction, id_num_FB_j, true, F_fb_z_i);
                     if chi_X > 0.5 && abs_t_dot_t > 0.6 {
-                        c.nb_inFriction[id_num_FB_j] += 1;
+                        fr.push(BodySum::NbInFriction, id_num_FB_j, false, 0.0);
                     }
                 }
             }
@@ -411,7 +473,8 @@ impl MonaghanBc for FloatingBodiesAngMom {
     // (inlining them into each loop multiplied the build time).
     #[inline(never)]
     fn bc<X: Real>(
-        c: &mut Common<X>,
+        c: &Common<X>,
+        fr: &mut BodyOps,
         iip: usize,
         jjp: usize,
         drx: X,
@@ -619,12 +682,12 @@ impl MonaghanBc for FloatingBodiesAngMom {
                 };
                 let F_fb_x = f_temp * xtb_r;
                 let F_fb_z = f_temp * ztb_r;
-                c.X_Friction[id_num_FB_i] += F_fb_x;
-                c.Z_Friction[id_num_FB_i] += F_fb_z;
+                fr.push(BodySum::XFriction, id_num_FB_i, false, F_fb_x);
+                fr.push(BodySum::ZFriction, id_num_FB_i, false, F_fb_z);
                 fxbp += F_fb_x / c.pm[iip];
                 fzbp += F_fb_z / c.pm[iip];
                 if chi_X > 0.5 && abs_t_dot_t > 0.6 {
-                    c.nb_inFriction[id_num_FB_i] += 1;
+                    fr.push(BodySum::NbInFriction, id_num_FB_i, false, 0.0);
                 }
             }
             if jjp > nbfm {
@@ -632,11 +695,11 @@ impl MonaghanBc for FloatingBodiesAngMom {
                 let F_Dynamic = pmu * facp_F * c.pm[iip];
                 let F_fb_x = -sign_u_parallel * chi_X * xtb_r * fmin(F_Dynamic, F_Static_abs);
                 let F_fb_z = -sign_u_parallel * chi_X * ztb_r * fmin(F_Dynamic, F_Static_abs);
-                c.X_Friction[id_num_FB_j] -= F_fb_x;
+                fr.push(BodySum::XFriction, id_num_FB_j, true, F_fb_x);
                 // The original takes the z part off bigWdot, not Z_Friction.
-                c.BigWdot[id_num_FB_j] -= F_fb_z;
+                fr.push(BodySum::BigWdot, id_num_FB_j, true, F_fb_z);
                 if chi_X > 0.5 && abs_t_dot_t > 0.6 {
-                    c.nb_inFriction[id_num_FB_j] += 1;
+                    fr.push(BodySum::NbInFriction, id_num_FB_j, false, 0.0);
                 }
             }
         }

@@ -422,11 +422,14 @@ fn wall_force<X: Real>(
     duxp: f32,
     duzp: f32,
 ) -> (f32, f32) {
-    if fb {
-        monaghan::wall_force::<X, true>(c, amc, iip, jjp, drx, drz, duxp, duzp)
+    let mut fr = super::monaghan_bc::BodyOps::default();
+    let f = if fb {
+        monaghan::wall_force::<X, true>(c, &mut fr, amc, iip, jjp, drx, drz, duxp, duzp)
     } else {
-        monaghan::wall_force::<X, false>(c, amc, iip, jjp, drx, drz, duxp, duzp)
-    }
+        monaghan::wall_force::<X, false>(c, &mut fr, amc, iip, jjp, drx, drz, duxp, duzp)
+    };
+    fr.apply(c);
+    f
 }
 
 /// Run-time choices of a Riemann sweep.
