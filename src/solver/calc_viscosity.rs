@@ -37,27 +37,17 @@ pub trait Viscosity: Send + Sync {
     /// The force terms of one pair.
     type T: Copy + Send + Sync;
     /// The terms, and (term2i, term2j) for the thermal-energy equation.
-    fn terms<X: Real>(c: &Common<X>, a: &ViscArgs<X>, i: usize, j: usize, g: &Grad)
-        -> (Self::T, f32, f32);
-    /// Add the terms to particle i's acceleration.
-    fn add_i(ax: &mut f32, az: &mut f32, t: &Self::T);
-    /// Add the terms to particle j's acceleration.
-    fn add_j(ax: &mut f32, az: &mut f32, t: &Self::T);
-
-    /// The whole routine on [`Common`]: terms, then both particles.
-    #[inline(always)]
-    fn viscosity<X: Real>(
-        c: &mut Common<X>,
+    fn terms<X: Real>(
+        c: &Common<X>,
         a: &ViscArgs<X>,
         i: usize,
         j: usize,
         g: &Grad,
-    ) -> (f32, f32) {
-        let (t, term2i, term2j) = Self::terms(c, a, i, j, g);
-        Self::add_i(&mut c.ax[i], &mut c.az[i], &t);
-        Self::add_j(&mut c.ax[j], &mut c.az[j], &t);
-        (term2i, term2j)
-    }
+    ) -> (Self::T, f32, f32);
+    /// Add the terms to particle i's acceleration.
+    fn add_i(ax: &mut f32, az: &mut f32, t: &Self::T);
+    /// Add the terms to particle j's acceleration.
+    fn add_j(ax: &mut f32, az: &mut f32, t: &Self::T);
 }
 
 /// Port of viscosity_artificial_2D (Monaghan 1994).
@@ -113,7 +103,14 @@ fn laminar_temps<X: Real>(c: &Common<X>, a: &ViscArgs<X>, g: &Grad) -> (f32, f32
 
 /// The laminar force terms (i gains, j loses).
 #[inline(always)]
-fn laminar_force<X: Real>(c: &Common<X>, a: &ViscArgs<X>, i: usize, j: usize, tempi: f32, tempj: f32) -> [f32; 4] {
+fn laminar_force<X: Real>(
+    c: &Common<X>,
+    a: &ViscArgs<X>,
+    i: usize,
+    j: usize,
+    tempi: f32,
+    tempj: f32,
+) -> [f32; 4] {
     [
         c.pm[j] * tempi * a.dux,
         c.pm[j] * tempi * a.duz,

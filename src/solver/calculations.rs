@@ -349,7 +349,8 @@ pub fn equation_of_state<X: Real>(
     }
 }
 
-/// The CSPH gradient terms of a pair, for i and for j, in the order
+/// Port of gradients_calc_basic_2D: the CSPH gradient terms of a pair, for
+/// i and for j, in the order
 /// dudx, dudz, dwdx, dwdz, drhodx, drhodz, dTEdx, dTEdz; each is
 /// subtracted from the particle's sum.
 #[inline(always)]
@@ -420,41 +421,8 @@ impl GradSums<'_> {
     }
 }
 
-/// Particle k's gradient sums in `c`.
-#[macro_export]
-macro_rules! grad_sums {
-    ($c:expr, $k:expr) => {
-        $crate::solver::calculations::GradSums {
-            dudx: &mut $c.dudx_CSPH[$k],
-            dudz: &mut $c.dudz_CSPH[$k],
-            dwdx: &mut $c.dwdx_CSPH[$k],
-            dwdz: &mut $c.dwdz_CSPH[$k],
-            drhodx: &mut $c.drhodx_CSPH[$k],
-            drhodz: &mut $c.drhodz_CSPH[$k],
-            dTEdx: &mut $c.dTEdx_CSPH[$k],
-            dTEdz: &mut $c.dTEdz_CSPH[$k],
-        }
-    };
-}
-
-/// Port of gradients_calc_basic_2D: the CSPH velocity, density and energy
-/// gradients of a pair.
-#[inline(always)]
-pub fn gradients_calc_basic<X: Real>(
-    c: &mut Common<X>,
-    i: usize,
-    j: usize,
-    dux: f32,
-    duz: f32,
-    g: &Grad,
-) {
-    let t = gradients_terms(c, i, j, dux, duz, g);
-    crate::grad_sums!(c, i).sub(&t[0]);
-    crate::grad_sums!(c, j).sub(&t[1]);
-}
-
-/// The vorticity terms of a pair: (curl3y_a, curl3y_b) of i, then of j,
-/// each added to the particle's sum.
+/// Port of vorticity_calc (vorticity_2D): the vorticity terms of a pair,
+/// (curl3y_a, curl3y_b) of i, then of j, each added to the particle's sum.
 #[inline(always)]
 pub fn vorticity_terms<X: Real>(
     c: &Common<X>,
@@ -472,23 +440,6 @@ pub fn vorticity_terms<X: Real>(
         duz * g.frxj * pmi_over_rhoj,
         dux * g.frzj * pmi_over_rhoj,
     ]
-}
-
-/// Port of vorticity_calc (vorticity_2D).
-#[inline]
-pub fn vorticity_calc<X: Real>(
-    c: &mut Common<X>,
-    i: usize,
-    j: usize,
-    dux: f32,
-    duz: f32,
-    g: &Grad,
-) {
-    let t = vorticity_terms(c, i, j, dux, duz, g);
-    c.curl3y_a[i] += t[0];
-    c.curl3y_b[i] += t[1];
-    c.curl3y_a[j] += t[2];
-    c.curl3y_b[j] += t[3];
 }
 
 /// Port of periodicityCorrection_2D: for a pair across the periodic X

@@ -162,7 +162,11 @@ fn segments<X: Real>(c: &Common<X>, chunks: i32) -> Vec<Seg> {
         let mut lz = 1;
         while lz <= c.ncz {
             let lz1 = (lz + rows_per - 1).min(c.ncz);
-            segs.push(Seg::Rows { kind_p1, lz0: lz, lz1 });
+            segs.push(Seg::Rows {
+                kind_p1,
+                lz0: lz,
+                lz1,
+            });
             lz = lz1 + 1;
         }
         let mut j = 1;
@@ -228,7 +232,14 @@ fn celij<X: Real>(
 /// kind_p2 gives nothing, as the original starts that loop past
 /// nplink_max).
 #[inline(always)]
-fn self_<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, j1: i32, kind_p1: i32, out: &mut Vec<Pair<X>>) {
+fn self_<X: Real>(
+    c: &Common<X>,
+    ibox: &Ibox,
+    kinds: Kinds,
+    j1: i32,
+    kind_p1: i32,
+    out: &mut Vec<Pair<X>>,
+) {
     for kind_p2 in kinds.kind_p2_start(kind_p1)..=2 {
         if kind_p1 > kind_p2 {
             continue;
@@ -348,7 +359,11 @@ pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> Vec<Pair<X>
 /// Replay the pairs in order on one thread: `body(c, pair)` for each.
 /// For pair routines that write into [`Common`] directly.
 #[inline(always)]
-pub fn serial<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], mut body: impl FnMut(&mut Common<X>, &Pair<X>)) {
+pub fn serial<X: Real>(
+    c: &mut Common<X>,
+    pairs: &[Pair<X>],
+    mut body: impl FnMut(&mut Common<X>, &Pair<X>),
+) {
     for p in pairs {
         body(c, p);
     }

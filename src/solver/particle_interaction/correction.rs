@@ -11,7 +11,8 @@ use crate::solver::common::Common;
 use crate::solver::parameters::KernelCorrection;
 use crate::solver::real::Real;
 
-/// The gradients used for i and for j: the plain kernel gradient (NC, KC),
+/// Port of kernel_correction_NC_2D / _KC_2D / _KGC_2D, the gradient part:
+/// the gradients used for i and for j: the plain kernel gradient (NC, KC),
 /// or each multiplied by the particle's L (KGC; zero for particles whose L
 /// the pre-sweep never set, as in the original).
 #[inline(always)]
@@ -39,7 +40,8 @@ pub fn corrected_gradient<X: Real>(
     }
 }
 
-/// KC's Shepard terms (sum_wab, rhop_sum) to add to i (when j is fluid)
+/// Port of kernel_correction_KC_2D, the Shepard part: the terms
+/// (sum_wab, rhop_sum) to add to i (when j is fluid)
 /// and to j (when i is fluid); `None` where nothing is added.
 #[inline(always)]
 pub fn kc_terms<X: Real>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> [Option<(f32, f32)>; 2] {
@@ -55,30 +57,4 @@ pub fn kc_terms<X: Real>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> [Option
         None
     };
     [ti, tj]
-}
-
-/// Port of kernel_correction_NC_2D / _KC_2D / _KGC_2D on [`Common`]: the
-/// gradients used for i and j, with KC's Shepard sums added on the way.
-#[inline(always)]
-pub fn kernel_correction<X: Real>(
-    c: &mut Common<X>,
-    corr: KernelCorrection,
-    i: usize,
-    j: usize,
-    Wab: f32,
-    frx: f32,
-    frz: f32,
-) -> Grad {
-    if corr == KernelCorrection::Kc {
-        let [ti, tj] = kc_terms(c, i, j, Wab);
-        if let Some((w, r)) = ti {
-            c.sum_wab[i] += w;
-            c.rhop_sum[i] += r;
-        }
-        if let Some((w, r)) = tj {
-            c.sum_wab[j] += w;
-            c.rhop_sum[j] += r;
-        }
-    }
-    corrected_gradient(c, corr, i, j, frx, frz)
 }

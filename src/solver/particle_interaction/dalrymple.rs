@@ -47,9 +47,7 @@ pub struct DalrympleT<VT> {
     visc_dt: f32,
 }
 
-impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X>
-    for DalrympleTerms<K, V, FB>
-{
+impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for DalrympleTerms<K, V, FB> {
     type T = DalrympleT<V::T>;
     type Acc = SphAcc;
     type G = AcGlobal;

@@ -14,10 +14,10 @@ pub mod monaghan;
 pub mod monaghan_bc;
 pub mod riemann;
 
+use super::calculations::GradSums;
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
-use super::calculations::GradSums;
 use super::sweep::{pair_list, parallel, Kinds};
 use super::Sph;
 use crate::accumulators;
@@ -125,29 +125,6 @@ pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
     }
 }
 
-/// [`pair_start_terms`] with KC's sums and visc_dt updated in `c` (for the
-/// pair bodies that still write into [`Common`]).
-#[inline(always)]
-pub fn pair_start<X: Real, K: super::kernels::Kernel>(
-    c: &mut Common<X>,
-    corr: KernelCorrection,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) -> PairStart<X> {
-    let st = pair_start_terms::<X, K>(c, corr, i, j, drx, drz, rr2);
-    for (k, t) in [(i, st.kc[0]), (j, st.kc[1])] {
-        if let Some((w, r)) = t {
-            c.sum_wab[k] += w;
-            c.rhop_sum[k] += r;
-        }
-    }
-    c.visc_dt = crate::fortran::intrinsics::fmax(st.visc_dt, c.visc_dt);
-    st
-}
-
 /// The XSPH terms of a fluid pair: (ux, wx) taken from i, weighed with
 /// pm(j), and given to j, weighed with `pmi` (pm(i), except where a
 /// routine of the original weighs it otherwise).
@@ -161,16 +138,6 @@ pub fn xsph_terms<X: Real>(c: &Common<X>, j: usize, s: &PairStart<X>, pmi: f32) 
         s.dux * pmi_Wab_over_rhobar,
         s.duz * pmi_Wab_over_rhobar,
     ]
-}
-
-/// The XSPH sums of a fluid pair on [`Common`] (see [`xsph_terms`]).
-#[inline(always)]
-pub fn xsph_pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, s: &PairStart<X>, pmi: f32) {
-    let t = xsph_terms(c, j, s, pmi);
-    c.ux[i] -= t[0];
-    c.wx[i] -= t[1];
-    c.ux[j] += t[2];
-    c.wx[j] += t[3];
 }
 
 accumulators!(
@@ -222,6 +189,10 @@ impl SphAcc {
 pub struct AcGlobal {
     pub visc_dt: f32,
     pub bodies: Vec<(usize, monaghan_bc::BodyOps)>,
+    /// The first pair (place, i, j) whose Riemann problem had no solution.
+    pub problem: Option<(usize, usize, usize)>,
+    /// The places of the pairs that write the unit-146 debugging record.
+    pub fort146: Vec<usize>,
 }
 
 impl Default for AcGlobal {
@@ -229,6 +200,8 @@ impl Default for AcGlobal {
         AcGlobal {
             visc_dt: f32::NEG_INFINITY,
             bodies: Vec::new(),
+            problem: None,
+            fort146: Vec::new(),
         }
     }
 }
@@ -250,13 +223,36 @@ impl AcGlobal {
     /// term cannot displace.
     pub fn finish<X: Real>(c: &mut Common<X>, gs: Vec<AcGlobal>) {
         let mut bodies = Vec::new();
+        let mut problem: Option<(usize, usize, usize)> = None;
+        let mut n146 = 0;
         for g in gs {
             c.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.visc_dt);
             bodies.extend(g.bodies);
+            if let Some(p) = g.problem {
+                if problem.is_none_or(|q| p.0 < q.0) {
+                    problem = Some(p);
+                }
+            }
+            n146 += g.fort146.len();
         }
         bodies.sort_by_key(|b| b.0);
         for (_, b) in bodies {
             b.apply(c);
+        }
+        if let Some((_, i, j)) = problem {
+            c.riemann_problem.get_or_insert((c.itime, i, j));
+        }
+        // The debugging record holds the pair's densities, which no pair
+        // term changes.
+        for _ in 0..n146 {
+            let (i, j) = (8496, 8504);
+            let rec = crate::fortran::listwrite::record(&[
+                crate::fortran::listwrite::Item::S("antes"),
+                crate::fortran::listwrite::Item::I(c.itime),
+                crate::fortran::listwrite::Item::R4(c.rhop[i]),
+                crate::fortran::listwrite::Item::R4(c.rhop[j]),
+            ]);
+            c.fort146.push(rec);
         }
     }
 }
@@ -384,7 +380,7 @@ impl<X: Real> Sph<X> {
                 if self.opt.riemann == Riemann::None {
                     monaghan::sweep_monaghan(&mut self.c, &pairs, &self.opt, &self.par);
                 } else {
-                    riemann::sweep_riemann(&mut self.c, &pairs, &self.opt);
+                    riemann::sweep_riemann(&mut self.c, &pairs, &self.opt, &self.par);
                 }
             }
         }
@@ -479,7 +475,7 @@ impl<X: Real> Sph<X> {
             },
             &self.par,
         );
-        riemann::sweep_riemann(&mut self.c, &pairs, &self.opt);
+        riemann::sweep_riemann(&mut self.c, &pairs, &self.opt, &self.par);
         self.after_riemann_sweep()?;
 
         let c = &mut self.c;

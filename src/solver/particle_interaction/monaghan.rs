@@ -26,11 +26,11 @@ use super::monaghan_bc::{
 use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, SphAcc};
 use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
-use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
 use crate::solver::real::Real;
+use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
 
 /// `p_v` with Monaghan's tensile correction when the kernel asks for it.
 #[inline(always)]
@@ -315,26 +315,6 @@ pub(super) fn wall_wall_terms<X: Real>(
         oj.add(fxbMON * c.pm[i], fzbMON * c.pm[i]);
     }
     (oi, oj)
-}
-
-/// [`wall_wall_terms`] applied to [`Common`] (for the pair bodies that
-/// still write into it).
-#[inline(always)]
-pub(super) fn wall_wall<X: Real>(
-    c: &mut Common<X>,
-    amc: bool,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    dux: f32,
-    duz: f32,
-) {
-    let mut fr = BodyOps::default();
-    let (oi, oj) = wall_wall_terms(c, &mut fr, amc, i, j, drx, drz, dux, duz);
-    fr.apply(c);
-    oi.apply(&mut c.ax[i], &mut c.az[i]);
-    oj.apply(&mut c.ax[j], &mut c.az[j]);
 }
 
 /// The pair sweep of ac_2D with the repulsive-force routines the options

@@ -28,18 +28,20 @@
 //! to keep the number of compiled loops small.
 #![allow(non_snake_case)]
 
-use super::monaghan::{self, wall_visc, wall_wall};
-use super::{pair_start, xsph_pair};
-use crate::solver::sweep::{serial, Pair};
+use super::monaghan::{self, wall_visc, wall_wall_terms};
+use super::monaghan_bc::BodyOps;
+use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, PairStart, SphAcc};
+use crate::accumulators;
 use crate::fortran::intrinsics::{fmax, fmin, powi_rt32, powr32};
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
-use crate::solver::calculations::{equation_of_state, gradients_calc_basic, vorticity_calc};
+use crate::solver::calculations::{equation_of_state, gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{
     EquationOfState, KernelCorrection, Options, Riemann, ViscosityKind,
 };
 use crate::solver::real::Real;
+use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
 
 /// Port of limiter_betaMinMod_2D: the limited increments of one variable at
 /// the two sides of the interface, `(del_phi_lim_i, del_phi_lim_j)`.
@@ -392,27 +394,54 @@ pub fn approx_RiemannSolver_NonConservative<X: Real>(
     Some([u_a, w_a, rho_a, p_a, TE_a])
 }
 
-/// `call viscosity(...)` with the model chosen at run time.
-#[inline(always)]
-fn viscosity<X: Real>(
-    kind: ViscosityKind,
-    c: &mut Common<X>,
-    a: &ViscArgs<X>,
-    i: usize,
-    j: usize,
-    g: &Grad,
-) -> (f32, f32) {
-    match kind {
-        ViscosityKind::Artificial => Artificial::viscosity(c, a, i, j, g),
-        ViscosityKind::Laminar => Laminar::viscosity(c, a, i, j, g),
-        ViscosityKind::LaminarSps => LaminarSps::viscosity(c, a, i, j, g),
+/// The viscous terms of the model chosen at run time.
+#[derive(Clone, Copy)]
+enum ViscT {
+    Artificial([f32; 4]),
+    Laminar([f32; 4]),
+    LaminarSps([[f32; 4]; 2]),
+}
+
+impl ViscT {
+    /// `call viscosity(...)`: the terms and (term2i, term2j).
+    #[inline(always)]
+    fn terms<X: Real>(
+        kind: ViscosityKind,
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        i: usize,
+        j: usize,
+        g: &Grad,
+    ) -> ViscT {
+        match kind {
+            ViscosityKind::Artificial => ViscT::Artificial(Artificial::terms(c, a, i, j, g).0),
+            ViscosityKind::Laminar => ViscT::Laminar(Laminar::terms(c, a, i, j, g).0),
+            ViscosityKind::LaminarSps => ViscT::LaminarSps(LaminarSps::terms(c, a, i, j, g).0),
+        }
+    }
+    #[inline(always)]
+    fn add_i(&self, ax: &mut f32, az: &mut f32) {
+        match self {
+            ViscT::Artificial(t) => Artificial::add_i(ax, az, t),
+            ViscT::Laminar(t) => Laminar::add_i(ax, az, t),
+            ViscT::LaminarSps(t) => LaminarSps::add_i(ax, az, t),
+        }
+    }
+    #[inline(always)]
+    fn add_j(&self, ax: &mut f32, az: &mut f32) {
+        match self {
+            ViscT::Artificial(t) => Artificial::add_j(ax, az, t),
+            ViscT::Laminar(t) => Laminar::add_j(ax, az, t),
+            ViscT::LaminarSps(t) => LaminarSps::add_j(ax, az, t),
+        }
     }
 }
 
 /// `call MonaghanBC(...)` of the floating-body form chosen at run time.
 #[inline(always)]
 fn wall_force<X: Real>(
-    c: &mut Common<X>,
+    c: &Common<X>,
+    fr: &mut BodyOps,
     fb: bool,
     amc: bool,
     iip: usize,
@@ -422,14 +451,11 @@ fn wall_force<X: Real>(
     duxp: f32,
     duzp: f32,
 ) -> (f32, f32) {
-    let mut fr = super::monaghan_bc::BodyOps::default();
-    let f = if fb {
-        monaghan::wall_force::<X, true>(c, &mut fr, amc, iip, jjp, drx, drz, duxp, duzp)
+    if fb {
+        monaghan::wall_force::<X, true>(c, fr, amc, iip, jjp, drx, drz, duxp, duzp)
     } else {
-        monaghan::wall_force::<X, false>(c, &mut fr, amc, iip, jjp, drx, drz, duxp, duzp)
-    };
-    fr.apply(c);
-    f
+        monaghan::wall_force::<X, false>(c, fr, amc, iip, jjp, drx, drz, duxp, duzp)
+    }
 }
 
 /// Run-time choices of a Riemann sweep.
@@ -442,198 +468,412 @@ struct Choice {
     visc: ViscosityKind,
 }
 
-/// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannConservative_2D.
-#[inline(always)]
-fn pair_conservative<X: Real, K: Kernel>(
-    c: &mut Common<X>,
-    ch: Choice,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) {
-    let st = pair_start::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
-    let (dux, duz, g) = (st.dux, st.duz, st.g);
-    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-    // The tensile-correction terms the original computes here are never
-    // used by these routines.
+/// `x += v` (`sub` false) or `x -= v`.
+#[derive(Clone, Copy, Default)]
+struct SOp(bool, f32);
 
-    let nb = c.nb as usize;
-    let nbfm = c.nbfm.max(0) as usize;
-    if i > nb && j > nb {
-        let drho = c.rhop[i] - c.rhop[j];
-        let drhou = c.Volrhou[i] / c.pVol[i] - c.Volrhou[j] / c.pVol[j];
-        let drhow = c.Volrhow[i] / c.pVol[i] - c.Volrhow[j] / c.pVol[j];
-        let dTotalE = c.TotalE[i] - c.TotalE[j];
-        let Some([u_a, w_a, rho_a, p_a, TotalE_a, u_0, w_0]) = approx_RiemannSolver_Conservative(
-            c, ch.eos, i, j, drx, drz, rr2, drho, drhou, drhow, dTotalE,
-        ) else {
-            c.riemann_problem.get_or_insert((c.itime, i, j));
-            return;
-        };
-        let p_v_x1 = rho_a * u_a * (u_a - u_0) + p_a;
-        let p_v_x3 = rho_a * w_a * (u_a - u_0);
-        let p_v_z1 = rho_a * u_a * (w_a - w_0);
-        let p_v_z3 = rho_a * w_a * (w_a - w_0) + p_a;
-        let frx_tmpj = c.pVol[j] * 2.0 * frxi;
-        let frz_tmpj = c.pVol[j] * 2.0 * frzi;
-        let frx_tmpi = c.pVol[i] * 2.0 * frxj;
-        let frz_tmpi = c.pVol[i] * 2.0 * frzj;
-        c.ax[i] -= p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj;
-        c.az[i] -= p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj;
-        c.ax[j] += p_v_x1 * frx_tmpi + p_v_x3 * frz_tmpi;
-        c.az[j] += p_v_z1 * frx_tmpi + p_v_z3 * frz_tmpi;
-
-        gradients_calc_Conservative(c, i, j, drho, drhou, drhow, dTotalE, &g);
-
-        let _ = viscosity(ch.visc, c, &st.visc, i, j, &g);
-
-        let dot2ai = (u_a - u_0) * frx_tmpi + (w_a - w_0) * frz_tmpi;
-        let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
-        c.ar[i] -= rho_a * dot2aj;
-        c.ar[j] += rho_a * dot2ai;
-        let dot2i = dux * frxi + duz * frzi;
-        let dot2j = dux * frxj + duz * frzj;
-        c.aVol[i] -= dot2i * c.pVol[j];
-        c.aVol[j] -= dot2j * c.pVol[i];
-        c.aTE[i] -= TotalE_a * dot2aj + p_a * (u_a * frx_tmpj + w_a * frz_tmpj);
-        c.aTE[j] += TotalE_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi);
-
-        xsph_pair(c, i, j, &st, c.pm[i]);
-
-        if c.ipoute == 1 && c.i_vort == 1 {
-            vorticity_calc(c, i, j, dux, duz, &g);
-        }
-    } else if i > nb && j <= nb {
-        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
-        c.ax[i] += fxbMON * c.rhop[i];
-        c.az[i] += fzbMON * c.rhop[i];
-        if ch.fb && j > nbfm {
-            c.ax[j] -= fxbMON * c.Volrho[i];
-            c.az[j] -= fzbMON * c.Volrho[i];
-        }
-    } else if j > nb && i <= nb {
-        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
-        c.ax[j] += fxbMON * c.rhop[j];
-        c.az[j] += fzbMON * c.rhop[j];
-        if ch.fb && i > nbfm {
-            c.ax[i] -= fxbMON * c.Volrho[j];
-            c.az[i] -= fzbMON * c.Volrho[j];
-        }
-    } else if ch.fb {
-        wall_wall(c, ch.amc, i, j, drx, drz, dux, duz);
-    }
-}
-
-/// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannNonConservative_2D
-/// (`CELIJ`: the celij form, see the module doc).
-#[inline(always)]
-fn pair_nonconservative<X: Real, K: Kernel, const CELIJ: bool>(
-    c: &mut Common<X>,
-    ch: Choice,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) {
-    let st = pair_start::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
-    let (dux, duz, g) = (st.dux, st.duz, st.g);
-    let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-
-    if !CELIJ && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504 {
-        let rec = crate::fortran::listwrite::record(&[
-            crate::fortran::listwrite::Item::S("antes"),
-            crate::fortran::listwrite::Item::I(c.itime),
-            crate::fortran::listwrite::Item::R4(c.rhop[i]),
-            crate::fortran::listwrite::Item::R4(c.rhop[j]),
-        ]);
-        c.fort146.push(rec);
-    }
-
-    let nb = c.nb as usize;
-    let nbfm = c.nbfm.max(0) as usize;
-    if i > nb && j > nb {
-        let Some([u_a, w_a, _rho_a, p_a, _TE_a]) =
-            approx_RiemannSolver_NonConservative(c, ch.eos, i, j, drx, drz, rr2)
-        else {
-            c.riemann_problem.get_or_insert((c.itime, i, j));
-            return;
-        };
-        let frx_tmpj = c.pVol[j] * 2.0 * frxi;
-        let frz_tmpj = c.pVol[j] * 2.0 * frzi;
-        let frx_tmpi = c.pVol[i] * 2.0 * frxj;
-        let frz_tmpi = c.pVol[i] * 2.0 * frzj;
-        let p_v_x1 = p_a;
-        let p_v_z1 = p_a;
-        c.ax[i] -= p_v_x1 * frx_tmpj * c.one_over_rhop[i];
-        c.az[i] -= p_v_z1 * frz_tmpj * c.one_over_rhop[i];
-        c.ax[j] += p_v_x1 * frx_tmpi * c.one_over_rhop[j];
-        c.az[j] += p_v_z1 * frz_tmpi * c.one_over_rhop[j];
-
-        gradients_calc_basic(c, i, j, dux, duz, &g);
-
-        let _ = viscosity(ch.visc, c, &st.visc, i, j, &g);
-
-        let dot2ai = (u_a - c.up[j]) * frx_tmpi + (w_a - c.wp[j]) * frz_tmpi;
-        let dot2aj = (u_a - c.up[i]) * frx_tmpj + (w_a - c.wp[i]) * frz_tmpj;
-        c.ar[i] -= c.rhop[i] * dot2aj;
-        c.ar[j] += c.rhop[j] * dot2ai;
-        c.aTE[i] -= p_a * dot2aj * c.one_over_rhop[i];
-        c.aTE[j] += p_a * dot2ai * c.one_over_rhop[j];
-
-        xsph_pair(c, i, j, &st, c.pm[i]);
-
-        // The floating-body self routine skips the i_vort test.
-        let vort = if ch.fb && !CELIJ {
-            c.ipoute == 1
+impl SOp {
+    #[inline(always)]
+    fn apply(self, x: &mut f32) {
+        if self.0 {
+            *x -= self.1;
         } else {
-            c.ipoute == 1 && c.i_vort == 1
-        };
-        if vort {
-            vorticity_calc(c, i, j, dux, duz, &g);
+            *x += self.1;
         }
-    } else if i > nb && j <= nb {
-        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
-        c.ax[i] += fxbMON;
-        c.az[i] += fzbMON;
-        let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-        c.ax[i] += temp * dux;
-        c.az[i] += temp * duz;
-        if ch.fb && j > nbfm {
-            c.ax[j] -= fxbMON * c.pm[i];
-            c.az[j] -= fzbMON * c.pm[i];
-            let k = if CELIJ { i } else { j };
-            let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-            c.ax[j] -= temp * dux * c.pm[i];
-            c.az[j] -= temp * duz * c.pm[i];
-        }
-    } else if j > nb && i <= nb {
-        let (fxbMON, fzbMON) = wall_force(c, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
-        c.ax[j] += fxbMON;
-        c.az[j] += fzbMON;
-        let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
-        c.ax[j] -= temp * dux;
-        c.az[j] -= temp * duz;
-        if ch.fb && i > nbfm {
-            c.ax[i] -= fxbMON * c.pm[j];
-            c.az[i] -= fzbMON * c.pm[j];
-            let k = if CELIJ { j } else { i };
-            let temp = wall_visc(c, k, drx, drz, frxi, frzi, rr2);
-            c.ax[i] += temp * dux * c.pm[j];
-            c.az[i] += temp * duz * c.pm[j];
-        }
-    } else if ch.fb {
-        wall_wall(c, ch.amc, i, j, drx, drz, dux, duz);
     }
 }
 
-/// Port of gradients_calc (gradients_calc_Conservative_2D): the CSPH
-/// gradients of density, momentum and total energy per volume.
+/// The fluid-fluid part of a Riemann pair's terms (after the pressure
+/// flux, which is in the (ax, az) updates).
+#[derive(Clone, Copy)]
+struct RiemannFluid {
+    /// CSPH gradients (subtracted): conservative form drho, drhou, drhow,
+    /// dTotalE; non-conservative form the basic du, dw, drho, dTE.
+    grad: [[f32; 8]; 2],
+    visc: ViscT,
+    ar: [SOp; 2],
+    aTE: [SOp; 2],
+    /// Conservative form: the volume rates (subtracted).
+    aVol: Option<[f32; 2]>,
+    /// XSPH: (ux, wx) taken from i, then given to j.
+    xsph: [f32; 4],
+    curl: Option<[f32; 4]>,
+}
+
+/// What one pair of the Riemann routines adds.
+#[derive(Clone, Copy)]
+pub struct RiemannT {
+    ops_i: AxOps,
+    ops_j: AxOps,
+    fluid: Option<RiemannFluid>,
+    kc: [Option<(f32, f32)>; 2],
+    visc_dt: f32,
+    body: BodyOps,
+    /// The Riemann solver found no wave pattern for this pair.
+    problem: bool,
+    /// The unit-146 debugging record of the non-conservative self routine.
+    fort146: bool,
+}
+
+accumulators!(
+    /// The sums only the Riemann pair bodies add to.
+    RiemannExtraAcc {
+        aVol,
+        drhoudx_CSPH, drhoudz_CSPH, drhowdx_CSPH, drhowdz_CSPH,
+        dTotalEdx_CSPH, dTotalEdz_CSPH,
+    }
+);
+
+/// The sums of the Riemann pair bodies.
+pub struct RiemannAcc {
+    base: SphAcc,
+    extra: RiemannExtraAcc,
+}
+
+/// The pair body of self/celij_BC_Monaghan[_FloatingBodies]_Riemann
+/// [Non]Conservative_2D (the pair's `celij` flag selects the routine).
+struct RiemannTerms<K, const CONSERVATIVE: bool> {
+    ch: Choice,
+    _k: std::marker::PhantomData<K>,
+}
+
+impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
+    /// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannConservative_2D.
+    #[inline(always)]
+    fn conservative<X: Real>(&self, c: &Common<X>, p: &Pair<X>) -> RiemannT {
+        let ch = self.ch;
+        let (i, j) = (p.i as usize, p.j as usize);
+        let (drx, drz, rr2) = (p.drx, p.drz, p.rr2);
+        let st = pair_start_terms::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
+        let (dux, duz, g) = (st.dux, st.duz, st.g);
+        let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+        // The tensile-correction terms the original computes here are never
+        // used by these routines.
+        let mut t = RiemannT::new(&st);
+
+        let nb = c.nb as usize;
+        let nbfm = c.nbfm.max(0) as usize;
+        if i > nb && j > nb {
+            let drho = c.rhop[i] - c.rhop[j];
+            let drhou = c.Volrhou[i] / c.pVol[i] - c.Volrhou[j] / c.pVol[j];
+            let drhow = c.Volrhow[i] / c.pVol[i] - c.Volrhow[j] / c.pVol[j];
+            let dTotalE = c.TotalE[i] - c.TotalE[j];
+            let Some([u_a, w_a, rho_a, p_a, TotalE_a, u_0, w_0]) =
+                approx_RiemannSolver_Conservative(
+                    c, ch.eos, i, j, drx, drz, rr2, drho, drhou, drhow, dTotalE,
+                )
+            else {
+                t.problem = true;
+                return t;
+            };
+            let p_v_x1 = rho_a * u_a * (u_a - u_0) + p_a;
+            let p_v_x3 = rho_a * w_a * (u_a - u_0);
+            let p_v_z1 = rho_a * u_a * (w_a - w_0);
+            let p_v_z3 = rho_a * w_a * (w_a - w_0) + p_a;
+            let frx_tmpj = c.pVol[j] * 2.0 * frxi;
+            let frz_tmpj = c.pVol[j] * 2.0 * frzi;
+            let frx_tmpi = c.pVol[i] * 2.0 * frxj;
+            let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+            t.ops_i.sub(
+                p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj,
+                p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj,
+            );
+            t.ops_j.add(
+                p_v_x1 * frx_tmpi + p_v_x3 * frz_tmpi,
+                p_v_z1 * frx_tmpi + p_v_z3 * frz_tmpi,
+            );
+
+            let grad = gradients_terms_Conservative(c, i, j, drho, drhou, drhow, dTotalE, &g);
+            let visc = ViscT::terms(ch.visc, c, &st.visc, i, j, &g);
+
+            let dot2ai = (u_a - u_0) * frx_tmpi + (w_a - w_0) * frz_tmpi;
+            let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
+            let dot2i = dux * frxi + duz * frzi;
+            let dot2j = dux * frxj + duz * frzj;
+            t.fluid = Some(RiemannFluid {
+                grad,
+                visc,
+                ar: [SOp(true, rho_a * dot2aj), SOp(false, rho_a * dot2ai)],
+                aTE: [
+                    SOp(
+                        true,
+                        TotalE_a * dot2aj + p_a * (u_a * frx_tmpj + w_a * frz_tmpj),
+                    ),
+                    SOp(
+                        false,
+                        TotalE_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi),
+                    ),
+                ],
+                aVol: Some([dot2i * c.pVol[j], dot2j * c.pVol[i]]),
+                xsph: xsph_terms(c, j, &st, c.pm[i]),
+                curl: if c.ipoute == 1 && c.i_vort == 1 {
+                    Some(vorticity_terms(c, i, j, dux, duz, &g))
+                } else {
+                    None
+                },
+            });
+        } else if i > nb && j <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force(c, &mut t.body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+            t.ops_i.add(fxbMON * c.rhop[i], fzbMON * c.rhop[i]);
+            if ch.fb && j > nbfm {
+                t.ops_j.sub(fxbMON * c.Volrho[i], fzbMON * c.Volrho[i]);
+            }
+        } else if j > nb && i <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force(c, &mut t.body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+            t.ops_j.add(fxbMON * c.rhop[j], fzbMON * c.rhop[j]);
+            if ch.fb && i > nbfm {
+                t.ops_i.sub(fxbMON * c.Volrho[j], fzbMON * c.Volrho[j]);
+            }
+        } else if ch.fb {
+            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, ch.amc, i, j, drx, drz, dux, duz);
+        }
+        t
+    }
+
+    /// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannNonConservative_2D
+    /// (the celij and self forms differ, see the module doc).
+    #[inline(always)]
+    fn nonconservative<X: Real>(&self, c: &Common<X>, p: &Pair<X>) -> RiemannT {
+        let ch = self.ch;
+        let (i, j) = (p.i as usize, p.j as usize);
+        let (drx, drz, rr2) = (p.drx, p.drz, p.rr2);
+        let celij = p.celij;
+        let st = pair_start_terms::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
+        let (dux, duz, g) = (st.dux, st.duz, st.g);
+        let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
+        let mut t = RiemannT::new(&st);
+
+        t.fort146 = !celij && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504;
+
+        let nb = c.nb as usize;
+        let nbfm = c.nbfm.max(0) as usize;
+        if i > nb && j > nb {
+            let Some([u_a, w_a, _rho_a, p_a, _TE_a]) =
+                approx_RiemannSolver_NonConservative(c, ch.eos, i, j, drx, drz, rr2)
+            else {
+                t.problem = true;
+                return t;
+            };
+            let frx_tmpj = c.pVol[j] * 2.0 * frxi;
+            let frz_tmpj = c.pVol[j] * 2.0 * frzi;
+            let frx_tmpi = c.pVol[i] * 2.0 * frxj;
+            let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+            let p_v_x1 = p_a;
+            let p_v_z1 = p_a;
+            t.ops_i.sub(
+                p_v_x1 * frx_tmpj * c.one_over_rhop[i],
+                p_v_z1 * frz_tmpj * c.one_over_rhop[i],
+            );
+            t.ops_j.add(
+                p_v_x1 * frx_tmpi * c.one_over_rhop[j],
+                p_v_z1 * frz_tmpi * c.one_over_rhop[j],
+            );
+
+            let grad = gradients_terms(c, i, j, dux, duz, &g);
+            let visc = ViscT::terms(ch.visc, c, &st.visc, i, j, &g);
+
+            let dot2ai = (u_a - c.up[j]) * frx_tmpi + (w_a - c.wp[j]) * frz_tmpi;
+            let dot2aj = (u_a - c.up[i]) * frx_tmpj + (w_a - c.wp[i]) * frz_tmpj;
+
+            // The floating-body self routine skips the i_vort test.
+            let vort = if ch.fb && !celij {
+                c.ipoute == 1
+            } else {
+                c.ipoute == 1 && c.i_vort == 1
+            };
+            t.fluid = Some(RiemannFluid {
+                grad,
+                visc,
+                ar: [
+                    SOp(true, c.rhop[i] * dot2aj),
+                    SOp(false, c.rhop[j] * dot2ai),
+                ],
+                aTE: [
+                    SOp(true, p_a * dot2aj * c.one_over_rhop[i]),
+                    SOp(false, p_a * dot2ai * c.one_over_rhop[j]),
+                ],
+                aVol: None,
+                xsph: xsph_terms(c, j, &st, c.pm[i]),
+                curl: if vort {
+                    Some(vorticity_terms(c, i, j, dux, duz, &g))
+                } else {
+                    None
+                },
+            });
+        } else if i > nb && j <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force(c, &mut t.body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+            t.ops_i.add(fxbMON, fzbMON);
+            let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
+            t.ops_i.add(temp * dux, temp * duz);
+            if ch.fb && j > nbfm {
+                t.ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                let k = if celij { i } else { j };
+                let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
+                t.ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+            }
+        } else if j > nb && i <= nb {
+            let (fxbMON, fzbMON) =
+                wall_force(c, &mut t.body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+            t.ops_j.add(fxbMON, fzbMON);
+            let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
+            t.ops_j.sub(temp * dux, temp * duz);
+            if ch.fb && i > nbfm {
+                t.ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                let k = if celij { j } else { i };
+                let temp = wall_visc(c, k, drx, drz, frxi, frzi, rr2);
+                t.ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+            }
+        } else if ch.fb {
+            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, ch.amc, i, j, drx, drz, dux, duz);
+        }
+        t
+    }
+}
+
+impl RiemannT {
+    /// The terms of a pair before its branch: KC's and visc_dt.
+    #[inline(always)]
+    fn new<X: Real>(st: &PairStart<X>) -> RiemannT {
+        RiemannT {
+            ops_i: AxOps::default(),
+            ops_j: AxOps::default(),
+            fluid: None,
+            kc: st.kc,
+            visc_dt: st.visc_dt,
+            body: BodyOps::default(),
+            problem: false,
+            fort146: false,
+        }
+    }
+}
+
+/// One side's CSPH gradient sums in the Riemann accumulators.
+///
+/// # Safety
+/// The caller owns index k.
 #[inline(always)]
-pub fn gradients_calc_Conservative<X: Real>(
-    c: &mut Common<X>,
+unsafe fn riemann_side<const CONSERVATIVE: bool>(
+    a: &RiemannAcc,
+    k: usize,
+    side: usize,
+    t: &RiemannT,
+) {
+    let (b, e) = (&a.base, &a.extra);
+    let (ax, az) = (b.ax.at(k), b.az.at(k));
+    if side == 0 {
+        t.ops_i.apply(ax, az);
+    } else {
+        t.ops_j.apply(ax, az);
+    }
+    if let Some(f) = &t.fluid {
+        let gr = &f.grad[side];
+        if CONSERVATIVE {
+            for (col, v) in [
+                &b.drhodx_CSPH,
+                &b.drhodz_CSPH,
+                &e.drhoudx_CSPH,
+                &e.drhoudz_CSPH,
+                &e.drhowdx_CSPH,
+                &e.drhowdz_CSPH,
+                &e.dTotalEdx_CSPH,
+                &e.dTotalEdz_CSPH,
+            ]
+            .into_iter()
+            .zip(gr)
+            {
+                *col.at(k) -= v;
+            }
+        } else {
+            b.grads(k).sub(gr);
+        }
+        if side == 0 {
+            f.visc.add_i(ax, az);
+        } else {
+            f.visc.add_j(ax, az);
+        }
+        f.ar[side].apply(b.ar.at(k));
+        if let Some(v) = f.aVol {
+            *e.aVol.at(k) -= v[side];
+        }
+        f.aTE[side].apply(b.aTE.at(k));
+        if side == 0 {
+            *b.ux.at(k) -= f.xsph[0];
+            *b.wx.at(k) -= f.xsph[1];
+        } else {
+            *b.ux.at(k) += f.xsph[2];
+            *b.wx.at(k) += f.xsph[3];
+        }
+        if let Some(cu) = f.curl {
+            *b.curl3y_a.at(k) += cu[2 * side];
+            *b.curl3y_b.at(k) += cu[2 * side + 1];
+        }
+    }
+    b.add_kc(k, t.kc[side]);
+}
+
+impl<X: Real, K: Kernel, const CONSERVATIVE: bool> PairTerms<X> for RiemannTerms<K, CONSERVATIVE> {
+    type T = RiemannT;
+    type Acc = RiemannAcc;
+    type G = AcGlobal;
+
+    fn take(&self, c: &mut Common<X>) -> RiemannAcc {
+        RiemannAcc {
+            base: SphAcc::take(c),
+            extra: RiemannExtraAcc::take(c),
+        }
+    }
+    fn restore(&self, c: &mut Common<X>, acc: RiemannAcc) {
+        acc.base.restore(c);
+        acc.extra.restore(c);
+    }
+    fn new_global(&self) -> AcGlobal {
+        AcGlobal::default()
+    }
+
+    #[inline(always)]
+    fn compute(&self, c: &Common<X>, p: &Pair<X>) -> RiemannT {
+        if CONSERVATIVE {
+            self.conservative(c, p)
+        } else {
+            self.nonconservative(c, p)
+        }
+    }
+
+    #[inline(always)]
+    unsafe fn apply_i(&self, a: &RiemannAcc, p: &Pair<X>, t: &RiemannT) {
+        riemann_side::<CONSERVATIVE>(a, p.i as usize, 0, t);
+    }
+    #[inline(always)]
+    unsafe fn apply_j(&self, a: &RiemannAcc, p: &Pair<X>, t: &RiemannT) {
+        riemann_side::<CONSERVATIVE>(a, p.j as usize, 1, t);
+    }
+
+    #[inline(always)]
+    fn global(&self, g: &mut AcGlobal, k: usize, p: &Pair<X>, t: &RiemannT) {
+        g.add(k, t.visc_dt, &t.body);
+        if t.problem && g.problem.is_none() {
+            g.problem = Some((k, p.i as usize, p.j as usize));
+        }
+        if t.fort146 {
+            g.fort146.push(k);
+        }
+    }
+
+    fn finish(&self, c: &mut Common<X>, gs: Vec<AcGlobal>) {
+        AcGlobal::finish(c, gs)
+    }
+}
+
+/// The CSPH gradient terms of a conservative pair (the body of
+/// gradients_calc_Conservative_2D), for i and for j, in the order drhodx,
+/// drhodz, drhoudx, drhoudz, drhowdx, drhowdz, dTotalEdx, dTotalEdz; each
+/// is subtracted from the particle's sum.
+#[inline(always)]
+pub fn gradients_terms_Conservative<X: Real>(
+    c: &Common<X>,
     i: usize,
     j: usize,
     drho: f32,
@@ -641,36 +881,30 @@ pub fn gradients_calc_Conservative<X: Real>(
     drhow: f32,
     dTotalE: f32,
     g: &Grad,
-) {
-    let Vj = c.pVol[j];
-    let frx_norm_i = Vj * g.frxi;
-    let frz_norm_i = Vj * g.frzi;
-    let Vi = c.pVol[i];
-    let frx_norm_j = Vi * g.frxj;
-    let frz_norm_j = Vi * g.frzj;
-    c.drhodx_CSPH[i] -= drho * frx_norm_i;
-    c.drhodz_CSPH[i] -= drho * frz_norm_i;
-    c.drhoudx_CSPH[i] -= drhou * frx_norm_i;
-    c.drhoudz_CSPH[i] -= drhou * frz_norm_i;
-    c.drhowdx_CSPH[i] -= drhow * frx_norm_i;
-    c.drhowdz_CSPH[i] -= drhow * frz_norm_i;
-    c.drhodx_CSPH[j] -= drho * frx_norm_j;
-    c.drhodz_CSPH[j] -= drho * frz_norm_j;
-    c.drhoudx_CSPH[j] -= drhou * frx_norm_j;
-    c.drhoudz_CSPH[j] -= drhou * frz_norm_j;
-    c.drhowdx_CSPH[j] -= drhow * frx_norm_j;
-    c.drhowdz_CSPH[j] -= drhow * frz_norm_j;
-    c.dTotalEdx_CSPH[i] -= dTotalE * frx_norm_i;
-    c.dTotalEdz_CSPH[i] -= dTotalE * frz_norm_i;
-    c.dTotalEdx_CSPH[j] -= dTotalE * frx_norm_j;
-    c.dTotalEdz_CSPH[j] -= dTotalE * frz_norm_j;
+) -> [[f32; 8]; 2] {
+    let side = |V: f32, frx: f32, frz: f32| {
+        let frx_norm = V * frx;
+        let frz_norm = V * frz;
+        [
+            drho * frx_norm,
+            drho * frz_norm,
+            drhou * frx_norm,
+            drhou * frz_norm,
+            drhow * frx_norm,
+            drhow * frz_norm,
+            dTotalE * frx_norm,
+            dTotalE * frz_norm,
+        ]
+    };
+    [
+        side(c.pVol[j], g.frxi, g.frzi),
+        side(c.pVol[i], g.frxj, g.frzj),
+    ]
 }
 
 /// The pair sweep of ac_2D / ac_Conservative_2D with the Riemann routines
-/// the options select (repulsive-force walls):
-/// self/celij_BC_Monaghan[_FloatingBodies]_Riemann[Non]Conservative_2D
-/// (the pair's `celij` flag picks the routine).
-pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options) {
+/// the options select (repulsive-force walls).
+pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options, par: &Par) {
     let ch = Choice {
         corr: opt.correction,
         amc: opt.monaghan_ang_mom,
@@ -680,18 +914,11 @@ pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Option
     };
     crate::with_kernel!(opt.kernel, K => {
         if opt.riemann == Riemann::Conservative {
-            serial(c, pairs, |c, p| {
-                pair_conservative::<X, K>(c, ch, p.i as usize, p.j as usize, p.drx, p.drz, p.rr2)
-            });
+            let p = RiemannTerms::<K, true> { ch, _k: std::marker::PhantomData };
+            parallel(c, pairs, &p, par);
         } else {
-            serial(c, pairs, |c, p| {
-                let (i, j) = (p.i as usize, p.j as usize);
-                if p.celij {
-                    pair_nonconservative::<X, K, true>(c, ch, i, j, p.drx, p.drz, p.rr2)
-                } else {
-                    pair_nonconservative::<X, K, false>(c, ch, i, j, p.drx, p.drz, p.rr2)
-                }
-            });
+            let p = RiemannTerms::<K, false> { ch, _k: std::marker::PhantomData };
+            parallel(c, pairs, &p, par);
         }
     });
 }
