@@ -289,7 +289,7 @@ fn enumerate<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, seg: Seg, out: &
                     if lx2 <= ncx {
                         celij(c, ibox, kinds, (j1, j1 + 1, kind_p1, lx2), out); // East
                     }
-                    if lz + 1 <= ncz {
+                    if lz < ncz {
                         celij(c, ibox, kinds, (j1, j1 + ncx, kind_p1, lx2), out); // North
                         if lx2 > 2 {
                             celij(c, ibox, kinds, (j1, j1 + ncx - 1, kind_p1, lx2), out);
