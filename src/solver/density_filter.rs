@@ -8,37 +8,69 @@ use super::common::Common;
 use super::kernels::Kernel;
 use super::parameters::DensityFilter;
 use super::real::Real;
-use super::sweep::{pair_list, serial, Kinds};
+use super::sweep::{pair_list, parallel, Col, Kinds, Pair, PairTerms};
 use super::Sph;
+use crate::accumulators;
 use crate::error::{Error, Result};
 use crate::fortran::listwrite::Item;
 
-/// What a density-filter pair does with W(r) for particles i and j.
-trait FilterPair {
+/// What a density-filter pair adds for particles i and j, from W(r): its
+/// terms (read from the state) and how each side adds them.
+trait FilterPair: Send + Sync + Sized {
+    /// The terms of one pair.
+    type T<X: Real>: Copy;
+    /// The arrays the filter's sweep adds to.
+    type Acc: Sync;
     /// The first particle taking part (nstart_MLS / nstart_Shepard).
     fn nstart<X: Real>(c: &Common<X>) -> usize;
-    fn pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32);
+    fn take<X: Real>(c: &mut Common<X>) -> Self::Acc;
+    fn restore<X: Real>(c: &mut Common<X>, acc: Self::Acc);
+    fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) -> Self::T<X>;
+    /// Add side `side` (0: i, 1: j) of the terms to particle k.
+    ///
+    /// # Safety
+    /// The caller owns index k.
+    unsafe fn apply<X: Real>(acc: &Self::Acc, k: usize, side: usize, t: &Self::T<X>);
 }
+
+accumulators!(
+    /// The Shepard sums.
+    ShepardAcc { sum_wab, rhop_sum }
+);
 
 /// Port of the pair body of pre_self_Shepard_2D / pre_celij_Shepard_2D.
 struct ShepardPair;
 impl FilterPair for ShepardPair {
+    /// (sum_wab, rhop_sum) terms of i and of j, where the partner counts.
+    type T<X: Real> = [Option<(f32, f32)>; 2];
+    type Acc = ShepardAcc;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.nstart_Shepard.max(0) as usize
     }
+    fn take<X: Real>(c: &mut Common<X>) -> ShepardAcc {
+        ShepardAcc::take(c)
+    }
+    fn restore<X: Real>(c: &mut Common<X>, acc: ShepardAcc) {
+        acc.restore(c)
+    }
     #[inline(always)]
-    fn pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, _drx: X, _drz: X, Wab: f32) {
+    fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, _drx: X, _drz: X, Wab: f32) -> Self::T<X> {
         let ns = c.nstart_Shepard.max(0) as usize;
-        if j >= ns {
-            let V_j = c.pVol[j];
-            c.sum_wab[i] += Wab * V_j;
-            c.rhop_sum[i] += c.pm[j] * Wab;
-        }
-        if i >= ns {
-            let V_i = c.pVol[i];
-            c.sum_wab[j] += Wab * V_i;
-            c.rhop_sum[j] += c.pm[i] * Wab;
+        let side = |k: usize| {
+            if k >= ns {
+                Some((Wab * c.pVol[k], c.pm[k] * Wab))
+            } else {
+                None
+            }
+        };
+        [side(j), side(i)]
+    }
+    #[inline(always)]
+    unsafe fn apply<X: Real>(a: &ShepardAcc, k: usize, side: usize, t: &Self::T<X>) {
+        if let Some((w, r)) = t[side] {
+            *a.sum_wab.at(k) += w;
+            *a.rhop_sum.at(k) += r;
         }
     }
 }
@@ -46,44 +78,89 @@ impl FilterPair for ShepardPair {
 /// Port of the first sweep of pre_self_MLS_2D / pre_celij_MLS_2D
 /// (i_MLS_part = 1): the MLS moment matrices.
 struct MlsMatrixPair;
+
+/// One side's moment-matrix terms: A(1,1) in REAL(4), then A(1,2), A(1,3),
+/// A(2,2), A(2,3), A(3,3) in REAL(kind_XZ) (the sums rounded back to
+/// REAL(4)).
+#[derive(Clone, Copy)]
+struct MlsSide<X> {
+    a00: f32,
+    x: [X; 5],
+}
+
 impl FilterPair for MlsMatrixPair {
+    type T<X: Real> = [MlsSide<X>; 2];
+    type Acc = Col<[[f32; 3]; 3]>;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.nstart_MLS.max(0) as usize
     }
+    fn take<X: Real>(c: &mut Common<X>) -> Self::Acc {
+        Col::take(&mut c.A_MLS)
+    }
+    fn restore<X: Real>(c: &mut Common<X>, acc: Self::Acc) {
+        c.A_MLS = acc.into_inner();
+    }
     #[inline(always)]
-    fn pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) {
-        let V_j = c.pVol[j];
-        let V_i = c.pVol[i];
+    fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) -> Self::T<X> {
         let wab = X::w(Wab);
-        let (vj, vi) = (X::w(V_j), X::w(V_i));
-        let a = &mut c.A_MLS[i];
-        a[0][0] += Wab * V_j;
-        a[0][1] = (X::w(a[0][1]) + drx * wab * vj).r4();
-        a[0][2] = (X::w(a[0][2]) + drz * wab * vj).r4();
-        a[1][1] = (X::w(a[1][1]) + drx * drx * wab * vj).r4();
-        a[1][2] = (X::w(a[1][2]) + drx * drz * wab * vj).r4();
-        a[2][2] = (X::w(a[2][2]) + drz * drz * wab * vj).r4();
-        let a = &mut c.A_MLS[j];
-        a[0][0] += Wab * V_i;
-        a[0][1] = (X::w(a[0][1]) - drx * wab * vi).r4();
-        a[0][2] = (X::w(a[0][2]) - drz * wab * vi).r4();
-        a[1][1] = (X::w(a[1][1]) + drx * drx * wab * vi).r4();
-        a[1][2] = (X::w(a[1][2]) + drx * drz * wab * vi).r4();
-        a[2][2] = (X::w(a[2][2]) + drz * drz * wab * vi).r4();
+        let side = |V: f32| {
+            let v = X::w(V);
+            MlsSide {
+                a00: Wab * V,
+                x: [
+                    drx * wab * v,
+                    drz * wab * v,
+                    drx * drx * wab * v,
+                    drx * drz * wab * v,
+                    drz * drz * wab * v,
+                ],
+            }
+        };
+        [side(c.pVol[j]), side(c.pVol[i])]
+    }
+    #[inline(always)]
+    unsafe fn apply<X: Real>(acc: &Self::Acc, k: usize, side: usize, t: &Self::T<X>) {
+        let a = acc.at(k);
+        let t = &t[side];
+        a[0][0] += t.a00;
+        // The first moments point from j to i: j's enter with a minus.
+        if side == 0 {
+            a[0][1] = (X::w(a[0][1]) + t.x[0]).r4();
+            a[0][2] = (X::w(a[0][2]) + t.x[1]).r4();
+        } else {
+            a[0][1] = (X::w(a[0][1]) - t.x[0]).r4();
+            a[0][2] = (X::w(a[0][2]) - t.x[1]).r4();
+        }
+        a[1][1] = (X::w(a[1][1]) + t.x[2]).r4();
+        a[1][2] = (X::w(a[1][2]) + t.x[3]).r4();
+        a[2][2] = (X::w(a[2][2]) + t.x[4]).r4();
     }
 }
+
+accumulators!(
+    /// The MLS density sums.
+    MlsDensityAcc { rhop_sum_MLS }
+);
 
 /// Port of the second sweep of pre_self_MLS_2D / pre_celij_MLS_2D
 /// (i_MLS_part = 2): the corrected density sums.
 struct MlsDensityPair;
 impl FilterPair for MlsDensityPair {
+    type T<X: Real> = [f32; 2];
+    type Acc = MlsDensityAcc;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.nstart_MLS.max(0) as usize
     }
+    fn take<X: Real>(c: &mut Common<X>) -> MlsDensityAcc {
+        MlsDensityAcc::take(c)
+    }
+    fn restore<X: Real>(c: &mut Common<X>, acc: MlsDensityAcc) {
+        acc.restore(c)
+    }
     #[inline(always)]
-    fn pair<X: Real>(c: &mut Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) {
+    fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) -> [f32; 2] {
         let Wab_MLSi =
             ((X::w(c.beta0_MLS[i]) + X::w(c.beta1x_MLS[i]) * drx + X::w(c.beta1z_MLS[i]) * drz)
                 * X::w(Wab))
@@ -92,9 +169,56 @@ impl FilterPair for MlsDensityPair {
             ((X::w(c.beta0_MLS[j]) - X::w(c.beta1x_MLS[j]) * drx - X::w(c.beta1z_MLS[j]) * drz)
                 * X::w(Wab))
             .r4();
-        c.rhop_sum_MLS[i] += c.pm[j] * Wab_MLSi;
-        c.rhop_sum_MLS[j] += c.pm[i] * Wab_MLSj;
+        [c.pm[j] * Wab_MLSi, c.pm[i] * Wab_MLSj]
     }
+    #[inline(always)]
+    unsafe fn apply<X: Real>(a: &MlsDensityAcc, k: usize, side: usize, t: &[f32; 2]) {
+        *a.rhop_sum_MLS.at(k) += t[side];
+    }
+}
+
+/// pre_self_* / pre_celij_* of one filter in the two-phase sweep: the pairs
+/// of particles from the filter's first one on.
+struct FilterTerms<K, F> {
+    ns: usize,
+    _t: std::marker::PhantomData<(K, F)>,
+}
+
+impl<X: Real, K: Kernel, F: FilterPair> PairTerms<X> for FilterTerms<K, F> {
+    type T = Option<F::T<X>>;
+    type Acc = F::Acc;
+    type G = ();
+    fn take(&self, c: &mut Common<X>) -> F::Acc {
+        F::take(c)
+    }
+    fn restore(&self, c: &mut Common<X>, acc: F::Acc) {
+        F::restore(c, acc)
+    }
+    fn new_global(&self) {}
+    #[inline(always)]
+    fn compute(&self, c: &Common<X>, p: &Pair<X>) -> Option<F::T<X>> {
+        let (i, j) = (p.i as usize, p.j as usize);
+        if i >= self.ns && j >= self.ns {
+            let (Wab, _, _) = K::kernel(c, p.drx, p.drz, p.rr2);
+            Some(F::terms(c, i, j, p.drx, p.drz, Wab))
+        } else {
+            None
+        }
+    }
+    #[inline(always)]
+    unsafe fn apply_i(&self, a: &F::Acc, p: &Pair<X>, t: &Option<F::T<X>>) {
+        if let Some(t) = t {
+            F::apply(a, p.i as usize, 0, t);
+        }
+    }
+    #[inline(always)]
+    unsafe fn apply_j(&self, a: &F::Acc, p: &Pair<X>, t: &Option<F::T<X>>) {
+        if let Some(t) = t {
+            F::apply(a, p.j as usize, 1, t);
+        }
+    }
+    fn global(&self, _g: &mut (), _k: usize, _p: &Pair<X>, _t: &Option<F::T<X>>) {}
+    fn finish(&self, _c: &mut Common<X>, _gs: Vec<()>) {}
 }
 
 impl<X: Real> Sph<X> {
@@ -113,13 +237,8 @@ impl<X: Real> Sph<X> {
         let pairs = pair_list(&self.c, Kinds::default(), &self.par);
         let ns = F::nstart(&self.c);
         crate::with_kernel!(self.opt.kernel, K => {
-            serial(&mut self.c, &pairs, |c, p| {
-                let (i, j) = (p.i as usize, p.j as usize);
-                if i >= ns && j >= ns {
-                    let (Wab, _, _) = K::kernel(c, p.drx, p.drz, p.rr2);
-                    F::pair(c, i, j, p.drx, p.drz, Wab);
-                }
-            });
+            let p = FilterTerms::<K, F> { ns, _t: std::marker::PhantomData };
+            parallel(&mut self.c, &pairs, &p, &self.par);
         });
     }
 

@@ -23,9 +23,6 @@
 //!    thread count. Values that are not per particle (the visc_dt maximum,
 //!    the floating-body sums) are collected by the thread owning i and
 //!    combined afterwards in pair order ([`PairTerms::finish`]).
-//!
-//! Routines whose pair body still writes into [`Common`] directly run
-//! through [`serial`], which replays the list in order on one thread.
 #![allow(non_snake_case)]
 
 use super::calculations::periodicityCorrection;
@@ -354,19 +351,6 @@ pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> Vec<Pair<X>
         out.extend_from_slice(&p);
     }
     out
-}
-
-/// Replay the pairs in order on one thread: `body(c, pair)` for each.
-/// For pair routines that write into [`Common`] directly.
-#[inline(always)]
-pub fn serial<X: Real>(
-    c: &mut Common<X>,
-    pairs: &[Pair<X>],
-    mut body: impl FnMut(&mut Common<X>, &Pair<X>),
-) {
-    for p in pairs {
-        body(c, p);
-    }
 }
 
 /// A per-particle array taken out of [`Common`] for the term phase, so the
