@@ -66,7 +66,13 @@ pub struct Sph<X: Real> {
     pub ddt_c: f32,
     /// Run switches beyond the case files (see [`parameters::Switches`]).
     pub switches: parameters::Switches,
+    /// Called after every step with (time, tmax, itime), e.g. for a progress
+    /// line on stderr; it sees the state but writes nothing of the run.
+    pub progress: Option<Progress>,
 }
+
+/// A step observer: (simulated time, tmax, step number).
+pub type Progress = Box<dyn FnMut(f32, f32, i32)>;
 
 impl<X: Real> Sph<X> {
     /// A solver working in `dir`, screen output to `scr`.
@@ -90,6 +96,7 @@ impl<X: Real> Sph<X> {
             ddt_p: 0.0,
             ddt_c: 0.0,
             switches: parameters::Switches::default(),
+            progress: None,
         }
     }
 
@@ -177,6 +184,9 @@ impl<X: Real> Sph<X> {
 
             self.c.itime += 1;
             self.c.time += self.c.dt;
+            if let Some(p) = self.progress.as_mut() {
+                p(self.c.time, self.c.tmax, self.c.itime);
+            }
 
             if self.c.ipoute == 1 {
                 self.c.ngrab += 1;
@@ -304,11 +314,17 @@ fn cpu_time(start: std::time::Instant) -> f32 {
     from_proc().unwrap_or_else(|| start.elapsed().as_secs_f32())
 }
 
-fn run_kind<X: Real>(dir: &Path, scr: Box<dyn Write>, sw: parameters::Switches) -> Result<()> {
+fn run_kind<X: Real>(
+    dir: &Path,
+    scr: Box<dyn Write>,
+    sw: parameters::Switches,
+    progress: Option<Progress>,
+) -> Result<()> {
     let start = std::time::Instant::now();
     let time_begin = cpu_time(start);
     let mut s: Sph<X> = Sph::new(dir, scr);
     s.switches = sw;
+    s.progress = progress;
     let r = s.main_program();
     match r {
         Ok(()) => {
@@ -336,9 +352,20 @@ pub fn run_with(
     scr: Box<dyn Write>,
     sw: parameters::Switches,
 ) -> Result<()> {
+    run_observed(dir, kind_xz, scr, sw, None)
+}
+
+/// [`run_with`] with a step observer (see [`Sph::progress`]).
+pub fn run_observed(
+    dir: &Path,
+    kind_xz: i32,
+    scr: Box<dyn Write>,
+    sw: parameters::Switches,
+    progress: Option<Progress>,
+) -> Result<()> {
     match kind_xz {
-        4 => run_kind::<f32>(dir, scr, sw),
-        8 => run_kind::<f64>(dir, scr, sw),
+        4 => run_kind::<f32>(dir, scr, sw, progress),
+        8 => run_kind::<f64>(dir, scr, sw, progress),
         k => Err(Error::file(
             "PRECISION",
             format!("kind_XZ = {} is not a valid precision (4 or 8)", k),

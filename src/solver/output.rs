@@ -183,6 +183,17 @@ impl Io {
         Ok(())
     }
 
+    /// Flush sph.out and the screen (at each frame record), so that a
+    /// running case can be followed; the bytes are unchanged.
+    pub fn flush_live(&mut self) -> Result<()> {
+        let _ = self.scr.flush();
+        if let Some(u) = self.sph.as_mut() {
+            u.w.flush()
+                .map_err(|e| Error::file(&u.name, e.to_string()))?;
+        }
+        Ok(())
+    }
+
     /// Open DT for appending (poute's `open(19,...,POSITION='append')`).
     pub fn dt_unit(&mut self) -> Result<&mut Unit> {
         if self.dt.is_none() {
@@ -313,6 +324,8 @@ impl<X: Real> Sph<X> {
             Item::R4(dt),
             Item::S("  ok"),
         ])?;
-        Ok(())
+        // Live output: sph.out and the screen reach their file or terminal
+        // at every frame (the same bytes, only sooner), so `tail -f` works.
+        self.io.flush_live()
     }
 }
