@@ -50,11 +50,11 @@ fn run_folder(n: u32) -> Option<(PathBuf, PathBuf)> {
     let case = common::golden_case(n)?;
     let run = case.join("run");
     if !run.is_dir() {
-        eprintln!(
-            "\n*** SKIPPED: case{}: the golden data has no run/ folder ({}) ***\n",
+        common::skipped(&format!(
+            "case{}: the golden data has no run/ folder ({})",
             n,
             run.display()
-        );
+        ));
         return None;
     }
     Some((case, run))

@@ -44,8 +44,23 @@ pub fn require(p: PathBuf) -> Option<PathBuf> {
     if std::env::var("SPHYSICS_GOLDEN_REQUIRED").as_deref() == Ok("1") {
         panic!("{}", msg);
     }
-    eprintln!("SKIPPED: {}", msg);
+    skipped(&msg);
     None
+}
+
+/// Reports a skipped test on the terminal even though libtest captures the
+/// output of passing tests: `eprintln!` would be captured and never shown,
+/// so the line is written to the process's stderr directly (libtest only
+/// captures the print macros). libtest still counts the test as passed:
+/// the `SKIPPED` lines, and the `golden_data` test's banner, are what
+/// show a run without `../shared`.
+pub fn skipped(msg: &str) {
+    use std::io::Write;
+    let name = std::thread::current().name().unwrap_or("?").to_string();
+    let _ = writeln!(
+        std::io::stderr().lock(),
+        "SKIPPED {name}: {msg} (SPHYSICS_GOLDEN_REQUIRED=1 makes this a failure)"
+    );
 }
 
 /// `$SPHYSICS_GOLDEN/caseN`, through [`require`].
