@@ -85,8 +85,15 @@ fn bad_precision_value() {
     std::fs::write(d.join("PRECISION"), "5 what\n").unwrap();
     let e = fails(&d, &[]);
     assert!(e.contains("PRECISION") && e.contains('5'), "{}", e);
-    let e = fails(&d, &["--precision", "16"]);
-    assert!(e.contains("--precision"), "{}", e);
+    // A --precision value other than 4 or 8 is a usage error: exit 2.
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["--precision", "16"])
+        .current_dir(&d)
+        .output()
+        .expect("run sphysics2d");
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{}", e);
+    assert!(e.contains("--precision") && e.contains("16"), "{}", e);
 }
 
 #[test]

@@ -1,7 +1,8 @@
 //! `sphysics`: one command for the whole workflow. Subcommands: `gen` (the
 //! generator), `run` (the solver), `diff`, `vtu`, `plot`, and the wave-flume
-//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`
-//! and `sphysics2d` stay as they are.
+//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`,
+//! `sphysics2d` and `sphysics-diff` share the gen, run and diff arguments
+//! (`solve.rs`). Usage errors exit 2.
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -11,7 +12,11 @@ mod solve;
 mod waves;
 
 #[derive(Parser)]
-#[command(name = "sphysics", version, about = "SPHysics 2D in Rust: generate, run, compare and look at SPH cases")]
+#[command(
+    name = "sphysics",
+    version,
+    about = "SPHysics 2D in Rust: generate, run, compare and look at SPH cases"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -40,11 +45,11 @@ enum Cmd {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli: Cli = solve::parse_or_exit("sphysics");
     match cli.cmd {
-        Cmd::Gen(a) => solve::gen(a),
-        Cmd::Run(a) => solve::run(a),
-        Cmd::Diff(a) => solve::diff(a),
+        Cmd::Gen(a) => solve::gen(a, "sphysics gen"),
+        Cmd::Run(a) => solve::run(a, "sphysics run", true),
+        Cmd::Diff(a) => solve::diff(a, "sphysics diff"),
         Cmd::Vtu(a) => post::vtu(a),
         Cmd::Plot(a) => post::plot(a),
         Cmd::Paddle(a) => waves::paddle(a),
