@@ -7,8 +7,11 @@
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+mod frames;
+mod plot;
 mod post;
 mod solve;
+mod vtu;
 mod waves;
 
 #[derive(Parser)]
