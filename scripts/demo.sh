@@ -1,23 +1,40 @@
 #!/usr/bin/env bash
-# Build the release binaries and run a demonstration case end to end in a
-# fresh folder: the generator on the case file, then the solver.
+# The demonstration: build, then a dam break (scripts/demo_case.txt: a 0.95 m
+# by 1.95 m water column in a 4 m tank, about 1700 particles) simulated for
+# 1 s with a frame every 0.05 s, turned into ParaView files and two PNGs.
+#
+# It builds with the `test` profile, the one `cargo test` uses (optimised,
+# see Cargo.toml), so the README's two commands share one build.
+#
 # usage: scripts/demo.sh [CASE_FILE] [RUN_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-case_file="${1:-$root/golden/dambreak/case.txt}"
-run_dir="${2:-$root/run/$(basename "$(dirname "$case_file")")}"
-cargo build --release --manifest-path "$root/Cargo.toml" --bins
-bin="$root/target/release"
+case_file="$(cd "$(dirname "${1:-$root/scripts/demo_case.txt}")" && pwd)/$(basename "${1:-$root/scripts/demo_case.txt}")"
+run_dir="${2:-$root/run/demo}"
+cargo build --profile test --manifest-path "$root/Cargo.toml" --bins
+target="${CARGO_TARGET_DIR:-$root/target}"
+bin="$target/debug/sphysics"
 rm -rf "$run_dir"
 mkdir -p "$run_dir"
 # extra input files (paddle series, wedge motion) travel with the case file
 for f in "$(dirname "$case_file")"/*; do
-  case "$(basename "$f")" in case.txt|expected*) ;; *) [ -f "$f" ] && cp "$f" "$run_dir/";; esac
+  case "$(basename "$f")" in
+    *.txt|*.sh|expected*) ;;
+    *) [ -f "$f" ] && cp "$f" "$run_dir/" ;;
+  esac
 done
-cd "$run_dir"
-"$bin/sphysicsgen2d" < "$case_file" > gen.stdout
-echo "generator: $(head -1 INDAT >/dev/null && wc -l < IPART) particles written to $run_dir"
-if [ -x "$bin/sphysics2d" ]; then
-  "$bin/sphysics2d" > run.stdout
-  echo "solver: $(ls PART_* 2>/dev/null | wc -l) frames, final state in $run_dir/EPART"
-fi
+start=$(date +%s)
+"$bin" gen --dir "$run_dir" "$case_file" > "$run_dir/gen.stdout"
+echo "generator: $(wc -l < "$run_dir/IPART") particles in $run_dir"
+# The solver's screen lines go to run.stdout as they are written (tail -f it);
+# the progress line shows on the terminal (stderr).
+"$bin" run "$run_dir" > "$run_dir/run.stdout"
+echo "solver: $(ls "$run_dir"/PART_* | wc -l) frames in $(( $(date +%s) - start )) s, final state in $run_dir/EPART"
+"$bin" vtu "$run_dir"
+"$bin" plot "$run_dir" --color speed --out "$run_dir/plots" > /dev/null
+"$bin" plot "$run_dir" --frame 10 --out "$run_dir/plots" > /dev/null
+echo
+echo "open:"
+echo "  paraview $run_dir/vtu/frames.pvd      (colour by p, rho or velocity; type 0 = walls)"
+echo "  $run_dir/plots/energy.png"
+for p in "$run_dir"/plots/particles_*.png; do echo "  $p"; done
