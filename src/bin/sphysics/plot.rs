@@ -165,9 +165,11 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (a - m, b + m)
 }
 
-/// energy.png from ENERGY (time, Ek, Ep, Etotal of the fluid, then of the
-/// boundary): the fluid's kinetic energy and the change of its potential
-/// and total energy since the first record.
+/// energy.png from ENERGY (time, then kinetic, potential and thermal energy
+/// of the fluid, then the same of the boundary; energy_2D): the fluid's
+/// kinetic energy, the change of its potential energy and of its mechanical
+/// energy (kinetic + potential) since the first record, and its thermal
+/// energy.
 pub fn energy_png(dir: &Path, out: &Path) -> Result<PathBuf, String> {
     let rows = numeric_rows(&dir.join("ENERGY"))?;
     let rows: Vec<&Vec<f64>> = rows.iter().filter(|r| r.len() >= 4).collect();
@@ -178,7 +180,7 @@ pub fn energy_png(dir: &Path, out: &Path) -> Result<PathBuf, String> {
         ));
     }
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-    let (ep0, te0) = (rows[0][2], rows[0][3]);
+    let (ek0, ep0) = (rows[0][1], rows[0][2]);
     let series = vec![
         ("kinetic".to_string(), rows.iter().map(|r| r[1]).collect()),
         (
@@ -186,9 +188,10 @@ pub fn energy_png(dir: &Path, out: &Path) -> Result<PathBuf, String> {
             rows.iter().map(|r| r[2] - ep0).collect(),
         ),
         (
-            "total - total(0)".to_string(),
-            rows.iter().map(|r| r[3] - te0).collect(),
+            "kinetic + potential - same at t(0)".to_string(),
+            rows.iter().map(|r| r[1] + r[2] - ek0 - ep0).collect(),
         ),
+        ("thermal".to_string(), rows.iter().map(|r| r[3]).collect()),
     ];
     let p = out.join("energy.png");
     line_chart(
