@@ -192,7 +192,7 @@ impl Bar {
             indicatif::ProgressDrawTarget::stderr_with_hz(4),
         );
         pb.set_style(
-            indicatif::ProgressStyle::with_template("[{bar:30}] {msg}")
+            indicatif::ProgressStyle::with_template("[{bar:20}] {msg}")
                 .expect("valid template")
                 .progress_chars("=> "),
         );
@@ -230,7 +230,7 @@ impl Bar {
         };
         self.pb.set_position((frac * 1000.0) as u64);
         self.pb.set_message(format!(
-            "t = {t:.4} / {tmax} s  step {step}  {sps:.0} steps/s  ETA {eta}"
+            "t {t:.3}/{tmax} s  step {step}  {sps:.0} steps/s  ETA {eta}"
         ));
     }
 }
