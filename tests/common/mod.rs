@@ -57,10 +57,12 @@ pub fn require(p: PathBuf) -> Option<PathBuf> {
 pub fn skipped(msg: &str) {
     use std::io::Write;
     let name = std::thread::current().name().unwrap_or("?").to_string();
-    let _ = writeln!(
-        std::io::stderr().lock(),
-        "SKIPPED {name}: {msg} (SPHYSICS_GOLDEN_REQUIRED=1 makes this a failure)"
-    );
+    // One write of the whole line (stderr is unbuffered: a writeln! would
+    // be several, interleaved with libtest's lines from other threads), on
+    // a line of its own.
+    let line =
+        format!("\nSKIPPED {name}: {msg} (SPHYSICS_GOLDEN_REQUIRED=1 makes this a failure)\n");
+    let _ = std::io::stderr().write_all(line.as_bytes());
 }
 
 /// `$SPHYSICS_GOLDEN/caseN`, through [`require`].
