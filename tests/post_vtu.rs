@@ -1,8 +1,9 @@
 //! `sphysics vtu` read back by an independent reader (vtkio): a short run of
 //! our own dam-break case (golden/dambreak/case.txt, 3 frames) made in a temp
 //! folder with `sphysics gen` and `sphysics run`, turned into .vtu files
-//! whose point counts, positions and values must be those of the frame files.
-//! Needs no ../shared.
+//! whose point counts, positions and values must be those of the frame files;
+//! and `sphysics plot` on the same run gives well-formed PNGs. Needs no
+//! ../shared.
 
 mod common;
 
@@ -154,6 +155,21 @@ fn vtu_frames_read_back_with_vtkio() {
         }
     }
 
+    // sphysics plot: energy, particle snapshot and probe series PNGs, each a
+    // well-formed PNG (chunk CRCs, IDAT inflating to the image's size).
+    std::fs::write(
+        d.join("gauges.csv"),
+        "time,G1,G2\n0.0,0.50,0.40\n0.002,0.52,0.41\n0.004,0.55,0.43\n",
+    )
+    .unwrap();
+    let out = sphysics(&["plot", ".", "--color", "speed", "--frame", "2"], &d);
+    let listed = String::from_utf8_lossy(&out.stdout);
+    for name in ["energy.png", "particles_PART_0002.png", "gauges.png"] {
+        assert!(listed.contains(name), "{listed}");
+        check_png(&d.join("plots").join(name));
+    }
+    assert!(!d.join("plots/pressure.png").exists());
+
     // --fluid-only keeps the np - nb fluid particles.
     sphysics(&["vtu", ".", "--fluid-only", "--out", "fluid"], &d);
     let vtk = vtkio::Vtk::import(d.join("fluid/PART_0001.vtu")).unwrap();
@@ -165,4 +181,45 @@ fn vtu_frames_read_back_with_vtkio() {
     };
     assert_eq!(p.num_points(), np - nb);
     common::cleanup(&d);
+}
+
+/// A PNG as `sphysics plot` writes it: signature, IHDR (8-bit RGB), chunk
+/// CRCs, and IDAT that inflates to height rows of 1 + 3 × width bytes.
+fn check_png(p: &Path) {
+    use std::io::Read;
+    let b = std::fs::read(p).unwrap();
+    assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "{}", p.display());
+    let mut at = 8;
+    let (mut w, mut h, mut idat) = (0u32, 0u32, Vec::new());
+    let mut kinds = Vec::new();
+    while at < b.len() {
+        let len = u32::from_be_bytes(b[at..at + 4].try_into().unwrap()) as usize;
+        let kind = &b[at + 4..at + 8];
+        let data = &b[at + 8..at + 8 + len];
+        let crc = u32::from_be_bytes(b[at + 8 + len..at + 12 + len].try_into().unwrap());
+        let mut hsh = crc32fast::Hasher::new();
+        hsh.update(kind);
+        hsh.update(data);
+        assert_eq!(hsh.finalize(), crc, "{}: CRC", p.display());
+        match kind {
+            b"IHDR" => {
+                w = u32::from_be_bytes(data[0..4].try_into().unwrap());
+                h = u32::from_be_bytes(data[4..8].try_into().unwrap());
+                assert_eq!(&data[8..10], &[8, 2], "8-bit RGB");
+            }
+            b"IDAT" => idat.extend_from_slice(data),
+            _ => {}
+        }
+        kinds.push(String::from_utf8_lossy(kind).into_owned());
+        at += 12 + len;
+    }
+    assert_eq!(kinds.last().map(String::as_str), Some("IEND"));
+    let mut raw = Vec::new();
+    flate2::read::ZlibDecoder::new(&idat[..])
+        .read_to_end(&mut raw)
+        .unwrap();
+    assert!(w > 100 && h > 100, "{w}x{h}");
+    assert_eq!(raw.len(), (h * (1 + 3 * w)) as usize, "{}", p.display());
+    // Not blank: some pixels are not white.
+    assert!(raw.iter().any(|&v| v < 200), "{} is blank", p.display());
 }
