@@ -1,13 +1,17 @@
 //! `sphysics`: one command for the whole workflow. Subcommands: `gen` (the
 //! generator), `run` (the solver), `diff`, `vtu`, `plot`, and the wave-flume
-//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`
-//! and `sphysics2d` stay as they are.
+//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`,
+//! `sphysics2d` and `sphysics-diff` share the gen, run and diff arguments
+//! (`solve.rs`). Usage errors exit 2.
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+mod frames;
+mod plot;
 mod post;
 mod solve;
+mod vtu;
 mod waves;
 
 #[derive(Parser)]
@@ -44,11 +48,11 @@ enum Cmd {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli: Cli = solve::parse_or_exit("sphysics");
     match cli.cmd {
-        Cmd::Gen(a) => solve::gen(a),
-        Cmd::Run(a) => solve::run(a),
-        Cmd::Diff(a) => solve::diff(a),
+        Cmd::Gen(a) => solve::gen(a, "sphysics gen"),
+        Cmd::Run(a) => solve::run(a, "sphysics run", true),
+        Cmd::Diff(a) => solve::diff(a, "sphysics diff"),
         Cmd::Vtu(a) => post::vtu(a),
         Cmd::Plot(a) => post::plot(a),
         Cmd::Paddle(a) => waves::paddle(a),
