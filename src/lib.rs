@@ -4,10 +4,12 @@
 //! * [`fortran`] reproduces the gfortran I/O and arithmetic semantics both
 //!   programs depend on, bit for bit;
 //! * [`solver`] ports the solver SPHYSICS_2D (`sphysics2d`);
-//! * [`diff`] compares two run folders (`sphysics-diff`).
+//! * [`diff`] compares two run folders (`sphysics-diff`);
+//! * [`flume`] describes and builds the AAU wave flume (`sphysics flume`).
 
 pub mod diff;
 pub mod error;
+pub mod flume;
 pub mod fortran;
 pub mod gen;
 pub mod solver;

@@ -515,7 +515,7 @@ impl Gen {
     }
 
     /// The obstacle loop of box and beach (unit 55 'obstacle').
-    fn obstacles(
+    pub(crate) fn obstacles(
         &mut self,
         nn: &mut i32,
         dx: f64,
@@ -567,7 +567,7 @@ impl Gen {
     }
 
     /// The gate loop of box and beach (unit 77 'gate').
-    fn gates(
+    pub(crate) fn gates(
         &mut self,
         nn: &mut i32,
         dx: f64,
@@ -601,7 +601,7 @@ impl Gen {
 
     /// The floating-body loop of box and beach (unit 88
     /// 'Floating_Bodies.txt'); `dz` may be changed by a body.
-    fn floating_bodies(
+    pub(crate) fn floating_bodies(
         &mut self,
         nn: &mut i32,
         N1: i32,

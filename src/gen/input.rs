@@ -349,7 +349,11 @@ impl Gen {
         let mut dy = 0f32;
         let mut dz = 0f64;
         match i_geometry {
-            1 => self.box_(g, expont, &mut dx, &mut dy, &mut dz)?,
+            // the AAU flume (crate::flume) replaces the box
+            1 => match self.flume.clone() {
+                Some(geo) => self.flume_geometry(&geo, g, expont, &mut dx, &mut dy, &mut dz)?,
+                None => self.box_(g, expont, &mut dx, &mut dy, &mut dz)?,
+            },
             2 => self.beach(g, expont, &mut dx, &mut dy, &mut dz)?,
             _ => self.external_geometry(&mut dx, &mut dy, &mut dz)?,
         }

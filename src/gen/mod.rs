@@ -43,6 +43,9 @@ pub struct Gen {
     pub out: Box<dyn Write>,
     /// Folder the files are written to and read from.
     pub dir: PathBuf,
+    /// The AAU wave flume to build in place of the box geometry (set by
+    /// `crate::flume`; `None` for a case file).
+    pub flume: Option<waveflume_aau::FlumeGeometry>,
     open_units: BTreeMap<i32, (String, Vec<u8>)>,
     finished: Vec<(String, Vec<u8>)>,
 }
@@ -61,6 +64,7 @@ impl Gen {
             inp: ListReader::new(case_name, case_text),
             out,
             dir: dir.into(),
+            flume: None,
             open_units: BTreeMap::new(),
             finished: Vec::new(),
         }

@@ -1,4 +1,17 @@
-//! Waveflume_AAU: reading the paddle motion series that a wavemaker with prescribed motion uses.
+//! Waveflume_AAU: the AAU wave flume (seed, Appendix B.4) and the paddle
+//! motion series that a wavemaker with prescribed motion uses.
+//!
+//! The flume is a [`Gen`] geometry like box or beach: [`Gen::flume_geometry`]
+//! builds it from a [`FlumeGeometry`] (the numbers of a flume description,
+//! see `crate::flume`) with the seed's four routines
+//! [`Gen::Boundaries_bottom_flume`], [`Gen::Boundaries_right_flume`],
+//! [`Gen::Fill_part_flume`] and [`FlumeGeometry::Cutaway`], and the
+//! generator's own wavemaker, obstacle, gate and floating-body routines for
+//! the companion files. Everything else (INDAT, IPART, NORMALS.init, ...) is
+//! written by the generator's main program, exactly as for the other
+//! geometries.
+//!
+//! ## Paddle motion files
 //!
 //! The file holds one row per time: time, paddle x-position, paddle
 //! u-velocity, separated as in any list-directed input (blanks, tabs or a
@@ -7,11 +20,17 @@
 //! checking every row here means a damaged file is reported when the case is
 //! generated, with the file name and line, instead of part-way through a run.
 //! Blank lines are skipped; there is no limit on the number of rows.
+//!
+//! A file that starts with the position-series header line (see
+//! `crate::flume::series`) holds positions only; it is read by that module
+//! and its velocities come from the central difference of the positions.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
+use super::fluid_particles::Extent;
 use super::Gen;
 use crate::error::{Error, Result};
-use crate::fortran::{ListReader, Slot};
+use crate::flume::series;
+use crate::fortran::{Item, ListReader, Slot};
 
 /// A prescribed paddle motion: parallel series, one entry per row.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -84,6 +103,18 @@ impl Gen {
     /// Read the prescribed paddle motion file `name` of the case folder
     /// (unit 61 in the original wavemaker).
     pub fn read_paddle_motion(&self, name: &str) -> Result<PaddleMotion> {
+        if let Ok(bytes) = std::fs::read(self.path(name)) {
+            let text = String::from_utf8_lossy(&bytes);
+            if series::has_header(&text) {
+                // A position-only series: the solver reads it the same way.
+                let s = series::parse_series(name, &text, None)?;
+                return Ok(PaddleMotion {
+                    time: s.time.iter().map(|&v| v as f32).collect(),
+                    x: s.x.iter().map(|&v| v as f32).collect(),
+                    u: s.u.iter().map(|&v| v as f32).collect(),
+                });
+            }
+        }
         let mut r = self.open_input(name).map_err(|e| {
             Error::file(
                 name,
@@ -94,6 +125,299 @@ impl Gen {
             )
         })?;
         parse_paddle_motion(&mut r)
+    }
+}
+
+/// A straight boundary piece of the flume: its name in Figure B.3 and its
+/// two ends (x, z).
+pub type FlumePiece = (&'static str, (f64, f64), (f64, f64));
+
+/// The numbers that fix the flume's shape and water, in case coordinates
+/// (x along the flume from the left end behind the paddle, z up from the
+/// bed), metres. `crate::flume` fills it from a flume description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlumeGeometry {
+    /// Particle spacing along x and z.
+    pub dx: f64,
+    pub dz: f64,
+    /// x of the paddle at the start of the run.
+    pub x_paddle: f64,
+    /// x of the wall face (the structure's seaward face).
+    pub x_wall: f64,
+    /// Still-water level.
+    pub depth: f64,
+    /// Length of the pebble toe along the bed, ending at the wall.
+    pub toe_length: f64,
+    /// Height of the toe's crest above the bed.
+    pub toe_height: f64,
+    /// Length of the toe's flat crest in front of the wall.
+    pub toe_crest: f64,
+    /// z of the platform's underside.
+    pub platform_z: f64,
+    /// How far the platform reaches out from the wall toward the paddle.
+    pub platform_length: f64,
+    /// Thickness of the platform and of the wall.
+    pub thickness: f64,
+    /// Top of the paddle (and of the domain).
+    pub paddle_top: f64,
+}
+
+impl FlumeGeometry {
+    /// Right end of the domain: the back of the wall, where the platform's
+    /// top ends.
+    pub fn x_end(&self) -> f64 {
+        self.x_wall + self.thickness
+    }
+
+    /// x where the toe's slope starts on the bed.
+    pub fn x_toe(&self) -> f64 {
+        self.x_wall - self.toe_length
+    }
+
+    /// x where the toe's slope reaches its crest.
+    pub fn x_crest(&self) -> f64 {
+        self.x_wall - self.toe_crest.min(self.toe_length)
+    }
+
+    /// x of the platform's seaward edge.
+    pub fn x_tip(&self) -> f64 {
+        self.x_wall - self.platform_length
+    }
+
+    /// Height of the bed (flat bottom or toe) at x.
+    pub fn bed(&self, x: f64) -> f64 {
+        let (x0, x1) = (self.x_toe(), self.x_crest());
+        if x <= x0 || self.toe_height <= 0.0 {
+            0.0
+        } else if x < x1 {
+            self.toe_height * (x - x0) / (x1 - x0)
+        } else {
+            self.toe_height
+        }
+    }
+
+    /// Port of Cutaway (seed, Appendix B.4): whether a water particle at
+    /// (x, z) is kept. The seed leaves out the water that cannot affect the
+    /// result to save particles: nothing behind (or on) the paddle, nothing
+    /// behind the wall; here also nothing closer than half a spacing to the
+    /// bed, the toe or the platform, where a particle would sit on a
+    /// boundary particle, and nothing above the still-water level.
+    pub fn Cutaway(&self, x: f64, z: f64) -> bool {
+        let (hx, hz) = (0.5 * self.dx, 0.5 * self.dz);
+        let under_platform = x >= self.x_tip() - hx;
+        x > self.x_paddle + hx
+            && x < self.x_wall - hx
+            && z > self.bed(x) + hz
+            && z <= self.depth + 1e-6 * self.dz
+            && !(under_platform && z >= self.platform_z - hz)
+    }
+
+    /// The corners of the eight fixed boundary pieces of Figure B.3, in the
+    /// order the boundary chain runs (water always on its left, so the
+    /// normals of normals_Calc_2D point into the water): the bed behind the
+    /// paddle (vlxp), the bed to the toe (vlx1), the toe's slope (vlx2) and
+    /// crest (vlx3), the wall, the platform's underside (vlx4), its edge
+    /// (vlx5) and its top (vlx6).
+    pub fn pieces(&self) -> [FlumePiece; 8] {
+        let zt = self.platform_z + self.thickness;
+        [
+            ("vlxp", (0.0, 0.0), (self.x_paddle, 0.0)),
+            ("vlx1", (self.x_paddle, 0.0), (self.x_toe(), 0.0)),
+            (
+                "vlx2",
+                (self.x_toe(), 0.0),
+                (self.x_crest(), self.toe_height),
+            ),
+            (
+                "vlx3",
+                (self.x_crest(), self.toe_height),
+                (self.x_wall, self.toe_height),
+            ),
+            (
+                "wall",
+                (self.x_wall, self.toe_height),
+                (self.x_wall, self.platform_z),
+            ),
+            (
+                "vlx4",
+                (self.x_wall, self.platform_z),
+                (self.x_tip(), self.platform_z),
+            ),
+            ("vlx5", (self.x_tip(), self.platform_z), (self.x_tip(), zt)),
+            ("vlx6", (self.x_tip(), zt), (self.x_end(), zt)),
+        ]
+    }
+}
+
+impl Gen {
+    /// One straight boundary piece from `a` to `b`, about one spacing
+    /// between particles; its end point is left to the next piece (or
+    /// written when `last`), so corners get one particle.
+    fn flume_piece(&mut self, nn: &mut i32, name: &str, a: (f64, f64), b: (f64, f64), last: bool) {
+        let (lx, lz) = (b.0 - a.0, b.1 - a.1);
+        let n = ((lx.abs() / self.c.dpx as f64).round() as i64)
+            .max((lz.abs() / self.c.dpz as f64).round() as i64);
+        self.say(&[
+            Item::S(&format!("Flume piece {:<4} starts at ", name)),
+            Item::I(*nn + 1),
+        ]);
+        if n == 0 {
+            return;
+        }
+        let stop = if last { n } else { n - 1 };
+        for k in 0..=stop {
+            let f = k as f64 / n as f64;
+            *nn += 1;
+            self.pos_veloc(*nn, a.0 + f * lx, 0.0, a.1 + f * lz, 0.0, 0.0, 0.0);
+        }
+    }
+
+    /// Port of Boundaries_bottom_flume (seed, Appendix B.4): the bed of the
+    /// flume, pieces vlxp, vlx1, vlx2 and vlx3 (behind the paddle, along
+    /// the flume, up the toe's slope and along its crest to the wall).
+    pub fn Boundaries_bottom_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
+        for (name, a, b) in geo.pieces().into_iter().take(4) {
+            self.flume_piece(nn, name, a, b, false);
+        }
+    }
+
+    /// Port of Boundaries_right_flume (seed, Appendix B.4): the structure
+    /// at the right end, pieces wall, vlx4, vlx5 and vlx6 (the vertical wall
+    /// up to the platform, the platform's underside out from the wall, its
+    /// seaward edge and its top back over the wall, where the domain ends so
+    /// that water going over the wall leaves the computation).
+    pub fn Boundaries_right_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
+        for (k, (name, a, b)) in geo.pieces().into_iter().enumerate().skip(4) {
+            self.flume_piece(nn, name, a, b, k == 7);
+        }
+    }
+
+    /// Port of Fill_part_flume (seed, Appendix B.4): water particles on a
+    /// simple cubic lattice from the paddle to the wall, up to the still
+    /// water level, with hydrostatic density; [`FlumeGeometry::Cutaway`]
+    /// decides which lattice points are water. Returns the water box for
+    /// correct_p_boundaries.
+    pub fn Fill_part_flume(
+        &mut self,
+        nn: &mut i32,
+        geo: &FlumeGeometry,
+        g: f32,
+        expont: f32,
+    ) -> Extent {
+        let (dx, dz) = (geo.dx, geo.dz);
+        let first = *nn + 1;
+        let ni = ((geo.x_wall - geo.x_paddle) / dx).ceil() as i64;
+        let nk = (geo.depth / dz).floor() as i64 + 1;
+        for i in 1..=ni {
+            let x = geo.x_paddle + i as f64 * dx;
+            for k in 1..=nk {
+                let z = k as f64 * dz;
+                if geo.Cutaway(x, z) {
+                    *nn += 1;
+                    self.pos_veloc(*nn, x, 0.0, z, 0.0, 0.0, 0.0);
+                    self.pressure(*nn, geo.depth, dx, 0.0, dz, expont, g);
+                }
+            }
+        }
+        self.say(&[
+            Item::S("Flume water particles "),
+            Item::I(first),
+            Item::I(*nn),
+        ]);
+        Extent {
+            XXmin: geo.x_paddle,
+            XXmax: geo.x_wall,
+            YYmin: 0.0,
+            YYmax: 0.0,
+            ZZmin: -0.5 * dz,
+            ZZmax: geo.depth,
+        }
+    }
+
+    /// The flume as a geometry of the generator, in place of box or beach:
+    /// the fixed boundary from the seed's routines, linked into one chain
+    /// for the repulsive-force normals; then, read from the case text as box
+    /// reads them, the obstacle answer, the wavemaker (the piston paddle),
+    /// the gate and floating-body answers; then the water.
+    pub fn flume_geometry(
+        &mut self,
+        geo: &FlumeGeometry,
+        g: f32,
+        expont: f32,
+        dx: &mut f64,
+        dy: &mut f32,
+        dz: &mut f64,
+    ) -> Result<()> {
+        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.say(&[]);
+        self.say_str("--- Generating the AAU wave flume ---");
+        self.say(&[]);
+        if !(geo.dx > 0.0 && geo.dz > 0.0) {
+            return Err(self.bad_line(format!(
+                "flume spacing dx, dz must be positive, found {} {}",
+                geo.dx, geo.dz
+            )));
+        }
+        *dx = geo.dx;
+        *dy = 0.0;
+        *dz = geo.dz;
+        self.c.dpx = geo.dx as f32;
+        self.c.dpz = geo.dz as f32;
+        self.c.vlx = geo.x_end() as f32;
+        self.c.vly = 0.0;
+        self.c.vlz = geo.paddle_top as f32;
+        self.c.i_periodicOBs = [0; 4];
+        let N = (geo.x_end() / geo.dx).round() as i32;
+
+        let mut nn = 0;
+        self.Boundaries_bottom_flume(&mut nn, geo);
+        self.Boundaries_right_flume(&mut nn, geo);
+        // one chain: each particle's neighbours are the ones before and
+        // after it; the two ends mirror themselves
+        for k in 1..=nn {
+            let m = if k == 1 { k } else { k - 1 };
+            let p = if k == nn { k } else { k + 1 };
+            self.set_bp_neighbours(k, m, p);
+        }
+        self.obstacles(&mut nn, *dx, *dy, *dz, 0.0, "inside the flume")?;
+        self.c.nbf = nn;
+        self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
+
+        self.open(66, "wavemaker");
+        self.say_str(" Add wavemaker inside the flume (1=y)");
+        let mut iw = 0;
+        self.read(
+            &mut [Slot::I(&mut iw)],
+            "Add wavemaker inside the flume (1=y)",
+        )?;
+        self.c.iopt_wavemaker = iw;
+        self.wr(66, &[Item::I(iw)]);
+        while self.c.iopt_wavemaker == 1 {
+            self.wavemaker(&mut nn, *dx, *dy, *dz, 0.0, 0.0)?;
+            let mut iw = 0;
+            self.read(
+                &mut [Slot::I(&mut iw)],
+                "Add another wavemaker inside the flume (1=y)",
+            )?;
+            self.c.iopt_wavemaker = iw;
+        }
+        self.close(66);
+        self.gates(&mut nn, *dx, *dy, *dz, 0.0, 0.0, "inside the flume")?;
+        self.open(88, "Tsunami_Landslide.txt");
+        self.c.iopt_RaichlenWedge = 0;
+        self.wr(88, &[Item::I(0)]);
+        self.close(88);
+        self.floating_bodies(&mut nn, 0, N, 0, *dx, *dy, dz, 0.0)?;
+        self.c.nb = nn;
+        self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
+
+        let e = self.Fill_part_flume(&mut nn, geo, g, expont);
+        self.c.np = nn;
+        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
+        self.correct_p_boundaries(
+            expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
+        );
+        Ok(())
     }
 }
 

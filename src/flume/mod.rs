@@ -1,0 +1,712 @@
+//! The AAU wave flume (seed, Appendices B.4 and C): a description file and
+//! the builder that turns it into a case folder for `sphysics2d`.
+//!
+//! A description is a small TOML file ([`Flume`]); every key is optional and
+//! a missing key takes the default, which is the seed's value where the seed
+//! gives one and an inferred value (documented on the field) where it does
+//! not. [`init_text`] is that file with every default written out and
+//! explained; [`build`] writes the case folder: the generator's files
+//! (INDAT, IPART, NORMALS.init, wavemaker, ...) made by the generator itself
+//! with the flume geometry of `gen::waveflume_aau` in place of its box, the
+//! paddle's position series, and the probe list `PROBES`.
+//!
+//! The numerical options (cubic spline kernel, symplectic stepping, Shepard
+//! filter every 30 steps, laminar + SPS viscosity, Tait equation of state,
+//! repulsive-force walls, double-precision positions) are those of the
+//! project's repulsive-force piston demonstration case (case 3), since the
+//! seed moved its paddle against repulsive-force walls (iBC = 1).
+
+pub mod series;
+
+use crate::error::{Error, Result};
+use crate::gen::waveflume_aau::FlumeGeometry;
+use crate::gen::Gen;
+use serde::{Deserialize, Serialize};
+use series::{Layout, PaddleSeries};
+use std::path::Path;
+
+/// The name of the paddle series the builder writes into the case folder.
+pub const SERIES_FILE: &str = "paddle_series.txt";
+/// The name of the probe list the builder writes into the case folder.
+pub const PROBES_FILE: &str = "PROBES";
+
+/// A flume description (FLUME.toml).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Flume {
+    /// Particle spacing, m (the same along x and z; seed: 0.01).
+    pub dx: f64,
+    /// Still-water depth, m. Inferred: the seed gives no depth, only that the
+    /// platform (0.45 m) is above the still-water level and that dx = 0.01
+    /// gives 75,669 particles; 0.43 m gives about that count with a 17 m
+    /// long water body.
+    pub depth: f64,
+    /// Simulated time, s.
+    pub tmax: f64,
+    /// Interval between output frames, s.
+    pub out: f64,
+    /// Initial time step, s (the step is variable).
+    pub dt: f64,
+    /// CFL number of the variable time step.
+    pub cfl: f64,
+    /// h = h_coefficient * sqrt(dx^2 + dz^2).
+    pub h_coefficient: f64,
+    /// Coefficient of the speed of sound.
+    pub sound_coefficient: f64,
+    /// Samples per second of the gauges and transducers (`rate` in PROBES).
+    pub probe_rate: f64,
+    /// The piston paddle and its motion.
+    pub paddle: Paddle,
+    /// The structure at the end of the flume.
+    pub structure: Structure,
+    /// Wave gauges (Table C.3).
+    pub gauge: Vec<Gauge>,
+    /// Pressure transducers (Table C.2).
+    pub transducer: Vec<Transducer>,
+}
+
+/// The piston paddle.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Paddle {
+    /// A paddle position series (displacements in m, relative to `x`):
+    /// one column at `rate`, or two columns (time, x). A relative path is
+    /// taken from the folder of the description file.
+    pub series: Option<String>,
+    /// Regular waves instead of a series, designed with Biesel's transfer
+    /// function for the still-water depth.
+    pub regular: Option<Regular>,
+    /// Samples per second of a one-column series (and of the designed one;
+    /// the experiment logged the paddle at 1000 Hz).
+    pub rate: f64,
+    /// Rest position of the paddle from the left end of the domain, m
+    /// (inferred: room for half a stroke behind it).
+    pub x: f64,
+    /// Distance from the paddle's rest position to the wall, m (seed:
+    /// "approximately 17 m").
+    pub distance: f64,
+    /// Height of the paddle (and of the domain), m (inferred: well above
+    /// the platform, so no water spills behind the paddle).
+    pub top: f64,
+}
+
+/// Regular waves made by the piston.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Regular {
+    /// Wave height, m.
+    pub height: f64,
+    /// Wave period, s.
+    pub period: f64,
+    /// Duration of the half-cosine ramp that starts the paddle, s.
+    pub ramp: f64,
+}
+
+/// The structure: pebble toe, vertical wall and the platform reaching out
+/// from the top of the wall toward the paddle.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Structure {
+    /// Length of the toe of pebbles along the bed, m (seed: 0.30).
+    pub toe_length: f64,
+    /// Height of the toe, m (inferred).
+    pub toe_height: f64,
+    /// Flat crest of the toe in front of the wall, m (inferred; the rest
+    /// of the toe's length is its slope).
+    pub toe_crest: f64,
+    /// Level of the platform's underside above the bed, m (seed: 0.45).
+    pub platform_level: f64,
+    /// How far the platform reaches out from the wall, m (inferred).
+    pub platform_length: f64,
+    /// Thickness of the wall and the platform, m (seed: 20 mm plywood).
+    pub thickness: f64,
+}
+
+/// A wave gauge.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gauge {
+    pub name: String,
+    /// Distance from the wall toward the paddle, m (as Table C.3 measures).
+    pub position: f64,
+}
+
+/// A pressure transducer on the wall or under the platform.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transducer {
+    pub name: String,
+    /// "wall" or "platform".
+    pub on: String,
+    /// Level above the bed, m (on the wall); ignored on the platform.
+    #[serde(default)]
+    pub level: f64,
+    /// Distance from the wall along the platform, m (on the platform).
+    #[serde(default)]
+    pub distance: f64,
+    /// Diameter of the sensing face, m.
+    pub diameter: f64,
+}
+
+impl Default for Flume {
+    fn default() -> Self {
+        Flume {
+            dx: 0.01,
+            depth: 0.43,
+            tmax: 30.0,
+            out: 0.1,
+            dt: 1.0e-4,
+            cfl: 0.2,
+            h_coefficient: 0.92,
+            sound_coefficient: 16.0,
+            probe_rate: 1000.0,
+            paddle: Paddle::default(),
+            structure: Structure::default(),
+            gauge: default_gauges(),
+            transducer: default_transducers(),
+        }
+    }
+}
+
+impl Default for Paddle {
+    fn default() -> Self {
+        Paddle {
+            series: None,
+            regular: None,
+            rate: 1000.0,
+            x: 0.5,
+            distance: 17.0,
+            top: 0.8,
+        }
+    }
+}
+
+impl Default for Regular {
+    fn default() -> Self {
+        Regular {
+            height: 0.10,
+            period: 2.0,
+            ramp: 2.0,
+        }
+    }
+}
+
+impl Default for Structure {
+    fn default() -> Self {
+        Structure {
+            toe_length: 0.30,
+            toe_height: 0.10,
+            toe_crest: 0.10,
+            platform_level: 0.45,
+            platform_length: 0.30,
+            thickness: 0.02,
+        }
+    }
+}
+
+/// The nine gauges of Table C.3, three groups of three.
+pub fn default_gauges() -> Vec<Gauge> {
+    [
+        ("G1A", 15.73),
+        ("G1B", 15.63),
+        ("G1C", 15.43),
+        ("G2A", 11.73),
+        ("G2B", 11.63),
+        ("G2C", 11.43),
+        ("G3A", 4.14),
+        ("G3B", 4.04),
+        ("G3C", 3.84),
+    ]
+    .iter()
+    .map(|&(n, p)| Gauge {
+        name: n.to_string(),
+        position: p,
+    })
+    .collect()
+}
+
+/// The sixteen transducers of Table C.2: row AA (19 mm) and row BB (8 mm),
+/// five levels on the wall and three places under the platform each. The
+/// distances along the platform are not in the seed (inferred: 50, 100 and
+/// 150 mm from the wall).
+pub fn default_transducers() -> Vec<Transducer> {
+    let aa = ["002", "003", "006", "007", "008", "009", "011", "012"];
+    let bb = ["463", "465", "470", "471", "473", "475", "477", "479"];
+    let levels = [0.140, 0.285, 0.335, 0.385, 0.435];
+    let along = [0.05, 0.10, 0.15];
+    let mut v = Vec::new();
+    for (row, d) in [(aa, 0.019), (bb, 0.008)] {
+        for (k, n) in row.iter().enumerate() {
+            let (on, level, distance) = if k < 5 {
+                ("wall", levels[k], 0.0)
+            } else {
+                ("platform", 0.45, along[k - 5])
+            };
+            v.push(Transducer {
+                name: format!("P{}", n),
+                on: on.to_string(),
+                level,
+                distance,
+                diameter: d,
+            });
+        }
+    }
+    v
+}
+
+/// A flume description from its TOML text (`name` in errors).
+pub fn parse(name: &str, text: &str) -> Result<Flume> {
+    let f: Flume = toml::from_str(text).map_err(|e| {
+        let line = e
+            .span()
+            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+        let msg = e.message().to_string();
+        match line {
+            Some(l) => Error::at(name, l, msg),
+            None => Error::file(name, msg),
+        }
+    })?;
+    f.check(name)?;
+    Ok(f)
+}
+
+impl Flume {
+    /// Values the builder cannot work with.
+    pub fn check(&self, name: &str) -> Result<()> {
+        let bad = |what: &str, v: f64, need: &str| {
+            Err(Error::file(
+                name,
+                format!("{} = {} is not valid: {}", what, v, need),
+            ))
+        };
+        let s = &self.structure;
+        for (what, v) in [
+            ("dx", self.dx),
+            ("depth", self.depth),
+            ("tmax", self.tmax),
+            ("out", self.out),
+            ("dt", self.dt),
+            ("cfl", self.cfl),
+            ("h_coefficient", self.h_coefficient),
+            ("sound_coefficient", self.sound_coefficient),
+            ("probe_rate", self.probe_rate),
+            ("paddle.rate", self.paddle.rate),
+            ("paddle.distance", self.paddle.distance),
+            ("paddle.top", self.paddle.top),
+            ("structure.platform_level", s.platform_level),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return bad(what, v, "it must be a positive number");
+            }
+        }
+        for (what, v) in [
+            ("paddle.x", self.paddle.x),
+            ("structure.toe_length", s.toe_length),
+            ("structure.toe_height", s.toe_height),
+            ("structure.toe_crest", s.toe_crest),
+            ("structure.platform_length", s.platform_length),
+            ("structure.thickness", s.thickness),
+        ] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return bad(what, v, "it must be zero or positive");
+            }
+        }
+        if s.toe_length >= self.paddle.distance {
+            return bad(
+                "structure.toe_length",
+                s.toe_length,
+                "the toe must be shorter than the paddle's distance to the wall",
+            );
+        }
+        if s.toe_height >= self.depth {
+            return bad(
+                "structure.toe_height",
+                s.toe_height,
+                "the toe must stay under the still-water level",
+            );
+        }
+        if s.platform_level <= s.toe_height {
+            return bad(
+                "structure.platform_level",
+                s.platform_level,
+                "the platform must be above the toe",
+            );
+        }
+        if self.paddle.top <= self.depth {
+            return bad(
+                "paddle.top",
+                self.paddle.top,
+                "the paddle must reach above the still-water level",
+            );
+        }
+        if self.paddle.series.is_some() && self.paddle.regular.is_some() {
+            return Err(Error::file(
+                name,
+                "[paddle] has both series and regular: give one of them",
+            ));
+        }
+        if let Some(r) = self.paddle.regular {
+            for (what, v) in [
+                ("paddle.regular.height", r.height),
+                ("paddle.regular.period", r.period),
+            ] {
+                if !(v > 0.0 && v.is_finite()) {
+                    return bad(what, v, "it must be a positive number");
+                }
+            }
+            if !(r.ramp >= 0.0 && r.ramp.is_finite()) {
+                return bad("paddle.regular.ramp", r.ramp, "it must be zero or positive");
+            }
+        }
+        for t in &self.transducer {
+            if t.on != "wall" && t.on != "platform" {
+                return Err(Error::file(
+                    name,
+                    format!(
+                        "transducer {}: on = \"{}\" must be \"wall\" or \"platform\"",
+                        t.name, t.on
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The regular waves the paddle makes: the ones given, or the default
+    /// when no series is given either.
+    pub fn regular(&self) -> Option<Regular> {
+        match (&self.paddle.series, self.paddle.regular) {
+            (None, None) => Some(Regular::default()),
+            (_, r) => r,
+        }
+    }
+}
+
+/// The wave number of a wave of angular frequency `omega` on depth `h`:
+/// the root of omega^2 = g k tanh(k h), by Newton's method from the
+/// deep-water value.
+///
+/// This duplicates the Biesel design of `sphysics paddle regular`
+/// (src/waves, on another branch) so that the flume has no dependency on
+/// it; replace it by that one when the branches are merged.
+pub fn wave_number(omega: f64, h: f64, g: f64) -> f64 {
+    let mut k = (omega * omega / g).max(omega / (g * h).sqrt());
+    for _ in 0..100 {
+        let t = (k * h).tanh();
+        let f = g * k * t - omega * omega;
+        let df = g * t + g * k * h * (1.0 - t * t);
+        let dk = f / df;
+        k -= dk;
+        if dk.abs() <= 1e-14 * k {
+            break;
+        }
+    }
+    k
+}
+
+/// Biesel's transfer function of a piston: wave height over stroke,
+/// H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh).
+pub fn biesel_height_over_stroke(kh: f64) -> f64 {
+    2.0 * ((2.0 * kh).cosh() - 1.0) / ((2.0 * kh).sinh() + 2.0 * kh)
+}
+
+/// The paddle displacement for regular waves on `depth`, sampled at `rate`
+/// for `duration` seconds: a sine of half the Biesel stroke, started from
+/// rest by a half-cosine ramp of `ramp` seconds.
+pub fn regular_series(r: Regular, depth: f64, rate: f64, duration: f64) -> PaddleSeries {
+    let g = 9.81;
+    let omega = 2.0 * std::f64::consts::PI / r.period;
+    let k = wave_number(omega, depth, g);
+    let stroke = r.height / biesel_height_over_stroke(k * depth);
+    let n = (duration * rate).ceil() as usize + 1;
+    let mut time = Vec::with_capacity(n);
+    let mut x = Vec::with_capacity(n);
+    for i in 0..n {
+        let t = i as f64 / rate;
+        let ramp = if r.ramp > 0.0 && t < r.ramp {
+            0.5 * (1.0 - (std::f64::consts::PI * t / r.ramp).cos())
+        } else {
+            1.0
+        };
+        time.push(t);
+        x.push(ramp * 0.5 * stroke * (omega * t).sin());
+    }
+    PaddleSeries::new(Layout::Rate(rate), time, x)
+}
+
+/// The flume description file with every default and what it means.
+pub fn init_text() -> String {
+    let d = Flume::default();
+    let p = &d.paddle;
+    let s = &d.structure;
+    let r = Regular::default();
+    let mut t = format!(
+        r#"# The AAU wave flume (Appendix C of the seed thesis), for `sphysics flume build`.
+# Every key is optional: a missing key takes the value written here.
+# Lengths in metres, times in seconds. x runs along the flume from the left end
+# of the domain (behind the paddle) toward the structure, z up from the bed.
+# Values marked "inferred" are not given by the thesis and were chosen here.
+
+dx = {dx:?}            # particle spacing (dx = dz); the thesis used 0.01
+depth = {depth:?}         # still-water depth (inferred; the platform at 0.45 is above it)
+tmax = {tmax:?}          # simulated time
+out = {out:?}            # interval between output frames
+dt = {dt:?}           # initial time step (the step is variable)
+cfl = {cfl:?}            # CFL number
+h_coefficient = {hc:?}  # h = h_coefficient * sqrt(dx^2 + dz^2)
+sound_coefficient = {sc:?}  # coefficient of the speed of sound
+probe_rate = {pr:?}   # samples per second of the gauges and transducers
+
+[paddle]
+# The paddle motion: a position series (displacements from x, in m), or
+# regular waves designed with Biesel's transfer function.
+# series = "paddle.txt"   # one column at `rate`, or two columns: time, x
+regular = {{ height = {rh:?}, period = {rp:?}, ramp = {rr:?} }}   # inferred wave
+rate = {rate:?}     # samples per second of a one-column series (and of the designed one)
+x = {px:?}           # rest position of the paddle from the left end (inferred)
+distance = {pd:?}   # paddle to wall ("approximately 17 m")
+top = {pt:?}         # height of the paddle: no water spills behind it (inferred)
+
+[structure]
+toe_length = {tl:?}       # the toe of pebbles (stones about 20 mm)
+toe_height = {th:?}       # inferred
+toe_crest = {tc:?}        # flat top of the toe in front of the wall (inferred)
+platform_level = {pl:?}   # underside of the platform above the bed
+platform_length = {plen:?}  # how far the platform reaches out from the wall (inferred)
+thickness = {thk:?}       # wall and platform (20 mm plywood)
+
+# Wave gauges of Table C.3; position = distance from the wall toward the paddle.
+"#,
+        dx = d.dx,
+        depth = d.depth,
+        tmax = d.tmax,
+        out = d.out,
+        dt = d.dt,
+        cfl = d.cfl,
+        hc = d.h_coefficient,
+        sc = d.sound_coefficient,
+        pr = d.probe_rate,
+        rh = r.height,
+        rp = r.period,
+        rr = r.ramp,
+        rate = p.rate,
+        px = p.x,
+        pd = p.distance,
+        pt = p.top,
+        tl = s.toe_length,
+        th = s.toe_height,
+        tc = s.toe_crest,
+        pl = s.platform_level,
+        plen = s.platform_length,
+        thk = s.thickness,
+    );
+    for g in &d.gauge {
+        t.push_str(&format!(
+            "[[gauge]]\nname = \"{}\"\nposition = {:?}\n\n",
+            g.name, g.position
+        ));
+    }
+    t.push_str(
+        "# Pressure transducers of Table C.2: row AA (diameter 19 mm) and row BB (8 mm).\n\
+         # On the wall: level above the bed. Under the platform: distance from the wall\n\
+         # (inferred; the thesis gives only their order, nearest the wall first).\n",
+    );
+    for x in &d.transducer {
+        if x.on == "wall" {
+            t.push_str(&format!(
+                "[[transducer]]\nname = \"{}\"\non = \"wall\"\nlevel = {:?}\ndiameter = {:?}\n\n",
+                x.name, x.level, x.diameter
+            ));
+        } else {
+            t.push_str(&format!(
+                "[[transducer]]\nname = \"{}\"\non = \"platform\"\ndistance = {:?}\ndiameter = {:?}\n\n",
+                x.name, x.distance, x.diameter
+            ));
+        }
+    }
+    t
+}
+
+/// The geometry in case coordinates for a paddle that starts at `x_start`.
+pub fn geometry(f: &Flume, x_start: f64) -> FlumeGeometry {
+    let s = &f.structure;
+    FlumeGeometry {
+        dx: f.dx,
+        dz: f.dx,
+        x_paddle: x_start,
+        x_wall: f.paddle.x + f.paddle.distance,
+        depth: f.depth,
+        toe_length: s.toe_length,
+        toe_height: s.toe_height,
+        toe_crest: s.toe_crest,
+        platform_z: s.platform_level,
+        platform_length: s.platform_length,
+        thickness: s.thickness,
+        paddle_top: f.paddle.top,
+    }
+}
+
+/// The case text the generator reads for the flume: the answers to its
+/// prompts, with the box geometry (1), which the flume replaces.
+fn case_text(f: &Flume, x_start: f64) -> String {
+    format!(
+        "0\n3\n3\n1\n30\n0\n3\n1.0e-6\n0\n1\n{depth}\n{sc}\n1\n1.0e-5\n1\n1\n\
+         0\n1\n3\n{xp}\n{series}\n{depth}\n0.0,{top}\n0.0\n1\n0.0\n1.0\n0\n0\n0\n\
+         0\n0\n\
+         {tmax},{out}\n0.0\n0.0,1.0,-1.0\n{dt},1\n{cfl}\n{hc}\n0\n1\n2\n",
+        depth = f.depth,
+        sc = f.sound_coefficient,
+        xp = x_start,
+        series = SERIES_FILE,
+        top = f.paddle.top,
+        tmax = f.tmax,
+        out = f.out,
+        dt = f.dt,
+        cfl = f.cfl,
+        hc = f.h_coefficient,
+    )
+}
+
+/// What [`build`] made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts {
+    /// All particles.
+    pub np: i32,
+    /// Boundary particles (fixed + paddle).
+    pub nb: i32,
+    /// Fixed boundary particles.
+    pub nbf: i32,
+    /// Paddle particles.
+    pub paddle: i32,
+    /// Water particles.
+    pub water: i32,
+    /// Samples of the paddle series.
+    pub samples: usize,
+}
+
+/// The PROBES file's contents.
+#[derive(Serialize)]
+struct Probes {
+    rate: f64,
+    still_water: f64,
+    gauge: Vec<ProbeGauge>,
+    transducer: Vec<ProbeTransducer>,
+}
+
+#[derive(Serialize)]
+struct ProbeGauge {
+    name: String,
+    x: f64,
+}
+
+#[derive(Serialize)]
+struct ProbeTransducer {
+    name: String,
+    x: f64,
+    z: f64,
+    diameter: f64,
+    normal: [f64; 2],
+}
+
+/// A coordinate rounded to a nanometre, so that 18.3 - 4.14 is written as
+/// 13.36 and not as its binary neighbour.
+fn tidy(v: f64) -> f64 {
+    (v * 1e9).round() / 1e9
+}
+
+/// The probe list in case coordinates: gauges by their distance from the
+/// wall; transducers on the wall face (normal toward the paddle) or on the
+/// platform's underside (normal down).
+pub fn probes_text(f: &Flume, geo: &FlumeGeometry) -> String {
+    let p = Probes {
+        rate: f.probe_rate,
+        still_water: f.depth,
+        gauge: f
+            .gauge
+            .iter()
+            .map(|g| ProbeGauge {
+                name: g.name.clone(),
+                x: tidy(geo.x_wall - g.position),
+            })
+            .collect(),
+        transducer: f
+            .transducer
+            .iter()
+            .map(|t| {
+                let (x, z, normal) = if t.on == "wall" {
+                    (geo.x_wall, t.level, [-1.0, 0.0])
+                } else {
+                    (geo.x_wall - t.distance, geo.platform_z, [0.0, -1.0])
+                };
+                ProbeTransducer {
+                    name: t.name.clone(),
+                    x: tidy(x),
+                    z: tidy(z),
+                    diameter: t.diameter,
+                    normal,
+                }
+            })
+            .collect(),
+    };
+    toml::to_string(&p).unwrap_or_default()
+}
+
+/// The paddle displacement series of a description (`base` is the folder
+/// of the description file, for a relative series path).
+pub fn paddle_series(f: &Flume, base: &Path) -> Result<PaddleSeries> {
+    if let Some(r) = f.regular() {
+        return Ok(regular_series(r, f.depth, f.paddle.rate, f.tmax));
+    }
+    let name = f.paddle.series.clone().unwrap_or_default();
+    let path = base.join(&name);
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    series::parse_series(&path.display().to_string(), &text, Some(f.paddle.rate))
+}
+
+/// Build the case folder `dir` for the description in the file `toml_path`.
+pub fn build_file(toml_path: &Path, dir: &Path) -> Result<Counts> {
+    let text = std::fs::read_to_string(toml_path).map_err(|e| Error::io(toml_path, e))?;
+    let f = parse(&toml_path.display().to_string(), &text)?;
+    let base = toml_path.parent().unwrap_or(Path::new("."));
+    build(&f, base, dir)
+}
+
+/// Build the case folder `dir` for the flume `f` (`base`: where a relative
+/// series path starts). The generator's screen output goes to `gen.log`.
+pub fn build(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
+    let s = paddle_series(f, base)?;
+    let x_start = f.paddle.x + s.x[0];
+    if x_start - f.dx < 0.0 {
+        return Err(Error::file(
+            SERIES_FILE,
+            format!(
+                "the paddle starts at x = {} m, behind the left end of the domain: \
+                 make paddle.x larger",
+                x_start
+            ),
+        ));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    crate::gen::write_atomic(&dir.join(SERIES_FILE), s.to_text(f.paddle.x).as_bytes())?;
+    let geo = geometry(f, x_start);
+    let log = std::fs::File::create(dir.join("gen.log")).map_err(|e| Error::io(dir, e))?;
+    let mut g = Gen::new(
+        "flume case",
+        &case_text(f, x_start),
+        Box::new(std::io::BufWriter::new(log)),
+        dir,
+    );
+    g.flume = Some(geo.clone());
+    g.main_program()?;
+    g.commit()?;
+    crate::gen::write_atomic(&dir.join(PROBES_FILE), probes_text(f, &geo).as_bytes())?;
+    let c = &g.c;
+    Ok(Counts {
+        np: c.np,
+        nb: c.nb,
+        nbf: c.nbf,
+        paddle: c.nb - c.nbf,
+        water: c.np - c.nb,
+        samples: s.len(),
+    })
+}
