@@ -1062,6 +1062,20 @@ impl<X: Real> Sph<X> {
         ]);
         // gfortran drops the trailing blanks of a file name.
         let name = paddle_fileName.trim_end();
+        // A position-only series (what `sphysics flume build` writes) is
+        // marked by its header line; the original's tables stay unused.
+        if let Ok(bytes) = std::fs::read(self.io.dir.join(name)) {
+            let text = String::from_utf8_lossy(&bytes);
+            if crate::flume::series::has_header(&text) {
+                let s = crate::flume::series::parse_series(name, &text, None)?;
+                self.io.say(&[]);
+                self.io.say(&[Item::S("Sampled paddle position series")]);
+                self.io
+                    .say(&[Item::S("  samples = "), Item::I(s.len() as i32)]);
+                self.sampled_paddle = Some(super::moving_obj::SampledPaddle::new(s));
+                return Ok(());
+            }
+        }
         let mut r = self.open_input(name).map_err(|e| {
             Error::file(
                 name,

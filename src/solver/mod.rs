@@ -66,6 +66,8 @@ pub struct Sph<X: Real> {
     pub ddt_c: f32,
     /// Run switches beyond the case files (see [`parameters::Switches`]).
     pub switches: parameters::Switches,
+    /// The sampled piston series, when the paddle file is a position series.
+    pub sampled_paddle: Option<moving_obj::SampledPaddle>,
 }
 
 impl<X: Real> Sph<X> {
@@ -90,6 +92,7 @@ impl<X: Real> Sph<X> {
             ddt_p: 0.0,
             ddt_c: 0.0,
             switches: parameters::Switches::default(),
+            sampled_paddle: None,
         }
     }
 

@@ -1,12 +1,34 @@
 //! Moving objects: movingObjects_2D and the routines it calls
 //! (movingGate_2D, movingPaddle_2D, movingWedge_2D, rigid_body_motion_2D),
-//! plus updateNormals_2D for the repulsive-force boundary.
+//! plus updateNormals_2D for the repulsive-force boundary, and the sampled
+//! piston of the AAU flume ([`SampledPaddle`]).
 #![allow(non_snake_case)]
 
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
+use crate::flume::series::PaddleSeries;
 use crate::fortran::intrinsics::fmin;
+
+/// A piston driven by a sampled position series (paddle type 3 with a
+/// `position-series` file, as `sphysics flume build` writes): an addition to
+/// the original, which knows only the (time, x, u) table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledPaddle {
+    /// The positions and their central-difference velocities.
+    pub series: PaddleSeries,
+    /// Whether the run has said that the series has ended.
+    pub told_end: bool,
+}
+
+impl SampledPaddle {
+    pub fn new(series: PaddleSeries) -> Self {
+        SampledPaddle {
+            series,
+            told_end: false,
+        }
+    }
+}
 
 impl<X: Real> Sph<X> {
     /// Port of movingObjects: the prescribed motions at the end of a step
@@ -103,6 +125,28 @@ impl<X: Real> Sph<X> {
                     c.X_PaddleCentre + z_factor * t_factor * 0.5 * c.stroke * (wave_freq * t).cos(),
                 );
                 c.up[i] = -wave_freq * z_factor * t_factor * 0.5 * c.stroke * (wave_freq * t).sin();
+            }
+        } else if c.i_paddleType == 3 && self.sampled_paddle.is_some() {
+            // the sampled series: linear between samples, held at the last
+            // position (at rest) after the last sample
+            if let Some(sp) = self.sampled_paddle.as_mut() {
+                let st = sp.series.at(c.time as f64);
+                for ii in ini..=end {
+                    c.xp[ii] = X::of_f64(st.x);
+                    c.up[ii] = st.u as f32;
+                }
+                if st.past_end && !sp.told_end {
+                    sp.told_end = true;
+                    let n = sp.series.len();
+                    eprintln!(
+                        "sphysics2d: the paddle series ended at t = {} s ({} samples); \
+                         from t = {} s the paddle holds its last position x = {} m",
+                        sp.series.time[n - 1],
+                        n,
+                        c.time,
+                        st.x
+                    );
+                }
             }
         } else if c.i_paddleType == 3 {
             let t = c.time;
