@@ -240,7 +240,7 @@ pub fn default_transducers() -> Vec<Transducer> {
             let (on, level, distance) = if k < 5 {
                 ("wall", levels[k], 0.0)
             } else {
-                ("platform", 0.45, along[k - 5])
+                ("platform", 0.0, along[k - 5])
             };
             v.push(Transducer {
                 name: format!("P{}", n),
@@ -460,8 +460,9 @@ probe_rate = {pr:?}   # samples per second of the gauges and transducers
 [paddle]
 # The paddle motion: a position series (displacements from x, in m), or
 # regular waves designed with Biesel's transfer function.
+# Give one of the two; with neither, the regular waves shown are made.
 # series = "paddle.txt"   # one column at `rate`, or two columns: time, x
-regular = {{ height = {rh:?}, period = {rp:?}, ramp = {rr:?} }}   # inferred wave
+# regular = {{ height = {rh:?}, period = {rp:?}, ramp = {rr:?} }}   # inferred wave
 rate = {rate:?}     # samples per second of a one-column series (and of the designed one)
 x = {px:?}           # rest position of the paddle from the left end (inferred)
 distance = {pd:?}   # paddle to wall ("approximately 17 m")

@@ -1,0 +1,382 @@
+//! The AAU wave flume: the description file (`sphysics flume init`), the
+//! builder (`sphysics flume build`), its particle counts, a short run of the
+//! built case, and the sampled piston paddle (position series, central
+//! difference velocity, interpolation, hold after the last sample, bad files).
+
+mod common;
+
+use sphysics::flume::series::{parse_series, Layout, PaddleSeries, HEADER};
+use sphysics::flume::{self, Flume};
+use std::path::Path;
+use std::process::Command;
+
+fn sphysics(args: &[&str], dir: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("run sphysics")
+}
+
+/// A description at spacing `dx` simulating `tmax` seconds, with the other
+/// keys at their defaults.
+fn coarse(dx: f64, tmax: f64) -> Flume {
+    let text = format!("dx = {}\ntmax = {}\nout = {}\n", dx, tmax, tmax);
+    flume::parse("coarse.toml", &text).unwrap()
+}
+
+#[test]
+fn init_writes_a_file_that_parses_to_the_defaults() {
+    let d = common::fresh_dir("flume-init");
+    let out = sphysics(&["flume", "init", "F.toml"], &d);
+    assert!(out.status.success(), "{:?}", out);
+    let text = std::fs::read_to_string(d.join("F.toml")).unwrap();
+    assert!(text.contains("inferred"), "the file explains itself");
+    let f = flume::parse("F.toml", &text).unwrap();
+    assert_eq!(f, Flume::default());
+    assert_eq!(f.gauge.len(), 9);
+    assert_eq!(f.gauge[0].name, "G1A");
+    assert_eq!(f.gauge[8].name, "G3C");
+    assert_eq!(f.gauge[8].position, 3.84);
+    assert_eq!(f.transducer.len(), 16);
+    assert_eq!(f.transducer[0].name, "P002");
+    assert_eq!(f.transducer[15].name, "P479");
+    assert_eq!(f.transducer[0].diameter, 0.019);
+    assert_eq!(f.transducer[8].diameter, 0.008);
+    // an existing file is not overwritten
+    let again = sphysics(&["flume", "init", "F.toml"], &d);
+    assert!(!again.status.success());
+    // without a name: FLUME.toml
+    assert!(sphysics(&["flume", "init"], &d).status.success());
+    assert!(d.join("FLUME.toml").exists());
+    common::cleanup(&d);
+}
+
+#[test]
+fn a_partial_file_takes_defaults_for_the_rest() {
+    let f = flume::parse("p.toml", "dx = 0.02\n[paddle]\nx = 0.6\n").unwrap();
+    let want = Flume {
+        dx: 0.02,
+        paddle: flume::Paddle {
+            x: 0.6,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    assert_eq!(f, want);
+    assert_eq!(flume::parse("e.toml", "").unwrap(), Flume::default());
+}
+
+#[test]
+fn a_bad_description_names_file_line_and_value() {
+    let e = flume::parse("b.toml", "dx = 0.02\n\ndepht = 0.4\n").unwrap_err();
+    assert_eq!(e.file, "b.toml");
+    assert_eq!(e.line, Some(3));
+    assert!(e.message.contains("depht"), "{}", e.message);
+    let e = flume::parse("b.toml", "dx = -0.01\n").unwrap_err();
+    assert!(e.message.contains("dx = -0.01"), "{}", e.message);
+    let e = flume::parse(
+        "b.toml",
+        "[paddle]\nseries = \"p.txt\"\nregular = { height = 0.1 }\n",
+    )
+    .unwrap_err();
+    assert!(e.message.contains("both"), "{}", e.message);
+}
+
+#[test]
+fn particle_counts_at_the_seed_spacing_and_coarse() {
+    let d = common::fresh_dir("flume-counts");
+    // seed: dx = dz = 0.01 gives 75,669 particles
+    let c = flume::build(&coarse(0.01, 0.1), &d, &d.join("c01")).unwrap();
+    assert_eq!(c.np, 74789);
+    assert!(((c.np as f64) - 75669.0).abs() / 75669.0 < 0.02);
+    let c = flume::build(&coarse(0.02, 0.1), &d, &d.join("c02")).unwrap();
+    assert_eq!((c.np, c.nb, c.nbf, c.paddle), (18747, 967, 926, 41));
+    let c = flume::build(&coarse(0.04, 0.1), &d, &d.join("c04")).unwrap();
+    assert_eq!((c.np, c.nb, c.nbf, c.paddle), (4715, 487, 466, 21));
+    assert_eq!(c.water, 4228);
+    assert_eq!(c.samples, 101);
+    common::cleanup(&d);
+}
+
+#[test]
+fn geometry_cutaway_keeps_water_between_paddle_and_wall_only() {
+    let geo = flume::geometry(&Flume::default(), 0.5);
+    assert_eq!(geo.x_wall, 17.5);
+    // behind the paddle, behind the wall, on the toe, under the platform
+    assert!(!geo.Cutaway(0.4, 0.2));
+    assert!(!geo.Cutaway(17.6, 0.2));
+    assert!(!geo.Cutaway(17.45, 0.05));
+    assert!(geo.Cutaway(17.45, 0.2));
+    assert!(geo.Cutaway(10.0, 0.43));
+    assert!(!geo.Cutaway(10.0, 0.44));
+    assert_eq!(geo.bed(17.2), 0.0);
+    assert!((geo.bed(17.3) - 0.05).abs() < 1e-12);
+    assert_eq!(geo.bed(17.45), 0.1);
+}
+
+#[test]
+fn build_writes_a_folder_that_sphysics2d_runs() {
+    let d = common::fresh_dir("flume-run");
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 0.04\nout = 0.02\n[paddle]\nregular = { height = 0.1, period = 2.0, ramp = 0.0 }\n",
+    )
+    .unwrap();
+    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+    assert!(out.status.success(), "{:?}", out);
+    let say = String::from_utf8_lossy(&out.stdout);
+    assert!(say.contains("particles      4715"), "{}", say);
+    let case = d.join("case");
+    for f in [
+        "INDAT",
+        "IPART",
+        "PRECISION",
+        "NORMALS.init",
+        "wavemaker",
+        "obstacle",
+        "gate",
+        "Tsunami_Landslide.txt",
+        "Floating_Bodies.txt",
+        "matlabin",
+        flume::SERIES_FILE,
+        flume::PROBES_FILE,
+    ] {
+        assert!(case.join(f).exists(), "{} missing", f);
+    }
+    let wm = std::fs::read_to_string(case.join("wavemaker")).unwrap();
+    assert!(wm.contains(flume::SERIES_FILE), "{}", wm);
+    assert!(std::fs::read_to_string(case.join(flume::SERIES_FILE))
+        .unwrap()
+        .starts_with(HEADER));
+
+    // PROBES in the format the probe reader expects
+    let probes: toml::Value =
+        toml::from_str(&std::fs::read_to_string(case.join("PROBES")).unwrap()).unwrap();
+    assert_eq!(probes["rate"].as_float(), Some(1000.0));
+    assert_eq!(probes["still_water"].as_float(), Some(0.43));
+    let g = probes["gauge"].as_array().unwrap();
+    assert_eq!(g.len(), 9);
+    assert_eq!(g[8]["name"].as_str(), Some("G3C"));
+    assert_eq!(g[8]["x"].as_float(), Some(17.5 - 3.84));
+    let t = probes["transducer"].as_array().unwrap();
+    assert_eq!(t.len(), 16);
+    assert_eq!(t[0]["name"].as_str(), Some("P002"));
+    assert_eq!(t[0]["x"].as_float(), Some(17.5));
+    assert_eq!(t[0]["z"].as_float(), Some(0.14));
+    assert_eq!(t[0]["diameter"].as_float(), Some(0.019));
+    let n: Vec<f64> = t[0]["normal"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_float().unwrap())
+        .collect();
+    assert_eq!(n, vec![-1.0, 0.0]);
+    assert_eq!(t[5]["z"].as_float(), Some(0.45));
+    assert_eq!(t[5]["x"].as_float(), Some(17.45));
+
+    let r = common::run_solver(&case);
+    assert!(case.join("PART_0001").exists());
+    assert!(
+        !r.stderr.contains("holds its last position"),
+        "{}",
+        r.stderr
+    );
+    common::cleanup(&d);
+}
+
+#[test]
+fn build_from_a_one_column_series_file() {
+    let d = common::fresh_dir("flume-series");
+    let mut s = String::new();
+    for i in 0..=100 {
+        s.push_str(&format!("{}\n", 0.001 * i as f64));
+    }
+    std::fs::write(d.join("paddle.txt"), s).unwrap();
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 0.04\nout = 0.04\n[paddle]\nseries = \"paddle.txt\"\nrate = 1000.0\n",
+    )
+    .unwrap();
+    let c = flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap();
+    assert_eq!(c.samples, 101);
+    let text = std::fs::read_to_string(d.join("case").join(flume::SERIES_FILE)).unwrap();
+    let back = parse_series("x", &text, None).unwrap();
+    assert_eq!(back.layout, Layout::Rate(1000.0));
+    assert!((back.x[0] - 0.5).abs() < 1e-12 && (back.x[100] - 0.6).abs() < 1e-12);
+    // the series lasts 0.1 s, the run 0.04 s
+    let r = common::run_solver(&d.join("case"));
+    assert!(!r.stderr.contains("holds"), "{}", r.stderr);
+    common::cleanup(&d);
+}
+
+#[test]
+fn the_paddle_holds_after_the_last_sample_and_says_so_once() {
+    let d = common::fresh_dir("flume-hold");
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 0.03\nout = 0.03\n[paddle]\nregular = { ramp = 0.0 }\n",
+    )
+    .unwrap();
+    flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap();
+    let case = d.join("case");
+    // a series that ends after 10 ms, from the same start
+    std::fs::write(
+        case.join(flume::SERIES_FILE),
+        format!("{} time,x\n0 0.5\n0.005 0.5005\n0.01 0.501\n", HEADER),
+    )
+    .unwrap();
+    let r = common::run_solver(&case);
+    assert_eq!(
+        r.stderr.matches("holds its last position").count(),
+        1,
+        "{}",
+        r.stderr
+    );
+    assert!(r.stderr.contains("x = 0.501"), "{}", r.stderr);
+    common::cleanup(&d);
+}
+
+#[test]
+fn sampled_velocity_is_the_central_difference() {
+    let s = parse_series("p", "0\n0.001\n0.004\n0.009\n", Some(1000.0)).unwrap();
+    assert_eq!(s.time, vec![0.0, 0.001, 0.002, 0.003]);
+    let want = [
+        (0.001 - 0.0) / 0.001,
+        (0.004 - 0.0) / 0.002,
+        (0.009 - 0.001) / 0.002,
+        (0.009 - 0.004) / 0.001,
+    ];
+    for (u, w) in s.u.iter().zip(want) {
+        assert!((u - w).abs() < 1e-9, "{} {}", u, w);
+    }
+    // two columns with uneven times: the difference over the two neighbours
+    let s = parse_series("p", "0, 0\n0.5, 1\n2, 4\n", None).unwrap();
+    assert_eq!(s.layout, Layout::Time);
+    assert!((s.u[1] - 4.0 / 2.0).abs() < 1e-12);
+    // one sample: at rest
+    let s = parse_series("p", "position-series rate=1000\n0.3\n", None).unwrap();
+    assert_eq!(s.u, vec![0.0]);
+}
+
+#[test]
+fn sampled_paddle_is_linear_between_samples() {
+    let s = PaddleSeries::new(Layout::Time, vec![0.0, 1.0, 2.0], vec![0.0, 1.0, 4.0]);
+    // u = [1, 2, 3]
+    let a = s.at(0.25);
+    assert!((a.x - 0.25).abs() < 1e-12 && (a.u - 1.25).abs() < 1e-12);
+    let b = s.at(1.5);
+    assert!((b.x - 2.5).abs() < 1e-12 && (b.u - 2.5).abs() < 1e-12);
+    let c = s.at(1.0);
+    assert!((c.x - 1.0).abs() < 1e-12 && (c.u - 2.0).abs() < 1e-12 && !c.past_end);
+    let e = s.at(2.0);
+    assert!(!e.past_end && (e.x - 4.0).abs() < 1e-12);
+}
+
+#[test]
+fn sampled_paddle_holds_its_last_position_at_rest() {
+    let s = PaddleSeries::new(Layout::Rate(10.0), vec![0.0, 0.1], vec![0.2, 0.3]);
+    let h = s.at(5.0);
+    assert!(h.past_end);
+    assert_eq!((h.x, h.u), (0.3, 0.0));
+    let before = s.at(-1.0);
+    assert_eq!((before.x, before.u, before.past_end), (0.2, 0.0, false));
+}
+
+#[test]
+fn a_long_series_is_read() {
+    let mut t = String::from("position-series rate=1000\n");
+    for i in 0..60000 {
+        t.push_str(&format!("{}\n", (i as f64 * 1e-3).sin() * 0.1));
+    }
+    let s = parse_series("long", &t, None).unwrap();
+    assert_eq!(s.len(), 60000);
+    let m = s.at(59.9985);
+    assert!(!m.past_end && (m.x - (59.9985f64).sin() * 0.1).abs() < 1e-6);
+    assert!(s.at(59.9995).past_end);
+}
+
+#[test]
+fn bad_paddle_series_name_file_line_and_value() {
+    let e = parse_series("p.txt", "0.1\n0.2\nabc\n", Some(1000.0)).unwrap_err();
+    assert_eq!((e.file.as_str(), e.line), ("p.txt", Some(3)));
+    assert!(e.message.contains("'abc'"), "{}", e.message);
+
+    let e = parse_series("p.txt", "0 0.1\n0.1\n", None).unwrap_err();
+    assert_eq!(e.line, Some(2));
+    assert!(e.message.contains("two values"), "{}", e.message);
+
+    let e = parse_series("p.txt", "\n# only a comment\n", Some(1000.0)).unwrap_err();
+    assert_eq!((e.file.as_str(), e.line), ("p.txt", None));
+    assert!(e.message.contains("no samples"), "{}", e.message);
+    let e = parse_series("p.txt", "position-series time,x\n", None).unwrap_err();
+    assert!(e.message.contains("no samples"), "{}", e.message);
+
+    let e = parse_series("p.txt", "0 0.1\n0.1 0.2\n0.1 0.3\n", None).unwrap_err();
+    assert_eq!(e.line, Some(3));
+    assert!(e.message.contains("increase"), "{}", e.message);
+
+    let e = parse_series("p.txt", "0.1\n", None).unwrap_err();
+    assert!(e.message.contains("rate"), "{}", e.message);
+
+    let e = parse_series("p.txt", "position-series rate=-5\n0.1\n", None).unwrap_err();
+    assert_eq!(e.line, Some(1));
+    let e = parse_series("p.txt", "position-series speed\n0.1\n", None).unwrap_err();
+    assert_eq!(e.line, Some(1));
+    let e = parse_series("p.txt", "1 2 3\n", None).unwrap_err();
+    assert!(e.message.contains("3 values"), "{}", e.message);
+}
+
+#[test]
+fn the_solver_reports_a_bad_series_with_file_and_line() {
+    let d = common::fresh_dir("flume-bad");
+    std::fs::write(d.join("F.toml"), "dx = 0.04\ntmax = 0.02\nout = 0.02\n").unwrap();
+    flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap();
+    let case = d.join("case");
+    std::fs::write(
+        case.join(flume::SERIES_FILE),
+        format!("{} time,x\n0 0.5\n0.01 0.5x\n", HEADER),
+    )
+    .unwrap();
+    let r = common::try_run_solver(&case);
+    assert_eq!(r.status.code(), Some(1), "{}", r.stderr);
+    assert!(
+        r.stderr.contains(&format!("{}:3:", flume::SERIES_FILE)) && r.stderr.contains("'0.5x'"),
+        "{}",
+        r.stderr
+    );
+    std::fs::write(
+        case.join(flume::SERIES_FILE),
+        format!("{} time,x\n", HEADER),
+    )
+    .unwrap();
+    let r = common::try_run_solver(&case);
+    assert_eq!(r.status.code(), Some(1), "{}", r.stderr);
+    assert!(r.stderr.contains("no samples"), "{}", r.stderr);
+    common::cleanup(&d);
+}
+
+#[test]
+fn a_bad_series_file_stops_the_build() {
+    let d = common::fresh_dir("flume-badbuild");
+    std::fs::write(d.join("p.txt"), "0.0\n0.1\n\n0.2 0.3\n").unwrap();
+    std::fs::write(d.join("F.toml"), "[paddle]\nseries = \"p.txt\"\n").unwrap();
+    let e = flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap_err();
+    assert!(e.file.ends_with("p.txt"), "{}", e);
+    assert_eq!(e.line, Some(4));
+    assert!(!d.join("case").exists());
+    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("p.txt:4:"));
+    common::cleanup(&d);
+}
+
+#[test]
+fn biesel_design_makes_the_asked_height() {
+    // deep water limit of H/S is 2, shallow water kh
+    assert!((flume::biesel_height_over_stroke(20.0) - 2.0).abs() < 1e-6);
+    assert!((flume::biesel_height_over_stroke(0.01) - 0.01).abs() < 1e-4);
+    let k = flume::wave_number(2.0 * std::f64::consts::PI / 2.0, 0.43, 9.81);
+    let w2 = 9.81 * k * (k * 0.43).tanh();
+    assert!((w2 - std::f64::consts::PI.powi(2)).abs() < 1e-9);
+}
