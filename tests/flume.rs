@@ -378,5 +378,5 @@ fn biesel_design_makes_the_asked_height() {
     assert!((flume::biesel_height_over_stroke(0.01) - 0.01).abs() < 1e-4);
     let k = flume::wave_number(2.0 * std::f64::consts::PI / 2.0, 0.43, 9.81);
     let w2 = 9.81 * k * (k * 0.43).tanh();
-    assert!((w2 - std::f64::consts::PI.powi(2)).abs() < 1e-9);
+    assert!((w2 - std::f64::consts::PI * std::f64::consts::PI).abs() < 1e-9);
 }
