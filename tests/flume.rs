@@ -380,3 +380,33 @@ fn biesel_design_makes_the_asked_height() {
     let w2 = 9.81 * k * (k * 0.43).tanh();
     assert!((w2 - std::f64::consts::PI * std::f64::consts::PI).abs() < 1e-9);
 }
+
+#[test]
+fn the_solver_moves_the_paddle_along_the_series() {
+    let d = common::fresh_dir("flume-move");
+    // a steady push: x = 0.5 + 0.1 t, so u = 0.1 everywhere
+    std::fs::write(d.join("p.txt"), "0 0\n1 0.1\n").unwrap();
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 0.02\nout = 0.01\n[paddle]\nseries = \"p.txt\"\n",
+    )
+    .unwrap();
+    let c = flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap();
+    let case = d.join("case");
+    common::run_solver(&case);
+    let part = std::fs::read_to_string(case.join("PART_0001")).unwrap();
+    let rows: Vec<Vec<f64>> = part
+        .lines()
+        .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+        .collect();
+    for r in &rows[c.nbf as usize..c.nb as usize] {
+        assert!((r[2] - 0.1).abs() < 1e-6, "u = {}", r[2]);
+        // the first frame is written at the first step past t = 0.01
+        assert!(r[0] > 0.501 - 1e-7 && r[0] < 0.501 + 1e-4, "x = {}", r[0]);
+    }
+    // the fixed boundary stays put
+    let ipart = std::fs::read_to_string(case.join("IPART")).unwrap();
+    let first: Vec<&str> = ipart.lines().next().unwrap().split_whitespace().collect();
+    assert_eq!(first[0].parse::<f64>().unwrap(), rows[0][0]);
+    common::cleanup(&d);
+}
