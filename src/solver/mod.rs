@@ -72,6 +72,8 @@ pub struct Sph<X: Real> {
     /// Called after every step with (time, tmax, itime), e.g. for a progress
     /// line on stderr; it sees the state but writes nothing of the run.
     pub progress: Option<Progress>,
+    /// The sampled piston series, when the paddle file is a position series.
+    pub sampled_paddle: Option<moving_obj::SampledPaddle>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -101,6 +103,7 @@ impl<X: Real> Sph<X> {
             switches: parameters::Switches::default(),
             par: sweep::Par::serial(),
             progress: None,
+            sampled_paddle: None,
         }
     }
 
