@@ -2,7 +2,6 @@
 //! viscosity_laminar+SPS_2D. Each gives its force on both particles (added
 //! to ax/az in the original's order) and (term2i, term2j) for the
 //! thermal-energy equation.
-#![allow(non_snake_case)]
 
 use super::common::Common;
 use super::real::Real;

@@ -3,11 +3,10 @@
 //! variable_time_step_2D,
 //! and the pair helpers gradients_calc_basic_2D, vorticity_2D,
 //! periodicityCorrection_2D.
-#![allow(non_snake_case)]
 
 use super::calc_viscosity::Grad;
 use super::common::Common;
-use super::parameters::EquationOfState;
+use super::parameters::{Boundary, EquationOfState};
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -237,14 +236,26 @@ impl<X: Real> Sph<X> {
         }
     }
 
+    /// The first particle the time-step limits look at: with repulsive-force
+    /// walls the wall particles count too (their forces are fluid-like),
+    /// with dynamic boundaries only the fluid.
+    pub fn nstart_VTS(&self) -> i32 {
+        match self.opt.bc {
+            Boundary::Monaghan => self.c.nstart,
+            Boundary::Dalrymple => self.c.nbp1,
+        }
+    }
+
     /// Port of variable_time_step_2D (Monaghan 1989; Monaghan & Kos 1999):
     /// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
     pub fn variable_time_step(&mut self) {
         if self.opt.conservative {
             return self.variable_time_step_Conservative();
         }
+        let nstart_VTS = self.nstart_VTS();
         variable_time_step_with(
             &mut self.c,
+            nstart_VTS,
             |c, i| (c.ax[i] * c.ax[i] + c.az[i] * c.az[i]).sqrt(),
             |c, i| (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt() / c.pm[i],
             |c, k| {
@@ -265,6 +276,7 @@ impl<X: Real> Sph<X> {
 #[inline(always)]
 pub fn variable_time_step_with<X: Real>(
     c: &mut Common<X>,
+    nstart_VTS: i32,
     fluid_fa: impl Fn(&Common<X>, usize) -> f32,
     body_fa: impl Fn(&Common<X>, usize) -> f32,
     fa_sqrt: impl Fn(&Common<X>, usize) -> f32,
@@ -272,7 +284,6 @@ pub fn variable_time_step_with<X: Real>(
     let mut Fa_max = -1000f32;
     let mut cs_max = -1000f32;
     let mut i_fa: i32 = -1000;
-    let nstart_VTS = if c.iBC == 1 { c.nstart } else { c.nbp1 };
     for i in nstart_VTS.max(1) as usize..=c.np as usize {
         let Fa = fluid_fa(c, i);
         if Fa >= Fa_max {

@@ -13,7 +13,6 @@
 //!   nplink_max limit; `nc(ii,kind)` is the length of that list;
 //! * everything starts at zero, as COMMON storage does (the original relies
 //!   on it: `time` is never assigned in a new run).
-#![allow(non_snake_case)]
 
 use super::real::Real;
 use std::ops::{Deref, DerefMut, Index, IndexMut};

@@ -1,7 +1,6 @@
 //! Density re-initialisation: densityFilter_Shepard_2D (with ac_Shepard_2D,
 //! pre_self/pre_celij_Shepard_2D), densityFilter_MLS_2D (with ac_MLS_2D,
 //! pre_self/pre_celij_MLS_2D, LU_decomposition_2D), densityFilter_NONE_2D.
-#![allow(non_snake_case)]
 
 use super::calculations::equation_of_state;
 use super::common::Common;

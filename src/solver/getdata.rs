@@ -1,7 +1,6 @@
 //! Port of getdata_2D: INDAT, the initial particles (IPART or the restart
 //! frame), NORMALS.init, the moving-object files, the kernel constants and
 //! the cell grid.
-#![allow(non_snake_case)]
 
 use super::parameters::Options;
 use super::real::Real;

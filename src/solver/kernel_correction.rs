@@ -7,7 +7,6 @@
 //! the kernel; KGC (kernel gradient correction) multiplies each particle's
 //! kernel gradient by the inverse of its matrix M = -sum V_j grad W (x)
 //! r_ij.
-#![allow(non_snake_case)]
 
 use super::common::Common;
 use super::kernels::Kernel;

@@ -3,7 +3,6 @@
 //! Each kernel is a zero-sized type so the pair loops are compiled once per
 //! kernel and the choice is made outside them. `kernel` returns the COMMON
 //! values it sets: (Wab, frx, frz).
-#![allow(non_snake_case)]
 
 use super::common::Common;
 use super::real::Real;

@@ -2,7 +2,6 @@
 //! recover_list_2D. Cells are 2h squares numbered `ii = icell +
 //! (kcell-1)*ncx`; kind 1 holds the boundary particles (fixed ones kept
 //! from the start, moving ones re-added each step), kind 2 the fluid.
-#![allow(non_snake_case)]
 
 use super::real::Real;
 use super::Sph;
@@ -47,7 +46,6 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn divide_error(
         &mut self,
         ii: i32,

@@ -1,7 +1,6 @@
 //! Time marching: the `step` routine of the chosen scheme
 //! (step_predictor_corrector_2D here; the other schemes are selected here
 //! too).
-#![allow(non_snake_case)]
 
 use super::parameters::TimeStepping;
 use super::real::Real;
@@ -95,6 +94,7 @@ impl<X: Real> Sph<X> {
         // Predictor.
         self.predictor_rates()?;
 
+        let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
         for i in c.nstart.max(1) as usize..=c.np as usize {
             c.xo[i] = c.xp[i];
@@ -119,7 +119,7 @@ impl<X: Real> Sph<X> {
         // iDBC is set only for the dynamic boundary; 0 otherwise (see
         // PORTING.md: an uninitialised slot that reads 0).
         let mut iDBC = 0;
-        if c.iBC == 2 {
+        if dbc {
             c.nstep_DBC += 1;
             iDBC = 0;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {

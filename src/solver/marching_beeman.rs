@@ -16,7 +16,6 @@
 //! were found byte-identical to an original patched exactly that way in
 //! step_beeman_2D alone (golden/README.md), with checks that the first step
 //! uses the INDAT dt and that time advances every step.
-#![allow(non_snake_case)]
 
 use super::calculations::equation_of_state;
 use super::real::Real;
@@ -59,6 +58,7 @@ impl<X: Real> Sph<X> {
         }
 
         let eos = self.opt.eos;
+        let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
         let dt = c.dt;
         for i in c.nbp1 as usize..=c.np as usize {
@@ -85,7 +85,7 @@ impl<X: Real> Sph<X> {
 
         // iDBC: 0 unless the dynamic boundary updates this step.
         let mut iDBC = 0;
-        if c.iBC == 2 {
+        if dbc {
             c.nstep_DBC += 1;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
                 for i in 1..=c.nb as usize {

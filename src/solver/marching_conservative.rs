@@ -7,7 +7,6 @@
 //! mass Volrho, momentum Volrhou/Volrhow and total energy VolTotalE; density,
 //! velocity, thermal energy and pressure are derived from them after each
 //! update. Positions move with the XSPH velocity as in the other schemes.
-#![allow(non_snake_case)]
 
 use super::calculations::{equation_of_state, variable_time_step_with};
 use super::real::Real;
@@ -39,8 +38,10 @@ impl<X: Real> Sph<X> {
     /// variable_time_step_2D, with the force taken per unit mass (the rates
     /// here are momentum rates).
     pub fn variable_time_step_Conservative(&mut self) {
+        let nstart_VTS = self.nstart_VTS();
         variable_time_step_with(
             &mut self.c,
+            nstart_VTS,
             |c, i| {
                 (powc32(c.ax[i] - c.Volrho[i] * c.grx, 2)
                     + powc32(c.az[i] - c.Volrho[i] * c.grz, 2))

@@ -2,7 +2,6 @@
 //! (Leimkuhler 1996) with the density from its exact exponential form
 //! (Monaghan 2005): half a step with the accelerations at the start, the
 //! accelerations at the midpoint, then the full step.
-#![allow(non_snake_case)]
 
 use super::calculations::equation_of_state;
 use super::real::Real;
@@ -16,6 +15,7 @@ impl<X: Real> Sph<X> {
         self.predictor_rates()?;
 
         let eos = self.opt.eos;
+        let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
         for i in c.nstart.max(1) as usize..=c.np as usize {
             c.xo[i] = c.xp[i];
@@ -38,7 +38,7 @@ impl<X: Real> Sph<X> {
         // iDBC: 0 unless the dynamic boundary updates this step (see
         // PORTING.md on the uninitialised slot).
         let mut iDBC = 0;
-        if c.iBC == 2 {
+        if dbc {
             c.nstep_DBC += 1;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
                 for i in 1..=c.nb as usize {

@@ -1,7 +1,6 @@
 //! Port of step_verlet_2D: the leapfrog Verlet scheme (Verlet 1967) with a
 //! forward-Euler step every ndt_VerletPerform steps to keep the odd and
 //! even solutions together.
-#![allow(non_snake_case)]
 
 use super::calculations::equation_of_state;
 use super::real::Real;

@@ -2,7 +2,6 @@
 //! (movingGate_2D, movingPaddle_2D, movingWedge_2D, rigid_body_motion_2D),
 //! plus updateNormals_2D for the repulsive-force boundary, and the sampled
 //! piston of the AAU flume ([`SampledPaddle`]).
-#![allow(non_snake_case)]
 
 use super::real::Real;
 use super::Sph;
@@ -45,7 +44,7 @@ impl<X: Real> Sph<X> {
                 self.movingWedge();
             }
         }
-        if self.c.iopt_FloatingBodies == 1 && self.c.itime > 0 {
+        if self.opt.floating_bodies && self.c.itime > 0 {
             self.rigid_body_motion(i_midPoint);
         }
         Ok(())
@@ -164,7 +163,7 @@ impl<X: Real> Sph<X> {
                 }
             }
         }
-        if self.c.iBC == 1 {
+        if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
             self.updateNormals_2D(self.c.nbfp1, self.c.nb);
         }
     }
@@ -370,7 +369,7 @@ impl<X: Real> Sph<X> {
             }
         }
         let _ = BodyForce_x_total;
-        if self.c.iBC == 1 {
+        if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
             self.updateNormals_2D(self.c.nbfm + 1, self.c.nb);
         }
     }

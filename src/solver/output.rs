@@ -4,7 +4,6 @@
 //! frame), 50 = ENERGY, 54 = MovingBodyHistory.out (opened, never written
 //! except by the i_vort quirk below), 23/33/53 = PART_nnnn / EPART /
 //! DETPART_nnnn, 24 = VORT_nnnn, nf+2 = Floating_Bodies.RESTART.
-#![allow(non_snake_case)]
 
 use super::real::Real;
 use super::Sph;

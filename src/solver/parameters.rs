@@ -2,7 +2,6 @@
 //! SPHYSICS.mak names), chosen here once at start-up from INDAT's option
 //! numbers and the moving-object files, with the same mapping the generator
 //! uses when it writes SPHYSICS.mak.
-#![allow(non_snake_case)]
 
 use crate::error::{Error, Result};
 
@@ -121,7 +120,6 @@ impl Options {
     /// The selection SPHYSICS.mak would make for these option numbers.
     /// Numbers the makefile has no routine for are errors (the original
     /// would not link).
-    #[allow(clippy::too_many_arguments)]
     pub fn select(
         i_kernel: i32,
         i_algorithm: i32,
@@ -172,10 +170,16 @@ impl Options {
                 "1 predictor-corrector or 3 symplectic with the conservative Riemann solver",
             ));
         }
-        let bc = if iBC == 1 {
-            Boundary::Monaghan
-        } else {
-            Boundary::Dalrymple
+        let bc = match iBC {
+            1 => Boundary::Monaghan,
+            2 => Boundary::Dalrymple,
+            v => {
+                return Err(bad(
+                    "iBC",
+                    v,
+                    "1 (repulsive-force walls) or 2 (dynamic boundary particles)",
+                ))
+            }
         };
         // The generator links the conservative routines with the dynamic
         // boundary's pair routines here, whose gradient call does not match

@@ -23,7 +23,6 @@
 //!    thread count. Values that are not per particle (the visc_dt maximum,
 //!    the floating-body sums) are collected by the thread owning i and
 //!    combined afterwards in pair order ([`PairTerms::finish`]).
-#![allow(non_snake_case)]
 
 use super::calculations::periodicityCorrection;
 use super::common::{Common, PArr};

@@ -4,7 +4,6 @@
 //! fluid neighbours), kernel_correction_KGC_2D (each particle's gradient
 //! times its correction matrix L). The sweeps that build L and use the
 //! Shepard sums are in [`crate::solver::kernel_correction`].
-#![allow(non_snake_case)]
 
 use crate::solver::calc_viscosity::Grad;
 use crate::solver::common::Common;

@@ -8,7 +8,6 @@
 //! floating-body forms also pair boundary particles with each other
 //! ([`crate::solver::sweep::Kinds`]) and apply the pressure force only to
 //! fluid particles and, mass-weighted, to floating ones.
-#![allow(non_snake_case)]
 
 use super::correction::{corrected_gradient, kc_terms};
 use super::{AcGlobal, SphAcc};

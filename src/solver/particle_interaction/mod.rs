@@ -6,7 +6,6 @@
 //! Every sweep enumerates its pairs in the original's order with
 //! [`crate::solver::sweep::pair_list`]; see that module for how the terms
 //! are then added, on threads, in the same order for every particle.
-#![allow(non_snake_case)]
 
 pub mod correction;
 pub mod dalrymple;

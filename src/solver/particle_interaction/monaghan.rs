@@ -18,7 +18,6 @@
 //! commented out in the generator); they are selected here only by
 //! [`crate::solver::parameters::Options`]' `monaghan_ang_mom` (the
 //! `--monaghan-ang-mom-correction` switch of sphysics2d).
-#![allow(non_snake_case)]
 
 use super::monaghan_bc::{
     AngMom, BodyOps, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain,

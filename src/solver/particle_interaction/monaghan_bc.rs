@@ -11,7 +11,6 @@
 //! the velocity differences. The floating-body variants also add friction to
 //! the per-body sums (X_Friction, nb_inFriction, ...): they record those
 //! additions in a [`BodyOps`], which the sweep applies in pair order.
-#![allow(non_snake_case)]
 
 use crate::fortran::intrinsics::fmin;
 use crate::solver::common::Common;

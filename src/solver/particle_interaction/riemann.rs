@@ -26,7 +26,6 @@
 //! The kernel is a type parameter (the hot loop is compiled per kernel);
 //! the viscosity and the floating-body form are chosen per pair at run time
 //! to keep the number of compiled loops small.
-#![allow(non_snake_case)]
 
 use super::monaghan::{self, wall_visc, wall_wall_terms};
 use super::monaghan_bc::BodyOps;
