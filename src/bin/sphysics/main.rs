@@ -11,7 +11,11 @@ mod solve;
 mod waves;
 
 #[derive(Parser)]
-#[command(name = "sphysics", version, about = "SPHysics 2D in Rust: generate, run, compare and look at SPH cases")]
+#[command(
+    name = "sphysics",
+    version,
+    about = "SPHysics 2D in Rust: generate, run, compare and look at SPH cases"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
