@@ -4,12 +4,16 @@
 //! * [`fortran`] reproduces the gfortran I/O and arithmetic semantics both
 //!   programs depend on, bit for bit;
 //! * [`solver`] ports the solver SPHYSICS_2D (`sphysics2d`);
-//! * [`diff`] compares two run folders (`sphysics-diff`).
+//! * [`diff`] compares two run folders (`sphysics-diff`);
+//! * [`waves`] designs paddle series and separates incident and reflected
+//!   waves; [`probes`] samples wave gauges and pressure transducers in a
+//!   solver run.
 
 pub mod diff;
 pub mod error;
 pub mod fortran;
 pub mod gen;
 pub mod solver;
+pub mod waves;
 
 pub use error::{Error, Result};

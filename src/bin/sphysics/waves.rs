@@ -6,9 +6,30 @@ use std::process::ExitCode;
 
 #[derive(Subcommand)]
 pub enum PaddleCmd {
-    /// Regular waves by first-order piston wavemaker theory
+    /// Regular waves by first-order piston wavemaker theory (Biesel)
+    ///
+    /// Writes one paddle position (m) per line, sampled at --rate Hz from
+    /// t = 0 to --duration, and prints the stroke and wavelength used.
     Regular {
-        /// Output file
+        /// Wave height H (m)
+        #[arg(long)]
+        height: f64,
+        /// Wave period T (s)
+        #[arg(long)]
+        period: f64,
+        /// Still-water depth at the paddle h (m)
+        #[arg(long)]
+        depth: f64,
+        /// Samples per second
+        #[arg(long, default_value_t = 1000.0)]
+        rate: f64,
+        /// Length of the series (s)
+        #[arg(long, default_value_t = 30.0)]
+        duration: f64,
+        /// Half-cosine start-up ramp (s); default two periods
+        #[arg(long)]
+        ramp: Option<f64>,
+        /// Output file (default: standard output)
         #[arg(short, long)]
         o: Option<PathBuf>,
     },
@@ -16,8 +37,33 @@ pub enum PaddleCmd {
 
 #[derive(Args)]
 pub struct ReflectArgs {
-    /// gauges.csv
+    /// Probe CSV (header `time,NAME,...`, SI units), e.g. a run's gauges.csv
     pub file: PathBuf,
+    /// Names of three or more gauge columns
+    #[arg(long, value_delimiter = ',', required = true)]
+    pub gauges: Vec<String>,
+    /// Their positions (m), in the same order: distance from the structure
+    /// end (incident waves travel toward decreasing x) unless
+    /// --toward-increasing-x
+    #[arg(
+        long,
+        value_delimiter = ',',
+        required = true,
+        allow_negative_numbers = true
+    )]
+    pub x: Vec<f64>,
+    /// Still-water depth (m)
+    #[arg(long)]
+    pub depth: f64,
+    /// Wave period (s) of the dominant frequency; default: the spectral peak
+    #[arg(long)]
+    pub period: Option<f64>,
+    /// Also print the separation at every significant FFT bin
+    #[arg(long)]
+    pub table: bool,
+    /// Incident waves travel toward increasing x
+    #[arg(long)]
+    pub toward_increasing_x: bool,
 }
 
 #[derive(Subcommand)]
@@ -26,14 +72,141 @@ pub enum FlumeCmd {
     Init { file: Option<PathBuf> },
 }
 
-pub fn paddle(_a: PaddleCmd) -> ExitCode {
-    eprintln!("sphysics paddle: not built yet");
-    ExitCode::from(2)
+pub fn paddle(a: PaddleCmd) -> ExitCode {
+    match paddle_run(a) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("sphysics paddle: {}", e);
+            ExitCode::from(1)
+        }
+    }
 }
 
-pub fn reflect(_a: ReflectArgs) -> ExitCode {
-    eprintln!("sphysics reflect: not built yet");
-    ExitCode::from(2)
+fn paddle_run(a: PaddleCmd) -> Result<(), String> {
+    use std::io::Write;
+    let PaddleCmd::Regular {
+        height,
+        period,
+        depth,
+        rate,
+        duration,
+        ramp,
+        o,
+    } = a;
+    let p = sphysics::waves::RegularPaddle {
+        height,
+        period,
+        depth,
+        rate,
+        duration,
+        ramp: ramp.unwrap_or(2.0 * period),
+    };
+    let s = sphysics::waves::paddle_regular(&p)?;
+    let mut text = String::with_capacity(s.positions.len() * 14);
+    for x in &s.positions {
+        text.push_str(&format!("{:.9}\n", x));
+    }
+    let summary = format!(
+        "stroke S = {:.6} m (H/S = {:.6}, kh = {:.6}), wavelength L = {:.6} m, {} samples at {} Hz",
+        s.stroke,
+        s.h_over_s,
+        s.k * depth,
+        s.wavelength,
+        s.positions.len(),
+        rate
+    );
+    match o {
+        Some(path) => {
+            std::fs::write(&path, text).map_err(|e| format!("{}: {}", path.display(), e))?;
+            println!("{}", summary);
+        }
+        None => {
+            // The series goes to stdout, so the summary goes to stderr.
+            std::io::stdout()
+                .write_all(text.as_bytes())
+                .map_err(|e| e.to_string())?;
+            eprintln!("{}", summary);
+        }
+    }
+    Ok(())
+}
+
+pub fn reflect(a: ReflectArgs) -> ExitCode {
+    match reflect_run(a) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("sphysics reflect: {}", e);
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn reflect_run(a: ReflectArgs) -> Result<(), String> {
+    use sphysics::waves::reflect;
+    let file = a.file.display().to_string();
+    let rec = reflect::read_csv(&a.file).map_err(|e| e.to_string())?;
+    if a.gauges.len() != a.x.len() {
+        return Err(format!(
+            "{} gauges but {} positions in --x",
+            a.gauges.len(),
+            a.x.len()
+        ));
+    }
+    let mut series = Vec::new();
+    for g in &a.gauges {
+        let j = rec.names.iter().position(|n| n == g).ok_or_else(|| {
+            format!(
+                "{}: no column {:?} (columns: {})",
+                file,
+                g,
+                rec.names.join(",")
+            )
+        })?;
+        series.push(rec.series[j].clone());
+    }
+    let rate =
+        reflect::uniform_rate(&rec.time).map_err(|(i, m)| format!("{}:{}: {}", file, i + 2, m))?;
+    let setup = reflect::Setup {
+        x: a.x.clone(),
+        depth: a.depth,
+        period: a.period,
+        toward_increasing_x: a.toward_increasing_x,
+    };
+    let r = reflect::analyse(&series, rate, &setup).map_err(|e| format!("{}: {}", file, e))?;
+    for w in &r.warnings {
+        eprintln!("sphysics reflect: warning: {}", w);
+    }
+    eprintln!(
+        "sphysics reflect: dominant frequency {:.6} Hz (T = {:.6} s, L = {:.6} m), conditioning {:.3}",
+        r.peak.f,
+        1.0 / r.peak.f,
+        r.peak.wavelength(),
+        r.peak.cond
+    );
+    println!("Hi = {:.6} m", r.peak.hi());
+    println!("Hr = {:.6} m", r.peak.hr());
+    println!("Kr = {:.6}", r.peak.kr());
+    if a.table {
+        println!("f_Hz,L_m,Hi_m,Hr_m,Kr,conditioning");
+        for b in &r.bins {
+            println!(
+                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.4}",
+                b.f,
+                b.wavelength(),
+                b.hi(),
+                b.hr(),
+                b.kr(),
+                b.cond
+            );
+            if b.cond < reflect::NEAR_SINGULAR {
+                eprintln!(
+                    "sphysics reflect: warning: near-singular gauge spacing at {:.6} Hz (conditioning {:.3})",
+                    b.f, b.cond
+                );
+            }
+        }
+    }
+    Ok(())
 }
 
 pub fn flume(_a: FlumeCmd) -> ExitCode {
