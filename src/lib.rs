@@ -13,6 +13,7 @@ pub mod diff;
 pub mod error;
 pub mod fortran;
 pub mod gen;
+pub mod probes;
 pub mod solver;
 pub mod waves;
 

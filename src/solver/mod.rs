@@ -143,6 +143,9 @@ impl<X: Real> Sph<X> {
 
         self.getdata()?;
         self.energy(g)?;
+        // Wave gauges and pressure transducers, when the case has a PROBES
+        // file; they only read the state (see crate::probes).
+        let mut probes = crate::probes::Probes::open(&self.io.dir, &self.c)?;
 
         self.ini_divide(1);
         self.divide(1, self.c.nbf, 1)?;
@@ -229,6 +232,13 @@ impl<X: Real> Sph<X> {
                 self.io.say(&[Item::S(&format!("{:<40}", name))]);
                 self.poute(53, &name)?;
             }
+
+            if let Some(p) = probes.as_mut() {
+                p.after_step(&self.c, self.c.ipoute == 1)?;
+            }
+        }
+        if let Some(p) = probes.as_mut() {
+            p.flush()?;
         }
 
         self.poute(33, "EPART")?;

@@ -1,0 +1,665 @@
+//! Wave gauges and pressure transducers sampled during a solver run.
+//!
+//! A case folder that holds a file `PROBES` makes `sphysics2d` sample the
+//! probes it lists and write `gauges.csv` and `pressure.csv` beside the
+//! standard outputs. Without the file nothing changes; with it every standard
+//! output stays byte-identical, because the probes only read the solver
+//! state ([`crate::solver::Common`]) after each step and write only their own
+//! two files.
+//!
+//! # The `PROBES` file
+//!
+//! TOML (the flume builder writes it, users may edit it):
+//!
+//! ```toml
+//! rate = 1000.0            # samples per second (default 1000)
+//! still_water = 0.40       # z (m) of the still-water level the gauges measure from
+//! [[gauge]]
+//! name = "G1A"
+//! x = 5.0                  # m, in the case's x coordinate
+//! [[transducer]]
+//! name = "P002"
+//! x = 6.0                  # m, a point on a wall or platform surface
+//! z = 0.14
+//! diameter = 0.019         # m, face diameter (0: a single point)
+//! normal = [-1.0, 0.0]     # outward normal of the surface, into the fluid
+//! ```
+//!
+//! `still_water` defaults to the case's still-water depth h_SWL (INDAT),
+//! which is the level when the floor is at z = 0. Names must be unique,
+//! non-empty and free of commas and quotes. A gauge or transducer outside the
+//! box of the boundary particles, a transducer point farther than 2h from
+//! every boundary particle, a normal that is not a unit vector (to 1e-3),
+//! a value of the wrong type or an unknown key is an error naming `PROBES`,
+//! the line and the value.
+//!
+//! # What is measured
+//!
+//! Both use the Wendland C2 kernel of support 2h (h: the case's smoothing
+//! length) and the fluid particles only (nb+1..np), each with its volume
+//! m/ρ. The kernel is the probes' own, whatever the case's kernel is: it
+//! only weights neighbours for the interpolation.
+//!
+//! * Gauge: the fluid fraction c(z) = Σ_j V_j W(x − x_j, z − z_j) along the
+//!   vertical at the gauge's x is about 1 inside the water and 0 above it;
+//!   the free surface is taken where it falls through 0.5, searched from
+//!   above (from 2h over the highest fluid particle within 2h of the
+//!   column, down in steps of h/8, then bisected), so the highest crossing
+//!   counts and a lone droplet (c at most about 1/3) does not. For a flat
+//!   lattice surface it lies half a spacing above the top particle row, the
+//!   level the particles' volumes fill to. Written: that z minus
+//!   `still_water` (m). A column with no fluid particle within 2h gives NaN.
+//! * Transducer: the Shepard-normalised pressure Σ_j p_j V_j W / Σ_j V_j W
+//!   at points one h along the normal from the surface point, averaged over
+//!   5 points spread evenly across the face diameter (along the surface
+//!   tangent), so the kernel's support stays in the fluid and the boundary
+//!   particles' pressures are not mixed in. Written in Pa relative to the
+//!   solver's zero (atmospheric); a point with no fluid within 2h reads 0.
+//!   Note that on a floor the points lie h above the surface, so they read
+//!   ρg h less than the floor itself would.
+//!
+//! # Sampling
+//!
+//! Sample k is at time k/rate exactly (the `time` column is k/rate printed
+//! as the shortest decimal of that f64). The solver's steps are variable, so
+//! the probes are evaluated after every step, and each sample time passed by
+//! a step is linearly interpolated between the values after the previous
+//! step and after this one. The first sample is the first k/rate at or
+//! after the start (time 0 for a new run). A restart run (run type 1 or 3)
+//! appends to existing files without repeating the header.
+//!
+//! # Output
+//!
+//! `gauges.csv` (m) and `pressure.csv` (Pa): header `time,NAME,...`, one row
+//! per sample, values as `{:.6e}`. Each file is written only when its list
+//! is non-empty, and flushed at every frame (PART file) and at the end.
+
+use crate::error::{Error, Result};
+use crate::solver::{Common, Real};
+use serde::Deserialize;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::Path;
+use toml::Spanned;
+
+/// Name of the probe list in the case folder.
+pub const FILE: &str = "PROBES";
+/// Points across a transducer face.
+pub const FACE_POINTS: usize = 5;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Spec {
+    rate: Option<Spanned<f64>>,
+    still_water: Option<Spanned<f64>>,
+    #[serde(default)]
+    gauge: Vec<GaugeSpec>,
+    #[serde(default)]
+    transducer: Vec<TransducerSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GaugeSpec {
+    name: Spanned<String>,
+    x: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TransducerSpec {
+    name: Spanned<String>,
+    x: Spanned<f64>,
+    z: Spanned<f64>,
+    diameter: Spanned<f64>,
+    normal: Spanned<[f64; 2]>,
+}
+
+/// A wave gauge: a vertical line at x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gauge {
+    pub name: String,
+    pub x: f64,
+}
+
+/// A pressure transducer: the face centre, its diameter and the outward
+/// unit normal of the surface it sits on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transducer {
+    pub name: String,
+    pub x: f64,
+    pub z: f64,
+    pub diameter: f64,
+    pub normal: [f64; 2],
+}
+
+/// The parsed probe list, before it meets a solver state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeList {
+    pub rate: f64,
+    pub still_water: Option<f64>,
+    pub gauges: Vec<Gauge>,
+    pub transducers: Vec<Transducer>,
+    /// 1-based line of each gauge's x and each transducer's position, for
+    /// the checks against the particles.
+    gauge_lines: Vec<usize>,
+    transducer_lines: Vec<usize>,
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+impl ProbeList {
+    /// Parses the text of a `PROBES` file (`file` names it in errors).
+    pub fn parse(text: &str, file: &str) -> Result<ProbeList> {
+        let spec: Spec = toml::from_str(text).map_err(|e| {
+            let line = e.span().map(|s| line_of(text, s.start)).unwrap_or(1);
+            let snippet = e
+                .span()
+                .map(|s| text[s.start..s.end.min(text.len())].to_string())
+                .unwrap_or_default();
+            Error::at(
+                file,
+                line,
+                format!("{} (at {:?})", e.message().trim_end(), snippet),
+            )
+        })?;
+        let at = |sp: std::ops::Range<usize>| line_of(text, sp.start);
+        let rate = match &spec.rate {
+            Some(r) => {
+                let v = *r.get_ref();
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(Error::at(
+                        file,
+                        at(r.span()),
+                        format!(
+                            "rate = {} must be a positive number of samples per second",
+                            v
+                        ),
+                    ));
+                }
+                v
+            }
+            None => 1000.0,
+        };
+        let still_water = match &spec.still_water {
+            Some(s) => {
+                let v = *s.get_ref();
+                if !v.is_finite() {
+                    return Err(Error::at(
+                        file,
+                        at(s.span()),
+                        format!("still_water = {} is not a finite number", v),
+                    ));
+                }
+                Some(v)
+            }
+            None => None,
+        };
+        let mut names: Vec<(String, usize)> = Vec::new();
+        let mut check_name = |n: &Spanned<String>| -> Result<String> {
+            let s = n.get_ref().clone();
+            let line = at(n.span());
+            if s.is_empty() || s.contains([',', '"', '\n', '\r']) || s != s.trim() {
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!(
+                        "probe name {:?} must be non-empty, without commas, quotes or surrounding blanks",
+                        s
+                    ),
+                ));
+            }
+            if s == "time" {
+                return Err(Error::at(
+                    file,
+                    line,
+                    "probe name \"time\" is taken by the time column",
+                ));
+            }
+            if let Some((_, l)) = names.iter().find(|(m, _)| *m == s) {
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!("probe name {:?} is already used on line {}", s, l),
+                ));
+            }
+            names.push((s.clone(), line));
+            Ok(s)
+        };
+        let finite = |v: &Spanned<f64>, what: &str| -> Result<f64> {
+            let x = *v.get_ref();
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(Error::at(
+                    file,
+                    at(v.span()),
+                    format!("{} = {} is not a finite number", what, x),
+                ))
+            }
+        };
+        let mut gauges = Vec::new();
+        let mut gauge_lines = Vec::new();
+        for g in &spec.gauge {
+            let name = check_name(&g.name)?;
+            let x = finite(&g.x, "x")?;
+            gauge_lines.push(at(g.x.span()));
+            gauges.push(Gauge { name, x });
+        }
+        let mut transducers = Vec::new();
+        let mut transducer_lines = Vec::new();
+        for t in &spec.transducer {
+            let name = check_name(&t.name)?;
+            let x = finite(&t.x, "x")?;
+            let z = finite(&t.z, "z")?;
+            let diameter = finite(&t.diameter, "diameter")?;
+            if diameter < 0.0 {
+                return Err(Error::at(
+                    file,
+                    at(t.diameter.span()),
+                    format!("diameter = {} must be >= 0", diameter),
+                ));
+            }
+            let n = *t.normal.get_ref();
+            let len = n[0].hypot(n[1]);
+            if !(len.is_finite() && (len - 1.0).abs() <= 1e-3) {
+                return Err(Error::at(
+                    file,
+                    at(t.normal.span()),
+                    format!(
+                        "normal = [{}, {}] is not a unit vector (length {})",
+                        n[0], n[1], len
+                    ),
+                ));
+            }
+            transducer_lines.push(at(t.x.span()));
+            transducers.push(Transducer {
+                name,
+                x,
+                z,
+                diameter,
+                normal: [n[0] / len, n[1] / len],
+            });
+        }
+        Ok(ProbeList {
+            rate,
+            still_water,
+            gauges,
+            transducers,
+            gauge_lines,
+            transducer_lines,
+        })
+    }
+
+    /// Checks the probes against the particles of `c` (at the start of the
+    /// run): inside the boundary particles' box, transducers near a
+    /// boundary particle.
+    pub fn check<X: Real>(&self, c: &Common<X>, file: &str) -> Result<()> {
+        let nb = c.nb.max(0) as usize;
+        if nb == 0 {
+            return Err(Error::file(
+                file,
+                "the case has no boundary particles to place probes against",
+            ));
+        }
+        let (mut x0, mut x1, mut z0, mut z1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for i in 1..=nb {
+            let (x, z) = (c.xp[i].dble(), c.zp[i].dble());
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            z0 = z0.min(z);
+            z1 = z1.max(z);
+        }
+        for (g, &line) in self.gauges.iter().zip(&self.gauge_lines) {
+            if g.x < x0 || g.x > x1 {
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!(
+                        "gauge {} at x = {} is outside the domain (boundary particles span x = {} to {})",
+                        g.name, g.x, x0, x1
+                    ),
+                ));
+            }
+        }
+        let reach = 2.0 * c.h as f64;
+        for (t, &line) in self.transducers.iter().zip(&self.transducer_lines) {
+            if t.x < x0 || t.x > x1 || t.z < z0 || t.z > z1 {
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!(
+                        "transducer {} at (x, z) = ({}, {}) is outside the domain (boundary particles span x = {} to {}, z = {} to {})",
+                        t.name, t.x, t.z, x0, x1, z0, z1
+                    ),
+                ));
+            }
+            let d = (1..=nb)
+                .map(|i| (c.xp[i].dble() - t.x).hypot(c.zp[i].dble() - t.z))
+                .fold(f64::MAX, f64::min);
+            if d > reach {
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!(
+                        "transducer {} at (x, z) = ({}, {}) is not on a wall: the nearest boundary particle is {:.4} m away (more than 2h = {:.4} m)",
+                        t.name, t.x, t.z, d, reach
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Wendland C2 kernel in 2D, support 2h (its normalisation cancels in the
+/// Shepard ratio but matters for the gauge's fluid fraction).
+#[inline]
+fn wendland(r2: f64, h: f64) -> f64 {
+    let q = r2.sqrt() / h;
+    if q >= 2.0 {
+        return 0.0;
+    }
+    let a = 1.0 - 0.5 * q;
+    let a2 = a * a;
+    7.0 / (4.0 * std::f64::consts::PI * h * h) * a2 * a2 * (2.0 * q + 1.0)
+}
+
+/// A fluid particle near a probe: position, volume, pressure.
+#[derive(Clone, Copy)]
+struct Near {
+    x: f64,
+    z: f64,
+    v: f64,
+    p: f64,
+}
+
+fn fluid_near<X: Real>(c: &Common<X>, keep: impl Fn(f64, f64) -> bool, out: &mut Vec<Near>) {
+    out.clear();
+    let (nb, np) = (c.nb.max(0) as usize, c.np.max(0) as usize);
+    for j in nb + 1..=np {
+        let (x, z) = (c.xp[j].dble(), c.zp[j].dble());
+        if keep(x, z) {
+            let rho = c.rhop[j] as f64;
+            if rho > 0.0 {
+                out.push(Near {
+                    x,
+                    z,
+                    v: c.pm[j] as f64 / rho,
+                    p: c.p[j] as f64,
+                });
+            }
+        }
+    }
+}
+
+#[inline]
+fn dist2(q: &Near, x: f64, z: f64) -> f64 {
+    let (dx, dz) = (q.x - x, q.z - z);
+    dx * dx + dz * dz
+}
+
+/// The free-surface z at column `x` (see the module doc), NaN when dry.
+fn surface_at(near: &[Near], x: f64, h: f64) -> f64 {
+    let frac = |z: f64| -> f64 { near.iter().map(|q| q.v * wendland(dist2(q, x, z), h)).sum() };
+    let top = match near.iter().map(|q| q.z).reduce(f64::max) {
+        Some(t) => t,
+        None => return f64::NAN,
+    };
+    let bottom = near.iter().map(|q| q.z).fold(f64::MAX, f64::min) - 2.0 * h;
+    let step = h / 8.0;
+    let mut hi = top + 2.0 * h; // fraction 0 here
+    loop {
+        let lo = hi - step;
+        if lo < bottom {
+            return f64::NAN;
+        }
+        if frac(lo) >= 0.5 {
+            // bisect in [lo, hi]: frac(lo) >= 0.5 > frac(hi)
+            let (mut a, mut b) = (lo, hi);
+            for _ in 0..30 {
+                let m = 0.5 * (a + b);
+                if frac(m) >= 0.5 {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            return 0.5 * (a + b);
+        }
+        hi = lo;
+    }
+}
+
+/// The Shepard-normalised pressure at (x, z), 0 with no fluid in reach.
+fn pressure_at(near: &[Near], x: f64, z: f64, h: f64) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for q in near {
+        let w = q.v * wendland(dist2(q, x, z), h);
+        num += q.p * w;
+        den += w;
+    }
+    if den > 0.0 {
+        num / den
+    } else {
+        0.0
+    }
+}
+
+/// The measuring points of a transducer.
+fn face_points(t: &Transducer, h: f64) -> Vec<(f64, f64)> {
+    let [nx, nz] = t.normal;
+    let (tx, tz) = (-nz, nx);
+    let (cx, cz) = (t.x + h * nx, t.z + h * nz);
+    if t.diameter == 0.0 {
+        return vec![(cx, cz)];
+    }
+    (0..FACE_POINTS)
+        .map(|m| {
+            let s = t.diameter * (m as f64 / (FACE_POINTS - 1) as f64 - 0.5);
+            (cx + s * tx, cz + s * tz)
+        })
+        .collect()
+}
+
+/// One output file and the values of its previous evaluation.
+struct Series {
+    out: BufWriter<File>,
+    path: String,
+}
+
+impl Series {
+    fn open(dir: &Path, name: &str, header: &[String], append: bool) -> Result<Series> {
+        let p = dir.join(name);
+        let exists = p.exists();
+        let f = if append {
+            OpenOptions::new().create(true).append(true).open(&p)
+        } else {
+            File::create(&p)
+        }
+        .map_err(|e| Error::io(&p, e))?;
+        let mut s = Series {
+            out: BufWriter::new(f),
+            path: p.display().to_string(),
+        };
+        if !(append && exists) {
+            s.line(&format!("time,{}", header.join(",")))?;
+        }
+        Ok(s)
+    }
+    fn line(&mut self, l: &str) -> Result<()> {
+        writeln!(self.out, "{}", l).map_err(|e| Error::file(&self.path, e.to_string()))
+    }
+    fn row(&mut self, t: f64, v: &[f64]) -> Result<()> {
+        let mut l = format!("{}", t);
+        for x in v {
+            l.push_str(&format!(",{:.6e}", x));
+        }
+        self.line(&l)
+    }
+    fn flush(&mut self) -> Result<()> {
+        self.out
+            .flush()
+            .map_err(|e| Error::file(&self.path, e.to_string()))
+    }
+}
+
+/// The probes of a run: what to measure, where to write, and the sampling
+/// state.
+pub struct Probes {
+    list: ProbeList,
+    still_water: f64,
+    gauges: Option<Series>,
+    pressure: Option<Series>,
+    /// Index k of the next sample, at time k / rate.
+    next: i64,
+    /// Time and values (gauges then transducers) after the previous step.
+    prev: (f64, Vec<f64>),
+    near: Vec<Near>,
+}
+
+impl Probes {
+    /// The probes of the case in `dir`, None when it has no `PROBES` file.
+    /// Call once the initial state is read (after getdata); writes the
+    /// headers and the sample at the start time when it falls on k/rate.
+    pub fn open<X: Real>(dir: &Path, c: &Common<X>) -> Result<Option<Probes>> {
+        let p = dir.join(FILE);
+        if !p.exists() {
+            return Ok(None);
+        }
+        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+        let list = ProbeList::parse(&text, FILE)?;
+        list.check(c, FILE)?;
+        let append = c.i_restartRun == 1 || c.i_restartRun == 3;
+        let names = |v: Vec<&String>| v.into_iter().cloned().collect::<Vec<_>>();
+        let gauges = if list.gauges.is_empty() {
+            None
+        } else {
+            Some(Series::open(
+                dir,
+                "gauges.csv",
+                &names(list.gauges.iter().map(|g| &g.name).collect()),
+                append,
+            )?)
+        };
+        let pressure = if list.transducers.is_empty() {
+            None
+        } else {
+            Some(Series::open(
+                dir,
+                "pressure.csv",
+                &names(list.transducers.iter().map(|t| &t.name).collect()),
+                append,
+            )?)
+        };
+        let still_water = list.still_water.unwrap_or(c.h_SWL as f64);
+        let mut pr = Probes {
+            list,
+            still_water,
+            gauges,
+            pressure,
+            next: 0,
+            prev: (0.0, Vec::new()),
+            near: Vec::new(),
+        };
+        let t0 = c.time as f64;
+        let v0 = pr.measure(c);
+        let rate = pr.list.rate;
+        // The first k with k/rate >= t0 (allowing for t0 itself being a
+        // rounded k/rate).
+        let mut k = (t0 * rate).ceil() as i64;
+        if ((k - 1) as f64 / rate - t0).abs() <= 1e-9 * t0.abs().max(1.0) {
+            k -= 1;
+        }
+        if (k as f64 / rate - t0).abs() <= 1e-9 * t0.abs().max(1.0) {
+            pr.write(k as f64 / rate, &v0)?;
+            k += 1;
+        }
+        pr.next = k;
+        pr.prev = (t0, v0);
+        Ok(Some(pr))
+    }
+
+    /// Every probe's value in the state `c`: gauges, then transducers.
+    pub fn measure<X: Real>(&mut self, c: &Common<X>) -> Vec<f64> {
+        let h = c.h as f64;
+        let reach = 2.0 * h;
+        let mut v = Vec::with_capacity(self.list.gauges.len() + self.list.transducers.len());
+        let mut near = std::mem::take(&mut self.near);
+        for g in &self.list.gauges {
+            fluid_near(c, |x, _| (x - g.x).abs() < reach, &mut near);
+            v.push(surface_at(&near, g.x, h) - self.still_water);
+        }
+        for t in &self.list.transducers {
+            let pts = face_points(t, h);
+            let r = reach + 0.5 * t.diameter;
+            let (cx, cz) = (t.x + h * t.normal[0], t.z + h * t.normal[1]);
+            fluid_near(
+                c,
+                |x, z| (x - cx).abs() < r && (z - cz).abs() < r,
+                &mut near,
+            );
+            let sum: f64 = pts.iter().map(|&(x, z)| pressure_at(&near, x, z, h)).sum();
+            v.push(sum / pts.len() as f64);
+        }
+        self.near = near;
+        v
+    }
+
+    fn write(&mut self, t: f64, v: &[f64]) -> Result<()> {
+        let ng = self.list.gauges.len();
+        if let Some(s) = &mut self.gauges {
+            s.row(t, &v[..ng])?;
+        }
+        if let Some(s) = &mut self.pressure {
+            s.row(t, &v[ng..])?;
+        }
+        Ok(())
+    }
+
+    /// After a step: the samples whose times this step reached or passed,
+    /// interpolated between the previous step's values and this state's;
+    /// `flush` (a frame was written) flushes the files.
+    pub fn after_step<X: Real>(&mut self, c: &Common<X>, flush: bool) -> Result<()> {
+        let t1 = c.time as f64;
+        let v1 = self.measure(c);
+        let rate = self.list.rate;
+        let (t0, v0) = std::mem::take(&mut self.prev);
+        loop {
+            let ts = self.next as f64 / rate;
+            if ts > t1 {
+                break;
+            }
+            let w = if t1 > t0 {
+                ((ts - t0) / (t1 - t0)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            let v: Vec<f64> = v0.iter().zip(&v1).map(|(a, b)| a + w * (b - a)).collect();
+            self.write(ts, &v)?;
+            self.next += 1;
+        }
+        self.prev = (t1, v1);
+        if flush {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    /// Flushes both files.
+    pub fn flush(&mut self) -> Result<()> {
+        if let Some(s) = &mut self.gauges {
+            s.flush()?;
+        }
+        if let Some(s) = &mut self.pressure {
+            s.flush()?;
+        }
+        Ok(())
+    }
+}
