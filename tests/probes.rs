@@ -332,3 +332,67 @@ fn collapsing_column_volume_from_gauges() {
     assert!(lo.abs() < 0.05 && hi.abs() < 0.05);
     common::cleanup(&d);
 }
+
+/// A checkpointed run (run type 2, to 0.25 s) and its restart (run type 3,
+/// to 0.45 s) in one folder: the restart goes on from the last frame, keeps
+/// the first run's rows before it and writes its own after them, so
+/// gauges.csv has one header and every k/rate once, in order.
+#[test]
+fn restart_continues_the_probe_files() {
+    let first = TANK
+        .replace(
+            "0                  run type: 0 new run",
+            "2                  run type: 2 checkpoints",
+        )
+        .replace("0.6,0.1            end time", "0.25,0.1           end time");
+    let d = common::fresh_dir("probes-restart");
+    common::generate_in(&d, first.as_bytes(), "probes-restart");
+    std::fs::write(
+        d.join("PROBES"),
+        "rate = 500\n[[gauge]]\nname = \"G\"\nx = 0.3\n[[transducer]]\nname = \"P\"\nx = 0.0\nz = 0.1\ndiameter = 0.0\nnormal = [1.0, 0.0]\n",
+    )
+    .unwrap();
+    common::run_solver(&d);
+    let (_, g1) = read_csv(&d.join("gauges.csv"));
+    let again = first
+        .replace(
+            "2                  run type: 2 checkpoints",
+            "3                  run type: 3 restart",
+        )
+        .replace("0.25,0.1           end time", "0.45,0.1           end time");
+    common::generate_in(&d, again.as_bytes(), "probes-restart");
+    common::run_solver(&d);
+    for f in ["gauges.csv", "pressure.csv"] {
+        let text = std::fs::read_to_string(d.join(f)).unwrap();
+        assert_eq!(text.matches("time,").count(), 1, "{}: one header", f);
+        let (_, rows) = read_csv(&d.join(f));
+        for (k, r) in rows.iter().enumerate() {
+            assert_eq!(r[0], k as f64 / 500.0, "{}: row {}", f, k + 1);
+        }
+        assert!(
+            rows.last().unwrap()[0] >= 0.45 - 0.002,
+            "{}: ends at {}",
+            f,
+            rows.last().unwrap()[0]
+        );
+    }
+    // The restart goes on from the frame at 0.2 s, so the first run's rows
+    // from 0.2 to 0.25 s are written again (a kept copy would have broken
+    // the k/rate sequence above); recomputed from the frame's 8-digit
+    // state, they agree with the first run's to well within 1e-6 m.
+    let (_, g2) = read_csv(&d.join("gauges.csv"));
+    assert!(g1.len() > 100 && g2.len() > g1.len());
+    let worst = g1
+        .iter()
+        .zip(&g2)
+        .map(|(a, b)| (a[1] - b[1]).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "restart: first run {} rows, {} in all, largest change of a first-run row {:.2e} m",
+        g1.len(),
+        g2.len(),
+        worst
+    );
+    assert!(worst < 1e-6);
+    common::cleanup(&d);
+}

@@ -44,11 +44,15 @@
 //!   vertical at the gauge's x is about 1 inside the water and 0 above it;
 //!   the free surface is taken where it falls through 0.5, searched from
 //!   above (from 2h over the highest fluid particle within 2h of the
-//!   column, down in steps of h/8, then bisected), so the highest crossing
+//!   column, down in steps of h/4, then bisected to h/16384), so the highest crossing
 //!   counts and a lone droplet (c at most about 1/3) does not. For a flat
 //!   lattice surface it lies half a spacing above the top particle row, the
 //!   level the particles' volumes fill to. Written: that z minus
 //!   `still_water` (m). A column with no fluid particle within 2h gives NaN.
+//!   Within 2h of a vertical wall the kernel loses the part of its support
+//!   beyond the wall (boundary particles are not counted), so the fraction
+//!   is lower there and the surface reads low: keep gauges at least 2h from
+//!   walls and the paddle.
 //! * Transducer: the Shepard-normalised pressure Σ_j p_j V_j W / Σ_j V_j W
 //!   at points one h along the normal from the surface point, averaged over
 //!   5 points spread evenly across the face diameter (along the surface
@@ -62,11 +66,16 @@
 //!
 //! Sample k is at time k/rate exactly (the `time` column is k/rate printed
 //! as the shortest decimal of that f64). The solver's steps are variable, so
-//! the probes are evaluated after every step, and each sample time passed by
-//! a step is linearly interpolated between the values after the previous
-//! step and after this one. The first sample is the first k/rate at or
+//! each sample time passed by a step is linearly interpolated between the
+//! values after the previous step and after this one. To save time the
+//! probes are evaluated only after steps that end within 2 dt of the next
+//! sample time or pass it; should dt more than double in one step, the
+//! interpolation spans the last evaluated step instead of the previous one. The first sample is the first k/rate at or
 //! after the start (time 0 for a new run). A restart run (run type 1 or 3)
-//! appends to existing files without repeating the header.
+//! goes on from the last frame, which may lie before the first run's last
+//! samples: it keeps the existing files' rows before its start time (when
+//! their header matches) and writes its own after them, so each k appears
+//! once.
 //!
 //! # Output
 //!
@@ -77,7 +86,7 @@
 use crate::error::{Error, Result};
 use crate::solver::{Common, Real};
 use serde::Deserialize;
-use std::fs::{File, OpenOptions};
+use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 use toml::Spanned;
@@ -322,7 +331,7 @@ impl ProbeList {
                     file,
                     line,
                     format!(
-                        "gauge {} at x = {} is outside the domain (boundary particles span x = {} to {})",
+                        "gauge {} at x = {} is outside the domain (boundary particles span x = {:.4} to {:.4})",
                         g.name, g.x, x0, x1
                     ),
                 ));
@@ -335,7 +344,7 @@ impl ProbeList {
                     file,
                     line,
                     format!(
-                        "transducer {} at (x, z) = ({}, {}) is outside the domain (boundary particles span x = {} to {}, z = {} to {})",
+                        "transducer {} at (x, z) = ({}, {}) is outside the domain (boundary particles span x = {:.4} to {:.4}, z = {:.4} to {:.4})",
                         t.name, t.x, t.z, x0, x1, z0, z1
                     ),
                 ));
@@ -413,7 +422,7 @@ fn surface_at(near: &[Near], x: f64, h: f64) -> f64 {
         None => return f64::NAN,
     };
     let bottom = near.iter().map(|q| q.z).fold(f64::MAX, f64::min) - 2.0 * h;
-    let step = h / 8.0;
+    let step = h / 4.0;
     let mut hi = top + 2.0 * h; // fraction 0 here
     loop {
         let lo = hi - step;
@@ -423,7 +432,8 @@ fn surface_at(near: &[Near], x: f64, h: f64) -> f64 {
         if frac(lo) >= 0.5 {
             // bisect in [lo, hi]: frac(lo) >= 0.5 > frac(hi)
             let (mut a, mut b) = (lo, hi);
-            for _ in 0..30 {
+            // 12 halvings: h/16384, under 2 micrometres for h = 0.026 m
+            for _ in 0..12 {
                 let m = 0.5 * (a + b);
                 if frac(m) >= 0.5 {
                     a = m;
@@ -475,22 +485,38 @@ struct Series {
 }
 
 impl Series {
-    fn open(dir: &Path, name: &str, header: &[String], append: bool) -> Result<Series> {
+    /// Opens `name` in `dir` for writing. `resume_from`: a restart from
+    /// that time, which keeps an existing file's rows before it (the run
+    /// goes on from its last frame, which may lie before the previous run's
+    /// last samples) when its header is the same, and appends after them.
+    fn open(dir: &Path, name: &str, header: &[String], resume_from: Option<f64>) -> Result<Series> {
         let p = dir.join(name);
-        let exists = p.exists();
-        let f = if append {
-            OpenOptions::new().create(true).append(true).open(&p)
-        } else {
-            File::create(&p)
+        let head = format!("time,{}", header.join(","));
+        let mut kept = String::new();
+        if let (Some(t0), true) = (resume_from, p.exists()) {
+            let old = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+            let mut lines = old.lines();
+            if lines.next() == Some(head.as_str()) {
+                for l in lines {
+                    let t: f64 = match l.split(',').next().and_then(|f| f.parse().ok()) {
+                        Some(t) => t,
+                        None => break,
+                    };
+                    if t >= t0 {
+                        break;
+                    }
+                    kept.push_str(l);
+                    kept.push('\n');
+                }
+            }
         }
-        .map_err(|e| Error::io(&p, e))?;
+        let f = File::create(&p).map_err(|e| Error::io(&p, e))?;
         let mut s = Series {
             out: BufWriter::new(f),
             path: p.display().to_string(),
         };
-        if !(append && exists) {
-            s.line(&format!("time,{}", header.join(",")))?;
-        }
+        s.line(&head)?;
+        write!(s.out, "{}", kept).map_err(|e| Error::file(&s.path, e.to_string()))?;
         Ok(s)
     }
     fn line(&mut self, l: &str) -> Result<()> {
@@ -536,7 +562,18 @@ impl Probes {
         let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
         let list = ProbeList::parse(&text, FILE)?;
         list.check(c, FILE)?;
-        let append = c.i_restartRun == 1 || c.i_restartRun == 3;
+        let rate = list.rate;
+        let t0 = c.time as f64;
+        // The first k with k/rate >= t0. The solver's time is single
+        // precision, so a restart time meant as k/rate may sit a little off
+        // it: within a thousandth of a sample interval counts as on it.
+        let tol = 1e-3 / rate;
+        let mut k = (t0 * rate).ceil() as i64;
+        if ((k - 1) as f64 / rate - t0).abs() <= tol {
+            k -= 1;
+        }
+        let restart = c.i_restartRun == 1 || c.i_restartRun == 3;
+        let resume_from = restart.then(|| (k as f64 - 0.5) / rate);
         let names = |v: Vec<&String>| v.into_iter().cloned().collect::<Vec<_>>();
         let gauges = if list.gauges.is_empty() {
             None
@@ -545,7 +582,7 @@ impl Probes {
                 dir,
                 "gauges.csv",
                 &names(list.gauges.iter().map(|g| &g.name).collect()),
-                append,
+                resume_from,
             )?)
         };
         let pressure = if list.transducers.is_empty() {
@@ -555,7 +592,7 @@ impl Probes {
                 dir,
                 "pressure.csv",
                 &names(list.transducers.iter().map(|t| &t.name).collect()),
-                append,
+                resume_from,
             )?)
         };
         let still_water = list.still_water.unwrap_or(c.h_SWL as f64);
@@ -568,16 +605,8 @@ impl Probes {
             prev: (0.0, Vec::new()),
             near: Vec::new(),
         };
-        let t0 = c.time as f64;
         let v0 = pr.measure(c);
-        let rate = pr.list.rate;
-        // The first k with k/rate >= t0 (allowing for t0 itself being a
-        // rounded k/rate).
-        let mut k = (t0 * rate).ceil() as i64;
-        if ((k - 1) as f64 / rate - t0).abs() <= 1e-9 * t0.abs().max(1.0) {
-            k -= 1;
-        }
-        if (k as f64 / rate - t0).abs() <= 1e-9 * t0.abs().max(1.0) {
+        if (k as f64 / rate - t0).abs() <= tol {
             pr.write(k as f64 / rate, &v0)?;
             k += 1;
         }
@@ -628,8 +657,19 @@ impl Probes {
     /// `flush` (a frame was written) flushes the files.
     pub fn after_step<X: Real>(&mut self, c: &Common<X>, flush: bool) -> Result<()> {
         let t1 = c.time as f64;
-        let v1 = self.measure(c);
         let rate = self.list.rate;
+        // Evaluating is as costly as a good part of a step, so steps that
+        // end more than two steps' length before the next sample time are
+        // skipped: the step before the one that passes it is still
+        // evaluated unless dt more than doubles in one step, and if it
+        // does the interpolation simply spans the last evaluated step.
+        if (self.next as f64 / rate) > t1 + 2.0 * c.dt as f64 {
+            if flush {
+                self.flush()?;
+            }
+            return Ok(());
+        }
+        let v1 = self.measure(c);
         let (t0, v0) = std::mem::take(&mut self.prev);
         loop {
             let ts = self.next as f64 / rate;
