@@ -26,7 +26,7 @@ pub const G: f64 = 9.81;
 /// bisection. Returns NaN for a non-positive or non-finite depth or
 /// frequency.
 pub fn wavenumber(omega: f64, depth: f64) -> f64 {
-    if !(omega > 0.0 && depth > 0.0) || !omega.is_finite() || !depth.is_finite() {
+    if !(omega > 0.0 && depth > 0.0 && omega.is_finite() && depth.is_finite()) {
         return f64::NAN;
     }
     let w2 = omega * omega;

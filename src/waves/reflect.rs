@@ -127,7 +127,7 @@ pub fn uniform_rate(time: &[f64]) -> std::result::Result<f64, (usize, String)> {
         return Err((n, format!("{} samples are too few to analyse", n)));
     }
     let dt = (time[n - 1] - time[0]) / (n - 1) as f64;
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return Err((0, "time does not increase".into()));
     }
     for (i, &t) in time.iter().enumerate() {
@@ -291,7 +291,7 @@ pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result
             (1, 0.0),
             |best, (m, &e)| if e > best.1 { (m, e) } else { best },
         );
-    if !(e_max > 0.0) {
+    if e_max.is_nan() || e_max <= 0.0 {
         return Err("the gauge records are constant: no wave to analyse".into());
     }
     let amp_scale = 2.0 / n as f64;
