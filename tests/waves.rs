@@ -387,6 +387,62 @@ fn reflect_command() {
 }
 
 #[test]
+fn reflect_command_time_window() {
+    // a record whose first 5 s are a dry spell (NaN, as probes write for a
+    // dry gauge) and whose last 5 s are garbage: --start and --end leave the
+    // clean part in between
+    let d = scratch("window");
+    let w = Wave {
+        hi: 0.06,
+        hr: 0.03,
+        t: 1.1,
+        phi_i: 1.0,
+        phi_r: 0.0,
+    };
+    let mut rec = records(&[w], &X_GROUP1, DEPTH, 500.0, 40.0, 0.0, false);
+    for r in rec.iter_mut() {
+        for v in &mut r[..2500] {
+            *v = f64::NAN;
+        }
+        for (i, v) in r[17500..].iter_mut().enumerate() {
+            *v = if i % 2 == 0 { 1.0 } else { -1.0 };
+        }
+    }
+    let csv = d.join("gauges.csv");
+    write_csv(&csv, &["A", "B", "C"], &rec, 500.0);
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_sphysics"))
+            .args(["reflect", csv.to_str().unwrap(), "--gauges", "A,B,C"])
+            .args(["--x", "15.73,15.63,15.43", "--depth", "0.5"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = run(&[]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("gauges.csv:2:") && err.contains("NaN"),
+        "{}",
+        err
+    );
+    let out = run(&["--start", "5", "--end", "34.998"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let hi: f64 = stdout.lines().next().unwrap()[5..]
+        .trim_end_matches(" m")
+        .parse()
+        .unwrap();
+    let kr: f64 = stdout.lines().nth(2).unwrap()[5..].parse().unwrap();
+    eprintln!("window: Hi = {}, Kr = {}", hi, kr);
+    assert!(rel(hi, 0.06) < 0.01 && rel(kr, 0.5) < 0.01, "{}", stdout);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
 fn paddle_command() {
     let d = scratch("paddle");
     let f = d.join("paddle.txt");

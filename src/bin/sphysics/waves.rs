@@ -64,6 +64,13 @@ pub struct ReflectArgs {
     /// Incident waves travel toward increasing x
     #[arg(long)]
     pub toward_increasing_x: bool,
+    /// Analyse only rows from this time (s) on, e.g. after the paddle's
+    /// ramp and before reflections from the paddle come back
+    #[arg(long, allow_negative_numbers = true)]
+    pub start: Option<f64>,
+    /// Analyse only rows up to this time (s)
+    #[arg(long, allow_negative_numbers = true)]
+    pub end: Option<f64>,
 }
 
 #[derive(Subcommand)]
@@ -152,6 +159,12 @@ fn reflect_run(a: ReflectArgs) -> Result<(), String> {
             a.x.len()
         ));
     }
+    // rows inside --start .. --end (row i of the table is line i + 2)
+    let lo = a.start.unwrap_or(f64::NEG_INFINITY);
+    let hi = a.end.unwrap_or(f64::INFINITY);
+    let rows: Vec<usize> = (0..rec.time.len())
+        .filter(|&i| rec.time[i] >= lo && rec.time[i] <= hi)
+        .collect();
     let mut series = Vec::new();
     for g in &a.gauges {
         let j = rec.names.iter().position(|n| n == g).ok_or_else(|| {
@@ -162,10 +175,23 @@ fn reflect_run(a: ReflectArgs) -> Result<(), String> {
                 rec.names.join(",")
             )
         })?;
-        series.push(rec.series[j].clone());
+        series.push(rows.iter().map(|&i| rec.series[j][i]).collect::<Vec<f64>>());
     }
+    let time: Vec<f64> = rows.iter().map(|&i| rec.time[i]).collect();
+    let line_of = |k: usize| rows.get(k).map_or(rec.time.len() + 1, |&i| i + 2);
     let rate =
-        reflect::uniform_rate(&rec.time).map_err(|(i, m)| format!("{}:{}: {}", file, i + 2, m))?;
+        reflect::uniform_rate(&time).map_err(|(k, m)| format!("{}:{}: {}", file, line_of(k), m))?;
+    for (g, s) in a.gauges.iter().zip(&series) {
+        if let Some(k) = s.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "{}:{}: gauge {} reads {} (a dry gauge?); choose --start/--end around it",
+                file,
+                line_of(k),
+                g,
+                s[k]
+            ));
+        }
+    }
     let setup = reflect::Setup {
         x: a.x.clone(),
         depth: a.depth,
