@@ -354,6 +354,9 @@ fn restart_continues_the_probe_files() {
     .unwrap();
     common::run_solver(&d);
     let (_, g1) = read_csv(&d.join("gauges.csv"));
+    // no still_water given: the default is the case's h_SWL (0.4 m here),
+    // so the gauge starts at the 0.41 m level minus 0.4
+    assert!((g1[0][1] - 0.01).abs() < 1e-3, "{}", g1[0][1]);
     let again = first
         .replace(
             "2                  run type: 2 checkpoints",
