@@ -273,13 +273,20 @@ fn still_tank_gauges_and_transducers() {
 }
 
 /// A water column (0.30 m wide, 0.40 m of particles) collapsing in the same
-/// tank: 29 gauges 0.02 m apart across it. Once the first run-up has fallen
-/// back (t >= 1 s), the gauges' elevations integrated across the tank give
-/// the water's area, n dx dz. Measured here: 0.8 % to 2.9 % too much
-/// (sloshing and the surface's half-spacing rounding); the bound is 5 %.
-/// During the run-up (0.4 to 0.7 s) a thin sheet on the wall counts as a
-/// full column and the integral is up to 22 % too large, so those times are
-/// not checked. Dry columns read NaN at the start.
+/// tank, run to 4 s: 29 gauges 0.02 m apart across it.
+///
+/// Volume: once the first run-up has fallen back (t >= 1 s), the gauges'
+/// elevations integrated across the tank give the water's area, n dx dz
+/// (bound 5 %; measured -0.6 % to +2.9 %). During the run-up (0.4 to
+/// 0.7 s) a thin sheet on the wall counts as a full column and the integral
+/// is up to 22 % too large, so those times are not checked. Dry columns read
+/// NaN at the start.
+///
+/// Sloshing: the water then sloshes in the tank's first mode; the period
+/// from the zero crossings of the difference of two gauges near the ends
+/// (x = 0.06, 0.54) after 1.3 s is compared with linear theory for a tank
+/// 0.58 m wide (the fluid's extent) and the mean depth, 0.959 s (bound 5 %;
+/// a trial run gave 0.933 s, 2.7 % short).
 #[test]
 fn collapsing_column_volume_from_gauges() {
     let case = TANK
@@ -287,7 +294,7 @@ fn collapsing_column_volume_from_gauges() {
             "0.02,0.58          water block",
             "0.02,0.30          water block",
         )
-        .replace("0.6,0.1            end time", "1.5,0.1            end time");
+        .replace("0.6,0.1            end time", "4.0,0.5            end time");
     let d = common::fresh_dir("probes-column");
     common::generate_in(&d, case.as_bytes(), "probes-column");
     let mut probes = String::from("rate = 200.0\nstill_water = 0.0\n");
@@ -330,6 +337,28 @@ fn collapsing_column_volume_from_gauges() {
         lo, hi
     );
     assert!(lo.abs() < 0.05 && hi.abs() < 0.05);
+
+    let diff: Vec<(f64, f64)> = g.iter().map(|r| (r[0], r[3] - r[27])).collect();
+    let mut zeros = Vec::new();
+    for w in diff.windows(2) {
+        let ((t0, a), (t1, b)) = (w[0], w[1]);
+        if t1 >= 1.3 && (a < 0.0) != (b < 0.0) {
+            zeros.push(t0 + (t1 - t0) * a / (a - b));
+        }
+    }
+    assert!(zeros.len() >= 5, "crossings {:?}", zeros);
+    let period = (zeros[zeros.len() - 1] - zeros[0]) / ((zeros.len() - 1) as f64 / 2.0);
+    let (width, depth) = (0.58, area / 0.58);
+    let k = std::f64::consts::PI / width;
+    let linear = 2.0 * std::f64::consts::PI / (9.81 * k * (k * depth).tanh()).sqrt();
+    eprintln!(
+        "column: sloshing period {:.4} s from {} crossings, linear first mode {:.4} s, error {:+.4} (bound 0.05)",
+        period,
+        zeros.len(),
+        linear,
+        period / linear - 1.0
+    );
+    assert!((period / linear - 1.0).abs() < 0.05);
     common::cleanup(&d);
 }
 
