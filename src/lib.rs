@@ -6,12 +6,17 @@
 //! * [`solver`] ports the solver SPHYSICS_2D (`sphysics2d`);
 //! * [`diff`] compares two run folders (`sphysics-diff`);
 //! * [`flume`] describes and builds the AAU wave flume (`sphysics flume`).
+//! * [`waves`] designs paddle series and separates incident and reflected
+//!   waves; [`probes`] samples wave gauges and pressure transducers in a
+//!   solver run.
 
 pub mod diff;
 pub mod error;
 pub mod flume;
 pub mod fortran;
 pub mod gen;
+pub mod probes;
 pub mod solver;
+pub mod waves;
 
 pub use error::{Error, Result};
