@@ -372,16 +372,6 @@ fn a_bad_series_file_stops_the_build() {
 }
 
 #[test]
-fn biesel_design_makes_the_asked_height() {
-    // deep water limit of H/S is 2, shallow water kh
-    assert!((flume::biesel_height_over_stroke(20.0) - 2.0).abs() < 1e-6);
-    assert!((flume::biesel_height_over_stroke(0.01) - 0.01).abs() < 1e-4);
-    let k = flume::wave_number(2.0 * std::f64::consts::PI / 2.0, 0.43, 9.81);
-    let w2 = 9.81 * k * (k * 0.43).tanh();
-    assert!((w2 - std::f64::consts::PI * std::f64::consts::PI).abs() < 1e-9);
-}
-
-#[test]
 fn the_solver_moves_the_paddle_along_the_series() {
     let d = common::fresh_dir("flume-move");
     // a steady push: x = 0.5 + 0.1 t, so u = 0.1 everywhere

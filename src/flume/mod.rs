@@ -382,56 +382,21 @@ impl Flume {
     }
 }
 
-/// The wave number of a wave of angular frequency `omega` on depth `h`:
-/// the root of omega^2 = g k tanh(k h), by Newton's method from the
-/// deep-water value.
-///
-/// This duplicates the Biesel design of `sphysics paddle regular`
-/// (src/waves, on another branch) so that the flume has no dependency on
-/// it; replace it by that one when the branches are merged.
-pub fn wave_number(omega: f64, h: f64, g: f64) -> f64 {
-    let mut k = (omega * omega / g).max(omega / (g * h).sqrt());
-    for _ in 0..100 {
-        let t = (k * h).tanh();
-        let f = g * k * t - omega * omega;
-        let df = g * t + g * k * h * (1.0 - t * t);
-        let dk = f / df;
-        k -= dk;
-        if dk.abs() <= 1e-14 * k {
-            break;
-        }
-    }
-    k
-}
-
-/// Biesel's transfer function of a piston: wave height over stroke,
-/// H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh).
-pub fn biesel_height_over_stroke(kh: f64) -> f64 {
-    2.0 * ((2.0 * kh).cosh() - 1.0) / ((2.0 * kh).sinh() + 2.0 * kh)
-}
-
 /// The paddle displacement for regular waves on `depth`, sampled at `rate`
-/// for `duration` seconds: a sine of half the Biesel stroke, started from
-/// rest by a half-cosine ramp of `ramp` seconds.
-pub fn regular_series(r: Regular, depth: f64, rate: f64, duration: f64) -> PaddleSeries {
-    let g = 9.81;
-    let omega = 2.0 * std::f64::consts::PI / r.period;
-    let k = wave_number(omega, depth, g);
-    let stroke = r.height / biesel_height_over_stroke(k * depth);
-    let n = (duration * rate).ceil() as usize + 1;
-    let mut time = Vec::with_capacity(n);
-    let mut x = Vec::with_capacity(n);
-    for i in 0..n {
-        let t = i as f64 / rate;
-        let ramp = if r.ramp > 0.0 && t < r.ramp {
-            0.5 * (1.0 - (std::f64::consts::PI * t / r.ramp).cos())
-        } else {
-            1.0
-        };
-        time.push(t);
-        x.push(ramp * 0.5 * stroke * (omega * t).sin());
-    }
-    PaddleSeries::new(Layout::Rate(rate), time, x)
+/// for `duration` seconds: the Biesel design of `sphysics paddle regular`
+/// ([`crate::waves::biesel::paddle_regular`]).
+pub fn regular_series(r: Regular, depth: f64, rate: f64, duration: f64) -> Result<PaddleSeries> {
+    let d = crate::waves::biesel::paddle_regular(&crate::waves::biesel::RegularPaddle {
+        height: r.height,
+        period: r.period,
+        depth,
+        rate,
+        duration,
+        ramp: r.ramp,
+    })
+    .map_err(|e| Error::file("flume description", format!("[paddle] regular: {}", e)))?;
+    let time = (0..d.positions.len()).map(|i| i as f64 / rate).collect();
+    Ok(PaddleSeries::new(Layout::Rate(rate), time, d.positions))
 }
 
 /// The flume description file with every default and what it means.
@@ -656,7 +621,7 @@ pub fn probes_text(f: &Flume, geo: &FlumeGeometry) -> String {
 /// of the description file, for a relative series path).
 pub fn paddle_series(f: &Flume, base: &Path) -> Result<PaddleSeries> {
     if let Some(r) = f.regular() {
-        return Ok(regular_series(r, f.depth, f.paddle.rate, f.tmax));
+        return regular_series(r, f.depth, f.paddle.rate, f.tmax);
     }
     let name = f.paddle.series.clone().unwrap_or_default();
     let path = base.join(&name);
