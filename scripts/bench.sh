@@ -1,62 +1,95 @@
 #!/usr/bin/env bash
-# Benchmark of the solver on golden case 1 (dam break, 5123 particles):
-# a fixed number of steps (tmax = BENCH_TMAX, default 0.05 s = 295 steps)
-# without frames, release build; prints ms per step and ns per
-# particle-step (best of BENCH_REPEAT runs, default 3).
+# Benchmark of the faithful solver on golden cases 1 (dam break, dynamic
+# boundary, 5123 particles), 4 (wedge, repulsive-force walls, 6608) and 6
+# (conservative Riemann solver, floating bodies, 5856): a fixed simulated
+# time without frames (release build), at 1 and 2 threads, each run
+# interleaved with the others (A B A B ...), best of BENCH_REPEAT rounds.
+# Prints ms per step and ns per particle-step, and the speed-up of each
+# thread count over the serial run.
 #
-#   scripts/bench.sh                    # the Rust solver
-#   SPHYSICS_REF_BIN=/path/to/SPHYSICS_2D scripts/bench.sh
-#                                       # also time a reference binary on the
-#                                       # same folder (e.g. the original built
-#                                       # for case 1), for a ratio
+#   scripts/bench.sh                  # cases 1, 4, 6
+#   BENCH_CASES="1" scripts/bench.sh  # case 1 only
+#   SPHYSICS_REF_BIN_1=/path/to/SPHYSICS_2D scripts/bench.sh
+#       also times a reference binary built for that case (e.g. the
+#       original, built in a scratch folder for case 1; this script never
+#       builds one) in the same rounds and folder, and prints the ratio.
+#       SPHYSICS_REF_BIN is taken as SPHYSICS_REF_BIN_1.
 #
+# Knobs: BENCH_REPEAT (default 3), BENCH_THREADS (default "1 2"),
+# BENCH_TMAX_<N> (simulated seconds; defaults about 300 steps per case).
 # Needs the golden data ($SPHYSICS_GOLDEN, default ../shared/golden).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 golden="${SPHYSICS_GOLDEN:-$here/../shared/golden}"
-case1="$golden/case1"
-[ -d "$case1/gen" ] || { echo "bench: golden case1 not found at $case1 (set SPHYSICS_GOLDEN)" >&2; exit 1; }
-tmax="${BENCH_TMAX:-0.05}"
+[ -d "$golden/case1" ] || { echo "bench: golden data not found at $golden (set SPHYSICS_GOLDEN)" >&2; exit 1; }
 repeat="${BENCH_REPEAT:-3}"
+cases="${BENCH_CASES:-1 4 6}"
+threads="${BENCH_THREADS:-1 2}"
+: "${SPHYSICS_REF_BIN_1:=${SPHYSICS_REF_BIN:-}}"
 
-(cd "$here" && cargo build --release --bin sphysics2d >&2)
-target="${CARGO_TARGET_DIR:-$here/target}"
-bin="$target/release/sphysics2d"
+(cd "$here" && cargo build --release --bin sphysics2d --bin sphysicsgen2d >&2)
+target="${CARGO_TARGET_DIR:-$here/target}/release"
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/sphysics-bench.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
-for f in IPART gate wavemaker Tsunami_Landslide.txt Floating_Bodies.txt obstacle; do
-  cp "$case1/gen/$f" "$work/"
-done
-# INDAT line 31 is tmax, line 32 out (out > tmax: no frames, only EPART).
-sed "31s/.*/   $tmax/;32s/.*/   1000.0/" "$case1/steps/INDAT" > "$work/INDAT"
-echo "4  single precision (kind_XZ)" > "$work/PRECISION"
-np=$(sed -n 26p "$work/INDAT" | tr -d ' ')
 
-run_one() { # binary -> prints "seconds steps"
-  local b="$1" t0 t1 steps
-  (cd "$work" && rm -f sph.out && t0=$(date +%s.%N) && "$b" > /dev/null && t1=$(date +%s.%N) &&
+default_tmax() {
+  case "$1" in 1) echo 0.05 ;; 4) echo 0.033 ;; 6) echo 0.06 ;; *) echo 0.05 ;; esac
+}
+
+# A case folder for golden case N: our generator on its steps/ case file
+# with tmax changed and out beyond it (no frames, only EPART).
+setup() {
+  local n="$1" tmax="$2" d="$work/case$1"
+  mkdir -p "$d"
+  for f in "$golden/case$n"/*; do
+    [ -f "$f" ] || continue
+    case "$(basename "$f")" in case.txt|timing.txt|README*) ;; *) cp "$f" "$d/" ;; esac
+  done
+  sed -E "s/^[^[:space:]]+([[:space:]]+.*Input the tmax and out)/$tmax,1000\1/" \
+    "$golden/case$n/steps/case.txt" > "$d/case.txt"
+  (cd "$d" && "$target/sphysicsgen2d" < case.txt > gen.stdout)
+  echo "$d"
+}
+
+# One run: prints "seconds steps".
+run_one() {
+  local d="$1"; shift
+  (cd "$d" && rm -f sph.out && t0=$(date +%s.%N) && "$@" > /dev/null &&
+   t1=$(date +%s.%N) &&
    steps=$(grep "In poute_2D, itime" sph.out | tail -1 | awk '{print $NF}') &&
    echo "$(echo "$t1 - $t0" | bc -l) $steps")
 }
 
-bench() { # label binary
-  local label="$1" b="$2" best="" steps=0 r s n
+for n in $cases; do
+  tv="BENCH_TMAX_$n"; tmax="${!tv:-$(default_tmax "$n")}"
+  d=$(setup "$n" "$tmax")
+  np=$(sed -n 26p "$d/INDAT" | tr -d ' ')
+  labels=(); cmds=()
+  for t in $threads; do labels+=("rust-t$t"); cmds+=("$target/sphysics2d --threads $t"); done
+  rv="SPHYSICS_REF_BIN_$n"
+  if [ -n "${!rv:-}" ]; then labels+=("reference"); cmds+=("${!rv}"); fi
+  declare -A best=()
+  steps=0
   for _ in $(seq "$repeat"); do
-    r=$(run_one "$b"); s=${r% *}; n=${r#* }
-    steps=$n
-    if [ -z "$best" ] || [ "$(echo "$s < $best" | bc -l)" = 1 ]; then best=$s; fi
+    for k in "${!labels[@]}"; do
+      # shellcheck disable=SC2086
+      r=$(run_one "$d" ${cmds[$k]}); s=${r% *}; steps=${r#* }
+      b="${best[${labels[$k]}]:-}"
+      if [ -z "$b" ] || [ "$(echo "$s < $b" | bc -l)" = 1 ]; then best[${labels[$k]}]=$s; fi
+    done
   done
-  local ms ns
-  ms=$(echo "1000 * $best / $steps" | bc -l)
-  ns=$(echo "1000000000 * $best / ($steps * $np)" | bc -l)
-  printf "%-10s %d steps, np = %d: best of %d = %.3f s  ->  %.2f ms/step, %.0f ns/particle-step\n" \
-    "$label" "$steps" "$np" "$repeat" "$best" "$ms" "$ns"
-  echo "$best" > "$work/.best_$label"
-}
-
-bench rust "$bin"
-if [ -n "${SPHYSICS_REF_BIN:-}" ]; then
-  bench reference "$SPHYSICS_REF_BIN"
-  echo "ratio rust/reference: $(echo "$(cat "$work/.best_rust") / $(cat "$work/.best_reference")" | bc -l | cut -c1-5)"
-fi
+  echo "case$n: np = $np, $steps steps (tmax $tmax s), best of $repeat interleaved rounds"
+  serial="${best[rust-t1]:-}"
+  for l in "${labels[@]}"; do
+    s=${best[$l]}
+    ms=$(echo "1000 * $s / $steps" | bc -l)
+    ns=$(echo "1000000000 * $s / ($steps * $np)" | bc -l)
+    extra=""
+    [ -n "$serial" ] && [ "$l" != rust-t1 ] && extra="  speed-up over rust-t1 $(echo "$serial / $s" | bc -l | cut -c1-5)"
+    [ -n "${best[reference]:-}" ] && [ "$l" != reference ] &&
+      extra="$extra  speed-up over reference $(echo "${best[reference]} / $s" | bc -l | cut -c1-5)"
+    printf "  %-10s %8.3f s  %7.2f ms/step  %6.0f ns/particle-step%s\n" "$l" "$s" "$ms" "$ns" "$extra"
+  done
+  unset best
+done
