@@ -25,6 +25,7 @@ pub mod calc_viscosity;
 pub mod calculations;
 pub mod common;
 pub mod density_filter;
+pub mod fast;
 pub mod getdata;
 pub mod kernel_correction;
 pub mod kernels;
@@ -332,6 +333,7 @@ fn run_kind<X: Real>(
     let mut s: Sph<X> = Sph::new(dir, scr);
     s.switches = sw;
     s.par = sweep::Par::new(sw.threads).map_err(|e| Error::file("sphysics2d", e))?;
+    s.par.fast = sw.fast;
     s.progress = progress;
     let r = s.main_program();
     match r {

@@ -84,6 +84,10 @@ pub struct Switches {
     /// Worker threads for the pair sweeps (0: all cores; 1: the serial
     /// path). The output bytes do not depend on it.
     pub threads: usize,
+    /// Fast mode (`--fast`, see [`crate::solver::fast`]): the same physics,
+    /// the pair sweeps arranged for speed; the output bytes still do not
+    /// depend on the thread count.
+    pub fast: bool,
 }
 
 /// The routine selection for a run.

@@ -74,12 +74,20 @@ impl Kinds {
 pub struct Par {
     /// 1: everything on the calling thread.
     pub threads: usize,
+    /// Fast mode (`--fast`): the term phase of [`parallel`] is
+    /// [`super::fast::parallel`] (same physics, the same bits at any
+    /// thread count, not the faithful term arrangement).
+    pub fast: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
 }
 
 impl std::fmt::Debug for Par {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Par {{ threads: {} }}", self.threads)
+        write!(
+            f,
+            "Par {{ threads: {}, fast: {} }}",
+            self.threads, self.fast
+        )
     }
 }
 
@@ -114,6 +122,7 @@ impl Par {
             .map_err(|e| format!("cannot start {} worker threads: {}", n, e))?;
         Ok(Par {
             threads: n,
+            fast: false,
             pool: Some(Arc::new(pool)),
         })
     }
@@ -122,6 +131,7 @@ impl Par {
     pub fn serial() -> Par {
         Par {
             threads: 1,
+            fast: false,
             pool: None,
         }
     }
@@ -398,8 +408,9 @@ impl<T: Copy + Default> Col<T> {
 /// A pair routine in the two-phase form: its terms as a pure function of
 /// the state, and how they are added to each particle.
 pub trait PairTerms<X: Real>: Sync {
-    /// What one pair contributes.
-    type T;
+    /// What one pair contributes (plain data: fast mode keeps the terms
+    /// of a whole sweep and reads them from any thread).
+    type T: Send + Sync;
     /// The arrays the routine adds to, taken out of [`Common`] during the
     /// term phase.
     type Acc: Sync;
@@ -462,6 +473,9 @@ fn ranges<X: Real>(pairs: &[Pair<X>], np: usize, n: usize) -> Vec<(usize, usize)
 /// The term phase of a two-phase pair routine over `pairs` (see the module
 /// doc): the same bits at any thread count.
 pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], p: &P, par: &Par) {
+    if par.fast {
+        return super::fast::parallel(c, pairs, p, par);
+    }
     let acc = p.take(c);
     let gs = {
         let cr: &Common<X> = c;

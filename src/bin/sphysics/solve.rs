@@ -37,6 +37,10 @@ pub struct RunArgs {
     /// (monaghanBC_*AngMomCorrection_2D); needs iBC = 1
     #[arg(long)]
     pub monaghan_ang_mom_correction: bool,
+    /// Fast mode: the same physics and output files, the pair sweeps
+    /// arranged for speed (the bytes still do not depend on --threads)
+    #[arg(long)]
+    pub fast: bool,
     /// No progress line on stderr
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -149,6 +153,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
     let switches = sphysics::solver::parameters::Switches {
         monaghan_ang_mom: a.monaghan_ang_mom_correction,
         threads: a.threads.unwrap_or(0),
+        fast: a.fast,
     };
     let show = progress && !a.quiet && std::io::stderr().is_terminal();
     let bar = show.then(Bar::new);

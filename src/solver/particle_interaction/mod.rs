@@ -308,6 +308,11 @@ impl<X: Real> Sph<X> {
     /// Port of ac_NONE_2D (`ac` without kernel correction); the corrected
     /// variants (ac_KC, ac_KGC) are selected here too.
     pub fn ac(&mut self) -> Result<()> {
+        // Fast mode's gather kernel where it applies; its other cases keep
+        // these routines, with the fast term phase of the sweeps.
+        if self.par.fast && super::fast::dalrymple::supports(&self.opt) {
+            return self.ac_fast_dalrymple();
+        }
         match self.opt.correction {
             KernelCorrection::None => self.ac_main(),
             KernelCorrection::Kc => self.ac_KC(),

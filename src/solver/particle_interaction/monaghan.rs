@@ -34,7 +34,12 @@ use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
 
 /// `p_v` with Monaghan's tensile correction when the kernel asks for it.
 #[inline(always)]
-fn pressure_term<X: Real, K: Kernel>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> f32 {
+pub(crate) fn pressure_term<X: Real, K: Kernel>(
+    c: &Common<X>,
+    i: usize,
+    j: usize,
+    Wab: f32,
+) -> f32 {
     let mut p_v = c.pr[i] + c.pr[j];
     if K::TENSILE {
         let mut fab = Wab * c.od_Wdeltap;
