@@ -1,0 +1,207 @@
+//! Fast mode (`sphysics2d --fast`) against the faithful mode, for golden
+//! cases 1-4 over their 30-step `steps/` runs: the physics (total energy
+//! of every ENERGY record within 0.5 %, every particle position of every
+//! frame within 0.1 dx), and determinism (the whole run folder
+//! byte-identical at --threads 1, 2 and 8).
+//!
+//! The faithful reference is the golden `steps/` folder itself: the
+//! faithful mode reproduces it byte for byte (`tests/solver_golden.rs`,
+//! `tests/solver_golden_rf.rs`), so comparing with it compares with the
+//! faithful mode without running it again.
+//!
+//! Each comparison also prints the largest deviation it measured, so the
+//! tolerances can be judged against what fast mode actually does.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Runs `sphysics2d --fast --threads N` in `d`, which must succeed.
+fn run_fast(d: &Path, threads: usize) {
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .current_dir(d)
+        .args(["--fast", "--threads", &threads.to_string()])
+        .env_remove("SPHYSICS_THREADS")
+        .output()
+        .expect("run sphysics2d --fast");
+    std::fs::write(d.join("run.stdout"), &out.stdout).unwrap();
+    assert!(
+        out.status.success(),
+        "sphysics2d --fast --threads {} failed in {} ({}):\n{}",
+        threads,
+        d.display(),
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A case folder for `caseN/steps` made by our generator, run in fast mode.
+fn fast_steps_run(case: &Path, n: u32, threads: usize) -> PathBuf {
+    let d = common::generate_file(
+        case,
+        &case.join("steps/case.txt"),
+        &format!("fast-case{}-t{}", n, threads),
+    );
+    run_fast(&d, threads);
+    d
+}
+
+/// The numbers of a whitespace-separated text file, row by row.
+fn table(bytes: &[u8]) -> Vec<Vec<f64>> {
+    String::from_utf8_lossy(bytes)
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            l.split_whitespace()
+                .map(|v| v.parse::<f64>().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect()
+}
+
+fn read_table(dir: &Path, name: &str) -> Vec<Vec<f64>> {
+    let b = common::read_either(dir, name)
+        .unwrap_or_else(|| panic!("{} missing in {}", name, dir.display()));
+    table(&b)
+}
+
+/// The case's particle spacing dx (the `Spacing dx,dz` line of its case
+/// file).
+fn case_dx(case: &Path) -> f64 {
+    let text = std::fs::read_to_string(case.join("steps/case.txt")).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.contains("Spacing dx"))
+        .expect("Spacing dx line");
+    line.split([',', ' ', '\t'])
+        .find(|s| !s.is_empty())
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
+/// The largest relative deviation of the total energy (the sum of the six
+/// energy columns: fluid and boundary kinetic, potential, thermal) over
+/// the ENERGY records.
+fn energy_deviation(want: &Path, got: &Path) -> f64 {
+    let (a, b) = (read_table(want, "ENERGY"), read_table(got, "ENERGY"));
+    assert_eq!(a.len(), b.len(), "ENERGY records");
+    let mut worst: f64 = 0.0;
+    for (ra, rb) in a.iter().zip(&b) {
+        assert!(
+            (ra[0] - rb[0]).abs() <= 1e-3 * ra[0].abs().max(1e-9),
+            "ENERGY times {} {}",
+            ra[0],
+            rb[0]
+        );
+        let ta: f64 = ra[1..].iter().sum();
+        let tb: f64 = rb[1..].iter().sum();
+        worst = worst.max((ta - tb).abs() / ta.abs());
+    }
+    worst
+}
+
+/// The largest position deviation (in m) of any particle in any of the
+/// 30 frames.
+fn position_deviation(want: &Path, got: &Path) -> f64 {
+    let mut worst: f64 = 0.0;
+    for f in 1..=30 {
+        let name = format!("PART_{:04}", f);
+        let (a, b) = (read_table(want, &name), read_table(got, &name));
+        assert_eq!(a.len(), b.len(), "{}: particles", name);
+        for (ra, rb) in a.iter().zip(&b) {
+            let d = ((ra[0] - rb[0]).powi(2) + (ra[1] - rb[1]).powi(2)).sqrt();
+            assert!(d.is_finite(), "{}: non-finite position", name);
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
+fn physics_vs_faithful(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let d = fast_steps_run(&case, n, 2);
+    let faithful = case.join("steps");
+    let e = energy_deviation(&faithful, &d);
+    let dx = case_dx(&case);
+    let p = position_deviation(&faithful, &d);
+    // Shown with --nocapture: the measured margins behind the tolerances.
+    println!(
+        "case{} fast vs faithful, 30 steps: total energy max rel. dev. {:.3e} (tol 5e-3), \
+         position max dev. {:.3e} dx (tol 0.1 dx)",
+        n,
+        e,
+        p / dx
+    );
+    assert!(
+        e <= 5e-3,
+        "case{}: total energy off by {:.3e} (> 0.5 %)",
+        n,
+        e
+    );
+    assert!(
+        p <= 0.1 * dx,
+        "case{}: a particle is {:.3e} dx from its faithful position (> 0.1 dx)",
+        n,
+        p / dx
+    );
+    common::cleanup(&d);
+}
+
+#[test]
+fn case1_fast_physics_vs_faithful() {
+    physics_vs_faithful(1);
+}
+
+#[test]
+fn case2_fast_physics_vs_faithful() {
+    physics_vs_faithful(2);
+}
+
+#[test]
+fn case3_fast_physics_vs_faithful() {
+    physics_vs_faithful(3);
+}
+
+#[test]
+fn case4_fast_physics_vs_faithful() {
+    physics_vs_faithful(4);
+}
+
+/// Fast mode gives the same bytes at 1, 2 and 8 threads (every output file,
+/// screen output included, CPU-time lines masked).
+fn threads_identical(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let one = fast_steps_run(&case, n, 1);
+    for t in [2, 8] {
+        let d = fast_steps_run(&case, n, t);
+        let report = common::assert_same_dirs(
+            &one,
+            &d,
+            &common::solver_options(),
+            &format!("case{} --fast: --threads 1 vs {}", n, t),
+        );
+        common::assert_compared(
+            &report,
+            &["ENERGY", "DT", "EPART", "PART_0030", "run.stdout"],
+            "fast",
+        );
+        common::cleanup(&d);
+    }
+    common::cleanup(&one);
+}
+
+#[test]
+fn case1_fast_same_bytes_at_1_2_8_threads() {
+    threads_identical(1);
+}
+
+#[test]
+fn case3_fast_same_bytes_at_1_2_8_threads() {
+    threads_identical(3);
+}
