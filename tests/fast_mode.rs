@@ -111,7 +111,7 @@ fn position_deviation(want: &Path, got: &Path) -> f64 {
         let (a, b) = (read_table(want, &name), read_table(got, &name));
         assert_eq!(a.len(), b.len(), "{}: particles", name);
         for (ra, rb) in a.iter().zip(&b) {
-            let d = ((ra[0] - rb[0]).powi(2) + (ra[1] - rb[1]).powi(2)).sqrt();
+            let d = (ra[0] - rb[0]).hypot(ra[1] - rb[1]);
             assert!(d.is_finite(), "{}: non-finite position", name);
             worst = worst.max(d);
         }
