@@ -88,8 +88,22 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
+    /// getdata after the INDAT records: checks what the original would divide by or
+    /// index out of range, selects the routines, reads the rest of the case files
+    /// and sets up the constants and the cell grid, section by section.
     fn getdata_rest(&mut self, coef: f32, dx0: f32, dy0: f32, dz0: f32) -> Result<()> {
-        // Everything else of getdata, once INDAT is read.
+        self.check_indat_and_select_routines()?;
+        self.log_indat_parameters(dx0, dy0, dz0)?;
+        self.derived_constants(coef)?;
+        self.read_initial_image()?;
+        self.sub_particle_scale_constants(dx0, dz0);
+        self.kernel_constants()?;
+        self.domain_and_cell_grid(dx0)
+    }
+
+    /// The particle counts and periods of INDAT that the original trusts, the routine
+    /// selection (kernel, stepping, boundary, ...) and the particle arrays.
+    fn check_indat_and_select_routines(&mut self) -> Result<()> {
         if self.c.np < 1 || self.c.nb < 0 || self.c.nb > self.c.np || self.c.nbf > self.c.nb {
             return Err(Error::file(
                 "INDAT",
@@ -143,7 +157,11 @@ impl<X: Real> Sph<X> {
             ));
         }
         self.c.alloc(self.c.np as usize);
+        Ok(())
+    }
 
+    /// The periodicity and the main INDAT parameters echoed to sph.out and the screen.
+    fn log_indat_parameters(&mut self, dx0: f32, dy0: f32, dz0: f32) -> Result<()> {
         let io = &mut self.io;
         let c = &mut self.c;
         io.log(&[Item::S(" ")])?;
@@ -198,7 +216,14 @@ impl<X: Real> Sph<X> {
         if c.iTVD == 1 {
             io.say(&l7);
         }
+        Ok(())
+    }
 
+    /// Constants derived from INDAT: sound speed, step counters, lattice mass
+    /// factor, repulsive-force coefficients, filter period; TEp zeroed.
+    fn derived_constants(&mut self, coef: f32) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         c.nbfp1 = c.nbf + 1;
         c.nbp1 = c.nb + 1;
 
@@ -250,7 +275,12 @@ impl<X: Real> Sph<X> {
         for i in 1..=c.np as usize {
             c.TEp[i] = 0.0;
         }
+        Ok(())
+    }
 
+    /// The initial image (IPART, or the last frame on a restart), NORMALS.init
+    /// and the moving-object files.
+    fn read_initial_image(&mut self) -> Result<()> {
         // Initial image: a new run reads IPART, a restart the last frame.
         let (name_ini, MovingObjectsFile) = self.restart_choice()?;
         let normals_ini = "NORMALS.init";
@@ -279,21 +309,30 @@ impl<X: Real> Sph<X> {
         self.c.nstart_minus1 = self.c.nstart - 1;
 
         self.read_moving_objects(&MovingObjectsFile)?;
-
         let io = &mut self.io;
+        let c = &self.c;
+        io.both(&[
+            Item::S(" All "),
+            Item::I(c.np),
+            Item::S(" initial points read successfully"),
+        ])?;
+        Ok(())
+    }
+
+    /// Sub-particle-scale (SPS) constants from the particle spacing.
+    fn sub_particle_scale_constants(&mut self, dx0: f32, dz0: f32) {
         let c = &mut self.c;
         // Sub-particle-scale constants.
         c.dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
         c.Smag = powc32(0.12 * c.dp, 2);
         c.twoThirds = 2.0 / 3.0;
         c.blin_const = c.twoThirds * 0.0066 * c.dp * c.dp;
+    }
 
-        io.both(&[
-            Item::S(" All "),
-            Item::I(c.np),
-            Item::S(" initial points read successfully"),
-        ])?;
-
+    /// pi, the multiples of h and the constants of the chosen kernel.
+    fn kernel_constants(&mut self) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // pi = 4.d0*datan(1.d0), stored in a REAL(4).
         c.pi = (4.0f64 * 1.0f64.atan()) as f32;
         c.twopi = 2.0 * c.pi;
@@ -375,7 +414,13 @@ impl<X: Real> Sph<X> {
 
         c.eta = 0.1 * c.h;
         c.eta2 = c.eta * c.eta;
+        Ok(())
+    }
 
+    /// Domain limits from the particles and the cell grid over them.
+    fn domain_and_cell_grid(&mut self, dx0: f32) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // Domain limits from the boundary particles.
         c.xmin = c.xp[1].r4();
         c.xmax = c.xp[1].r4();
