@@ -14,6 +14,9 @@ pub struct Error {
     pub line: Option<usize>,
     /// What went wrong, with the offending value quoted.
     pub message: String,
+    /// Set when the run stopped on a signal (its number): the binaries exit
+    /// 128 + signal instead of 1.
+    pub signal: Option<i32>,
 }
 
 /// Result alias used throughout the crate.
@@ -26,6 +29,7 @@ impl Error {
             file: file.into(),
             line: Some(line),
             message: message.into(),
+            signal: None,
         }
     }
 
@@ -35,6 +39,7 @@ impl Error {
             file: file.into(),
             line: None,
             message: message.into(),
+            signal: None,
         }
     }
 

@@ -12,6 +12,7 @@ pub mod error;
 pub mod flume;
 pub mod fortran;
 pub mod gen;
+pub mod signals;
 pub mod solver;
 
 pub use error::{Error, Result};

@@ -26,6 +26,7 @@ pub mod calculations;
 pub mod common;
 pub mod density_filter;
 pub mod getdata;
+pub mod health;
 pub mod kernel_correction;
 pub mod kernels;
 pub mod linklist;
@@ -74,6 +75,10 @@ pub struct Sph<X: Real> {
     pub progress: Option<Progress>,
     /// The sampled piston series, when the paddle file is a position series.
     pub sampled_paddle: Option<moving_obj::SampledPaddle>,
+    /// State of the after-step checks (see [`health`]).
+    pub health: health::Health,
+    /// The real INDAT values as read, with their line (for messages).
+    pub indat_reals: Vec<(&'static str, usize, f32)>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -104,6 +109,8 @@ impl<X: Real> Sph<X> {
             par: sweep::Par::serial(),
             progress: None,
             sampled_paddle: None,
+            health: health::Health::default(),
+            indat_reals: Vec::new(),
         }
     }
 
@@ -187,6 +194,7 @@ impl<X: Real> Sph<X> {
                 0
             };
 
+            let time_before = self.c.time;
             self.step()?;
 
             self.c.itime += 1;
@@ -194,6 +202,7 @@ impl<X: Real> Sph<X> {
             if let Some(p) = self.progress.as_mut() {
                 p(self.c.time, self.c.tmax, self.c.itime);
             }
+            self.check_health(time_before)?;
 
             if self.c.ipoute == 1 {
                 self.c.ngrab += 1;
@@ -245,6 +254,9 @@ impl<X: Real> Sph<X> {
                 let name = format!("DETPART_{}", crate::fortran::edit::im(ngrabdet, 4, 4));
                 self.io.say(&[Item::S(&format!("{:<40}", name))]);
                 self.poute(53, &name)?;
+            }
+            if let Some(sig) = crate::signals::pending() {
+                return Err(self.interrupted(sig));
             }
         }
 

@@ -13,6 +13,15 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+// Messages to stderr must never panic: with stderr closed (`2>&-`) or full
+// (/dev/full) the std macro would abort the program with status 101 before
+// it could report or exit with its own status. This one drops the message.
+macro_rules! eprintln {
+    ($($t:tt)*) => {{
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 #[derive(Args, Debug)]
 pub struct GenArgs {
     /// The case file (default: standard input)
@@ -167,14 +176,48 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
         Box::new(move |t: f32, tmax: f32, step: i32| b.update(t, tmax, step))
             as sphysics::solver::Progress
     });
+    // SIGINT / SIGTERM stop the run cleanly between two steps (see
+    // sphysics::signals); without the handlers it would lose its buffers.
+    if let Err(e) = sphysics::signals::install() {
+        eprintln!("{prog}: warning: cannot install the interrupt handlers: {e}");
+    }
+    let observer = interrupt_hook(observer);
     let r = sphysics::solver::run_observed(&dir, kind, scr, switches, observer);
     match r {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.signal.is_some() => {
+            eprintln!("{prog}: {}", e.message);
+            ExitCode::from((128 + e.signal.unwrap_or(0)).clamp(1, 255) as u8)
+        }
         Err(e) => {
             eprintln!("{prog}: error: {e}");
             ExitCode::FAILURE
         }
     }
+}
+
+/// `SPHYSICS_INTERRUPT_AFTER_STEP=N[:SIG]`: behave as if signal SIG (2,
+/// SIGINT, unless given) arrived during step N, so that tests can stop a
+/// run at an exact step; unset (always, outside tests) it adds nothing.
+fn interrupt_hook(
+    observer: Option<sphysics::solver::Progress>,
+) -> Option<sphysics::solver::Progress> {
+    let spec = match std::env::var("SPHYSICS_INTERRUPT_AFTER_STEP") {
+        Ok(s) => s,
+        Err(_) => return observer,
+    };
+    let mut it = spec.splitn(2, ':');
+    let step: i32 = it.next().and_then(|s| s.trim().parse().ok()).unwrap_or(-1);
+    let sig: i32 = it.next().and_then(|s| s.trim().parse().ok()).unwrap_or(2);
+    let mut inner = observer;
+    Some(Box::new(move |t: f32, tmax: f32, itime: i32| {
+        if let Some(o) = inner.as_mut() {
+            o(t, tmax, itime);
+        }
+        if itime == step {
+            sphysics::signals::raise(sig);
+        }
+    }))
 }
 
 /// The progress line: simulated time / tmax, step, steps per second, ETA.

@@ -1,0 +1,148 @@
+//! Numerical health of a running case, checked after every step, and the
+//! clean stop on an interrupt.
+//!
+//! The original runs on whatever the arithmetic gives: a NaN sound speed or
+//! a zero time step runs to tmax with NaN frames, or never reaches tmax at
+//! all. These checks only fire where a run has already gone wrong in that
+//! way, so a run the original completes with finite values writes the same
+//! bytes as before:
+//! - a NaN or infinite value in a particle field stops the run before a
+//!   frame with it is written, naming step, time, particle, field and value;
+//! - a time step that is NaN or infinite, or a fixed one that is not
+//!   positive, stops it at once (time would never pass tmax);
+//! - a simulated time that has not changed for [`STALL_STEPS`] steps in a
+//!   row (dt below the resolution of the binary32 time) stops it;
+//! - fluid particles lost from the box are counted on stderr, which is no
+//!   output file of the run.
+
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use std::io::Write;
+
+/// Steps in a row without the simulated time changing before the run is
+/// called stalled. A run whose dt recovers (variable time step) does so in
+/// far fewer; a fixed dt below the time's resolution never does.
+pub const STALL_STEPS: u32 = 1000;
+
+/// What the health checks remember between steps.
+#[derive(Debug, Default, Clone)]
+pub struct Health {
+    stalled: u32,
+    lost_reported: usize,
+}
+
+impl<X: Real> Sph<X> {
+    /// The checks after a step (`time_before`: the time before it). Called
+    /// by the main loop after `time += dt`, before any frame is written.
+    pub fn check_health(&mut self, time_before: f32) -> Result<()> {
+        let c = &self.c;
+        let (itime, time, dt) = (c.itime, c.time, c.dt);
+        let where_ = || format!("step {} (time {:e})", itime, time);
+        // A variable step recomputes dt every step, so only a NaN or a
+        // fixed step that is not positive is hopeless at once; a zero dt
+        // otherwise is caught as a stall below.
+        if !dt.is_finite() || (c.ivar_dt == 0 && dt <= 0.0) {
+            return Err(Error::file(
+                "sph.out",
+                format!(
+                    "the time step is dt = {:e} at {}: time would never reach tmax = {:e} \
+                     (check CFL_number, dt and the sound speed coefficient in the case file)",
+                    dt,
+                    where_(),
+                    c.tmax
+                ),
+            ));
+        }
+        let np = c.np as usize;
+        let fields: [(&str, &dyn Fn(usize) -> f64); 7] = [
+            ("x", &|i| c.xp[i].dble()),
+            ("z", &|i| c.zp[i].dble()),
+            ("u", &|i| c.up[i] as f64),
+            ("w", &|i| c.wp[i] as f64),
+            ("rho", &|i| c.rhop[i] as f64),
+            ("p", &|i| c.p[i] as f64),
+            ("mass", &|i| c.pm[i] as f64),
+        ];
+        for (name, get) in fields.iter() {
+            for i in 1..=np {
+                let v = get(i);
+                if !v.is_finite() {
+                    return Err(Error::file(
+                        "sph.out",
+                        format!(
+                            "the run went numerically wrong at {}: particle {} has {} = {} \
+                             (no frame with it was written; check B, CFL_number, dt, h and the \
+                             wavemaker settings in the case file)",
+                            where_(),
+                            i,
+                            name,
+                            v
+                        ),
+                    ));
+                }
+            }
+        }
+        if time == time_before {
+            self.health.stalled += 1;
+            if self.health.stalled >= STALL_STEPS {
+                return Err(Error::file(
+                    "sph.out",
+                    format!(
+                        "the simulated time has stayed at {:e} for {} steps (dt = {:e} is below \
+                         the resolution of the time there): the run would never reach tmax = {:e}",
+                        time, STALL_STEPS, dt, self.c.tmax
+                    ),
+                ));
+            }
+        } else {
+            self.health.stalled = 0;
+        }
+        let c = &self.c;
+        let lost = (c.nbp1.max(1) as usize..=np)
+            .filter(|&i| c.iflag[i] == 0)
+            .count();
+        if lost > self.health.lost_reported {
+            self.health.lost_reported = lost;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: note: {} of {} fluid particles have left the box by {}",
+                lost,
+                np.saturating_sub(c.nb as usize),
+                where_()
+            );
+        }
+        Ok(())
+    }
+
+    /// The stop on a signal between two steps: every log is flushed by the
+    /// caller ([`super::run`] flushes on any error); RESTART already names
+    /// the last complete frame, which is where a restart goes on from.
+    pub fn interrupted(&mut self, sig: i32) -> Error {
+        let _ = self.io.flush_live();
+        let c = &self.c;
+        let name = match sig {
+            2 => "SIGINT".to_string(),
+            15 => "SIGTERM".to_string(),
+            s => format!("signal {}", s),
+        };
+        let resume = if c.ngrab > 0 {
+            format!(
+                "RESTART names the last frame PART_{}: to continue from it, set i_restartRun \
+                 to 1 in INDAT (or regenerate with i_restartRun = 3) and run again",
+                crate::fortran::edit::im(c.ngrab, 4, 4)
+            )
+        } else {
+            "no frame was written yet: run again from the start".to_string()
+        };
+        Error {
+            file: "sphysics2d".into(),
+            line: None,
+            message: format!(
+                "interrupted by {} at simulated time {:e} (step {}); {}",
+                name, c.time, c.itime, resume
+            ),
+            signal: Some(sig),
+        }
+    }
+}
