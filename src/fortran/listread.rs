@@ -33,6 +33,9 @@ pub struct ListReader {
 impl ListReader {
     /// Reader over `text`; `name` is used in error messages.
     pub fn new(name: impl Into<String>, text: &str) -> Self {
+        // A UTF-8 byte-order mark (what some Windows editors put first) is
+        // no part of the first record.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let lines = text
             .split('\n')
             .map(|l| l.strip_suffix('\r').unwrap_or(l).to_string())
@@ -208,7 +211,7 @@ impl ListReader {
                 "expected {} for '{}', found '{}'",
                 expected,
                 what.trim(),
-                tok
+                excerpt(tok)
             ),
         )
     }
@@ -219,6 +222,18 @@ impl ListReader {
             self.lines.len() + 1,
             format!("unexpected end of file while reading '{}'", what.trim()),
         )
+    }
+}
+
+/// At most 40 characters of an offending token for a message, so that a
+/// huge garbage token is not echoed whole.
+pub fn excerpt(tok: &str) -> String {
+    const MAX: usize = 40;
+    if tok.chars().count() <= MAX {
+        tok.to_string()
+    } else {
+        let head: String = tok.chars().take(MAX).collect();
+        format!("{}... ({} characters)", head, tok.chars().count())
     }
 }
 

@@ -25,14 +25,17 @@ impl<X: Real> Sph<X> {
         let mut r = self.open_input("INDAT")?;
         {
             let c = &mut self.c;
+            #[rustfmt::skip]
             macro_rules! rd {
                 (I $v:expr, $what:expr) => {
                     r.read(&mut [Slot::I(&mut $v)], $what)?
                 };
-                (R $v:expr, $what:expr) => {
-                    r.read(&mut [Slot::R4(&mut $v)], $what)?
-                };
+                (R $v:expr, $what:expr) => {{
+                    r.read(&mut [Slot::R4(&mut $v)], $what)?;
+                    self.indat_reals.push(($what, r.line(), $v));
+                }};
             }
+            self.indat_reals.clear();
             let mut coef = 0f32;
             rd!(I c.i_kernel, "i_kernel");
             rd!(I c.i_algorithm, "i_algorithm");
@@ -104,6 +107,7 @@ impl<X: Real> Sph<X> {
     /// The particle counts and periods of INDAT that the original trusts, the routine
     /// selection (kernel, stepping, boundary, ...) and the particle arrays.
     fn check_indat_and_select_routines(&mut self) -> Result<()> {
+        self.check_indat_values()?;
         if self.c.np < 1 || self.c.nb < 0 || self.c.nb > self.c.np || self.c.nbf > self.c.nb {
             return Err(Error::file(
                 "INDAT",
@@ -157,6 +161,79 @@ impl<X: Real> Sph<X> {
             ));
         }
         self.c.alloc(self.c.np as usize);
+        Ok(())
+    }
+
+    /// INDAT values with which the original cannot run correctly, reported
+    /// with their line: a NaN or infinite number in a quantity every run
+    /// uses, a smoothing length, density or time step that is not positive,
+    /// a CFL number that is not positive with the variable time step, and a
+    /// Tait sound speed sqrt(gamma*B/rho0) that is not a positive number.
+    /// Values of quantities a case does not use are left alone, as the
+    /// original leaves them.
+    fn check_indat_values(&self) -> Result<()> {
+        let c = &self.c;
+        let find = |what: &str| {
+            self.indat_reals
+                .iter()
+                .find(|(w, _, _)| *w == what)
+                .map(|&(_, l, v)| (l, v))
+                .unwrap_or((0, f32::NAN))
+        };
+        let bad = |what: &str, why: &str| {
+            let (line, v) = find(what);
+            Err(Error::at(
+                "INDAT",
+                line,
+                format!(
+                    "{} = {} {}",
+                    what,
+                    crate::fortran::listread::excerpt(&v.to_string()),
+                    why
+                ),
+            ))
+        };
+        for what in [
+            "h_SWL", "B", "gamma", "rho0", "dx0", "dz0", "h", "dt", "tmax", "out",
+        ] {
+            if !find(what).1.is_finite() {
+                return bad(what, "is not a finite number");
+            }
+        }
+        for what in ["h", "rho0"] {
+            if find(what).1 <= 0.0 {
+                return bad(what, "must be positive");
+            }
+        }
+        if c.ivar_dt == 1 {
+            let cfl = find("CFL_number").1;
+            if !(cfl.is_finite() && cfl > 0.0) {
+                return bad(
+                    "CFL_number",
+                    "must be a positive number with the variable time step (ivar_dt = 1): \
+                     the time step would be 0 or NaN and the run would never end",
+                );
+            }
+        }
+        if c.ivar_dt == 0 && c.dt <= 0.0 {
+            return bad(
+                "dt",
+                "must be positive with a fixed time step (ivar_dt = 0): the run would never end",
+            );
+        }
+        if c.i_EoS == 1 {
+            let cs2 = c.gamma * c.B / c.rho0;
+            if !(cs2.is_finite() && cs2 > 0.0) {
+                return bad(
+                    "B",
+                    &format!(
+                        "gives the sound speed sqrt(gamma*B/rho0) = sqrt({}): B and gamma must \
+                         be positive (check the sound speed coefficient in the case file)",
+                        cs2
+                    ),
+                );
+            }
+        }
         Ok(())
     }
 
@@ -640,7 +717,22 @@ impl<X: Real> Sph<X> {
                     None => ok = false,
                 }
             }
-            if ok && self.c.itime > 0 {
+            // The original's READ takes the err= branch on a field that is
+            // no number and starts afresh from IPART without a word; a
+            // restart the user asked for then silently is not one.
+            if !ok {
+                return Err(Error::at(
+                    "RESTART",
+                    1,
+                    format!(
+                        "'{}' is not a restart record (itime, time, ngrab, dt in format \
+                         i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
+                        crate::fortran::listread::excerpt(line.trim()),
+                        self.c.i_restartRun
+                    ),
+                ));
+            }
+            if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
                 self.io.say(&[Item::S(&format!("{:<40}", name))]);
@@ -681,8 +773,36 @@ impl<X: Real> Sph<X> {
                 ),
             ));
         }
+        // IPART is written by the generator with exactly np records: more
+        // (non-blank) records mean INDAT and IPART come from different
+        // cases, and the original would silently drop particles.
+        if name == "IPART" {
+            let extra = lines[np..].iter().filter(|l| !l.trim().is_empty()).count();
+            if extra > 0 {
+                return Err(Error::at(
+                    name,
+                    np + 1,
+                    format!(
+                        "{} particle records, but INDAT says np = {}: INDAT and IPART do not \
+                         belong to the same case (generate them again together)",
+                        np + extra,
+                        np
+                    ),
+                ));
+            }
+        }
         for i in 1..=np {
             let line = lines[i - 1].trim_end_matches('\r');
+            let line = line.strip_prefix('\u{feff}').unwrap_or(line);
+            // A blank record would read as a particle at (0, 0) with zero
+            // density and mass, which divides by zero at once.
+            if line.trim().is_empty() {
+                return Err(Error::at(
+                    name,
+                    i,
+                    format!("blank particle record (particle {} of np = {})", i, np),
+                ));
+            }
             let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
                 Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
             })?;
@@ -690,6 +810,42 @@ impl<X: Real> Sph<X> {
             let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
                 Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
             })?;
+            // NaN, infinity or a density that is not positive make the first
+            // step divide by zero or spread NaN through every neighbour.
+            let labels = ["u", "w", "rho", "p", "mass"];
+            for (k, v) in rest.iter().enumerate() {
+                if !v.is_finite() || (k == 2 && *v <= 0.0) {
+                    return Err(Error::at(
+                        name,
+                        i,
+                        format!(
+                            "particle {}: {} = {} is not {}",
+                            i,
+                            labels[k],
+                            v,
+                            if k == 2 {
+                                "a positive number"
+                            } else {
+                                "a finite number"
+                            }
+                        ),
+                    ));
+                }
+            }
+            for (k, v) in pos.iter().enumerate() {
+                if !v.dble().is_finite() {
+                    return Err(Error::at(
+                        name,
+                        i,
+                        format!(
+                            "particle {}: {} = {} is not a finite number",
+                            i,
+                            ["x", "z"][k],
+                            v.dble()
+                        ),
+                    ));
+                }
+            }
             let c = &mut self.c;
             c.xp[i] = pos[0];
             c.zp[i] = pos[1];
