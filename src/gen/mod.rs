@@ -150,15 +150,35 @@ impl Gen {
         Ok(ListReader::new(name, &String::from_utf8_lossy(&bytes)))
     }
 
-    /// Write every file produced (closing units still open) into the folder.
-    /// Each file goes to a temporary name first and is renamed into place.
+    /// Write every file produced (closing units still open) into the folder,
+    /// all or nothing: every file is first written and synced under a
+    /// temporary name; only when all of them are complete are they renamed
+    /// into place, so a full disk or a read-only folder leaves the folder as
+    /// it was (the temporary files removed) and the error names the file.
     pub fn commit(&mut self) -> Result<()> {
         let units: Vec<i32> = self.open_units.keys().copied().collect();
         for u in units {
             self.close(u);
         }
-        for (name, buf) in std::mem::take(&mut self.finished) {
-            write_atomic(&self.dir.join(&name), &buf)?;
+        let files = std::mem::take(&mut self.finished);
+        let mut staged: Vec<(PathBuf, PathBuf)> = Vec::new();
+        for (name, buf) in &files {
+            let path = self.dir.join(name);
+            let tmp = temp_name(&path);
+            if let Err(e) = write_synced(&tmp, buf) {
+                let _ = std::fs::remove_file(&tmp);
+                for (t, _) in &staged {
+                    let _ = std::fs::remove_file(t);
+                }
+                return Err(Error::file(
+                    path.display().to_string(),
+                    format!("cannot write ({} bytes): {}", buf.len(), e),
+                ));
+            }
+            staged.push((tmp, path));
+        }
+        for (tmp, path) in &staged {
+            std::fs::rename(tmp, path).map_err(|e| Error::io(path, e))?;
         }
         Ok(())
     }
@@ -171,10 +191,32 @@ impl Gen {
     }
 }
 
-/// Write `data` to `path` through a temporary file and a rename.
+/// The hidden temporary name beside `path` that a file is staged under.
+fn temp_name(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{}.sphysics-tmp", name))
+}
+
+fn write_synced(path: &Path, data: &[u8]) -> std::io::Result<()> {
+    let mut f = std::fs::File::create(path)?;
+    f.write_all(data)?;
+    f.sync_data()
+}
+
+/// Write `data` to `path` through a temporary file and a rename; the error
+/// names the file.
 pub fn write_atomic(path: &Path, data: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("sphysics-tmp");
-    std::fs::write(&tmp, data).map_err(|e| Error::io(&tmp, e))?;
+    let tmp = temp_name(path);
+    if let Err(e) = write_synced(&tmp, data) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(Error::file(
+            path.display().to_string(),
+            format!("cannot write ({} bytes): {}", data.len(), e),
+        ));
+    }
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
 }
 

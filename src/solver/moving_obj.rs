@@ -9,6 +9,7 @@ use super::Sph;
 use crate::error::Result;
 use crate::flume::series::PaddleSeries;
 use crate::fortran::intrinsics::fmin;
+use std::io::Write as _;
 
 /// A piston driven by a sampled position series (paddle type 3 with a
 /// `position-series` file, as `sphysics flume build` writes): an addition to
@@ -138,7 +139,9 @@ impl<X: Real> Sph<X> {
                 if st.past_end && !sp.told_end {
                     sp.told_end = true;
                     let n = sp.series.len();
-                    eprintln!(
+                    // A closed or full stderr must not stop the run.
+                    let _ = writeln!(
+                        std::io::stderr(),
                         "sphysics2d: the paddle series ended at t = {} s ({} samples); \
                          from t = {} s the paddle holds its last position x = {} m",
                         sp.series.time[n - 1],

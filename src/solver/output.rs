@@ -183,11 +183,15 @@ impl Io {
         Ok(())
     }
 
-    /// Flush sph.out and the screen (at each frame record), so that a
-    /// running case can be followed; the bytes are unchanged.
+    /// Flush sph.out, DT, ENERGY and the screen (at each frame record), so
+    /// that a running case can be followed and a killed one (even SIGKILL)
+    /// keeps its logs up to its last frame; the bytes are unchanged.
     pub fn flush_live(&mut self) -> Result<()> {
         let _ = self.scr.flush();
-        if let Some(u) = self.sph.as_mut() {
+        for u in [self.sph.as_mut(), self.dt.as_mut(), self.energy.as_mut()]
+            .into_iter()
+            .flatten()
+        {
             u.w.flush()
                 .map_err(|e| Error::file(&u.name, e.to_string()))?;
         }
@@ -217,11 +221,34 @@ impl Io {
         Ok(())
     }
 
-    /// Write a whole file at once (PART_nnnn, RESTART, ...).
+    /// Write a whole file at once (PART_nnnn, RESTART, ...), atomically:
+    /// the bytes go to a hidden temporary name in the same folder, are
+    /// synced and only then renamed over `name`, so a full disk or a kill
+    /// leaves the previous complete file (or none), never a cut one.
     pub fn write_file(&self, name: &str, data: &[u8]) -> Result<()> {
-        let p = self.dir.join(name);
-        std::fs::write(&p, data).map_err(|e| Error::io(&p, e))
+        write_atomic(&self.dir, name, data)
     }
+}
+
+/// Write `data` to `dir/name` through a temporary file and a rename (see
+/// [`Io::write_file`]); errors name the file and what failed.
+pub fn write_atomic(dir: &Path, name: &str, data: &[u8]) -> Result<()> {
+    let p = dir.join(name);
+    let tmp = dir.join(format!(".{}.partial", name));
+    let r = (|| -> std::io::Result<()> {
+        let mut f = File::create(&tmp)?;
+        f.write_all(data)?;
+        f.sync_data()?;
+        drop(f);
+        std::fs::rename(&tmp, &p)
+    })();
+    r.map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::file(
+            p.display().to_string(),
+            format!("cannot write ({} bytes): {}", data.len(), e),
+        )
+    })
 }
 
 /// Append one `(7e16.8)` record of a particle to `buf`.
