@@ -27,15 +27,17 @@ impl<X: Real> Sph<X> {
             let c = &mut self.c;
             #[rustfmt::skip]
             macro_rules! rd {
-                (I $v:expr, $what:expr) => {
-                    r.read(&mut [Slot::I(&mut $v)], $what)?
-                };
+                (I $v:expr, $what:expr) => {{
+                    r.read(&mut [Slot::I(&mut $v)], $what)?;
+                    self.indat_lines.push(($what, r.line()));
+                }};
                 (R $v:expr, $what:expr) => {{
                     r.read(&mut [Slot::R4(&mut $v)], $what)?;
                     self.indat_reals.push(($what, r.line(), $v));
                 }};
             }
             self.indat_reals.clear();
+            self.indat_lines.clear();
             let mut coef = 0f32;
             rd!(I c.i_kernel, "i_kernel");
             rd!(I c.i_algorithm, "i_algorithm");
@@ -160,6 +162,17 @@ impl<X: Real> Sph<X> {
                 "ndt_DBCPerform = 0 with the dynamic boundary (iBC = 2): the period must not be 0",
             ));
         }
+        let np_line = self
+            .indat_lines
+            .iter()
+            .find(|(w, _)| *w == "np")
+            .map(|&(_, l)| l);
+        super::limits::check(
+            "INDAT",
+            np_line,
+            (self.c.np as u64).saturating_mul(super::limits::BYTES_PER_PARTICLE),
+            &format!("np = {} particles", self.c.np),
+        )?;
         self.c.alloc(self.c.np as usize);
         Ok(())
     }
@@ -614,6 +627,66 @@ impl<X: Real> Sph<X> {
             ]);
         }
 
+        // Before the grid is made (and before ncx*ncz, which can overflow):
+        // one far-away particle makes it arbitrarily large.
+        let cells = (c.ncx.max(0) as u64) * (c.ncz.max(0) as u64);
+        let cells_bytes = cells.saturating_mul(super::limits::BYTES_PER_CELL);
+        let too_many = cells > i32::MAX as u64;
+        if too_many || super::limits::check("", None, cells_bytes, "").is_err() {
+            let ext = |f: &dyn Fn(usize) -> f64, max: bool| {
+                (1..=c.np as usize)
+                    .max_by(|&a, &b| {
+                        let o = f(a).total_cmp(&f(b));
+                        if max {
+                            o
+                        } else {
+                            o.reverse()
+                        }
+                    })
+                    .unwrap_or(1)
+            };
+            let ix = ext(&|i| c.xp[i].dble(), true);
+            let jx = ext(&|i| c.xp[i].dble(), false);
+            let iz = ext(&|i| c.zp[i].dble(), true);
+            let jz = ext(&|i| c.zp[i].dble(), false);
+            // The axis with more cells, and its extreme farther from 0.
+            let (ext_i, axis, v) = if c.ncx >= c.ncz {
+                let i = if c.xp[ix].dble().abs() >= c.xp[jx].dble().abs() {
+                    ix
+                } else {
+                    jx
+                };
+                (i, "x", c.xp[i].dble())
+            } else {
+                let i = if c.zp[iz].dble().abs() >= c.zp[jz].dble().abs() {
+                    iz
+                } else {
+                    jz
+                };
+                (i, "z", c.zp[i].dble())
+            };
+            let what = format!(
+                "{} = {:e} (particle {}) makes the cell grid {} x {} cells of 2h = {:e}, which",
+                axis,
+                v,
+                ext_i,
+                c.ncx,
+                c.ncz,
+                2.0 * c.h
+            );
+            if too_many {
+                return Err(Error::at(
+                    "IPART",
+                    ext_i,
+                    format!(
+                        "{} would need about {} and is more cells than the solver can index",
+                        what,
+                        super::limits::human(cells_bytes)
+                    ),
+                ));
+            }
+            return super::limits::check("IPART", Some(ext_i), cells_bytes, &what);
+        }
         c.nct = c.ncx * c.ncz;
         if c.ncx < 1 || c.ncz < 1 {
             return Err(Error::file(

@@ -29,6 +29,7 @@ pub mod getdata;
 pub mod health;
 pub mod kernel_correction;
 pub mod kernels;
+pub mod limits;
 pub mod linklist;
 pub mod marching;
 pub mod marching_beeman;
@@ -79,6 +80,8 @@ pub struct Sph<X: Real> {
     pub health: health::Health,
     /// The real INDAT values as read, with their line (for messages).
     pub indat_reals: Vec<(&'static str, usize, f32)>,
+    /// The line of each integer INDAT value (for messages).
+    pub indat_lines: Vec<(&'static str, usize)>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -111,6 +114,7 @@ impl<X: Real> Sph<X> {
             sampled_paddle: None,
             health: health::Health::default(),
             indat_reals: Vec::new(),
+            indat_lines: Vec::new(),
         }
     }
 

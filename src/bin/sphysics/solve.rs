@@ -49,6 +49,11 @@ pub struct RunArgs {
     /// No progress line on stderr
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Refuse a case whose particle arrays or cell grid would need more
+    /// memory than this (bytes, or with K, M, G, T); the memory available
+    /// is always a limit
+    #[arg(long, value_name = "SIZE", env = "SPHYSICS_MAX_MEMORY")]
+    pub max_memory: Option<String>,
 }
 
 #[derive(Args, Debug)]
@@ -146,6 +151,11 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
     if let Err(e) = check_case_dir(&dir) {
         eprintln!("{prog}: error: {e}");
         return ExitCode::FAILURE;
+    }
+    // The solver reads the limit from the environment (see
+    // sphysics::solver::limits); set before any thread is started.
+    if let Some(m) = &a.max_memory {
+        std::env::set_var("SPHYSICS_MAX_MEMORY", m);
     }
     let precision = a.precision.as_deref().map(|p| if p == "8" { 8 } else { 4 });
     let kind = match sphysics::solver::precision_of(&dir, precision) {
