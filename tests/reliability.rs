@@ -1,0 +1,433 @@
+//! Reliability (issue 12): runs that would go wrong stop with a message
+//! naming file, line and value; interrupted runs keep their logs and can be
+//! restarted; messages to an unwritable stderr never panic.
+//!
+//! All cases are golden case1's steps inputs (5123 particles), changed in
+//! one place; a run the original completes is checked elsewhere
+//! (solver_golden, solver_restart) to keep its bytes.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+/// case1's steps inputs in a fresh folder (PRECISION 4).
+fn case1(tag: &str) -> Option<PathBuf> {
+    let case = common::require(common::golden_dir().join("case1"))?;
+    let d = common::fresh_dir(&format!("rel-{}", tag));
+    for f in [
+        "IPART",
+        "obstacle",
+        "wavemaker",
+        "gate",
+        "Tsunami_Landslide.txt",
+        "Floating_Bodies.txt",
+    ] {
+        std::fs::copy(case.join("gen").join(f), d.join(f)).unwrap();
+    }
+    std::fs::copy(case.join("steps/INDAT"), d.join("INDAT")).unwrap();
+    std::fs::write(d.join("PRECISION"), "4  single\n").unwrap();
+    Some(d)
+}
+
+/// Replace line `n` (1-based) of a file.
+fn set_line(p: &Path, n: usize, text: &str) {
+    let s = std::fs::read_to_string(p).unwrap();
+    let mut v: Vec<String> = s.lines().map(|l| l.to_string()).collect();
+    v[n - 1] = text.to_string();
+    std::fs::write(p, v.join("\n") + "\n").unwrap();
+}
+
+fn solver(d: &Path, env: &[(&str, &str)]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+    c.args(["-q", "--threads", "1"]).current_dir(d);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().expect("run sphysics2d")
+}
+
+fn stderr_of(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The run must fail with status 1, no panic, and name `want` (each part).
+fn fails_naming(d: &Path, want: &[&str]) -> String {
+    let o = solver(d, &[]);
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(1), "stderr: {}", e);
+    assert!(!e.contains("panicked"), "{}", e);
+    for w in want {
+        assert!(e.contains(w), "expected '{}' in: {}", w, e);
+    }
+    e
+}
+
+fn part_files(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with("PART_"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// No temporary file of an atomic write is left behind.
+fn no_temporaries(d: &Path) {
+    for e in std::fs::read_dir(d).unwrap().flatten() {
+        let n = e.file_name().to_string_lossy().into_owned();
+        assert!(
+            !n.ends_with(".partial") && !n.ends_with(".sphysics-tmp"),
+            "temporary file {} left in {}",
+            n,
+            d.display()
+        );
+    }
+}
+
+// --- numerical health -------------------------------------------------
+
+// INDAT lines of case1's steps INDAT: 12 B, 30 dt, 32 out, 37
+// i_restartRun, 38 CFL_number.
+
+#[test]
+fn cfl_nan_is_refused_with_its_line() {
+    let Some(d) = case1("cflnan") else { return };
+    set_line(&d.join("INDAT"), 38, "   NaN");
+    fails_naming(&d, &["INDAT:38", "CFL_number = NaN"]);
+    assert!(part_files(&d).is_empty());
+    common::cleanup(&d);
+}
+
+#[test]
+fn cfl_zero_is_refused_with_its_line() {
+    let Some(d) = case1("cfl0") else { return };
+    set_line(&d.join("INDAT"), 38, "   0.0");
+    fails_naming(&d, &["INDAT:38", "CFL_number = 0"]);
+    assert!(part_files(&d).is_empty());
+    common::cleanup(&d);
+}
+
+#[test]
+fn negative_b_is_refused_with_its_line() {
+    let Some(d) = case1("bneg") else { return };
+    set_line(&d.join("INDAT"), 12, "  -1.0");
+    fails_naming(&d, &["INDAT:12", "B = -1", "sound speed"]);
+    assert!(part_files(&d).is_empty());
+    common::cleanup(&d);
+}
+
+/// One fluid particle with an absurd mass (1e30, a finite number the
+/// reader accepts) makes the first step's forces infinite: the run stops
+/// after that step, naming particle, field and value, and writes no frame.
+#[test]
+fn nan_during_the_run_stops_before_a_frame_with_it() {
+    let Some(d) = case1("blowup") else { return };
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[4999];
+    l[4999] = format!("{}{:>16}{}", &r[..96], "1.00000000E+30", &r[112..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    let e = fails_naming(&d, &["numerically wrong", "step 1", "particle"]);
+    assert!(e.contains("inf") || e.contains("NaN"), "{}", e);
+    assert!(part_files(&d).is_empty());
+    common::cleanup(&d);
+}
+
+#[test]
+fn nan_in_ipart_is_refused_with_its_line() {
+    let Some(d) = case1("ipartnan") else { return };
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[9];
+    l[9] = format!("{}{:>16}{}", &r[..64], "NaN", &r[80..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    fails_naming(&d, &["IPART:10", "rho = NaN"]);
+    common::cleanup(&d);
+}
+
+// --- inputs ------------------------------------------------------------
+
+#[test]
+fn ipart_with_more_records_than_np_is_refused() {
+    let Some(d) = case1("ipartlong") else { return };
+    let p = d.join("IPART");
+    let mut s = std::fs::read_to_string(&p).unwrap();
+    let first = s.lines().next().unwrap().to_string();
+    s.push_str(&first);
+    s.push('\n');
+    std::fs::write(&p, s).unwrap();
+    fails_naming(&d, &["IPART:5124", "5124 particle records", "np = 5123"]);
+    common::cleanup(&d);
+}
+
+#[test]
+fn blank_ipart_record_is_refused() {
+    let Some(d) = case1("ipartblank") else { return };
+    set_line(&d.join("IPART"), 5, "");
+    fails_naming(&d, &["IPART:5", "blank particle record"]);
+    common::cleanup(&d);
+}
+
+#[test]
+fn garbage_restart_is_refused() {
+    let Some(d) = case1("restartbad") else { return };
+    set_line(&d.join("INDAT"), 37, "           1");
+    std::fs::write(d.join("RESTART"), "this is no restart record\n").unwrap();
+    fails_naming(&d, &["RESTART:1", "not a restart record"]);
+    common::cleanup(&d);
+}
+
+#[test]
+fn long_bad_token_is_cut_short() {
+    let Some(d) = case1("longtok") else { return };
+    let tok = "x".repeat(1_000_000);
+    set_line(&d.join("INDAT"), 12, &tok);
+    let e = fails_naming(&d, &["INDAT:12", "1000000 characters"]);
+    assert!(e.len() < 1000, "message is {} bytes", e.len());
+    common::cleanup(&d);
+}
+
+#[test]
+fn utf8_bom_and_crlf_in_indat_are_accepted() {
+    let Some(d) = case1("bom") else { return };
+    let p = d.join("INDAT");
+    let s = std::fs::read_to_string(&p).unwrap();
+    // Only the first step is needed: a tmax below the first dt.
+    let mut v: Vec<String> = s.lines().map(|l| l.to_string()).collect();
+    v[30] = "   1.0E-05".into();
+    let crlf = format!("\u{feff}{}\r\n", v.join("\r\n"));
+    std::fs::write(&p, crlf).unwrap();
+    let o = solver(&d, &[]);
+    assert!(o.status.success(), "{}", stderr_of(&o));
+    common::cleanup(&d);
+}
+
+// --- stderr ------------------------------------------------------------
+
+/// With stderr on /dev/full a failing run still exits 1 (not 101).
+#[test]
+fn full_stderr_never_panics() {
+    let Some(d) = case1("devfull") else { return };
+    std::fs::remove_file(d.join("IPART")).unwrap();
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        common::skipped("no /dev/full");
+        return;
+    };
+    let st = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .current_dir(&d)
+        .stdout(Stdio::null())
+        .stderr(Stdio::from(full))
+        .status()
+        .unwrap();
+    assert_eq!(st.code(), Some(1));
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sphysicsgen2d"))
+        .current_dir(&d)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::from(full))
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let mut i = child.stdin.take().unwrap();
+        let _ = i.write_all(b"garbage\n");
+    }
+    let st = child.wait().unwrap();
+    assert_eq!(st.code(), Some(1));
+    common::cleanup(&d);
+}
+
+/// With stderr closed (`2>&-`) a failing run still exits 1.
+#[test]
+fn closed_stderr_never_panics() {
+    let Some(d) = case1("closed") else { return };
+    std::fs::remove_file(d.join("IPART")).unwrap();
+    let st = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "'{}' >/dev/null 2>&-",
+            env!("CARGO_BIN_EXE_sphysics2d")
+        ))
+        .current_dir(&d)
+        .status()
+        .unwrap();
+    assert_eq!(st.code(), Some(1));
+    common::cleanup(&d);
+}
+
+// --- interrupts ----------------------------------------------------------
+
+/// case1 steps with a frame every 3 steps (at steps 4, 7, 10, ..., 28).
+fn case1_frames(tag: &str) -> Option<PathBuf> {
+    let d = case1(tag)?;
+    set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
+    Some(d)
+}
+
+/// An interrupted run (after step `step`, as if SIGINT came then) and its
+/// restart; returns the folder and the interrupted run's stderr.
+fn interrupted_and_restarted(tag: &str, step: i32, full: &Path) -> Option<(PathBuf, String)> {
+    let d = case1_frames(tag)?;
+    let o = solver(&d, &[("SPHYSICS_INTERRUPT_AFTER_STEP", &step.to_string())]);
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", e);
+    assert!(e.contains("interrupted by SIGINT"), "{}", e);
+    assert!(
+        e.contains("PART_0002") && e.contains("i_restartRun"),
+        "{}",
+        e
+    );
+    no_temporaries(&d);
+    // The frames written so far are the uninterrupted run's.
+    assert_eq!(part_files(&d), ["PART_0001", "PART_0002"]);
+    for f in ["PART_0001", "PART_0002"] {
+        assert!(
+            std::fs::read(d.join(f)).unwrap() == std::fs::read(full.join(f)).unwrap(),
+            "{} differs",
+            f
+        );
+    }
+    // The logs reached their files: DT is the uninterrupted DT's header and
+    // first two frame lines; ENERGY and sph.out are prefixes of the
+    // uninterrupted run's.
+    let dt = std::fs::read(d.join("DT")).unwrap();
+    let dt_full = std::fs::read(full.join("DT")).unwrap();
+    assert_eq!(common::first_lines(&dt_full, 3), &dt[..]);
+    for f in ["ENERGY", "sph.out"] {
+        let a = std::fs::read(d.join(f)).unwrap();
+        let b = std::fs::read(full.join(f)).unwrap();
+        assert!(!a.is_empty() && b.starts_with(&a), "{} is not a prefix", f);
+    }
+    let restart = std::fs::read_to_string(d.join("RESTART")).unwrap();
+    assert!(restart.starts_with("       7"), "RESTART: {}", restart);
+
+    set_line(&d.join("INDAT"), 37, "           1");
+    let o = solver(&d, &[]);
+    assert!(o.status.success(), "restart: {}", stderr_of(&o));
+    Some((d, e))
+}
+
+#[test]
+fn interrupt_at_a_frame_and_mid_interval_restart_the_same() {
+    let Some(full) = case1_frames("full") else {
+        return;
+    };
+    let o = solver(&full, &[]);
+    assert!(o.status.success(), "{}", stderr_of(&o));
+
+    // Step 7 writes PART_0002; step 8 is mid-interval (PART_0003 at 10).
+    let Some((at_frame, _)) = interrupted_and_restarted("atframe", 7, &full) else {
+        return;
+    };
+    let Some((mid, _)) = interrupted_and_restarted("mid", 8, &full) else {
+        return;
+    };
+    let frames = part_files(&full);
+    assert_eq!(part_files(&at_frame), frames);
+    assert_eq!(part_files(&mid), frames);
+    // Both restart from PART_0002 and so write the same bytes after it.
+    for f in frames
+        .iter()
+        .map(|s| s.as_str())
+        .chain(["EPART", "DT", "ENERGY", "RESTART"])
+    {
+        let a = std::fs::read(at_frame.join(f)).unwrap();
+        let b = std::fs::read(mid.join(f)).unwrap();
+        assert!(a == b, "{} differs between the two restarts", f);
+    }
+    // DT goes on after the interrupted run's lines: header, frames 1-2,
+    // then the restarted frames 3-9 and EPART.
+    let dt = std::fs::read(mid.join("DT")).unwrap();
+    let dt_full = std::fs::read(full.join("DT")).unwrap();
+    assert!(dt.starts_with(common::first_lines(&dt_full, 3)));
+    assert_eq!(common::line_count(&dt), common::line_count(&dt_full));
+    for d in [&full, &at_frame, &mid] {
+        no_temporaries(d);
+    }
+    common::cleanup(&at_frame);
+    common::cleanup(&mid);
+    common::cleanup(&full);
+}
+
+/// A real SIGTERM from outside: exit 143, logs kept, no cut frame.
+#[test]
+fn sigterm_stops_cleanly() {
+    let Some(d) = case1_frames("sigterm") else {
+        return;
+    };
+    set_line(&d.join("INDAT"), 31, "   5.0");
+    let child = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q", "--threads", "1"])
+        .current_dir(&d)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while !d.join("PART_0002").exists() && t0.elapsed().as_secs() < 120 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let st = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let o = child.wait_with_output().unwrap();
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(143), "{}", e);
+    assert!(e.contains("interrupted by SIGTERM"), "{}", e);
+    let dt = std::fs::read_to_string(d.join("DT")).unwrap();
+    assert!(dt.starts_with(" time dt1 dt2 dt_new"), "DT: {}", dt);
+    assert_eq!(common::line_count(dt.as_bytes()), 1 + part_files(&d).len());
+    for f in part_files(&d) {
+        let n = std::fs::read_to_string(d.join(&f)).unwrap().lines().count();
+        assert_eq!(n, 5123, "{} is cut", f);
+    }
+    no_temporaries(&d);
+    common::cleanup(&d);
+}
+
+// --- resource limits ------------------------------------------------------
+
+/// One fluid particle moved to x = 1e7 would make the cell grid of
+/// hundreds of GB: refused before allocating, naming the particle's line.
+#[test]
+fn far_particle_is_refused_before_allocating_the_grid() {
+    let Some(d) = case1("farx") else { return };
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[4999];
+    l[4999] = format!("{:>16}{}", "1.00000000E+07", &r[16..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    fails_naming(&d, &["IPART:5000", "x = 1e7", "cell grid", "GB"]);
+    common::cleanup(&d);
+}
+
+/// `--max-memory` below what the case needs refuses it with the value.
+#[test]
+fn max_memory_option_is_a_limit() {
+    let Some(d) = case1("maxmem") else { return };
+    let o = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q", "--max-memory", "1M"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(1), "{}", e);
+    assert!(
+        e.contains("np = 5123") && e.contains("--max-memory"),
+        "{}",
+        e
+    );
+    common::cleanup(&d);
+}
