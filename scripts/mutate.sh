@@ -31,6 +31,12 @@ SOLVER=$bin/sphysics2d
 GEN=$bin/sphysicsgen2d
 work=$(mktemp -d)
 trap '[ "${MUTATE_KEEP:-0}" = 1 ] || rm -rf "$work"' EXIT
+report() {
+    echo "tried ${count[tried]}: clean error ${count[clean]}, panic ${count[panic]}, hang ${count[hang]}," \
+        "accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
+}
+# Stopped early (timeout, Ctrl-C): still report what was tried.
+trap 'report; exit 3' TERM INT
 
 declare -A count=([tried]=0 [clean]=0 [panic]=0 [hang]=0 [accepted]=0 [wrong]=0 [other]=0)
 n=0
@@ -41,7 +47,11 @@ classify() { # $1 status, $2 stderr file, $3 folder, $4 label
     elif [ "$st" = 101 ] || grep -q panicked "$err"; then kind=panic
     elif [ "$st" = 1 ]; then kind=clean
     elif [ "$st" = 0 ]; then
-        if grep -lqs -e NaN -e Infinity "$dir"/PART_* "$dir"/EPART "$dir"/IPART "$dir"/INDAT 2>/dev/null; then
+        # The solver's outputs (its INDAT and IPART are the mutated
+        # inputs); the generator's are INDAT and IPART.
+        local outs=("$dir"/PART_* "$dir"/EPART)
+        case "$(basename "$dir")" in g*) outs=("$dir"/INDAT "$dir"/IPART) ;; esac
+        if grep -lqs -e NaN -e Infinity "${outs[@]}" 2>/dev/null; then
             kind=wrong
         else kind=accepted; fi
     else kind=other; fi
@@ -61,6 +71,8 @@ echo "4  single" >"$base/PRECISION"
 sed -i '31s/.*/   1.0E-03/' "$base/INDAT"
 
 values=("0" "-1" "NaN" "Infinity" "1e30" "1e-30" "garbage" "")
+# MUTATE_VALUES="0 NaN" replaces the list (no empty value then).
+[ -n "${MUTATE_VALUES:-}" ] && read -r -a values <<<"$MUTATE_VALUES"
 
 # Solver: every INDAT line, every value.
 lines=$(wc -l <"$base/INDAT")
@@ -118,6 +130,5 @@ if [ -f "$case_txt" ]; then
     done
 fi
 
-echo "tried ${count[tried]}: clean error ${count[clean]}, panic ${count[panic]}, hang ${count[hang]}," \
-    "accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
+report
 [ "${count[panic]}" = 0 ] && [ "${count[hang]}" = 0 ] && [ "${count[wrong]}" = 0 ]

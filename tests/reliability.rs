@@ -413,6 +413,21 @@ fn far_particle_is_refused_before_allocating_the_grid() {
     common::cleanup(&d);
 }
 
+/// x = 1e30 would overflow the cell counts (a panic in a checked build):
+/// refused naming the particle.
+#[test]
+fn very_far_particle_is_refused_before_the_cell_counts_overflow() {
+    let Some(d) = case1("farx30") else { return };
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[2];
+    l[2] = format!("{:>16}{}", "1.00000000E+30", &r[16..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    fails_naming(&d, &["IPART:3", "x = 1e30", "cell grid"]);
+    common::cleanup(&d);
+}
+
 /// `--max-memory` below what the case needs refuses it with the value.
 #[test]
 fn max_memory_option_is_a_limit() {

@@ -597,6 +597,32 @@ impl<X: Real> Sph<X> {
         c.one_over_h = 1.0 / c.h;
         c.one_over_2h = 1.0 / (2.0 * c.h);
 
+        // A particle far away (x = 1e30) makes the cell counts overflow an
+        // integer before any estimate can be made: refuse it here, naming it.
+        let span_x = (c.xmax as f64 - c.xmin as f64) * c.one_over_2h as f64;
+        let span_z = (c.zmax as f64 - c.zmin as f64) * c.one_over_2h as f64;
+        if !(span_x < 1e9 && span_z < 1e9) {
+            let (axis, far) = if !(span_z < 1e9) {
+                ("z", &c.zp)
+            } else {
+                ("x", &c.xp)
+            };
+            let i = (1..=c.np as usize)
+                .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
+                .unwrap_or(1);
+            return Err(Error::at(
+                "IPART",
+                i,
+                format!(
+                    "{} = {:e} (particle {}) makes the cell grid more than 1e9 cells of 2h = {:e} \
+                     wide: more than the solver can index or hold in memory",
+                    axis,
+                    far[i].r4(),
+                    i,
+                    2.0 * c.h
+                ),
+            ));
+        }
         c.ncx = int32((c.xmax - c.xmin) * c.one_over_2h) + 1;
         c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
 
