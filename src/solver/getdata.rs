@@ -601,11 +601,12 @@ impl<X: Real> Sph<X> {
         // integer before any estimate can be made: refuse it here, naming it.
         let span_x = (c.xmax as f64 - c.xmin as f64) * c.one_over_2h as f64;
         let span_z = (c.zmax as f64 - c.zmin as f64) * c.one_over_2h as f64;
-        if !(span_x < 1e9 && span_z < 1e9) {
-            let (axis, far) = if !(span_z < 1e9) {
-                ("z", &c.zp)
-            } else {
+        let fits = |s: f64| s.is_finite() && s < 1e9;
+        if !(fits(span_x) && fits(span_z)) {
+            let (axis, far) = if fits(span_z) {
                 ("x", &c.xp)
+            } else {
+                ("z", &c.zp)
             };
             let i = (1..=c.np as usize)
                 .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
