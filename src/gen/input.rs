@@ -415,6 +415,15 @@ impl Gen {
             &mut [Slot::R4(&mut coefficient)],
             "h=coefficient*sqrt(dx*dx+dy*dy+dz*dz): Coefficient ??",
         )?;
+        // h = 0 or NaN divides every cell index by zero (the cell counts
+        // overflow); the original then writes a case no solver can run.
+        if !(coefficient.is_finite() && coefficient > 0.0) {
+            return Err(self.bad_line(format!(
+                "the smoothing-length coefficient is {}: it must be a positive number \
+                 (h = coefficient * sqrt(dx*dx + dz*dz))",
+                coefficient
+            )));
+        }
         self.say(&[Item::R4(coefficient)]);
 
         // time step stability checks (advice only)
