@@ -16,6 +16,7 @@ pub mod flume;
 pub mod fortran;
 pub mod gen;
 pub mod probes;
+pub mod signals;
 pub mod solver;
 pub mod waves;
 

@@ -24,14 +24,19 @@ impl<X: Real> Sph<X> {
         let mut r = self.open_input("INDAT")?;
         {
             let c = &mut self.c;
+            #[rustfmt::skip]
             macro_rules! rd {
-                (I $v:expr, $what:expr) => {
-                    r.read(&mut [Slot::I(&mut $v)], $what)?
-                };
-                (R $v:expr, $what:expr) => {
-                    r.read(&mut [Slot::R4(&mut $v)], $what)?
-                };
+                (I $v:expr, $what:expr) => {{
+                    r.read(&mut [Slot::I(&mut $v)], $what)?;
+                    self.indat_lines.push(($what, r.line()));
+                }};
+                (R $v:expr, $what:expr) => {{
+                    r.read(&mut [Slot::R4(&mut $v)], $what)?;
+                    self.indat_reals.push(($what, r.line(), $v));
+                }};
             }
+            self.indat_reals.clear();
+            self.indat_lines.clear();
             let mut coef = 0f32;
             rd!(I c.i_kernel, "i_kernel");
             rd!(I c.i_algorithm, "i_algorithm");
@@ -87,8 +92,23 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
+    /// getdata after the INDAT records: checks what the original would divide by or
+    /// index out of range, selects the routines, reads the rest of the case files
+    /// and sets up the constants and the cell grid, section by section.
     fn getdata_rest(&mut self, coef: f32, dx0: f32, dy0: f32, dz0: f32) -> Result<()> {
-        // Everything else of getdata, once INDAT is read.
+        self.check_indat_and_select_routines()?;
+        self.log_indat_parameters(dx0, dy0, dz0)?;
+        self.derived_constants(coef)?;
+        self.read_initial_image()?;
+        self.sub_particle_scale_constants(dx0, dz0);
+        self.kernel_constants()?;
+        self.domain_and_cell_grid(dx0)
+    }
+
+    /// The particle counts and periods of INDAT that the original trusts, the routine
+    /// selection (kernel, stepping, boundary, ...) and the particle arrays.
+    fn check_indat_and_select_routines(&mut self) -> Result<()> {
+        self.check_indat_values()?;
         if self.c.np < 1 || self.c.nb < 0 || self.c.nb > self.c.np || self.c.nbf > self.c.nb {
             return Err(Error::file(
                 "INDAT",
@@ -141,8 +161,96 @@ impl<X: Real> Sph<X> {
                 "ndt_DBCPerform = 0 with the dynamic boundary (iBC = 2): the period must not be 0",
             ));
         }
+        let np_line = self
+            .indat_lines
+            .iter()
+            .find(|(w, _)| *w == "np")
+            .map(|&(_, l)| l);
+        super::limits::check(
+            "INDAT",
+            np_line,
+            (self.c.np as u64).saturating_mul(super::limits::BYTES_PER_PARTICLE),
+            &format!("np = {} particles", self.c.np),
+        )?;
         self.c.alloc(self.c.np as usize);
+        Ok(())
+    }
 
+    /// INDAT values with which the original cannot run correctly, reported
+    /// with their line: a NaN or infinite number in a quantity every run
+    /// uses, a smoothing length, density or time step that is not positive,
+    /// a CFL number that is not positive with the variable time step, and a
+    /// Tait sound speed sqrt(gamma*B/rho0) that is not a positive number.
+    /// Values of quantities a case does not use are left alone, as the
+    /// original leaves them.
+    fn check_indat_values(&self) -> Result<()> {
+        let c = &self.c;
+        let find = |what: &str| {
+            self.indat_reals
+                .iter()
+                .find(|(w, _, _)| *w == what)
+                .map(|&(_, l, v)| (l, v))
+                .unwrap_or((0, f32::NAN))
+        };
+        let bad = |what: &str, why: &str| {
+            let (line, v) = find(what);
+            Err(Error::at(
+                "INDAT",
+                line,
+                format!(
+                    "{} = {} {}",
+                    what,
+                    crate::fortran::listread::excerpt(&v.to_string()),
+                    why
+                ),
+            ))
+        };
+        for what in [
+            "h_SWL", "B", "gamma", "rho0", "dx0", "dz0", "h", "dt", "tmax", "out",
+        ] {
+            if !find(what).1.is_finite() {
+                return bad(what, "is not a finite number");
+            }
+        }
+        for what in ["h", "rho0"] {
+            if find(what).1 <= 0.0 {
+                return bad(what, "must be positive");
+            }
+        }
+        if c.ivar_dt == 1 {
+            let cfl = find("CFL_number").1;
+            if !(cfl.is_finite() && cfl > 0.0) {
+                return bad(
+                    "CFL_number",
+                    "must be a positive number with the variable time step (ivar_dt = 1): \
+                     the time step would be 0 or NaN and the run would never end",
+                );
+            }
+        }
+        if c.ivar_dt == 0 && c.dt <= 0.0 {
+            return bad(
+                "dt",
+                "must be positive with a fixed time step (ivar_dt = 0): the run would never end",
+            );
+        }
+        if c.i_EoS == 1 {
+            let cs2 = c.gamma * c.B / c.rho0;
+            if !(cs2.is_finite() && cs2 > 0.0) {
+                return bad(
+                    "B",
+                    &format!(
+                        "gives the sound speed sqrt(gamma*B/rho0) = sqrt({}): B and gamma must \
+                         be positive (check the sound speed coefficient in the case file)",
+                        cs2
+                    ),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// The periodicity and the main INDAT parameters echoed to sph.out and the screen.
+    fn log_indat_parameters(&mut self, dx0: f32, dy0: f32, dz0: f32) -> Result<()> {
         let io = &mut self.io;
         let c = &mut self.c;
         io.log(&[Item::S(" ")])?;
@@ -197,7 +305,14 @@ impl<X: Real> Sph<X> {
         if c.iTVD == 1 {
             io.say(&l7);
         }
+        Ok(())
+    }
 
+    /// Constants derived from INDAT: sound speed, step counters, lattice mass
+    /// factor, repulsive-force coefficients, filter period; TEp zeroed.
+    fn derived_constants(&mut self, coef: f32) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         c.nbfp1 = c.nbf + 1;
         c.nbp1 = c.nb + 1;
 
@@ -249,7 +364,12 @@ impl<X: Real> Sph<X> {
         for i in 1..=c.np as usize {
             c.TEp[i] = 0.0;
         }
+        Ok(())
+    }
 
+    /// The initial image (IPART, or the last frame on a restart), NORMALS.init
+    /// and the moving-object files.
+    fn read_initial_image(&mut self) -> Result<()> {
         // Initial image: a new run reads IPART, a restart the last frame.
         let (name_ini, MovingObjectsFile) = self.restart_choice()?;
         let normals_ini = "NORMALS.init";
@@ -278,21 +398,30 @@ impl<X: Real> Sph<X> {
         self.c.nstart_minus1 = self.c.nstart - 1;
 
         self.read_moving_objects(&MovingObjectsFile)?;
-
         let io = &mut self.io;
+        let c = &self.c;
+        io.both(&[
+            Item::S(" All "),
+            Item::I(c.np),
+            Item::S(" initial points read successfully"),
+        ])?;
+        Ok(())
+    }
+
+    /// Sub-particle-scale (SPS) constants from the particle spacing.
+    fn sub_particle_scale_constants(&mut self, dx0: f32, dz0: f32) {
         let c = &mut self.c;
         // Sub-particle-scale constants.
         c.dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
         c.Smag = powc32(0.12 * c.dp, 2);
         c.twoThirds = 2.0 / 3.0;
         c.blin_const = c.twoThirds * 0.0066 * c.dp * c.dp;
+    }
 
-        io.both(&[
-            Item::S(" All "),
-            Item::I(c.np),
-            Item::S(" initial points read successfully"),
-        ])?;
-
+    /// pi, the multiples of h and the constants of the chosen kernel.
+    fn kernel_constants(&mut self) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // pi = 4.d0*datan(1.d0), stored in a REAL(4).
         c.pi = (4.0f64 * 1.0f64.atan()) as f32;
         c.twopi = 2.0 * c.pi;
@@ -374,7 +503,13 @@ impl<X: Real> Sph<X> {
 
         c.eta = 0.1 * c.h;
         c.eta2 = c.eta * c.eta;
+        Ok(())
+    }
 
+    /// Domain limits from the particles and the cell grid over them.
+    fn domain_and_cell_grid(&mut self, dx0: f32) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // Domain limits from the boundary particles.
         c.xmin = c.xp[1].r4();
         c.xmax = c.xp[1].r4();
@@ -461,6 +596,33 @@ impl<X: Real> Sph<X> {
         c.one_over_h = 1.0 / c.h;
         c.one_over_2h = 1.0 / (2.0 * c.h);
 
+        // A particle far away (x = 1e30) makes the cell counts overflow an
+        // integer before any estimate can be made: refuse it here, naming it.
+        let span_x = (c.xmax as f64 - c.xmin as f64) * c.one_over_2h as f64;
+        let span_z = (c.zmax as f64 - c.zmin as f64) * c.one_over_2h as f64;
+        let fits = |s: f64| s.is_finite() && s < 1e9;
+        if !(fits(span_x) && fits(span_z)) {
+            let (axis, far) = if fits(span_z) {
+                ("x", &c.xp)
+            } else {
+                ("z", &c.zp)
+            };
+            let i = (1..=c.np as usize)
+                .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
+                .unwrap_or(1);
+            return Err(Error::at(
+                "IPART",
+                i,
+                format!(
+                    "{} = {:e} (particle {}) makes the cell grid more than 1e9 cells of 2h = {:e} \
+                     wide: more than the solver can index or hold in memory",
+                    axis,
+                    far[i].r4(),
+                    i,
+                    2.0 * c.h
+                ),
+            ));
+        }
         c.ncx = int32((c.xmax - c.xmin) * c.one_over_2h) + 1;
         c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
 
@@ -491,6 +653,66 @@ impl<X: Real> Sph<X> {
             ]);
         }
 
+        // Before the grid is made (and before ncx*ncz, which can overflow):
+        // one far-away particle makes it arbitrarily large.
+        let cells = (c.ncx.max(0) as u64) * (c.ncz.max(0) as u64);
+        let cells_bytes = cells.saturating_mul(super::limits::BYTES_PER_CELL);
+        let too_many = cells > i32::MAX as u64;
+        if too_many || super::limits::check("", None, cells_bytes, "").is_err() {
+            let ext = |f: &dyn Fn(usize) -> f64, max: bool| {
+                (1..=c.np as usize)
+                    .max_by(|&a, &b| {
+                        let o = f(a).total_cmp(&f(b));
+                        if max {
+                            o
+                        } else {
+                            o.reverse()
+                        }
+                    })
+                    .unwrap_or(1)
+            };
+            let ix = ext(&|i| c.xp[i].dble(), true);
+            let jx = ext(&|i| c.xp[i].dble(), false);
+            let iz = ext(&|i| c.zp[i].dble(), true);
+            let jz = ext(&|i| c.zp[i].dble(), false);
+            // The axis with more cells, and its extreme farther from 0.
+            let (ext_i, axis, v) = if c.ncx >= c.ncz {
+                let i = if c.xp[ix].dble().abs() >= c.xp[jx].dble().abs() {
+                    ix
+                } else {
+                    jx
+                };
+                (i, "x", c.xp[i].dble())
+            } else {
+                let i = if c.zp[iz].dble().abs() >= c.zp[jz].dble().abs() {
+                    iz
+                } else {
+                    jz
+                };
+                (i, "z", c.zp[i].dble())
+            };
+            let what = format!(
+                "{} = {:e} (particle {}) makes the cell grid {} x {} cells of 2h = {:e}, which",
+                axis,
+                v,
+                ext_i,
+                c.ncx,
+                c.ncz,
+                2.0 * c.h
+            );
+            if too_many {
+                return Err(Error::at(
+                    "IPART",
+                    ext_i,
+                    format!(
+                        "{} would need about {} and is more cells than the solver can index",
+                        what,
+                        super::limits::human(cells_bytes)
+                    ),
+                ));
+            }
+            return super::limits::check("IPART", Some(ext_i), cells_bytes, &what);
+        }
         c.nct = c.ncx * c.ncz;
         if c.ncx < 1 || c.ncz < 1 {
             return Err(Error::file(
@@ -594,7 +816,22 @@ impl<X: Real> Sph<X> {
                     None => ok = false,
                 }
             }
-            if ok && self.c.itime > 0 {
+            // The original's READ takes the err= branch on a field that is
+            // no number and starts afresh from IPART without a word; a
+            // restart the user asked for then silently is not one.
+            if !ok {
+                return Err(Error::at(
+                    "RESTART",
+                    1,
+                    format!(
+                        "'{}' is not a restart record (itime, time, ngrab, dt in format \
+                         i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
+                        crate::fortran::listread::excerpt(line.trim()),
+                        self.c.i_restartRun
+                    ),
+                ));
+            }
+            if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
                 self.io.say(&[Item::S(&format!("{:<40}", name))]);
@@ -635,8 +872,36 @@ impl<X: Real> Sph<X> {
                 ),
             ));
         }
+        // IPART is written by the generator with exactly np records: more
+        // (non-blank) records mean INDAT and IPART come from different
+        // cases, and the original would silently drop particles.
+        if name == "IPART" {
+            let extra = lines[np..].iter().filter(|l| !l.trim().is_empty()).count();
+            if extra > 0 {
+                return Err(Error::at(
+                    name,
+                    np + 1,
+                    format!(
+                        "{} particle records, but INDAT says np = {}: INDAT and IPART do not \
+                         belong to the same case (generate them again together)",
+                        np + extra,
+                        np
+                    ),
+                ));
+            }
+        }
         for i in 1..=np {
             let line = lines[i - 1].trim_end_matches('\r');
+            let line = line.strip_prefix('\u{feff}').unwrap_or(line);
+            // A blank record would read as a particle at (0, 0) with zero
+            // density and mass, which divides by zero at once.
+            if line.trim().is_empty() {
+                return Err(Error::at(
+                    name,
+                    i,
+                    format!("blank particle record (particle {} of np = {})", i, np),
+                ));
+            }
             let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
                 Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
             })?;
@@ -644,6 +909,42 @@ impl<X: Real> Sph<X> {
             let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
                 Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
             })?;
+            // NaN, infinity or a density that is not positive make the first
+            // step divide by zero or spread NaN through every neighbour.
+            let labels = ["u", "w", "rho", "p", "mass"];
+            for (k, v) in rest.iter().enumerate() {
+                if !v.is_finite() || (k == 2 && *v <= 0.0) {
+                    return Err(Error::at(
+                        name,
+                        i,
+                        format!(
+                            "particle {}: {} = {} is not {}",
+                            i,
+                            labels[k],
+                            v,
+                            if k == 2 {
+                                "a positive number"
+                            } else {
+                                "a finite number"
+                            }
+                        ),
+                    ));
+                }
+            }
+            for (k, v) in pos.iter().enumerate() {
+                if !v.dble().is_finite() {
+                    return Err(Error::at(
+                        name,
+                        i,
+                        format!(
+                            "particle {}: {} = {} is not a finite number",
+                            i,
+                            ["x", "z"][k],
+                            v.dble()
+                        ),
+                    ));
+                }
+            }
             let c = &mut self.c;
             c.xp[i] = pos[0];
             c.zp[i] = pos[1];

@@ -27,8 +27,10 @@ pub mod common;
 pub mod density_filter;
 pub mod fast;
 pub mod getdata;
+pub mod health;
 pub mod kernel_correction;
 pub mod kernels;
+pub mod limits;
 pub mod linklist;
 pub mod marching;
 pub mod marching_beeman;
@@ -75,6 +77,12 @@ pub struct Sph<X: Real> {
     pub progress: Option<Progress>,
     /// The sampled piston series, when the paddle file is a position series.
     pub sampled_paddle: Option<moving_obj::SampledPaddle>,
+    /// State of the after-step checks (see [`health`]).
+    pub health: health::Health,
+    /// The real INDAT values as read, with their line (for messages).
+    pub indat_reals: Vec<(&'static str, usize, f32)>,
+    /// The line of each integer INDAT value (for messages).
+    pub indat_lines: Vec<(&'static str, usize)>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -105,6 +113,9 @@ impl<X: Real> Sph<X> {
             par: sweep::Par::serial(),
             progress: None,
             sampled_paddle: None,
+            health: health::Health::default(),
+            indat_reals: Vec::new(),
+            indat_lines: Vec::new(),
         }
     }
 
@@ -191,6 +202,7 @@ impl<X: Real> Sph<X> {
                 0
             };
 
+            let time_before = self.c.time;
             self.step()?;
 
             self.c.itime += 1;
@@ -198,6 +210,7 @@ impl<X: Real> Sph<X> {
             if let Some(p) = self.progress.as_mut() {
                 p(self.c.time, self.c.tmax, self.c.itime);
             }
+            self.check_health(time_before)?;
 
             if self.c.ipoute == 1 {
                 self.c.ngrab += 1;
@@ -253,6 +266,12 @@ impl<X: Real> Sph<X> {
 
             if let Some(p) = probes.as_mut() {
                 p.after_step(&self.c, self.c.ipoute == 1)?;
+            }
+            if let Some(sig) = crate::signals::pending() {
+                if let Some(p) = probes.as_mut() {
+                    p.flush()?;
+                }
+                return Err(self.interrupted(sig));
             }
         }
         if let Some(p) = probes.as_mut() {
