@@ -1,9 +1,9 @@
 //! List-directed output as gfortran 12 writes it (`write(u,*)`, `print*`).
 //!
 //! Each item is preceded by one blank, except a CHARACTER item that follows
-//! another CHARACTER item. Numbers use the fixed field widths measured in
-//! `../shared/PORTING.md`; REAL values switch between fixed and exponent form
-//! by magnitude.
+//! another CHARACTER item. Numbers use fixed field widths, measured from
+//! gfortran's own output (the values of `tests/fortran_vectors.rs`); REAL
+//! values switch between fixed and exponent form by magnitude.
 
 /// One item of a list-directed output list.
 #[derive(Debug, Clone, Copy)]
