@@ -1,5 +1,6 @@
 //! gfortran semantics that SPHYSICSgen_2D and SPHYSICS_2D depend on, reproduced
-//! bit for bit (rules and measurements in `../shared/PORTING.md`):
+//! bit for bit (each rule was measured against gfortran 12 output; the
+//! recorded values are checked in `tests/fortran_vectors.rs`):
 //!
 //! * [`listwrite`]: list-directed `write(u,*)` / `print*` of INTEGER, REAL(4),
 //!   REAL(8) and CHARACTER items;
