@@ -9,15 +9,16 @@
 //!    periodic columns. Each pair carries the distance vector the original
 //!    computes (periodic correction included), so nothing that follows
 //!    needs the cell lists. The enumeration is cut into independent
-//!    segments (rows, runs of cells) that threads fill and that are then
-//!    concatenated in order.
+//!    segments (rows, runs of cells) that threads fill; the segments in
+//!    order are the list ([`PairList`]).
 //! 2. The pair terms are added to the particles. Each particle's sums
 //!    (ax, az, ar, ...) must receive their terms in the global pair order,
 //!    since floating-point addition is not associative. [`parallel`] gives
-//!    each thread a range of particle indices; a thread walks the whole
-//!    pair list in order, computes the terms of every pair that touches
-//!    its range (a pure function of the state, [`PairTerms::compute`]) and
-//!    adds them to its own particles only. A pair whose two particles
+//!    each particle to one thread (by the cell column it sits in, see
+//!    [`owners`]); a thread walks the whole pair list in order, computes
+//!    the terms of every pair that touches one of its particles (a pure
+//!    function of the state, [`PairTerms::compute`]) and adds them to its
+//!    own particles only. A pair whose two particles
 //!    belong to different threads is computed by both; each adds its side.
 //!    So every sum sees exactly the original sequence of terms, at any
 //!    thread count. Values that are not per particle (the visc_dt maximum,
@@ -78,7 +79,14 @@ pub struct Par {
     /// thread count, not the faithful term arrangement).
     pub fast: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
+    /// Pair-list buffers of finished sweeps, kept for the next ones: a
+    /// fresh list of that size costs page faults and regrowth copies on
+    /// every sweep.
+    spare: Spare,
 }
+
+/// Spare buffers, any element type (see [`Par::buffer`]).
+type Spare = Arc<std::sync::Mutex<Vec<Box<dyn std::any::Any + Send>>>>;
 
 impl std::fmt::Debug for Par {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -123,6 +131,7 @@ impl Par {
             threads: n,
             fast: false,
             pool: Some(Arc::new(pool)),
+            spare: Spare::default(),
         })
     }
 
@@ -132,6 +141,23 @@ impl Par {
             threads: 1,
             fast: false,
             pool: None,
+            spare: Spare::default(),
+        }
+    }
+
+    /// An empty buffer, from the spare ones when there is one of that type.
+    fn buffer<T: Send + 'static>(&self) -> Vec<T> {
+        let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
+        match spare.iter().position(|b| b.is::<Vec<T>>()) {
+            Some(k) => {
+                let mut v = *spare
+                    .swap_remove(k)
+                    .downcast::<Vec<T>>()
+                    .unwrap_or_default();
+                v.clear();
+                v
+            }
+            None => Vec::new(),
         }
     }
 
@@ -280,9 +306,20 @@ fn self_<X: Real>(
 }
 
 /// The pairs of one segment, appended to `out` in the original order.
-fn enumerate<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, seg: Seg, out: &mut Vec<Pair<X>>) {
+/// `cols[lx]` counts the pairs whose first cell is in column lx (for
+/// [`owners`]).
+fn enumerate<X: Real>(
+    c: &Common<X>,
+    ibox: &Ibox,
+    kinds: Kinds,
+    seg: Seg,
+    out: &mut Vec<Pair<X>>,
+    cols: &mut [u32],
+) {
     let ncx = c.ncx;
     let ncz = c.ncz;
+    let before = out.len();
+    let col = |j1: i32| ((j1 - 1) % ncx + 1) as usize;
     match seg {
         Seg::Rows { kind_p1, lz0, lz1 } => {
             for lz in lz0..=lz1 {
@@ -292,6 +329,7 @@ fn enumerate<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, seg: Seg, out: &
                         continue;
                     }
                     let lx2 = lx + 1;
+                    let n0 = out.len();
                     if lx2 <= ncx {
                         celij(c, ibox, kinds, (j1, j1 + 1, kind_p1, lx2), out); // East
                     }
@@ -306,13 +344,16 @@ fn enumerate<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, seg: Seg, out: &
                             // North-East
                         }
                     }
+                    cols[lx as usize] += (out.len() - n0) as u32;
                 }
             }
         }
         Seg::Cells { kind_p1, j0, j1 } => {
             for j in j0..=j1 {
                 if nc(ibox, j, kind_p1) > 0 {
+                    let n0 = out.len();
                     self_(c, ibox, kinds, j, kind_p1, out);
+                    cols[col(j)] += (out.len() - n0) as u32;
                 }
             }
         }
@@ -335,31 +376,142 @@ fn enumerate<X: Real>(c: &Common<X>, ibox: &Ibox, kinds: Kinds, seg: Seg, out: &
                 let j1 = lx + (lz - 1) * ncx;
                 celij(c, ibox, kinds, (j1, j1 + c.ncall12, kind_p1, lx2), out);
             }
+            // Counted in half at each edge column.
+            let n = (out.len() - before) as u32;
+            cols[ncx as usize] += n / 2;
+            cols[1] += n - n / 2;
+        }
+    }
+}
+
+/// Every pair of a sweep, in the original's order (see the module doc), as
+/// the segments the threads filled (kept apart: joining them would copy
+/// every pair once more on the calling thread), with the particles' owners
+/// for the term phase.
+pub struct PairList<X: Real> {
+    segs: Vec<Vec<Pair<X>>>,
+    len: usize,
+    /// owner[k]: the thread that adds particle k's terms in [`parallel`].
+    owner: Vec<u16>,
+    /// Where the segments go when the list is dropped.
+    spare: Spare,
+}
+
+impl<X: Real> Drop for PairList<X> {
+    fn drop(&mut self) {
+        let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
+        // A few lists are alive at once at most; keep no more than that.
+        for seg in self.segs.drain(..) {
+            if spare.len() < 64 {
+                spare.push(Box::new(seg));
+            }
+        }
+    }
+}
+
+impl<X: Real> PairList<X> {
+    /// The number of pairs.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there is no pair.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The pairs in order.
+    pub fn iter(&self) -> impl Iterator<Item = &Pair<X>> + Clone {
+        self.segs.iter().flatten()
+    }
+
+    /// The pairs as one slice (a copy only when the list has several
+    /// segments, i.e. was filled on threads).
+    pub fn flat(&self) -> std::borrow::Cow<'_, [Pair<X>]> {
+        match self.segs.len() {
+            0 => std::borrow::Cow::Borrowed(&[]),
+            1 => std::borrow::Cow::Borrowed(&self.segs[0]),
+            _ => std::borrow::Cow::Owned(self.segs.concat()),
         }
     }
 }
 
 /// Every pair of the sweep, in the original's order (see the module doc).
-pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> Vec<Pair<X>> {
+pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> PairList<X> {
     let ibox = &c.ibox;
+    let ncx = c.ncx.max(0) as usize;
+    let np = c.np.max(0) as usize;
     if par.threads <= 1 {
-        let mut out = Vec::new();
+        let mut out = par.buffer();
+        let mut cols = vec![0u32; ncx + 1];
         for seg in segments(c, 1) {
-            enumerate(c, ibox, kinds, seg, &mut out);
+            enumerate(c, ibox, kinds, seg, &mut out, &mut cols);
         }
-        return out;
+        return PairList {
+            len: out.len(),
+            segs: vec![out],
+            owner: vec![0; np + 2],
+            spare: par.spare.clone(),
+        };
     }
     let segs = segments(c, 4 * par.threads as i32);
+    let bufs: Vec<std::sync::Mutex<Vec<Pair<X>>>> = (0..segs.len())
+        .map(|_| std::sync::Mutex::new(par.buffer()))
+        .collect();
     let parts = par.map(segs.len(), |k| {
-        let mut out = Vec::new();
-        enumerate(c, ibox, kinds, segs[k], &mut out);
-        out
+        let mut out = std::mem::take(&mut *bufs[k].lock().unwrap_or_else(|e| e.into_inner()));
+        let mut cols = vec![0u32; ncx + 1];
+        enumerate(c, ibox, kinds, segs[k], &mut out, &mut cols);
+        (out, cols)
     });
-    let mut out = Vec::with_capacity(parts.iter().map(Vec::len).sum());
-    for p in parts {
-        out.extend_from_slice(&p);
+    let mut cols = vec![0u64; ncx + 1];
+    for (_, pc) in &parts {
+        for (a, &b) in cols.iter_mut().zip(pc) {
+            *a += b as u64;
+        }
     }
-    out
+    let owner = owners(c, &cols, par.threads);
+    let segs: Vec<Vec<Pair<X>>> = parts.into_iter().map(|(v, _)| v).collect();
+    PairList {
+        len: segs.iter().map(Vec::len).sum(),
+        segs,
+        owner,
+        spare: par.spare.clone(),
+    }
+}
+
+/// Which thread adds each particle's terms: the cell columns are cut into
+/// `n` runs holding about equal numbers of pairs (`cols[lx]`: the pairs
+/// whose first particle's cell is in column lx), and a particle belongs to
+/// the run of its cell's column. Neighbours are at most one column apart,
+/// so only the pairs at the few cuts straddle two threads (and are
+/// computed by both); an index split would make every wall-fluid pair
+/// straddle, as the wall particles come first. The owners decide only who
+/// computes what, never the order of any sum.
+fn owners<X: Real>(c: &Common<X>, cols: &[u64], n: usize) -> Vec<u16> {
+    let np = c.np.max(0) as usize;
+    let ncx = c.ncx.max(0) as usize;
+    let total: u64 = cols.iter().sum();
+    let mut col_owner = vec![0u16; ncx + 1];
+    let mut acc = 0u64;
+    for lx in 1..=ncx {
+        let t = ((acc * n as u64) / total.max(1)).min(n as u64 - 1);
+        col_owner[lx] = t as u16;
+        acc += cols[lx];
+    }
+    let mut owner = vec![0u16; np + 2];
+    if ncx == 0 {
+        return owner;
+    }
+    for list in c.ibox.iter() {
+        for (cell, parts) in list.iter().enumerate().skip(1) {
+            let o = col_owner[(cell - 1) % ncx + 1];
+            for &k in parts {
+                owner[k as usize] = o;
+            }
+        }
+    }
+    owner
 }
 
 /// A per-particle array taken out of [`Common`] for the term phase, so the
@@ -372,7 +524,7 @@ pub struct Col<T> {
 }
 
 // SAFETY: a Col is written only through `at`, whose contract gives each
-// index to one thread at a time (the owner of the particle's range).
+// index to one thread at a time (the particle's owner).
 unsafe impl<T: Send> Send for Col<T> {}
 unsafe impl<T: Send> Sync for Col<T> {}
 
@@ -444,53 +596,34 @@ pub trait PairTerms<X: Real>: Sync {
     fn finish(&self, c: &mut Common<X>, gs: Vec<Self::G>);
 }
 
-/// Split 0..=np into `n` ranges of particle indices holding about equal
-/// numbers of pair ends.
-fn ranges<X: Real>(pairs: &[Pair<X>], np: usize, n: usize) -> Vec<(usize, usize)> {
-    let mut deg = vec![0u32; np + 2];
-    for p in pairs {
-        deg[p.i as usize] += 1;
-        deg[p.j as usize] += 1;
-    }
-    let total: u64 = 2 * pairs.len() as u64;
-    let mut out = Vec::with_capacity(n);
-    let mut lo = 0usize;
-    let mut acc = 0u64;
-    let mut k = 1u64;
-    for (idx, &d) in deg.iter().enumerate() {
-        acc += d as u64;
-        if out.len() + 1 < n && acc * (n as u64) >= k * total {
-            out.push((lo, idx + 1));
-            lo = idx + 1;
-            k += 1;
-        }
-    }
-    out.push((lo, usize::MAX));
-    out
-}
-
 /// The term phase of a two-phase pair routine over `pairs` (see the module
 /// doc): the same bits at any thread count.
-pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], p: &P, par: &Par) {
+pub fn parallel<X: Real, P: PairTerms<X>>(
+    c: &mut Common<X>,
+    pairs: &PairList<X>,
+    p: &P,
+    par: &Par,
+) {
     if par.fast {
-        return super::fast::parallel(c, pairs, p, par);
+        return super::fast::parallel(c, &pairs.flat(), p, par);
     }
     let acc = p.take(c);
     let gs = {
         let cr: &Common<X> = c;
         let acc = &acc;
-        let run = |(lo, hi): (usize, usize)| {
+        let owner = &pairs.owner;
+        let run = |me: u16| {
             let mut g = p.new_global();
             for (k, pr) in pairs.iter().enumerate() {
                 let (i, j) = (pr.i as usize, pr.j as usize);
-                let oi = lo <= i && i < hi;
-                let oj = lo <= j && j < hi;
+                let oi = owner[i] == me;
+                let oj = owner[j] == me;
                 if !(oi || oj) {
                     continue;
                 }
                 let t = p.compute(cr, pr);
-                // SAFETY: the ranges are disjoint, so only this thread
-                // touches particles lo..hi.
+                // SAFETY: each particle has one owner, so only this
+                // thread touches the particles it owns.
                 unsafe {
                     if oi {
                         p.apply_i(acc, pr, &t);
@@ -504,10 +637,9 @@ pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], 
             g
         };
         if par.threads <= 1 {
-            vec![run((0, usize::MAX))]
+            vec![run(0)]
         } else {
-            let rs = ranges(pairs, cr.np.max(0) as usize, par.threads);
-            par.map(rs.len(), |k| run(rs[k]))
+            par.map(par.threads, |k| run(k as u16))
         }
     };
     p.restore(c, acc);

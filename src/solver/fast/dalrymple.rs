@@ -264,7 +264,7 @@ impl<X: Real> Sph<X> {
             }
         }
         let pairs = pair_list(&self.c, Kinds::default(), &self.par);
-        let nbs = Neighbours::new(&pairs, np, &self.par);
+        let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
         drop(pairs);
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;

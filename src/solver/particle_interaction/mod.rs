@@ -24,37 +24,48 @@ use crate::error::{Error, Result};
 
 /// The ordered (ax, az) updates of one particle in one pair, for the pair
 /// bodies whose updates depend on the pair's branch (fluid-wall, wall-wall):
-/// each entry is added or subtracted in turn, as the original's statements
-/// do.
+/// each entry is added in turn, as the original's statements do.
+///
+/// A subtraction is kept as the addition of the negated value: `a - b` and
+/// `a + (-b)` are the same IEEE operation (negation is exact), zero signs
+/// included. The slots are named, not indexed by the count, so that the
+/// compiler can keep a pair's updates in registers (an array indexed by a
+/// run-time count has to live in memory, and copying it dominated the
+/// repulsive-force sweeps).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct AxOps {
     n: u8,
-    ops: [(bool, f32, f32); 4],
+    s0: (f32, f32),
+    s1: (f32, f32),
+    s2: (f32, f32),
+    s3: (f32, f32),
 }
 
 impl AxOps {
     /// `ax += x; az += z`.
     #[inline(always)]
     pub fn add(&mut self, x: f32, z: f32) {
-        self.ops[self.n as usize] = (false, x, z);
+        match self.n {
+            0 => self.s0 = (x, z),
+            1 => self.s1 = (x, z),
+            2 => self.s2 = (x, z),
+            // A pair routine makes at most four updates of one particle.
+            _ => self.s3 = (x, z),
+        }
         self.n += 1;
     }
     /// `ax -= x; az -= z`.
     #[inline(always)]
     pub fn sub(&mut self, x: f32, z: f32) {
-        self.ops[self.n as usize] = (true, x, z);
-        self.n += 1;
+        self.add(-x, -z)
     }
     /// Apply the updates in order.
     #[inline(always)]
     pub fn apply(&self, ax: &mut f32, az: &mut f32) {
-        for &(sub, x, z) in &self.ops[..self.n as usize] {
-            if sub {
-                *ax -= x;
-                *az -= z;
-            } else {
-                *ax += x;
-                *az += z;
+        for (k, s) in [self.s0, self.s1, self.s2, self.s3].iter().enumerate() {
+            if k < self.n as usize {
+                *ax += s.0;
+                *az += s.1;
             }
         }
     }

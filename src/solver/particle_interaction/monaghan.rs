@@ -29,7 +29,7 @@ use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
 use crate::solver::real::Real;
-use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
+use crate::solver::sweep::{parallel, Pair, PairList, PairTerms, Par};
 
 /// `p_v` with Monaghan's tensile correction when the kernel asks for it.
 #[inline(always)]
@@ -159,19 +159,18 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
 
         let p_v = pressure_term::<X, K>(c, i, j, Wab);
 
-        let mut t = MonaghanT {
-            ops_i: AxOps::default(),
-            ops_j: AxOps::default(),
-            fluid: None,
-            kc: st.kc,
-            visc_dt: st.visc_dt,
-            body: BodyOps::default(),
-        };
+        // Separate locals, put together at the end: the compiler keeps
+        // them apart (in registers where they fit) instead of building and
+        // copying one large record.
+        let mut ops_i = AxOps::default();
+        let mut ops_j = AxOps::default();
+        let mut fluid = None;
+        let mut body = BodyOps::default();
         let nb = c.nb as usize;
         let nbfm = c.nbfm.max(0) as usize;
         if i > nb && j > nb {
-            t.ops_i.sub(c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
-            t.ops_j.add(c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
+            ops_i.sub(c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
+            ops_j.add(c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
 
             let grad = gradients_terms(c, i, j, dux, duz, &g);
 
@@ -196,7 +195,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
             } else {
                 None
             };
-            t.fluid = Some(FluidT {
+            fluid = Some(FluidT {
                 visc,
                 grad,
                 ar,
@@ -205,34 +204,40 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
                 curl,
             });
         } else if i > nb && j <= nb {
-            let (fxbMON, fzbMON) =
-                wall_force::<X, FB>(c, &mut t.body, amc, i, j, drx, drz, dux, duz);
-            t.ops_i.add(fxbMON, fzbMON);
+            let (fxbMON, fzbMON) = wall_force::<X, FB>(c, &mut body, amc, i, j, drx, drz, dux, duz);
+            ops_i.add(fxbMON, fzbMON);
             let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-            t.ops_i.add(temp * dux, temp * duz);
+            ops_i.add(temp * dux, temp * duz);
             if FB && j > nbfm {
                 // The opposite force on the floating body (not per unit mass).
-                t.ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
                 let k = if p.celij { i } else { j };
                 let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-                t.ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+                ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
-                wall_force::<X, FB>(c, &mut t.body, amc, j, i, -drx, -drz, -dux, -duz);
-            t.ops_j.add(fxbMON, fzbMON);
+                wall_force::<X, FB>(c, &mut body, amc, j, i, -drx, -drz, -dux, -duz);
+            ops_j.add(fxbMON, fzbMON);
             let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
-            t.ops_j.sub(temp * dux, temp * duz);
+            ops_j.sub(temp * dux, temp * duz);
             if FB && i > nbfm {
-                t.ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
                 let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-                t.ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+                ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
             }
         } else if FB && i <= nb && j <= nb {
             // Wall particles of a floating body against other walls.
-            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, amc, i, j, drx, drz, dux, duz);
+            (ops_i, ops_j) = wall_wall_terms(c, &mut body, amc, i, j, drx, drz, dux, duz);
         }
-        t
+        MonaghanT {
+            ops_i,
+            ops_j,
+            fluid,
+            kc: st.kc,
+            visc_dt: st.visc_dt,
+            body,
+        }
     }
 
     #[inline(always)]
@@ -324,7 +329,7 @@ pub(super) fn wall_wall_terms<X: Real>(
 /// The pair sweep of ac_2D with the repulsive-force routines the options
 /// select: self_BC_Monaghan_2D / celij_BC_Monaghan_2D and their
 /// floating-body forms (the pair's `celij` flag picks the routine).
-pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options, par: &Par) {
+pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &PairList<X>, opt: &Options, par: &Par) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
     crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
         if opt.floating_bodies {

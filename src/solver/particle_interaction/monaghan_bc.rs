@@ -15,6 +15,7 @@
 use crate::fortran::intrinsics::fmin;
 use crate::solver::common::Common;
 use crate::solver::real::Real;
+use std::mem::MaybeUninit;
 
 /// A per-body sum the floating-body wall routines add to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -30,18 +31,41 @@ pub enum BodySum {
 /// The per-body additions of one wall-routine call, in the order the
 /// original makes them: they are applied to [`Common`] later, in pair
 /// order, so the pair terms can be computed on any thread.
-#[derive(Clone, Copy, Debug, Default)]
+///
+/// Every pair's terms carry one, and most pairs record nothing, so a new
+/// one initialises only the count: the slots are written by `push` before
+/// the count covers them (zeroing all six on every pair cost more than the
+/// wall force itself).
+#[derive(Clone, Copy)]
 pub struct BodyOps {
     n: u8,
-    ops: [(BodySum, u32, bool, f32); 6],
+    ops: [MaybeUninit<(BodySum, u32, bool, f32)>; 6],
+}
+
+impl Default for BodyOps {
+    #[inline(always)]
+    fn default() -> Self {
+        BodyOps {
+            n: 0,
+            ops: [MaybeUninit::uninit(); 6],
+        }
+    }
+}
+
+impl std::fmt::Debug for BodyOps {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.recorded()).finish()
+    }
 }
 
 impl BodyOps {
     /// Record `sum[body] += v` (or `-= v` when `sub`).
     #[inline(always)]
     pub fn push(&mut self, sum: BodySum, body: usize, sub: bool, v: f32) {
-        // One wall call adds to at most two bodies, three sums each.
-        self.ops[self.n as usize] = (sum, body as u32, sub, v);
+        // One wall call adds to at most two bodies, three sums each; the
+        // index check stays, so a seventh push panics instead of writing
+        // past the slots.
+        self.ops[self.n as usize] = MaybeUninit::new((sum, body as u32, sub, v));
         self.n += 1;
     }
 
@@ -51,9 +75,17 @@ impl BodyOps {
         self.n == 0
     }
 
+    /// The recorded additions, in order.
+    fn recorded(&self) -> impl Iterator<Item = (BodySum, u32, bool, f32)> + '_ {
+        // SAFETY: `push` wrote slots 0..n before raising n.
+        self.ops[..self.n as usize]
+            .iter()
+            .map(|o| unsafe { o.assume_init() })
+    }
+
     /// Add the recorded values to the body sums.
     pub fn apply<X: Real>(&self, c: &mut Common<X>) {
-        for &(sum, body, sub, v) in &self.ops[..self.n as usize] {
+        for (sum, body, sub, v) in self.recorded() {
             let b = body as usize;
             let target = match sum {
                 BodySum::XFriction => &mut c.X_Friction[b],

@@ -40,7 +40,7 @@ use crate::solver::parameters::{
     EquationOfState, KernelCorrection, Options, Riemann, ViscosityKind,
 };
 use crate::solver::real::Real;
-use crate::solver::sweep::{parallel, Pair, PairTerms, Par};
+use crate::solver::sweep::{parallel, Pair, PairList, PairTerms, Par};
 
 /// Port of limiter_betaMinMod_2D: the limited increments of one variable at
 /// the two sides of the interface, `(del_phi_lim_i, del_phi_lim_j)`.
@@ -548,7 +548,10 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
         let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
         // The tensile-correction terms the original computes here are never
         // used by these routines.
-        let mut t = RiemannT::new(&st);
+        // Separate locals, put together at the end (see the Monaghan routine).
+        let (mut ops_i, mut ops_j) = (AxOps::default(), AxOps::default());
+        let mut fluid = None;
+        let mut body = BodyOps::default();
 
         let nb = c.nb as usize;
         let nbfm = c.nbfm.max(0) as usize;
@@ -562,8 +565,7 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
                     c, ch.eos, i, j, drx, drz, rr2, drho, drhou, drhow, dTotalE,
                 )
             else {
-                t.problem = true;
-                return t;
+                return RiemannT::new(&st, Default::default(), None, body, (true, false));
             };
             let p_v_x1 = rho_a * u_a * (u_a - u_0) + p_a;
             let p_v_x3 = rho_a * w_a * (u_a - u_0);
@@ -573,11 +575,11 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let frz_tmpj = c.pVol[j] * 2.0 * frzi;
             let frx_tmpi = c.pVol[i] * 2.0 * frxj;
             let frz_tmpi = c.pVol[i] * 2.0 * frzj;
-            t.ops_i.sub(
+            ops_i.sub(
                 p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj,
                 p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj,
             );
-            t.ops_j.add(
+            ops_j.add(
                 p_v_x1 * frx_tmpi + p_v_x3 * frz_tmpi,
                 p_v_z1 * frx_tmpi + p_v_z3 * frz_tmpi,
             );
@@ -589,7 +591,7 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
             let dot2i = dux * frxi + duz * frzi;
             let dot2j = dux * frxj + duz * frzj;
-            t.fluid = Some(RiemannFluid {
+            fluid = Some(RiemannFluid {
                 grad,
                 visc,
                 ar: [SOp(true, rho_a * dot2aj), SOp(false, rho_a * dot2ai)],
@@ -613,22 +615,22 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             });
         } else if i > nb && j <= nb {
             let (fxbMON, fzbMON) =
-                wall_force(c, &mut t.body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
-            t.ops_i.add(fxbMON * c.rhop[i], fzbMON * c.rhop[i]);
+                wall_force(c, &mut body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+            ops_i.add(fxbMON * c.rhop[i], fzbMON * c.rhop[i]);
             if ch.fb && j > nbfm {
-                t.ops_j.sub(fxbMON * c.Volrho[i], fzbMON * c.Volrho[i]);
+                ops_j.sub(fxbMON * c.Volrho[i], fzbMON * c.Volrho[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
-                wall_force(c, &mut t.body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
-            t.ops_j.add(fxbMON * c.rhop[j], fzbMON * c.rhop[j]);
+                wall_force(c, &mut body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+            ops_j.add(fxbMON * c.rhop[j], fzbMON * c.rhop[j]);
             if ch.fb && i > nbfm {
-                t.ops_i.sub(fxbMON * c.Volrho[j], fzbMON * c.Volrho[j]);
+                ops_i.sub(fxbMON * c.Volrho[j], fzbMON * c.Volrho[j]);
             }
         } else if ch.fb {
-            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, ch.amc, i, j, drx, drz, dux, duz);
+            (ops_i, ops_j) = wall_wall_terms(c, &mut body, ch.amc, i, j, drx, drz, dux, duz);
         }
-        t
+        RiemannT::new(&st, (ops_i, ops_j), fluid, body, (false, false))
     }
 
     /// Body of self/celij_BC_Monaghan[_FloatingBodies]_RiemannNonConservative_2D
@@ -642,9 +644,12 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
         let st = pair_start_terms::<X, K>(c, ch.corr, i, j, drx, drz, rr2);
         let (dux, duz, g) = (st.dux, st.duz, st.g);
         let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-        let mut t = RiemannT::new(&st);
+        // Separate locals, put together at the end (see the Monaghan routine).
+        let (mut ops_i, mut ops_j) = (AxOps::default(), AxOps::default());
+        let mut fluid = None;
+        let mut body = BodyOps::default();
 
-        t.fort146 = !celij && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504;
+        let fort146 = !celij && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504;
 
         let nb = c.nb as usize;
         let nbfm = c.nbfm.max(0) as usize;
@@ -652,8 +657,7 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let Some([u_a, w_a, _rho_a, p_a, _TE_a]) =
                 approx_RiemannSolver_NonConservative(c, ch.eos, i, j, drx, drz, rr2)
             else {
-                t.problem = true;
-                return t;
+                return RiemannT::new(&st, Default::default(), None, body, (true, fort146));
             };
             let frx_tmpj = c.pVol[j] * 2.0 * frxi;
             let frz_tmpj = c.pVol[j] * 2.0 * frzi;
@@ -661,11 +665,11 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let frz_tmpi = c.pVol[i] * 2.0 * frzj;
             let p_v_x1 = p_a;
             let p_v_z1 = p_a;
-            t.ops_i.sub(
+            ops_i.sub(
                 p_v_x1 * frx_tmpj * c.one_over_rhop[i],
                 p_v_z1 * frz_tmpj * c.one_over_rhop[i],
             );
-            t.ops_j.add(
+            ops_j.add(
                 p_v_x1 * frx_tmpi * c.one_over_rhop[j],
                 p_v_z1 * frz_tmpi * c.one_over_rhop[j],
             );
@@ -682,7 +686,7 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             } else {
                 c.ipoute == 1 && c.i_vort == 1
             };
-            t.fluid = Some(RiemannFluid {
+            fluid = Some(RiemannFluid {
                 grad,
                 visc,
                 ar: [
@@ -703,48 +707,55 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             });
         } else if i > nb && j <= nb {
             let (fxbMON, fzbMON) =
-                wall_force(c, &mut t.body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
-            t.ops_i.add(fxbMON, fzbMON);
+                wall_force(c, &mut body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
+            ops_i.add(fxbMON, fzbMON);
             let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-            t.ops_i.add(temp * dux, temp * duz);
+            ops_i.add(temp * dux, temp * duz);
             if ch.fb && j > nbfm {
-                t.ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
                 let k = if celij { i } else { j };
                 let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-                t.ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+                ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
-                wall_force(c, &mut t.body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
-            t.ops_j.add(fxbMON, fzbMON);
+                wall_force(c, &mut body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
+            ops_j.add(fxbMON, fzbMON);
             let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
-            t.ops_j.sub(temp * dux, temp * duz);
+            ops_j.sub(temp * dux, temp * duz);
             if ch.fb && i > nbfm {
-                t.ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
                 let k = if celij { j } else { i };
                 let temp = wall_visc(c, k, drx, drz, frxi, frzi, rr2);
-                t.ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+                ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
             }
         } else if ch.fb {
-            (t.ops_i, t.ops_j) = wall_wall_terms(c, &mut t.body, ch.amc, i, j, drx, drz, dux, duz);
+            (ops_i, ops_j) = wall_wall_terms(c, &mut body, ch.amc, i, j, drx, drz, dux, duz);
         }
-        t
+        RiemannT::new(&st, (ops_i, ops_j), fluid, body, (false, fort146))
     }
 }
 
 impl RiemannT {
-    /// The terms of a pair before its branch: KC's and visc_dt.
+    /// The terms of a pair: KC's and visc_dt from the pair's start, then
+    /// what its branch computed; `flags`: (problem, fort146).
     #[inline(always)]
-    fn new<X: Real>(st: &PairStart<X>) -> RiemannT {
+    fn new<X: Real>(
+        st: &PairStart<X>,
+        (ops_i, ops_j): (AxOps, AxOps),
+        fluid: Option<RiemannFluid>,
+        body: BodyOps,
+        (problem, fort146): (bool, bool),
+    ) -> RiemannT {
         RiemannT {
-            ops_i: AxOps::default(),
-            ops_j: AxOps::default(),
-            fluid: None,
+            ops_i,
+            ops_j,
+            fluid,
             kc: st.kc,
             visc_dt: st.visc_dt,
-            body: BodyOps::default(),
-            problem: false,
-            fort146: false,
+            body,
+            problem,
+            fort146,
         }
     }
 }
@@ -903,7 +914,7 @@ pub fn gradients_terms_Conservative<X: Real>(
 
 /// The pair sweep of ac_2D / ac_Conservative_2D with the Riemann routines
 /// the options select (repulsive-force walls).
-pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &[Pair<X>], opt: &Options, par: &Par) {
+pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &PairList<X>, opt: &Options, par: &Par) {
     let ch = Choice {
         corr: opt.correction,
         amc: opt.monaghan_ang_mom,
