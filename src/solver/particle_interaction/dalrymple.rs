@@ -9,9 +9,9 @@
 //! ([`crate::solver::sweep::Kinds`]) and apply the pressure force only to
 //! fluid particles and, mass-weighted, to floating ones.
 
-use super::correction::{corrected_gradient, kc_terms};
-use super::{AcGlobal, SphAcc};
-use crate::solver::calc_viscosity::{ViscArgs, Viscosity};
+use super::monaghan::pressure_term;
+use super::{pair_start_terms, AcGlobal, SphAcc};
+use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
@@ -65,42 +65,11 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Dalrympl
     fn compute(&self, c: &Common<X>, p: &Pair<X>) -> DalrympleT<V::T> {
         let (i, j) = (p.i as usize, p.j as usize);
         let (drx, drz, rr2) = (p.drx, p.drz, p.rr2);
-        let dux = c.up[i] - c.up[j];
-        let duz = c.wp[i] - c.wp[j];
-
-        let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-        let kc = if self.corr == KernelCorrection::Kc {
-            kc_terms(c, i, j, Wab)
-        } else {
-            [None, None]
-        };
-        let g = corrected_gradient(c, self.corr, i, j, frx, frz);
+        let st = pair_start_terms::<X, K>(c, self.corr, i, j, drx, drz, rr2);
+        let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
         let (frxi, frzi, frxj, frzj) = (g.frxi, g.frzi, g.frxj, g.frzj);
-
-        let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-        let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-        let cbar = 0.5 * (c.cs[i] + c.cs[j]);
-
-        let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-        let visc_dt = dot / (rr2 + c.eta2);
-
-        let mut p_v = c.pr[i] + c.pr[j];
-        if K::TENSILE {
-            let mut fab = Wab * c.od_Wdeltap;
-            fab = fab * fab;
-            fab = fab * fab;
-            let Ra = if c.p[i] > 0.0 {
-                0.01 * c.pr[i]
-            } else {
-                0.2 * c.pr[i].abs()
-            };
-            let Rb = if c.p[j] > 0.0 {
-                0.01 * c.pr[j]
-            } else {
-                0.2 * c.pr[j].abs()
-            };
-            p_v += (Ra + Rb) * fab;
-        }
+        let (one_over_rhobar, kc, visc_dt) = (st.one_over_rhobar, st.kc, st.visc_dt);
+        let p_v = pressure_term::<X, K>(c, i, j, Wab);
 
         let plain_i = (c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
         let plain_j = (c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
@@ -126,18 +95,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Dalrympl
 
         let grad = gradients_terms(c, i, j, dux, duz, &g);
 
-        let a = ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-        };
-        let (visc, term2i, term2j) = V::terms(c, &a, i, j, &g);
+        let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
 
         let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
         let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
