@@ -212,3 +212,74 @@ fn external_geometry_bad_lattice() {
         &["INI_POS_VEL:3:", "lattice = 3"],
     );
 }
+
+/// Values no flume has, each on its line of case1: the generator refuses
+/// them naming the line and the value (the original wrote a case with
+/// Infinity or NaN pressures, or one that never advances).
+#[test]
+fn nonsense_values_name_line_and_value() {
+    let Some(case) = golden_case(1) else { return };
+    let checks: &[(usize, &str, &[&str])] = &[
+        (8, "-0.3   Viscosity value", &[":8:", "alpha = -0.3"]),
+        (
+            11,
+            "-2     Maximum Depth",
+            &[":11:", "h_SWL = -2", "positive"],
+        ),
+        (
+            12,
+            "0      Coefficient of speed of sound",
+            &[":12:", "coefficient = 0"],
+        ),
+        (
+            31,
+            "-1,0.02   Input the tmax and out",
+            &[":31:", "tmax = -1"],
+        ),
+        (
+            31,
+            "3.0,-0.02   Input the tmax and out",
+            &[":31:", "out = -0.02"],
+        ),
+        (34, "0,1   Input dt?? , i_var_dt ??", &[":34:", "dt = 0"]),
+        (35, "0    CFL number (0.1-0.5)", &[":35:", "CFL number = 0"]),
+        (
+            35,
+            "NaN    CFL number (0.1-0.5)",
+            &[":35:", "CFL number = NaN"],
+        ),
+    ];
+    for (k, (line, text, needles)) in checks.iter().enumerate() {
+        let bad = replace_line(&case, *line, text);
+        let d = fresh_dir(&format!("nonsense{}", k));
+        expect_failure(text, &d, &bad, needles);
+    }
+}
+
+/// The fluid block outside the tank gives no fluid particle: refused, not
+/// a case that runs with nothing moving.
+#[test]
+fn no_fluid_particle_is_refused() {
+    let Some(case) = golden_case(1) else { return };
+    let bad = replace_line(
+        &case,
+        28,
+        "5.0,6.0   Cube containing particles :  XMin, Xmax ??",
+    );
+    let d = fresh_dir("nofluid");
+    expect_failure("no fluid", &d, &bad, &["no fluid particle", "np = nb"]);
+}
+
+/// With a fixed time step the CFL number is not used, as in the original:
+/// CFL 0 stays accepted there.
+#[test]
+fn cfl_zero_with_fixed_dt_is_accepted() {
+    let Some(case) = golden_case(1) else { return };
+    let ok = replace_line(&case, 34, "0.0001,0   Input dt?? , i_var_dt ??");
+    let ok = replace_line(&ok, 35, "0    CFL number (0.1-0.5)");
+    let d = fresh_dir("cfl0fixed");
+    let (code, err) = run_in(&d, &ok);
+    assert_eq!(code, Some(0), "{}", err);
+    assert!(d.join("INDAT").exists() && d.join("IPART").exists());
+    let _ = std::fs::remove_dir_all(&d);
+}

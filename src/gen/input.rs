@@ -36,6 +36,16 @@ impl Gen {
         Error::at(self.inp.name(), self.inp.line().max(1), message)
     }
 
+    /// A value just read that breaks `rule` ("must be ..."): the case file,
+    /// its line and the value.
+    pub(crate) fn require(&self, what: &str, value: f32, ok: bool, rule: &str) -> Result<()> {
+        if ok && value.is_finite() {
+            Ok(())
+        } else {
+            Err(self.bad_line(format!("{} = {}: it must be {}", what, value, rule)))
+        }
+    }
+
     /// An option read from the case file that is out of range.
     pub(crate) fn bad_option(&self, what: &str, value: i32, allowed: &str) -> Error {
         self.bad_line(format!(
@@ -191,6 +201,16 @@ impl Gen {
             self.say_str("Laminar Viscosity Nu  ??");
             self.read(&mut [Slot::R4(&mut viscos_val)], "Laminar Viscosity Nu  ??")?;
         }
+        self.require(
+            if self.c.i_viscos == 1 {
+                "the artificial viscosity alpha"
+            } else {
+                "the laminar viscosity nu"
+            },
+            viscos_val,
+            viscos_val >= 0.0,
+            "zero or positive",
+        )?;
         self.c.viscos_val = viscos_val;
         self.say(&[Item::R4(viscos_val)]);
 
@@ -226,6 +246,16 @@ impl Gen {
             &mut [Slot::R4(&mut h_SWL)],
             "Maximum Depth in the simulation, h_SWL",
         )?;
+        if i_EoS == 1 || i_EoS == 3 {
+            // B = coef^2 rho0 g h_SWL / 7 (below): a zero or negative depth
+            // makes every pressure and sound speed Infinity or NaN.
+            self.require(
+                "the maximum depth h_SWL",
+                h_SWL,
+                h_SWL > 0.0,
+                "positive (it sets B, the equation of state's stiffness)",
+            )?;
+        }
         self.c.h_SWL = h_SWL;
         self.say(&[Item::R4(h_SWL)]);
 
@@ -240,6 +270,14 @@ impl Gen {
                 "Coefficient of Speed of sound ( 10 , 40 ) ??",
             )?;
             coef = cf;
+            // B = coef^2 rho0 g h_SWL / 7: a zero or negative B makes every
+            // pressure and sound speed Infinity or NaN.
+            self.require(
+                "the sound-speed coefficient",
+                coef,
+                coef > 0.0,
+                "positive (typically 10 to 40)",
+            )?;
             self.say(&[Item::R4(coef)]);
             let coef2 = coef * coef;
             self.c.rho0 = 1000.0;
@@ -288,6 +326,7 @@ impl Gen {
                 "Enter wall viscosity value for Monaghan & Kos (1999)",
             )?;
             visc_wall = v;
+            self.require("the wall viscosity", v, v >= 0.0, "zero or positive")?;
             self.say(&[Item::S(" visc_wall = "), Item::R4(visc_wall)]);
         } else {
             visc_wall = 0.0;
@@ -366,6 +405,18 @@ impl Gen {
             &mut [Slot::R4(&mut tmax), Slot::R4(&mut out)],
             "please input the tmax and out:",
         )?;
+        self.require(
+            "tmax",
+            tmax,
+            tmax > 0.0,
+            "positive (the simulated time in s)",
+        )?;
+        self.require(
+            "out",
+            out,
+            out >= 0.0,
+            "zero (a frame every step) or positive (the frame interval in s)",
+        )?;
         self.c.tmax = tmax;
         self.c.out = out;
         self.say(&[Item::R4(tmax), Item::R4(out)]);
@@ -399,12 +450,23 @@ impl Gen {
             &mut [Slot::R4(&mut dt), Slot::I(&mut ivar_dt)],
             "input dt:, Variable time step (1=y)",
         )?;
+        self.require("dt", dt, dt > 0.0, "positive (the first time step in s)")?;
         self.c.dt = dt;
         self.say(&[Item::R4(dt), Item::I(ivar_dt)]);
 
         self.say_str("CFL number (0.1 - 0.5)");
         let mut CFL_number = 0f32;
         self.read(&mut [Slot::R4(&mut CFL_number)], "CFL number (0.1 - 0.5)")?;
+        // The variable time step is CFL times the smallest admissible dt;
+        // with a fixed dt the number is not used.
+        if ivar_dt == 1 {
+            self.require(
+                "the CFL number",
+                CFL_number,
+                CFL_number > 0.0,
+                "positive with a variable time step (typically 0.1 to 0.5)",
+            )?;
+        }
         self.c.CFL_number = CFL_number;
         self.say(&[Item::R4(CFL_number)]);
 
@@ -592,6 +654,29 @@ impl Gen {
         self.c.yb_max = self.c.vly;
         self.c.zb_min = 0.0;
         self.c.zb_max = self.c.vlz;
+
+        // A case without fluid writes files the solver runs to the end with
+        // nothing moving (a fluid block outside the tank, a spacing larger
+        // than the block, a negative depth).
+        if self.c.np <= self.c.nb {
+            let show = |v: f64| {
+                if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-4) {
+                    format!("{:e}", v)
+                } else {
+                    format!("{}", v)
+                }
+            };
+            return Err(Error::file(
+                self.inp.name(),
+                format!(
+                    "the case makes no fluid particle (np = nb = {}): check the fluid blocks' \
+                     corners against the tank and the spacing dx = {}, dz = {}",
+                    self.c.nb,
+                    show(dx),
+                    show(dz)
+                ),
+            ));
+        }
 
         self.position_check(dx, dz)?;
 
