@@ -256,18 +256,27 @@ fn nonsense_values_name_line_and_value() {
     }
 }
 
-/// The fluid block outside the tank gives no fluid particle: refused, not
-/// a case that runs with nothing moving.
+/// A fluid block with its corners swapped, or a spacing larger than the
+/// tank, gives no fluid particle: refused, not a case that runs with
+/// nothing moving.
 #[test]
 fn no_fluid_particle_is_refused() {
     let Some(case) = golden_case(1) else { return };
     let bad = replace_line(
         &case,
         28,
-        "5.0,6.0   Cube containing particles :  XMin, Xmax ??",
+        "1.0,0.03   Cube containing particles :  XMin, Xmax ??",
     );
     let d = fresh_dir("nofluid");
-    expect_failure("no fluid", &d, &bad, &["no fluid particle", "np = nb"]);
+    expect_failure(
+        "no fluid",
+        &d,
+        &bad,
+        &["no fluid particle", "np = nb = 801"],
+    );
+    let bad = replace_line(&case, 18, "1e30,1e30   Spacing dx,dz?");
+    let d = fresh_dir("dx1e30");
+    expect_failure("dx 1e30", &d, &bad, &["no fluid particle", "dx = 1e30"]);
 }
 
 /// With a fixed time step the CFL number is not used, as in the original:
