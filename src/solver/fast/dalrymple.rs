@@ -29,12 +29,13 @@
 
 use crate::error::Result;
 use crate::fortran::intrinsics::fmax;
-use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
+use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
 use crate::solver::particle_interaction::monaghan::pressure_term;
+use crate::solver::particle_interaction::pair_start_terms;
 use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, Kinds, Pair, Par};
 use crate::solver::Sph;
@@ -160,24 +161,14 @@ fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
     let mut visc_dt = f32::NEG_INFINITY;
     let i = k;
     let nb = c.nb as usize;
-    let (upi, wpi, rhoi, csi) = (c.up[i], c.wp[i], c.rhop[i], c.cs[i]);
     for e in nbs {
         let j = e.m as usize;
         let (drx, drz, rr2) = (e.drx, e.drz, e.rr2);
-        let dux = upi - c.up[j];
-        let duz = wpi - c.wp[j];
-        let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-        let g = Grad {
-            frxi: frx,
-            frzi: frz,
-            frxj: frx,
-            frzj: frz,
-        };
-        let robar = 0.5 * (rhoi + c.rhop[j]);
-        let one_over_rhobar = 2.0 / (rhoi + c.rhop[j]);
-        let cbar = 0.5 * (csi + c.cs[j]);
-        let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
-        visc_dt = fmax(dot / (rr2 + c.eta2), visc_dt);
+        let st = pair_start_terms::<X, K>(c, KernelCorrection::None, i, j, drx, drz, rr2);
+        let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
+        let (frx, frz) = (g.frxi, g.frzi);
+        let one_over_rhobar = st.one_over_rhobar;
+        visc_dt = fmax(st.visc_dt, visc_dt);
 
         let p_v = pressure_term::<X, K>(c, i, j, Wab);
         let pmj = c.pm[j];
@@ -189,18 +180,7 @@ fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
                 *a -= t;
             }
         }
-        let a = ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-        };
-        let (visc, term2i, _) = V::terms(c, &a, i, j, &g);
+        let (visc, term2i, _) = V::terms(c, &st.visc, i, j, &g);
         V::add_i(&mut s.ax, &mut s.az, &visc);
         let term1i = 0.5 * p_v * (frx * dux + frz * duz);
         s.aTE += pmj * (term1i + term2i);
