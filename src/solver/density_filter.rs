@@ -7,7 +7,7 @@ use super::common::Common;
 use super::kernels::Kernel;
 use super::parameters::DensityFilter;
 use super::real::Real;
-use super::sweep::{pair_list, parallel, Col, Kinds, Pair, PairTerms};
+use super::sweep::{terms, Col, Kinds, Pair, PairKey, PairTerms};
 use super::Sph;
 use crate::accumulators;
 use crate::error::{Error, Result};
@@ -216,7 +216,7 @@ impl<X: Real, K: Kernel, F: FilterPair> PairTerms<X> for FilterTerms<K, F> {
             F::apply(a, p.j as usize, 1, t);
         }
     }
-    fn global(&self, _g: &mut (), _k: usize, _p: &Pair<X>, _t: &Option<F::T<X>>) {}
+    fn global(&self, _g: &mut (), _k: PairKey, _p: &Pair<X>, _t: &Option<F::T<X>>) {}
     fn finish(&self, _c: &mut Common<X>, _gs: Vec<()>) {}
 }
 
@@ -233,11 +233,10 @@ impl<X: Real> Sph<X> {
     /// The sweep of pre_self_* / pre_celij_* of one filter: the pairs of
     /// particles from the filter's first one on.
     fn filter_sweep<F: FilterPair>(&mut self) {
-        let pairs = pair_list(&self.c, Kinds::default(), &self.par);
         let ns = F::nstart(&self.c);
         crate::with_kernel!(self.opt.kernel, K => {
             let p = FilterTerms::<K, F> { ns, _t: std::marker::PhantomData };
-            parallel(&mut self.c, &pairs, &p, &self.par);
+            terms(&mut self.c, Kinds::default(), &p, &self.par);
         });
     }
 

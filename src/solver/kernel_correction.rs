@@ -11,7 +11,7 @@
 use super::common::Common;
 use super::kernels::Kernel;
 use super::real::Real;
-use super::sweep::{pair_list, parallel, Kinds, Pair, PairTerms};
+use super::sweep::{terms, Kinds, Pair, PairKey, PairTerms};
 use super::Sph;
 use crate::accumulators;
 use crate::error::Result;
@@ -65,7 +65,7 @@ impl<X: Real, K: Kernel> PairTerms<X> for KgcTerms<K> {
     unsafe fn apply_j(&self, a: &KgcAcc, p: &Pair<X>, t: &[[X; 4]; 2]) {
         kgc_add(a, p.j as usize, &t[1]);
     }
-    fn global(&self, _g: &mut (), _k: usize, _p: &Pair<X>, _t: &[[X; 4]; 2]) {}
+    fn global(&self, _g: &mut (), _k: PairKey, _p: &Pair<X>, _t: &[[X; 4]; 2]) {}
     fn finish(&self, _c: &mut Common<X>, _gs: Vec<()>) {}
 }
 
@@ -117,9 +117,8 @@ impl<X: Real> Sph<X> {
             c.aL_a21[i] = 0.0;
             c.aL_a22[i] = 0.0;
         }
-        let pairs = pair_list(&self.c, Kinds::default(), &self.par);
         crate::with_kernel!(self.opt.kernel, K => {
-            parallel(&mut self.c, &pairs, &KgcTerms::<K>(Default::default()), &self.par);
+            terms(&mut self.c, Kinds::default(), &KgcTerms::<K>(Default::default()), &self.par);
         });
 
         let c = &mut self.c;

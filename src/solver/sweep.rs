@@ -1,29 +1,34 @@
 //! The cell-pair sweep every pair routine shares (ac_2D, ac_Conservative_2D,
-//! ac_KGC_2D's pre-sweep, ac_Shepard_2D, ac_MLS_2D), in two phases so that
-//! it can run on threads and still give the original's bits.
+//! ac_KGC_2D's pre-sweep, ac_Shepard_2D, ac_MLS_2D), arranged so that it can
+//! run on threads and still give the original's bits.
 //!
-//! 1. [`pair_list`] enumerates the pairs inside the kernel support in the
-//!    order the original's sweep visits them: for kind_p1 = 1, 2 the cells
-//!    row by row with their East, North, North-West and North-East
-//!    neighbours (`celij`), then every cell with itself (`self`), then the
-//!    periodic columns. Each pair carries the distance vector the original
-//!    computes (periodic correction included), so nothing that follows
-//!    needs the cell lists. The enumeration is cut into independent
-//!    segments (rows, runs of cells) that threads fill; the segments in
-//!    order are the list ([`PairList`]).
-//! 2. The pair terms are added to the particles. Each particle's sums
-//!    (ax, az, ar, ...) must receive their terms in the global pair order,
-//!    since floating-point addition is not associative. [`parallel`] gives
-//!    each particle to one thread (by the cell column it sits in, see
-//!    [`owners`]); a thread walks the whole pair list in order, computes
-//!    the terms of every pair that touches one of its particles (a pure
-//!    function of the state, [`PairTerms::compute`]) and adds them to its
-//!    own particles only. A pair whose two particles
-//!    belong to different threads is computed by both; each adds its side.
-//!    So every sum sees exactly the original sequence of terms, at any
-//!    thread count. Values that are not per particle (the visc_dt maximum,
-//!    the floating-body sums) are collected by the thread owning i and
-//!    combined afterwards in pair order ([`PairTerms::finish`]).
+//! The sweep visits the cell pairs in the original's order (`visit`: for
+//! kind_p1 = 1, 2 the cells row by row with their East, North, North-West
+//! and North-East neighbours (`celij`), then every cell with itself
+//! (`self`), then the periodic columns), and within a cell pair the pairs
+//! inside the kernel support in the original's order (`pairs_of`), each
+//! with the distance vector the original computes (periodic correction
+//! included).
+//!
+//! A pair routine ([`PairTerms`]) is split in two: the pair's terms as a
+//! pure function of the state ([`PairTerms::compute`]), and their addition
+//! to each particle (`apply_i`, `apply_j`). Each particle's sums (ax, az,
+//! ar, ...) must receive their terms in the original's pair order, since
+//! floating-point addition is not associative. [`terms`] gives each
+//! particle to one thread, by the cell column it sits in (`col_owners`);
+//! every thread walks the whole sweep in order, skips the cell pairs with
+//! no particle of its own, and for the others computes each pair's terms
+//! and adds them to its own particles only. A pair whose two particles
+//! belong to different threads (only at the column cuts) is computed by
+//! both; each adds its side. So every sum sees exactly the original
+//! sequence of terms, at any thread count. Values that are not per
+//! particle (the visc_dt maximum, the floating-body sums) are collected by
+//! the thread owning i with the pair's place in the sweep ([`PairKey`]) and
+//! combined afterwards in that order ([`PairTerms::finish`]).
+//!
+//! Fast mode instead enumerates the pairs into a list ([`pair_list`],
+//! segments of rows and cells filled on threads) and hands it to
+//! [`super::fast::parallel`].
 
 use super::calculations::periodicityCorrection;
 use super::common::{Common, PArr};
@@ -74,7 +79,7 @@ impl Kinds {
 pub struct Par {
     /// 1: everything on the calling thread.
     pub threads: usize,
-    /// Fast mode (`--fast`): the term phase of [`parallel`] is
+    /// Fast mode (`--fast`): the sweeps of [`terms`] go to
     /// [`super::fast::parallel`] (same physics, the same bits at any
     /// thread count, not the faithful term arrangement).
     pub fast: bool,
@@ -219,107 +224,32 @@ fn nc(ibox: &Ibox, ii: i32, kind: i32) -> usize {
     ibox[(kind - 1) as usize][ii as usize].len()
 }
 
-/// The pairs of a `celij` call: every particle of cell j1 (kind kind_p1)
-/// with every particle of cell j2 of the kinds kind_p2_start..=2.
-#[inline(always)]
-fn celij<X: Real>(
-    c: &Common<X>,
-    ibox: &Ibox,
-    kinds: Kinds,
-    (j1, j2, kind_p1, lx2): (i32, i32, i32, i32),
-    out: &mut Vec<Pair<X>>,
-) {
-    for kind_p2 in kinds.kind_p2_start(kind_p1)..=2 {
-        let l2 = &ibox[(kind_p2 - 1) as usize][j2 as usize];
-        if l2.is_empty() {
-            continue;
-        }
-        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-        for &iu in l1.iter() {
-            let i = iu as usize;
-            let (xi, zi) = (c.xp[i], c.zp[i]);
-            for &ju in l2.iter() {
-                let j = ju as usize;
-                let mut drx = xi - c.xp[j];
-                let drz = zi - c.zp[j];
-                periodicityCorrection(c, i, j, &mut drx, lx2);
-                let rr2 = (drx * drx + drz * drz).r4();
-                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                    out.push(Pair {
-                        i: iu,
-                        j: ju,
-                        drx,
-                        drz,
-                        rr2,
-                        celij: true,
-                    });
-                }
-            }
-        }
-    }
-}
-
-/// The pairs of a `self` call: the pairs inside cell j1, each once (for
-/// equal kinds the partner starts past i's place in the list; kind_p1 >
-/// kind_p2 gives nothing, as the original starts that loop past
-/// nplink_max).
-#[inline(always)]
-fn self_<X: Real>(
-    c: &Common<X>,
-    ibox: &Ibox,
-    kinds: Kinds,
+/// One `celij` call (cell j1's particles of kind kind_p1 with those of the
+/// neighbour cell j2) or `self` call (j2 == j1, `same`) of the sweep.
+#[derive(Clone, Copy, Debug)]
+struct CellPair {
     j1: i32,
+    j2: i32,
     kind_p1: i32,
-    out: &mut Vec<Pair<X>>,
-) {
-    for kind_p2 in kinds.kind_p2_start(kind_p1)..=2 {
-        if kind_p1 > kind_p2 {
-            continue;
-        }
-        let l1 = &ibox[(kind_p1 - 1) as usize][j1 as usize];
-        let l2 = &ibox[(kind_p2 - 1) as usize][j1 as usize];
-        let mut jj_start = 0usize;
-        for &iu in l1.iter() {
-            if kind_p1 == kind_p2 {
-                jj_start += 1;
-            }
-            let i = iu as usize;
-            let (xi, zi) = (c.xp[i], c.zp[i]);
-            for &ju in &l2[jj_start.min(l2.len())..] {
-                let j = ju as usize;
-                let drx = xi - c.xp[j];
-                let drz = zi - c.zp[j];
-                let rr2 = (drx * drx + drz * drz).r4();
-                if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                    out.push(Pair {
-                        i: iu,
-                        j: ju,
-                        drx,
-                        drz,
-                        rr2,
-                        celij: false,
-                    });
-                }
-            }
-        }
-    }
+    lx2: i32,
+    same: bool,
 }
 
-/// The pairs of one segment, appended to `out` in the original order.
-/// `cols[lx]` counts the pairs whose first cell is in column lx (for
-/// [`owners`]).
-fn enumerate<X: Real>(
-    c: &Common<X>,
-    ibox: &Ibox,
-    kinds: Kinds,
-    seg: Seg,
-    out: &mut Vec<Pair<X>>,
-    cols: &mut [u32],
-) {
+/// The cell pairs of segment `seg`, in the original's order.
+#[inline(always)]
+fn visit<X: Real>(c: &Common<X>, seg: Seg, f: &mut impl FnMut(CellPair)) {
+    let ibox = &c.ibox;
     let ncx = c.ncx;
     let ncz = c.ncz;
-    let before = out.len();
-    let col = |j1: i32| ((j1 - 1) % ncx + 1) as usize;
+    let mut cp = |j1: i32, j2: i32, kind_p1: i32, lx2: i32, same: bool| {
+        f(CellPair {
+            j1,
+            j2,
+            kind_p1,
+            lx2,
+            same,
+        })
+    };
     match seg {
         Seg::Rows { kind_p1, lz0, lz1 } => {
             for lz in lz0..=lz1 {
@@ -329,31 +259,25 @@ fn enumerate<X: Real>(
                         continue;
                     }
                     let lx2 = lx + 1;
-                    let n0 = out.len();
                     if lx2 <= ncx {
-                        celij(c, ibox, kinds, (j1, j1 + 1, kind_p1, lx2), out); // East
+                        cp(j1, j1 + 1, kind_p1, lx2, false); // East
                     }
                     if lz < ncz {
-                        celij(c, ibox, kinds, (j1, j1 + ncx, kind_p1, lx2), out); // North
+                        cp(j1, j1 + ncx, kind_p1, lx2, false); // North
                         if lx2 > 2 {
-                            celij(c, ibox, kinds, (j1, j1 + ncx - 1, kind_p1, lx2), out);
-                            // North-West
+                            cp(j1, j1 + ncx - 1, kind_p1, lx2, false); // North-West
                         }
                         if lx2 <= ncx {
-                            celij(c, ibox, kinds, (j1, j1 + ncx + 1, kind_p1, lx2), out);
-                            // North-East
+                            cp(j1, j1 + ncx + 1, kind_p1, lx2, false); // North-East
                         }
                     }
-                    cols[lx as usize] += (out.len() - n0) as u32;
                 }
             }
         }
         Seg::Cells { kind_p1, j0, j1 } => {
             for j in j0..=j1 {
                 if nc(ibox, j, kind_p1) > 0 {
-                    let n0 = out.len();
-                    self_(c, ibox, kinds, j, kind_p1, out);
-                    cols[col(j)] += (out.len() - n0) as u32;
+                    cp(j, j, kind_p1, 0, true);
                 }
             }
         }
@@ -363,37 +287,121 @@ fn enumerate<X: Real>(
             let lx2 = lx + 1;
             for lz in 1..=ncz - 1 {
                 let j1 = lx + (lz - 1) * ncx;
-                celij(c, ibox, kinds, (j1, j1 + c.ncall11, kind_p1, lx2), out);
-                celij(c, ibox, kinds, (j1, j1 + c.ncall13, kind_p1, lx2), out);
+                cp(j1, j1 + c.ncall11, kind_p1, lx2, false);
+                cp(j1, j1 + c.ncall13, kind_p1, lx2, false);
             }
             // Top right corner: East only.
             let j1 = lx + (ncz - 1) * ncx;
-            celij(c, ibox, kinds, (j1, j1 + c.ncall11, kind_p1, lx2), out);
+            cp(j1, j1 + c.ncall11, kind_p1, lx2, false);
             // Left column: North-West through the boundary.
             let lx = 1;
             let lx2 = lx + 1;
             for lz in 1..=ncz - 1 {
                 let j1 = lx + (lz - 1) * ncx;
-                celij(c, ibox, kinds, (j1, j1 + c.ncall12, kind_p1, lx2), out);
+                cp(j1, j1 + c.ncall12, kind_p1, lx2, false);
             }
-            // Counted in half at each edge column.
-            let n = (out.len() - before) as u32;
-            cols[ncx as usize] += n / 2;
-            cols[1] += n - n / 2;
         }
     }
 }
 
+/// The pairs of cell pair `cp` inside the kernel support, in the original
+/// order, as `f(w, pair)`: `w` orders the pairs within the cell pair
+/// (kind_p2, then the places of i and j in their cell lists, which hold
+/// fewer than 2^31 particles).
+///
+/// celij: every particle of cell j1 (kind kind_p1) with every particle of
+/// cell j2 of the kinds kind_p2_start..=2. self: the pairs inside cell j1,
+/// each once (for equal kinds the partner starts past i's place in the
+/// list; kind_p1 > kind_p2 gives nothing, as the original starts that loop
+/// past nplink_max).
+#[inline(always)]
+fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnMut(u64, Pair<X>)) {
+    let ibox = &c.ibox;
+    let kind_p1 = cp.kind_p1;
+    for kind_p2 in kinds.kind_p2_start(kind_p1)..=2 {
+        let l1 = &ibox[(kind_p1 - 1) as usize][cp.j1 as usize];
+        let l2 = &ibox[(kind_p2 - 1) as usize][cp.j2 as usize];
+        let wk = (kind_p2 as u64) << 62;
+        if cp.same {
+            if kind_p1 > kind_p2 {
+                continue;
+            }
+            let mut jj_start = 0usize;
+            for (a, &iu) in l1.iter().enumerate() {
+                if kind_p1 == kind_p2 {
+                    jj_start += 1;
+                }
+                let i = iu as usize;
+                let (xi, zi) = (c.xp[i], c.zp[i]);
+                let jj0 = jj_start.min(l2.len());
+                for (b, &ju) in l2[jj0..].iter().enumerate() {
+                    let j = ju as usize;
+                    let drx = xi - c.xp[j];
+                    let drz = zi - c.zp[j];
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        let w = wk | (a as u64) << 31 | (jj0 + b) as u64;
+                        f(
+                            w,
+                            Pair {
+                                i: iu,
+                                j: ju,
+                                drx,
+                                drz,
+                                rr2,
+                                celij: false,
+                            },
+                        );
+                    }
+                }
+            }
+        } else {
+            if l2.is_empty() {
+                continue;
+            }
+            for (a, &iu) in l1.iter().enumerate() {
+                let i = iu as usize;
+                let (xi, zi) = (c.xp[i], c.zp[i]);
+                for (b, &ju) in l2.iter().enumerate() {
+                    let j = ju as usize;
+                    let mut drx = xi - c.xp[j];
+                    let drz = zi - c.zp[j];
+                    periodicityCorrection(c, i, j, &mut drx, cp.lx2);
+                    let rr2 = (drx * drx + drz * drz).r4();
+                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+                        let w = wk | (a as u64) << 31 | b as u64;
+                        f(
+                            w,
+                            Pair {
+                                i: iu,
+                                j: ju,
+                                drx,
+                                drz,
+                                rr2,
+                                celij: true,
+                            },
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The pairs of one segment, appended to `out` in the original order.
+fn enumerate<X: Real>(c: &Common<X>, kinds: Kinds, seg: Seg, out: &mut Vec<Pair<X>>) {
+    visit(c, seg, &mut |cp| {
+        pairs_of(c, kinds, cp, &mut |_, pr| out.push(pr))
+    });
+}
+
 /// Every pair of a sweep, in the original's order (see the module doc), as
 /// the segments the threads filled (kept apart: joining them would copy
-/// every pair once more on the calling thread), with the particles' owners
-/// for the term phase.
+/// every pair once more on the calling thread).
 pub struct PairList<X: Real> {
     segs: Vec<Vec<Pair<X>>>,
     len: usize,
-    /// owner[k]: the thread that adds particle k's terms in [`parallel`].
-    owner: Vec<u16>,
-    /// Where the segments go when the list is dropped.
+    /// Where the buffers go when the list is dropped.
     spare: Spare,
 }
 
@@ -438,80 +446,74 @@ impl<X: Real> PairList<X> {
 
 /// Every pair of the sweep, in the original's order (see the module doc).
 pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> PairList<X> {
-    let ibox = &c.ibox;
-    let ncx = c.ncx.max(0) as usize;
-    let np = c.np.max(0) as usize;
-    if par.threads <= 1 {
+    let segs: Vec<Vec<Pair<X>>> = if par.threads <= 1 {
         let mut out = par.buffer();
-        let mut cols = vec![0u32; ncx + 1];
         for seg in segments(c, 1) {
-            enumerate(c, ibox, kinds, seg, &mut out, &mut cols);
+            enumerate(c, kinds, seg, &mut out);
         }
-        return PairList {
-            len: out.len(),
-            segs: vec![out],
-            owner: vec![0; np + 2],
-            spare: par.spare.clone(),
-        };
-    }
-    let segs = segments(c, 4 * par.threads as i32);
-    let bufs: Vec<std::sync::Mutex<Vec<Pair<X>>>> = (0..segs.len())
-        .map(|_| std::sync::Mutex::new(par.buffer()))
-        .collect();
-    let parts = par.map(segs.len(), |k| {
-        let mut out = std::mem::take(&mut *bufs[k].lock().unwrap_or_else(|e| e.into_inner()));
-        let mut cols = vec![0u32; ncx + 1];
-        enumerate(c, ibox, kinds, segs[k], &mut out, &mut cols);
-        (out, cols)
-    });
-    let mut cols = vec![0u64; ncx + 1];
-    for (_, pc) in &parts {
-        for (a, &b) in cols.iter_mut().zip(pc) {
-            *a += b as u64;
-        }
-    }
-    let owner = owners(c, &cols, par.threads);
-    let segs: Vec<Vec<Pair<X>>> = parts.into_iter().map(|(v, _)| v).collect();
+        vec![out]
+    } else {
+        let segs = segments(c, 4 * par.threads as i32);
+        let bufs: Vec<std::sync::Mutex<Vec<Pair<X>>>> = (0..segs.len())
+            .map(|_| std::sync::Mutex::new(par.buffer()))
+            .collect();
+        par.map(segs.len(), |k| {
+            let mut out = std::mem::take(&mut *bufs[k].lock().unwrap_or_else(|e| e.into_inner()));
+            enumerate(c, kinds, segs[k], &mut out);
+            out
+        })
+    };
     PairList {
         len: segs.iter().map(Vec::len).sum(),
         segs,
-        owner,
         spare: par.spare.clone(),
     }
 }
 
-/// Which thread adds each particle's terms: the cell columns are cut into
-/// `n` runs holding about equal numbers of pairs (`cols[lx]`: the pairs
-/// whose first particle's cell is in column lx), and a particle belongs to
-/// the run of its cell's column. Neighbours are at most one column apart,
-/// so only the pairs at the few cuts straddle two threads (and are
-/// computed by both); an index split would make every wall-fluid pair
-/// straddle, as the wall particles come first. The owners decide only who
-/// computes what, never the order of any sum.
-fn owners<X: Real>(c: &Common<X>, cols: &[u64], n: usize) -> Vec<u16> {
-    let np = c.np.max(0) as usize;
+/// Which thread adds the terms of the particles of each cell column
+/// (`[lx]`, 1..=ncx): the columns are cut into `n` runs of about equal work,
+/// estimated from the particle counts (a cell's pairs are about its
+/// particles times those of its 3x3 block, of the kinds it meets).
+/// Neighbours are at most one column apart, so only the pairs at the few
+/// cuts straddle two threads (and are computed by both); an index split
+/// would make every wall-fluid pair straddle, as the wall particles come
+/// first. The owners decide only who computes what, never the order of
+/// any sum.
+fn col_owners<X: Real>(c: &Common<X>, kinds: Kinds, n: usize) -> Vec<u16> {
     let ncx = c.ncx.max(0) as usize;
-    let total: u64 = cols.iter().sum();
-    let mut col_owner = vec![0u16; ncx + 1];
+    let ncz = c.ncz.max(0) as usize;
+    let mut co = vec![0u16; ncx + 1];
+    let count = |kind: usize, lx: usize, lz: usize| -> u64 {
+        c.ibox[kind]
+            .get(lx + (lz - 1) * ncx)
+            .map_or(0, |v| v.len() as u64)
+    };
+    let mut w = vec![0u64; ncx + 1];
+    for lz in 1..=ncz {
+        for lx in 1..=ncx {
+            let (nb, nf) = (count(0, lx, lz), count(1, lx, lz));
+            if nb + nf == 0 {
+                continue;
+            }
+            let (mut b9, mut f9) = (0, 0);
+            for z in lz.saturating_sub(1).max(1)..=(lz + 1).min(ncz) {
+                for x in lx.saturating_sub(1).max(1)..=(lx + 1).min(ncx) {
+                    b9 += count(0, x, z);
+                    f9 += count(1, x, z);
+                }
+            }
+            let bb = if kinds.boundary_boundary { b9 } else { 0 };
+            w[lx] += nf * (f9 + b9) + nb * (f9 + bb);
+        }
+    }
+    let total: u64 = w.iter().sum();
     let mut acc = 0u64;
     for lx in 1..=ncx {
         let t = ((acc * n as u64) / total.max(1)).min(n as u64 - 1);
-        col_owner[lx] = t as u16;
-        acc += cols[lx];
+        co[lx] = t as u16;
+        acc += w[lx];
     }
-    let mut owner = vec![0u16; np + 2];
-    if ncx == 0 {
-        return owner;
-    }
-    for list in c.ibox.iter() {
-        for (cell, parts) in list.iter().enumerate().skip(1) {
-            let o = col_owner[(cell - 1) % ncx + 1];
-            for &k in parts {
-                owner[k as usize] = o;
-            }
-        }
-    }
-    owner
+    co
 }
 
 /// A per-particle array taken out of [`Common`] for the term phase, so the
@@ -587,52 +589,68 @@ pub trait PairTerms<X: Real>: Sync {
     /// The caller owns index p.j of every array in `acc`.
     unsafe fn apply_j(&self, acc: &Self::Acc, p: &Pair<X>, t: &Self::T);
 
-    /// Collect what is not per particle; `k` is the pair's place in the
-    /// list. Called once per pair, in list order within a thread.
-    fn global(&self, g: &mut Self::G, k: usize, p: &Pair<X>, t: &Self::T);
+    /// Collect what is not per particle; `k` orders the pairs as the
+    /// original visits them ([`PairKey`]). Called once per pair, in that
+    /// order within a thread.
+    fn global(&self, g: &mut Self::G, k: PairKey, p: &Pair<X>, t: &Self::T);
 
     /// Combine the threads' collections (in thread order; each holds its
     /// pairs in list order) into the state.
     fn finish(&self, c: &mut Common<X>, gs: Vec<Self::G>);
 }
 
-/// The term phase of a two-phase pair routine over `pairs` (see the module
-/// doc): the same bits at any thread count.
-pub fn parallel<X: Real, P: PairTerms<X>>(
-    c: &mut Common<X>,
-    pairs: &PairList<X>,
-    p: &P,
-    par: &Par,
-) {
+/// Where a pair stands in the sweep, for putting together in the
+/// original order what the threads collect that is not per particle: the
+/// cell pair's place in the sweep (high 64 bits), then the pair's place in
+/// its cell pair (see `pairs_of`). Only the order of the keys means
+/// anything.
+pub type PairKey = u128;
+
+/// A pair routine over the sweep (see the module doc): the same bits at
+/// any thread count. Fast mode (`par.fast`) enumerates the pairs and hands
+/// them to [`super::fast::parallel`].
+pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, par: &Par) {
     if par.fast {
+        let pairs = pair_list(c, kinds, par);
         return super::fast::parallel(c, &pairs.flat(), p, par);
     }
+    let co = if par.threads <= 1 {
+        vec![0u16; c.ncx.max(0) as usize + 1]
+    } else {
+        col_owners(c, kinds, par.threads)
+    };
+    let segs = segments(c, 1);
     let acc = p.take(c);
     let gs = {
         let cr: &Common<X> = c;
-        let acc = &acc;
-        let owner = &pairs.owner;
+        let (acc, co, segs) = (&acc, &co, &segs);
+        let ncx = cr.ncx.max(1);
+        let own = move |j: i32| co[((j - 1).rem_euclid(ncx) + 1) as usize];
         let run = |me: u16| {
             let mut g = p.new_global();
-            for (k, pr) in pairs.iter().enumerate() {
-                let (i, j) = (pr.i as usize, pr.j as usize);
-                let oi = owner[i] == me;
-                let oj = owner[j] == me;
-                if !(oi || oj) {
-                    continue;
-                }
-                let t = p.compute(cr, pr);
-                // SAFETY: each particle has one owner, so only this
-                // thread touches the particles it owns.
-                unsafe {
-                    if oi {
-                        p.apply_i(acc, pr, &t);
-                        p.global(&mut g, k, pr, &t);
+            let mut seq: u64 = 0;
+            for &seg in segs {
+                visit(cr, seg, &mut |cp| {
+                    seq += 1;
+                    let base = (seq as PairKey) << 64;
+                    // SAFETY: each particle belongs to the thread of its
+                    // cell's column, and this thread adds only to the sides
+                    // whose cell is in one of its columns.
+                    unsafe {
+                        match (own(cp.j1) == me, own(cp.j2) == me) {
+                            (true, true) => {
+                                cell_terms::<X, P, true, true>(cr, kinds, cp, p, acc, &mut g, base)
+                            }
+                            (true, false) => {
+                                cell_terms::<X, P, true, false>(cr, kinds, cp, p, acc, &mut g, base)
+                            }
+                            (false, true) => {
+                                cell_terms::<X, P, false, true>(cr, kinds, cp, p, acc, &mut g, base)
+                            }
+                            (false, false) => {}
+                        }
                     }
-                    if oj {
-                        p.apply_j(acc, pr, &t);
-                    }
-                }
+                });
             }
             g
         };
@@ -644,6 +662,36 @@ pub fn parallel<X: Real, P: PairTerms<X>>(
     };
     p.restore(c, acc);
     p.finish(c, gs);
+}
+
+/// The terms of the pairs of cell pair `cp`, added to side i when `I`, to
+/// side j when `J`; `base`: the cell pair's key.
+///
+/// # Safety
+/// The caller owns the particles of the sides it adds to.
+#[inline(always)]
+unsafe fn cell_terms<X: Real, P: PairTerms<X>, const I: bool, const J: bool>(
+    c: &Common<X>,
+    kinds: Kinds,
+    cp: CellPair,
+    p: &P,
+    acc: &P::Acc,
+    g: &mut P::G,
+    base: PairKey,
+) {
+    pairs_of(c, kinds, cp, &mut |w, pr| {
+        let t = p.compute(c, &pr);
+        // SAFETY: as the caller's.
+        unsafe {
+            if I {
+                p.apply_i(acc, &pr, &t);
+                p.global(g, base | w as PairKey, &pr, &t);
+            }
+            if J {
+                p.apply_j(acc, &pr, &t);
+            }
+        }
+    });
 }
 
 /// Take and put back a list of [`Common`] arrays as one accumulator set.

@@ -2,9 +2,10 @@
 //! with the pair sweeps arranged for speed instead of for the original's
 //! bits, and still the same output bytes at every thread count.
 //!
-//! The seam is the term phase of every two-phase pair routine
-//! ([`crate::solver::sweep::parallel`]): when the run's [`Par`] is in fast
-//! mode, that function hands over to [`parallel`] here, so the particle
+//! The seam is the sweep of every two-phase pair routine
+//! ([`crate::solver::sweep::terms`]): when the run's [`Par`] is in fast
+//! mode, that function enumerates the pairs into a list and hands over to
+//! [`parallel`] here, so the particle
 //! interaction (`ac`, dynamic and repulsive walls, every kernel and
 //! viscosity), the kernel-correction pre-sweep and the Shepard / MLS filter
 //! sweeps all take this path with the faithful pair bodies
@@ -14,8 +15,8 @@
 //! What differs from the faithful term phase:
 //!
 //! 1. Each pair's terms are computed exactly once, by whichever thread owns
-//!    the pair's chunk of the pair list (the faithful phase has every
-//!    thread walk the whole list and computes the pairs that straddle two
+//!    the pair's chunk of the pair list (the faithful sweep has every
+//!    thread walk the whole sweep and computes the pairs that straddle two
 //!    threads twice).
 //! 2. The terms are then gathered per particle: each particle walks its
 //!    own incidence list (the places of its pairs, ascending) and adds its
@@ -37,7 +38,7 @@ pub mod dalrymple;
 
 use super::common::Common;
 use super::real::Real;
-use super::sweep::{Pair, PairTerms, Par};
+use super::sweep::{Pair, PairKey, PairTerms, Par};
 
 /// Chunks of the pair list per worker thread in the compute phase: enough
 /// to even out uneven pair costs (wall pairs are cheaper) between threads.
@@ -126,7 +127,7 @@ pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], 
                 let mut v = Vec::with_capacity(hi - lo);
                 for (off, pr) in pairs[lo..hi].iter().enumerate() {
                     let t = p.compute(cr, pr);
-                    p.global(&mut g, lo + off, pr, &t);
+                    p.global(&mut g, (lo + off) as PairKey, pr, &t);
                     v.push(t);
                 }
                 (v, g)

@@ -17,7 +17,7 @@ use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
 use crate::solver::real::Real;
-use crate::solver::sweep::{Pair, PairTerms};
+use crate::solver::sweep::{Pair, PairKey, PairTerms};
 
 /// The pair body of self/celij_BC_Dalrymple(_FloatingBodies): momentum,
 /// energy, continuity and XSPH terms of particles i and j. `FB` selects the
@@ -172,7 +172,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Dalrympl
     }
 
     #[inline(always)]
-    fn global(&self, g: &mut AcGlobal, k: usize, _p: &Pair<X>, t: &DalrympleT<V::T>) {
+    fn global(&self, g: &mut AcGlobal, k: PairKey, _p: &Pair<X>, t: &DalrympleT<V::T>) {
         g.add(k, t.visc_dt, &Default::default());
     }
 

@@ -3,9 +3,9 @@
 //! ([`dalrymple`], [`monaghan`], [`riemann`]) with their shared pieces
 //! ([`correction`], [`monaghan_bc`]).
 //!
-//! Every sweep enumerates its pairs in the original's order with
-//! [`crate::solver::sweep::pair_list`]; see that module for how the terms
-//! are then added, on threads, in the same order for every particle.
+//! Every sweep visits its pairs in the original's order through
+//! [`crate::solver::sweep::terms`]; see that module for how the terms are
+//! added, on threads, in the same order for every particle.
 
 pub mod correction;
 pub mod dalrymple;
@@ -17,7 +17,7 @@ use super::calculations::GradSums;
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
-use super::sweep::{pair_list, parallel, Kinds};
+use super::sweep::{terms, Kinds, PairKey};
 use super::Sph;
 use crate::accumulators;
 use crate::error::{Error, Result};
@@ -198,11 +198,11 @@ impl SphAcc {
 /// their place in the pair list.
 pub struct AcGlobal {
     pub visc_dt: f32,
-    pub bodies: Vec<(usize, monaghan_bc::BodyOps)>,
+    pub bodies: Vec<(PairKey, monaghan_bc::BodyOps)>,
     /// The first pair (place, i, j) whose Riemann problem had no solution.
-    pub problem: Option<(usize, usize, usize)>,
+    pub problem: Option<(PairKey, usize, usize)>,
     /// The places of the pairs that write the unit-146 debugging record.
-    pub fort146: Vec<usize>,
+    pub fort146: Vec<PairKey>,
 }
 
 impl Default for AcGlobal {
@@ -219,7 +219,7 @@ impl Default for AcGlobal {
 impl AcGlobal {
     /// Fold one pair in.
     #[inline(always)]
-    pub fn add(&mut self, k: usize, visc_dt: f32, body: &monaghan_bc::BodyOps) {
+    pub fn add(&mut self, k: PairKey, visc_dt: f32, body: &monaghan_bc::BodyOps) {
         self.visc_dt = crate::fortran::intrinsics::fmax(visc_dt, self.visc_dt);
         if !body.is_empty() {
             self.bodies.push((k, *body));
@@ -233,7 +233,7 @@ impl AcGlobal {
     /// term cannot displace.
     pub fn finish<X: Real>(c: &mut Common<X>, gs: Vec<AcGlobal>) {
         let mut bodies = Vec::new();
-        let mut problem: Option<(usize, usize, usize)> = None;
+        let mut problem: Option<(PairKey, usize, usize)> = None;
         let mut n146 = 0;
         for g in gs {
             c.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.visc_dt);
@@ -371,31 +371,27 @@ impl<X: Real> Sph<X> {
         }
 
         let fb = self.opt.floating_bodies;
-        let pairs = pair_list(
-            &self.c,
-            Kinds {
-                boundary_boundary: fb,
-            },
-            &self.par,
-        );
+        let kinds = Kinds {
+            boundary_boundary: fb,
+        };
         match self.opt.bc {
             Boundary::Dalrymple => {
                 let corr = self.opt.correction;
                 crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
                     if fb {
                         let p = dalrymple::DalrympleTerms::<K, V, true> { corr, _t: Default::default() };
-                        parallel(&mut self.c, &pairs, &p, &self.par);
+                        terms(&mut self.c, kinds, &p, &self.par);
                     } else {
                         let p = dalrymple::DalrympleTerms::<K, V, false> { corr, _t: Default::default() };
-                        parallel(&mut self.c, &pairs, &p, &self.par);
+                        terms(&mut self.c, kinds, &p, &self.par);
                     }
                 }));
             }
             Boundary::Monaghan => {
                 if self.opt.riemann == Riemann::None {
-                    monaghan::sweep_monaghan(&mut self.c, &pairs, &self.opt, &self.par);
+                    monaghan::sweep_monaghan(&mut self.c, kinds, &self.opt, &self.par);
                 } else {
-                    riemann::sweep_riemann(&mut self.c, &pairs, &self.opt, &self.par);
+                    riemann::sweep_riemann(&mut self.c, kinds, &self.opt, &self.par);
                 }
             }
         }
@@ -483,14 +479,10 @@ impl<X: Real> Sph<X> {
 
         // getdata refuses the dynamic boundary with this formulation, so
         // the sweep is always the repulsive-force Riemann one.
-        let pairs = pair_list(
-            &self.c,
-            Kinds {
-                boundary_boundary: self.opt.floating_bodies,
-            },
-            &self.par,
-        );
-        riemann::sweep_riemann(&mut self.c, &pairs, &self.opt, &self.par);
+        let kinds = Kinds {
+            boundary_boundary: self.opt.floating_bodies,
+        };
+        riemann::sweep_riemann(&mut self.c, kinds, &self.opt, &self.par);
         self.after_riemann_sweep()?;
 
         let c = &mut self.c;

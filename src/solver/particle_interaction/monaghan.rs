@@ -29,7 +29,7 @@ use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
 use crate::solver::real::Real;
-use crate::solver::sweep::{parallel, Pair, PairList, PairTerms, Par};
+use crate::solver::sweep::{terms, Kinds, Pair, PairKey, PairTerms, Par};
 
 /// `p_v` with Monaghan's tensile correction when the kernel asks for it.
 #[inline(always)]
@@ -281,7 +281,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
     }
 
     #[inline(always)]
-    fn global(&self, g: &mut AcGlobal, k: usize, _p: &Pair<X>, t: &MonaghanT<V::T>) {
+    fn global(&self, g: &mut AcGlobal, k: PairKey, _p: &Pair<X>, t: &MonaghanT<V::T>) {
         g.add(k, t.visc_dt, &t.body);
     }
 
@@ -329,15 +329,15 @@ pub(super) fn wall_wall_terms<X: Real>(
 /// The pair sweep of ac_2D with the repulsive-force routines the options
 /// select: self_BC_Monaghan_2D / celij_BC_Monaghan_2D and their
 /// floating-body forms (the pair's `celij` flag picks the routine).
-pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, pairs: &PairList<X>, opt: &Options, par: &Par) {
+pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, kinds: Kinds, opt: &Options, par: &Par) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
     crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
         if opt.floating_bodies {
             let p = MonaghanTerms::<K, V, true> { corr, amc, _t: std::marker::PhantomData };
-            parallel(c, pairs, &p, par);
+            terms(c, kinds, &p, par);
         } else {
             let p = MonaghanTerms::<K, V, false> { corr, amc, _t: std::marker::PhantomData };
-            parallel(c, pairs, &p, par);
+            terms(c, kinds, &p, par);
         }
     }));
 }

@@ -40,7 +40,7 @@ use crate::solver::parameters::{
     EquationOfState, KernelCorrection, Options, Riemann, ViscosityKind,
 };
 use crate::solver::real::Real;
-use crate::solver::sweep::{parallel, Pair, PairList, PairTerms, Par};
+use crate::solver::sweep::{terms, Kinds, Pair, PairKey, PairTerms, Par};
 
 /// Port of limiter_betaMinMod_2D: the limited increments of one variable at
 /// the two sides of the interface, `(del_phi_lim_i, del_phi_lim_j)`.
@@ -862,7 +862,7 @@ impl<X: Real, K: Kernel, const CONSERVATIVE: bool> PairTerms<X> for RiemannTerms
     }
 
     #[inline(always)]
-    fn global(&self, g: &mut AcGlobal, k: usize, p: &Pair<X>, t: &RiemannT) {
+    fn global(&self, g: &mut AcGlobal, k: PairKey, p: &Pair<X>, t: &RiemannT) {
         g.add(k, t.visc_dt, &t.body);
         if t.problem && g.problem.is_none() {
             g.problem = Some((k, p.i as usize, p.j as usize));
@@ -914,7 +914,7 @@ pub fn gradients_terms_Conservative<X: Real>(
 
 /// The pair sweep of ac_2D / ac_Conservative_2D with the Riemann routines
 /// the options select (repulsive-force walls).
-pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &PairList<X>, opt: &Options, par: &Par) {
+pub fn sweep_riemann<X: Real>(c: &mut Common<X>, kinds: Kinds, opt: &Options, par: &Par) {
     let ch = Choice {
         corr: opt.correction,
         amc: opt.monaghan_ang_mom,
@@ -925,10 +925,10 @@ pub fn sweep_riemann<X: Real>(c: &mut Common<X>, pairs: &PairList<X>, opt: &Opti
     crate::with_kernel!(opt.kernel, K => {
         if opt.riemann == Riemann::Conservative {
             let p = RiemannTerms::<K, true> { ch, _k: std::marker::PhantomData };
-            parallel(c, pairs, &p, par);
+            terms(c, kinds, &p, par);
         } else {
             let p = RiemannTerms::<K, false> { ch, _k: std::marker::PhantomData };
-            parallel(c, pairs, &p, par);
+            terms(c, kinds, &p, par);
         }
     });
 }
