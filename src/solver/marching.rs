@@ -2,6 +2,7 @@
 //! (step_predictor_corrector_2D here; the other schemes are selected here
 //! too).
 
+use super::common::Common;
 use super::parameters::TimeStepping;
 use super::real::Real;
 use super::Sph;
@@ -96,15 +97,7 @@ impl<X: Real> Sph<X> {
 
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.po[i] = c.p[i];
-            c.rhoo[i] = c.rhop[i];
-            c.TEo[i] = c.TEp[i];
-        }
+        super::marching::save_old(c, false);
 
         let eos = self.opt.eos;
         for i in c.nbp1 as usize..=c.np as usize {
@@ -205,5 +198,26 @@ impl<X: Real> Sph<X> {
 
         self.movingObjects(1)?;
         Ok(())
+    }
+}
+
+/// The start-of-step copies of the predictor-corrector and symplectic
+/// schemes (xo = xp, ..., for particles nstart..np; `conservative`: the
+/// volume-weighted conserved variables too), array by array (a single loop
+/// over all the arrays at once was several times slower).
+pub fn save_old<X: Real>(c: &mut Common<X>, conservative: bool) {
+    let (lo, hi) = (c.nstart.max(1) as usize, c.np as usize);
+    if hi < lo {
+        return;
+    }
+    let r = lo..hi + 1;
+    macro_rules! keep {
+        ($($now:ident => $old:ident),+) => {
+            $( (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]); )+
+        };
+    }
+    keep!(xp => xo, zp => zo, up => uo, wp => wo, p => po, rhop => rhoo, TEp => TEo);
+    if conservative {
+        keep!(pVol => Volo, Volrho => Volrhoo, Volrhou => Volrhouo, Volrhow => Volrhowo, VolTotalE => VolTotalEo);
     }
 }

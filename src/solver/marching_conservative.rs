@@ -55,21 +55,7 @@ impl<X: Real> Sph<X> {
     /// The start-of-step copies of both step routines.
     fn save_old_Conservative(&mut self) {
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.po[i] = c.p[i];
-            c.rhoo[i] = c.rhop[i];
-            c.TEo[i] = c.TEp[i];
-
-            c.Volo[i] = c.pVol[i];
-            c.Volrhoo[i] = c.Volrho[i];
-            c.Volrhouo[i] = c.Volrhou[i];
-            c.Volrhowo[i] = c.Volrhow[i];
-            c.VolTotalEo[i] = c.VolTotalE[i];
-        }
+        super::marching::save_old(c, true);
     }
 
     /// Half a step from the saved state with the current rates (the

@@ -17,15 +17,7 @@ impl<X: Real> Sph<X> {
         let eos = self.opt.eos;
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.po[i] = c.p[i];
-            c.rhoo[i] = c.rhop[i];
-            c.TEo[i] = c.TEp[i];
-        }
+        super::marching::save_old(c, false);
         for i in c.nbp1 as usize..=c.np as usize {
             c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
             c.pVol[i] = c.pm[i] / c.rhop[i];

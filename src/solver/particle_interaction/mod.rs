@@ -281,15 +281,44 @@ fn clear_body_sums<X: Real>(c: &mut Common<X>) {
     c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
 }
 
-/// Keep particle i's CSPH gradients of the last sweep (the `_CSPHo` arrays
-/// the MUSCL reconstruction reads) and clear them for the next one;
+/// The particles lo..=hi as a slice range (empty when hi < lo).
+fn span(lo: usize, hi: usize) -> std::ops::Range<usize> {
+    if hi < lo {
+        0..0
+    } else {
+        lo..hi + 1
+    }
+}
+
+/// Zero the named arrays of `c` over the range.
+macro_rules! zero {
+    ($c:ident, $r:expr, $($a:ident),+ $(,)?) => {
+        $( (*$c.$a)[$r.clone()].fill(0.0); )+
+    };
+}
+
+/// pr = p / rhop^2 and 1/rhop over the range (ac_2D's start).
+fn pressure_terms<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
+    for i in r {
+        c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
+        c.one_over_rhop[i] = 1.0 / c.rhop[i];
+    }
+}
+
+/// Keep the CSPH gradients of the last sweep over the range (the `_CSPHo`
+/// arrays the MUSCL reconstruction reads) and clear them for the next one;
 /// `conservative`: also those of momentum and total energy.
-#[inline(always)]
-fn save_and_clear_gradients<X: Real>(c: &mut Common<X>, i: usize, conservative: bool) {
+fn save_and_clear_gradients<X: Real>(
+    c: &mut Common<X>,
+    r: std::ops::Range<usize>,
+    conservative: bool,
+) {
     macro_rules! keep_clear {
         ($($now:ident => $old:ident),* $(,)?) => {
-            $( c.$old[i] = c.$now[i]; )*
-            $( c.$now[i] = 0.0; )*
+            $(
+                (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]);
+                (*c.$now)[r.clone()].fill(0.0);
+            )*
         };
     }
     keep_clear!(
@@ -339,35 +368,19 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         clear_body_sums(c);
 
-        for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
-            c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-            c.one_over_rhop[i] = 1.0 / c.rhop[i];
-            c.ax[i] = 0.0;
-            c.az[i] = 0.0;
-            c.ar[i] = 0.0;
-            c.ux[i] = 0.0;
-            c.wx[i] = 0.0;
-            c.aTE[i] = 0.0;
-        }
+        // Array by array: one loop over some thirty arrays at once ran at
+        // a fraction of the memory bandwidth. Each element gets the same
+        // operations as in the original's loop.
+        let walls = span((c.nbfm + 1).max(1) as usize, c.nb as usize);
+        pressure_terms(c, walls.clone());
+        zero!(c, walls, ax, az, ar, ux, wx, aTE);
         let clear_vort = c.ipoute == 1 && c.i_vort == 1;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-            c.one_over_rhop[i] = 1.0 / c.rhop[i];
-            c.ax[i] = 0.0;
-            c.az[i] = 0.0;
-            c.ar[i] = 0.0;
-            c.ux[i] = 0.0;
-            c.wx[i] = 0.0;
-            c.aTE[i] = 0.0;
-            c.sum_wab[i] = 0.0;
-            c.rhop_sum[i] = 0.0;
-
-            save_and_clear_gradients(c, i, false);
-
-            if clear_vort {
-                c.curl3y_a[i] = 0.0;
-                c.curl3y_b[i] = 0.0;
-            }
+        let all = span(c.nstart.max(1) as usize, c.np as usize);
+        pressure_terms(c, all.clone());
+        zero!(c, all, ax, az, ar, ux, wx, aTE, sum_wab, rhop_sum);
+        save_and_clear_gradients(c, all.clone(), false);
+        if clear_vort {
+            zero!(c, all, curl3y_a, curl3y_b);
         }
 
         let fb = self.opt.floating_bodies;
@@ -450,31 +463,14 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         clear_body_sums(c);
 
-        for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
-            c.ax[i] = 0.0;
-            c.az[i] = 0.0;
-            c.ar[i] = 0.0;
-            c.aVol[i] = 0.0;
-            c.aTE[i] = 0.0;
-        }
+        let walls = span((c.nbfm + 1).max(1) as usize, c.nb as usize);
+        zero!(c, walls, ax, az, ar, aVol, aTE);
         let clear_vort = c.ipoute == 1 && c.i_vort == 1;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.ax[i] = 0.0;
-            c.az[i] = 0.0;
-            c.ar[i] = 0.0;
-            c.aVol[i] = 0.0;
-            c.aTE[i] = 0.0;
-            c.ux[i] = 0.0;
-            c.wx[i] = 0.0;
-            c.sum_wab[i] = 0.0;
-            c.rhop_sum[i] = 0.0;
-
-            save_and_clear_gradients(c, i, true);
-
-            if clear_vort {
-                c.curl3y_a[i] = 0.0;
-                c.curl3y_b[i] = 0.0;
-            }
+        let all = span(c.nstart.max(1) as usize, c.np as usize);
+        zero!(c, all, ax, az, ar, aVol, aTE, ux, wx, sum_wab, rhop_sum);
+        save_and_clear_gradients(c, all.clone(), true);
+        if clear_vort {
+            zero!(c, all, curl3y_a, curl3y_b);
         }
 
         // getdata refuses the dynamic boundary with this formulation, so
