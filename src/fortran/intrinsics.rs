@@ -15,7 +15,23 @@ macro_rules! powc {
     ($name:ident, $t:ty) => {
         /// `x**n` for a compile-time constant integer n, as the optimised gfortran build
         /// expands it (a chain of multiplications chosen by GCC's power tree).
+        ///
+        /// The small exponents are spelled out (the same products, bit for
+        /// bit, as the table's recursion) so that a call with a constant n
+        /// compiles to its multiplications: the recursion is not inlined,
+        /// and the pair routines raise to the 3rd power once per pair.
+        #[inline(always)]
         pub fn $name(x: $t, n: i32) -> $t {
+            match n {
+                0 => return 1.0,
+                1 => return x,
+                2 => return x * x,
+                // T[3] = 2: x^1 * x^2.
+                3 => return x * (x * x),
+                // T[4] = 2: x^2 * x^2.
+                4 => return (x * x) * (x * x),
+                _ => {}
+            }
             fn rec(x: $t, n: u32) -> $t {
                 if n == 0 {
                     return 1.0;
