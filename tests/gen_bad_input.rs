@@ -30,7 +30,13 @@ fn fresh_dir(tag: &str) -> PathBuf {
 /// Run the generator in `dir` with `case` on stdin; return (status code,
 /// stderr).
 fn run_in(dir: &Path, case: &str) -> (Option<i32>, String) {
+    run_in_env(dir, case, &[])
+}
+
+/// [`run_in`] with environment variables set.
+fn run_in_env(dir: &Path, case: &str, env: &[(&str, &str)]) -> (Option<i32>, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_sphysicsgen2d"))
+        .envs(env.iter().copied())
         .current_dir(dir)
         .stdin(Stdio::piped())
         .stdout(Stdio::null())
@@ -52,7 +58,12 @@ fn run_in(dir: &Path, case: &str) -> (Option<i32>, String) {
 
 /// The run must fail cleanly with every `needles` in its message.
 fn expect_failure(tag: &str, dir: &Path, case: &str, needles: &[&str]) {
-    let (code, err) = run_in(dir, case);
+    expect_failure_env(tag, dir, case, &[], needles)
+}
+
+/// [`expect_failure`] with environment variables set.
+fn expect_failure_env(tag: &str, dir: &Path, case: &str, env: &[(&str, &str)], needles: &[&str]) {
+    let (code, err) = run_in_env(dir, case, env);
     assert_eq!(
         code,
         Some(1),
@@ -277,6 +288,48 @@ fn no_fluid_particle_is_refused() {
     let bad = replace_line(&case, 18, "1e30,1e30   Spacing dx,dz?");
     let d = fresh_dir("dx1e30");
     expect_failure("dx 1e30", &d, &bad, &["no fluid particle", "dx = 1e30"]);
+}
+
+/// A spacing too fine for the memory limit is refused on its line before
+/// any particle is made, for the walls (line 18) and for a fluid block
+/// (line 29), instead of growing until the machine runs out (dx = 1e-4
+/// asked for about 95 GB). The limit is set so that the test does not
+/// depend on the machine's memory; the case as given fits it.
+#[test]
+fn spacing_too_fine_for_the_memory_is_refused() {
+    let Some(case) = golden_case(1) else { return };
+    let lim = [("SPHYSICS_MAX_MEMORY", "1G")];
+    let bad = replace_line(&case, 18, "1e-5,1e-5   Spacing dx,dz?");
+    let d = fresh_dir("dx1e-5");
+    expect_failure_env(
+        "dx 1e-5",
+        &d,
+        &bad,
+        &lim,
+        &[
+            ":18:",
+            "dx = 0.00001",
+            "4 x 4 m",
+            "more than the --max-memory limit",
+        ],
+    );
+    let bad = replace_line(&case, 18, "5e-4,5e-4   Spacing dx,dz?");
+    let d = fresh_dir("dx5e-4");
+    expect_failure_env(
+        "dx 5e-4",
+        &d,
+        &bad,
+        &lim,
+        &[
+            ":29:",
+            "the fluid block x 0.03 to 1, z 0.03 to 2",
+            "1.5e7 particles",
+        ],
+    );
+    let d = fresh_dir("dxok");
+    let (code, err) = run_in_env(&d, &case, &lim);
+    assert_eq!(code, Some(0), "{}", err);
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// With a fixed time step the CFL number is not used, as in the original:

@@ -160,6 +160,18 @@ impl Gen {
         )?;
         self.say(&[Item::R8(e.ZZmin), Item::R8(e.ZZmax)]);
 
+        let per_point = if self.c.lattice == 2 { 2.0 } else { 1.0 };
+        let count = ((e.XXmax - e.XXmin) / dx + 1.0).max(0.0)
+            * ((e.ZZmax - e.ZZmin) / dz + 1.0).max(0.0)
+            * per_point;
+        self.check_count(
+            &format!(
+                "the fluid block x {} to {}, z {} to {} with dx = {}, dz = {}",
+                e.XXmin, e.XXmax, e.ZZmin, e.ZZmax, dx, dz
+            ),
+            count,
+        )?;
+
         let N_end = nint64(e.XXmax / dx);
         let N_ini = nint64(e.XXmin / dx);
         let Nstepsx = nint64((e.XXmax - e.XXmin) / dx) + 1;

@@ -511,7 +511,17 @@ impl Gen {
                 dx, dz
             )));
         }
-        Ok(())
+        // The walls: two layers along the bottom and both sides, at most
+        // (a generous count; the fluid blocks are checked as they are read).
+        let (vlx, vlz) = (self.c.vlx as f64, self.c.vlz as f64);
+        let walls = 4.0 * (vlx.abs() / dx + 2.0 * vlz.abs() / dz) + 16.0;
+        self.check_count(
+            &format!(
+                "the spacing dx = {}, dz = {} in a tank of {} x {} m",
+                dx, dz, vlx, vlz
+            ),
+            walls,
+        )
     }
 
     /// The obstacle loop of box and beach (unit 55 'obstacle').

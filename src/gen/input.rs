@@ -30,6 +30,11 @@ pub fn precision_record(kind_XZ: i32) -> String {
     )
 }
 
+/// Bytes the generator holds per particle: its arrays (grown by doubling)
+/// and the text of IPART and its companions, built in memory and written at
+/// the end. A round figure, only compared against the memory limit.
+pub const GEN_BYTES_PER_PARTICLE: u64 = 256;
+
 impl Gen {
     /// An error at the case-file line just read.
     pub(crate) fn bad_line(&self, message: String) -> Error {
@@ -44,6 +49,28 @@ impl Gen {
         } else {
             Err(self.bad_line(format!("{} = {}: it must be {}", what, value, rule)))
         }
+    }
+
+    /// Refuse a piece of the case that would make more particles than the
+    /// memory limit holds (see [`crate::solver::limits`]), before any is
+    /// made: `what` names the piece and its values; the error is on the
+    /// line just read.
+    pub(crate) fn check_count(&self, what: &str, count: f64) -> Result<()> {
+        if let Some((lim, whose)) = crate::solver::limits::limit()? {
+            let bytes = count * GEN_BYTES_PER_PARTICLE as f64;
+            // `!(<=)` also catches a NaN count.
+            if !(bytes <= lim as f64) {
+                return Err(self.bad_line(format!(
+                    "{} makes about {:.1e} particles, which need about {}, more than {} ({})",
+                    what,
+                    count,
+                    crate::solver::limits::human(bytes.min(u64::MAX as f64) as u64),
+                    whose,
+                    crate::solver::limits::human(lim)
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// An option read from the case file that is out of range.
