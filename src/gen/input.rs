@@ -58,8 +58,8 @@ impl Gen {
     pub(crate) fn check_count(&self, what: &str, count: f64) -> Result<()> {
         if let Some((lim, whose)) = crate::solver::limits::limit()? {
             let bytes = count * GEN_BYTES_PER_PARTICLE as f64;
-            // `!(<=)` also catches a NaN count.
-            if !(bytes <= lim as f64) {
+            // A NaN count is refused too.
+            if bytes.is_nan() || bytes > lim as f64 {
                 return Err(self.bad_line(format!(
                     "{} makes about {:.1e} particles, which need about {}, more than {} ({})",
                     what,
