@@ -259,6 +259,24 @@ fn nonsense_values_name_line_and_value() {
             "NaN    CFL number (0.1-0.5)",
             &[":35:", "CFL number = NaN"],
         ),
+        (
+            19,
+            "1e30    Inclination of floor in X ( beta ) ??",
+            &[
+                ":19:",
+                "floor inclination beta = 1000000000000000000000000000000",
+            ],
+        ),
+        (
+            19,
+            "90    Inclination of floor in X ( beta ) ??",
+            &[":19:", "beta = 90", "between -90 and 90"],
+        ),
+        (
+            32,
+            "NaN   initial time of outputting general data",
+            &[":32:", "initial output time = NaN"],
+        ),
     ];
     for (k, (line, text, needles)) in checks.iter().enumerate() {
         let bad = replace_line(&case, *line, text);

@@ -11,6 +11,12 @@ use crate::error::{Error, Result};
 use crate::fortran::intrinsics::{fmax, fmin, nint64};
 use crate::fortran::{Item, Slot};
 
+/// A slope in degrees must be finite and less than 90 in size (its tangent
+/// places the bed particles).
+fn check_slope(g: &Gen, what: &str, deg: f32) -> Result<()> {
+    g.require(what, deg, deg.abs() < 90.0, "between -90 and 90 degrees")
+}
+
 impl Gen {
     /// Port of box: a rectangular tank with walls, obstacles, moving objects
     /// and fluid.
@@ -51,6 +57,7 @@ impl Gen {
             "Inclination of floor in X ( beta ) ??",
         )?;
         self.say(&[Item::R4(beta_deg)]);
+        check_slope(self, "the floor inclination beta", beta_deg)?;
         let beta = beta_deg * self.c.pi / 180.0;
         let theta: f32 = 0.0;
 
@@ -228,6 +235,7 @@ impl Gen {
             "Slope (deg) of the inclined plane ( beta ) ??",
         )?;
         self.say(&[Item::S("beta_deg "), Item::R4(beta_deg)]);
+        check_slope(self, "the beach slope beta", beta_deg)?;
         let beta = beta_deg * self.c.pi / 180.0f32;
 
         let N = nint64(vlx as f64 / *dx);

@@ -450,6 +450,12 @@ impl Gen {
         self.say_str(" initial recording time");
         let mut trec_ini = 0f32;
         self.read(&mut [Slot::R4(&mut trec_ini)], "initial recording time")?;
+        self.require(
+            "the initial output time",
+            trec_ini,
+            true,
+            "a finite time in s",
+        )?;
         self.c.trec_ini = trec_ini;
         self.say(&[Item::R4(trec_ini)]);
         self.say_str(" For detailed recording during RUN");
