@@ -338,21 +338,8 @@ fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnM
                     let j = ju as usize;
                     let drx = xi - c.xp[j];
                     let drz = zi - c.zp[j];
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        let w = wk | (a as u64) << 31 | (jj0 + b) as u64;
-                        f(
-                            w,
-                            Pair {
-                                i: iu,
-                                j: ju,
-                                drx,
-                                drz,
-                                rr2,
-                                celij: false,
-                            },
-                        );
-                    }
+                    let w = wk | (a as u64) << 31 | (jj0 + b) as u64;
+                    within(c, (w, iu, ju), drx, drz, false, f);
                 }
             }
         } else {
@@ -367,24 +354,39 @@ fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnM
                     let mut drx = xi - c.xp[j];
                     let drz = zi - c.zp[j];
                     periodicityCorrection(c, i, j, &mut drx, cp.lx2);
-                    let rr2 = (drx * drx + drz * drz).r4();
-                    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
-                        let w = wk | (a as u64) << 31 | b as u64;
-                        f(
-                            w,
-                            Pair {
-                                i: iu,
-                                j: ju,
-                                drx,
-                                drz,
-                                rr2,
-                                celij: true,
-                            },
-                        );
-                    }
+                    let w = wk | (a as u64) << 31 | b as u64;
+                    within(c, (w, iu, ju), drx, drz, true, f);
                 }
             }
         }
+    }
+}
+
+/// The support test of every celij and self routine: r^2 in REAL(4)
+/// below (2h)^2 and not a particle with itself; a pair inside is passed on
+/// with its key `w`.
+#[inline(always)]
+fn within<X: Real>(
+    c: &Common<X>,
+    (w, i, j): (u64, u32, u32),
+    drx: X,
+    drz: X,
+    celij: bool,
+    f: &mut impl FnMut(u64, Pair<X>),
+) {
+    let rr2 = (drx * drx + drz * drz).r4();
+    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+        f(
+            w,
+            Pair {
+                i,
+                j,
+                drx,
+                drz,
+                rr2,
+                celij,
+            },
+        );
     }
 }
 
