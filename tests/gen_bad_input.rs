@@ -243,6 +243,11 @@ fn nonsense_values_name_line_and_value() {
             &[":12:", "coefficient = 0"],
         ),
         (
+            12,
+            "1e30   Coefficient of speed of sound",
+            &[":12:", "beyond single precision"],
+        ),
+        (
             31,
             "-1,0.02   Input the tmax and out",
             &[":31:", "tmax = -1"],
@@ -271,6 +276,11 @@ fn nonsense_values_name_line_and_value() {
             19,
             "90    Inclination of floor in X ( beta ) ??",
             &[":19:", "beta = 90", "between -90 and 90"],
+        ),
+        (
+            19,
+            "-45    Inclination of floor in X ( beta ) ??",
+            &[":19:", "beta = -45", "descends"],
         ),
         (
             32,

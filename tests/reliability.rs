@@ -396,6 +396,52 @@ fn sigterm_stops_cleanly() {
     common::cleanup(&d);
 }
 
+/// A run that would need far more steps than anyone waits for (tmax
+/// 10^4 s at dt ~ 1e-4) says so on stderr after a few steps, once, and
+/// still runs: the original would complete it. Stopped here by SIGTERM.
+#[test]
+fn crawling_run_is_noted_once() {
+    use std::io::BufRead;
+    let Some(d) = case1("crawl") else { return };
+    set_line(&d.join("INDAT"), 31, "   1.0E+04");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q", "--threads", "1"])
+        .current_dir(&d)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id().to_string();
+    // A watchdog in case the note never comes.
+    let dog = pid.clone();
+    std::thread::spawn(move || {
+        std::thread::sleep(std::time::Duration::from_secs(180));
+        let _ = Command::new("kill").args(["-KILL", &dog]).status();
+    });
+    let err = std::io::BufReader::new(child.stderr.take().unwrap());
+    let mut lines = Vec::new();
+    for l in err.lines() {
+        let l = l.unwrap();
+        if l.contains("more steps to reach") {
+            let _ = Command::new("kill").args(["-TERM", &pid]).status();
+        }
+        lines.push(l);
+    }
+    let st = child.wait().unwrap();
+    let notes: Vec<&String> = lines
+        .iter()
+        .filter(|l| l.contains("more steps to reach"))
+        .collect();
+    assert_eq!(notes.len(), 1, "{:?}", lines);
+    assert!(
+        notes[0].contains("tmax = 1e4") && notes[0].contains("step 10 "),
+        "{}",
+        notes[0]
+    );
+    assert_eq!(st.code(), Some(143), "{:?}", lines);
+    common::cleanup(&d);
+}
+
 // --- resource limits ------------------------------------------------------
 
 /// One fluid particle moved to x = 1e7 would make the cell grid of

@@ -250,6 +250,20 @@ fn paddle_table_non_numeric_row() {
 }
 
 #[test]
+fn paddle_table_empty() {
+    let d = own_case(PADDLE_CASE, "paddle-empty");
+    std::fs::write(d.join(PADDLE_FILE), "\n \r\n").unwrap();
+    let e = fails(&d, &[]);
+    assert!(
+        e.contains(PADDLE_FILE) && e.contains("no complete") && e.contains("wavemaker"),
+        "{}",
+        e
+    );
+    assert_no_run_outputs(&d);
+    common::cleanup(&d);
+}
+
+#[test]
 fn paddle_table_missing() {
     let d = own_case(PADDLE_CASE, "paddle-missing");
     std::fs::remove_file(d.join(PADDLE_FILE)).unwrap();

@@ -182,6 +182,20 @@ fn paddle_table_read_list_directed() {
 
 /// 1500 measurements, more than the original's 1000: the run is the
 /// recorded one, apart from the printed count (screen and sph.out).
+/// Windows line ends in the wedge file change nothing (every reader of
+/// the solver accepts CRLF).
+#[test]
+fn wedge_file_with_crlf_line_ends() {
+    let (d, case) = generated(WEDGE_CASE, "wedge-crlf");
+    let p = d.join(WEDGE_FILE);
+    let old = std::fs::read_to_string(&p).unwrap();
+    assert!(!old.contains('\r'));
+    std::fs::write(&p, old.replace('\n', "\r\n")).unwrap();
+    common::run_solver(&d);
+    same_as_recorded(&case, &d, &[], "wedge file with CRLF line ends");
+    common::cleanup(&d);
+}
+
 #[test]
 fn wedge_file_without_row_limit() {
     let (d, case) = generated(WEDGE_CASE, "wedge-long");

@@ -37,7 +37,7 @@ impl Gen {
             return Err(Error::file(
                 self.inp.name(),
                 format!(
-                    "position_check: the checking grid has no cells (ncx = {}, ncz = {}; vlx = {}, vlz = {}, h = {})",
+                    "the tank leaves the particle check no cells (ncx = {}, ncz = {}; vlx = {}, vlz = {}, h = {})",
                     self.c.ncx, self.c.ncz, self.c.vlx, self.c.vlz, h
                 ),
             ));
@@ -110,12 +110,27 @@ impl Gen {
                 self.say(&[Item::S("one_over_2h  "), Item::R4(o)]);
                 self.say(&[Item::S("icell, kcell "), Item::I(icell), Item::I(kcell)]);
                 self.say(&[Item::S("Box ii "), Item::I(ii)]);
+                // The original stops here too. A floor or beach that
+                // descends from x = 0 is the usual cause: name its line.
+                if let Some((line, what, deg)) = self.slope_read.filter(|s| s.2 < 0.0) {
+                    return Err(Error::at(
+                        self.inp.name(),
+                        line,
+                        format!(
+                            "{} = {} takes the bottom below the tank: particle {} lands at \
+                             (x, z) = ({}, {}), under the lowest level the particle check covers \
+                             (z = {}); a slope that descends from x = 0 does not fit the tank \
+                             (the original stops here too)",
+                            what, deg, k, x as f32, z as f32, self.c.zGC_min
+                        ),
+                    ));
+                }
                 return Err(Error::file(
                     self.inp.name(),
                     format!(
-                        "divide_dr_check: particle {} at (x, z) = ({}, {}) lies below or left of the checking grid \
-                         (cell {}, grid origin ({}, {}))",
-                        k, x, z, ii, self.c.xGC_min, self.c.zGC_min
+                        "the generated particle {} at (x, z) = ({}, {}) lies below or left of the \
+                         tank (the particle check covers x >= {}, z >= {}); the original stops here too",
+                        k, x as f32, z as f32, self.c.xGC_min, self.c.zGC_min
                     ),
                 ));
             }

@@ -13,8 +13,10 @@ use crate::fortran::{Item, Slot};
 
 /// A slope in degrees must be finite and less than 90 in size (its tangent
 /// places the bed particles).
-fn check_slope(g: &Gen, what: &str, deg: f32) -> Result<()> {
-    g.require(what, deg, deg.abs() < 90.0, "between -90 and 90 degrees")
+fn check_slope(g: &mut Gen, what: &'static str, deg: f32) -> Result<()> {
+    g.require(what, deg, deg.abs() < 90.0, "between -90 and 90 degrees")?;
+    g.slope_read = Some((g.inp.line().max(1), what, deg));
+    Ok(())
 }
 
 impl Gen {

@@ -315,6 +315,17 @@ impl Gen {
             self.c.B = coef2 * self.c.rho0 * g * self.c.h_SWL / 7.0;
             let Co = powr32((self.c.B * 7.0) / self.c.rho0, 0.5);
             let B = self.c.B;
+            // Each value finite on its own can still overflow B in single
+            // precision (coef = 1e30, or h_SWL = 1e35 with coef 10): every
+            // pressure would then be Infinity.
+            if !(B.is_finite() && Co.is_finite()) {
+                return Err(self.bad_line(format!(
+                    "the sound-speed coefficient {} with the maximum depth h_SWL = {} \
+                     makes B = coef^2 rho0 g h_SWL / 7 = {} (beyond single precision): \
+                     it must be a few tens (typically 10 to 40)",
+                    coef, h_SWL, B
+                )));
+            }
             self.say(&[Item::S(" B=coef2*rho0*g*(h_SWL)/7.0 ="), Item::R4(B)]);
             self.say(&[
                 Item::S(" Co="),

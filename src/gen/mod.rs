@@ -46,6 +46,9 @@ pub struct Gen {
     /// The AAU wave flume to build in place of the box geometry (set by
     /// `crate::flume`; `None` for a case file).
     pub flume: Option<waveflume_aau::FlumeGeometry>,
+    /// The case-file line, name and value of the floor or beach slope, for
+    /// the message when the geometry it makes leaves the checking grid.
+    pub slope_read: Option<(usize, &'static str, f32)>,
     open_units: BTreeMap<i32, (String, Vec<u8>)>,
     finished: Vec<(String, Vec<u8>)>,
 }
@@ -65,6 +68,7 @@ impl Gen {
             out,
             dir: dir.into(),
             flume: None,
+            slope_read: None,
             open_units: BTreeMap::new(),
             finished: Vec::new(),
         }

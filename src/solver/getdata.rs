@@ -1408,6 +1408,18 @@ impl<X: Real> Sph<X> {
             }
         }
         let records = c.time_paddle.len() - 2;
+        if records == 0 {
+            // The original runs on with a paddle that never moves.
+            return Err(Error::file(
+                name,
+                format!(
+                    "the file holds no complete (time, x, u) record: the paddle would never \
+                     move (the prescribed paddle motion file that wavemaker names on line {} \
+                     for i_paddleType = 3)",
+                    wavemaker_line
+                ),
+            ));
+        }
         c.n_paddleData = i32::try_from(records).map_err(|_| {
             Error::file(
                 name,

@@ -13,7 +13,8 @@
 //! - a simulated time that has not changed for [`STALL_STEPS`] steps in a
 //!   row (dt below the resolution of the binary32 time) stops it;
 //! - fluid particles lost from the box are counted on stderr, which is no
-//!   output file of the run.
+//!   output file of the run, and so is a run that would need more than
+//!   [`CRAWL_STEPS`] more steps (a note only: it would still finish).
 
 use super::real::Real;
 use super::Sph;
@@ -25,11 +26,16 @@ use std::io::Write;
 /// far fewer; a fixed dt below the time's resolution never does.
 pub const STALL_STEPS: u32 = 1000;
 
+/// Steps still needed to reach tmax above which the run is said to crawl
+/// (a note on stderr, once: the original would complete it, only in days).
+pub const CRAWL_STEPS: f64 = 1e7;
+
 /// What the health checks remember between steps.
 #[derive(Debug, Default, Clone)]
 pub struct Health {
     stalled: u32,
     lost_reported: usize,
+    crawl_noted: bool,
 }
 
 impl<X: Real> Sph<X> {
@@ -99,6 +105,20 @@ impl<X: Real> Sph<X> {
             self.health.stalled = 0;
         }
         let c = &self.c;
+        // After a few steps, when a variable dt has left its start value.
+        let remaining = (c.tmax as f64 - time as f64) / dt as f64;
+        if !self.health.crawl_noted && itime >= 10 && remaining > CRAWL_STEPS {
+            self.health.crawl_noted = true;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: note: at dt = {:e} the run needs about {:.1e} more steps to reach \
+                 tmax = {:e} (at {}); check dt, CFL_number and tmax in the case file",
+                dt,
+                remaining,
+                c.tmax,
+                where_()
+            );
+        }
         let lost = (c.nbp1.max(1) as usize..=np)
             .filter(|&i| c.iflag[i] == 0)
             .count();
