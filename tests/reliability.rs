@@ -396,6 +396,17 @@ fn sigterm_stops_cleanly() {
     common::cleanup(&d);
 }
 
+/// gamma = 1e30 makes the sound speed so large that the variable dt is 0:
+/// the time stands still, and the run stops after STALL_STEPS steps
+/// instead of going on for ever.
+#[test]
+fn standing_time_stops_the_run() {
+    let Some(d) = case1("stall") else { return };
+    set_line(&d.join("INDAT"), 13, "   1e30");
+    fails_naming(&d, &["stayed at", "100 steps", "never reach tmax"]);
+    common::cleanup(&d);
+}
+
 /// A run that would need far more steps than anyone waits for (tmax
 /// 10^4 s at dt ~ 1e-4) says so on stderr after a few steps, once, and
 /// still runs: the original would complete it. Stopped here by SIGTERM.

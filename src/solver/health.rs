@@ -22,9 +22,11 @@ use crate::error::{Error, Result};
 use std::io::Write;
 
 /// Steps in a row without the simulated time changing before the run is
-/// called stalled. A run whose dt recovers (variable time step) does so in
-/// far fewer; a fixed dt below the time's resolution never does.
-pub const STALL_STEPS: u32 = 1000;
+/// called stalled. A variable dt that dips below the time's resolution
+/// (a thousandth of a usual step at t = 1 s) does not stay there for a
+/// hundred steps in a run that goes well, and while it does the particles
+/// move with the time standing still; a fixed dt below it never recovers.
+pub const STALL_STEPS: u32 = 100;
 
 /// Steps still needed to reach tmax above which the run is said to crawl
 /// (a note on stderr, once: the original would complete it, only in days).
@@ -107,7 +109,7 @@ impl<X: Real> Sph<X> {
         let c = &self.c;
         // After a few steps, when a variable dt has left its start value.
         let remaining = (c.tmax as f64 - time as f64) / dt as f64;
-        if !self.health.crawl_noted && itime >= 10 && remaining > CRAWL_STEPS {
+        if !self.health.crawl_noted && itime >= 10 && dt > 0.0 && remaining > CRAWL_STEPS {
             self.health.crawl_noted = true;
             let _ = writeln!(
                 std::io::stderr(),
