@@ -3,7 +3,10 @@
 # time and see how the programs take it. Each mutant is classified as
 #   clean    exit 1 with a message, no panic
 #   panic    exit 101 or "panicked" on stderr
-#   hang     still running after the timeout
+#   hang     still running after the timeout, silently
+#   slow     still running after the timeout, but the solver said on stderr
+#            that it needs more than 10^7 further steps (a legitimate run
+#            the original would also grind through, e.g. tmax = 1e30)
 #   accepted exit 0 with finite outputs (the original's physics ran on it)
 #   wrong    exit 0 but NaN/Infinity in an output file (a silent NaN run)
 #   other    any other exit status
@@ -33,17 +36,18 @@ work=$(mktemp -d)
 trap '[ "${MUTATE_KEEP:-0}" = 1 ] || rm -rf "$work"' EXIT
 report() {
     echo "tried ${count[tried]}: clean error ${count[clean]}, panic ${count[panic]}, hang ${count[hang]}," \
-        "accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
+        "slow (noted) ${count[slow]}, accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
 }
 # Stopped early (timeout, Ctrl-C): still report what was tried.
 trap 'report; exit 3' TERM INT
 
-declare -A count=([tried]=0 [clean]=0 [panic]=0 [hang]=0 [accepted]=0 [wrong]=0 [other]=0)
+declare -A count=([tried]=0 [clean]=0 [panic]=0 [hang]=0 [slow]=0 [accepted]=0 [wrong]=0 [other]=0)
 n=0
 
 classify() { # $1 status, $2 stderr file, $3 folder, $4 label
     local st=$1 err=$2 dir=$3 what=$4 kind
-    if [ "$st" = 124 ] || [ "$st" = 137 ]; then kind=hang
+    if [ "$st" = 124 ] || [ "$st" = 137 ]; then
+        if grep -q "more steps to reach" "$err"; then kind=slow; else kind=hang; fi
     elif [ "$st" = 101 ] || grep -q panicked "$err"; then kind=panic
     elif [ "$st" = 1 ]; then kind=clean
     elif [ "$st" = 0 ]; then

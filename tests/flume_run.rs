@@ -142,3 +142,57 @@ fn recorded_probe_series_have_the_flume_columns_and_exact_times() {
     assert_eq!(n, m);
     assert_eq!(n, 1001);
 }
+
+/// An interrupted flume run resumed with `--resume` (sampled paddle,
+/// probes at 1000 Hz): the probe series and every other file are those of
+/// the uninterrupted run. Shortened to 0.03 s with a frame every 0.01 s.
+#[test]
+fn resume_keeps_the_probe_series() {
+    let short = |tag: &str| {
+        let (d, case) = build(tag);
+        let p = case.join("INDAT");
+        let s = std::fs::read_to_string(&p).unwrap();
+        let mut v: Vec<String> = s.lines().map(str::to_string).collect();
+        v[30] = "   2.99999993E-02".into();
+        v[31] = "   9.99999978E-03".into();
+        std::fs::write(&p, v.join("\n") + "\n").unwrap();
+        (d, case)
+    };
+    let solver = |case: &Path, args: &[&str], env: &[(&str, &str)]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+        c.args(args)
+            .current_dir(case)
+            .env_remove("SPHYSICS_THREADS");
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        let o = c.output().unwrap();
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let (d_full, full) = short("flume-resume-full");
+    let (st, e) = solver(&full, &["-q", "--threads", "1"], &[]);
+    assert_eq!(st, Some(0), "{}", e);
+    let (d_cut, cut) = short("flume-resume-cut");
+    let (st, e) = solver(
+        &cut,
+        &["-q", "--threads", "1"],
+        &[("SPHYSICS_INTERRUPT_AFTER_STEP", "40")],
+    );
+    assert_eq!(st, Some(130), "{}", e);
+    let (st, e) = solver(&cut, &["-q", "--threads", "2", "--resume"], &[]);
+    assert_eq!(st, Some(0), "{}", e);
+    let what = "flume run interrupted after step 40 and resumed";
+    let report = common::assert_same_dirs(&full, &cut, &Default::default(), what);
+    common::assert_compared(
+        &report,
+        &["gauges.csv", "pressure.csv", "DT", "ENERGY"],
+        what,
+    );
+    let (_, rows) = probe_series(&cut.join("gauges.csv"), 9);
+    assert!(rows >= 30, "{} gauge rows", rows);
+    common::cleanup(&d_full);
+    common::cleanup(&d_cut);
+}

@@ -358,6 +358,166 @@ fn interrupt_at_a_frame_and_mid_interval_restart_the_same() {
     common::cleanup(&full);
 }
 
+/// The exact resume: a run interrupted after `step` (as if SIGINT came
+/// then) leaves CHECKPOINT; `--resume` goes on from it and the folder then
+/// holds every file of the uninterrupted run `full`, byte for byte.
+fn interrupted_and_resumed(tag: &str, step: i32, full: &Path) -> Option<PathBuf> {
+    let d = case1_frames(tag)?;
+    let o = solver(&d, &[("SPHYSICS_INTERRUPT_AFTER_STEP", &step.to_string())]);
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", e);
+    assert!(e.contains("--resume"), "{}", e);
+    assert!(d.join("CHECKPOINT").exists());
+    let o = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q", "--threads", "2", "--resume"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let e = stderr_of(&o);
+    assert!(o.status.success(), "resume: {}", e);
+    assert!(e.contains("resuming from CHECKPOINT"), "{}", e);
+    assert!(
+        !d.join("CHECKPOINT").exists(),
+        "a completed run leaves no checkpoint"
+    );
+    common::assert_same_dirs(
+        full,
+        &d,
+        &Default::default(),
+        &format!("resumed after step {}", step),
+    );
+    let names = |d: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(names(&d), names(full));
+    no_temporaries(&d);
+    Some(d)
+}
+
+#[test]
+fn interrupt_then_resume_gives_the_uninterrupted_run() {
+    let Some(full) = case1_frames("resume-full") else {
+        return;
+    };
+    let o = solver(&full, &[]);
+    assert!(o.status.success(), "{}", stderr_of(&o));
+    // Step 7 writes PART_0002 (a frame boundary); step 8 is mid-interval.
+    for (tag, step) in [("resume-frame", 7), ("resume-mid", 8)] {
+        let Some(d) = interrupted_and_resumed(tag, step, &full) else {
+            return;
+        };
+        common::cleanup(&d);
+    }
+    common::cleanup(&full);
+}
+
+/// The exact resume on golden cases with other options (3: repulsive-force
+/// walls, symplectic, SPS, Shepard, paddle; 4: piston flap and sliding
+/// wedge; 6: conservative Riemann solver, floating bodies; 7: Riemann,
+/// paddle table): the 30-step run interrupted after step 13 and resumed
+/// at another thread count is the original's run, file for file.
+fn resume_matches_the_original(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let txt = case.join("steps/case.txt");
+    let d = common::generate_file(&case, &txt, &format!("resume-case{}", n));
+    let run = |args: &[&str], env: &[(&str, &str)]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+        c.args(args).current_dir(&d).env_remove("SPHYSICS_THREADS");
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        c.output().unwrap()
+    };
+    let o = run(
+        &["-q", "--threads", "1"],
+        &[("SPHYSICS_INTERRUPT_AFTER_STEP", "13")],
+    );
+    assert_eq!(o.status.code(), Some(130), "{}", stderr_of(&o));
+    let o = run(&["-q", "--threads", "3", "--resume"], &[]);
+    assert!(o.status.success(), "case{} resume: {}", n, stderr_of(&o));
+    let what = format!("case{} steps, interrupted after step 13 and resumed", n);
+    let report = common::assert_same_dirs(&case.join("steps"), &d, &Default::default(), &what);
+    common::assert_compared(
+        &report,
+        &["EPART", "DT", "ENERGY", "RESTART", "sph.out"],
+        &what,
+    );
+    assert!(!d.join("CHECKPOINT").exists());
+    common::cleanup(&d);
+}
+
+#[test]
+fn resume_case3_matches_the_original() {
+    resume_matches_the_original(3);
+}
+
+#[test]
+fn resume_case4_matches_the_original() {
+    resume_matches_the_original(4);
+}
+
+#[test]
+fn resume_case6_matches_the_original() {
+    resume_matches_the_original(6);
+}
+
+#[test]
+fn resume_case7_matches_the_original() {
+    resume_matches_the_original(7);
+}
+
+/// A damaged or missing checkpoint is refused with a message, and the
+/// outputs are left as they were.
+#[test]
+fn damaged_checkpoint_is_refused() {
+    let Some(d) = case1_frames("resume-bad") else {
+        return;
+    };
+    let resume = |d: &Path| {
+        Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+            .args(["-q", "--threads", "1", "--resume"])
+            .current_dir(d)
+            .output()
+            .unwrap()
+    };
+    let o = resume(&d);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr_of(&o).contains("CHECKPOINT") && stderr_of(&o).contains("--resume"),
+        "{}",
+        stderr_of(&o)
+    );
+    let o = solver(&d, &[("SPHYSICS_INTERRUPT_AFTER_STEP", "8")]);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr_of(&o));
+    let p = d.join("CHECKPOINT");
+    let mut data = std::fs::read(&p).unwrap();
+    let k = data.len() / 2;
+    data[k] ^= 0x55;
+    std::fs::write(&p, &data).unwrap();
+    let energy = std::fs::read(d.join("ENERGY")).unwrap();
+    let o = resume(&d);
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(1), "{}", e);
+    assert!(
+        e.contains("checksum") && e.contains("i_restartRun"),
+        "{}",
+        e
+    );
+    assert!(!e.contains("panicked"), "{}", e);
+    assert_eq!(std::fs::read(d.join("ENERGY")).unwrap(), energy);
+    std::fs::write(&p, b"not a checkpoint\n").unwrap();
+    let e = stderr_of(&resume(&d));
+    assert!(e.contains("not a checkpoint of this version"), "{}", e);
+    common::cleanup(&d);
+}
+
 /// A real SIGTERM from outside: exit 143, logs kept, no cut frame.
 #[test]
 fn sigterm_stops_cleanly() {

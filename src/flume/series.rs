@@ -26,7 +26,7 @@ use crate::error::{Error, Result};
 pub const HEADER: &str = "position-series";
 
 /// How the samples of a series are laid out.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Layout {
     /// One column of x, `rate` samples per second from t = 0.
     Rate(f64),
@@ -35,7 +35,7 @@ pub enum Layout {
 }
 
 /// A paddle position series with its central-difference velocities.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PaddleSeries {
     /// How the file gave the samples (the rate is kept for writing it back).
     pub layout: Layout,

@@ -164,6 +164,19 @@ fn line_of(text: &str, offset: usize) -> usize {
 }
 
 impl ProbeList {
+    /// The `PROBES` file of the case in `dir`, checked against the state
+    /// `c`; None when the case has none.
+    pub fn read<X: Real>(dir: &Path, c: &Common<X>) -> Result<Option<ProbeList>> {
+        let p = dir.join(FILE);
+        if !p.exists() {
+            return Ok(None);
+        }
+        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+        let list = ProbeList::parse(&text, FILE)?;
+        list.check(c, FILE)?;
+        Ok(Some(list))
+    }
+
     /// Parses the text of a `PROBES` file (`file` names it in errors).
     pub fn parse(text: &str, file: &str) -> Result<ProbeList> {
         let spec: Spec = toml::from_str(text).map_err(|e| {
@@ -536,6 +549,14 @@ impl Series {
     }
 }
 
+/// The sampling state of [`Probes`] (saved in an exact checkpoint).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ProbeState {
+    pub next: i64,
+    pub prev_time: f64,
+    pub prev: Vec<f64>,
+}
+
 /// The probes of a run: what to measure, where to write, and the sampling
 /// state.
 pub struct Probes {
@@ -555,13 +576,9 @@ impl Probes {
     /// Call once the initial state is read (after getdata); writes the
     /// headers and the sample at the start time when it falls on k/rate.
     pub fn open<X: Real>(dir: &Path, c: &Common<X>) -> Result<Option<Probes>> {
-        let p = dir.join(FILE);
-        if !p.exists() {
+        let Some(list) = ProbeList::read(dir, c)? else {
             return Ok(None);
-        }
-        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
-        let list = ProbeList::parse(&text, FILE)?;
-        list.check(c, FILE)?;
+        };
         let rate = list.rate;
         let t0 = c.time as f64;
         // The first k with k/rate >= t0. The solver's time is single
@@ -574,6 +591,48 @@ impl Probes {
         }
         let restart = c.i_restartRun == 1 || c.i_restartRun == 3;
         let resume_from = restart.then(|| (k as f64 - 0.5) / rate);
+        let mut pr = Probes::with_files(dir, c, list, resume_from)?;
+        let v0 = pr.measure(c);
+        if (k as f64 / rate - t0).abs() <= tol {
+            pr.write(k as f64 / rate, &v0)?;
+            k += 1;
+        }
+        pr.next = k;
+        pr.prev = (t0, v0);
+        Ok(Some(pr))
+    }
+
+    /// The sampling state, for an exact checkpoint: the next sample's
+    /// index, the previous evaluation's time and values.
+    pub fn state(&self) -> ProbeState {
+        ProbeState {
+            next: self.next,
+            prev_time: self.prev.0,
+            prev: self.prev.1.clone(),
+        }
+    }
+
+    /// The probes of a run resumed from a checkpoint with state `st`: the
+    /// files keep their rows before sample `st.next` and go on after them.
+    pub fn resume<X: Real>(dir: &Path, c: &Common<X>, st: &ProbeState) -> Result<Option<Probes>> {
+        let Some(list) = ProbeList::read(dir, c)? else {
+            return Ok(None);
+        };
+        let from = (st.next as f64 - 0.5) / list.rate;
+        let mut pr = Probes::with_files(dir, c, list, Some(from))?;
+        pr.next = st.next;
+        pr.prev = (st.prev_time, st.prev.clone());
+        Ok(Some(pr))
+    }
+
+    /// The probes of `list` with their output files (see [`Series::open`]
+    /// for `resume_from`); the sampling state still to be set.
+    fn with_files<X: Real>(
+        dir: &Path,
+        c: &Common<X>,
+        list: ProbeList,
+        resume_from: Option<f64>,
+    ) -> Result<Probes> {
         let names = |v: Vec<&String>| v.into_iter().cloned().collect::<Vec<_>>();
         let gauges = if list.gauges.is_empty() {
             None
@@ -596,7 +655,7 @@ impl Probes {
             )?)
         };
         let still_water = list.still_water.unwrap_or(c.h_SWL as f64);
-        let mut pr = Probes {
+        Ok(Probes {
             list,
             still_water,
             gauges,
@@ -604,15 +663,7 @@ impl Probes {
             next: 0,
             prev: (0.0, Vec::new()),
             near: Vec::new(),
-        };
-        let v0 = pr.measure(c);
-        if (k as f64 / rate - t0).abs() <= tol {
-            pr.write(k as f64 / rate, &v0)?;
-            k += 1;
-        }
-        pr.next = k;
-        pr.prev = (t0, v0);
-        Ok(Some(pr))
+        })
     }
 
     /// Every probe's value in the state `c`: gauges, then transducers.

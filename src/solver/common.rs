@@ -78,6 +78,23 @@ impl<T> Deref for PArr<T> {
     }
 }
 
+/// Saved as its logical values (slot 0 .. len), read back into a fresh
+/// masked array of that length.
+impl<T: serde::Serialize> serde::Serialize for PArr<T> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        self.data[..self.len].serialize(s)
+    }
+}
+
+impl<'de, T: Copy + Default + serde::Deserialize<'de>> serde::Deserialize<'de> for PArr<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let v = Vec::<T>::deserialize(d)?;
+        let mut a = PArr::zeroed(v.len());
+        a.data[..v.len()].copy_from_slice(&v);
+        Ok(a)
+    }
+}
+
 impl<T> DerefMut for PArr<T> {
     fn deref_mut(&mut self) -> &mut [T] {
         &mut self.data[..self.len]
@@ -85,7 +102,11 @@ impl<T> DerefMut for PArr<T> {
 }
 
 /// All COMMON blocks of common.2D.
-#[derive(Debug, Clone, Default)]
+///
+/// Serialisable as a whole for the exact checkpoints of
+/// [`super::checkpoint`]: a field added here is saved with no further work.
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+#[serde(bound = "")]
 pub struct Common<X: Real> {
     // /ccloc/
     pub xp: PArr<X>,

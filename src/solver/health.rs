@@ -33,11 +33,13 @@ pub const STALL_STEPS: u32 = 100;
 pub const CRAWL_STEPS: f64 = 1e7;
 
 /// What the health checks remember between steps.
-#[derive(Debug, Default, Clone)]
+#[derive(Debug, Default, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Health {
     stalled: u32,
     lost_reported: usize,
     crawl_noted: bool,
+    /// The interrupt's checkpoint could not be written.
+    pub checkpoint_failed: bool,
 }
 
 impl<X: Real> Sph<X> {
@@ -148,7 +150,7 @@ impl<X: Real> Sph<X> {
             15 => "SIGTERM".to_string(),
             s => format!("signal {}", s),
         };
-        let resume = if c.ngrab > 0 {
+        let from_frame = if c.ngrab > 0 {
             format!(
                 "RESTART names the last frame PART_{}: to continue from it, set i_restartRun \
                  to 1 in INDAT (or regenerate with i_restartRun = 3) and run again",
@@ -156,6 +158,16 @@ impl<X: Real> Sph<X> {
             )
         } else {
             "no frame was written yet: run again from the start".to_string()
+        };
+        let resume = if self.health.checkpoint_failed {
+            from_frame
+        } else {
+            format!(
+                "to continue exactly from here, run again with --resume (the state is in {}); \
+                 or, as the original, {}",
+                super::checkpoint::FILE,
+                from_frame
+            )
         };
         Error {
             file: "sphysics2d".into(),

@@ -23,6 +23,7 @@
 
 pub mod calc_viscosity;
 pub mod calculations;
+pub mod checkpoint;
 pub mod common;
 pub mod density_filter;
 pub mod fast;
@@ -120,9 +121,30 @@ impl<X: Real> Sph<X> {
     }
 
     /// Port of the main program SPHYSICS (SPHYSICS_2D.f), without the CPU
-    /// timing, which the caller adds.
+    /// timing, which the caller adds; with `--resume`, the same from the
+    /// state of an exact checkpoint (see [`checkpoint`]).
     pub fn main_program(&mut self) -> Result<()> {
+        let g = 9.81f32;
+        let (mut probes, mut main_loop) = if self.switches.resume {
+            self.resume_start()?
+        } else {
+            (self.fresh_start(g)?, checkpoint::LoopState::default())
+        };
+        self.main_loop(g, &mut probes, &mut main_loop)?;
+        if let Some(p) = probes.as_mut() {
+            p.flush()?;
+        }
+
+        self.poute(33, "EPART")?;
+        self.io.both(&[Item::S("End ")])?;
+        self.remove_checkpoint()
+    }
+
+    /// The start of a run from INDAT and IPART (or from RESTART, as the
+    /// original restarts): up to the main loop.
+    fn fresh_start(&mut self, g: f32) -> Result<Option<crate::probes::Probes>> {
         self.io.open_sph()?;
+        self.remove_checkpoint()?;
         for s in [
             " ",
             "<SPHYSICS>  Copyright (C) <2009>",
@@ -165,13 +187,12 @@ impl<X: Real> Sph<X> {
         self.io.open_unit_keep(54, "MovingBodyHistory.out")?;
 
         self.c.pi = 4.0f32 * 1.0f32.atan();
-        let g = 9.81f32;
 
         self.getdata()?;
         self.energy(g)?;
         // Wave gauges and pressure transducers, when the case has a PROBES
         // file; they only read the state (see crate::probes).
-        let mut probes = crate::probes::Probes::open(&self.io.dir, &self.c)?;
+        let probes = crate::probes::Probes::open(&self.io.dir, &self.c)?;
 
         self.ini_divide(1);
         self.divide(1, self.c.nbf, 1)?;
@@ -184,15 +205,44 @@ impl<X: Real> Sph<X> {
             self.io.dt_new()?.rec(&rec)?;
         }
 
-        // Main loop.
-        let mut tdetail = 0.0f32;
-        let mut ngrabdet = 0i32;
         self.c.grab_P = 0.0;
         self.c.grab_E = 0.0;
         self.c.grx = 0.0;
         let _gry = 0.0f32;
         self.c.grz = -g;
+        Ok(probes)
+    }
 
+    /// The start of a run resumed from its checkpoint: the state, the logs
+    /// reopened where they stood, the probes' sampling.
+    fn resume_start(&mut self) -> Result<(Option<crate::probes::Probes>, checkpoint::LoopState)> {
+        let (main_loop, probe_state) = self.read_checkpoint()?;
+        let probes = match probe_state {
+            Some(st) => crate::probes::Probes::resume(&self.io.dir, &self.c, &st)?,
+            None => None,
+        };
+        let _ = writeln!(
+            std::io::stderr(),
+            "sphysics2d: resuming from {} at simulated time {:e} (step {})",
+            checkpoint::FILE,
+            self.c.time,
+            self.c.itime
+        );
+        Ok((probes, main_loop))
+    }
+
+    /// The main loop of SPHYSICS, from the state between two steps to tmax
+    /// (or to an interrupt, which saves a checkpoint).
+    fn main_loop(
+        &mut self,
+        g: f32,
+        probes: &mut Option<crate::probes::Probes>,
+        main_loop: &mut checkpoint::LoopState,
+    ) -> Result<()> {
+        let checkpoint::LoopState {
+            mut tdetail,
+            mut ngrabdet,
+        } = *main_loop;
         while self.c.time < self.c.tmax {
             self.c.visc_dt = 0.0;
             let c = &mut self.c;
@@ -271,15 +321,18 @@ impl<X: Real> Sph<X> {
                 if let Some(p) = probes.as_mut() {
                     p.flush()?;
                 }
+                *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
+                let st = probes.as_ref().map(|p| p.state());
+                // Without its checkpoint the run can still restart from its
+                // last frame: say so, and still stop as interrupted.
+                if let Err(e) = self.write_checkpoint(*main_loop, st) {
+                    let _ = writeln!(std::io::stderr(), "sphysics2d: error: {}", e);
+                    self.health.checkpoint_failed = true;
+                }
                 return Err(self.interrupted(sig));
             }
         }
-        if let Some(p) = probes.as_mut() {
-            p.flush()?;
-        }
-
-        self.poute(33, "EPART")?;
-        self.io.both(&[Item::S("End ")])?;
+        *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
         Ok(())
     }
 

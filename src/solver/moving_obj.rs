@@ -13,7 +13,7 @@ use std::io::Write as _;
 /// A piston driven by a sampled position series (paddle type 3 with a
 /// `position-series` file, as `sphysics flume build` writes): an addition to
 /// the original, which knows only the (time, x, u) table.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SampledPaddle {
     /// The positions and their central-difference velocities.
     pub series: PaddleSeries,

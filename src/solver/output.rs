@@ -31,7 +31,7 @@ impl Unit {
         })
     }
 
-    fn append(dir: &Path, name: &str) -> Result<Unit> {
+    pub(crate) fn append(dir: &Path, name: &str) -> Result<Unit> {
         let p = dir.join(name);
         let f = OpenOptions::new()
             .create(true)
@@ -193,6 +193,72 @@ impl Io {
         {
             u.w.flush()
                 .map_err(|e| Error::file(&u.name, e.to_string()))?;
+        }
+        Ok(())
+    }
+
+    /// Every open log and numbered unit, flushed, with its file name and
+    /// length in bytes: what an exact checkpoint records (see
+    /// [`super::checkpoint`]). The logs are tagged -1 (sph.out), -2 (DT)
+    /// and -3 (ENERGY), the other units by their number.
+    pub fn open_files(&mut self) -> Result<Vec<(i32, String, u64)>> {
+        let dir = self.dir.clone();
+        let mut v = Vec::new();
+        let mut note = |n: i32, u: &mut Unit| -> Result<()> {
+            u.w.flush()
+                .map_err(|e| Error::file(&u.name, e.to_string()))?;
+            let p = dir.join(&u.name);
+            let len = std::fs::metadata(&p).map_err(|e| Error::io(&p, e))?.len();
+            v.push((n, u.name.clone(), len));
+            Ok(())
+        };
+        for (n, u) in [
+            (-1, self.sph.as_mut()),
+            (-2, self.dt.as_mut()),
+            (-3, self.energy.as_mut()),
+        ] {
+            if let Some(u) = u {
+                note(n, u)?;
+            }
+        }
+        for (n, u) in self.units.iter_mut() {
+            note(*n, u)?;
+        }
+        Ok(v)
+    }
+
+    /// Reopen the files of a checkpoint (see [`Io::open_files`]) for
+    /// appending, each cut back to the length it had then (a run resumed
+    /// after going on past the checkpoint rewrites what followed it).
+    pub fn reopen_files(&mut self, files: &[(i32, String, u64)]) -> Result<()> {
+        for (n, name, len) in files {
+            let p = self.dir.join(name);
+            let f = OpenOptions::new()
+                .write(true)
+                .open(&p)
+                .map_err(|e| Error::io(&p, e))?;
+            let now = f.metadata().map_err(|e| Error::io(&p, e))?.len();
+            if now < *len {
+                return Err(Error::file(
+                    name,
+                    format!(
+                        "the file holds {} bytes, fewer than the {} it had when the checkpoint \
+                         was written: it was changed since, so the run cannot resume from it",
+                        now, len
+                    ),
+                ));
+            }
+            f.set_len(*len).map_err(|e| Error::io(&p, e))?;
+            drop(f);
+            let u = Unit::append(&self.dir, name)?;
+            match n {
+                -1 => self.sph = Some(u),
+                -2 => self.dt = Some(u),
+                -3 => self.energy = Some(u),
+                n => {
+                    self.units.insert(*n, u);
+                }
+            }
         }
         Ok(())
     }

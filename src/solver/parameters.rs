@@ -6,7 +6,7 @@
 use crate::error::{Error, Result};
 
 /// Smoothing kernel (`kernel_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum KernelKind {
     Gaussian,
     Quadratic,
@@ -15,7 +15,7 @@ pub enum KernelKind {
 }
 
 /// Time stepping (`step_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum TimeStepping {
     PredictorCorrector,
     Verlet,
@@ -24,7 +24,7 @@ pub enum TimeStepping {
 }
 
 /// Boundary condition and the pair routines (`self_BC_*`, `celij_BC_*`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Boundary {
     /// Repulsive-force walls (iBC = 1).
     Monaghan,
@@ -33,7 +33,7 @@ pub enum Boundary {
 }
 
 /// Density filter (`densityFilter_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum DensityFilter {
     None,
     Shepard,
@@ -41,7 +41,7 @@ pub enum DensityFilter {
 }
 
 /// Viscosity (`viscosity_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ViscosityKind {
     Artificial,
     Laminar,
@@ -49,7 +49,7 @@ pub enum ViscosityKind {
 }
 
 /// Equation of state (`EoS_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum EquationOfState {
     Tait,
     IdealGas,
@@ -57,7 +57,7 @@ pub enum EquationOfState {
 }
 
 /// Kernel correction (`kernel_correction_*_2D.f`, `ac_*_2D.f`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum KernelCorrection {
     None,
     Kc,
@@ -65,7 +65,7 @@ pub enum KernelCorrection {
 }
 
 /// Approximate Riemann solver.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Riemann {
     None,
     Conservative,
@@ -87,10 +87,13 @@ pub struct Switches {
     /// the pair sweeps arranged for speed; the output bytes still do not
     /// depend on the thread count.
     pub fast: bool,
+    /// Resume an interrupted run from its exact checkpoint (`--resume`, see
+    /// [`crate::solver::checkpoint`]) instead of starting from INDAT.
+    pub resume: bool,
 }
 
 /// The routine selection for a run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Options {
     pub kernel: KernelKind,
     pub stepping: TimeStepping,

@@ -31,6 +31,8 @@ pub trait Real:
     + FromStr
     + Send
     + Sync
+    + serde::Serialize
+    + serde::de::DeserializeOwned
     + 'static
 {
     /// The Fortran kind number (4 or 8).

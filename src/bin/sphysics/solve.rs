@@ -50,6 +50,10 @@ pub struct RunArgs {
     /// arranged for speed (the bytes still do not depend on --threads)
     #[arg(long)]
     pub fast: bool,
+    /// Go on from the exact checkpoint (CHECKPOINT) an interrupted run left:
+    /// the outputs are then those of the uninterrupted run
+    #[arg(long)]
+    pub resume: bool,
     /// No progress line on stderr
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -173,6 +177,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
         monaghan_ang_mom: a.monaghan_ang_mom_correction,
         threads: a.threads.unwrap_or(0),
         fast: a.fast,
+        resume: a.resume,
     };
     let show = progress && !a.quiet && std::io::stderr().is_terminal();
     let bar = show.then(Bar::new);

@@ -1,0 +1,201 @@
+//! Exact checkpoints (`CHECKPOINT` in the case folder): an addition to the
+//! original.
+//!
+//! The original's restart (i_restartRun = 1 or 3) reads the state back
+//! from the last PART file, whose values have eight significant digits, so
+//! a restarted run differs from the uninterrupted one after the restart
+//! frame. When a run is interrupted (SIGINT, SIGTERM), the solver also
+//! saves its whole state between the two steps where it stops: every
+//! COMMON variable ([`Common`] serialises as a whole), the routine
+//! selection, the step locals kept across steps, the main loop's detailed-
+//! output counters, the health checks' memory, the probes' sampling state,
+//! and the length of every log it has open. `sphysics2d --resume` reads it
+//! back, cuts the logs to those lengths, reopens them for appending and
+//! goes on with the next step: every output file is then the same, byte
+//! for byte, as if the run had never stopped.
+//!
+//! The file is bincode (fixed-width little-endian values), after a magic
+//! line and a CRC-32 of the rest; it is written atomically like the frames
+//! and removed when a run completes. It is tied to this program's version:
+//! one from another version, a damaged one, or one of the other precision
+//! or mode is refused with a message.
+
+use super::common::Common;
+use super::health::Health;
+use super::moving_obj::SampledPaddle;
+use super::parameters::Options;
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+use crate::probes::ProbeState;
+use bincode::Options as _;
+
+/// The checkpoint's file name in the case folder.
+pub const FILE: &str = "CHECKPOINT";
+
+/// The first bytes of a checkpoint; the version changes whenever the state
+/// layout may have changed (any change of [`Common`]).
+const MAGIC: &[u8] = concat!(
+    "sphysics-rs checkpoint, version ",
+    env!("CARGO_PKG_VERSION"),
+    "\n"
+)
+.as_bytes();
+
+/// The main loop's own variables between two steps (the detailed-output
+/// clock and count).
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
+pub struct LoopState {
+    pub tdetail: f32,
+    pub ngrabdet: i32,
+}
+
+/// Everything a run needs to go on from between two steps.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "")]
+struct Checkpoint<X: Real> {
+    kind_xz: i32,
+    fast: bool,
+    c: Common<X>,
+    opt: Options,
+    ddt_p: f32,
+    ddt_c: f32,
+    sampled_paddle: Option<SampledPaddle>,
+    health: Health,
+    main_loop: LoopState,
+    probes: Option<ProbeState>,
+    files: Vec<(i32, String, u64)>,
+}
+
+fn codec() -> impl bincode::Options {
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_little_endian()
+}
+
+impl<X: Real> Sph<X> {
+    /// Save the state between two steps (see the module doc); flushes every
+    /// open file first, so the recorded lengths are what is on disk.
+    pub fn write_checkpoint(
+        &mut self,
+        main_loop: LoopState,
+        probes: Option<ProbeState>,
+    ) -> Result<()> {
+        let files = self.io.open_files()?;
+        let ck = Checkpoint {
+            kind_xz: X::KIND,
+            fast: self.switches.fast,
+            c: self.c.clone(),
+            opt: self.opt,
+            ddt_p: self.ddt_p,
+            ddt_c: self.ddt_c,
+            sampled_paddle: self.sampled_paddle.clone(),
+            health: self.health.clone(),
+            main_loop,
+            probes,
+            files,
+        };
+        let body = codec()
+            .serialize(&ck)
+            .map_err(|e| Error::file(FILE, format!("cannot encode the state: {}", e)))?;
+        let mut data = Vec::with_capacity(MAGIC.len() + 4 + body.len());
+        data.extend_from_slice(MAGIC);
+        data.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
+        data.extend_from_slice(&body);
+        self.io.write_file(FILE, &data)
+    }
+
+    /// Restore the state of the case folder's checkpoint and reopen its
+    /// logs; returns the main loop's variables and the probes' state.
+    pub fn read_checkpoint(&mut self) -> Result<(LoopState, Option<ProbeState>)> {
+        let p = self.io.dir.join(FILE);
+        let data = std::fs::read(&p).map_err(|e| {
+            Error::file(
+                FILE,
+                format!(
+                    "cannot read it ({}): --resume goes on from the checkpoint an interrupted \
+                     run leaves in its folder",
+                    e
+                ),
+            )
+        })?;
+        let damaged = |why: String| {
+            Error::file(
+                FILE,
+                format!(
+                    "{}: it cannot be resumed from (restart from the last frame instead: \
+                     i_restartRun = 1 in INDAT)",
+                    why
+                ),
+            )
+        };
+        let Some(rest) = data.strip_prefix(MAGIC) else {
+            let first = data.split(|&b| b == b'\n').next().unwrap_or(&[]);
+            let first = String::from_utf8_lossy(&first[..first.len().min(60)]).into_owned();
+            return Err(damaged(format!(
+                "not a checkpoint of this version of sphysics2d (it starts {:?}, expected {:?})",
+                first,
+                String::from_utf8_lossy(MAGIC).trim_end()
+            )));
+        };
+        if rest.len() < 4 {
+            return Err(damaged("the file is cut short".into()));
+        }
+        let (sum, body) = rest.split_at(4);
+        if crc32fast::hash(body).to_le_bytes() != sum {
+            return Err(damaged(
+                "its checksum does not match: the file is damaged".into(),
+            ));
+        }
+        let ck: Checkpoint<X> = codec()
+            .with_limit(body.len() as u64)
+            .deserialize(body)
+            .map_err(|e| damaged(format!("its state does not read back ({})", e)))?;
+        if ck.kind_xz != X::KIND {
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "the checkpoint was written with kind_XZ = {} positions, this run has {} \
+                     (PRECISION or --precision)",
+                    ck.kind_xz,
+                    X::KIND
+                ),
+            ));
+        }
+        if ck.fast != self.switches.fast {
+            let mode = |f: bool| {
+                if f {
+                    "fast mode (--fast)"
+                } else {
+                    "the faithful mode"
+                }
+            };
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "the checkpoint was written in {}: resume it in the same mode, not in {}",
+                    mode(ck.fast),
+                    mode(self.switches.fast)
+                ),
+            ));
+        }
+        self.io.reopen_files(&ck.files)?;
+        self.c = ck.c;
+        self.opt = ck.opt;
+        self.ddt_p = ck.ddt_p;
+        self.ddt_c = ck.ddt_c;
+        self.sampled_paddle = ck.sampled_paddle;
+        self.health = ck.health;
+        Ok((ck.main_loop, ck.probes))
+    }
+
+    /// Remove a checkpoint left by an earlier run (a new run from INDAT, or
+    /// one that completed, makes it stale).
+    pub fn remove_checkpoint(&self) -> Result<()> {
+        let p = self.io.dir.join(FILE);
+        match std::fs::remove_file(&p) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(&p, e)),
+            _ => Ok(()),
+        }
+    }
+}
