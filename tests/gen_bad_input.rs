@@ -373,3 +373,37 @@ fn cfl_zero_with_fixed_dt_is_accepted() {
     assert!(d.join("INDAT").exists() && d.join("IPART").exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A write that fails for lack of room (a 300 KiB file-size limit, below
+/// case 1's 579 KB IPART, standing in for a full disk): the generator
+/// names the file and the cause and publishes nothing, not even the files
+/// that did fit.
+#[test]
+fn failed_write_publishes_nothing() {
+    let Some(case) = golden_case(1) else { return };
+    let d = fresh_dir("efbig");
+    std::fs::write(d.join("case.txt"), &case).unwrap();
+    let out = Command::new("bash")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -f 300; trap '' XFSZ; exec '{}' < case.txt",
+            env!("CARGO_BIN_EXE_sphysicsgen2d")
+        ))
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{}", err);
+    assert!(
+        err.contains("IPART") && err.contains("cannot write"),
+        "{}",
+        err
+    );
+    assert!(!err.contains("panicked"), "{}", err);
+    let left: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(left, ["case.txt"], "the folder must stay as it was");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -518,6 +518,44 @@ fn damaged_checkpoint_is_refused() {
     common::cleanup(&d);
 }
 
+/// A write that fails for lack of room (a file-size limit of 300 KiB,
+/// below a frame's 579 KB, standing in for a full disk: the same failed
+/// write()): the run stops with a message naming the frame and the cause,
+/// no cut frame under its name, no temporary left, the logs flushed.
+#[test]
+fn failed_frame_write_stops_cleanly() {
+    let Some(d) = case1_frames("efbig") else {
+        return;
+    };
+    let o = Command::new("bash")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -f 300; trap '' XFSZ; exec '{}' -q --threads 1",
+            env!("CARGO_BIN_EXE_sphysics2d")
+        ))
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(1), "{}", e);
+    assert!(
+        e.contains("PART_0001") && e.contains("cannot write"),
+        "{}",
+        e
+    );
+    assert!(!e.contains("panicked"), "{}", e);
+    assert!(part_files(&d).is_empty(), "{:?}", part_files(&d));
+    no_temporaries(&d);
+    for f in ["DT", "ENERGY", "sph.out"] {
+        assert!(
+            std::fs::metadata(d.join(f)).unwrap().len() > 0,
+            "{} is empty",
+            f
+        );
+    }
+    common::cleanup(&d);
+}
+
 /// A real SIGTERM from outside: exit 143, logs kept, no cut frame.
 #[test]
 fn sigterm_stops_cleanly() {
