@@ -10,7 +10,11 @@
 #   accepted exit 0 with finite outputs (the original's physics ran on it)
 #   wrong    exit 0 but NaN/Infinity in an output file (a silent NaN run)
 #   other    any other exit status
-# and the counts are printed at the end.
+# and the counts are printed at the end, with the number of mutants that
+# left a truncated file: a frame (PART_*, EPART) with another record count
+# than IPART, or a temporary (.NAME.partial, .NAME.sphysics-tmp) left behind.
+# An IPART mutant with a record deleted or added keeps its line count here
+# (each mutant replaces one field), so the count is a fair check.
 #
 # Usage: scripts/mutate.sh [GOLDEN_DIR]   (default ../shared/golden)
 # Environment: MUTATE_TIMEOUT (seconds per run, default 60), MUTATE_LIMIT
@@ -36,12 +40,12 @@ work=$(mktemp -d)
 trap '[ "${MUTATE_KEEP:-0}" = 1 ] || rm -rf "$work"' EXIT
 report() {
     echo "tried ${count[tried]}: clean error ${count[clean]}, panic ${count[panic]}, hang ${count[hang]}," \
-        "slow (noted) ${count[slow]}, accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
+        "slow (noted) ${count[slow]}, truncated files ${count[truncated]}, accepted ${count[accepted]}, wrongly accepted (NaN output) ${count[wrong]}, other ${count[other]}"
 }
 # Stopped early (timeout, Ctrl-C): still report what was tried.
 trap 'report; exit 3' TERM INT
 
-declare -A count=([tried]=0 [clean]=0 [panic]=0 [hang]=0 [slow]=0 [accepted]=0 [wrong]=0 [other]=0)
+declare -A count=([truncated]=0 [tried]=0 [clean]=0 [panic]=0 [hang]=0 [slow]=0 [accepted]=0 [wrong]=0 [other]=0)
 n=0
 
 classify() { # $1 status, $2 stderr file, $3 folder, $4 label
@@ -59,6 +63,19 @@ classify() { # $1 status, $2 stderr file, $3 folder, $4 label
             kind=wrong
         else kind=accepted; fi
     else kind=other; fi
+    local cut=0 f want
+    if [ -f "$dir/IPART" ]; then
+        want=$(wc -l <"$dir/IPART")
+        for f in "$dir"/PART_* "$dir"/EPART; do
+            [ -f "$f" ] || continue
+            [ "$(wc -l <"$f")" = "$want" ] || cut=1
+        done
+    fi
+    if ls -A "$dir" | grep -q -e '\.partial$' -e 'sphysics-tmp'; then cut=1; fi
+    if [ $cut = 1 ]; then
+        count[truncated]=$((count[truncated] + 1))
+        echo "truncated: $what"
+    fi
     count[tried]=$((count[tried] + 1))
     count[$kind]=$((count[$kind] + 1))
     [ "$kind" = clean ] || [ "$kind" = accepted ] || echo "$kind: $what (exit $st): $(head -c 200 "$err")"
@@ -135,4 +152,5 @@ if [ -f "$case_txt" ]; then
 fi
 
 report
-[ "${count[panic]}" = 0 ] && [ "${count[hang]}" = 0 ] && [ "${count[wrong]}" = 0 ]
+[ "${count[panic]}" = 0 ] && [ "${count[hang]}" = 0 ] && [ "${count[wrong]}" = 0 ] &&
+    [ "${count[truncated]}" = 0 ]
