@@ -374,8 +374,8 @@ fn within<X: Real>(
     celij: bool,
     f: &mut impl FnMut(u64, Pair<X>),
 ) {
-    let rr2 = (drx * drx + drz * drz).r4();
-    if rr2 < c.fourh2 && rr2 > 1.0e-18 {
+    let (rr2, inside) = support(c, drx, drz);
+    if inside {
         f(
             w,
             Pair {
@@ -388,6 +388,15 @@ fn within<X: Real>(
             },
         );
     }
+}
+
+/// The support test of the pair sweeps (fast mode applies it too): r^2 in
+/// REAL(4) for the distance vector (drx, drz), and whether it is below
+/// (2h)^2 and not that of a particle with itself.
+#[inline(always)]
+pub fn support<X: Real>(c: &Common<X>, drx: X, drz: X) -> (f32, bool) {
+    let rr2 = (drx * drx + drz * drz).r4();
+    (rr2, rr2 < c.fourh2 && rr2 > 1.0e-18)
 }
 
 /// The pairs of one segment, appended to `out` in the original order.
