@@ -83,6 +83,9 @@ pub struct Sph<X: Real> {
     pub indat_reals: Vec<(&'static str, usize, f32)>,
     /// The line of each integer INDAT value (for messages).
     pub indat_lines: Vec<(&'static str, usize)>,
+    /// Fast mode's neighbour list, kept from one half step to the next
+    /// (see [`fast::verlet`]).
+    pub fast_list: Option<fast::verlet::Verlet>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -116,6 +119,7 @@ impl<X: Real> Sph<X> {
             health: health::Health::default(),
             indat_reals: Vec::new(),
             indat_lines: Vec::new(),
+            fast_list: None,
         }
     }
 

@@ -2,29 +2,35 @@
 //! Knio 2001), without floating bodies or kernel correction: what the
 //! golden dam-break cases and the AAU flume run.
 //!
-//! A gather instead of the faithful pair scatter: each particle walks its
-//! own neighbour list (built from the faithful pair list, so the cut-off,
-//! the kinds that meet and the periodic distance are the faithful ones)
-//! and sums only its own side of each pair. Every pair is evaluated twice,
-//! once from each end, but a thread never writes another thread's
-//! particles, and each particle's sums receive their terms in its fixed
-//! neighbour order: the same bits at any thread count.
+//! Without periodic boundaries, each pair is evaluated once, over the half
+//! neighbour list of [`super::verlet`] (built from the positions on a grid
+//! of its own and kept over several half steps), and both its sides are
+//! added where they belong (`sweep_verlet`): each worker thread owns a run
+//! of the list's cell-sorted order and also walks the earlier places with
+//! a neighbour in it, so every particle's sums receive their terms in the
+//! order of one walk over the whole list at any thread count. No thread
+//! writes another's particles, and there is no atomic.
 //!
-//! The formulas are the faithful ones: the kernel ([`Kernel::kernel`]), the
-//! viscosity ([`Viscosity::terms`]), the tensile pressure term, the
-//! gradient and vorticity terms of [`crate::solver::calculations`]. Only
-//! what a run reads is summed: the CSPH velocity gradients only for the
-//! SPS viscosity (their one reader), the vorticity only on frames that
-//! write it, and no KC Shepard sums (KC is not taken here).
+//! With a periodic boundary the faithful sweep corrects the distance by
+//! cell column; there each particle instead walks its own neighbour list
+//! built from the faithful pair list (`Neighbours`, `gather`) and sums only
+//! its own side, every pair being evaluated from both ends.
+//!
+//! The formulas are the faithful ones: the support test
+//! ([`crate::solver::sweep::support`]), the kernel
+//! ([`Kernel::kernel`]), the viscosity ([`Viscosity::terms`]), the tensile
+//! pressure term, the gradient and vorticity terms of
+//! [`crate::solver::calculations`]. Only what a run reads is summed: the
+//! CSPH velocity gradients only for the SPS viscosity (their one reader),
+//! the vorticity only on frames that write it, and no KC Shepard sums (KC
+//! is not taken here).
 //!
 //! Side i of pair (k, m) equals side j of pair (m, k) for every term summed
 //! here: the uncorrected gradient is odd in the distance vector and the
 //! velocity difference is odd too, and floating-point negation is exact, so
-//! the two evaluations agree to the bit. With each neighbour list in
-//! pair-list order, every sum also receives its terms in the faithful
-//! order: the case 1 runs measured so far give the faithful bytes. Fast
-//! mode does not promise that (a later, reordered neighbour list may
-//! round differently); it promises the physics and thread independence.
+//! the two arrangements compute the same terms. They add them in other
+//! orders than the faithful sweep, so the sums round differently: fast mode
+//! promises the physics and thread independence, not the faithful bits.
 #![allow(non_snake_case)]
 
 use crate::error::Result;
@@ -37,8 +43,10 @@ use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, Vi
 use crate::solver::particle_interaction::monaghan::pressure_term;
 use crate::solver::particle_interaction::pair_start_terms;
 use crate::solver::real::Real;
-use crate::solver::sweep::{pair_list, Kinds, Pair, Par};
+use crate::solver::sweep::{pair_list, support, Kinds, Pair, Par};
 use crate::solver::Sph;
+
+use super::verlet::{filed_kinds, Verlet};
 
 /// Whether the gather kernel runs this case's `ac` (otherwise fast mode
 /// runs the faithful pair bodies through [`super::parallel`]).
@@ -229,6 +237,180 @@ fn sweep<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
     (all, m)
 }
 
+/// A pair inside the support: the later place b, its particle j, the
+/// distance vector from j to the earlier particle and r^2.
+#[derive(Clone, Copy, Default)]
+struct Near<X> {
+    b: u32,
+    j: u32,
+    drx: X,
+    drz: X,
+    rr2: f32,
+}
+
+/// The pairs of particle i with the places `later` that lie inside the
+/// support, written to `out` from `n` on; the new end. Written without a
+/// branch on the test (about a third of the list fails it, unpredictably),
+/// so that the pair evaluations after it do not stall on mispredictions.
+#[inline(always)]
+fn inside<X: Real>(
+    c: &Common<X>,
+    order: &[u32],
+    i: usize,
+    later: &[u32],
+    out: &mut [Near<X>],
+    mut n: usize,
+) -> usize {
+    let (xi, zi) = (c.xp[i], c.zp[i]);
+    for &b in later {
+        let j = order[b as usize];
+        let drx = xi - c.xp[j as usize];
+        let drz = zi - c.zp[j as usize];
+        let (rr2, within) = support(c, drx, drz);
+        out[n] = Near {
+            b,
+            j,
+            drx,
+            drz,
+            rr2,
+        };
+        n += usize::from(within);
+    }
+    n
+}
+
+/// Both sides of pair `e` of particle i (inside the support): i's terms
+/// added to `si`, j's to `sj`, the visc_dt term into `vd`. The terms are
+/// those [`gather`] sums from either end (the distance vector from j's end
+/// is the exact negation of this one), each computed once.
+#[inline(always)]
+fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+    c: &Common<X>,
+    i: usize,
+    e: &Near<X>,
+    si: &mut Sums,
+    sj: &mut Sums,
+    vd: &mut f32,
+) {
+    let (j, drx, drz, rr2) = (e.j as usize, e.drx, e.drz, e.rr2);
+    let st = pair_start_terms::<X, K>(c, KernelCorrection::None, i, j, drx, drz, rr2);
+    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
+    let (frx, frz) = (g.frxi, g.frzi);
+    *vd = fmax(st.visc_dt, *vd);
+
+    let p_v = pressure_term::<X, K>(c, i, j, Wab);
+    let (pmi, pmj) = (c.pm[i], c.pm[j]);
+    si.ax -= pmj * p_v * frx;
+    si.az -= pmj * p_v * frz;
+    sj.ax += pmi * p_v * frx;
+    sj.az += pmi * p_v * frz;
+    if GRAD {
+        let gt = gradients_terms(c, i, j, dux, duz, &g);
+        for (a, t) in si.grad.iter_mut().zip(gt[0]) {
+            *a -= t;
+        }
+        for (a, t) in sj.grad.iter_mut().zip(gt[1]) {
+            *a -= t;
+        }
+    }
+    let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
+    V::add_i(&mut si.ax, &mut si.az, &visc);
+    V::add_j(&mut sj.ax, &mut sj.az, &visc);
+    let term1 = 0.5 * p_v * (frx * dux + frz * duz);
+    si.aTE += pmj * (term1 + term2i);
+    sj.aTE += pmi * (term1 + term2j);
+    let dot2 = dux * frx + duz * frz;
+    si.ar += pmj * dot2;
+    sj.ar += pmi * dot2;
+    let wi = pmj * Wab * st.one_over_rhobar;
+    let wj = pmi * Wab * st.one_over_rhobar;
+    si.ux -= dux * wi;
+    si.wx -= duz * wi;
+    sj.ux += dux * wj;
+    sj.wx += duz * wj;
+    let nb = c.nb as usize;
+    if CURL && i > nb && j > nb {
+        let cu = vorticity_terms(c, i, j, dux, duz, &g);
+        si.curl[0] += cu[0];
+        si.curl[1] += cu[1];
+        sj.curl[0] += cu[2];
+        sj.curl[1] += cu[3];
+    }
+}
+
+/// Every particle's sums over the half list `v` (indexed by particle), and
+/// the largest visc_dt term.
+///
+/// Worker r owns the places lo..hi of its range and walks the places
+/// walk..hi in order: a pair whose two places it owns gives both sides
+/// there, a pair with one end outside gives only the side it owns (the
+/// other end's owner computes it again for its own side). So every
+/// particle receives its terms in the order of a single walk over all
+/// places, whatever the number of workers: first those of the pairs where
+/// it is the later place (by the earlier place), then its own list.
+fn sweep_verlet<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+    c: &Common<X>,
+    v: &Verlet,
+    par: &Par,
+) -> (Vec<Sums>, f32) {
+    let run = |r: usize| {
+        let (walk, lo, hi) = v.ranges[r];
+        let mut own = vec![Sums::default(); hi - lo];
+        let mut vd = f32::NEG_INFINITY;
+        let mut spare = Sums::default();
+        let mut near: Vec<Near<X>> = Vec::new();
+        for a in walk..hi {
+            let i = v.order[a] as usize;
+            let later = v.later(a);
+            // The neighbours owned here: places below hi (and from lo on,
+            // for an earlier place); then, for an owned place, the rest.
+            let first = if a < lo {
+                later.partition_point(|&b| (b as usize) < lo)
+            } else {
+                0
+            };
+            let last = later.partition_point(|&b| (b as usize) < hi);
+            if near.len() < later.len() {
+                near.resize(later.len(), Near::default());
+            }
+            let n1 = inside(c, &v.order, i, &later[first..last], &mut near, 0);
+            let n2 = if a >= lo {
+                inside(c, &v.order, i, &later[last..], &mut near, n1)
+            } else {
+                n1
+            };
+            let mut s = if a < lo { Sums::default() } else { own[a - lo] };
+            for e in &near[..n1] {
+                let sj = &mut own[e.b as usize - lo];
+                pair::<X, K, V, GRAD, CURL>(c, i, e, &mut s, sj, &mut vd);
+            }
+            for e in &near[n1..n2] {
+                pair::<X, K, V, GRAD, CURL>(c, i, e, &mut s, &mut spare, &mut vd);
+            }
+            if a >= lo {
+                own[a - lo] = s;
+            }
+        }
+        (own, vd)
+    };
+    let parts = if v.ranges.len() <= 1 {
+        vec![run(0)]
+    } else {
+        par.map(v.ranges.len(), run)
+    };
+    let np = c.np.max(0) as usize;
+    let mut all = vec![Sums::default(); np + 1];
+    let mut m = f32::NEG_INFINITY;
+    // The maximum does not depend on the order (see AcGlobal::finish).
+    for ((_, lo, _), (own, vd)) in v.ranges.iter().zip(parts) {
+        for (a, s) in own.into_iter().enumerate() {
+            all[v.order[lo + a] as usize] = s;
+        }
+        m = fmax(vd, m);
+    }
+    (all, m)
+}
+
 impl<X: Real> Sph<X> {
     /// Fast-mode `ac` for the cases [`supports`] accepts: the faithful
     /// `ac_main`'s inputs and outputs, the sums by gather.
@@ -243,19 +425,39 @@ impl<X: Real> Sph<X> {
                 c.one_over_rhop[i] = 1.0 / c.rhop[i];
             }
         }
-        let pairs = pair_list(&self.c, Kinds::default(), &self.par);
-        let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
-        drop(pairs);
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
-        let (sums, visc_dt) = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
-            match (grad, curl) {
-                (false, false) => sweep::<X, K, V, false, false>(&self.c, &nbs, &self.par),
-                (true, false) => sweep::<X, K, V, true, false>(&self.c, &nbs, &self.par),
-                (false, true) => sweep::<X, K, V, false, true>(&self.c, &nbs, &self.par),
-                (true, true) => sweep::<X, K, V, true, true>(&self.c, &nbs, &self.par),
+        let (sums, visc_dt) = if self.c.i_periodicOBs[0] == 1 {
+            // Through the periodic boundary the faithful sweep corrects
+            // the distance by cell column: the gather over the faithful
+            // pair list keeps that.
+            let pairs = pair_list(&self.c, Kinds::default(), &self.par);
+            let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
+            drop(pairs);
+            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
+                match (grad, curl) {
+                    (false, false) => sweep::<X, K, V, false, false>(&self.c, &nbs, &self.par),
+                    (true, false) => sweep::<X, K, V, true, false>(&self.c, &nbs, &self.par),
+                    (false, true) => sweep::<X, K, V, false, true>(&self.c, &nbs, &self.par),
+                    (true, true) => sweep::<X, K, V, true, true>(&self.c, &nbs, &self.par),
+                }
+            }))
+        } else {
+            let kind = filed_kinds(&self.c);
+            let keep = matches!(&self.fast_list, Some(v) if v.valid(&self.c, &kind, &self.par));
+            if !keep {
+                self.fast_list = Some(Verlet::build(&self.c, kind, &self.par));
             }
-        }));
+            let v = self.fast_list.as_ref().expect("built above");
+            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
+                match (grad, curl) {
+                    (false, false) => sweep_verlet::<X, K, V, false, false>(&self.c, v, &self.par),
+                    (true, false) => sweep_verlet::<X, K, V, true, false>(&self.c, v, &self.par),
+                    (false, true) => sweep_verlet::<X, K, V, false, true>(&self.c, v, &self.par),
+                    (true, true) => sweep_verlet::<X, K, V, true, true>(&self.c, v, &self.par),
+                }
+            }))
+        };
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);
         let nstart = c.nstart.max(1) as usize;

@@ -35,6 +35,7 @@
 //! in which any sum receives its terms.
 
 pub mod dalrymple;
+pub mod verlet;
 
 use super::common::Common;
 use super::real::Real;

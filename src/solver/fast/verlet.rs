@@ -1,0 +1,228 @@
+//! The neighbour list of fast mode's dynamic-boundary kernel
+//! ([`super::dalrymple`]): a half list (each pair once) in a cell-sorted
+//! particle order, built straight from the positions on a grid of its own
+//! and kept over several half steps (a Verlet list).
+//!
+//! Who meets whom is what the faithful sweep decides
+//! ([`crate::solver::sweep`]): the particles filed in the cell lists
+//! `ibox` (cells 1..=nct: those still in the domain), a boundary particle
+//! only with fluid ones, fluid ones with every kind. The list keeps every
+//! such pair closer than the support radius 2h plus a skin when it is
+//! built; the kernel still applies the faithful support test r^2 < 4h^2
+//! to every pair at every evaluation, so the results do not depend on the
+//! skin. The list is rebuilt as soon as a particle may have come inside
+//! another's support unseen: when twice the largest displacement since
+//! the build reaches the skin (less a margin for rounding), when the set
+//! of filed particles changes, or when the thread count does.
+//!
+//! Particles are ordered by the cell of the list's grid (cell side 2h plus
+//! the skin, rows of cells in z, cells in x within a row, and particle
+//! number within a cell), so each particle's later neighbours lie in its
+//! own cell, the next one in x and three cells of the row above: two
+//! consecutive runs of the order. Each particle keeps those neighbours in
+//! ascending order. The order and the lists are a function of the
+//! positions alone, never of the threads.
+
+use super::balanced_ranges;
+use crate::solver::common::Common;
+use crate::solver::real::Real;
+use crate::solver::sweep::Par;
+
+/// The skin, as a fraction of the support radius 2h: a longer list per
+/// evaluation against fewer rebuilds.
+const SKIN: f64 = 0.15;
+
+/// The share of the skin the particles may use up before a rebuild; the
+/// rest covers the rounding of the single-precision support test.
+const SKIN_USE: f64 = 0.98;
+
+/// See the module doc.
+pub struct Verlet {
+    /// The particle (1-based) at each place of the order.
+    pub(super) order: Vec<u32>,
+    /// Place a's later neighbours (places) are `nb[start[a]..start[a + 1]]`.
+    start: Vec<u32>,
+    nb: Vec<u32>,
+    /// Per worker thread: (the first place it walks, the first place it
+    /// owns, the end of its places): see [`Verlet::walk`].
+    pub(super) ranges: Vec<(usize, usize, usize)>,
+    /// The positions at the build, by place.
+    x0: Vec<f64>,
+    z0: Vec<f64>,
+    /// Each particle's kind in the cell lists at the build (0: not filed).
+    kind: Vec<u8>,
+    threads: usize,
+    /// The largest displacement allowed before a rebuild.
+    max_disp: f64,
+}
+
+/// Each particle's kind (1: boundary, 2: fluid) as filed in the cell lists
+/// 1..=nct now, 0 for the particles in none.
+pub(super) fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
+    let np = c.np.max(0) as usize;
+    let nct = c.nct.max(0) as usize;
+    let mut kind = vec![0u8; np + 1];
+    for (k, cells) in c.ibox.iter().enumerate() {
+        for cell in cells.iter().take(nct + 1).skip(1) {
+            for &p in cell {
+                kind[p as usize] = k as u8 + 1;
+            }
+        }
+    }
+    kind
+}
+
+impl Verlet {
+    /// Whether the list still holds every pair inside the support for the
+    /// current positions and filing (see the module doc).
+    pub fn valid<X: Real>(&self, c: &Common<X>, kind: &[u8], par: &Par) -> bool {
+        if self.threads != par.threads.max(1) || self.kind != kind {
+            return false;
+        }
+        let lim = self.max_disp * self.max_disp;
+        self.order.iter().enumerate().all(|(a, &k)| {
+            let dx = c.xp[k as usize].dble() - self.x0[a];
+            let dz = c.zp[k as usize].dble() - self.z0[a];
+            dx * dx + dz * dz < lim
+        })
+    }
+
+    /// The list for the current positions of the particles `kind` files.
+    pub fn build<X: Real>(c: &Common<X>, kind: Vec<u8>, par: &Par) -> Verlet {
+        let support = (c.fourh2 as f64).sqrt();
+        let side = support * (1.0 + SKIN);
+        let side2 = side * side;
+        let members: Vec<u32> = (1..kind.len() as u32)
+            .filter(|&k| kind[k as usize] != 0)
+            .collect();
+        let (mut xlo, mut zlo) = (f64::INFINITY, f64::INFINITY);
+        let (mut xhi, mut zhi) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for &k in &members {
+            let (x, z) = (c.xp[k as usize].dble(), c.zp[k as usize].dble());
+            xlo = xlo.min(x);
+            xhi = xhi.max(x);
+            zlo = zlo.min(z);
+            zhi = zhi.max(z);
+        }
+        let cells_along = |lo: f64, hi: f64| -> usize {
+            if hi >= lo {
+                (((hi - lo) / side) as usize).saturating_add(1)
+            } else {
+                1
+            }
+        };
+        let (nx, nz) = (cells_along(xlo, xhi), cells_along(zlo, zhi));
+        let cell_of = |k: u32| -> usize {
+            let (x, z) = (c.xp[k as usize].dble(), c.zp[k as usize].dble());
+            let cx = (((x - xlo) / side) as usize).min(nx - 1);
+            let cz = (((z - zlo) / side) as usize).min(nz - 1);
+            cx + cz * nx
+        };
+        // Counting sort by cell, stable in particle number.
+        let cells: Vec<usize> = members.iter().map(|&k| cell_of(k)).collect();
+        let mut cell_start = vec![0u32; nx * nz + 1];
+        for &cl in &cells {
+            cell_start[cl + 1] += 1;
+        }
+        for k in 0..nx * nz {
+            cell_start[k + 1] += cell_start[k];
+        }
+        let n = members.len();
+        let mut order = vec![0u32; n];
+        let mut cell_at = vec![0usize; n];
+        {
+            let mut fill = cell_start.clone();
+            for (&k, &cl) in members.iter().zip(&cells) {
+                let f = &mut fill[cl];
+                order[*f as usize] = k;
+                cell_at[*f as usize] = cl;
+                *f += 1;
+            }
+        }
+        let x0: Vec<f64> = order.iter().map(|&k| c.xp[k as usize].dble()).collect();
+        let z0: Vec<f64> = order.iter().map(|&k| c.zp[k as usize].dble()).collect();
+        let kp: Vec<u8> = order.iter().map(|&k| kind[k as usize]).collect();
+
+        // Place a's candidates: the rest of its cell and the next cell in
+        // x (consecutive places), then the three cells above it (consecutive
+        // too).
+        let later = |a: usize, out: &mut Vec<u32>| {
+            let cl = cell_at[a];
+            let (cx, cz) = (cl % nx, cl / nx);
+            let end1 = cell_start[if cx + 1 < nx { cl + 2 } else { cl + 1 }] as usize;
+            let mut runs = [(a + 1, end1), (0, 0)];
+            if cz + 1 < nz {
+                let lo = cl + nx - usize::from(cx > 0);
+                let hi = cl + nx + usize::from(cx + 1 < nx);
+                runs[1] = (cell_start[lo] as usize, cell_start[hi + 1] as usize);
+            }
+            let (xa, za, ka) = (x0[a], z0[a], kp[a]);
+            for (lo, hi) in runs {
+                for b in lo..hi {
+                    if ka == 1 && kp[b] == 1 {
+                        continue;
+                    }
+                    let (dx, dz) = (xa - x0[b], za - z0[b]);
+                    if dx * dx + dz * dz < side2 {
+                        out.push(b as u32);
+                    }
+                }
+            }
+        };
+        let threads = par.threads.max(1);
+        let chunks = threads.min(n.max(1));
+        let per = n.div_ceil(chunks).max(1);
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = par.map(chunks, |t| {
+            let (lo, hi) = ((t * per).min(n), ((t + 1) * per).min(n));
+            let mut counts = Vec::with_capacity(hi - lo);
+            let mut out = Vec::new();
+            for a in lo..hi {
+                let before = out.len();
+                later(a, &mut out);
+                counts.push((out.len() - before) as u32);
+            }
+            (counts, out)
+        });
+        let mut start = Vec::with_capacity(n + 1);
+        start.push(0u32);
+        let mut nb = Vec::with_capacity(parts.iter().map(|p| p.1.len()).sum());
+        for (counts, out) in parts {
+            for cnt in counts {
+                start.push(start.last().unwrap() + cnt);
+            }
+            nb.extend(out);
+        }
+
+        // Worker ranges of about equal pair counts; each also walks the
+        // earlier places with a neighbour in its range.
+        let ranges = balanced_ranges(&start, threads)
+            .into_iter()
+            .map(|(lo, hi)| {
+                let walk = (0..lo)
+                    .find(|&a| {
+                        let (s, e) = (start[a] as usize, start[a + 1] as usize);
+                        e > s && nb[e - 1] as usize >= lo
+                    })
+                    .unwrap_or(lo);
+                (walk, lo, hi)
+            })
+            .collect();
+        Verlet {
+            order,
+            start,
+            nb,
+            ranges,
+            x0,
+            z0,
+            kind,
+            threads,
+            max_disp: 0.5 * SKIN_USE * SKIN * support,
+        }
+    }
+
+    /// The later neighbours of place a, ascending.
+    #[inline(always)]
+    pub(super) fn later(&self, a: usize) -> &[u32] {
+        &self.nb[self.start[a] as usize..self.start[a + 1] as usize]
+    }
+}
