@@ -62,12 +62,12 @@ impl Viscosity for Artificial {
         j: usize,
         g: &Grad,
     ) -> ([f32; 4], f32, f32) {
-        let pi_visc = if a.dot <= 0.0 {
-            let amubar = c.h * a.dot / (a.rr2 + c.eta2);
-            -c.viscos_val * a.cbar * amubar / a.robar
-        } else {
-            0.0
-        };
+        // Computed for every pair and then chosen without a branch
+        // (approaching and receding pairs mix unpredictably); the value
+        // chosen is the one of the original's IF.
+        let amubar = c.h * a.dot / (a.rr2 + c.eta2);
+        let approaching = -c.viscos_val * a.cbar * amubar / a.robar;
+        let pi_visc = std::hint::select_unpredictable(a.dot <= 0.0, approaching, 0.0);
         let t = [
             c.pm[j] * pi_visc * g.frxi,
             c.pm[j] * pi_visc * g.frzi,
