@@ -416,6 +416,53 @@ fn interrupt_then_resume_gives_the_uninterrupted_run() {
     common::cleanup(&full);
 }
 
+/// Fast mode resumes exactly too (its neighbour list, whose order the sums
+/// follow, is in the checkpoint): interrupted at 1 thread after step 8,
+/// resumed at 2, the same files as the uninterrupted fast run.
+#[test]
+fn fast_mode_resumes_exactly() {
+    let Some(full) = case1_frames("resume-fast-full") else {
+        return;
+    };
+    let fast = |d: &Path, threads: &str, resume: bool, env: &[(&str, &str)]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+        c.args(["-q", "--fast", "--threads", threads])
+            .current_dir(d);
+        if resume {
+            c.arg("--resume");
+        }
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        c.output().unwrap()
+    };
+    let o = fast(&full, "1", false, &[]);
+    assert!(o.status.success(), "{}", stderr_of(&o));
+    let Some(d) = case1_frames("resume-fast") else {
+        return;
+    };
+    let o = fast(&d, "1", false, &[("SPHYSICS_INTERRUPT_AFTER_STEP", "8")]);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr_of(&o));
+    // The faithful mode refuses a fast checkpoint.
+    let o = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q", "--resume"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr_of(&o).contains("fast mode"), "{}", stderr_of(&o));
+    let o = fast(&d, "2", true, &[]);
+    assert!(o.status.success(), "{}", stderr_of(&o));
+    common::assert_same_dirs(
+        &full,
+        &d,
+        &Default::default(),
+        "fast mode resumed after step 8",
+    );
+    common::cleanup(&d);
+    common::cleanup(&full);
+}
+
 /// The exact resume on golden cases with other options (3: repulsive-force
 /// walls, symplectic, SPS, Shepard, paddle; 4: piston flap and sliding
 /// wedge; 6: conservative Riemann solver, floating bodies; 7: Riemann,

@@ -9,7 +9,8 @@
 //! COMMON variable ([`Common`] serialises as a whole), the routine
 //! selection, the step locals kept across steps, the main loop's detailed-
 //! output counters, the health checks' memory, the probes' sampling state,
-//! and the length of every log it has open. `sphysics2d --resume` reads it
+//! the length of every log it has open, and fast mode's neighbour list
+//! (whose order the sums follow). `sphysics2d --resume` reads it
 //! back, cuts the logs to those lengths, reopens them for appending and
 //! goes on with the next step: every output file is then the same, byte
 //! for byte, as if the run had never stopped.
@@ -65,6 +66,7 @@ struct Checkpoint<X: Real> {
     main_loop: LoopState,
     probes: Option<ProbeState>,
     files: Vec<(i32, String, u64)>,
+    fast_list: Option<super::fast::verlet::Verlet>,
 }
 
 fn codec() -> impl bincode::Options {
@@ -94,10 +96,12 @@ impl<X: Real> Sph<X> {
             main_loop,
             probes,
             files,
+            fast_list: self.fast_list.take(),
         };
-        let body = codec()
-            .serialize(&ck)
-            .map_err(|e| Error::file(FILE, format!("cannot encode the state: {}", e)))?;
+        let body = codec().serialize(&ck);
+        self.fast_list = ck.fast_list;
+        let body =
+            body.map_err(|e| Error::file(FILE, format!("cannot encode the state: {}", e)))?;
         let mut data = Vec::with_capacity(MAGIC.len() + 4 + body.len());
         data.extend_from_slice(MAGIC);
         data.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
@@ -186,6 +190,7 @@ impl<X: Real> Sph<X> {
         self.ddt_c = ck.ddt_c;
         self.sampled_paddle = ck.sampled_paddle;
         self.health = ck.health;
+        self.fast_list = ck.fast_list;
         Ok((ck.main_loop, ck.probes))
     }
 
