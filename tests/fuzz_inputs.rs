@@ -1,6 +1,7 @@
 //! Property-based fuzzing of every input reader (issue 12): the case-file
-//! reader of the generator, the solver's INDAT and IPART (through
-//! getdata), the flume description, the PROBES file and the paddle series.
+//! reader of the generator, the solver's INDAT, IPART, RESTART, wedge
+//! motion and paddle table (through getdata), the flume description, the
+//! PROBES file and the paddle series.
 //! Each valid input is mutated one way at a time (a value replaced by a
 //! nasty one, a line deleted, doubled, swapped or emptied, the text cut
 //! short, CRLF line ends and a byte-order mark) and the reader must return,
@@ -180,6 +181,47 @@ proptest! {
         let f = sphysics::flume::parse("flume.toml", &flume).expect("the default flume");
         let probes = sphysics::flume::probes_text(&f, &sphysics::flume::geometry(&f, 0.0));
         let _ = sphysics::probes::ProbeList::parse(&mutate(&probes, m.0, m.1, m.2), "PROBES");
+    }
+
+    #[test]
+    fn restart_reader_never_panics(m in mutation()) {
+        limit_memory();
+        let base = generated("base-restart");
+        let d = fresh_dir("restart");
+        copy_case(&base, &d);
+        // A restart (i_restartRun = 1, INDAT line 37) from frame 1, which is
+        // the initial state; RESTART mutated.
+        let indat = std::fs::read_to_string(d.join("INDAT")).unwrap();
+        let mut lines: Vec<&str> = indat.lines().collect();
+        lines[36] = "           1";
+        std::fs::write(d.join("INDAT"), lines.join("\n") + "\n").unwrap();
+        std::fs::copy(d.join("IPART"), d.join("PART_0001")).unwrap();
+        let restart = "       7  1.00000005E-03       1  1.00000005E-04\n";
+        std::fs::write(d.join("RESTART"), mutate(restart, m.0, m.1, m.2)).unwrap();
+        read_solver_inputs(&d);
+        let _ = std::fs::remove_dir_all(&d);
+        let _ = std::fs::remove_dir_all(&base);
+    }
+
+    #[test]
+    fn wedge_and_paddle_table_readers_never_panic(m in mutation(), wedge in any::<bool>()) {
+        limit_memory();
+        // Our own cases with these files: the sliding wedge's measured
+        // motion and a prescribed paddle table (time, x, u).
+        let (name, file) = if wedge {
+            ("wedge_trapezoid_dbc", "Benchmark_4_run30.txt")
+        } else {
+            ("paddle_file_rf", "paddle_table.dat")
+        };
+        let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("golden").join(name);
+        let d = fresh_dir(name);
+        let text = std::fs::read_to_string(case.join(file)).unwrap();
+        std::fs::write(d.join(file), &text).unwrap();
+        let case_txt = std::fs::read_to_string(case.join("case.txt")).unwrap();
+        sphysics::gen::run("case.txt", &case_txt, Box::new(std::io::sink()), &d).expect(name);
+        std::fs::write(d.join(file), mutate(&text, m.0, m.1, m.2)).unwrap();
+        read_solver_inputs(&d);
+        let _ = std::fs::remove_dir_all(&d);
     }
 
     #[test]
