@@ -15,48 +15,12 @@ mod common;
 
 use std::process::Command;
 
-/// The case file, in the words of `golden/`'s own cases.
-const TANK: &str = "\
-0                  run type: 0 new run
-5                  smoothing kernel: 5 Wendland quintic
-1                  time integration: 1 predictor-corrector
-1                  density filter: 1 Shepard
-30                 apply the density filter every this many steps
-0                  kernel correction: 0 off
-1                  viscosity model: 1 artificial
-0.2                artificial viscosity coefficient alpha
-0                  write vorticity frames: 0 no
-1                  equation of state: 1 Tait
-0.4                still-water depth used to scale the sound speed
-10                 sound speed as a multiple of the fastest expected flow speed
-2                  wall treatment: 2 dynamic boundary particles
-1                  correct the dynamic boundary particles every this many steps (1 = no correction)
-1                  domain shape: 1 box
-1                  fluid lattice: 1 simple cubic
-0.6,0.6            tank length and height (m)
-0.02,0.02          particle spacing in x and z (m)
-0                  floor slope (degrees)
-0,0,0              periodic in x, y, z: 0 no
-0                  add an inner wall: 0 no
-0                  add an obstacle: 0 no
-0                  add a wavemaker: 0 no
-0                  add a gate: 0 no
-0                  add a floating body: 0 no
-2                  fluid fill: 2 a block of particles on the lattice
-0                  hydrostatic correction of boundary pressure: 0 no
-0.02,0.58          water block: x from, x to (m)
-0.02,0.39          water block: z from, z to (m)
-0                  fill another region: 0 no
-3.0,1.0            end time and output interval (s)
-0.                 time of the first output (s)
-0.0005,1.0,-1.0    detailed output: interval, start, end (s)
-0.0001,1           first time step (s), variable time step: 1 yes
-0.2                Courant number
-0.92               smoothing length as a multiple of the particle diagonal
-0                  Riemann solver: 0 none
-1                  compiler line of the original (read and ignored by this port)
-1                  position precision: 1 single
-";
+/// The still tank of `common`, run for 3 s with a frame every second.
+fn tank() -> String {
+    let from = "0.6,0.1            end time";
+    assert!(common::STILL_TANK.contains(from));
+    common::STILL_TANK.replace(from, "3.0,1.0            end time")
+}
 
 /// Rows of a frame file: x, z, u, w, rho, p, mass.
 fn rows(text: &str) -> Vec<Vec<f64>> {
@@ -68,7 +32,7 @@ fn rows(text: &str) -> Vec<Vec<f64>> {
 #[test]
 fn still_water_stays_at_rest_in_fast_mode() {
     let d = common::fresh_dir("fast-still");
-    common::generate_in(&d, TANK.as_bytes(), "fast-still");
+    common::generate_in(&d, tank().as_bytes(), "fast-still");
     let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
         .args(["--fast", "-q"])
         .current_dir(&d)
