@@ -38,13 +38,20 @@ fn set_line(p: &Path, n: usize, text: &str) {
     std::fs::write(p, v.join("\n") + "\n").unwrap();
 }
 
-fn solver(d: &Path, env: &[(&str, &str)]) -> Output {
+/// sphysics2d in `d` with `args` and `env` (SPHYSICS_THREADS unset, so
+/// `--threads` in `args` decides).
+fn run_args(d: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
-    c.args(["-q", "--threads", "1"]).current_dir(d);
+    c.args(args).current_dir(d).env_remove("SPHYSICS_THREADS");
     for (k, v) in env {
         c.env(k, v);
     }
     c.output().expect("run sphysics2d")
+}
+
+/// The quiet one-thread run most tests use.
+fn solver(d: &Path, env: &[(&str, &str)]) -> Output {
+    run_args(d, &["-q", "--threads", "1"], env)
 }
 
 fn stderr_of(o: &Output) -> String {
@@ -368,11 +375,7 @@ fn interrupted_and_resumed(tag: &str, step: i32, full: &Path) -> Option<PathBuf>
     assert_eq!(o.status.code(), Some(130), "{}", e);
     assert!(e.contains("--resume"), "{}", e);
     assert!(d.join("CHECKPOINT").exists());
-    let o = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .args(["-q", "--threads", "2", "--resume"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
+    let o = run_args(&d, &["-q", "--threads", "2", "--resume"], &[]);
     let e = stderr_of(&o);
     assert!(o.status.success(), "resume: {}", e);
     assert!(e.contains("resuming from CHECKPOINT"), "{}", e);
@@ -425,16 +428,11 @@ fn fast_mode_resumes_exactly() {
         return;
     };
     let fast = |d: &Path, threads: &str, resume: bool, env: &[(&str, &str)]| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
-        c.args(["-q", "--fast", "--threads", threads])
-            .current_dir(d);
+        let mut args = vec!["-q", "--fast", "--threads", threads];
         if resume {
-            c.arg("--resume");
+            args.push("--resume");
         }
-        for (k, v) in env {
-            c.env(k, v);
-        }
-        c.output().unwrap()
+        run_args(d, &args, env)
     };
     let o = fast(&full, "1", false, &[]);
     assert!(o.status.success(), "{}", stderr_of(&o));
@@ -444,11 +442,7 @@ fn fast_mode_resumes_exactly() {
     let o = fast(&d, "1", false, &[("SPHYSICS_INTERRUPT_AFTER_STEP", "8")]);
     assert_eq!(o.status.code(), Some(130), "{}", stderr_of(&o));
     // The faithful mode refuses a fast checkpoint.
-    let o = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .args(["-q", "--resume"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
+    let o = run_args(&d, &["-q", "--resume"], &[]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr_of(&o).contains("fast mode"), "{}", stderr_of(&o));
     let o = fast(&d, "2", true, &[]);
@@ -474,14 +468,7 @@ fn resume_matches_the_original(n: u32) {
     };
     let txt = case.join("steps/case.txt");
     let d = common::generate_file(&case, &txt, &format!("resume-case{}", n));
-    let run = |args: &[&str], env: &[(&str, &str)]| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
-        c.args(args).current_dir(&d).env_remove("SPHYSICS_THREADS");
-        for (k, v) in env {
-            c.env(k, v);
-        }
-        c.output().unwrap()
-    };
+    let run = |args: &[&str], env: &[(&str, &str)]| run_args(&d, args, env);
     let o = run(
         &["-q", "--threads", "1"],
         &[("SPHYSICS_INTERRUPT_AFTER_STEP", "13")],
@@ -527,13 +514,7 @@ fn damaged_checkpoint_is_refused() {
     let Some(d) = case1_frames("resume-bad") else {
         return;
     };
-    let resume = |d: &Path| {
-        Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-            .args(["-q", "--threads", "1", "--resume"])
-            .current_dir(d)
-            .output()
-            .unwrap()
-    };
+    let resume = |d: &Path| run_args(d, &["-q", "--threads", "1", "--resume"], &[]);
     let o = resume(&d);
     assert_eq!(o.status.code(), Some(1));
     assert!(
