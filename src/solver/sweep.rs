@@ -168,12 +168,24 @@ impl Par {
 
     /// `f(k)` for k in 0..n, on the pool when there is one; results in k
     /// order.
+    ///
+    /// The pool sees the closure only as a `dyn Fn` ([`map_on`]): handing
+    /// every caller's closure type to rayon would instantiate rayon's job
+    /// machinery once per pair routine, kernel, viscosity and precision,
+    /// about a third of the optimised binary and of its compile time; this
+    /// way it is instantiated once per result type. One indirect call per
+    /// worker task costs nothing next to the sweep it runs.
     pub fn map<R: Send>(&self, n: usize, f: impl Fn(usize) -> R + Sync + Send) -> Vec<R> {
         match &self.pool {
-            Some(pool) if n > 1 => pool.install(|| (0..n).into_par_iter().map(&f).collect()),
+            Some(pool) if n > 1 => map_on(pool, n, &f),
             _ => (0..n).map(f).collect(),
         }
     }
+}
+
+/// `f(k)` for k in 0..n on `pool`, results in k order (see [`Par::map`]).
+fn map_on<R: Send>(pool: &rayon::ThreadPool, n: usize, f: &(dyn Fn(usize) -> R + Sync)) -> Vec<R> {
+    pool.install(|| (0..n).into_par_iter().map(f).collect())
 }
 
 /// A segment of the sweep: its pairs do not depend on any other segment's,
@@ -648,17 +660,18 @@ pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, p
                     // cell's column, and this thread adds only to the sides
                     // whose cell is in one of its columns.
                     unsafe {
+                        // Two compiled copies of the pair loop: both sides
+                        // (nearly every cell pair), and one side chosen at
+                        // run time for the cell pairs that straddle two
+                        // threads' columns.
                         match (own(cp.j1) == me, own(cp.j2) == me) {
                             (true, true) => {
-                                cell_terms::<X, P, true, true>(cr, kinds, cp, p, acc, &mut g, base)
-                            }
-                            (true, false) => {
-                                cell_terms::<X, P, true, false>(cr, kinds, cp, p, acc, &mut g, base)
-                            }
-                            (false, true) => {
-                                cell_terms::<X, P, false, true>(cr, kinds, cp, p, acc, &mut g, base)
+                                cell_terms(cr, kinds, cp, p, acc, &mut g, base, true, true)
                             }
                             (false, false) => {}
+                            (add_i, add_j) => {
+                                cell_terms(cr, kinds, cp, p, acc, &mut g, base, add_i, add_j)
+                            }
                         }
                     }
                 });
@@ -675,13 +688,15 @@ pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, p
     p.finish(c, gs);
 }
 
-/// The terms of the pairs of cell pair `cp`, added to side i when `I`, to
-/// side j when `J`; `base`: the cell pair's key.
+/// The terms of the pairs of cell pair `cp`, added to side i when `add_i`,
+/// to side j when `add_j`; `base`: the cell pair's key. Always inlined, so
+/// a call with constant sides compiles to a loop without the tests.
 ///
 /// # Safety
 /// The caller owns the particles of the sides it adds to.
 #[inline(always)]
-unsafe fn cell_terms<X: Real, P: PairTerms<X>, const I: bool, const J: bool>(
+#[allow(clippy::too_many_arguments)]
+unsafe fn cell_terms<X: Real, P: PairTerms<X>>(
     c: &Common<X>,
     kinds: Kinds,
     cp: CellPair,
@@ -689,16 +704,18 @@ unsafe fn cell_terms<X: Real, P: PairTerms<X>, const I: bool, const J: bool>(
     acc: &P::Acc,
     g: &mut P::G,
     base: PairKey,
+    add_i: bool,
+    add_j: bool,
 ) {
     pairs_of(c, kinds, cp, &mut |w, pr| {
         let t = p.compute(c, &pr);
         // SAFETY: as the caller's.
         unsafe {
-            if I {
+            if add_i {
                 p.apply_i(acc, &pr, &t);
                 p.global(g, base | w as PairKey, &pr, &t);
             }
-            if J {
+            if add_j {
                 p.apply_j(acc, &pr, &t);
             }
         }

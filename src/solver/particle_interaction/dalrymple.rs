@@ -20,10 +20,11 @@ use crate::solver::real::Real;
 use crate::solver::sweep::{Pair, PairKey, PairTerms};
 
 /// The pair body of self/celij_BC_Dalrymple(_FloatingBodies): momentum,
-/// energy, continuity and XSPH terms of particles i and j. `FB` selects the
+/// energy, continuity and XSPH terms of particles i and j. `fb` selects the
 /// floating-body form of the pressure force.
-pub struct DalrympleTerms<K, V, const FB: bool> {
+pub struct DalrympleTerms<K, V> {
     pub corr: KernelCorrection,
+    pub fb: bool,
     pub _t: std::marker::PhantomData<(K, V)>,
 }
 
@@ -46,7 +47,7 @@ pub struct DalrympleT<VT> {
     visc_dt: f32,
 }
 
-impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for DalrympleTerms<K, V, FB> {
+impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
     type T = DalrympleT<V::T>;
     type Acc = SphAcc;
     type G = AcGlobal;
@@ -73,7 +74,7 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Dalrympl
 
         let plain_i = (c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
         let plain_j = (c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
-        let (press_i, press_j) = if FB {
+        let (press_i, press_j) = if self.fb {
             let nb = c.nb as usize;
             let nbfm = c.nbfm as usize;
             let side = |k: usize, plain: (f32, f32), fx: f32, fz: f32, pmo: f32| {

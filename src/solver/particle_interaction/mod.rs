@@ -391,13 +391,8 @@ impl<X: Real> Sph<X> {
             Boundary::Dalrymple => {
                 let corr = self.opt.correction;
                 crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
-                    if fb {
-                        let p = dalrymple::DalrympleTerms::<K, V, true> { corr, _t: Default::default() };
-                        terms(&mut self.c, kinds, &p, &self.par);
-                    } else {
-                        let p = dalrymple::DalrympleTerms::<K, V, false> { corr, _t: Default::default() };
-                        terms(&mut self.c, kinds, &p, &self.par);
-                    }
+                    let p = dalrymple::DalrympleTerms::<K, V> { corr, fb, _t: Default::default() };
+                    terms(&mut self.c, kinds, &p, &self.par);
                 }));
             }
             Boundary::Monaghan => {

@@ -77,9 +77,10 @@ pub(super) fn wall_visc<X: Real>(
 /// `call MonaghanBC(...)`: the variant for the floating-body flag and the
 /// angular-momentum switch; the floating-body friction goes to `fr`.
 #[inline(always)]
-pub(super) fn wall_force<X: Real, const FB: bool>(
+pub(super) fn wall_force<X: Real>(
     c: &Common<X>,
     fr: &mut BodyOps,
+    fb: bool,
     amc: bool,
     iip: usize,
     jjp: usize,
@@ -88,7 +89,7 @@ pub(super) fn wall_force<X: Real, const FB: bool>(
     duxp: f32,
     duzp: f32,
 ) -> (f32, f32) {
-    match (FB, amc) {
+    match (fb, amc) {
         (false, false) => Plain::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
         (false, true) => AngMom::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
         (true, false) => FloatingBodies::bc(c, fr, iip, jjp, drx, drz, duxp, duzp),
@@ -123,17 +124,18 @@ struct FluidT<VT> {
 }
 
 /// The pair body of self/celij_BC_Monaghan_2D and their floating-body
-/// forms. `FB`: floating-body form; the pair's `celij` flag selects the
+/// forms. `fb`: floating-body form; the pair's `celij` flag selects the
 /// celij form of the floating-body routine (see the module doc). The
 /// kernel correction and the monaghanBC variant are chosen at run time
 /// (`corr`, `amc`) to keep the number of compiled loops small.
-pub struct MonaghanTerms<K, V, const FB: bool> {
+pub struct MonaghanTerms<K, V> {
     pub corr: KernelCorrection,
+    pub fb: bool,
     pub amc: bool,
     pub _t: std::marker::PhantomData<(K, V)>,
 }
 
-impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for MonaghanTerms<K, V, FB> {
+impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
     type T = MonaghanT<V::T>;
     type Acc = SphAcc;
     type G = AcGlobal;
@@ -183,11 +185,11 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
             let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
             let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
             // The floating-body self routine adds term2j to particle i.
-            let t2i = if FB && !p.celij { term2j } else { term2i };
+            let t2i = if self.fb && !p.celij { term2j } else { term2i };
             let aTE = [c.pm[j] * (term1i + t2i), c.pm[i] * (term1j + term2j)];
 
             // The floating-body celij routine weighs j's term with pm(j).
-            let pmi = if FB && p.celij { c.pm[j] } else { c.pm[i] };
+            let pmi = if self.fb && p.celij { c.pm[j] } else { c.pm[i] };
             let xsph = xsph_terms(c, j, &st, pmi);
 
             let curl = if c.ipoute == 1 && c.i_vort == 1 {
@@ -204,11 +206,11 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
                 curl,
             });
         } else if i > nb && j <= nb {
-            let (fxbMON, fzbMON) = wall_force::<X, FB>(c, &mut body, amc, i, j, drx, drz, dux, duz);
+            let (fxbMON, fzbMON) = wall_force(c, &mut body, self.fb, amc, i, j, drx, drz, dux, duz);
             ops_i.add(fxbMON, fzbMON);
             let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
             ops_i.add(temp * dux, temp * duz);
-            if FB && j > nbfm {
+            if self.fb && j > nbfm {
                 // The opposite force on the floating body (not per unit mass).
                 ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
                 let k = if p.celij { i } else { j };
@@ -217,16 +219,16 @@ impl<X: Real, K: Kernel, V: Viscosity, const FB: bool> PairTerms<X> for Monaghan
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
-                wall_force::<X, FB>(c, &mut body, amc, j, i, -drx, -drz, -dux, -duz);
+                wall_force(c, &mut body, self.fb, amc, j, i, -drx, -drz, -dux, -duz);
             ops_j.add(fxbMON, fzbMON);
             let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
             ops_j.sub(temp * dux, temp * duz);
-            if FB && i > nbfm {
+            if self.fb && i > nbfm {
                 ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
                 let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
                 ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
             }
-        } else if FB && i <= nb && j <= nb {
+        } else if self.fb && i <= nb && j <= nb {
             // Wall particles of a floating body against other walls.
             (ops_i, ops_j) = wall_wall_terms(c, &mut body, amc, i, j, drx, drz, dux, duz);
         }
@@ -311,16 +313,16 @@ pub(super) fn wall_wall_terms<X: Real>(
     if i > nbfm {
         if j > nbfm {
             if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
-                let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, i, j, drx, drz, dux, duz);
+                let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, i, j, drx, drz, dux, duz);
                 oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
                 oj.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
             }
         } else {
-            let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, i, j, drx, drz, dux, duz);
+            let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, i, j, drx, drz, dux, duz);
             oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
         }
     } else if j > nbfm {
-        let (fxbMON, fzbMON) = wall_force::<X, true>(c, fr, amc, j, i, -drx, -drz, -dux, -duz);
+        let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, j, i, -drx, -drz, -dux, -duz);
         oj.add(fxbMON * c.pm[i], fzbMON * c.pm[i]);
     }
     (oi, oj)
@@ -332,12 +334,8 @@ pub(super) fn wall_wall_terms<X: Real>(
 pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, kinds: Kinds, opt: &Options, par: &Par) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
     crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
-        if opt.floating_bodies {
-            let p = MonaghanTerms::<K, V, true> { corr, amc, _t: std::marker::PhantomData };
-            terms(c, kinds, &p, par);
-        } else {
-            let p = MonaghanTerms::<K, V, false> { corr, amc, _t: std::marker::PhantomData };
-            terms(c, kinds, &p, par);
-        }
+        let fb = opt.floating_bodies;
+        let p = MonaghanTerms::<K, V> { corr, fb, amc, _t: std::marker::PhantomData };
+        terms(c, kinds, &p, par);
     }));
 }

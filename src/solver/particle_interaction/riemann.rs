@@ -450,11 +450,7 @@ fn wall_force<X: Real>(
     duxp: f32,
     duzp: f32,
 ) -> (f32, f32) {
-    if fb {
-        monaghan::wall_force::<X, true>(c, fr, amc, iip, jjp, drx, drz, duxp, duzp)
-    } else {
-        monaghan::wall_force::<X, false>(c, fr, amc, iip, jjp, drx, drz, duxp, duzp)
-    }
+    monaghan::wall_force(c, fr, fb, amc, iip, jjp, drx, drz, duxp, duzp)
 }
 
 /// Run-time choices of a Riemann sweep.
