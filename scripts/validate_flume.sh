@@ -10,10 +10,10 @@
 #   env: H (designed height, m, default 0.06), T (period, s, default 1.0),
 #        RAMP (s, default T), WAVES (full periods to analyse, default 4),
 #        SPHYSICS_THREADS (solver workers).
-# DX defaults to 0.02. Measured at 0.04 on the shared 2-core development
-# machine: 50 s CPU (139 s wall) per simulated second, 16 min wall for the
-# 6.9 s run; 0.02 has four times the particles and about half the time step,
-# so expect roughly eight times that (not measured).
+# DX defaults to 0.02. Measured on the shared 2-core development machine
+# (H = 0.10, T = 2, 11.1 s run, 2 threads): dx = 0.04 28 s CPU (16 s wall)
+# per simulated second; dx = 0.02 (four times the particles, half the time
+# step) 658 s CPU (577 s wall), so the 0.02 run takes about two hours.
 #
 # The analysis window is computed, not guessed: the full-height wave leaves
 # the paddle at t = RAMP and its energy travels at the group velocity cg of
