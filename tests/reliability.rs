@@ -60,8 +60,13 @@ fn stderr_of(o: &Output) -> String {
 
 /// The run must fail with status 1, no panic, and name `want` (each part).
 fn fails_naming(d: &Path, want: &[&str]) -> String {
-    let o = solver(d, &[]);
-    let e = stderr_of(&o);
+    failed_naming(&solver(d, &[]), want)
+}
+
+/// `o` failed with status 1, no panic, and its stderr names `want` (each
+/// part); that stderr.
+fn failed_naming(o: &Output, want: &[&str]) -> String {
+    let e = stderr_of(o);
     assert_eq!(o.status.code(), Some(1), "stderr: {}", e);
     assert!(!e.contains("panicked"), "{}", e);
     for w in want {
@@ -530,15 +535,7 @@ fn damaged_checkpoint_is_refused() {
     data[k] ^= 0x55;
     std::fs::write(&p, &data).unwrap();
     let energy = std::fs::read(d.join("ENERGY")).unwrap();
-    let o = resume(&d);
-    let e = stderr_of(&o);
-    assert_eq!(o.status.code(), Some(1), "{}", e);
-    assert!(
-        e.contains("checksum") && e.contains("i_restartRun"),
-        "{}",
-        e
-    );
-    assert!(!e.contains("panicked"), "{}", e);
+    failed_naming(&resume(&d), &["checksum", "i_restartRun"]);
     assert_eq!(std::fs::read(d.join("ENERGY")).unwrap(), energy);
     std::fs::write(&p, b"not a checkpoint\n").unwrap();
     let e = stderr_of(&resume(&d));
@@ -564,14 +561,7 @@ fn failed_frame_write_stops_cleanly() {
         .current_dir(&d)
         .output()
         .unwrap();
-    let e = stderr_of(&o);
-    assert_eq!(o.status.code(), Some(1), "{}", e);
-    assert!(
-        e.contains("PART_0001") && e.contains("cannot write"),
-        "{}",
-        e
-    );
-    assert!(!e.contains("panicked"), "{}", e);
+    failed_naming(&o, &["PART_0001", "cannot write"]);
     assert!(part_files(&d).is_empty(), "{:?}", part_files(&d));
     no_temporaries(&d);
     for f in ["DT", "ENERGY", "sph.out"] {
