@@ -1,5 +1,5 @@
 //! Fast mode (`sphysics2d --fast`) against the faithful mode, for golden
-//! cases 1-4 over their 30-step `steps/` runs: the physics (total energy
+//! cases 1-4 and 6-8 over their 30-step `steps/` runs: the physics (total energy
 //! of every ENERGY record within 0.5 %, every particle position of every
 //! frame within 0.1 dx), and determinism (the whole run folder
 //! byte-identical at --threads 1, 2 and 8).
@@ -19,12 +19,21 @@ use std::process::Command;
 
 /// Runs `sphysics2d --fast --threads N` in `d`, which must succeed.
 fn run_fast(d: &Path, threads: usize) {
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .current_dir(d)
+    run_fast_env(d, threads, false)
+}
+
+/// [`run_fast`]; `scalar`: with `SPHYSICS_FAST_SCALAR=1` (the scalar pair
+/// loop of the dynamic-boundary kernel instead of the batched one).
+fn run_fast_env(d: &Path, threads: usize, scalar: bool) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+    cmd.current_dir(d)
         .args(["--fast", "--threads", &threads.to_string()])
         .env_remove("SPHYSICS_THREADS")
-        .output()
-        .expect("run sphysics2d --fast");
+        .env_remove("SPHYSICS_FAST_SCALAR");
+    if scalar {
+        cmd.env("SPHYSICS_FAST_SCALAR", "1");
+    }
+    let out = cmd.output().expect("run sphysics2d --fast");
     std::fs::write(d.join("run.stdout"), &out.stdout).unwrap();
     assert!(
         out.status.success(),
@@ -171,6 +180,21 @@ fn case4_fast_physics_vs_faithful() {
     physics_vs_faithful(4);
 }
 
+#[test]
+fn case6_fast_physics_vs_faithful() {
+    physics_vs_faithful(6);
+}
+
+#[test]
+fn case7_fast_physics_vs_faithful() {
+    physics_vs_faithful(7);
+}
+
+#[test]
+fn case8_fast_physics_vs_faithful() {
+    physics_vs_faithful(8);
+}
+
 /// Fast mode gives the same bytes at 1, 2 and 8 threads (every output file,
 /// screen output included, CPU-time lines masked).
 fn threads_identical(n: u32) {
@@ -204,4 +228,45 @@ fn case1_fast_same_bytes_at_1_2_8_threads() {
 #[test]
 fn case3_fast_same_bytes_at_1_2_8_threads() {
     threads_identical(3);
+}
+
+/// The batched, vectorised pair loop of fast mode's dynamic-boundary kernel
+/// gives the bytes of its scalar loop (`SPHYSICS_FAST_SCALAR=1`): the same
+/// terms added in the same order, at 2 threads.
+fn batched_same_as_scalar(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let batched = fast_steps_run(&case, n, 2);
+    let scalar = common::generate_file(
+        &case,
+        &case.join("steps/case.txt"),
+        &format!("fast-scalar-case{}", n),
+    );
+    run_fast_env(&scalar, 2, true);
+    let report = common::assert_same_dirs(
+        &scalar,
+        &batched,
+        &common::solver_options(),
+        &format!("case{} --fast: scalar vs batched pair loop", n),
+    );
+    common::assert_compared(
+        &report,
+        &["ENERGY", "DT", "EPART", "PART_0030", "run.stdout"],
+        "fast",
+    );
+    common::cleanup(&scalar);
+    common::cleanup(&batched);
+}
+
+/// Case 1: Wendland kernel, artificial viscosity.
+#[test]
+fn case1_fast_batched_same_bytes_as_scalar() {
+    batched_same_as_scalar(1);
+}
+
+/// Case 2: cubic spline (its branch and the tensile correction), a gate.
+#[test]
+fn case2_fast_batched_same_bytes_as_scalar() {
+    batched_same_as_scalar(2);
 }

@@ -27,6 +27,9 @@ pub struct ViscArgs<X: Real> {
     pub cbar: f32,
     pub robar: f32,
     pub one_over_rhobar: f32,
+    /// The masses pm(i) and pm(j).
+    pub pmi: f32,
+    pub pmj: f32,
 }
 
 /// A viscosity model, in two parts: the pair's terms from the state
@@ -58,8 +61,8 @@ impl Viscosity for Artificial {
     fn terms<X: Real>(
         c: &Common<X>,
         a: &ViscArgs<X>,
-        i: usize,
-        j: usize,
+        _i: usize,
+        _j: usize,
         g: &Grad,
     ) -> ([f32; 4], f32, f32) {
         // Computed for every pair and then chosen without a branch
@@ -69,10 +72,10 @@ impl Viscosity for Artificial {
         let approaching = -c.viscos_val * a.cbar * amubar / a.robar;
         let pi_visc = std::hint::select_unpredictable(a.dot <= 0.0, approaching, 0.0);
         let t = [
-            c.pm[j] * pi_visc * g.frxi,
-            c.pm[j] * pi_visc * g.frzi,
-            c.pm[i] * pi_visc * g.frxj,
-            c.pm[i] * pi_visc * g.frzj,
+            a.pmj * pi_visc * g.frxi,
+            a.pmj * pi_visc * g.frzi,
+            a.pmi * pi_visc * g.frxj,
+            a.pmi * pi_visc * g.frzj,
         ];
         let term2i = 0.5 * pi_visc * (g.frxi * a.dux + g.frzi * a.duz);
         let term2j = 0.5 * pi_visc * (g.frxj * a.dux + g.frzj * a.duz);
@@ -102,19 +105,12 @@ fn laminar_temps<X: Real>(c: &Common<X>, a: &ViscArgs<X>, g: &Grad) -> (f32, f32
 
 /// The laminar force terms (i gains, j loses).
 #[inline(always)]
-fn laminar_force<X: Real>(
-    c: &Common<X>,
-    a: &ViscArgs<X>,
-    i: usize,
-    j: usize,
-    tempi: f32,
-    tempj: f32,
-) -> [f32; 4] {
+fn laminar_force<X: Real>(a: &ViscArgs<X>, tempi: f32, tempj: f32) -> [f32; 4] {
     [
-        c.pm[j] * tempi * a.dux,
-        c.pm[j] * tempi * a.duz,
-        c.pm[i] * tempj * a.dux,
-        c.pm[i] * tempj * a.duz,
+        a.pmj * tempi * a.dux,
+        a.pmj * tempi * a.duz,
+        a.pmi * tempj * a.dux,
+        a.pmi * tempj * a.duz,
     ]
 }
 
@@ -127,12 +123,12 @@ impl Viscosity for Laminar {
     fn terms<X: Real>(
         c: &Common<X>,
         a: &ViscArgs<X>,
-        i: usize,
-        j: usize,
+        _i: usize,
+        _j: usize,
         g: &Grad,
     ) -> ([f32; 4], f32, f32) {
         let (tempi, tempj) = laminar_temps(c, a, g);
-        let t = laminar_force(c, a, i, j, tempi, tempj);
+        let t = laminar_force(a, tempi, tempj);
         let term2i = -0.5 * tempi * (a.dux * a.dux + a.duz * a.duz);
         let term2j = -0.5 * tempj * (a.dux * a.dux + a.duz * a.duz);
         (t, term2i, term2j)
@@ -166,13 +162,13 @@ impl Viscosity for LaminarSps {
         let tau_xz_c = c.tau_xz_uno_rho2[i] + c.tau_xz_uno_rho2[j];
         let tau_zz_c = c.tau_zz_uno_rho2[i] + c.tau_zz_uno_rho2[j];
         let sps = [
-            c.pm[j] * (tau_xx_c * g.frxi + tau_xz_c * g.frzi),
-            c.pm[j] * (tau_xz_c * g.frxi + tau_zz_c * g.frzi),
-            c.pm[i] * (tau_xx_c * g.frxj + tau_xz_c * g.frzj),
-            c.pm[i] * (tau_xz_c * g.frxj + tau_zz_c * g.frzj),
+            a.pmj * (tau_xx_c * g.frxi + tau_xz_c * g.frzi),
+            a.pmj * (tau_xz_c * g.frxi + tau_zz_c * g.frzi),
+            a.pmi * (tau_xx_c * g.frxj + tau_xz_c * g.frzj),
+            a.pmi * (tau_xz_c * g.frxj + tau_zz_c * g.frzj),
         ];
         let (tempi, tempj) = laminar_temps(c, a, g);
-        let lam = laminar_force(c, a, i, j, tempi, tempj);
+        let lam = laminar_force(a, tempi, tempj);
 
         let term2i = -0.5 * tempi * (a.dux * a.dux + a.duz * a.duz)
             - 0.5

@@ -83,6 +83,10 @@ pub struct Par {
     /// [`super::fast::parallel`] (same physics, the same bits at any
     /// thread count, not the faithful term arrangement).
     pub fast: bool,
+    /// Fast mode's dynamic-boundary kernel on its scalar pair loop instead
+    /// of the batched, vectorised one (environment `SPHYSICS_FAST_SCALAR=1`):
+    /// the same bits, slower; there so the tests can show the two agree.
+    pub fast_scalar: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -135,6 +139,7 @@ impl Par {
         Ok(Par {
             threads: n,
             fast: false,
+            fast_scalar: false,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -145,6 +150,7 @@ impl Par {
         Par {
             threads: 1,
             fast: false,
+            fast_scalar: false,
             pool: None,
             spare: Spare::default(),
         }

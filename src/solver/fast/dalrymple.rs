@@ -11,6 +11,17 @@
 //! order of one walk over the whole list at any thread count. No thread
 //! writes another's particles, and there is no atomic.
 //!
+//! Without CSPH gradients (SPS) or vorticity output, and with the artificial
+//! or laminar viscosity, the same walk runs batched (`sweep_batched`): a
+//! block of places' pairs inside the support is packed with both sides'
+//! values ([`Side`]) into fixed arrays, their terms are computed in one loop
+//! the compiler turns into vector code (eight lanes where the processor has
+//! AVX2, chosen at run time; four otherwise), and they are then added place
+//! by place in the scalar walk's order. Each lane performs the scalar
+//! code's IEEE operations and no multiply-add is fused, so the result is
+//! bit for bit that of the scalar walk (`SPHYSICS_FAST_SCALAR=1` selects the
+//! scalar walk; `tests/fast_mode.rs` compares the two).
+//!
 //! With a periodic boundary the faithful sweep corrects the distance by
 //! cell column; there each particle instead walks its own neighbour list
 //! built from the faithful pair list (`Neighbours`, `gather`) and sums only
@@ -40,8 +51,8 @@ use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::monaghan::pressure_term;
-use crate::solver::particle_interaction::pair_start_terms;
+use crate::solver::particle_interaction::monaghan::{pressure_term, pressure_term_values};
+use crate::solver::particle_interaction::{pair_start_terms, pair_start_values, PairStart, Side};
 use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, support, Kinds, Pair, Par};
 use crate::solver::Sph;
@@ -279,6 +290,125 @@ fn inside<X: Real>(
     n
 }
 
+/// What one pair inside the support gives its two particles i and j, apart
+/// from the CSPH gradients and the vorticity (which read the state by
+/// index, so [`pair`] adds them itself): each a product the scalar code
+/// adds to a sum, computed by the faithful formulas from the sides'
+/// values ([`pair_start_values`], [`pressure_term_values`],
+/// [`Viscosity::terms`]).
+#[derive(Clone, Copy, Default)]
+struct Terms<VT> {
+    /// pm(j) p_v (frx, frz), which i loses, and pm(i) p_v (frx, frz), which
+    /// j gains.
+    pres: [f32; 4],
+    visc: VT,
+    /// The thermal-energy terms of i and j.
+    te: [f32; 2],
+    /// The continuity terms of i and j.
+    ar: [f32; 2],
+    /// The XSPH terms: (dux, duz) pm(j) Wab / rhobar, which i loses, and
+    /// (dux, duz) pm(i) Wab / rhobar, which j gains.
+    xsph: [f32; 4],
+    /// The pair's visc_dt term.
+    vd: f32,
+}
+
+/// The [`Terms`] of the pair (i, j) with the sides' values `a`, `b` and
+/// the distance vector from j to i; also the pair's start terms, for the
+/// CSPH gradients. `i` and `j` only reach the viscosity (the SPS stresses
+/// are read by index; the other viscosities ignore them).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn pair_terms<X: Real, K: Kernel, V: Viscosity>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    i: usize,
+    j: usize,
+) -> (Terms<V::T>, PairStart<X>) {
+    let st = pair_start_values::<X, K>(c, a, b, drx, drz, rr2);
+    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
+    let (frx, frz) = (g.frxi, g.frzi);
+    let p_v = pressure_term_values::<X, K>(c, a, b, Wab);
+    let (pmi, pmj) = (a.pm, b.pm);
+    let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
+    let term1 = 0.5 * p_v * (frx * dux + frz * duz);
+    let dot2 = dux * frx + duz * frz;
+    let wi = pmj * Wab * st.one_over_rhobar;
+    let wj = pmi * Wab * st.one_over_rhobar;
+    let t = Terms {
+        pres: [
+            pmj * p_v * frx,
+            pmj * p_v * frz,
+            pmi * p_v * frx,
+            pmi * p_v * frz,
+        ],
+        visc,
+        te: [pmj * (term1 + term2i), pmi * (term1 + term2j)],
+        ar: [pmj * dot2, pmi * dot2],
+        xsph: [dux * wi, duz * wi, dux * wj, duz * wj],
+        vd: st.visc_dt,
+    };
+    (t, st)
+}
+
+/// The six sums every run needs, of one particle.
+#[derive(Clone, Copy, Default)]
+struct Six {
+    ax: f32,
+    az: f32,
+    ar: f32,
+    aTE: f32,
+    ux: f32,
+    wx: f32,
+}
+
+/// Adds pair terms `t` to i's sums (`si`) and j's: each sum receives its
+/// terms in the statement order of the faithful dynamic-boundary body.
+#[inline(always)]
+fn apply<V: Viscosity>(si: &mut Six, sj: &mut Six, t: &Terms<V::T>) {
+    si.ax -= t.pres[0];
+    si.az -= t.pres[1];
+    sj.ax += t.pres[2];
+    sj.az += t.pres[3];
+    V::add_i(&mut si.ax, &mut si.az, &t.visc);
+    V::add_j(&mut sj.ax, &mut sj.az, &t.visc);
+    si.aTE += t.te[0];
+    sj.aTE += t.te[1];
+    si.ar += t.ar[0];
+    sj.ar += t.ar[1];
+    si.ux -= t.xsph[0];
+    si.wx -= t.xsph[1];
+    sj.ux += t.xsph[2];
+    sj.wx += t.xsph[3];
+}
+
+impl Sums {
+    #[inline(always)]
+    fn six(&self) -> Six {
+        Six {
+            ax: self.ax,
+            az: self.az,
+            ar: self.ar,
+            aTE: self.aTE,
+            ux: self.ux,
+            wx: self.wx,
+        }
+    }
+    #[inline(always)]
+    fn set_six(&mut self, s: &Six) {
+        self.ax = s.ax;
+        self.az = s.az;
+        self.ar = s.ar;
+        self.aTE = s.aTE;
+        self.ux = s.ux;
+        self.wx = s.wx;
+    }
+}
+
 /// Both sides of pair `e` of particle i (inside the support): i's terms
 /// added to `si`, j's to `sj`, the visc_dt term into `vd`. The terms are
 /// those [`gather`] sums from either end (the distance vector from j's end
@@ -292,20 +422,20 @@ fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
     sj: &mut Sums,
     vd: &mut f32,
 ) {
-    let (j, drx, drz, rr2) = (e.j as usize, e.drx, e.drz, e.rr2);
-    let st = pair_start_terms::<X, K>(c, KernelCorrection::None, i, j, drx, drz, rr2);
-    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
-    let (frx, frz) = (g.frxi, g.frzi);
-    *vd = fmax(st.visc_dt, *vd);
-
-    let p_v = pressure_term::<X, K>(c, i, j, Wab);
-    let (pmi, pmj) = (c.pm[i], c.pm[j]);
-    si.ax -= pmj * p_v * frx;
-    si.az -= pmj * p_v * frz;
-    sj.ax += pmi * p_v * frx;
-    sj.az += pmi * p_v * frz;
+    let j = e.j as usize;
+    let (t, st) = pair_terms::<X, K, V>(
+        c,
+        &Side::of(c, i),
+        &Side::of(c, j),
+        e.drx,
+        e.drz,
+        e.rr2,
+        i,
+        j,
+    );
+    *vd = fmax(t.vd, *vd);
     if GRAD {
-        let gt = gradients_terms(c, i, j, dux, duz, &g);
+        let gt = gradients_terms(c, i, j, st.dux, st.duz, &st.g);
         for (a, t) in si.grad.iter_mut().zip(gt[0]) {
             *a -= t;
         }
@@ -313,24 +443,13 @@ fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
             *a -= t;
         }
     }
-    let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
-    V::add_i(&mut si.ax, &mut si.az, &visc);
-    V::add_j(&mut sj.ax, &mut sj.az, &visc);
-    let term1 = 0.5 * p_v * (frx * dux + frz * duz);
-    si.aTE += pmj * (term1 + term2i);
-    sj.aTE += pmi * (term1 + term2j);
-    let dot2 = dux * frx + duz * frz;
-    si.ar += pmj * dot2;
-    sj.ar += pmi * dot2;
-    let wi = pmj * Wab * st.one_over_rhobar;
-    let wj = pmi * Wab * st.one_over_rhobar;
-    si.ux -= dux * wi;
-    si.wx -= duz * wi;
-    sj.ux += dux * wj;
-    sj.wx += duz * wj;
+    let (mut a, mut b) = (si.six(), sj.six());
+    apply::<V>(&mut a, &mut b, &t);
+    si.set_six(&a);
+    sj.set_six(&b);
     let nb = c.nb as usize;
     if CURL && i > nb && j > nb {
-        let cu = vorticity_terms(c, i, j, dux, duz, &g);
+        let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
         si.curl[0] += cu[0];
         si.curl[1] += cu[1];
         sj.curl[0] += cu[2];
@@ -411,6 +530,259 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: 
     (all, m)
 }
 
+/// The viscosities whose pair terms read the state through the sides'
+/// values only (not the SPS stresses by index), in the force form
+/// `[f32; 4]`: those [`sweep_batched`] runs.
+trait ByValue: Viscosity<T = [f32; 4]> {}
+impl ByValue for crate::solver::calc_viscosity::Artificial {}
+impl ByValue for crate::solver::calc_viscosity::Laminar {}
+
+/// Pairs per batch of [`sweep_batched`]: its arrays stay in the level-1
+/// cache.
+const BATCH: usize = 128;
+
+/// A batch of pairs, one fixed array per quantity in one block (so the
+/// compiler sees that no two overlap, and the loop over them runs on
+/// vector lanes): the inputs, then the [`Terms`].
+struct Batch<X> {
+    b: [u32; BATCH],
+    drx: [X; BATCH],
+    drz: [X; BATCH],
+    rr2: [f32; BATCH],
+    /// The two sides' values, field by field (see [`Side`]).
+    si: [[f32; BATCH]; 7],
+    sj: [[f32; BATCH]; 7],
+    /// pres, visc, te, ar, xsph and vd of each pair, in [`Terms`]' order.
+    out: [[f32; BATCH]; 17],
+}
+
+impl<X: Real> Batch<X> {
+    fn new() -> Box<Batch<X>> {
+        Box::new(Batch {
+            b: [0; BATCH],
+            drx: [X::w(0.0); BATCH],
+            drz: [X::w(0.0); BATCH],
+            rr2: [0.0; BATCH],
+            si: [[0.0; BATCH]; 7],
+            sj: [[0.0; BATCH]; 7],
+            out: [[0.0; BATCH]; 17],
+        })
+    }
+}
+
+#[inline(always)]
+fn side_at(v: &[[f32; BATCH]; 7], k: usize) -> Side {
+    Side {
+        up: v[0][k],
+        wp: v[1][k],
+        rhop: v[2][k],
+        cs: v[3][k],
+        pr: v[4][k],
+        p: v[5][k],
+        pm: v[6][k],
+    }
+}
+
+#[inline(always)]
+fn put_side(v: &mut [[f32; BATCH]; 7], k: usize, s: &Side) {
+    v[0][k] = s.up;
+    v[1][k] = s.wp;
+    v[2][k] = s.rhop;
+    v[3][k] = s.cs;
+    v[4][k] = s.pr;
+    v[5][k] = s.p;
+    v[6][k] = s.pm;
+}
+
+/// The [`Terms`] of the batch's first `n` pairs: the same calls as the
+/// scalar [`pair`], over the batch's arrays, in a loop without branches or
+/// indexed reads that the compiler turns into vector code.
+#[inline(always)]
+fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    let n = n.min(BATCH);
+    for k in 0..n {
+        let (t, _) = pair_terms::<X, K, V>(
+            c,
+            &side_at(&bt.si, k),
+            &side_at(&bt.sj, k),
+            bt.drx[k],
+            bt.drz[k],
+            bt.rr2[k],
+            0,
+            0,
+        );
+        let o = &mut bt.out;
+        o[0][k] = t.pres[0];
+        o[1][k] = t.pres[1];
+        o[2][k] = t.pres[2];
+        o[3][k] = t.pres[3];
+        o[4][k] = t.visc[0];
+        o[5][k] = t.visc[1];
+        o[6][k] = t.visc[2];
+        o[7][k] = t.visc[3];
+        o[8][k] = t.te[0];
+        o[9][k] = t.te[1];
+        o[10][k] = t.ar[0];
+        o[11][k] = t.ar[1];
+        o[12][k] = t.xsph[0];
+        o[13][k] = t.xsph[1];
+        o[14][k] = t.xsph[2];
+        o[15][k] = t.xsph[3];
+        o[16][k] = t.vd;
+    }
+}
+
+/// [`batch_terms`] compiled for AVX2 (eight lanes): every lane does the
+/// scalar code's IEEE operations (no fused multiply-add), so the terms are
+/// bit for bit those of the plain build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    batch_terms::<X, K, V>(c, bt, n)
+}
+
+/// [`batch_terms`], on AVX2 where the processor has it.
+#[inline(always)]
+fn batch_terms_best<X: Real, K: Kernel, V: ByValue>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+    avx2: bool,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: avx2 is set only where the processor has AVX2.
+        unsafe { batch_terms_avx2::<X, K, V>(c, bt, n) };
+        return;
+    }
+    let _ = avx2;
+    batch_terms::<X, K, V>(c, bt, n)
+}
+
+/// [`sweep_verlet`] for the runs without CSPH gradients or vorticity and a
+/// [`ByValue`] viscosity, with the same result bit for bit: the same pairs
+/// and terms, added in the same order. The places are taken in blocks: the
+/// block's pairs inside the support are packed into a [`Batch`] with both
+/// sides' values, their terms computed in one vectorised loop, then added
+/// place by place in the scalar walk's order. The sums of the places a
+/// worker owns are kept one array per quantity.
+fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
+    c: &Common<X>,
+    v: &Verlet,
+    par: &Par,
+) -> (Vec<Sums>, f32) {
+    #[cfg(target_arch = "x86_64")]
+    let avx2 = std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2 = false;
+    // The positions and sides by place, so the walk reads them in order.
+    let xs: Vec<X> = v.order.iter().map(|&k| c.xp[k as usize]).collect();
+    let zs: Vec<X> = v.order.iter().map(|&k| c.zp[k as usize]).collect();
+    let sides: Vec<Side> = v.order.iter().map(|&k| Side::of(c, k as usize)).collect();
+    let run = |r: usize| {
+        let (walk, lo, hi) = v.ranges[r];
+        let m = hi - lo;
+        let mut own = vec![Six::default(); m];
+        let mut vd = f32::NEG_INFINITY;
+        let mut bt = Batch::<X>::new();
+        // The pieces of places in the batch: (place, first pair, end of its
+        // pairs, whether the place's last pair is in it). A place whose
+        // candidates do not fit goes on in the next batch.
+        let mut pieces: Vec<(usize, usize, usize, bool)> = Vec::new();
+        // The sums of the place being added, across batches.
+        let mut si = Six::default();
+        let mut open = false;
+        let mut a = walk;
+        let mut from = 0usize; // the next candidate of place a
+        while a < hi {
+            pieces.clear();
+            let mut n = 0usize;
+            while a < hi && n < BATCH {
+                let later = v.later(a);
+                // An earlier place gives only the pairs with owned places.
+                let cand = if a < lo {
+                    let first = later.partition_point(|&b| (b as usize) < lo);
+                    let last = later.partition_point(|&b| (b as usize) < hi);
+                    &later[first..last]
+                } else {
+                    later
+                };
+                let take = (cand.len() - from).min(BATCH - n);
+                let n0 = n;
+                let (xi, zi) = (xs[a], zs[a]);
+                for &b in &cand[from..from + take] {
+                    let drx = xi - xs[b as usize];
+                    let drz = zi - zs[b as usize];
+                    let (rr2, within) = support(c, drx, drz);
+                    bt.b[n] = b;
+                    bt.drx[n] = drx;
+                    bt.drz[n] = drz;
+                    bt.rr2[n] = rr2;
+                    n += usize::from(within);
+                }
+                let s_i = &sides[a];
+                for k in n0..n {
+                    put_side(&mut bt.si, k, s_i);
+                    put_side(&mut bt.sj, k, &sides[bt.b[k] as usize]);
+                }
+                from += take;
+                let done = from == cand.len();
+                pieces.push((a, n0, n, done));
+                if done {
+                    a += 1;
+                    from = 0;
+                }
+            }
+            batch_terms_best::<X, K, V>(c, &mut bt, n, avx2);
+            let o = &bt.out;
+            for &(a, k0, k1, done) in &pieces {
+                // A place starts from its sums so far; a piece after one of
+                // the same place that is not its last goes on with `si`.
+                if !open {
+                    si = if a >= lo { own[a - lo] } else { Six::default() };
+                }
+                open = !done;
+                for k in k0..k1 {
+                    let t = Terms {
+                        pres: [o[0][k], o[1][k], o[2][k], o[3][k]],
+                        visc: [o[4][k], o[5][k], o[6][k], o[7][k]],
+                        te: [o[8][k], o[9][k]],
+                        ar: [o[10][k], o[11][k]],
+                        xsph: [o[12][k], o[13][k], o[14][k], o[15][k]],
+                        vd: o[16][k],
+                    };
+                    vd = fmax(t.vd, vd);
+                    let b = bt.b[k] as usize;
+                    if b < hi {
+                        apply::<V>(&mut si, &mut own[b - lo], &t);
+                    } else {
+                        apply::<V>(&mut si, &mut Six::default(), &t);
+                    }
+                }
+                if done && a >= lo {
+                    own[a - lo] = si;
+                }
+            }
+        }
+        (own, vd)
+    };
+    let parts = if v.ranges.len() <= 1 {
+        vec![run(0)]
+    } else {
+        par.map(v.ranges.len(), run)
+    };
+    let np = c.np.max(0) as usize;
+    let mut all = vec![Sums::default(); np + 1];
+    let mut m = f32::NEG_INFINITY;
+    for ((_, lo, _), (own, vd)) in v.ranges.iter().zip(parts) {
+        for (a, s) in own.iter().enumerate() {
+            all[v.order[lo + a] as usize].set_six(s);
+        }
+        m = fmax(vd, m);
+    }
+    (all, m)
+}
+
 impl<X: Real> Sph<X> {
     /// Fast-mode `ac` for the cases [`supports`] accepts: the faithful
     /// `ac_main`'s inputs and outputs, the sums by gather.
@@ -451,8 +823,17 @@ impl<X: Real> Sph<X> {
             let v = self.fast_list.as_mut().expect("built above");
             v.fit_threads(&self.par);
             let v = &*v;
+            use crate::solver::calc_viscosity::{Artificial, Laminar};
+            use crate::solver::parameters::ViscosityKind as VK;
+            let batched = !grad && !curl && !self.par.fast_scalar;
             crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
                 match (grad, curl) {
+                    _ if batched && self.opt.viscosity == VK::Artificial => {
+                        sweep_batched::<X, K, Artificial>(&self.c, v, &self.par)
+                    }
+                    _ if batched && self.opt.viscosity == VK::Laminar => {
+                        sweep_batched::<X, K, Laminar>(&self.c, v, &self.par)
+                    }
                     (false, false) => sweep_verlet::<X, K, V, false, false>(&self.c, v, &self.par),
                     (true, false) => sweep_verlet::<X, K, V, true, false>(&self.c, v, &self.par),
                     (false, true) => sweep_verlet::<X, K, V, false, true>(&self.c, v, &self.par),

@@ -86,6 +86,39 @@ pub struct PairStart<X: Real> {
     pub visc_dt: f32,
 }
 
+/// The state of one particle of a pair as the pair formulas read it,
+/// taken by value: the formulas then need no index into the state, so fast
+/// mode can run them over packed copies in a loop the compiler vectorises
+/// ([`crate::solver::fast::dalrymple`]). The faithful routines load it from
+/// the arrays ([`Side::of`]); the values, and so the bits, are the same.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Side {
+    pub up: f32,
+    pub wp: f32,
+    pub rhop: f32,
+    pub cs: f32,
+    /// p / rho^2 (`pr`, set at the start of `ac`).
+    pub pr: f32,
+    pub p: f32,
+    pub pm: f32,
+}
+
+impl Side {
+    /// Particle k's values.
+    #[inline(always)]
+    pub fn of<X: Real>(c: &Common<X>, k: usize) -> Side {
+        Side {
+            up: c.up[k],
+            wp: c.wp[k],
+            rhop: c.rhop[k],
+            cs: c.cs[k],
+            pr: c.pr[k],
+            p: c.p[k],
+            pm: c.pm[k],
+        }
+    }
+}
+
 /// See [`PairStart`]; reads the state only.
 #[inline(always)]
 pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
@@ -97,20 +130,40 @@ pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
     drz: X,
     rr2: f32,
 ) -> PairStart<X> {
-    let dux = c.up[i] - c.up[j];
-    let duz = c.wp[i] - c.wp[j];
+    let mut s = pair_start_values::<X, K>(c, &Side::of(c, i), &Side::of(c, j), drx, drz, rr2);
+    if corr == KernelCorrection::Kc {
+        s.kc = correction::kc_terms(c, i, j, s.Wab);
+    }
+    // Uncorrected, g holds the kernel gradient itself.
+    s.g = correction::corrected_gradient(c, corr, i, j, s.g.frxi, s.g.frzi);
+    s
+}
+
+/// [`pair_start_terms`] of the pair (a, b) from its two sides' values,
+/// without kernel correction (`g` the kernel gradient, no KC terms).
+#[inline(always)]
+pub fn pair_start_values<X: Real, K: super::kernels::Kernel>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    drx: X,
+    drz: X,
+    rr2: f32,
+) -> PairStart<X> {
+    let dux = a.up - b.up;
+    let duz = a.wp - b.wp;
 
     let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
-    let kc = if corr == KernelCorrection::Kc {
-        correction::kc_terms(c, i, j, Wab)
-    } else {
-        [None, None]
+    let g = super::calc_viscosity::Grad {
+        frxi: frx,
+        frzi: frz,
+        frxj: frx,
+        frzj: frz,
     };
-    let g = correction::corrected_gradient(c, corr, i, j, frx, frz);
 
-    let robar = 0.5 * (c.rhop[i] + c.rhop[j]);
-    let one_over_rhobar = 2.0 / (c.rhop[i] + c.rhop[j]);
-    let cbar = 0.5 * (c.cs[i] + c.cs[j]);
+    let robar = 0.5 * (a.rhop + b.rhop);
+    let one_over_rhobar = 2.0 / (a.rhop + b.rhop);
+    let cbar = 0.5 * (a.cs + b.cs);
 
     let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
     PairStart {
@@ -129,8 +182,10 @@ pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
             cbar,
             robar,
             one_over_rhobar,
+            pmi: a.pm,
+            pmj: b.pm,
         },
-        kc,
+        kc: [None, None],
         visc_dt: dot / (rr2 + c.eta2),
     }
 }

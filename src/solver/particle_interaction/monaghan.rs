@@ -22,7 +22,7 @@
 use super::monaghan_bc::{
     AngMom, BodyOps, FloatingBodies, FloatingBodiesAngMom, MonaghanBc, Plain,
 };
-use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, SphAcc};
+use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, Side, SphAcc};
 use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
@@ -39,20 +39,31 @@ pub(crate) fn pressure_term<X: Real, K: Kernel>(
     j: usize,
     Wab: f32,
 ) -> f32 {
-    let mut p_v = c.pr[i] + c.pr[j];
+    pressure_term_values::<X, K>(c, &Side::of(c, i), &Side::of(c, j), Wab)
+}
+
+/// [`pressure_term`] from the two sides' values.
+#[inline(always)]
+pub(crate) fn pressure_term_values<X: Real, K: Kernel>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    Wab: f32,
+) -> f32 {
+    let mut p_v = a.pr + b.pr;
     if K::TENSILE {
         let mut fab = Wab * c.od_Wdeltap;
         fab = fab * fab;
         fab = fab * fab;
-        let Ra = if c.p[i] > 0.0 {
-            0.01 * c.pr[i]
+        let Ra = if a.p > 0.0 {
+            0.01 * a.pr
         } else {
-            0.2 * c.pr[i].abs()
+            0.2 * a.pr.abs()
         };
-        let Rb = if c.p[j] > 0.0 {
-            0.01 * c.pr[j]
+        let Rb = if b.p > 0.0 {
+            0.01 * b.pr
         } else {
-            0.2 * c.pr[j].abs()
+            0.2 * b.pr.abs()
         };
         p_v += (Ra + Rb) * fab;
     }
