@@ -117,6 +117,30 @@ impl Side {
             pm: c.pm[k],
         }
     }
+
+    /// Particle k's values that [`pair_start_values`] reads (the others
+    /// zero): the faithful routines load no more than before.
+    #[inline(always)]
+    pub fn start<X: Real>(c: &Common<X>, k: usize) -> Side {
+        Side {
+            up: c.up[k],
+            wp: c.wp[k],
+            rhop: c.rhop[k],
+            cs: c.cs[k],
+            pm: c.pm[k],
+            ..Side::default()
+        }
+    }
+
+    /// Particle k's values that the pressure term reads (the others zero).
+    #[inline(always)]
+    pub fn pressure<X: Real>(c: &Common<X>, k: usize) -> Side {
+        Side {
+            pr: c.pr[k],
+            p: c.p[k],
+            ..Side::default()
+        }
+    }
 }
 
 /// See [`PairStart`]; reads the state only.
@@ -130,7 +154,7 @@ pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
     drz: X,
     rr2: f32,
 ) -> PairStart<X> {
-    let mut s = pair_start_values::<X, K>(c, &Side::of(c, i), &Side::of(c, j), drx, drz, rr2);
+    let mut s = pair_start_values::<X, K>(c, &Side::start(c, i), &Side::start(c, j), drx, drz, rr2);
     if corr == KernelCorrection::Kc {
         s.kc = correction::kc_terms(c, i, j, s.Wab);
     }

@@ -39,7 +39,7 @@ pub(crate) fn pressure_term<X: Real, K: Kernel>(
     j: usize,
     Wab: f32,
 ) -> f32 {
-    pressure_term_values::<X, K>(c, &Side::of(c, i), &Side::of(c, j), Wab)
+    pressure_term_values::<X, K>(c, &Side::pressure(c, i), &Side::pressure(c, j), Wab)
 }
 
 /// [`pressure_term`] from the two sides' values.
