@@ -11,7 +11,7 @@ use super::real::Real;
 pub trait Kernel: Send + Sync {
     /// The `index_tensile` value the kernel routine sets (1: the pair
     /// routines add Monaghan's tensile correction).
-    const TENSILE: bool;
+    fn tensile<X: Real>(c: &Common<X>) -> bool;
     /// W(r) and grad W for the pair vector (drx, drz) with r^2 = rr2.
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32);
 }
@@ -19,7 +19,10 @@ pub trait Kernel: Send + Sync {
 /// Port of kernel_gaussian_2D.
 pub struct Gaussian;
 impl Kernel for Gaussian {
-    const TENSILE: bool = true;
+    #[inline(always)]
+    fn tensile<X: Real>(_c: &Common<X>) -> bool {
+        true
+    }
     #[inline(always)]
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
         let gauss = 1.0f32;
@@ -37,7 +40,10 @@ impl Kernel for Gaussian {
 /// Port of kernel_quadratic_2D.
 pub struct Quadratic;
 impl Kernel for Quadratic {
-    const TENSILE: bool = false;
+    #[inline(always)]
+    fn tensile<X: Real>(_c: &Common<X>) -> bool {
+        false
+    }
     #[inline(always)]
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
         let rad = rr2.sqrt();
@@ -53,7 +59,10 @@ impl Kernel for Quadratic {
 /// Port of kernel_cubic_2D.
 pub struct Cubic;
 impl Kernel for Cubic {
-    const TENSILE: bool = true;
+    #[inline(always)]
+    fn tensile<X: Real>(_c: &Common<X>) -> bool {
+        true
+    }
     #[inline(always)]
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
         let rad = rr2.sqrt();
@@ -82,7 +91,10 @@ impl Kernel for Cubic {
 /// Port of kernel_wendland5_2D.
 pub struct Wendland5;
 impl Kernel for Wendland5 {
-    const TENSILE: bool = false;
+    #[inline(always)]
+    fn tensile<X: Real>(_c: &Common<X>) -> bool {
+        false
+    }
     #[inline(always)]
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
         let rad = rr2.sqrt();
@@ -100,10 +112,52 @@ impl Kernel for Wendland5 {
     }
 }
 
-/// Run `$body` with the type alias `$K` bound to the kernel type chosen by
-/// `$kind` (a [`super::parameters::KernelKind`]).
+/// The kernel the run chose (`i_kernel` of the state), picked pair by pair:
+/// the pair loops are compiled once for all four kernels instead of once
+/// per kernel, which takes most of the optimised build's time off those
+/// loops, for one well-predicted branch per pair. The operations of each
+/// kernel are those of its own type, so the bits are the same.
+pub struct AnyKernel;
+impl Kernel for AnyKernel {
+    #[inline(always)]
+    fn tensile<X: Real>(c: &Common<X>) -> bool {
+        match c.i_kernel {
+            1 => Gaussian::tensile(c),
+            2 => Quadratic::tensile(c),
+            3 => Cubic::tensile(c),
+            _ => Wendland5::tensile(c),
+        }
+    }
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        // i_kernel is one of 1, 2, 3, 5 (Options::new refuses the others).
+        match c.i_kernel {
+            1 => Gaussian::kernel(c, drx, drz, rr2),
+            2 => Quadratic::kernel(c, drx, drz, rr2),
+            3 => Cubic::kernel(c, drx, drz, rr2),
+            _ => Wendland5::kernel(c, drx, drz, rr2),
+        }
+    }
+}
+
+/// Run `$body` with the type alias `$K` bound to [`AnyKernel`] (`$kind`,
+/// a [`super::parameters::KernelKind`], is the run's choice, which
+/// AnyKernel reads from the state): one compiled copy of the body.
 #[macro_export]
 macro_rules! with_kernel {
+    ($kind:expr, $K:ident => $body:expr) => {{
+        let _ = $kind;
+        type $K = $crate::solver::kernels::AnyKernel;
+        $body
+    }};
+}
+
+/// Run `$body` with the type alias `$K` bound to the kernel type chosen by
+/// `$kind` (a [`super::parameters::KernelKind`]): one compiled copy per
+/// kernel, for the loops that run on vector lanes (fast mode's batched
+/// terms), where a choice per pair would stop the vectorisation.
+#[macro_export]
+macro_rules! with_kernel_static {
     ($kind:expr, $K:ident => $body:expr) => {
         match $kind {
             $crate::solver::parameters::KernelKind::Gaussian => {

@@ -169,12 +169,23 @@ struct Sums {
     curl: [f32; 2],
 }
 
+/// What a sweep sums besides the six sums every run needs: the CSPH
+/// gradients (SPS viscosity) and the vorticity (frames that write it).
+/// Run-time flags, not type parameters: the scalar walks run only where
+/// the batched one cannot, and one compiled copy serves all four cases.
+#[derive(Clone, Copy)]
+struct Reads {
+    grad: bool,
+    curl: bool,
+}
+
 /// Particle k's sums over its neighbours, and the largest visc_dt term.
 #[inline(always)]
-fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+fn gather<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     k: usize,
     nbs: &[Nb<X>],
+    rd: Reads,
 ) -> (Sums, f32) {
     let mut s = Sums::default();
     let mut visc_dt = f32::NEG_INFINITY;
@@ -193,7 +204,7 @@ fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
         let pmj = c.pm[j];
         s.ax -= pmj * p_v * frx;
         s.az -= pmj * p_v * frz;
-        if GRAD {
+        if rd.grad {
             let gt = gradients_terms(c, i, j, dux, duz, &g);
             for (a, t) in s.grad.iter_mut().zip(gt[0]) {
                 *a -= t;
@@ -207,7 +218,7 @@ fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
         let w = pmj * Wab * one_over_rhobar;
         s.ux -= dux * w;
         s.wx -= duz * w;
-        if CURL && i > nb && j > nb {
+        if rd.curl && i > nb && j > nb {
             let cu = vorticity_terms(c, i, j, dux, duz, &g);
             s.curl[0] += cu[0];
             s.curl[1] += cu[1];
@@ -217,17 +228,18 @@ fn gather<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
 }
 
 /// Every particle's sums, on the worker threads by particle range.
-fn sweep<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+fn sweep<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     nbs: &Neighbours<X>,
     par: &Par,
+    rd: Reads,
 ) -> (Vec<Sums>, f32) {
     let run = |r: usize| {
         let (lo, hi) = nbs.ranges[r];
         let mut v = Vec::with_capacity(hi - lo);
         let mut m = f32::NEG_INFINITY;
         for k in lo..hi {
-            let (s, vd) = gather::<X, K, V, GRAD, CURL>(c, k, nbs.of(r, k));
+            let (s, vd) = gather::<X, K, V>(c, k, nbs.of(r, k), rd);
             m = fmax(vd, m);
             v.push(s);
         }
@@ -414,13 +426,14 @@ impl Sums {
 /// those [`gather`] sums from either end (the distance vector from j's end
 /// is the exact negation of this one), each computed once.
 #[inline(always)]
-fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+fn pair<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     i: usize,
     e: &Near<X>,
     si: &mut Sums,
     sj: &mut Sums,
     vd: &mut f32,
+    rd: Reads,
 ) {
     let j = e.j as usize;
     let (t, st) = pair_terms::<X, K, V>(
@@ -434,7 +447,7 @@ fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
         j,
     );
     *vd = fmax(t.vd, *vd);
-    if GRAD {
+    if rd.grad {
         let gt = gradients_terms(c, i, j, st.dux, st.duz, &st.g);
         for (a, t) in si.grad.iter_mut().zip(gt[0]) {
             *a -= t;
@@ -448,7 +461,7 @@ fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
     si.set_six(&a);
     sj.set_six(&b);
     let nb = c.nb as usize;
-    if CURL && i > nb && j > nb {
+    if rd.curl && i > nb && j > nb {
         let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
         si.curl[0] += cu[0];
         si.curl[1] += cu[1];
@@ -467,10 +480,11 @@ fn pair<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
 /// particle receives its terms in the order of a single walk over all
 /// places, whatever the number of workers: first those of the pairs where
 /// it is the later place (by the earlier place), then its own list.
-fn sweep_verlet<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: bool>(
+fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     v: &Verlet,
     par: &Par,
+    rd: Reads,
 ) -> (Vec<Sums>, f32) {
     let run = |r: usize| {
         let (walk, lo, hi) = v.ranges[r];
@@ -501,10 +515,10 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity, const GRAD: bool, const CURL: 
             let mut s = if a < lo { Sums::default() } else { own[a - lo] };
             for e in &near[..n1] {
                 let sj = &mut own[e.b as usize - lo];
-                pair::<X, K, V, GRAD, CURL>(c, i, e, &mut s, sj, &mut vd);
+                pair::<X, K, V>(c, i, e, &mut s, sj, &mut vd, rd);
             }
             for e in &near[n1..n2] {
-                pair::<X, K, V, GRAD, CURL>(c, i, e, &mut s, &mut spare, &mut vd);
+                pair::<X, K, V>(c, i, e, &mut s, &mut spare, &mut vd, rd);
             }
             if a >= lo {
                 own[a - lo] = s;
@@ -799,6 +813,7 @@ impl<X: Real> Sph<X> {
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        let rd = Reads { grad, curl };
         let (sums, visc_dt) = if self.c.i_periodicOBs[0] == 1 {
             // Through the periodic boundary the faithful sweep corrects
             // the distance by cell column: the gather over the faithful
@@ -807,12 +822,7 @@ impl<X: Real> Sph<X> {
             let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
             drop(pairs);
             crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
-                match (grad, curl) {
-                    (false, false) => sweep::<X, K, V, false, false>(&self.c, &nbs, &self.par),
-                    (true, false) => sweep::<X, K, V, true, false>(&self.c, &nbs, &self.par),
-                    (false, true) => sweep::<X, K, V, false, true>(&self.c, &nbs, &self.par),
-                    (true, true) => sweep::<X, K, V, true, true>(&self.c, &nbs, &self.par),
-                }
+                sweep::<X, K, V>(&self.c, &nbs, &self.par, rd)
             }))
         } else {
             let kind = filed_kinds(&self.c);
@@ -826,20 +836,18 @@ impl<X: Real> Sph<X> {
             use crate::solver::calc_viscosity::{Artificial, Laminar};
             use crate::solver::parameters::ViscosityKind as VK;
             let batched = !grad && !curl && !self.par.fast_scalar;
-            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
-                match (grad, curl) {
-                    _ if batched && self.opt.viscosity == VK::Artificial => {
-                        sweep_batched::<X, K, Artificial>(&self.c, v, &self.par)
-                    }
-                    _ if batched && self.opt.viscosity == VK::Laminar => {
-                        sweep_batched::<X, K, Laminar>(&self.c, v, &self.par)
-                    }
-                    (false, false) => sweep_verlet::<X, K, V, false, false>(&self.c, v, &self.par),
-                    (true, false) => sweep_verlet::<X, K, V, true, false>(&self.c, v, &self.par),
-                    (false, true) => sweep_verlet::<X, K, V, false, true>(&self.c, v, &self.par),
-                    (true, true) => sweep_verlet::<X, K, V, true, true>(&self.c, v, &self.par),
-                }
-            }))
+            match self.opt.viscosity {
+                VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
+                    sweep_batched::<X, K, Artificial>(&self.c, v, &self.par)
+                }),
+                VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
+                    sweep_batched::<X, K, Laminar>(&self.c, v, &self.par)
+                }),
+                _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+                    self.opt.viscosity,
+                    V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd)
+                )),
+            }
         };
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);

@@ -51,7 +51,7 @@ pub(crate) fn pressure_term_values<X: Real, K: Kernel>(
     Wab: f32,
 ) -> f32 {
     let mut p_v = a.pr + b.pr;
-    if K::TENSILE {
+    if K::tensile(c) {
         let mut fab = Wab * c.od_Wdeltap;
         fab = fab * fab;
         fab = fab * fab;
