@@ -4,14 +4,19 @@
 # 1 s with a frame every 0.05 s, turned into ParaView files and two PNGs.
 #
 # It builds with the `test` profile, the one `cargo test` uses (optimised,
-# see Cargo.toml), so the README's two commands share one build.
+# see Cargo.toml), and builds the tests too, so the README's two commands
+# share one build.
 #
 # usage: scripts/demo.sh [CASE_FILE] [RUN_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 case_file="$(cd "$(dirname "${1:-$root/scripts/demo_case.txt}")" && pwd)/$(basename "${1:-$root/scripts/demo_case.txt}")"
 run_dir="${2:-$root/run/demo}"
-cargo build --profile test --manifest-path "$root/Cargo.toml" --bins
+# `cargo test --no-run` builds everything `cargo test` needs (the bins
+# included) in one go: the test harnesses and their dependencies compile
+# beside the library on the second core, and the README's second command
+# then only runs the tests.
+cargo test --no-run --manifest-path "$root/Cargo.toml"
 target="${CARGO_TARGET_DIR:-$root/target}"
 bin="$target/debug/sphysics"
 rm -rf "$run_dir"

@@ -7,7 +7,7 @@
 //! then `sphysics2d` there.
 //!
 //! - `caseN_run_prefix` (CI): the same case file with only tmax lowered, to
-//!   (K + 1/2) out with K = 10 (or the number of leading frames the folder
+//!   (K + 1/2) out with K = 4 (or the number of leading frames the folder
 //!   keeps, if fewer), so the run writes frames 1..K. Those frames must match
 //!   the kept ones byte for byte, DT, ENERGY, sph.out and the screen output
 //!   must be line prefixes of the golden files, MovingBodyHistory.out must
@@ -42,8 +42,11 @@ use std::path::{Path, PathBuf};
 const CASES: [u32; 7] = [1, 2, 3, 4, 6, 7, 8];
 
 /// Frames the prefix runs write (at most; fewer if the folder keeps fewer
-/// leading frames).
-const PREFIX_FRAMES: usize = 10;
+/// leading frames). Four frames are 500-1800 steps of the seven cases, far
+/// past the 30-step runs of `tests/solver_golden.rs`; ten took this file
+/// from about 75 s to 180 s of `cargo test` on the 2-core development
+/// machine, and the full runs are the ignored tests below.
+const PREFIX_FRAMES: usize = 4;
 
 /// `caseN` and its `run/` folder, or None (skipped loudly) when missing.
 fn run_folder(n: u32) -> Option<(PathBuf, PathBuf)> {
