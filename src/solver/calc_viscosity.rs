@@ -37,7 +37,7 @@ pub struct ViscArgs<X: Real> {
 /// `add_j`, in the original's statement order for each particle).
 pub trait Viscosity: Send + Sync {
     /// The force terms of one pair.
-    type T: Copy + Send + Sync;
+    type T: Copy + Send + Sync + 'static;
     /// The terms, and (term2i, term2j) for the thermal-energy equation.
     fn terms<X: Real>(
         c: &Common<X>,

@@ -17,7 +17,7 @@ use crate::fortran::listwrite::Item;
 /// terms (read from the state) and how each side adds them.
 trait FilterPair: Send + Sync + Sized {
     /// The terms of one pair.
-    type T<X: Real>: Copy + Send + Sync;
+    type T<X: Real>: Copy + Send + Sync + 'static;
     /// The arrays the filter's sweep adds to.
     type Acc: Sync;
     /// The first particle taking part (nstart_MLS / nstart_Shepard).

@@ -156,8 +156,17 @@ impl Par {
         }
     }
 
+    /// Keeps `v` for a later [`Par::buffer`] of its type (fast mode's term
+    /// and incidence arrays: fresh ones each sweep cost page faults).
+    pub(crate) fn recycle<T: Send + 'static>(&self, v: Vec<T>) {
+        let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
+        if spare.len() < 64 {
+            spare.push(Box::new(v));
+        }
+    }
+
     /// An empty buffer, from the spare ones when there is one of that type.
-    fn buffer<T: Send + 'static>(&self) -> Vec<T> {
+    pub(crate) fn buffer<T: Send + 'static>(&self) -> Vec<T> {
         let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
         match spare.iter().position(|b| b.is::<Vec<T>>()) {
             Some(k) => {
@@ -592,7 +601,7 @@ impl<T: Copy + Default> Col<T> {
 pub trait PairTerms<X: Real>: Sync {
     /// What one pair contributes (plain data: fast mode keeps the terms
     /// of a whole sweep and reads them from any thread).
-    type T: Send + Sync;
+    type T: Send + Sync + 'static;
     /// The arrays the routine adds to, taken out of [`Common`] during the
     /// term phase.
     type Acc: Sync;

@@ -57,9 +57,10 @@ impl Incidence {
     /// The incidence lists of `pairs` over particles 0..=np (counting sort:
     /// one pass to count, one pass in pair order to fill, so each list is
     /// in pair order by construction).
-    pub fn new<X: Real>(pairs: &[Pair<X>], np: usize) -> Incidence {
+    pub fn new<X: Real>(pairs: &[Pair<X>], np: usize, par: &Par) -> Incidence {
         let n = np + 2;
-        let mut start = vec![0u32; n + 1];
+        let mut start = par.buffer::<u32>();
+        start.resize(n + 1, 0);
         for p in pairs {
             start[p.i as usize + 1] += 1;
             start[p.j as usize + 1] += 1;
@@ -68,7 +69,8 @@ impl Incidence {
             start[k + 1] += start[k];
         }
         let mut fill: Vec<u32> = start[..n].to_vec();
-        let mut idx = vec![0u32; 2 * pairs.len()];
+        let mut idx = par.buffer::<u32>();
+        idx.resize(2 * pairs.len(), 0);
         for (k, p) in pairs.iter().enumerate() {
             let (i, j) = (p.i as usize, p.j as usize);
             idx[fill[i] as usize] = 2 * k as u32;
@@ -77,6 +79,12 @@ impl Incidence {
             fill[j] += 1;
         }
         Incidence { start, idx }
+    }
+
+    /// Hands the arrays back to `par` for the next sweep.
+    fn recycle(self, par: &Par) {
+        par.recycle(self.start);
+        par.recycle(self.idx);
     }
 
     /// Particle k's entries.
@@ -125,7 +133,8 @@ pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], 
                 let lo = (k * per).min(n);
                 let hi = (lo + per).min(n);
                 let mut g = p.new_global();
-                let mut v = Vec::with_capacity(hi - lo);
+                let mut v = par.buffer::<P::T>();
+                v.reserve(hi - lo);
                 for (off, pr) in pairs[lo..hi].iter().enumerate() {
                     let t = p.compute(cr, pr);
                     p.global(&mut g, (lo + off) as PairKey, pr, &t);
@@ -135,14 +144,14 @@ pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], 
             })
             .into_iter()
             .unzip();
-        let inc = Incidence::new(pairs, np);
+        let inc = Incidence::new(pairs, np, par);
         let acc = &acc;
-        let terms = &terms;
+        let tm = &terms;
         let gather = |(lo, hi): (usize, usize)| {
             for k in lo..hi {
                 for &e in inc.of(k) {
                     let place = (e >> 1) as usize;
-                    let t = &terms[place / per][place % per];
+                    let t = &tm[place / per][place % per];
                     let pr = &pairs[place];
                     // SAFETY: the ranges are disjoint and particle k's
                     // entries name pairs in which k is the side applied,
@@ -162,6 +171,10 @@ pub fn parallel<X: Real, P: PairTerms<X>>(c: &mut Common<X>, pairs: &[Pair<X>], 
         } else {
             let rs = balanced_ranges(&inc.start, par.threads);
             par.map(rs.len(), |k| gather(rs[k]));
+        }
+        inc.recycle(par);
+        for v in terms {
+            par.recycle(v);
         }
         gs
     };
