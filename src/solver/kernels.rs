@@ -1,8 +1,9 @@
 //! The smoothing kernels (kernel_gaussian/quadratic/cubic/wendland5_2D).
 //!
-//! Each kernel is a zero-sized type so the pair loops are compiled once per
-//! kernel and the choice is made outside them. `kernel` returns the COMMON
-//! values it sets: (Wab, frx, frz).
+//! Each kernel is a zero-sized type; `kernel` returns the COMMON values it
+//! sets: (Wab, frx, frz). The pair loops take [`AnyKernel`], which picks the
+//! run's kernel pair by pair (one compiled copy of each loop); fast mode's
+//! vectorised terms take the kernel's own type (`with_kernel_static!`).
 
 use super::common::Common;
 use super::real::Real;

@@ -526,6 +526,20 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
         }
         (own, vd)
     };
+    by_ranges(c, v, par, run, |all, s| *all = s)
+}
+
+/// `run(r)` for every worker range r of `v` (on the pool when there are
+/// several), each giving the sums of the places it owns and its largest
+/// visc_dt term; the sums put at their particles (`put`), and the largest
+/// term of all.
+fn by_ranges<X: Real, S: Send>(
+    c: &Common<X>,
+    v: &Verlet,
+    par: &Par,
+    run: impl Fn(usize) -> (Vec<S>, f32) + Sync + Send,
+    put: impl Fn(&mut Sums, S),
+) -> (Vec<Sums>, f32) {
     let parts = if v.ranges.len() <= 1 {
         vec![run(0)]
     } else {
@@ -537,7 +551,7 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     // The maximum does not depend on the order (see AcGlobal::finish).
     for ((_, lo, _), (own, vd)) in v.ranges.iter().zip(parts) {
         for (a, s) in own.into_iter().enumerate() {
-            all[v.order[lo + a] as usize] = s;
+            put(&mut all[v.order[lo + a] as usize], s);
         }
         m = fmax(vd, m);
     }
@@ -780,21 +794,7 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
         }
         (own, vd)
     };
-    let parts = if v.ranges.len() <= 1 {
-        vec![run(0)]
-    } else {
-        par.map(v.ranges.len(), run)
-    };
-    let np = c.np.max(0) as usize;
-    let mut all = vec![Sums::default(); np + 1];
-    let mut m = f32::NEG_INFINITY;
-    for ((_, lo, _), (own, vd)) in v.ranges.iter().zip(parts) {
-        for (a, s) in own.iter().enumerate() {
-            all[v.order[lo + a] as usize].set_six(s);
-        }
-        m = fmax(vd, m);
-    }
-    (all, m)
+    by_ranges(c, v, par, run, |all, s| all.set_six(&s))
 }
 
 impl<X: Real> Sph<X> {
