@@ -156,15 +156,11 @@ impl<X: Real> Neighbours<X> {
     }
 }
 
-/// One particle's sums.
+/// One particle's sums: the six every run needs, and the CSPH gradients and
+/// vorticity terms the scalar walks add when the run reads them.
 #[derive(Clone, Copy, Default)]
 struct Sums {
-    ax: f32,
-    az: f32,
-    ar: f32,
-    aTE: f32,
-    ux: f32,
-    wx: f32,
+    six: Six,
     grad: [f32; 8],
     curl: [f32; 2],
 }
@@ -202,8 +198,8 @@ fn gather<X: Real, K: Kernel, V: Viscosity>(
 
         let p_v = pressure_term::<X, K>(c, i, j, Wab);
         let pmj = c.pm[j];
-        s.ax -= pmj * p_v * frx;
-        s.az -= pmj * p_v * frz;
+        s.six.ax -= pmj * p_v * frx;
+        s.six.az -= pmj * p_v * frz;
         if rd.grad {
             let gt = gradients_terms(c, i, j, dux, duz, &g);
             for (a, t) in s.grad.iter_mut().zip(gt[0]) {
@@ -211,13 +207,13 @@ fn gather<X: Real, K: Kernel, V: Viscosity>(
             }
         }
         let (visc, term2i, _) = V::terms(c, &st.visc, i, j, &g);
-        V::add_i(&mut s.ax, &mut s.az, &visc);
+        V::add_i(&mut s.six.ax, &mut s.six.az, &visc);
         let term1i = 0.5 * p_v * (frx * dux + frz * duz);
-        s.aTE += pmj * (term1i + term2i);
-        s.ar += pmj * (dux * frx + duz * frz);
+        s.six.aTE += pmj * (term1i + term2i);
+        s.six.ar += pmj * (dux * frx + duz * frz);
         let w = pmj * Wab * one_over_rhobar;
-        s.ux -= dux * w;
-        s.wx -= duz * w;
+        s.six.ux -= dux * w;
+        s.six.wx -= duz * w;
         if rd.curl && i > nb && j > nb {
             let cu = vorticity_terms(c, i, j, dux, duz, &g);
             s.curl[0] += cu[0];
@@ -398,29 +394,6 @@ fn apply<V: Viscosity>(si: &mut Six, sj: &mut Six, t: &Terms<V::T>) {
     sj.wx += t.xsph[3];
 }
 
-impl Sums {
-    #[inline(always)]
-    fn six(&self) -> Six {
-        Six {
-            ax: self.ax,
-            az: self.az,
-            ar: self.ar,
-            aTE: self.aTE,
-            ux: self.ux,
-            wx: self.wx,
-        }
-    }
-    #[inline(always)]
-    fn set_six(&mut self, s: &Six) {
-        self.ax = s.ax;
-        self.az = s.az;
-        self.ar = s.ar;
-        self.aTE = s.aTE;
-        self.ux = s.ux;
-        self.wx = s.wx;
-    }
-}
-
 /// Both sides of pair `e` of particle i (inside the support): i's terms
 /// added to `si`, j's to `sj`, the visc_dt term into `vd`. The terms are
 /// those [`gather`] sums from either end (the distance vector from j's end
@@ -456,10 +429,7 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
             *a -= t;
         }
     }
-    let (mut a, mut b) = (si.six(), sj.six());
-    apply::<V>(&mut a, &mut b, &t);
-    si.set_six(&a);
-    sj.set_six(&b);
+    apply::<V>(&mut si.six, &mut sj.six, &t);
     let nb = c.nb as usize;
     if rd.curl && i > nb && j > nb {
         let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
@@ -794,7 +764,7 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
         }
         (own, vd)
     };
-    by_ranges(c, v, par, run, |all, s| all.set_six(&s))
+    by_ranges(c, v, par, run, |all, s| all.six = s)
 }
 
 impl<X: Real> Sph<X> {
@@ -853,12 +823,12 @@ impl<X: Real> Sph<X> {
         c.visc_dt = fmax(visc_dt, c.visc_dt);
         let nstart = c.nstart.max(1) as usize;
         for (i, s) in sums.iter().enumerate().take(np + 1).skip(1) {
-            c.ax[i] = s.ax;
-            c.az[i] = s.az;
-            c.ar[i] = s.ar;
-            c.ux[i] = s.ux;
-            c.wx[i] = s.wx;
-            c.aTE[i] = s.aTE;
+            c.ax[i] = s.six.ax;
+            c.az[i] = s.six.az;
+            c.ar[i] = s.six.ar;
+            c.ux[i] = s.six.ux;
+            c.wx[i] = s.six.wx;
+            c.aTE[i] = s.six.aTE;
             if i >= nstart {
                 c.sum_wab[i] = 0.0;
                 c.rhop_sum[i] = 0.0;
