@@ -1,13 +1,14 @@
 //! Fast mode (`sphysics2d --fast`) against the faithful mode, for golden
 //! cases 1-4 and 6-8 over their 30-step `steps/` runs: the physics (total energy
 //! of every ENERGY record within 0.5 %, every particle position of every
-//! frame within 0.1 dx), and determinism (the whole run folder
+//! frame within 0.1 dx), the total energy over the first 0.1 s of each
+//! case's standard run (against the golden `run/ENERGY`), and determinism (the whole run folder
 //! byte-identical at --threads 1, 2 and 8).
 //!
-//! The faithful reference is the golden `steps/` folder itself: the
-//! faithful mode reproduces it byte for byte (`tests/solver_golden.rs`,
-//! `tests/solver_golden_rf.rs`), so comparing with it compares with the
-//! faithful mode without running it again.
+//! The faithful reference is the golden `steps/` (and `run/`) folder itself:
+//! the faithful mode reproduces it byte for byte (`tests/solver_golden.rs`,
+//! `tests/solver_golden_rf.rs`, `tests/solver_run.rs`), so comparing with it
+//! compares with the faithful mode without running it again.
 //!
 //! Each comparison also prints the largest deviation it measured, so the
 //! tolerances can be judged against what fast mode actually does.
@@ -193,6 +194,128 @@ fn case7_fast_physics_vs_faithful() {
 #[test]
 fn case8_fast_physics_vs_faithful() {
     physics_vs_faithful(8);
+}
+
+/// Fast mode against the faithful mode over the first 0.1 s of each golden
+/// case: the case's standard run (`caseN/run/case.txt`, faithful ENERGY in
+/// `run/ENERGY`) with tmax lowered to (K + 1/2) out, where K out is the
+/// first record time at or past 0.1 s, so the run writes the records at 0,
+/// out, ..., K out (the golden file's first K + 1 lines; see
+/// `tests/solver_run.rs` on why a lower tmax gives a prefix). Every record's
+/// total energy within 0.5 %; the kinetic energy's deviation is printed
+/// beside it (it is the small term of the total, so it shows the physics'
+/// divergence much sooner).
+fn energies_first_tenth(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let run = case.join("run");
+    let case_txt = std::fs::read(run.join("case.txt")).unwrap();
+    let (_, out_s) = common::tmax_out(&case_txt);
+    let out: f64 = out_s.parse().unwrap();
+    let k = (0.1 / out - 1e-9).ceil() as usize;
+    let value = format!("{:.6},{}", (k as f64 + 0.5) * out, out_s);
+    let short = common::set_case_value(&case_txt, common::TMAX_OUT, &value);
+    let d = common::generate(&case, &short, &format!("fast-tenth-case{}", n));
+    run_fast(&d, 1);
+
+    let want = read_table(&run, "ENERGY");
+    let got = read_table(&d, "ENERGY");
+    assert_eq!(
+        got.len(),
+        k + 1,
+        "case{}: ENERGY records (tmax {})",
+        n,
+        value
+    );
+    assert!(
+        want.len() > k,
+        "case{}: golden ENERGY has {} records",
+        n,
+        want.len()
+    );
+    assert!(
+        got[k][0] >= 0.1,
+        "case{}: last record at {} s",
+        n,
+        got[k][0]
+    );
+    let (mut total, mut kinetic): (f64, f64) = (0.0, 0.0);
+    for (ra, rb) in want.iter().zip(&got) {
+        assert!(
+            (ra[0] - rb[0]).abs() <= 1e-2 * out,
+            "case{}: ENERGY times {} {}",
+            n,
+            ra[0],
+            rb[0]
+        );
+        let ta: f64 = ra[1..].iter().sum();
+        let tb: f64 = rb[1..].iter().sum();
+        assert!(
+            tb.is_finite(),
+            "case{}: total energy {} at {} s",
+            n,
+            tb,
+            rb[0]
+        );
+        total = total.max((ta - tb).abs() / ta.abs());
+        // Fluid kinetic energy, against the largest it reaches (it starts at 0).
+        let kmax = want[..=k].iter().map(|r| r[1].abs()).fold(0.0, f64::max);
+        if kmax > 0.0 {
+            kinetic = kinetic.max((ra[1] - rb[1]).abs() / kmax);
+        }
+    }
+    println!(
+        "case{} fast vs faithful, first {:.3} s ({} records): total energy max rel. dev. \
+         {:.3e} (tol 5e-3); fluid kinetic energy max dev. {:.3e} of its largest value",
+        n,
+        got[k][0],
+        k + 1,
+        total,
+        kinetic
+    );
+    assert!(
+        total <= 5e-3,
+        "case{}: total energy off by {:.3e} (> 0.5 %) in the first 0.1 s",
+        n,
+        total
+    );
+    common::cleanup(&d);
+}
+
+#[test]
+fn case1_fast_energy_first_tenth_second() {
+    energies_first_tenth(1);
+}
+
+#[test]
+fn case2_fast_energy_first_tenth_second() {
+    energies_first_tenth(2);
+}
+
+#[test]
+fn case3_fast_energy_first_tenth_second() {
+    energies_first_tenth(3);
+}
+
+#[test]
+fn case4_fast_energy_first_tenth_second() {
+    energies_first_tenth(4);
+}
+
+#[test]
+fn case6_fast_energy_first_tenth_second() {
+    energies_first_tenth(6);
+}
+
+#[test]
+fn case7_fast_energy_first_tenth_second() {
+    energies_first_tenth(7);
+}
+
+#[test]
+fn case8_fast_energy_first_tenth_second() {
+    energies_first_tenth(8);
 }
 
 /// Fast mode gives the same bytes at 1, 2 and 8 threads (every output file,

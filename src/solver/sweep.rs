@@ -26,9 +26,10 @@
 //! the thread owning i with the pair's place in the sweep ([`PairKey`]) and
 //! combined afterwards in that order ([`PairTerms::finish`]).
 //!
-//! Fast mode instead enumerates the pairs into a list ([`pair_list`],
-//! segments of rows and cells filled on threads) and hands it to
-//! [`super::fast::parallel`].
+//! Fast mode runs its own dynamic-boundary kernel ([`super::fast`]) on the
+//! pairs enumerated into a list ([`pair_list`], segments of rows and cells
+//! filled on threads); every other pair routine takes this sweep in both
+//! modes.
 
 use super::calculations::periodicityCorrection;
 use super::common::{Common, PArr};
@@ -79,9 +80,9 @@ impl Kinds {
 pub struct Par {
     /// 1: everything on the calling thread.
     pub threads: usize,
-    /// Fast mode (`--fast`): the sweeps of [`terms`] go to
-    /// [`super::fast::parallel`] (same physics, the same bits at any
-    /// thread count, not the faithful term arrangement).
+    /// Fast mode (`--fast`): the dynamic-boundary ac sweep takes
+    /// [`super::fast::dalrymple`] (same physics, the same bits at any
+    /// thread count, not the faithful term order).
     pub fast: bool,
     /// Fast mode's dynamic-boundary kernel on its scalar pair loop instead
     /// of the batched, vectorised one (environment `SPHYSICS_FAST_SCALAR=1`):
@@ -153,15 +154,6 @@ impl Par {
             fast_scalar: false,
             pool: None,
             spare: Spare::default(),
-        }
-    }
-
-    /// Keeps `v` for a later [`Par::buffer`] of its type (fast mode's term
-    /// and incidence arrays: fresh ones each sweep cost page faults).
-    pub(crate) fn recycle<T: Send + 'static>(&self, v: Vec<T>) {
-        let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
-        if spare.len() < 64 {
-            spare.push(Box::new(v));
         }
     }
 
@@ -645,13 +637,9 @@ pub trait PairTerms<X: Real>: Sync {
 pub type PairKey = u128;
 
 /// A pair routine over the sweep (see the module doc): the same bits at
-/// any thread count. Fast mode (`par.fast`) enumerates the pairs and hands
-/// them to [`super::fast::parallel`].
+/// any thread count, in both modes (see [`super::fast`] on why fast mode
+/// runs the pair routines other than its own kernel on this sweep).
 pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, par: &Par) {
-    if par.fast {
-        let pairs = pair_list(c, kinds, par);
-        return super::fast::parallel(c, &pairs.flat(), p, par);
-    }
     let co = if par.threads <= 1 {
         vec![0u16; c.ncx.max(0) as usize + 1]
     } else {

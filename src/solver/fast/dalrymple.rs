@@ -1,6 +1,7 @@
 //! The fast particle interaction for the dynamic boundary (Dalrymple &
-//! Knio 2001), without floating bodies or kernel correction: what the
-//! golden dam-break cases and the AAU flume run.
+//! Knio 2001), without floating bodies or kernel correction: what golden
+//! cases 1 and 2 (the dam breaks) run. (The AAU flume has repulsive-force
+//! walls, which take the faithful sweep in fast mode too; see [`super`].)
 //!
 //! Without periodic boundaries, each pair is evaluated once, over the half
 //! neighbour list of [`super::verlet`] (built from the positions on a grid

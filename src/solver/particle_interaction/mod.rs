@@ -426,8 +426,8 @@ impl<X: Real> Sph<X> {
     /// Port of ac_NONE_2D (`ac` without kernel correction); the corrected
     /// variants (ac_KC, ac_KGC) are selected here too.
     pub fn ac(&mut self) -> Result<()> {
-        // Fast mode's gather kernel where it applies; its other cases keep
-        // these routines, with the fast term phase of the sweeps.
+        // Fast mode's own kernel where it applies; its other cases run
+        // these routines on the faithful sweep (see `fast`).
         if self.par.fast && super::fast::dalrymple::supports(&self.opt) {
             return self.ac_fast_dalrymple();
         }
