@@ -52,7 +52,11 @@ use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::monaghan::{pressure_term, pressure_term_values};
+use crate::solver::particle_interaction::monaghan::{
+    fluid_wall_ops, pressure_term, pressure_term_values,
+};
+use crate::solver::particle_interaction::monaghan_bc::BodyOps;
+use crate::solver::particle_interaction::{ac_main_end, ac_main_spans, ac_main_start};
 use crate::solver::particle_interaction::{pair_start_terms, pair_start_values, PairStart, Side};
 use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, support, Kinds, Pair, Par};
@@ -68,6 +72,19 @@ pub fn supports(opt: &Options) -> bool {
         && opt.correction == KernelCorrection::None
         && opt.riemann == Riemann::None
         && !opt.conservative
+}
+
+/// Whether [`Sph::ac_fast_repulsive`] runs this case's `ac`: the
+/// repulsive-force boundary without floating bodies, kernel correction,
+/// Riemann solver or periodic boundary (with those fast mode runs the
+/// faithful sweep).
+pub fn supports_repulsive<X: Real>(opt: &Options, c: &Common<X>) -> bool {
+    opt.bc == Boundary::Monaghan
+        && !opt.floating_bodies
+        && opt.correction == KernelCorrection::None
+        && opt.riemann == Riemann::None
+        && !opt.conservative
+        && c.i_periodicOBs[0] != 1
 }
 
 /// One neighbour m of particle k: the distance vector from m to k and r^2.
@@ -174,6 +191,11 @@ struct Sums {
 struct Reads {
     grad: bool,
     curl: bool,
+    /// Repulsive-force walls (iBC = 1): a pair of a wall particle with a
+    /// fluid one gives the fluid particle the wall force and the wall
+    /// viscosity only (`Some(amc)`: the angular-momentum form of
+    /// monaghanBC or not); None: the dynamic boundary's full terms.
+    walls: Option<bool>,
 }
 
 /// Particle k's sums over its neighbours, and the largest visc_dt term.
@@ -410,6 +432,38 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
     rd: Reads,
 ) {
     let j = e.j as usize;
+    let nb = c.nb as usize;
+    if let Some(amc) = rd.walls {
+        if i <= nb || j <= nb {
+            // The list holds no wall-wall pair. Oriented from the wall to
+            // the fluid particle (negation is exact), as the faithful body
+            // computes it when the fluid particle comes first.
+            let (f, w, drx, drz, sf) = if i <= nb {
+                (j, i, -e.drx, -e.drz, sj)
+            } else {
+                (i, j, e.drx, e.drz, si)
+            };
+            let st = pair_start_terms::<X, K>(c, KernelCorrection::None, f, w, drx, drz, e.rr2);
+            *vd = fmax(st.visc_dt, *vd);
+            let (ops, _, _) = fluid_wall_ops(
+                c,
+                &mut BodyOps::default(),
+                false,
+                amc,
+                f,
+                w,
+                drx,
+                drz,
+                e.rr2,
+                st.dux,
+                st.duz,
+                st.g.frxi,
+                st.g.frzi,
+            );
+            ops.apply(&mut sf.six.ax, &mut sf.six.az);
+            return;
+        }
+    }
     let (t, st) = pair_terms::<X, K, V>(
         c,
         &Side::of(c, i),
@@ -431,7 +485,6 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
         }
     }
     apply::<V>(&mut si.six, &mut sj.six, &t);
-    let nb = c.nb as usize;
     if rd.curl && i > nb && j > nb {
         let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
         si.curl[0] += cu[0];
@@ -784,7 +837,11 @@ impl<X: Real> Sph<X> {
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
-        let rd = Reads { grad, curl };
+        let rd = Reads {
+            grad,
+            curl,
+            walls: None,
+        };
         let (sums, visc_dt) = if self.c.i_periodicOBs[0] == 1 {
             // Through the periodic boundary the faithful sweep corrects
             // the distance by cell column: the gather over the faithful
@@ -859,6 +916,68 @@ impl<X: Real> Sph<X> {
                 c.TEdot[i] = c.aTE[i];
             }
         }
+        Ok(())
+    }
+
+    /// Fast-mode `ac` for the repulsive-force walls ([`supports_repulsive`]):
+    /// ac_2D's set-up and ending, and between them the scalar walk over the
+    /// Verlet list instead of the faithful sweep. Fluid-fluid pairs have
+    /// the dynamic boundary's terms (the repulsive-force routines' fluid
+    /// body is the same), a fluid-wall pair gives the fluid particle the
+    /// wall force and the wall viscosity ([`fluid_wall_ops`]); the walls
+    /// receive nothing, as in the faithful routine.
+    pub fn ac_fast_repulsive(&mut self) -> Result<()> {
+        ac_main_start(&mut self.c);
+        let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
+        let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        let rd = Reads {
+            grad,
+            curl,
+            walls: Some(self.opt.monaghan_ang_mom),
+        };
+        let kind = filed_kinds(&self.c);
+        let keep = matches!(&self.fast_list, Some(v) if v.valid(&self.c, &kind));
+        if !keep {
+            self.fast_list = Some(Verlet::build(&self.c, kind, &self.par));
+        }
+        let v = self.fast_list.as_mut().expect("built above");
+        v.fit_threads(&self.par);
+        let v = &*v;
+        let (sums, visc_dt) = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+            self.opt.viscosity,
+            V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd)
+        ));
+        let c = &mut self.c;
+        c.visc_dt = fmax(visc_dt, c.visc_dt);
+        // The sums start from +0 as the zeroed arrays do: the same values.
+        let [walls, all] = ac_main_spans(c);
+        for i in walls.chain(all.clone()) {
+            let s = &sums[i];
+            c.ax[i] = s.six.ax;
+            c.az[i] = s.six.az;
+            c.ar[i] = s.six.ar;
+            c.ux[i] = s.six.ux;
+            c.wx[i] = s.six.wx;
+            c.aTE[i] = s.six.aTE;
+        }
+        for i in all {
+            let s = &sums[i];
+            if grad {
+                c.dudx_CSPH[i] = s.grad[0];
+                c.dudz_CSPH[i] = s.grad[1];
+                c.dwdx_CSPH[i] = s.grad[2];
+                c.dwdz_CSPH[i] = s.grad[3];
+                c.drhodx_CSPH[i] = s.grad[4];
+                c.drhodz_CSPH[i] = s.grad[5];
+                c.dTEdx_CSPH[i] = s.grad[6];
+                c.dTEdz_CSPH[i] = s.grad[7];
+            }
+            if curl {
+                c.curl3y_a[i] = s.curl[0];
+                c.curl3y_b[i] = s.curl[1];
+            }
+        }
+        ac_main_end(c);
         Ok(())
     }
 }

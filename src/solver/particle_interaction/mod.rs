@@ -422,6 +422,49 @@ fn save_and_clear_gradients<X: Real>(
     }
 }
 
+/// What ac_2D does before its sweep: the walls' and the other particles'
+/// pressure terms, their sums zeroed, the CSPH gradients saved and
+/// cleared, the floating-body sums zeroed. (The walls are the moving ones,
+/// nbfm+1..=nb; the others nstart..=np.)
+pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
+    clear_body_sums(c);
+
+    // Array by array: one loop over some thirty arrays at once ran at
+    // a fraction of the memory bandwidth. Each element gets the same
+    // operations as in the original's loop.
+    let [walls, all] = ac_main_spans(c);
+    pressure_terms(c, walls.clone());
+    zero!(c, walls, ax, az, ar, ux, wx, aTE);
+    let clear_vort = c.ipoute == 1 && c.i_vort == 1;
+    pressure_terms(c, all.clone());
+    zero!(c, all, ax, az, ar, ux, wx, aTE, sum_wab, rhop_sum);
+    save_and_clear_gradients(c, all.clone(), false);
+    if clear_vort {
+        zero!(c, all, curl3y_a, curl3y_b);
+    }
+}
+
+/// What ac_2D does after its sweep: the rates the time stepping reads.
+pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
+    for i in c.nstart.max(1) as usize..=c.np as usize {
+        c.udot[i] = c.ax[i];
+        c.wdot[i] = c.az[i];
+        c.rdot[i] = c.ar[i];
+        c.xcor[i] = c.eps * c.ux[i];
+        c.zcor[i] = c.eps * c.wx[i];
+        c.TEdot[i] = c.aTE[i];
+    }
+}
+
+/// The particles ac_2D zeroes and sums for: the moving walls
+/// nbfm+1..=nb, then nstart..=np (see [`ac_main_start`]).
+pub(crate) fn ac_main_spans<X: Real>(c: &Common<X>) -> [std::ops::Range<usize>; 2] {
+    [
+        span((c.nbfm + 1).max(1) as usize, c.nb as usize),
+        span(c.nstart.max(1) as usize, c.np as usize),
+    ]
+}
+
 impl<X: Real> Sph<X> {
     /// Port of ac_NONE_2D (`ac` without kernel correction); the corrected
     /// variants (ac_KC, ac_KGC) are selected here too.
@@ -430,6 +473,9 @@ impl<X: Real> Sph<X> {
         // these routines on the faithful sweep (see `fast`).
         if self.par.fast && super::fast::dalrymple::supports(&self.opt) {
             return self.ac_fast_dalrymple();
+        }
+        if self.par.fast && super::fast::dalrymple::supports_repulsive(&self.opt, &self.c) {
+            return self.ac_fast_repulsive();
         }
         match self.opt.correction {
             KernelCorrection::None => self.ac_main(),
@@ -444,24 +490,7 @@ impl<X: Real> Sph<X> {
         if self.opt.conservative {
             return self.ac_main_Conservative();
         }
-        let c = &mut self.c;
-        clear_body_sums(c);
-
-        // Array by array: one loop over some thirty arrays at once ran at
-        // a fraction of the memory bandwidth. Each element gets the same
-        // operations as in the original's loop.
-        let walls = span((c.nbfm + 1).max(1) as usize, c.nb as usize);
-        pressure_terms(c, walls.clone());
-        zero!(c, walls, ax, az, ar, ux, wx, aTE);
-        let clear_vort = c.ipoute == 1 && c.i_vort == 1;
-        let all = span(c.nstart.max(1) as usize, c.np as usize);
-        pressure_terms(c, all.clone());
-        zero!(c, all, ax, az, ar, ux, wx, aTE, sum_wab, rhop_sum);
-        save_and_clear_gradients(c, all.clone(), false);
-        if clear_vort {
-            zero!(c, all, curl3y_a, curl3y_b);
-        }
-
+        ac_main_start(&mut self.c);
         let fb = self.opt.floating_bodies;
         let kinds = Kinds {
             boundary_boundary: fb,
@@ -483,16 +512,7 @@ impl<X: Real> Sph<X> {
             }
         }
         self.after_riemann_sweep()?;
-
-        let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.udot[i] = c.ax[i];
-            c.wdot[i] = c.az[i];
-            c.rdot[i] = c.ar[i];
-            c.xcor[i] = c.eps * c.ux[i];
-            c.zcor[i] = c.eps * c.wx[i];
-            c.TEdot[i] = c.aTE[i];
-        }
+        ac_main_end(&mut self.c);
         Ok(())
     }
 

@@ -108,6 +108,37 @@ pub(super) fn wall_force<X: Real>(
     }
 }
 
+/// The updates of fluid particle f's (ax, az) from wall particle w (the
+/// distance vector from w to f, the velocity difference u_f - u_w and the
+/// kernel gradient of f's side): the wall force of the chosen monaghanBC
+/// routine, then the wall viscosity; also the wall force itself, which a
+/// floating wall receives with the opposite sign. Fast mode's repulsive
+/// walls ([`crate::solver::fast::dalrymple`]) take it too.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn fluid_wall_ops<X: Real>(
+    c: &Common<X>,
+    body: &mut BodyOps,
+    fb: bool,
+    amc: bool,
+    f: usize,
+    w: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    dux: f32,
+    duz: f32,
+    frx: f32,
+    frz: f32,
+) -> (AxOps, f32, f32) {
+    let mut ops = AxOps::default();
+    let (fxbMON, fzbMON) = wall_force(c, body, fb, amc, f, w, drx, drz, dux, duz);
+    ops.add(fxbMON, fzbMON);
+    let temp = wall_visc(c, f, drx, drz, frx, frz, rr2);
+    ops.add(temp * dux, temp * duz);
+    (ops, fxbMON, fzbMON)
+}
+
 /// What one pair of the repulsive-force routines adds: the ordered (ax,
 /// az) updates of i and j, the fluid-fluid sums, KC's terms, the visc_dt
 /// term and the floating-body additions.
@@ -217,10 +248,10 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
                 curl,
             });
         } else if i > nb && j <= nb {
-            let (fxbMON, fzbMON) = wall_force(c, &mut body, self.fb, amc, i, j, drx, drz, dux, duz);
-            ops_i.add(fxbMON, fzbMON);
-            let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-            ops_i.add(temp * dux, temp * duz);
+            let (fxbMON, fzbMON);
+            (ops_i, fxbMON, fzbMON) = fluid_wall_ops(
+                c, &mut body, self.fb, amc, i, j, drx, drz, rr2, dux, duz, frxi, frzi,
+            );
             if self.fb && j > nbfm {
                 // The opposite force on the floating body (not per unit mass).
                 ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
