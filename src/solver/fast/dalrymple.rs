@@ -1,7 +1,12 @@
 //! The fast particle interaction for the dynamic boundary (Dalrymple &
 //! Knio 2001), without floating bodies or kernel correction: what golden
-//! cases 1 and 2 (the dam breaks) run. (The AAU flume has repulsive-force
-//! walls, which take the faithful sweep in fast mode too; see [`super`].)
+//! cases 1 and 2 (the dam breaks) run; and the same walk for the
+//! repulsive-force walls (Monaghan 1994; golden cases 3 and 4, the AAU
+//! flume) without floating bodies, kernel correction, Riemann solver or
+//! periodic boundary (`ac_fast_repulsive`): there a fluid-fluid pair has
+//! the same terms, and a pair of a wall particle with a fluid one gives the
+//! fluid particle the faithful wall force and wall viscosity
+//! ([`fluid_wall_ops`]) and the wall nothing.
 //!
 //! Without periodic boundaries, each pair is evaluated once, over the half
 //! neighbour list of [`super::verlet`] (built from the positions on a grid
@@ -65,7 +70,7 @@ use crate::solver::Sph;
 use super::verlet::{filed_kinds, Verlet};
 
 /// Whether the gather kernel runs this case's `ac` (otherwise fast mode
-/// runs the faithful pair bodies through [`super::parallel`]).
+/// runs the faithful pair routines on the faithful sweep).
 pub fn supports(opt: &Options) -> bool {
     opt.bc == Boundary::Dalrymple
         && !opt.floating_bodies

@@ -2,15 +2,17 @@
 //! with the pair sweeps arranged for speed instead of for the original's
 //! bits, and still the same output bytes at every thread count.
 //!
-//! What fast mode changes is the particle interaction of the dynamic
-//! boundary ([`dalrymple`], over the Verlet list of [`verlet`]): each pair
-//! evaluated once from a neighbour list kept over several half steps, in
-//! batches compiled to vector code, each particle's sums in an order fixed
-//! by the positions alone. Every other pair routine (the repulsive-force
-//! and Riemann interactions, floating bodies, the kernel-correction
-//! pre-sweep, the Shepard and MLS filters) runs on the faithful two-phase
-//! sweep ([`crate::solver::sweep::terms`]) in fast mode too, which gives
-//! the faithful bits at any thread count.
+//! What fast mode changes is the particle interaction `ac` of the dynamic
+//! boundary and of the repulsive-force walls without floating bodies,
+//! kernel correction or Riemann solver ([`dalrymple`], over the Verlet list
+//! of [`verlet`]): each pair evaluated once from a neighbour list kept over
+//! several half steps (for the dynamic boundary without SPS, in batches
+//! compiled to vector code), each particle's sums in an order fixed by the
+//! positions alone. Every other pair routine (the Riemann interactions,
+//! floating bodies, the kernel-correction pre-sweep, the Shepard and MLS
+//! filters) runs on the faithful two-phase sweep
+//! ([`crate::solver::sweep::terms`]) in fast mode too, which gives the
+//! faithful bits at any thread count.
 //!
 //! An earlier fast term phase for those routines (the pairs enumerated
 //! into a list, each pair's terms stored once, then gathered per particle

@@ -116,7 +116,7 @@ pub(super) fn wall_force<X: Real>(
 /// walls ([`crate::solver::fast::dalrymple`]) take it too.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn fluid_wall_ops<X: Real>(
+pub fn fluid_wall_ops<X: Real>(
     c: &Common<X>,
     body: &mut BodyOps,
     fb: bool,
