@@ -884,43 +884,54 @@ impl<X: Real> Sph<X> {
         };
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);
-        let nstart = c.nstart.max(1) as usize;
-        for (i, s) in sums.iter().enumerate().take(np + 1).skip(1) {
-            c.ax[i] = s.six.ax;
-            c.az[i] = s.six.az;
-            c.ar[i] = s.six.ar;
-            c.ux[i] = s.six.ux;
-            c.wx[i] = s.six.wx;
-            c.aTE[i] = s.six.aTE;
-            if i >= nstart {
-                c.sum_wab[i] = 0.0;
-                c.rhop_sum[i] = 0.0;
-                if grad {
-                    c.dudx_CSPHo[i] = c.dudx_CSPH[i];
-                    c.dudz_CSPHo[i] = c.dudz_CSPH[i];
-                    c.dwdx_CSPHo[i] = c.dwdx_CSPH[i];
-                    c.dwdz_CSPHo[i] = c.dwdz_CSPH[i];
-                    c.dudx_CSPH[i] = s.grad[0];
-                    c.dudz_CSPH[i] = s.grad[1];
-                    c.dwdx_CSPH[i] = s.grad[2];
-                    c.dwdz_CSPH[i] = s.grad[3];
-                    c.drhodx_CSPH[i] = s.grad[4];
-                    c.drhodz_CSPH[i] = s.grad[5];
-                    c.dTEdx_CSPH[i] = s.grad[6];
-                    c.dTEdz_CSPH[i] = s.grad[7];
-                }
-                if curl {
-                    c.curl3y_a[i] = s.curl[0];
-                    c.curl3y_b[i] = s.curl[1];
-                }
-                c.udot[i] = c.ax[i];
-                c.wdot[i] = c.az[i];
-                c.rdot[i] = c.ar[i];
-                c.xcor[i] = c.eps * c.ux[i];
-                c.zcor[i] = c.eps * c.wx[i];
-                c.TEdot[i] = c.aTE[i];
-            }
+        // getdata sets nstart = 1 for the dynamic boundary: ac_main's
+        // ranges are every particle, 1..=np.
+        debug_assert!(c.nstart <= 1);
+        let r = 1..np + 1;
+        let sums = &sums[r.clone()];
+        // Array by array over slices (one loop over twenty arrays at once,
+        // indexed through Common, ran several times slower).
+        macro_rules! put {
+            ($($arr:ident <= $f:expr),+ $(,)?) => {
+                $( for (d, s) in (*c.$arr)[r.clone()].iter_mut().zip(sums) { *d = $f(s); } )+
+            };
         }
+        put!(
+            ax <= |s: &Sums| s.six.ax,
+            az <= |s: &Sums| s.six.az,
+            ar <= |s: &Sums| s.six.ar,
+            ux <= |s: &Sums| s.six.ux,
+            wx <= |s: &Sums| s.six.wx,
+            aTE <= |s: &Sums| s.six.aTE,
+        );
+        (*c.sum_wab)[r.clone()].fill(0.0);
+        (*c.rhop_sum)[r.clone()].fill(0.0);
+        if grad {
+            macro_rules! keep {
+                ($($now:ident => $old:ident),+) => {
+                    $( (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]); )+
+                };
+            }
+            keep!(dudx_CSPH => dudx_CSPHo, dudz_CSPH => dudz_CSPHo,
+                  dwdx_CSPH => dwdx_CSPHo, dwdz_CSPH => dwdz_CSPHo);
+            put!(
+                dudx_CSPH <= |s: &Sums| s.grad[0],
+                dudz_CSPH <= |s: &Sums| s.grad[1],
+                dwdx_CSPH <= |s: &Sums| s.grad[2],
+                dwdz_CSPH <= |s: &Sums| s.grad[3],
+                drhodx_CSPH <= |s: &Sums| s.grad[4],
+                drhodz_CSPH <= |s: &Sums| s.grad[5],
+                dTEdx_CSPH <= |s: &Sums| s.grad[6],
+                dTEdz_CSPH <= |s: &Sums| s.grad[7],
+            );
+        }
+        if curl {
+            put!(
+                curl3y_a <= |s: &Sums| s.curl[0],
+                curl3y_b <= |s: &Sums| s.curl[1],
+            );
+        }
+        ac_main_end(c);
         Ok(())
     }
 

@@ -446,13 +446,19 @@ pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
 
 /// What ac_2D does after its sweep: the rates the time stepping reads.
 pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
-    for i in c.nstart.max(1) as usize..=c.np as usize {
-        c.udot[i] = c.ax[i];
-        c.wdot[i] = c.az[i];
-        c.rdot[i] = c.ar[i];
-        c.xcor[i] = c.eps * c.ux[i];
-        c.zcor[i] = c.eps * c.wx[i];
-        c.TEdot[i] = c.aTE[i];
+    let r = span(c.nstart.max(1) as usize, c.np as usize);
+    // Array by array over slices: the same values as the original's one
+    // loop, without reloading every array through Common per element.
+    (*c.udot)[r.clone()].copy_from_slice(&(*c.ax)[r.clone()]);
+    (*c.wdot)[r.clone()].copy_from_slice(&(*c.az)[r.clone()]);
+    (*c.rdot)[r.clone()].copy_from_slice(&(*c.ar)[r.clone()]);
+    (*c.TEdot)[r.clone()].copy_from_slice(&(*c.aTE)[r.clone()]);
+    let eps = c.eps;
+    for (d, u) in (*c.xcor)[r.clone()].iter_mut().zip(&(*c.ux)[r.clone()]) {
+        *d = eps * u;
+    }
+    for (d, w) in (*c.zcor)[r.clone()].iter_mut().zip(&(*c.wx)[r]) {
+        *d = eps * w;
     }
 }
 
