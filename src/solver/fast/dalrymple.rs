@@ -402,24 +402,42 @@ struct Six {
     wx: f32,
 }
 
-/// Adds pair terms `t` to i's sums (`si`) and j's: each sum receives its
-/// terms in the statement order of the faithful dynamic-boundary body.
+/// The pair's additions to the (ax, az) of i and of j: the pressure and
+/// the viscous force added together first, so that each of a particle's
+/// (ax, az) sums gets one addition per pair instead of the faithful body's
+/// two (the chains of a particle's sums bound the walk's speed).
+#[inline(always)]
+fn forces<V: Viscosity>(t: &Terms<V::T>) -> [f32; 4] {
+    let (mut fxi, mut fzi) = (-t.pres[0], -t.pres[1]);
+    let (mut fxj, mut fzj) = (t.pres[2], t.pres[3]);
+    V::add_i(&mut fxi, &mut fzi, &t.visc);
+    V::add_j(&mut fxj, &mut fzj, &t.visc);
+    [fxi, fzi, fxj, fzj]
+}
+
+/// Adds a pair's terms to i's sums (`si`) and j's: the [`forces`] `f`,
+/// then the thermal-energy, continuity and XSPH terms as [`Terms`] holds
+/// them.
+#[inline(always)]
+fn add(si: &mut Six, sj: &mut Six, f: [f32; 4], te: [f32; 2], ar: [f32; 2], xsph: [f32; 4]) {
+    si.ax += f[0];
+    si.az += f[1];
+    sj.ax += f[2];
+    sj.az += f[3];
+    si.aTE += te[0];
+    sj.aTE += te[1];
+    si.ar += ar[0];
+    sj.ar += ar[1];
+    si.ux -= xsph[0];
+    si.wx -= xsph[1];
+    sj.ux += xsph[2];
+    sj.wx += xsph[3];
+}
+
+/// Adds pair terms `t` to i's sums and j's ([`forces`], then [`add`]).
 #[inline(always)]
 fn apply<V: Viscosity>(si: &mut Six, sj: &mut Six, t: &Terms<V::T>) {
-    si.ax -= t.pres[0];
-    si.az -= t.pres[1];
-    sj.ax += t.pres[2];
-    sj.az += t.pres[3];
-    V::add_i(&mut si.ax, &mut si.az, &t.visc);
-    V::add_j(&mut sj.ax, &mut sj.az, &t.visc);
-    si.aTE += t.te[0];
-    sj.aTE += t.te[1];
-    si.ar += t.ar[0];
-    sj.ar += t.ar[1];
-    si.ux -= t.xsph[0];
-    si.wx -= t.xsph[1];
-    sj.ux += t.xsph[2];
-    sj.wx += t.xsph[3];
+    add(si, sj, forces::<V>(t), t.te, t.ar, t.xsph);
 }
 
 /// Both sides of pair `e` of particle i (inside the support): i's terms
@@ -609,8 +627,8 @@ struct Batch<X> {
     /// The two sides' values, field by field (see [`Side`]).
     si: [[f32; BATCH]; 7],
     sj: [[f32; BATCH]; 7],
-    /// pres, visc, te, ar, xsph and vd of each pair, in [`Terms`]' order.
-    out: [[f32; BATCH]; 17],
+    /// Each pair's [`forces`], then te, ar, xsph and vd as in [`Terms`].
+    out: [[f32; BATCH]; 13],
 }
 
 impl<X: Real> Batch<X> {
@@ -622,7 +640,7 @@ impl<X: Real> Batch<X> {
             rr2: [0.0; BATCH],
             si: [[0.0; BATCH]; 7],
             sj: [[0.0; BATCH]; 7],
-            out: [[0.0; BATCH]; 17],
+            out: [[0.0; BATCH]; 13],
         })
     }
 }
@@ -638,6 +656,18 @@ fn side_at(v: &[[f32; BATCH]; 7], k: usize) -> Side {
         p: v[5][k],
         pm: v[6][k],
     }
+}
+
+/// [`put_side`] on the lanes `r`.
+#[inline(always)]
+fn fill_side(v: &mut [[f32; BATCH]; 7], r: std::ops::Range<usize>, s: &Side) {
+    v[0][r.clone()].fill(s.up);
+    v[1][r.clone()].fill(s.wp);
+    v[2][r.clone()].fill(s.rhop);
+    v[3][r.clone()].fill(s.cs);
+    v[4][r.clone()].fill(s.pr);
+    v[5][r.clone()].fill(s.p);
+    v[6][r].fill(s.pm);
 }
 
 #[inline(always)]
@@ -668,24 +698,21 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
             0,
             0,
         );
+        let f = forces::<V>(&t);
         let o = &mut bt.out;
-        o[0][k] = t.pres[0];
-        o[1][k] = t.pres[1];
-        o[2][k] = t.pres[2];
-        o[3][k] = t.pres[3];
-        o[4][k] = t.visc[0];
-        o[5][k] = t.visc[1];
-        o[6][k] = t.visc[2];
-        o[7][k] = t.visc[3];
-        o[8][k] = t.te[0];
-        o[9][k] = t.te[1];
-        o[10][k] = t.ar[0];
-        o[11][k] = t.ar[1];
-        o[12][k] = t.xsph[0];
-        o[13][k] = t.xsph[1];
-        o[14][k] = t.xsph[2];
-        o[15][k] = t.xsph[3];
-        o[16][k] = t.vd;
+        o[0][k] = f[0];
+        o[1][k] = f[1];
+        o[2][k] = f[2];
+        o[3][k] = f[3];
+        o[4][k] = t.te[0];
+        o[5][k] = t.te[1];
+        o[6][k] = t.ar[0];
+        o[7][k] = t.ar[1];
+        o[8][k] = t.xsph[0];
+        o[9][k] = t.xsph[1];
+        o[10][k] = t.xsph[2];
+        o[11][k] = t.xsph[3];
+        o[12][k] = t.vd;
     }
 }
 
@@ -777,9 +804,10 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
                     bt.rr2[n] = rr2;
                     n += usize::from(within);
                 }
-                let s_i = &sides[a];
+                // i's values are the same on every lane of the piece: filled
+                // field by field (vector stores), j's copied pair by pair.
+                fill_side(&mut bt.si, n0..n, &sides[a]);
                 for k in n0..n {
-                    put_side(&mut bt.si, k, s_i);
                     put_side(&mut bt.sj, k, &sides[bt.b[k] as usize]);
                 }
                 from += take;
@@ -800,20 +828,16 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
                 }
                 open = !done;
                 for k in k0..k1 {
-                    let t = Terms {
-                        pres: [o[0][k], o[1][k], o[2][k], o[3][k]],
-                        visc: [o[4][k], o[5][k], o[6][k], o[7][k]],
-                        te: [o[8][k], o[9][k]],
-                        ar: [o[10][k], o[11][k]],
-                        xsph: [o[12][k], o[13][k], o[14][k], o[15][k]],
-                        vd: o[16][k],
-                    };
-                    vd = fmax(t.vd, vd);
+                    let f = [o[0][k], o[1][k], o[2][k], o[3][k]];
+                    let te = [o[4][k], o[5][k]];
+                    let ar = [o[6][k], o[7][k]];
+                    let xsph = [o[8][k], o[9][k], o[10][k], o[11][k]];
+                    vd = fmax(o[12][k], vd);
                     let b = bt.b[k] as usize;
                     if b < hi {
-                        apply::<V>(&mut si, &mut own[b - lo], &t);
+                        add(&mut si, &mut own[b - lo], f, te, ar, xsph);
                     } else {
-                        apply::<V>(&mut si, &mut Six::default(), &t);
+                        add(&mut si, &mut Six::default(), f, te, ar, xsph);
                     }
                 }
                 if done && a >= lo {
