@@ -74,7 +74,22 @@ impl<X: Real> Sph<X> {
             ("p", &|i| c.p[i] as f64),
             ("mass", &|i| c.pm[i] as f64),
         ];
+        // Every value first, in loops without an early exit (they run on
+        // vector lanes; this check follows every step), then the field by
+        // field search only when one is not finite.
+        let finite = |v: &[f32]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        let r = 1..np + 1;
+        let all_finite = (1..=np).fold(true, |ok, i| {
+            ok & c.xp[i].dble().is_finite() & c.zp[i].dble().is_finite()
+        }) && finite(&(*c.up)[r.clone()])
+            && finite(&(*c.wp)[r.clone()])
+            && finite(&(*c.rhop)[r.clone()])
+            && finite(&(*c.p)[r.clone()])
+            && finite(&(*c.pm)[r]);
         for (name, get) in fields.iter() {
+            if all_finite {
+                break;
+            }
             for i in 1..=np {
                 let v = get(i);
                 if !v.is_finite() {
