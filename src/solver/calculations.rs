@@ -338,24 +338,59 @@ pub fn equation_of_state<X: Real>(
     rho_EoS: f32,
     TE_EoS: f32,
 ) -> (f32, f32) {
-    match eos {
-        EquationOfState::Tait => {
-            let r = rho_EoS / c.rho0;
-            let press_EoS = c.B * (powi_rt32(r, c.i_gamma) - 1.0);
-            let cs_EoS = c.cs0 * powc32(r, 3);
-            (press_EoS, cs_EoS)
+    Eos::of(c, eos).eval(rho_EoS, TE_EoS)
+}
+
+/// The equation of state with its constants copied out of [`Common`], so
+/// that a loop writing the particle arrays can evaluate it
+/// ([`equation_of_state`] is `Eos::of(c, eos).eval(..)`).
+#[derive(Clone, Copy)]
+pub struct Eos {
+    eos: EquationOfState,
+    rho0: f32,
+    B: f32,
+    i_gamma: i32,
+    cs0: f32,
+    gamma: f32,
+}
+
+impl Eos {
+    #[inline(always)]
+    pub fn of<X: Real>(c: &Common<X>, eos: EquationOfState) -> Eos {
+        Eos {
+            eos,
+            rho0: c.rho0,
+            B: c.B,
+            i_gamma: c.i_gamma,
+            cs0: c.cs0,
+            gamma: c.gamma,
         }
-        EquationOfState::IdealGas => {
-            let press_EoS = rho_EoS * (c.gamma - 1.0) * TE_EoS;
-            let cs_EoS = (c.gamma * press_EoS / rho_EoS).sqrt();
-            (press_EoS, cs_EoS)
-        }
-        EquationOfState::Morris => {
-            let cs_EoS = c.cs0;
-            let cs0_2 = powc32(cs_EoS, 2);
-            let backgroundPressure = 0.0f32;
-            let press_EoS = backgroundPressure + cs0_2 * (rho_EoS - c.rho0);
-            (press_EoS, cs_EoS)
+    }
+
+    /// Pressure and sound speed at density `rho_EoS` and thermal energy
+    /// `TE_EoS`.
+    #[inline(always)]
+    pub fn eval(&self, rho_EoS: f32, TE_EoS: f32) -> (f32, f32) {
+        let c = self;
+        match c.eos {
+            EquationOfState::Tait => {
+                let r = rho_EoS / c.rho0;
+                let press_EoS = c.B * (powi_rt32(r, c.i_gamma) - 1.0);
+                let cs_EoS = c.cs0 * powc32(r, 3);
+                (press_EoS, cs_EoS)
+            }
+            EquationOfState::IdealGas => {
+                let press_EoS = rho_EoS * (c.gamma - 1.0) * TE_EoS;
+                let cs_EoS = (c.gamma * press_EoS / rho_EoS).sqrt();
+                (press_EoS, cs_EoS)
+            }
+            EquationOfState::Morris => {
+                let cs_EoS = c.cs0;
+                let cs0_2 = powc32(cs_EoS, 2);
+                let backgroundPressure = 0.0f32;
+                let press_EoS = backgroundPressure + cs0_2 * (rho_EoS - c.rho0);
+                (press_EoS, cs_EoS)
+            }
         }
     }
 }

@@ -2,6 +2,7 @@
 //! (step_predictor_corrector_2D here; the other schemes are selected here
 //! too).
 
+use super::calculations::Eos;
 use super::common::Common;
 use super::parameters::TimeStepping;
 use super::real::Real;
@@ -9,6 +10,7 @@ use super::Sph;
 use crate::error::Result;
 use crate::fortran::intrinsics::{fmin, int32};
 use crate::fortran::listwrite::Item;
+use std::ops::Range;
 
 impl<X: Real> Sph<X> {
     /// `call step`.
@@ -99,15 +101,9 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         super::marching::save_old(c, false);
 
-        let eos = self.opt.eos;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-            let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-        }
+        let eos = Eos::of(c, self.opt.eos);
+        let fluid = c.nbp1 as usize..c.np as usize + 1;
+        half_density(c, fluid.clone(), false, &eos);
 
         // iDBC is set only for the dynamic boundary; 0 otherwise (see
         // PORTING.md: an uninitialised slot that reads 0).
@@ -116,29 +112,13 @@ impl<X: Real> Sph<X> {
             c.nstep_DBC += 1;
             iDBC = 0;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                for i in 1..=c.nb as usize {
-                    c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-                    if c.rhop[i] < c.rho0 {
-                        c.rhop[i] = c.rho0;
-                    }
-                    c.pVol[i] = c.pm[i] / c.rhop[i];
-                    c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-                    let (p, cs) =
-                        super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                    c.p[i] = p;
-                    c.cs[i] = cs;
-                }
+                half_density(c, 1..c.nb as usize + 1, true, &eos);
                 iDBC = 1;
                 c.nstep_DBC = 0;
             }
         }
 
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
-            c.up[i] = c.uo[i] + c.dt2 * c.udot[i];
-            c.wp[i] = c.wo[i] + c.dt2 * c.wdot[i];
-        }
+        half_motion(c, fluid.clone());
 
         self.movingObjects(0)?;
 
@@ -148,56 +128,116 @@ impl<X: Real> Sph<X> {
         self.corrector_dt();
 
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-        }
+        let walls = 1..c.nb as usize + 1;
+        half_density_only(c, fluid.clone(), false);
         if iDBC == 1 {
-            for i in 1..=c.nb as usize {
-                c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-                if c.rhop[i] < c.rho0 {
-                    c.rhop[i] = c.rho0;
-                }
-                c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-            }
+            half_density_only(c, walls.clone(), true);
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
-            c.up[i] = c.uo[i] + c.dt2 * c.udot[i];
-            c.wp[i] = c.wo[i] + c.dt2 * c.wdot[i];
-        }
+        half_motion(c, fluid.clone());
 
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = 2.0 * c.rhop[i] - c.rhoo[i];
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            c.TEp[i] = 2.0 * c.TEp[i] - c.TEo[i];
-            let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-        }
+        extrapolate_density(c, fluid.clone(), false, &eos);
         if iDBC == 1 {
-            for i in 1..=c.nb as usize {
-                c.rhop[i] = 2.0 * c.rhop[i] - c.rhoo[i];
-                if c.rhop[i] < c.rho0 {
-                    c.rhop[i] = c.rho0;
-                }
-                c.pVol[i] = c.pm[i] / c.rhop[i];
-                c.TEp[i] = 2.0 * c.TEp[i] - c.TEo[i];
-                let (p, cs) = super::calculations::equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                c.p[i] = p;
-                c.cs[i] = cs;
-            }
+            extrapolate_density(c, walls, true, &eos);
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = X::w(2.0) * c.xp[i] - c.xo[i];
-            c.zp[i] = X::w(2.0) * c.zp[i] - c.zo[i];
-            c.up[i] = 2.0 * c.up[i] - c.uo[i];
-            c.wp[i] = 2.0 * c.wp[i] - c.wo[i];
-        }
+        extrapolate_motion(c, fluid);
 
         self.movingObjects(1)?;
         Ok(())
+    }
+}
+
+// The particle loops of the time stepping, each over a range of particles
+// with the arrays taken as slices first: indexed through Common, every
+// element reloaded each array's address (the compiler cannot tell the
+// arrays from the struct holding them), and the loops ran unvectorised.
+// Each element gets the original's operations in its order.
+
+/// `rhop = rhoo + dt2 rdot` (at least rho0 when `clamp`: the dynamic
+/// boundary's walls), `pVol = pm / rhop`, `TEp = TEo + dt2 TEdot`, then
+/// the equation of state: the predictor of the predictor-corrector and the
+/// first half of the symplectic step.
+pub fn half_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eos: &Eos) {
+    let (dt2, rho0) = (c.dt2, c.rho0);
+    let (rhop, pVol, TEp, p, cs) = (
+        &mut *c.rhop,
+        &mut *c.pVol,
+        &mut *c.TEp,
+        &mut *c.p,
+        &mut *c.cs,
+    );
+    let (rhoo, rdot, pm, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEo, &*c.TEdot);
+    for i in r {
+        rhop[i] = rhoo[i] + dt2 * rdot[i];
+        if clamp && rhop[i] < rho0 {
+            rhop[i] = rho0;
+        }
+        pVol[i] = pm[i] / rhop[i];
+        TEp[i] = TEo[i] + dt2 * TEdot[i];
+        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+    }
+}
+
+/// [`half_density`] without pVol and the equation of state (the
+/// corrector's first pass).
+pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool) {
+    let (dt2, rho0) = (c.dt2, c.rho0);
+    let (rhop, TEp) = (&mut *c.rhop, &mut *c.TEp);
+    let (rhoo, rdot, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.TEo, &*c.TEdot);
+    for i in r {
+        rhop[i] = rhoo[i] + dt2 * rdot[i];
+        if clamp && rhop[i] < rho0 {
+            rhop[i] = rho0;
+        }
+        TEp[i] = TEo[i] + dt2 * TEdot[i];
+    }
+}
+
+/// `xp = xo + dt2 xdot` (and z), `up = uo + dt2 udot` (and w).
+pub fn half_motion<X: Real>(c: &mut Common<X>, r: Range<usize>) {
+    let dt2 = c.dt2;
+    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
+    let (xo, zo, xdot, zdot) = (&*c.xo, &*c.zo, &*c.xdot, &*c.zdot);
+    let (uo, wo, udot, wdot) = (&*c.uo, &*c.wo, &*c.udot, &*c.wdot);
+    for i in r {
+        xp[i] = xo[i] + X::w(dt2 * xdot[i]);
+        zp[i] = zo[i] + X::w(dt2 * zdot[i]);
+        up[i] = uo[i] + dt2 * udot[i];
+        wp[i] = wo[i] + dt2 * wdot[i];
+    }
+}
+
+/// The corrector's end: `rhop = 2 rhop - rhoo` (at least rho0 when
+/// `clamp`), `pVol`, `TEp = 2 TEp - TEo`, the equation of state.
+fn extrapolate_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eos: &Eos) {
+    let rho0 = c.rho0;
+    let (rhop, pVol, TEp, p, cs) = (
+        &mut *c.rhop,
+        &mut *c.pVol,
+        &mut *c.TEp,
+        &mut *c.p,
+        &mut *c.cs,
+    );
+    let (rhoo, pm, TEo) = (&*c.rhoo, &*c.pm, &*c.TEo);
+    for i in r {
+        rhop[i] = 2.0 * rhop[i] - rhoo[i];
+        if clamp && rhop[i] < rho0 {
+            rhop[i] = rho0;
+        }
+        pVol[i] = pm[i] / rhop[i];
+        TEp[i] = 2.0 * TEp[i] - TEo[i];
+        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+    }
+}
+
+/// The corrector's end: `xp = 2 xp - xo` (and z, u, w).
+fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>) {
+    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
+    let (xo, zo, uo, wo) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo);
+    for i in r {
+        xp[i] = X::w(2.0) * xp[i] - xo[i];
+        zp[i] = X::w(2.0) * zp[i] - zo[i];
+        up[i] = 2.0 * up[i] - uo[i];
+        wp[i] = 2.0 * wp[i] - wo[i];
     }
 }
 

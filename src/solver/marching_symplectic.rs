@@ -3,7 +3,9 @@
 //! (Monaghan 2005): half a step with the accelerations at the start, the
 //! accelerations at the midpoint, then the full step.
 
-use super::calculations::equation_of_state;
+use super::calculations::Eos;
+use super::common::Common;
+use super::marching::{half_density, half_motion};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
@@ -14,18 +16,13 @@ impl<X: Real> Sph<X> {
         // First half step.
         self.predictor_rates()?;
 
-        let eos = self.opt.eos;
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
+        let eos = Eos::of(c, self.opt.eos);
+        let fluid = c.nbp1 as usize..c.np as usize + 1;
+        let walls = 1..c.nb as usize + 1;
         super::marching::save_old(c, false);
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-        }
+        half_density(c, fluid.clone(), false, &eos);
 
         // iDBC: 0 unless the dynamic boundary updates this step (see
         // PORTING.md on the uninitialised slot).
@@ -33,28 +30,13 @@ impl<X: Real> Sph<X> {
         if dbc {
             c.nstep_DBC += 1;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                for i in 1..=c.nb as usize {
-                    c.rhop[i] = c.rhoo[i] + c.dt2 * c.rdot[i];
-                    if c.rhop[i] < c.rho0 {
-                        c.rhop[i] = c.rho0;
-                    }
-                    c.pVol[i] = c.pm[i] / c.rhop[i];
-                    c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-                    let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                    c.p[i] = p;
-                    c.cs[i] = cs;
-                }
+                half_density(c, walls.clone(), true, &eos);
                 iDBC = 1;
                 c.nstep_DBC = 0;
             }
         }
 
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
-            c.up[i] = c.uo[i] + c.dt2 * c.udot[i];
-            c.wp[i] = c.wo[i] + c.dt2 * c.wdot[i];
-        }
+        half_motion(c, fluid.clone());
 
         self.movingObjects(0)?;
 
@@ -63,39 +45,55 @@ impl<X: Real> Sph<X> {
 
         // Full step.
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            let epsilon_rdot = -c.rdot[i] / c.rhop[i];
-            c.rhop[i] = c.rhoo[i] * (2.0 - epsilon_rdot * c.dt) / (2.0 + epsilon_rdot * c.dt);
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            c.TEp[i] += c.dt2 * c.TEdot[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-        }
+        full_density(c, fluid.clone(), false, &eos);
         if iDBC == 1 {
-            for i in 1..=c.nb as usize {
-                let epsilon_rdot = -c.rdot[i] / c.rhop[i];
-                c.rhop[i] = c.rhoo[i] * (2.0 - epsilon_rdot * c.dt) / (2.0 + epsilon_rdot * c.dt);
-                if c.rhop[i] < c.rho0 {
-                    c.rhop[i] = c.rho0;
-                }
-                c.pVol[i] = c.pm[i] / c.rhop[i];
-                c.TEp[i] += c.dt2 * c.TEdot[i];
-                let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                c.p[i] = p;
-                c.cs[i] = cs;
-            }
+            full_density(c, walls, true, &eos);
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.up[i] = c.uo[i] + c.dt * c.udot[i];
-            c.wp[i] = c.wo[i] + c.dt * c.wdot[i];
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * (c.uo[i] + c.up[i]));
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * (c.wo[i] + c.wp[i]));
-        }
+        full_motion(c, fluid);
 
         self.movingObjects(1)?;
 
         self.corrector_dt();
         Ok(())
+    }
+}
+
+// The full step's particle loops, over slices as in `marching` (same
+// operations per element as the original's loops).
+
+/// The density from the exact exponential form (at least rho0 when
+/// `clamp`), pVol, `TEp += dt2 TEdot`, the equation of state.
+fn full_density<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, clamp: bool, eos: &Eos) {
+    let (dt, dt2, rho0) = (c.dt, c.dt2, c.rho0);
+    let (rhop, pVol, TEp, p, cs) = (
+        &mut *c.rhop,
+        &mut *c.pVol,
+        &mut *c.TEp,
+        &mut *c.p,
+        &mut *c.cs,
+    );
+    let (rhoo, rdot, pm, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEdot);
+    for i in r {
+        let epsilon_rdot = -rdot[i] / rhop[i];
+        rhop[i] = rhoo[i] * (2.0 - epsilon_rdot * dt) / (2.0 + epsilon_rdot * dt);
+        if clamp && rhop[i] < rho0 {
+            rhop[i] = rho0;
+        }
+        pVol[i] = pm[i] / rhop[i];
+        TEp[i] += dt2 * TEdot[i];
+        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+    }
+}
+
+/// `up = uo + dt udot` (and w), then the positions from the mean velocity.
+fn full_motion<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
+    let (dt, dt2) = (c.dt, c.dt2);
+    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
+    let (xo, zo, uo, wo, udot, wdot) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo, &*c.udot, &*c.wdot);
+    for i in r {
+        up[i] = uo[i] + dt * udot[i];
+        wp[i] = wo[i] + dt * wdot[i];
+        xp[i] = xo[i] + X::w(dt2 * (uo[i] + up[i]));
+        zp[i] = zo[i] + X::w(dt2 * (wo[i] + wp[i]));
     }
 }
