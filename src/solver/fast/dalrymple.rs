@@ -576,6 +576,37 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     by_ranges(c, v, par, run, |all, s| *all = s)
 }
 
+/// The positions and [`Side`]s of the particles in `v`'s place order.
+#[allow(clippy::type_complexity)]
+fn by_place<X: Real>(c: &Common<X>, v: &Verlet, par: &Par) -> (Vec<X>, Vec<X>, Vec<Side>) {
+    let n = v.order.len();
+    let gather = |lo: usize, hi: usize| {
+        let ks = &v.order[lo..hi];
+        let (xp, zp) = (&*c.xp, &*c.zp);
+        let xs: Vec<X> = ks.iter().map(|&k| xp[k as usize]).collect();
+        let zs: Vec<X> = ks.iter().map(|&k| zp[k as usize]).collect();
+        let sides: Vec<Side> = ks.iter().map(|&k| Side::of(c, k as usize)).collect();
+        (xs, zs, sides)
+    };
+    if par.threads <= 1 || n < 4096 {
+        return gather(0, n);
+    }
+    let parts = par.map(par.threads, |t| {
+        gather(n * t / par.threads, n * (t + 1) / par.threads)
+    });
+    let (mut xs, mut zs, mut sides) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for (x, z, s) in parts {
+        xs.extend_from_slice(&x);
+        zs.extend_from_slice(&z);
+        sides.extend_from_slice(&s);
+    }
+    (xs, zs, sides)
+}
+
 /// `run(r)` for every worker range r of `v` (on the pool when there are
 /// several), each giving the sums of the places it owns and its largest
 /// visc_dt term; the sums put at their particles (`put`), and the largest
@@ -759,10 +790,9 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
     let avx2 = false;
-    // The positions and sides by place, so the walk reads them in order.
-    let xs: Vec<X> = v.order.iter().map(|&k| c.xp[k as usize]).collect();
-    let zs: Vec<X> = v.order.iter().map(|&k| c.zp[k as usize]).collect();
-    let sides: Vec<Side> = v.order.iter().map(|&k| Side::of(c, k as usize)).collect();
+    // The positions and sides by place, so the walk reads them in order
+    // (gathered on the workers, a run of places each).
+    let (xs, zs, sides) = by_place(c, v, par);
     let run = |r: usize| {
         let (walk, lo, hi) = v.ranges[r];
         let m = hi - lo;
@@ -858,10 +888,12 @@ impl<X: Real> Sph<X> {
         {
             let c = &mut self.c;
             // getdata sets nstart = 1 for the dynamic boundary, so ac_main's
-            // two ranges are every particle.
+            // two ranges are every particle. Over slices (see `put!` below).
+            let (pr, one_over_rhop) = (&mut *c.pr, &mut *c.one_over_rhop);
+            let (p, rhop) = (&*c.p, &*c.rhop);
             for i in 1..=np {
-                c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-                c.one_over_rhop[i] = 1.0 / c.rhop[i];
+                pr[i] = p[i] / (rhop[i] * rhop[i]);
+                one_over_rhop[i] = 1.0 / rhop[i];
             }
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
