@@ -880,6 +880,19 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     by_ranges(c, v, par, run, |all, s| all.six = s)
 }
 
+/// The Verlet list for the current positions and filing: `list` kept while
+/// it is still valid, rebuilt otherwise, its worker ranges fitted to the
+/// thread count.
+fn current_list<'a, X: Real>(list: &'a mut Option<Verlet>, c: &Common<X>, par: &Par) -> &'a Verlet {
+    let kind = filed_kinds(c);
+    if !matches!(list, Some(v) if v.valid(c, &kind)) {
+        *list = Some(Verlet::build(c, kind, par));
+    }
+    let v = list.as_mut().expect("built above");
+    v.fit_threads(par);
+    v
+}
+
 impl<X: Real> Sph<X> {
     /// Fast-mode `ac` for the cases [`supports`] accepts: the faithful
     /// `ac_main`'s inputs and outputs, the sums by gather.
@@ -914,14 +927,7 @@ impl<X: Real> Sph<X> {
                 sweep::<X, K, V>(&self.c, &nbs, &self.par, rd)
             }))
         } else {
-            let kind = filed_kinds(&self.c);
-            let keep = matches!(&self.fast_list, Some(v) if v.valid(&self.c, &kind));
-            if !keep {
-                self.fast_list = Some(Verlet::build(&self.c, kind, &self.par));
-            }
-            let v = self.fast_list.as_mut().expect("built above");
-            v.fit_threads(&self.par);
-            let v = &*v;
+            let v = current_list(&mut self.fast_list, &self.c, &self.par);
             use crate::solver::calc_viscosity::{Artificial, Laminar};
             use crate::solver::parameters::ViscosityKind as VK;
             let batched = !grad && !curl && !self.par.fast_scalar;
@@ -1007,14 +1013,7 @@ impl<X: Real> Sph<X> {
             curl,
             walls: Some(self.opt.monaghan_ang_mom),
         };
-        let kind = filed_kinds(&self.c);
-        let keep = matches!(&self.fast_list, Some(v) if v.valid(&self.c, &kind));
-        if !keep {
-            self.fast_list = Some(Verlet::build(&self.c, kind, &self.par));
-        }
-        let v = self.fast_list.as_mut().expect("built above");
-        v.fit_threads(&self.par);
-        let v = &*v;
+        let v = current_list(&mut self.fast_list, &self.c, &self.par);
         let (sums, visc_dt) = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
             self.opt.viscosity,
             V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd)
