@@ -2,7 +2,9 @@
 //! cases 1-4 and 6-8 over their 30-step `steps/` runs: the physics (total energy
 //! of every ENERGY record within 0.5 %, every particle position of every
 //! frame within 0.1 dx), the total energy over the first 0.1 s of each
-//! case's standard run (against the golden `run/ENERGY`), and determinism (the whole run folder
+//! case's standard run (against the golden `run/ENERGY`; ignored by default
+//! for cases 6, 7 and 8, which fast mode runs on the faithful sweep), and
+//! determinism (the whole run folder
 //! byte-identical at --threads 1, 2 and 8).
 //!
 //! The faithful reference is the golden `steps/` (and `run/`) folder itself:
@@ -303,17 +305,32 @@ fn case4_fast_energy_first_tenth_second() {
     energies_first_tenth(4);
 }
 
+/// Ignored in `cargo test` (about 22 s): fast mode runs this case on the
+/// faithful sweep, so the 30-step test already shows deviation 0 and
+/// `tests/solver_run.rs` the faithful run's first frames byte for byte;
+/// `cargo test --test fast_mode -- --ignored` runs it.
 #[test]
+#[ignore = "faithful sweep in fast mode (30-step deviation 0); cargo test --test fast_mode -- --ignored"]
 fn case6_fast_energy_first_tenth_second() {
     energies_first_tenth(6);
 }
 
+/// Ignored in `cargo test` (about 29 s): fast mode runs this case on the
+/// faithful sweep, so the 30-step test already shows deviation 0 and
+/// `tests/solver_run.rs` the faithful run's first frames byte for byte;
+/// `cargo test --test fast_mode -- --ignored` runs it.
 #[test]
+#[ignore = "faithful sweep in fast mode (30-step deviation 0); cargo test --test fast_mode -- --ignored"]
 fn case7_fast_energy_first_tenth_second() {
     energies_first_tenth(7);
 }
 
+/// Ignored in `cargo test` (about 19 s): fast mode runs this case on the
+/// faithful sweep, so the 30-step test already shows deviation 0 and
+/// `tests/solver_run.rs` the faithful run's first frames byte for byte;
+/// `cargo test --test fast_mode -- --ignored` runs it.
 #[test]
+#[ignore = "faithful sweep in fast mode (30-step deviation 0); cargo test --test fast_mode -- --ignored"]
 fn case8_fast_energy_first_tenth_second() {
     energies_first_tenth(8);
 }
