@@ -152,6 +152,34 @@ impl<X: Real> Sph<X> {
 // arrays from the struct holding them), and the loops ran unvectorised.
 // Each element gets the original's operations in its order.
 
+/// `rho`, or rho0 where `clamp` (the dynamic boundary's walls) and `rho`
+/// is below it.
+#[inline(always)]
+pub fn floor(rho: f32, clamp: bool, rho0: f32) -> f32 {
+    if clamp && rho < rho0 {
+        rho0
+    } else {
+        rho
+    }
+}
+
+/// The end of every density update: the new density `rho` ([`floor`]ed
+/// when `clamp`), then pVol = pm / rhop and the equation of state at the
+/// thermal energy `te`: (rhop, pVol, p, cs).
+#[inline(always)]
+pub fn settle(
+    rho: f32,
+    clamp: bool,
+    rho0: f32,
+    pm: f32,
+    te: f32,
+    eos: &Eos,
+) -> (f32, f32, f32, f32) {
+    let rho = floor(rho, clamp, rho0);
+    let (p, cs) = eos.eval(rho, te);
+    (rho, pm / rho, p, cs)
+}
+
 /// `rhop = rhoo + dt2 rdot` (at least rho0 when `clamp`: the dynamic
 /// boundary's walls), `pVol = pm / rhop`, `TEp = TEo + dt2 TEdot`, then
 /// the equation of state: the predictor of the predictor-corrector and the
@@ -167,13 +195,9 @@ pub fn half_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eo
     );
     let (rhoo, rdot, pm, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEo, &*c.TEdot);
     for i in r {
-        rhop[i] = rhoo[i] + dt2 * rdot[i];
-        if clamp && rhop[i] < rho0 {
-            rhop[i] = rho0;
-        }
-        pVol[i] = pm[i] / rhop[i];
         TEp[i] = TEo[i] + dt2 * TEdot[i];
-        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+        (rhop[i], pVol[i], p[i], cs[i]) =
+            settle(rhoo[i] + dt2 * rdot[i], clamp, rho0, pm[i], TEp[i], eos);
     }
 }
 
@@ -184,10 +208,7 @@ pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: boo
     let (rhop, TEp) = (&mut *c.rhop, &mut *c.TEp);
     let (rhoo, rdot, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.TEo, &*c.TEdot);
     for i in r {
-        rhop[i] = rhoo[i] + dt2 * rdot[i];
-        if clamp && rhop[i] < rho0 {
-            rhop[i] = rho0;
-        }
+        rhop[i] = floor(rhoo[i] + dt2 * rdot[i], clamp, rho0);
         TEp[i] = TEo[i] + dt2 * TEdot[i];
     }
 }
@@ -219,13 +240,9 @@ fn extrapolate_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool,
     );
     let (rhoo, pm, TEo) = (&*c.rhoo, &*c.pm, &*c.TEo);
     for i in r {
-        rhop[i] = 2.0 * rhop[i] - rhoo[i];
-        if clamp && rhop[i] < rho0 {
-            rhop[i] = rho0;
-        }
-        pVol[i] = pm[i] / rhop[i];
         TEp[i] = 2.0 * TEp[i] - TEo[i];
-        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+        (rhop[i], pVol[i], p[i], cs[i]) =
+            settle(2.0 * rhop[i] - rhoo[i], clamp, rho0, pm[i], TEp[i], eos);
     }
 }
 

@@ -5,7 +5,7 @@
 
 use super::calculations::Eos;
 use super::common::Common;
-use super::marching::{half_density, half_motion};
+use super::marching::{half_density, half_motion, settle};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
@@ -75,13 +75,9 @@ fn full_density<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, clamp: bo
     let (rhoo, rdot, pm, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEdot);
     for i in r {
         let epsilon_rdot = -rdot[i] / rhop[i];
-        rhop[i] = rhoo[i] * (2.0 - epsilon_rdot * dt) / (2.0 + epsilon_rdot * dt);
-        if clamp && rhop[i] < rho0 {
-            rhop[i] = rho0;
-        }
-        pVol[i] = pm[i] / rhop[i];
+        let rho = rhoo[i] * (2.0 - epsilon_rdot * dt) / (2.0 + epsilon_rdot * dt);
         TEp[i] += dt2 * TEdot[i];
-        (p[i], cs[i]) = eos.eval(rhop[i], TEp[i]);
+        (rhop[i], pVol[i], p[i], cs[i]) = settle(rho, clamp, rho0, pm[i], TEp[i], eos);
     }
 }
 

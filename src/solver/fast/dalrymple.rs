@@ -880,6 +880,46 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     by_ranges(c, v, par, run, |all, s| all.six = s)
 }
 
+/// Writes the sums `sums` (indexed by particle) of the particles `r` into
+/// the arrays ac_2D leaves them in: the six, and the CSPH gradients and
+/// the vorticity terms where `rd` summed them. Array by array over slices
+/// (one loop over twenty arrays at once, indexed through Common, ran
+/// several times slower).
+fn put_sums<X: Real>(c: &mut Common<X>, sums: &[Sums], r: std::ops::Range<usize>, rd: Reads) {
+    let sums = &sums[r.clone()];
+    macro_rules! put {
+        ($($arr:ident <= $f:expr),+ $(,)?) => {
+            $( for (d, s) in (*c.$arr)[r.clone()].iter_mut().zip(sums) { *d = $f(s); } )+
+        };
+    }
+    put!(
+        ax <= |s: &Sums| s.six.ax,
+        az <= |s: &Sums| s.six.az,
+        ar <= |s: &Sums| s.six.ar,
+        ux <= |s: &Sums| s.six.ux,
+        wx <= |s: &Sums| s.six.wx,
+        aTE <= |s: &Sums| s.six.aTE,
+    );
+    if rd.grad {
+        put!(
+            dudx_CSPH <= |s: &Sums| s.grad[0],
+            dudz_CSPH <= |s: &Sums| s.grad[1],
+            dwdx_CSPH <= |s: &Sums| s.grad[2],
+            dwdz_CSPH <= |s: &Sums| s.grad[3],
+            drhodx_CSPH <= |s: &Sums| s.grad[4],
+            drhodz_CSPH <= |s: &Sums| s.grad[5],
+            dTEdx_CSPH <= |s: &Sums| s.grad[6],
+            dTEdz_CSPH <= |s: &Sums| s.grad[7],
+        );
+    }
+    if rd.curl {
+        put!(
+            curl3y_a <= |s: &Sums| s.curl[0],
+            curl3y_b <= |s: &Sums| s.curl[1],
+        );
+    }
+}
+
 /// The Verlet list for the current positions and filing: `list` kept while
 /// it is still valid, rebuilt otherwise, its worker ranges fitted to the
 /// thread count.
@@ -950,22 +990,6 @@ impl<X: Real> Sph<X> {
         // ranges are every particle, 1..=np.
         debug_assert!(c.nstart <= 1);
         let r = 1..np + 1;
-        let sums = &sums[r.clone()];
-        // Array by array over slices (one loop over twenty arrays at once,
-        // indexed through Common, ran several times slower).
-        macro_rules! put {
-            ($($arr:ident <= $f:expr),+ $(,)?) => {
-                $( for (d, s) in (*c.$arr)[r.clone()].iter_mut().zip(sums) { *d = $f(s); } )+
-            };
-        }
-        put!(
-            ax <= |s: &Sums| s.six.ax,
-            az <= |s: &Sums| s.six.az,
-            ar <= |s: &Sums| s.six.ar,
-            ux <= |s: &Sums| s.six.ux,
-            wx <= |s: &Sums| s.six.wx,
-            aTE <= |s: &Sums| s.six.aTE,
-        );
         (*c.sum_wab)[r.clone()].fill(0.0);
         (*c.rhop_sum)[r.clone()].fill(0.0);
         if grad {
@@ -976,23 +1000,8 @@ impl<X: Real> Sph<X> {
             }
             keep!(dudx_CSPH => dudx_CSPHo, dudz_CSPH => dudz_CSPHo,
                   dwdx_CSPH => dwdx_CSPHo, dwdz_CSPH => dwdz_CSPHo);
-            put!(
-                dudx_CSPH <= |s: &Sums| s.grad[0],
-                dudz_CSPH <= |s: &Sums| s.grad[1],
-                dwdx_CSPH <= |s: &Sums| s.grad[2],
-                dwdz_CSPH <= |s: &Sums| s.grad[3],
-                drhodx_CSPH <= |s: &Sums| s.grad[4],
-                drhodz_CSPH <= |s: &Sums| s.grad[5],
-                dTEdx_CSPH <= |s: &Sums| s.grad[6],
-                dTEdz_CSPH <= |s: &Sums| s.grad[7],
-            );
         }
-        if curl {
-            put!(
-                curl3y_a <= |s: &Sums| s.curl[0],
-                curl3y_b <= |s: &Sums| s.curl[1],
-            );
-        }
+        put_sums(c, &sums, r, rd);
         ac_main_end(c);
         Ok(())
     }
@@ -1020,34 +1029,10 @@ impl<X: Real> Sph<X> {
         ));
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);
-        // The sums start from +0 as the zeroed arrays do: the same values.
-        let [walls, all] = ac_main_spans(c);
-        for i in walls.chain(all.clone()) {
-            let s = &sums[i];
-            c.ax[i] = s.six.ax;
-            c.az[i] = s.six.az;
-            c.ar[i] = s.six.ar;
-            c.ux[i] = s.six.ux;
-            c.wx[i] = s.six.wx;
-            c.aTE[i] = s.six.aTE;
-        }
-        for i in all {
-            let s = &sums[i];
-            if grad {
-                c.dudx_CSPH[i] = s.grad[0];
-                c.dudz_CSPH[i] = s.grad[1];
-                c.dwdx_CSPH[i] = s.grad[2];
-                c.dwdz_CSPH[i] = s.grad[3];
-                c.drhodx_CSPH[i] = s.grad[4];
-                c.drhodz_CSPH[i] = s.grad[5];
-                c.dTEdx_CSPH[i] = s.grad[6];
-                c.dTEdz_CSPH[i] = s.grad[7];
-            }
-            if curl {
-                c.curl3y_a[i] = s.curl[0];
-                c.curl3y_b[i] = s.curl[1];
-            }
-        }
+        // The sums start from +0 as the arrays ac_main_start zeroed do, and
+        // the walls receive no term: only the other particles' sums change.
+        let [_, all] = ac_main_spans(c);
+        put_sums(c, &sums, all, rd);
         ac_main_end(c);
         Ok(())
     }
