@@ -61,7 +61,7 @@ use crate::solver::particle_interaction::monaghan::{
     fluid_wall_ops, pressure_term, pressure_term_values,
 };
 use crate::solver::particle_interaction::monaghan_bc::BodyOps;
-use crate::solver::particle_interaction::{ac_main_end, ac_main_spans, ac_main_start};
+use crate::solver::particle_interaction::{ac_main_end, ac_main_spans, ac_main_start, SphAcc};
 use crate::solver::particle_interaction::{pair_start_terms, pair_start_values, PairStart, Side};
 use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, support, Kinds, Pair, Par};
@@ -251,37 +251,41 @@ fn gather<X: Real, K: Kernel, V: Viscosity>(
     (s, visc_dt)
 }
 
-/// Every particle's sums, on the worker threads by particle range.
+/// Every particle's sums, on the worker threads by particle range, each
+/// written into `acc` by the thread that gathers it (particles 1..=np);
+/// the largest visc_dt term.
 fn sweep<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     nbs: &Neighbours<X>,
     par: &Par,
     rd: Reads,
-) -> (Vec<Sums>, f32) {
+    acc: &SphAcc,
+) -> f32 {
     let run = |r: usize| {
         let (lo, hi) = nbs.ranges[r];
-        let mut v = Vec::with_capacity(hi - lo);
         let mut m = f32::NEG_INFINITY;
-        for k in lo..hi {
+        for k in lo.max(1)..hi {
             let (s, vd) = gather::<X, K, V>(c, k, nbs.of(r, k), rd);
             m = fmax(vd, m);
-            v.push(s);
+            // SAFETY: the ranges are disjoint; this thread owns k.
+            unsafe { put_sums(acc, k, &s, rd) };
         }
-        (v, m)
+        m
     };
     let parts = if nbs.ranges.len() <= 1 {
         vec![run(0)]
     } else {
         par.map(nbs.ranges.len(), run)
     };
-    let mut all = Vec::with_capacity(nbs.start.len() - 1);
-    let mut m = f32::NEG_INFINITY;
-    // The maximum does not depend on the order (see AcGlobal::finish).
-    for (v, vd) in parts {
-        all.extend(v);
-        m = fmax(vd, m);
-    }
-    (all, m)
+    largest(parts)
+}
+
+/// The largest of the workers' visc_dt terms, in range order (the maximum
+/// does not depend on the order: see AcGlobal::finish).
+fn largest(parts: Vec<f32>) -> f32 {
+    parts
+        .into_iter()
+        .fold(f32::NEG_INFINITY, |m, vd| fmax(vd, m))
 }
 
 /// A pair inside the support: the later place b, its particle j, the
@@ -517,8 +521,9 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
     }
 }
 
-/// Every particle's sums over the half list `v` (indexed by particle), and
-/// the largest visc_dt term.
+/// Every listed particle's sums over the half list `v`, written into
+/// `acc` from particle `first` on by the worker that owns its place; the
+/// largest visc_dt term.
 ///
 /// Worker r owns the places lo..hi of its range and walks the places
 /// walk..hi in order: a pair whose two places it owns gives both sides
@@ -532,7 +537,9 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     v: &Verlet,
     par: &Par,
     rd: Reads,
-) -> (Vec<Sums>, f32) {
+    acc: &SphAcc,
+    first: usize,
+) -> f32 {
     let run = |r: usize| {
         let (walk, lo, hi) = v.ranges[r];
         let mut own = vec![Sums::default(); hi - lo];
@@ -571,9 +578,16 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
                 own[a - lo] = s;
             }
         }
-        (own, vd)
+        for (k, s) in v.order[lo..hi].iter().zip(&own) {
+            let k = *k as usize;
+            if k >= first {
+                // SAFETY: each place, and so each particle, has one owner.
+                unsafe { put_sums(acc, k, s, rd) };
+            }
+        }
+        vd
     };
-    by_ranges(c, v, par, run, |all, s| *all = s)
+    by_ranges(v, par, run)
 }
 
 /// The positions and [`Side`]s of the particles in `v`'s place order.
@@ -608,32 +622,14 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet, par: &Par) -> (Vec<X>, Vec<X>, V
 }
 
 /// `run(r)` for every worker range r of `v` (on the pool when there are
-/// several), each giving the sums of the places it owns and its largest
-/// visc_dt term; the sums put at their particles (`put`), and the largest
-/// term of all.
-fn by_ranges<X: Real, S: Send>(
-    c: &Common<X>,
-    v: &Verlet,
-    par: &Par,
-    run: impl Fn(usize) -> (Vec<S>, f32) + Sync + Send,
-    put: impl Fn(&mut Sums, S),
-) -> (Vec<Sums>, f32) {
-    let parts = if v.ranges.len() <= 1 {
+/// several), each writing the sums of the places it owns and giving its
+/// largest visc_dt term; the largest term of all.
+fn by_ranges(v: &Verlet, par: &Par, run: impl Fn(usize) -> f32 + Sync + Send) -> f32 {
+    largest(if v.ranges.len() <= 1 {
         vec![run(0)]
     } else {
         par.map(v.ranges.len(), run)
-    };
-    let np = c.np.max(0) as usize;
-    let mut all = vec![Sums::default(); np + 1];
-    let mut m = f32::NEG_INFINITY;
-    // The maximum does not depend on the order (see AcGlobal::finish).
-    for ((_, lo, _), (own, vd)) in v.ranges.iter().zip(parts) {
-        for (a, s) in own.into_iter().enumerate() {
-            put(&mut all[v.order[lo + a] as usize], s);
-        }
-        m = fmax(vd, m);
-    }
-    (all, m)
+    })
 }
 
 /// The viscosities whose pair terms read the state through the sides'
@@ -785,7 +781,8 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     c: &Common<X>,
     v: &Verlet,
     par: &Par,
-) -> (Vec<Sums>, f32) {
+    acc: &SphAcc,
+) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
@@ -875,48 +872,82 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
                 }
             }
         }
-        (own, vd)
+        for (k, s) in v.order[lo..hi].iter().zip(&own) {
+            // SAFETY: each place, and so each particle, has one owner.
+            unsafe { put_six(acc, *k as usize, s) };
+        }
+        vd
     };
-    by_ranges(c, v, par, run, |all, s| all.six = s)
+    by_ranges(v, par, run)
 }
 
-/// Writes the sums `sums` (indexed by particle) of the particles `r` into
-/// the arrays ac_2D leaves them in: the six, and the CSPH gradients and
-/// the vorticity terms where `rd` summed them. Array by array over slices
-/// (one loop over twenty arrays at once, indexed through Common, ran
-/// several times slower).
-fn put_sums<X: Real>(c: &mut Common<X>, sums: &[Sums], r: std::ops::Range<usize>, rd: Reads) {
-    let sums = &sums[r.clone()];
-    macro_rules! put {
-        ($($arr:ident <= $f:expr),+ $(,)?) => {
-            $( for (d, s) in (*c.$arr)[r.clone()].iter_mut().zip(sums) { *d = $f(s); } )+
-        };
-    }
-    put!(
-        ax <= |s: &Sums| s.six.ax,
-        az <= |s: &Sums| s.six.az,
-        ar <= |s: &Sums| s.six.ar,
-        ux <= |s: &Sums| s.six.ux,
-        wx <= |s: &Sums| s.six.wx,
-        aTE <= |s: &Sums| s.six.aTE,
-    );
+/// Writes particle k's six sums into the arrays ac_2D leaves them in.
+///
+/// # Safety
+/// The caller owns index k of `acc`'s arrays.
+#[inline(always)]
+unsafe fn put_six(acc: &SphAcc, k: usize, s: &Six) {
+    *acc.ax.at(k) = s.ax;
+    *acc.az.at(k) = s.az;
+    *acc.ar.at(k) = s.ar;
+    *acc.ux.at(k) = s.ux;
+    *acc.wx.at(k) = s.wx;
+    *acc.aTE.at(k) = s.aTE;
+}
+
+/// Writes particle k's sums: the six, and the CSPH gradients and the
+/// vorticity terms where `rd` summed them.
+///
+/// # Safety
+/// The caller owns index k of `acc`'s arrays.
+#[inline(always)]
+unsafe fn put_sums(acc: &SphAcc, k: usize, s: &Sums, rd: Reads) {
+    put_six(acc, k, &s.six);
     if rd.grad {
-        put!(
-            dudx_CSPH <= |s: &Sums| s.grad[0],
-            dudz_CSPH <= |s: &Sums| s.grad[1],
-            dwdx_CSPH <= |s: &Sums| s.grad[2],
-            dwdz_CSPH <= |s: &Sums| s.grad[3],
-            drhodx_CSPH <= |s: &Sums| s.grad[4],
-            drhodz_CSPH <= |s: &Sums| s.grad[5],
-            dTEdx_CSPH <= |s: &Sums| s.grad[6],
-            dTEdz_CSPH <= |s: &Sums| s.grad[7],
-        );
+        let g = [
+            &acc.dudx_CSPH,
+            &acc.dudz_CSPH,
+            &acc.dwdx_CSPH,
+            &acc.dwdz_CSPH,
+            &acc.drhodx_CSPH,
+            &acc.drhodz_CSPH,
+            &acc.dTEdx_CSPH,
+            &acc.dTEdz_CSPH,
+        ];
+        for (a, v) in g.iter().zip(s.grad) {
+            *a.at(k) = v;
+        }
     }
     if rd.curl {
-        put!(
-            curl3y_a <= |s: &Sums| s.curl[0],
-            curl3y_b <= |s: &Sums| s.curl[1],
-        );
+        *acc.curl3y_a.at(k) = s.curl[0];
+        *acc.curl3y_b.at(k) = s.curl[1];
+    }
+}
+
+/// Particle k's sums set to +0 (those [`put_sums`] writes).
+fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
+    for a in [
+        &mut c.ax, &mut c.az, &mut c.ar, &mut c.ux, &mut c.wx, &mut c.aTE,
+    ] {
+        a[k] = 0.0;
+    }
+    if rd.grad {
+        for a in [
+            &mut c.dudx_CSPH,
+            &mut c.dudz_CSPH,
+            &mut c.dwdx_CSPH,
+            &mut c.dwdz_CSPH,
+            &mut c.drhodx_CSPH,
+            &mut c.drhodz_CSPH,
+            &mut c.dTEdx_CSPH,
+            &mut c.dTEdz_CSPH,
+        ] {
+            a[k] = 0.0;
+        }
+    }
+    if rd.curl {
+        c.curl3y_a[k] = 0.0;
+        c.curl3y_b[k] = 0.0;
     }
 }
 
@@ -956,43 +987,14 @@ impl<X: Real> Sph<X> {
             curl,
             walls: None,
         };
-        let (sums, visc_dt) = if self.c.i_periodicOBs[0] == 1 {
-            // Through the periodic boundary the faithful sweep corrects
-            // the distance by cell column: the gather over the faithful
-            // pair list keeps that.
-            let pairs = pair_list(&self.c, Kinds::default(), &self.par);
-            let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
-            drop(pairs);
-            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
-                sweep::<X, K, V>(&self.c, &nbs, &self.par, rd)
-            }))
-        } else {
-            let v = current_list(&mut self.fast_list, &self.c, &self.par);
-            use crate::solver::calc_viscosity::{Artificial, Laminar};
-            use crate::solver::parameters::ViscosityKind as VK;
-            let batched = !grad && !curl && !self.par.fast_scalar;
-            match self.opt.viscosity {
-                VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    sweep_batched::<X, K, Artificial>(&self.c, v, &self.par)
-                }),
-                VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    sweep_batched::<X, K, Laminar>(&self.c, v, &self.par)
-                }),
-                _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
-                    self.opt.viscosity,
-                    V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd)
-                )),
-            }
-        };
-        let c = &mut self.c;
-        c.visc_dt = fmax(visc_dt, c.visc_dt);
         // getdata sets nstart = 1 for the dynamic boundary: ac_main's
         // ranges are every particle, 1..=np.
-        debug_assert!(c.nstart <= 1);
+        debug_assert!(self.c.nstart <= 1);
         let r = 1..np + 1;
-        (*c.sum_wab)[r.clone()].fill(0.0);
-        (*c.rhop_sum)[r.clone()].fill(0.0);
         if grad {
+            // The gradients' previous values, before the sweep overwrites
+            // them (it reads none of the arrays it writes).
+            let c = &mut self.c;
             macro_rules! keep {
                 ($($now:ident => $old:ident),+) => {
                     $( (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]); )+
@@ -1001,7 +1003,50 @@ impl<X: Real> Sph<X> {
             keep!(dudx_CSPH => dudx_CSPHo, dudz_CSPH => dudz_CSPHo,
                   dwdx_CSPH => dwdx_CSPHo, dwdz_CSPH => dwdz_CSPHo);
         }
-        put_sums(c, &sums, r, rd);
+        // The sums are written straight into their arrays by the workers,
+        // taken out of Common meanwhile.
+        let acc = SphAcc::take(&mut self.c);
+        let visc_dt = if self.c.i_periodicOBs[0] == 1 {
+            // Through the periodic boundary the faithful sweep corrects
+            // the distance by cell column: the gather over the faithful
+            // pair list keeps that.
+            let pairs = pair_list(&self.c, Kinds::default(), &self.par);
+            let nbs = Neighbours::new(&pairs.flat(), np, &self.par);
+            drop(pairs);
+            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
+                sweep::<X, K, V>(&self.c, &nbs, &self.par, rd, &acc)
+            }))
+        } else {
+            let v = current_list(&mut self.fast_list, &self.c, &self.par);
+            use crate::solver::calc_viscosity::{Artificial, Laminar};
+            use crate::solver::parameters::ViscosityKind as VK;
+            let batched = !grad && !curl && !self.par.fast_scalar;
+            match self.opt.viscosity {
+                VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
+                    sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc)
+                }),
+                VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
+                    sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc)
+                }),
+                _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+                    self.opt.viscosity,
+                    V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, 1)
+                )),
+            }
+        };
+        acc.restore(&mut self.c);
+        let c = &mut self.c;
+        if c.i_periodicOBs[0] != 1 {
+            // The particles in no cell list have no pair in the Verlet
+            // list: zero sums (the gather wrote every particle's).
+            let v = self.fast_list.as_ref().expect("built by current_list");
+            for k in v.absent() {
+                zero_sums(c, k, rd);
+            }
+        }
+        c.visc_dt = fmax(visc_dt, c.visc_dt);
+        (*c.sum_wab)[r.clone()].fill(0.0);
+        (*c.rhop_sum)[r].fill(0.0);
         ac_main_end(c);
         Ok(())
     }
@@ -1023,16 +1068,19 @@ impl<X: Real> Sph<X> {
             walls: Some(self.opt.monaghan_ang_mom),
         };
         let v = current_list(&mut self.fast_list, &self.c, &self.par);
-        let (sums, visc_dt) = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+        // The walls receive no term, and ac_main_start zeroed every sum
+        // (the sums start from +0 too): only the particles from the start
+        // of ac_2D's second span on are written, those in no cell list
+        // keep their zeros.
+        let [_, all] = ac_main_spans(&self.c);
+        let acc = SphAcc::take(&mut self.c);
+        let visc_dt = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
             self.opt.viscosity,
-            V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd)
+            V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
         ));
+        acc.restore(&mut self.c);
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);
-        // The sums start from +0 as the arrays ac_main_start zeroed do, and
-        // the walls receive no term: only the other particles' sums change.
-        let [_, all] = ac_main_spans(c);
-        put_sums(c, &sums, all, rd);
         ac_main_end(c);
         Ok(())
     }

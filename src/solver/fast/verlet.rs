@@ -242,6 +242,17 @@ impl Verlet {
         }
     }
 
+    /// The particles 1..=np in no cell list at the build (not in the
+    /// list).
+    pub(super) fn absent(&self) -> impl Iterator<Item = usize> + '_ {
+        self.kind
+            .iter()
+            .enumerate()
+            .skip(1)
+            .filter(|&(_, &k)| k == 0)
+            .map(|(p, _)| p)
+    }
+
     /// The later neighbours of place a, ascending.
     #[inline(always)]
     pub(super) fn later(&self, a: usize) -> &[u32] {
