@@ -293,26 +293,46 @@ impl Io {
     pub fn write_file(&self, name: &str, data: &[u8]) -> Result<()> {
         write_atomic(&self.dir, name, data)
     }
+
+    /// [`Io::write_file`] for a file written piece by piece: `fill` gets
+    /// the temporary file (buffered) and writes the contents, so a large
+    /// frame never sits whole in memory.
+    pub fn write_file_with(
+        &self,
+        name: &str,
+        fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> Result<()> {
+        write_atomic_with(&self.dir, name, fill)
+    }
 }
 
 /// Write `data` to `dir/name` through a temporary file and a rename (see
 /// [`Io::write_file`]); errors name the file and what failed.
 pub fn write_atomic(dir: &Path, name: &str, data: &[u8]) -> Result<()> {
+    write_atomic_with(dir, name, |w| w.write_all(data))
+}
+
+/// [`write_atomic`] with the contents written by `fill` (see
+/// [`Io::write_file_with`]).
+pub fn write_atomic_with(
+    dir: &Path,
+    name: &str,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
     let p = dir.join(name);
     let tmp = dir.join(format!(".{}.partial", name));
     let r = (|| -> std::io::Result<()> {
-        let mut f = File::create(&tmp)?;
-        f.write_all(data)?;
+        let mut w = BufWriter::with_capacity(1 << 16, File::create(&tmp)?);
+        fill(&mut w)?;
+        w.flush()?;
+        let f = w.into_inner().map_err(|e| e.into_error())?;
         f.sync_data()?;
         drop(f);
         std::fs::rename(&tmp, &p)
     })();
     r.map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
-        Error::file(
-            p.display().to_string(),
-            format!("cannot write ({} bytes): {}", data.len(), e),
-        )
+        Error::file(p.display().to_string(), format!("cannot write: {}", e))
     })
 }
 
@@ -333,7 +353,6 @@ impl<X: Real> Sph<X> {
     /// the sph.out / screen lines.
     pub fn poute(&mut self, nf: i32, name: &str) -> Result<()> {
         let c = &self.c;
-        let mut buf = String::with_capacity((c.np as usize) * 113);
         // poute_Conservative_2D writes the mass of the conservative
         // variables (Volrho) in the last column, poute_2D pm.
         let m = if self.opt.conservative {
@@ -341,15 +360,26 @@ impl<X: Real> Sph<X> {
         } else {
             &c.pm
         };
-        for i in 1..=c.np as usize {
-            push_e168(
-                &mut buf,
-                c.xp[i],
-                c.zp[i],
-                [c.up[i], c.wp[i], c.rhop[i], c.p[i], m[i]],
-            );
-        }
-        self.io.write_file(name, buf.as_bytes())?;
+        // Formatted and written a block of particles at a time: the whole
+        // frame (113 bytes a particle) was the largest allocation of a run.
+        const BLOCK: usize = 4096;
+        self.io.write_file_with(name, |w| {
+            let mut buf = String::with_capacity(BLOCK * 113);
+            let np = c.np.max(0) as usize;
+            for lo in (1..=np).step_by(BLOCK) {
+                buf.clear();
+                for i in lo..=(lo + BLOCK - 1).min(np) {
+                    push_e168(
+                        &mut buf,
+                        c.xp[i],
+                        c.zp[i],
+                        [c.up[i], c.wp[i], c.rhop[i], c.p[i], m[i]],
+                    );
+                }
+                w.write_all(buf.as_bytes())?;
+            }
+            Ok(())
+        })?;
 
         let rec = listwrite::record(&[
             Item::R4(c.time),

@@ -957,6 +957,8 @@ fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
 fn current_list<'a, X: Real>(list: &'a mut Option<Verlet>, c: &Common<X>, par: &Par) -> &'a Verlet {
     let kind = filed_kinds(c);
     if !matches!(list, Some(v) if v.valid(c, &kind)) {
+        // The old list goes first: the two never coexist.
+        *list = None;
         *list = Some(Verlet::build(c, kind, par));
     }
     let v = list.as_mut().expect("built above");

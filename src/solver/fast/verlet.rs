@@ -180,8 +180,8 @@ impl Verlet {
 
         // Place a's candidates: the rest of its cell and the next cell in
         // x (consecutive places), then the three cells above it (consecutive
-        // too).
-        let later = |a: usize, out: &mut Vec<u32>| {
+        // too); those of them inside the list's radius.
+        let later = |a: usize| {
             let cl = cell_at[a];
             let (cx, cz) = (cl % nx, cl / nx);
             let end1 = cell_start[if cx + 1 < nx { cl + 2 } else { cl + 1 }] as usize;
@@ -192,40 +192,46 @@ impl Verlet {
                 runs[1] = (cell_start[lo] as usize, cell_start[hi + 1] as usize);
             }
             let (xa, za, ka) = (x0[a], z0[a], kp[a]);
-            for (lo, hi) in runs {
-                for b in lo..hi {
-                    if ka == 1 && kp[b] == 1 {
-                        continue;
-                    }
+            let (x0, z0, kp) = (&x0, &z0, &kp);
+            runs.into_iter()
+                .flat_map(|(lo, hi)| lo..hi)
+                .filter(move |&b| {
                     let (dx, dz) = (xa - x0[b], za - z0[b]);
-                    if dx * dx + dz * dz < side2 {
-                        out.push(b as u32);
-                    }
-                }
-            }
+                    !(ka == 1 && kp[b] == 1) && dx * dx + dz * dz < side2
+                })
+                .map(|b| b as u32)
         };
+        // Two passes, so the list is allocated once at its exact size (a
+        // list per worker joined afterwards held it twice): the counts, then
+        // each worker's run of places written into its own part of `nb`.
         let threads = par.threads.max(1);
         let chunks = threads.min(n.max(1));
         let per = n.div_ceil(chunks).max(1);
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = par.map(chunks, |t| {
-            let (lo, hi) = ((t * per).min(n), ((t + 1) * per).min(n));
-            let mut counts = Vec::with_capacity(hi - lo);
-            let mut out = Vec::new();
-            for a in lo..hi {
-                let before = out.len();
-                later(a, &mut out);
-                counts.push((out.len() - before) as u32);
-            }
-            (counts, out)
+        let span = |t: usize| (t * per).min(n)..((t + 1) * per).min(n);
+        let counts: Vec<Vec<u32>> = par.map(chunks, |t| {
+            span(t).map(|a| later(a).count() as u32).collect()
         });
         let mut start = Vec::with_capacity(n + 1);
         start.push(0u32);
-        let mut nb = Vec::with_capacity(parts.iter().map(|p| p.1.len()).sum());
-        for (counts, out) in parts {
-            for cnt in counts {
-                start.push(start.last().unwrap() + cnt);
+        for m in counts.into_iter().flatten() {
+            start.push(start.last().unwrap() + m);
+        }
+        let mut nb = vec![0u32; start[n] as usize];
+        {
+            let mut parts = Vec::with_capacity(chunks);
+            let mut rest = &mut nb[..];
+            for t in 0..chunks {
+                let r = span(t);
+                let (part, tail) = rest.split_at_mut((start[r.end] - start[r.start]) as usize);
+                parts.push(std::sync::Mutex::new(part));
+                rest = tail;
             }
-            nb.extend(out);
+            par.map(chunks, |t| {
+                let mut part = parts[t].lock().expect("one worker per part");
+                for (d, b) in part.iter_mut().zip(span(t).flat_map(later)) {
+                    *d = b;
+                }
+            });
         }
 
         let ranges = worker_ranges(&start, &nb, threads);
