@@ -66,7 +66,7 @@ struct Checkpoint<X: Real> {
     main_loop: LoopState,
     probes: Option<ProbeState>,
     files: Vec<(i32, String, u64)>,
-    fast_list: Option<super::fast::verlet::Verlet>,
+    fast_list: Option<super::fast::verlet::Verlet<X>>,
 }
 
 fn codec() -> impl bincode::Options {

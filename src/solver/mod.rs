@@ -86,7 +86,7 @@ pub struct Sph<X: Real> {
     pub indat_lines: Vec<(&'static str, usize)>,
     /// Fast mode's neighbour list, kept from one half step to the next
     /// (see [`fast::verlet`]).
-    pub fast_list: Option<fast::verlet::Verlet>,
+    pub fast_list: Option<fast::verlet::Verlet<X>>,
 }
 
 /// A step observer: (simulated time, tmax, step number).

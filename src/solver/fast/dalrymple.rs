@@ -534,7 +534,7 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
 /// it is the later place (by the earlier place), then its own list.
 fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
-    v: &Verlet,
+    v: &Verlet<X>,
     par: &Par,
     rd: Reads,
     acc: &SphAcc,
@@ -592,7 +592,7 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
 
 /// The positions and [`Side`]s of the particles in `v`'s place order.
 #[allow(clippy::type_complexity)]
-fn by_place<X: Real>(c: &Common<X>, v: &Verlet, par: &Par) -> (Vec<X>, Vec<X>, Vec<Side>) {
+fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par) -> (Vec<X>, Vec<X>, Vec<Side>) {
     let n = v.order.len();
     let gather = |lo: usize, hi: usize| {
         let ks = &v.order[lo..hi];
@@ -624,7 +624,7 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet, par: &Par) -> (Vec<X>, Vec<X>, V
 /// `run(r)` for every worker range r of `v` (on the pool when there are
 /// several), each writing the sums of the places it owns and giving its
 /// largest visc_dt term; the largest term of all.
-fn by_ranges(v: &Verlet, par: &Par, run: impl Fn(usize) -> f32 + Sync + Send) -> f32 {
+fn by_ranges<X: Real>(v: &Verlet<X>, par: &Par, run: impl Fn(usize) -> f32 + Sync + Send) -> f32 {
     largest(if v.ranges.len() <= 1 {
         vec![run(0)]
     } else {
@@ -779,7 +779,7 @@ fn batch_terms_best<X: Real, K: Kernel, V: ByValue>(
 /// worker owns are kept one array per quantity.
 fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     c: &Common<X>,
-    v: &Verlet,
+    v: &Verlet<X>,
     par: &Par,
     acc: &SphAcc,
 ) -> f32 {
@@ -954,7 +954,11 @@ fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
 /// The Verlet list for the current positions and filing: `list` kept while
 /// it is still valid, rebuilt otherwise, its worker ranges fitted to the
 /// thread count.
-fn current_list<'a, X: Real>(list: &'a mut Option<Verlet>, c: &Common<X>, par: &Par) -> &'a Verlet {
+fn current_list<'a, X: Real>(
+    list: &'a mut Option<Verlet<X>>,
+    c: &Common<X>,
+    par: &Par,
+) -> &'a Verlet<X> {
     let kind = filed_kinds(c);
     if !matches!(list, Some(v) if v.valid(c, &kind)) {
         // The old list goes first: the two never coexist.
@@ -975,11 +979,15 @@ impl<X: Real> Sph<X> {
             let c = &mut self.c;
             // getdata sets nstart = 1 for the dynamic boundary, so ac_main's
             // two ranges are every particle. Over slices (see `put!` below).
-            let (pr, one_over_rhop) = (&mut *c.pr, &mut *c.one_over_rhop);
+            // ac_main's other set-up, 1/rhop and the zeroed Shepard sums
+            // (sum_wab, rhop_sum), is left out: only the Riemann
+            // interactions, kernel correction and the Shepard filter (which
+            // zeroes its sums itself) read them, none of which runs with
+            // this routine.
+            let pr = &mut *c.pr;
             let (p, rhop) = (&*c.p, &*c.rhop);
             for i in 1..=np {
                 pr[i] = p[i] / (rhop[i] * rhop[i]);
-                one_over_rhop[i] = 1.0 / rhop[i];
             }
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
@@ -1047,8 +1055,6 @@ impl<X: Real> Sph<X> {
             }
         }
         c.visc_dt = fmax(visc_dt, c.visc_dt);
-        (*c.sum_wab)[r.clone()].fill(0.0);
-        (*c.rhop_sum)[r].fill(0.0);
         ac_main_end(c);
         Ok(())
     }

@@ -42,7 +42,8 @@ const SKIN_USE: f64 = 0.98;
 /// ([`crate::solver::checkpoint`]): the summation order follows the list,
 /// so a resumed run must go on with the list it was using.
 #[derive(serde::Serialize, serde::Deserialize)]
-pub struct Verlet {
+#[serde(bound = "")]
+pub struct Verlet<X: Real> {
     /// The particle (1-based) at each place of the order.
     pub(super) order: Vec<u32>,
     /// Place a's later neighbours (places) are `nb[start[a]..start[a + 1]]`.
@@ -51,9 +52,10 @@ pub struct Verlet {
     /// Per worker thread: (the first place it walks, the first place it
     /// owns, the end of its places): see [`Verlet::walk`].
     pub(super) ranges: Vec<(usize, usize, usize)>,
-    /// The positions at the build, by place.
-    x0: Vec<f64>,
-    z0: Vec<f64>,
+    /// The positions at the build, by place (in the positions' own
+    /// precision: converted exactly to f64 where compared).
+    x0: Vec<X>,
+    z0: Vec<X>,
     /// Each particle's kind in the cell lists at the build (0: not filed).
     kind: Vec<u8>,
     threads: usize,
@@ -96,7 +98,7 @@ fn worker_ranges(start: &[u32], nb: &[u32], threads: usize) -> Vec<(usize, usize
         .collect()
 }
 
-impl Verlet {
+impl<X: Real> Verlet<X> {
     /// The worker ranges for `par`'s thread count (a run resumed at
     /// another one keeps its list: rebuilding it would change the order of
     /// the sums).
@@ -110,20 +112,20 @@ impl Verlet {
 
     /// Whether the list still holds every pair inside the support for the
     /// current positions and filing (see the module doc).
-    pub fn valid<X: Real>(&self, c: &Common<X>, kind: &[u8]) -> bool {
+    pub fn valid(&self, c: &Common<X>, kind: &[u8]) -> bool {
         if self.kind != kind {
             return false;
         }
         let lim = self.max_disp * self.max_disp;
         self.order.iter().enumerate().all(|(a, &k)| {
-            let dx = c.xp[k as usize].dble() - self.x0[a];
-            let dz = c.zp[k as usize].dble() - self.z0[a];
+            let dx = c.xp[k as usize].dble() - self.x0[a].dble();
+            let dz = c.zp[k as usize].dble() - self.z0[a].dble();
             dx * dx + dz * dz < lim
         })
     }
 
     /// The list for the current positions of the particles `kind` files.
-    pub fn build<X: Real>(c: &Common<X>, kind: Vec<u8>, par: &Par) -> Verlet {
+    pub fn build(c: &Common<X>, kind: Vec<u8>, par: &Par) -> Verlet<X> {
         let support = (c.fourh2 as f64).sqrt();
         let side = support * (1.0 + SKIN);
         let side2 = side * side;
@@ -174,8 +176,8 @@ impl Verlet {
                 *f += 1;
             }
         }
-        let x0: Vec<f64> = order.iter().map(|&k| c.xp[k as usize].dble()).collect();
-        let z0: Vec<f64> = order.iter().map(|&k| c.zp[k as usize].dble()).collect();
+        let x0: Vec<X> = order.iter().map(|&k| c.xp[k as usize]).collect();
+        let z0: Vec<X> = order.iter().map(|&k| c.zp[k as usize]).collect();
         let kp: Vec<u8> = order.iter().map(|&k| kind[k as usize]).collect();
 
         // Place a's candidates: the rest of its cell and the next cell in
@@ -191,12 +193,12 @@ impl Verlet {
                 let hi = cl + nx + usize::from(cx + 1 < nx);
                 runs[1] = (cell_start[lo] as usize, cell_start[hi + 1] as usize);
             }
-            let (xa, za, ka) = (x0[a], z0[a], kp[a]);
+            let (xa, za, ka) = (x0[a].dble(), z0[a].dble(), kp[a]);
             let (x0, z0, kp) = (&x0, &z0, &kp);
             runs.into_iter()
                 .flat_map(|(lo, hi)| lo..hi)
                 .filter(move |&b| {
-                    let (dx, dz) = (xa - x0[b], za - z0[b]);
+                    let (dx, dz) = (xa - x0[b].dble(), za - z0[b].dble());
                     !(ka == 1 && kp[b] == 1) && dx * dx + dz * dz < side2
                 })
                 .map(|b| b as u32)
