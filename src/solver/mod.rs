@@ -421,6 +421,7 @@ fn run_kind<X: Real>(
     s.par = sweep::Par::new(sw.threads).map_err(|e| Error::file("sphysics2d", e))?;
     s.par.fast = sw.fast;
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
+    s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.progress = progress;
     let r = s.main_program();
     match r {

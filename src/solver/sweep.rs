@@ -88,6 +88,10 @@ pub struct Par {
     /// of the batched, vectorised one (environment `SPHYSICS_FAST_SCALAR=1`):
     /// the same bits, slower; there so the tests can show the two agree.
     pub fast_scalar: bool,
+    /// Fast mode's neighbour list with four-byte offsets even where two
+    /// would do (environment `SPHYSICS_FAST_WIDE=1`): the same bits; there
+    /// so the tests can show the two kinds agree.
+    pub fast_wide: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -141,6 +145,7 @@ impl Par {
             threads: n,
             fast: false,
             fast_scalar: false,
+            fast_wide: false,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -152,6 +157,7 @@ impl Par {
             threads: 1,
             fast: false,
             fast_scalar: false,
+            fast_wide: false,
             pool: None,
             spare: Spare::default(),
         }

@@ -67,7 +67,7 @@ use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, support, Kinds, Pair, Par};
 use crate::solver::Sph;
 
-use super::verlet::{filed_kinds, Verlet};
+use super::verlet::{filed_kinds, Later, Offset, Offsets, Verlet};
 
 /// Whether the gather kernel runs this case's `ac` (otherwise fast mode
 /// runs the faithful pair routines on the faithful sweep).
@@ -304,22 +304,24 @@ struct Near<X> {
 /// branch on the test (about a third of the list fails it, unpredictably),
 /// so that the pair evaluations after it do not stall on mispredictions.
 #[inline(always)]
-fn inside<X: Real>(
+fn inside<X: Real, D: Offset>(
     c: &Common<X>,
     order: &[u32],
     i: usize,
-    later: &[u32],
+    a: usize,
+    later: &[D],
     out: &mut [Near<X>],
     mut n: usize,
 ) -> usize {
     let (xi, zi) = (c.xp[i], c.zp[i]);
-    for &b in later {
-        let j = order[b as usize];
+    for &d in later {
+        let b = a + d.get();
+        let j = order[b];
         let drx = xi - c.xp[j as usize];
         let drz = zi - c.zp[j as usize];
         let (rr2, within) = support(c, drx, drz);
         out[n] = Near {
-            b,
+            b: b as u32,
             j,
             drx,
             drz,
@@ -540,6 +542,22 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
     acc: &SphAcc,
     first: usize,
 ) -> f32 {
+    match &v.nb {
+        Offsets::Narrow(nb) => verlet_walk::<X, K, V, _>(c, v, v.later(nb), par, rd, acc, first),
+        Offsets::Wide(nb) => verlet_walk::<X, K, V, _>(c, v, v.later(nb), par, rd, acc, first),
+    }
+}
+
+/// [`sweep_verlet`] over the list's offsets of one kind.
+fn verlet_walk<X: Real, K: Kernel, V: Viscosity, D: Offset>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    l: Later<D>,
+    par: &Par,
+    rd: Reads,
+    acc: &SphAcc,
+    first: usize,
+) -> f32 {
     let run = |r: usize| {
         let (walk, lo, hi) = v.ranges[r];
         let mut own = vec![Sums::default(); hi - lo];
@@ -548,21 +566,21 @@ fn sweep_verlet<X: Real, K: Kernel, V: Viscosity>(
         let mut near: Vec<Near<X>> = Vec::new();
         for a in walk..hi {
             let i = v.order[a] as usize;
-            let later = v.later(a);
+            let later = l.of(a);
             // The neighbours owned here: places below hi (and from lo on,
             // for an earlier place); then, for an owned place, the rest.
             let first = if a < lo {
-                later.partition_point(|&b| (b as usize) < lo)
+                later.partition_point(|&d| a + d.get() < lo)
             } else {
                 0
             };
-            let last = later.partition_point(|&b| (b as usize) < hi);
+            let last = later.partition_point(|&d| a + d.get() < hi);
             if near.len() < later.len() {
                 near.resize(later.len(), Near::default());
             }
-            let n1 = inside(c, &v.order, i, &later[first..last], &mut near, 0);
+            let n1 = inside(c, &v.order, i, a, &later[first..last], &mut near, 0);
             let n2 = if a >= lo {
-                inside(c, &v.order, i, &later[last..], &mut near, n1)
+                inside(c, &v.order, i, a, &later[last..], &mut near, n1)
             } else {
                 n1
             };
@@ -783,6 +801,20 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     par: &Par,
     acc: &SphAcc,
 ) -> f32 {
+    match &v.nb {
+        Offsets::Narrow(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc),
+        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc),
+    }
+}
+
+/// [`sweep_batched`] over the list's offsets of one kind.
+fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    l: Later<D>,
+    par: &Par,
+    acc: &SphAcc,
+) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
@@ -809,11 +841,11 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
             pieces.clear();
             let mut n = 0usize;
             while a < hi && n < BATCH {
-                let later = v.later(a);
+                let later = l.of(a);
                 // An earlier place gives only the pairs with owned places.
                 let cand = if a < lo {
-                    let first = later.partition_point(|&b| (b as usize) < lo);
-                    let last = later.partition_point(|&b| (b as usize) < hi);
+                    let first = later.partition_point(|&d| a + d.get() < lo);
+                    let last = later.partition_point(|&d| a + d.get() < hi);
                     &later[first..last]
                 } else {
                     later
@@ -821,11 +853,12 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
                 let take = (cand.len() - from).min(BATCH - n);
                 let n0 = n;
                 let (xi, zi) = (xs[a], zs[a]);
-                for &b in &cand[from..from + take] {
-                    let drx = xi - xs[b as usize];
-                    let drz = zi - zs[b as usize];
+                for &d in &cand[from..from + take] {
+                    let b = a + d.get();
+                    let drx = xi - xs[b];
+                    let drz = zi - zs[b];
                     let (rr2, within) = support(c, drx, drz);
-                    bt.b[n] = b;
+                    bt.b[n] = b as u32;
                     bt.drx[n] = drx;
                     bt.drz[n] = drz;
                     bt.rr2[n] = rr2;

@@ -46,9 +46,10 @@ const SKIN_USE: f64 = 0.98;
 pub struct Verlet<X: Real> {
     /// The particle (1-based) at each place of the order.
     pub(super) order: Vec<u32>,
-    /// Place a's later neighbours (places) are `nb[start[a]..start[a + 1]]`.
+    /// Place a's later neighbours are the places a + d for the offsets d
+    /// in `nb[start[a]..start[a + 1]]`.
     start: Vec<u32>,
-    nb: Vec<u32>,
+    pub(super) nb: Offsets,
     /// Per worker thread: (the first place it walks, the first place it
     /// owns, the end of its places): see [`Verlet::walk`].
     pub(super) ranges: Vec<(usize, usize, usize)>,
@@ -61,6 +62,62 @@ pub struct Verlet<X: Real> {
     threads: usize,
     /// The largest displacement allowed before a rebuild.
     max_disp: f64,
+}
+
+/// The neighbour offsets of a [`Verlet`] list: two bytes each where every
+/// offset fits (a neighbour lies at most a row of cells and two cells
+/// further in the order, so they do unless a row of cells holds some 65,000
+/// particles), four otherwise. Half the list's memory in practice; the two
+/// kinds give the same pairs in the same order.
+#[derive(serde::Serialize, serde::Deserialize)]
+pub(super) enum Offsets {
+    Narrow(Vec<u16>),
+    Wide(Vec<u32>),
+}
+
+/// One stored offset (see [`Offsets`]).
+pub(super) trait Offset: Copy + Send + Sync + 'static {
+    fn get(self) -> usize;
+    /// `d`, which the caller has checked fits.
+    fn of(d: usize) -> Self;
+}
+
+impl Offset for u16 {
+    #[inline(always)]
+    fn get(self) -> usize {
+        self as usize
+    }
+    #[inline(always)]
+    fn of(d: usize) -> Self {
+        d as u16
+    }
+}
+
+impl Offset for u32 {
+    #[inline(always)]
+    fn get(self) -> usize {
+        self as usize
+    }
+    #[inline(always)]
+    fn of(d: usize) -> Self {
+        d as u32
+    }
+}
+
+/// A list's offsets of one kind with their starts: place a's later
+/// neighbours.
+#[derive(Clone, Copy)]
+pub(super) struct Later<'a, D> {
+    start: &'a [u32],
+    nb: &'a [D],
+}
+
+impl<D: Offset> Later<'_, D> {
+    /// The offsets of place a's later neighbours, ascending.
+    #[inline(always)]
+    pub(super) fn of(&self, a: usize) -> &[D] {
+        &self.nb[self.start[a] as usize..self.start[a + 1] as usize]
+    }
 }
 
 /// Each particle's kind (1: boundary, 2: fluid) as filed in the cell lists
@@ -83,15 +140,12 @@ pub(super) fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
 /// places with a neighbour in its range. Which thread adds a term never
 /// changes the order of any particle's sum, so these depend on the thread
 /// count while the results do not.
-fn worker_ranges(start: &[u32], nb: &[u32], threads: usize) -> Vec<(usize, usize, usize)> {
-    balanced_ranges(start, threads)
+fn worker_ranges<D: Offset>(l: Later<D>, threads: usize) -> Vec<(usize, usize, usize)> {
+    balanced_ranges(l.start, threads)
         .into_iter()
         .map(|(lo, hi)| {
             let walk = (0..lo)
-                .find(|&a| {
-                    let (s, e) = (start[a] as usize, start[a + 1] as usize);
-                    e > s && nb[e - 1] as usize >= lo
-                })
+                .find(|&a| l.of(a).last().is_some_and(|d| a + d.get() >= lo))
                 .unwrap_or(lo);
             (walk, lo, hi)
         })
@@ -105,7 +159,10 @@ impl<X: Real> Verlet<X> {
     pub fn fit_threads(&mut self, par: &Par) {
         let t = par.threads.max(1);
         if t != self.threads {
-            self.ranges = worker_ranges(&self.start, &self.nb, t);
+            self.ranges = match &self.nb {
+                Offsets::Narrow(nb) => worker_ranges(self.later(nb), t),
+                Offsets::Wide(nb) => worker_ranges(self.later(nb), t),
+            };
             self.threads = t;
         }
     }
@@ -126,6 +183,12 @@ impl<X: Real> Verlet<X> {
 
     /// The list for the current positions of the particles `kind` files.
     pub fn build(c: &Common<X>, kind: Vec<u8>, par: &Par) -> Verlet<X> {
+        Self::build_with(c, kind, par, par.fast_wide)
+    }
+
+    /// [`Verlet::build`], with four-byte offsets whether they are needed
+    /// or not when `wide` (so the tests can show the two kinds agree).
+    fn build_with(c: &Common<X>, kind: Vec<u8>, par: &Par, wide: bool) -> Verlet<X> {
         let support = (c.fourh2 as f64).sqrt();
         let side = support * (1.0 + SKIN);
         let side2 = side * side;
@@ -210,16 +273,32 @@ impl<X: Real> Verlet<X> {
         let chunks = threads.min(n.max(1));
         let per = n.div_ceil(chunks).max(1);
         let span = |t: usize| (t * per).min(n)..((t + 1) * per).min(n);
-        let counts: Vec<Vec<u32>> = par.map(chunks, |t| {
-            span(t).map(|a| later(a).count() as u32).collect()
+        // The counts, and the largest offset (each place's last one).
+        let counts: Vec<(Vec<u32>, usize)> = par.map(chunks, |t| {
+            let mut far = 0usize;
+            let m = span(t)
+                .map(|a| {
+                    let (m, last) = later(a).fold((0u32, a), |(m, _), b| (m + 1, b as usize));
+                    far = far.max(last - a);
+                    m
+                })
+                .collect();
+            (m, far)
         });
+        let far = counts.iter().map(|p| p.1).max().unwrap_or(0);
         let mut start = Vec::with_capacity(n + 1);
         start.push(0u32);
-        for m in counts.into_iter().flatten() {
+        for m in counts.into_iter().flat_map(|p| p.0) {
             start.push(start.last().unwrap() + m);
         }
-        let mut nb = vec![0u32; start[n] as usize];
-        {
+        fn fill<D: Offset, I: Iterator<Item = u32>>(
+            start: &[u32],
+            chunks: usize,
+            span: impl Fn(usize) -> std::ops::Range<usize> + Sync,
+            later: impl Fn(usize) -> I + Sync,
+            par: &Par,
+        ) -> Vec<D> {
+            let mut nb = vec![D::of(0); start[start.len() - 1] as usize];
             let mut parts = Vec::with_capacity(chunks);
             let mut rest = &mut nb[..];
             for t in 0..chunks {
@@ -230,13 +309,34 @@ impl<X: Real> Verlet<X> {
             }
             par.map(chunks, |t| {
                 let mut part = parts[t].lock().expect("one worker per part");
-                for (d, b) in part.iter_mut().zip(span(t).flat_map(later)) {
-                    *d = b;
+                let offsets = span(t).flat_map(|a| later(a).map(move |b| D::of(b as usize - a)));
+                for (d, o) in part.iter_mut().zip(offsets) {
+                    *d = o;
                 }
             });
+            nb
         }
-
-        let ranges = worker_ranges(&start, &nb, threads);
+        let nb = if wide || far > u16::MAX as usize {
+            Offsets::Wide(fill(&start, chunks, span, later, par))
+        } else {
+            Offsets::Narrow(fill(&start, chunks, span, later, par))
+        };
+        let ranges = match &nb {
+            Offsets::Narrow(d) => worker_ranges(
+                Later {
+                    start: &start,
+                    nb: d,
+                },
+                threads,
+            ),
+            Offsets::Wide(d) => worker_ranges(
+                Later {
+                    start: &start,
+                    nb: d,
+                },
+                threads,
+            ),
+        };
         Verlet {
             order,
             start,
@@ -261,9 +361,13 @@ impl<X: Real> Verlet<X> {
             .map(|(p, _)| p)
     }
 
-    /// The later neighbours of place a, ascending.
+    /// The later neighbours by place over this list's offsets `nb` (one
+    /// kind of [`Verlet::nb`]).
     #[inline(always)]
-    pub(super) fn later(&self, a: usize) -> &[u32] {
-        &self.nb[self.start[a] as usize..self.start[a + 1] as usize]
+    pub(super) fn later<'a, D: Offset>(&'a self, nb: &'a [D]) -> Later<'a, D> {
+        Later {
+            start: &self.start,
+            nb,
+        }
     }
 }
