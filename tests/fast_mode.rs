@@ -22,19 +22,22 @@ use std::process::Command;
 
 /// Runs `sphysics2d --fast --threads N` in `d`, which must succeed.
 fn run_fast(d: &Path, threads: usize) {
-    run_fast_env(d, threads, false)
+    run_fast_env(d, threads, None)
 }
 
-/// [`run_fast`]; `scalar`: with `SPHYSICS_FAST_SCALAR=1` (the scalar pair
-/// loop of the dynamic-boundary kernel instead of the batched one).
-fn run_fast_env(d: &Path, threads: usize, scalar: bool) {
+/// [`run_fast`], with the fast-mode switch `switch` set to 1:
+/// `SPHYSICS_FAST_SCALAR` (the scalar pair loop of the dynamic-boundary
+/// kernel instead of the batched one) or `SPHYSICS_FAST_WIDE` (the
+/// neighbour list's four-byte offsets).
+fn run_fast_env(d: &Path, threads: usize, switch: Option<&str>) {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
     cmd.current_dir(d)
         .args(["--fast", "--threads", &threads.to_string()])
         .env_remove("SPHYSICS_THREADS")
-        .env_remove("SPHYSICS_FAST_SCALAR");
-    if scalar {
-        cmd.env("SPHYSICS_FAST_SCALAR", "1");
+        .env_remove("SPHYSICS_FAST_SCALAR")
+        .env_remove("SPHYSICS_FAST_WIDE");
+    if let Some(v) = switch {
+        cmd.env(v, "1");
     }
     let out = cmd.output().expect("run sphysics2d --fast");
     std::fs::write(d.join("run.stdout"), &out.stdout).unwrap();
@@ -383,7 +386,7 @@ fn batched_same_as_scalar(n: u32) {
         &case.join("steps/case.txt"),
         &format!("fast-scalar-case{}", n),
     );
-    run_fast_env(&scalar, 2, true);
+    run_fast_env(&scalar, 2, Some("SPHYSICS_FAST_SCALAR"));
     let report = common::assert_same_dirs(
         &scalar,
         &batched,
@@ -409,4 +412,46 @@ fn case1_fast_batched_same_bytes_as_scalar() {
 #[test]
 fn case2_fast_batched_same_bytes_as_scalar() {
     batched_same_as_scalar(2);
+}
+
+/// The neighbour list's two-byte offsets (what every golden case gets)
+/// give the bytes of its four-byte ones (`SPHYSICS_FAST_WIDE=1`, what a
+/// row of cells of some 65,000 particles needs): the same pairs in the
+/// same order, at 2 threads.
+fn wide_same_as_narrow(n: u32) {
+    let Some(case) = common::golden_case(n) else {
+        return;
+    };
+    let narrow = fast_steps_run(&case, n, 2);
+    let wide = common::generate_file(
+        &case,
+        &case.join("steps/case.txt"),
+        &format!("fast-wide-case{}", n),
+    );
+    run_fast_env(&wide, 2, Some("SPHYSICS_FAST_WIDE"));
+    let report = common::assert_same_dirs(
+        &wide,
+        &narrow,
+        &common::solver_options(),
+        &format!("case{} --fast: four-byte vs two-byte list offsets", n),
+    );
+    common::assert_compared(
+        &report,
+        &["ENERGY", "DT", "EPART", "PART_0030", "run.stdout"],
+        "fast",
+    );
+    common::cleanup(&wide);
+    common::cleanup(&narrow);
+}
+
+/// Case 1: the dynamic boundary's batched walk.
+#[test]
+fn case1_fast_wide_offsets_same_bytes() {
+    wide_same_as_narrow(1);
+}
+
+/// Case 3: the repulsive-force walls' scalar walk.
+#[test]
+fn case3_fast_wide_offsets_same_bytes() {
+    wide_same_as_narrow(3);
 }
