@@ -87,6 +87,9 @@ pub struct Sph<X: Real> {
     /// Fast mode's neighbour list, kept from one half step to the next
     /// (see [`fast::verlet`]).
     pub fast_list: Option<fast::verlet::Verlet<X>>,
+    /// Fast mode's particle values in the list's order, refilled at every
+    /// sweep (kept so no sweep allocates them).
+    pub fast_places: fast::dalrymple::Places<X>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -121,6 +124,7 @@ impl<X: Real> Sph<X> {
             indat_reals: Vec::new(),
             indat_lines: Vec::new(),
             fast_list: None,
+            fast_places: Default::default(),
         }
     }
 

@@ -608,35 +608,55 @@ fn verlet_walk<X: Real, K: Kernel, V: Viscosity, D: Offset>(
     by_ranges(v, par, run)
 }
 
-/// The positions and [`Side`]s of the particles in `v`'s place order.
-#[allow(clippy::type_complexity)]
-fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par) -> (Vec<X>, Vec<X>, Vec<Side>) {
+/// The positions and [`Side`]s of the particles of a [`Verlet`] list in
+/// its place order, so the walk reads them in order.
+#[derive(Default)]
+pub struct Places<X> {
+    xs: Vec<X>,
+    zs: Vec<X>,
+    sides: Vec<Side>,
+}
+
+/// Fills `p` for the list `v`: on the workers, a run of places each,
+/// written where they belong (no copy joins the runs).
+fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, p: &mut Places<X>) {
     let n = v.order.len();
-    let gather = |lo: usize, hi: usize| {
-        let ks = &v.order[lo..hi];
+    p.xs.resize(n, X::w(0.0));
+    p.zs.resize(n, X::w(0.0));
+    p.sides.resize(n, Side::default());
+    let gather = |lo: usize, xs: &mut [X], zs: &mut [X], sides: &mut [Side]| {
+        let ks = &v.order[lo..lo + xs.len()];
         let (xp, zp) = (&*c.xp, &*c.zp);
-        let xs: Vec<X> = ks.iter().map(|&k| xp[k as usize]).collect();
-        let zs: Vec<X> = ks.iter().map(|&k| zp[k as usize]).collect();
-        let sides: Vec<Side> = ks.iter().map(|&k| Side::of(c, k as usize)).collect();
-        (xs, zs, sides)
+        for (k, x) in ks.iter().zip(xs) {
+            *x = xp[*k as usize];
+        }
+        for (k, z) in ks.iter().zip(zs) {
+            *z = zp[*k as usize];
+        }
+        for (k, s) in ks.iter().zip(sides) {
+            *s = Side::of(c, *k as usize);
+        }
     };
     if par.threads <= 1 || n < 4096 {
-        return gather(0, n);
+        gather(0, &mut p.xs, &mut p.zs, &mut p.sides);
+    } else {
+        let t = par.threads;
+        let mut parts = Vec::with_capacity(t);
+        let (mut xs, mut zs, mut sides) = (&mut p.xs[..], &mut p.zs[..], &mut p.sides[..]);
+        for r in 0..t {
+            let m = n * (r + 1) / t - n * r / t;
+            let (x, xr) = xs.split_at_mut(m);
+            let (z, zr) = zs.split_at_mut(m);
+            let (s, sr) = sides.split_at_mut(m);
+            parts.push(std::sync::Mutex::new((n * r / t, x, z, s)));
+            (xs, zs, sides) = (xr, zr, sr);
+        }
+        par.map(t, |r| {
+            let mut g = parts[r].lock().expect("one worker per part");
+            let (lo, x, z, s) = &mut *g;
+            gather(*lo, x, z, s);
+        });
     }
-    let parts = par.map(par.threads, |t| {
-        gather(n * t / par.threads, n * (t + 1) / par.threads)
-    });
-    let (mut xs, mut zs, mut sides) = (
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-    );
-    for (x, z, s) in parts {
-        xs.extend_from_slice(&x);
-        zs.extend_from_slice(&z);
-        sides.extend_from_slice(&s);
-    }
-    (xs, zs, sides)
 }
 
 /// `run(r)` for every worker range r of `v` (on the pool when there are
@@ -800,10 +820,11 @@ fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     v: &Verlet<X>,
     par: &Par,
     acc: &SphAcc,
+    places: &mut Places<X>,
 ) -> f32 {
     match &v.nb {
-        Offsets::Narrow(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc),
-        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc),
+        Offsets::Narrow(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
+        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
     }
 }
 
@@ -814,6 +835,7 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
     l: Later<D>,
     par: &Par,
     acc: &SphAcc,
+    places: &mut Places<X>,
 ) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
@@ -821,7 +843,8 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
     let avx2 = false;
     // The positions and sides by place, so the walk reads them in order
     // (gathered on the workers, a run of places each).
-    let (xs, zs, sides) = by_place(c, v, par);
+    by_place(c, v, par, places);
+    let Places { xs, zs, sides } = std::mem::take(places);
     let run = |r: usize| {
         let (walk, lo, hi) = v.ranges[r];
         let m = hi - lo;
@@ -911,7 +934,9 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
         }
         vd
     };
-    by_ranges(v, par, run)
+    let vd = by_ranges(v, par, run);
+    *places = Places { xs, zs, sides };
+    vd
 }
 
 /// Writes particle k's six sums into the arrays ac_2D leaves them in.
@@ -1066,10 +1091,10 @@ impl<X: Real> Sph<X> {
             let batched = !grad && !curl && !self.par.fast_scalar;
             match self.opt.viscosity {
                 VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc)
+                    sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast_places)
                 }),
                 VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc)
+                    sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast_places)
                 }),
                 _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
                     self.opt.viscosity,
