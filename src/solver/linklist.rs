@@ -9,6 +9,21 @@ use crate::error::{Error, Result};
 use crate::fortran::intrinsics::int32;
 use crate::fortran::listwrite::Item;
 
+/// The cell (ii, icell, kcell) divide files particle k in; ii may lie
+/// outside 1..=nct (divide's error).
+#[inline(always)]
+pub fn cell_of<X: Real>(c: &super::common::Common<X>, k: usize) -> (i32, i32, i32) {
+    let dx = (c.xp[k] - X::w(c.xmin)).r4();
+    let dz = (c.zp[k] - X::w(c.zmin)).r4();
+    let mut icell = int32(dx * c.one_over_2h) + 1;
+    let kcell = int32(dz * c.one_over_2h) + 1;
+    if c.i_periodicOBs[0] == 1 && icell > c.ncx {
+        icell = c.ncx;
+    }
+    let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(c.ncx));
+    (ii, icell, kcell)
+}
+
 impl<X: Real> Sph<X> {
     /// Port of ini_divide: empty every cell list of one kind.
     pub fn ini_divide(&mut self, kind_p: i32) {
@@ -29,14 +44,7 @@ impl<X: Real> Sph<X> {
         for k in n_start.max(1)..=n_end {
             let ku = k as usize;
             if c.iflag[ku] != 0 {
-                let dx = (c.xp[ku] - X::w(c.xmin)).r4();
-                let dz = (c.zp[ku] - X::w(c.zmin)).r4();
-                let mut icell = int32(dx * c.one_over_2h) + 1;
-                let kcell = int32(dz * c.one_over_2h) + 1;
-                if c.i_periodicOBs[0] == 1 && icell > c.ncx {
-                    icell = c.ncx;
-                }
-                let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(c.ncx));
+                let (ii, icell, kcell) = cell_of(c, ku);
                 if ii < 1 || ii > nct {
                     return self.divide_error(ii, k, icell, kcell, kind_p, n_start, n_end);
                 }

@@ -90,6 +90,10 @@ pub struct Sph<X: Real> {
     /// Fast mode's particle values in the list's order, refilled at every
     /// sweep (kept so no sweep allocates them).
     pub fast_places: fast::dalrymple::Places<X>,
+    /// Fast mode: each particle's kind in the cell lists as the last
+    /// `rebuild_lists` filed them, or would have (see
+    /// [`marching::Sph::rebuild_lists`]); None before the first.
+    pub fast_kind: Option<Vec<u8>>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -125,6 +129,7 @@ impl<X: Real> Sph<X> {
             indat_lines: Vec::new(),
             fast_list: None,
             fast_places: Default::default(),
+            fast_kind: None,
         }
     }
 

@@ -1009,19 +1009,28 @@ fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
     }
 }
 
-/// The Verlet list for the current positions and filing: `list` kept while
-/// it is still valid, rebuilt otherwise, its worker ranges fitted to the
-/// thread count.
+/// The Verlet list for the current positions and filing (`kind`: see
+/// [`Sph::fast_kind`]; the cell lists' own when there is none): `list`
+/// kept while it is still valid, rebuilt otherwise, its worker ranges
+/// fitted to the thread count.
 fn current_list<'a, X: Real>(
     list: &'a mut Option<Verlet<X>>,
+    kind: &Option<Vec<u8>>,
     c: &Common<X>,
     par: &Par,
 ) -> &'a Verlet<X> {
-    let kind = filed_kinds(c);
-    if !matches!(list, Some(v) if v.valid(c, &kind)) {
+    let owned;
+    let kind = match kind {
+        Some(k) => k,
+        None => {
+            owned = filed_kinds(c);
+            &owned
+        }
+    };
+    if !matches!(list, Some(v) if v.valid(c, kind)) {
         // The old list goes first: the two never coexist.
         *list = None;
-        *list = Some(Verlet::build(c, kind, par));
+        *list = Some(Verlet::build(c, kind.clone(), par));
     }
     let v = list.as_mut().expect("built above");
     v.fit_threads(par);
@@ -1085,7 +1094,7 @@ impl<X: Real> Sph<X> {
                 sweep::<X, K, V>(&self.c, &nbs, &self.par, rd, &acc)
             }))
         } else {
-            let v = current_list(&mut self.fast_list, &self.c, &self.par);
+            let v = current_list(&mut self.fast_list, &self.fast_kind, &self.c, &self.par);
             use crate::solver::calc_viscosity::{Artificial, Laminar};
             use crate::solver::parameters::ViscosityKind as VK;
             let batched = !grad && !curl && !self.par.fast_scalar;
@@ -1133,7 +1142,7 @@ impl<X: Real> Sph<X> {
             curl,
             walls: Some(self.opt.monaghan_ang_mom),
         };
-        let v = current_list(&mut self.fast_list, &self.c, &self.par);
+        let v = current_list(&mut self.fast_list, &self.fast_kind, &self.c, &self.par);
         // The walls receive no term, and ac_main_start zeroed every sum
         // (the sums start from +0 too): only the particles from the start
         // of ac_2D's second span on are written, those in no cell list

@@ -27,6 +27,7 @@
 
 use super::balanced_ranges;
 use crate::solver::common::Common;
+use crate::solver::linklist::cell_of;
 use crate::solver::real::Real;
 use crate::solver::sweep::Par;
 
@@ -122,7 +123,7 @@ impl<D: Offset> Later<'_, D> {
 
 /// Each particle's kind (1: boundary, 2: fluid) as filed in the cell lists
 /// 1..=nct now, 0 for the particles in none.
-pub(super) fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
+pub fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
     let np = c.np.max(0) as usize;
     let nct = c.nct.max(0) as usize;
     let mut kind = vec![0u8; np + 1];
@@ -134,6 +135,43 @@ pub(super) fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
         }
     }
     kind
+}
+
+/// What [`filed_kinds`] gives after this half step's filing of the cell
+/// lists (`rebuild_lists`), found without filing them: the fixed boundary
+/// particles kept in the kind-1 lists since the start, and the moving
+/// boundary particles (for a case that moves them) and fluid particles
+/// still in the domain, in the cells divide_2D would put them in. None
+/// when one of those lies outside the cell grid (divide's error, which the
+/// filing itself then reports).
+pub fn unfiled_kinds<X: Real>(c: &Common<X>) -> Option<Vec<u8>> {
+    let np = c.np.max(0) as usize;
+    let nct = c.nct.max(0) as usize;
+    let mut kind = vec![0u8; np + 1];
+    for (cell, &kept) in c.ibox[0].iter().zip(&c.keep_nc).take(nct + 1).skip(1) {
+        for &p in &cell[..(kept.max(0) as usize).min(cell.len())] {
+            kind[p as usize] = 1;
+        }
+    }
+    let mut file = |lo: i32, hi: i32, k_p: u8| -> bool {
+        for k in lo.max(1) as usize..=hi.max(0) as usize {
+            if c.iflag[k] != 0 {
+                let (ii, _, _) = cell_of(c, k);
+                if ii < 1 || ii > c.nct {
+                    return false;
+                }
+                kind[k] = k_p;
+            }
+        }
+        true
+    };
+    if !file(c.nbp1, c.np, 2) {
+        return None;
+    }
+    if c.iopt_movingObject == 1 && !file(c.nbfp1, c.nb, 1) {
+        return None;
+    }
+    Some(kind)
 }
 
 /// Worker ranges of about equal pair counts; each also walks the earlier
