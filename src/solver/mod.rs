@@ -97,11 +97,11 @@ pub struct Sph<X: Real> {
 }
 
 /// A step observer: (simulated time, tmax, step number).
-pub type Progress = Box<dyn FnMut(f32, f32, i32)>;
+pub type Progress = Box<dyn FnMut(f32, f32, i32) + Send>;
 
 impl<X: Real> Sph<X> {
     /// A solver working in `dir`, screen output to `scr`.
-    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write>) -> Self {
+    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write + Send>) -> Self {
         Sph {
             c: Common::new(),
             opt: Options {
@@ -419,7 +419,7 @@ fn cpu_time(start: std::time::Instant) -> f32 {
 
 fn run_kind<X: Real>(
     dir: &Path,
-    scr: Box<dyn Write>,
+    scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
     progress: Option<Progress>,
 ) -> Result<()> {
@@ -432,7 +432,8 @@ fn run_kind<X: Real>(
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.progress = progress;
-    let r = s.main_program();
+    let par = s.par.clone();
+    let r = par.install(|| s.main_program());
     match r {
         Ok(()) => {
             let time_end = cpu_time(start);
@@ -448,7 +449,7 @@ fn run_kind<X: Real>(
 
 /// Run the solver in the case folder `dir`, with position precision
 /// `kind_xz` (4 or 8), screen output to `scr`.
-pub fn run(dir: &Path, kind_xz: i32, scr: Box<dyn Write>) -> Result<()> {
+pub fn run(dir: &Path, kind_xz: i32, scr: Box<dyn Write + Send>) -> Result<()> {
     run_with(dir, kind_xz, scr, parameters::Switches::default())
 }
 
@@ -456,7 +457,7 @@ pub fn run(dir: &Path, kind_xz: i32, scr: Box<dyn Write>) -> Result<()> {
 pub fn run_with(
     dir: &Path,
     kind_xz: i32,
-    scr: Box<dyn Write>,
+    scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
 ) -> Result<()> {
     run_observed(dir, kind_xz, scr, sw, None)
@@ -466,7 +467,7 @@ pub fn run_with(
 pub fn run_observed(
     dir: &Path,
     kind_xz: i32,
-    scr: Box<dyn Write>,
+    scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
     progress: Option<Progress>,
 ) -> Result<()> {

@@ -72,7 +72,7 @@ pub struct Io {
     /// Case folder.
     pub dir: PathBuf,
     /// Screen (`write(*,*)`, `print*`).
-    pub scr: Box<dyn Write>,
+    pub scr: Box<dyn Write + Send>,
     /// Unit 80, sph.out.
     pub sph: Option<Unit>,
     /// Unit 19, DT (kept open in append mode between frames).
@@ -86,7 +86,7 @@ pub struct Io {
 
 impl Io {
     /// Units for a run in `dir`, screen output to `scr`.
-    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write>) -> Self {
+    pub fn new(dir: impl Into<PathBuf>, scr: Box<dyn Write + Send>) -> Self {
         Io {
             dir: dir.into(),
             scr,

@@ -139,6 +139,9 @@ impl Par {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .thread_name(|k| format!("sphysics-{}", k))
+            // The main program runs on a worker (see `install`): the main
+            // thread's stack size, not a spawned thread's default.
+            .stack_size(8 << 20)
             .build()
             .map_err(|e| format!("cannot start {} worker threads: {}", n, e))?;
         Ok(Par {
@@ -149,6 +152,18 @@ impl Par {
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
+    }
+
+    /// `f` on one of the pool's workers (the calling thread waits): the
+    /// parallel parts `f` starts then run from inside the pool, without a
+    /// hand-over from an outside thread and back each time, and the serial
+    /// parts on a worker whose caches hold what it just computed. On the
+    /// calling thread without a pool.
+    pub fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match &self.pool {
+            Some(pool) => pool.install(f),
+            None => f(),
+        }
     }
 
     /// One thread, no pool.

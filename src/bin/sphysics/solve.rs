@@ -184,7 +184,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
     // Screen lines: the same bytes; flushed by the solver at every frame
     // record. Under a progress line on the same terminal they are written
     // with the line cleared and redrawn around them.
-    let scr: Box<dyn Write> = match &bar {
+    let scr: Box<dyn Write + Send> = match &bar {
         Some(b) if std::io::stdout().is_terminal() => Box::new(AroundBar {
             bar: b.pb.clone(),
             buf: Vec::new(),
