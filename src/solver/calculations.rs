@@ -226,14 +226,21 @@ impl<X: Real> Sph<X> {
     /// Port of correct_2D: gravity and the XSPH velocity.
     pub fn correct_2D(&mut self) {
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.udot[i] += c.grx * (c.iflag[i] as f32);
-            c.wdot[i] += c.grz * (c.iflag[i] as f32);
-        }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xdot[i] = c.up[i] + c.xcor[i];
-            c.zdot[i] = c.wp[i] + c.zcor[i];
-        }
+        let r = c.nbp1.max(1) as usize..(c.np.max(0) as usize + 1).max(c.nbp1.max(1) as usize);
+        let (grx, grz) = (c.grx, c.grz);
+        // Over slices, a piece per worker (see par_slices!).
+        let (udot, wdot, xdot, zdot) = (&mut *c.udot, &mut *c.wdot, &mut *c.xdot, &mut *c.zdot);
+        let (iflag, up, wp, xcor, zcor) = (&*c.iflag, &*c.up, &*c.wp, &*c.xcor, &*c.zcor);
+        crate::par_slices!(&self.par, r, mut [udot, wdot, xdot, zdot], [iflag, up, wp, xcor, zcor], {
+            for i in 0..udot.len() {
+                udot[i] += grx * (iflag[i] as f32);
+                wdot[i] += grz * (iflag[i] as f32);
+            }
+            for i in 0..xdot.len() {
+                xdot[i] = up[i] + xcor[i];
+                zdot[i] = wp[i] + zcor[i];
+            }
+        });
     }
 
     /// The first particle the time-step limits look at: with repulsive-force

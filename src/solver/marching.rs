@@ -6,6 +6,7 @@ use super::calculations::Eos;
 use super::common::Common;
 use super::parameters::TimeStepping;
 use super::real::Real;
+use super::sweep::Par;
 use super::Sph;
 use crate::error::Result;
 use crate::fortran::intrinsics::{fmin, int32};
@@ -40,7 +41,7 @@ impl<X: Real> Sph<X> {
     pub fn rebuild_lists(&mut self) -> Result<()> {
         self.check_limits_2D()?;
         if self.fast_walk_only() {
-            if let Some(kind) = super::fast::verlet::unfiled_kinds(&self.c) {
+            if let Some(kind) = super::fast::verlet::unfiled_kinds(&self.c, &self.par) {
                 self.fast_kind = Some(kind);
                 return Ok(());
             }
@@ -142,7 +143,7 @@ impl<X: Real> Sph<X> {
 
         let eos = Eos::of(c, self.opt.eos);
         let fluid = c.nbp1 as usize..c.np as usize + 1;
-        half_density(c, fluid.clone(), false, &eos);
+        half_density(c, fluid.clone(), false, &eos, &self.par);
 
         // iDBC is set only for the dynamic boundary; 0 otherwise (see
         // PORTING.md: an uninitialised slot that reads 0).
@@ -151,13 +152,13 @@ impl<X: Real> Sph<X> {
             c.nstep_DBC += 1;
             iDBC = 0;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                half_density(c, 1..c.nb as usize + 1, true, &eos);
+                half_density(c, 1..c.nb as usize + 1, true, &eos, &self.par);
                 iDBC = 1;
                 c.nstep_DBC = 0;
             }
         }
 
-        half_motion(c, fluid.clone());
+        half_motion(c, fluid.clone(), &self.par);
 
         self.movingObjects(0)?;
 
@@ -168,17 +169,18 @@ impl<X: Real> Sph<X> {
 
         let c = &mut self.c;
         let walls = 1..c.nb as usize + 1;
-        half_density_only(c, fluid.clone(), false);
+        let par = &self.par;
+        half_density_only(c, fluid.clone(), false, par);
         if iDBC == 1 {
-            half_density_only(c, walls.clone(), true);
+            half_density_only(c, walls.clone(), true, par);
         }
-        half_motion(c, fluid.clone());
+        half_motion(c, fluid.clone(), par);
 
-        extrapolate_density(c, fluid.clone(), false, &eos);
+        extrapolate_density(c, fluid.clone(), false, &eos, par);
         if iDBC == 1 {
-            extrapolate_density(c, walls, true, &eos);
+            extrapolate_density(c, walls, true, &eos, par);
         }
-        extrapolate_motion(c, fluid);
+        extrapolate_motion(c, fluid, par);
 
         self.movingObjects(1)?;
         Ok(())
@@ -223,7 +225,13 @@ pub fn settle(
 /// boundary's walls), `pVol = pm / rhop`, `TEp = TEo + dt2 TEdot`, then
 /// the equation of state: the predictor of the predictor-corrector and the
 /// first half of the symplectic step.
-pub fn half_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eos: &Eos) {
+pub fn half_density<X: Real>(
+    c: &mut Common<X>,
+    r: Range<usize>,
+    clamp: bool,
+    eos: &Eos,
+    par: &Par,
+) {
     let (dt2, rho0) = (c.dt2, c.rho0);
     let (rhop, pVol, TEp, p, cs) = (
         &mut *c.rhop,
@@ -233,42 +241,54 @@ pub fn half_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eo
         &mut *c.cs,
     );
     let (rhoo, rdot, pm, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEo, &*c.TEdot);
-    for i in r {
-        TEp[i] = TEo[i] + dt2 * TEdot[i];
-        (rhop[i], pVol[i], p[i], cs[i]) =
-            settle(rhoo[i] + dt2 * rdot[i], clamp, rho0, pm[i], TEp[i], eos);
-    }
+    crate::par_slices!(par, r, mut [rhop, pVol, TEp, p, cs], [rhoo, rdot, pm, TEo, TEdot], {
+        for i in 0..rhop.len() {
+            TEp[i] = TEo[i] + dt2 * TEdot[i];
+            (rhop[i], pVol[i], p[i], cs[i]) =
+                settle(rhoo[i] + dt2 * rdot[i], clamp, rho0, pm[i], TEp[i], eos);
+        }
+    });
 }
 
 /// [`half_density`] without pVol and the equation of state (the
 /// corrector's first pass).
-pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool) {
+pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, par: &Par) {
     let (dt2, rho0) = (c.dt2, c.rho0);
     let (rhop, TEp) = (&mut *c.rhop, &mut *c.TEp);
     let (rhoo, rdot, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.TEo, &*c.TEdot);
-    for i in r {
-        rhop[i] = floor(rhoo[i] + dt2 * rdot[i], clamp, rho0);
-        TEp[i] = TEo[i] + dt2 * TEdot[i];
-    }
+    crate::par_slices!(par, r, mut [rhop, TEp], [rhoo, rdot, TEo, TEdot], {
+        for i in 0..rhop.len() {
+            rhop[i] = floor(rhoo[i] + dt2 * rdot[i], clamp, rho0);
+            TEp[i] = TEo[i] + dt2 * TEdot[i];
+        }
+    });
 }
 
 /// `xp = xo + dt2 xdot` (and z), `up = uo + dt2 udot` (and w).
-pub fn half_motion<X: Real>(c: &mut Common<X>, r: Range<usize>) {
+pub fn half_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
     let dt2 = c.dt2;
     let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
     let (xo, zo, xdot, zdot) = (&*c.xo, &*c.zo, &*c.xdot, &*c.zdot);
     let (uo, wo, udot, wdot) = (&*c.uo, &*c.wo, &*c.udot, &*c.wdot);
-    for i in r {
-        xp[i] = xo[i] + X::w(dt2 * xdot[i]);
-        zp[i] = zo[i] + X::w(dt2 * zdot[i]);
-        up[i] = uo[i] + dt2 * udot[i];
-        wp[i] = wo[i] + dt2 * wdot[i];
-    }
+    crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, xdot, zdot, uo, wo, udot, wdot], {
+        for i in 0..xp.len() {
+            xp[i] = xo[i] + X::w(dt2 * xdot[i]);
+            zp[i] = zo[i] + X::w(dt2 * zdot[i]);
+            up[i] = uo[i] + dt2 * udot[i];
+            wp[i] = wo[i] + dt2 * wdot[i];
+        }
+    });
 }
 
 /// The corrector's end: `rhop = 2 rhop - rhoo` (at least rho0 when
 /// `clamp`), `pVol`, `TEp = 2 TEp - TEo`, the equation of state.
-fn extrapolate_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, eos: &Eos) {
+fn extrapolate_density<X: Real>(
+    c: &mut Common<X>,
+    r: Range<usize>,
+    clamp: bool,
+    eos: &Eos,
+    par: &Par,
+) {
     let rho0 = c.rho0;
     let (rhop, pVol, TEp, p, cs) = (
         &mut *c.rhop,
@@ -278,23 +298,27 @@ fn extrapolate_density<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool,
         &mut *c.cs,
     );
     let (rhoo, pm, TEo) = (&*c.rhoo, &*c.pm, &*c.TEo);
-    for i in r {
-        TEp[i] = 2.0 * TEp[i] - TEo[i];
-        (rhop[i], pVol[i], p[i], cs[i]) =
-            settle(2.0 * rhop[i] - rhoo[i], clamp, rho0, pm[i], TEp[i], eos);
-    }
+    crate::par_slices!(par, r, mut [rhop, pVol, TEp, p, cs], [rhoo, pm, TEo], {
+        for i in 0..rhop.len() {
+            TEp[i] = 2.0 * TEp[i] - TEo[i];
+            (rhop[i], pVol[i], p[i], cs[i]) =
+                settle(2.0 * rhop[i] - rhoo[i], clamp, rho0, pm[i], TEp[i], eos);
+        }
+    });
 }
 
 /// The corrector's end: `xp = 2 xp - xo` (and z, u, w).
-fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>) {
+fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
     let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
     let (xo, zo, uo, wo) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo);
-    for i in r {
-        xp[i] = X::w(2.0) * xp[i] - xo[i];
-        zp[i] = X::w(2.0) * zp[i] - zo[i];
-        up[i] = 2.0 * up[i] - uo[i];
-        wp[i] = 2.0 * wp[i] - wo[i];
-    }
+    crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo], {
+        for i in 0..xp.len() {
+            xp[i] = X::w(2.0) * xp[i] - xo[i];
+            zp[i] = X::w(2.0) * zp[i] - zo[i];
+            up[i] = 2.0 * up[i] - uo[i];
+            wp[i] = 2.0 * wp[i] - wo[i];
+        }
+    });
 }
 
 /// The start-of-step copies of the predictor-corrector and symplectic

@@ -22,7 +22,7 @@ impl<X: Real> Sph<X> {
         let fluid = c.nbp1 as usize..c.np as usize + 1;
         let walls = 1..c.nb as usize + 1;
         super::marching::save_old(c, false);
-        half_density(c, fluid.clone(), false, &eos);
+        half_density(c, fluid.clone(), false, &eos, &self.par);
 
         // iDBC: 0 unless the dynamic boundary updates this step (see
         // PORTING.md on the uninitialised slot).
@@ -30,13 +30,13 @@ impl<X: Real> Sph<X> {
         if dbc {
             c.nstep_DBC += 1;
             if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                half_density(c, walls.clone(), true, &eos);
+                half_density(c, walls.clone(), true, &eos, &self.par);
                 iDBC = 1;
                 c.nstep_DBC = 0;
             }
         }
 
-        half_motion(c, fluid.clone());
+        half_motion(c, fluid.clone(), &self.par);
 
         self.movingObjects(0)?;
 

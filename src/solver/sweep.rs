@@ -166,6 +166,17 @@ impl Par {
         }
     }
 
+    /// How many pieces an element-by-element loop over `len` particles is
+    /// cut into ([`par_slices!`]): one per worker, or one where the loop is
+    /// too short to be worth a hand-over.
+    pub fn parts(&self, len: usize) -> usize {
+        if self.pool.is_some() && len >= PAR_SLICES_MIN {
+            self.threads
+        } else {
+            1
+        }
+    }
+
     /// One thread, no pool.
     pub fn serial() -> Par {
         Par {
@@ -744,6 +755,54 @@ unsafe fn cell_terms<X: Real, P: PairTerms<X>>(
             }
         }
     });
+}
+
+/// The shortest element-by-element loop [`par_slices!`] shares out.
+pub const PAR_SLICES_MIN: usize = 2048;
+
+/// An element-by-element loop over the particles `r` of some arrays, cut
+/// into [`Par::parts`] consecutive pieces run on the workers: `body` sees
+/// each array's piece as a slice under the array's name (`mut` ones
+/// mutable), indexed from 0. Each element gets the same operations
+/// whichever piece it falls in, so the bits do not depend on the threads.
+///
+/// `par_slices!(par, r, mut [a, b], [x, y], { for i in 0..a.len() { .. } })`
+#[macro_export]
+macro_rules! par_slices {
+    ($par:expr, $r:expr, mut [$($m:ident),+ $(,)?], [$($s:ident),* $(,)?], $body:block) => {
+        $crate::par_slices!($par, $r, at _at, mut [$($m),+], [$($s),*], $body)
+    };
+    // `at k0`: k0 is the particle of each piece's element 0.
+    ($par:expr, $r:expr, at $at:ident, mut [$($m:ident),+ $(,)?], [$($s:ident),* $(,)?], $body:block) => {{
+        let r: std::ops::Range<usize> = $r;
+        let par: &$crate::solver::sweep::Par = $par;
+        let parts = par.parts(r.len());
+        $( let $m: &mut [_] = &mut $m[r.clone()]; )+
+        $( let $s: &[_] = &$s[r.clone()]; )*
+        if parts <= 1 {
+            let $at: usize = r.start;
+            $body
+        } else {
+            let len = r.len();
+            let mut pieces = Vec::with_capacity(parts);
+            $( let mut $m = Some($m); )+
+            $( let mut $s = Some($s); )*
+            for t in 0..parts {
+                let m = len * (t + 1) / parts - len * t / parts;
+                $( let (head, tail) = $m.take().expect("split above").split_at_mut(m); $m = Some(tail); let $m = head; )+
+                $( let (head, tail) = $s.take().expect("split above").split_at(m); $s = Some(tail); let $s = head; )*
+                pieces.push(std::sync::Mutex::new((r.start + len * t / parts, $($m,)+ $($s,)*)));
+            }
+            par.map(parts, |t| {
+                let mut g = pieces[t].lock().unwrap_or_else(|e| e.into_inner());
+                let (at, $($m,)+ $($s,)*) = &mut *g;
+                let $at: usize = *at;
+                $( let $m: &mut [_] = &mut **$m; )+
+                $( let $s: &[_] = &**$s; )*
+                $body
+            });
+        }
+    }};
 }
 
 /// Take and put back a list of [`Common`] arrays as one accumulator set.

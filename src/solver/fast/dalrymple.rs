@@ -1053,9 +1053,11 @@ impl<X: Real> Sph<X> {
             // this routine.
             let pr = &mut *c.pr;
             let (p, rhop) = (&*c.p, &*c.rhop);
-            for i in 1..=np {
-                pr[i] = p[i] / (rhop[i] * rhop[i]);
-            }
+            crate::par_slices!(&self.par, 1..np + 1, mut [pr], [p, rhop], {
+                for i in 0..pr.len() {
+                    pr[i] = p[i] / (rhop[i] * rhop[i]);
+                }
+            });
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;

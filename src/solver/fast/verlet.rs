@@ -144,7 +144,7 @@ pub fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
 /// still in the domain, in the cells divide_2D would put them in. None
 /// when one of those lies outside the cell grid (divide's error, which the
 /// filing itself then reports).
-pub fn unfiled_kinds<X: Real>(c: &Common<X>) -> Option<Vec<u8>> {
+pub fn unfiled_kinds<X: Real>(c: &Common<X>, par: &Par) -> Option<Vec<u8>> {
     let np = c.np.max(0) as usize;
     let nct = c.nct.max(0) as usize;
     let mut kind = vec![0u8; np + 1];
@@ -153,25 +153,30 @@ pub fn unfiled_kinds<X: Real>(c: &Common<X>) -> Option<Vec<u8>> {
             kind[p as usize] = 1;
         }
     }
-    let mut file = |lo: i32, hi: i32, k_p: u8| -> bool {
-        for k in lo.max(1) as usize..=hi.max(0) as usize {
-            if c.iflag[k] != 0 {
-                let (ii, _, _) = cell_of(c, k);
-                if ii < 1 || ii > c.nct {
-                    return false;
+    // A piece of the particles per worker (see par_slices!); whether one
+    // lies off the grid does not depend on which.
+    let off = std::sync::atomic::AtomicBool::new(false);
+    let mut file = |lo: i32, hi: i32, k_p: u8| {
+        let lo = lo.max(1) as usize;
+        let r = lo..(hi.max(0) as usize + 1).max(lo);
+        crate::par_slices!(par, r, at k0, mut [kind], [], {
+            for (n, kd) in kind.iter_mut().enumerate() {
+                let k = k0 + n;
+                if c.iflag[k] != 0 {
+                    let (ii, _, _) = cell_of(c, k);
+                    if ii < 1 || ii > c.nct {
+                        off.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                    *kd = k_p;
                 }
-                kind[k] = k_p;
             }
-        }
-        true
+        });
     };
-    if !file(c.nbp1, c.np, 2) {
-        return None;
+    file(c.nbp1, c.np, 2);
+    if c.iopt_movingObject == 1 {
+        file(c.nbfp1, c.nb, 1);
     }
-    if c.iopt_movingObject == 1 && !file(c.nbfp1, c.nb, 1) {
-        return None;
-    }
-    Some(kind)
+    (!off.into_inner()).then_some(kind)
 }
 
 /// Worker ranges of about equal pair counts; each also walks the earlier
