@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Benchmark of the faithful solver on golden cases 1 (dam break, dynamic
+# Benchmark of the faithful solver (and of fast mode, rows fast-tN, unless
+# BENCH_FAST=0) on golden cases 1 (dam break, dynamic
 # boundary, 5123 particles), 4 (wedge, repulsive-force walls, 6608) and 6
 # (conservative Riemann solver, floating bodies, 5856): a fixed simulated
 # time without frames (release build), at 1 and 2 threads, each run
@@ -15,6 +16,8 @@
 #       builds one) in the same rounds and folder, and prints the ratio.
 #       SPHYSICS_REF_BIN is taken as SPHYSICS_REF_BIN_1.
 #
+# Fast mode's issue measures case 1 over its first 0.2 s:
+#   BENCH_CASES=1 BENCH_TMAX_1=0.2 SPHYSICS_REF_BIN_1=... scripts/bench.sh
 # Knobs: BENCH_REPEAT (default 3), BENCH_THREADS (default "1 2"),
 # BENCH_TMAX_<N> (simulated seconds; defaults about 300 steps per case).
 # Needs the golden data ($SPHYSICS_GOLDEN, default ../shared/golden).
@@ -67,6 +70,10 @@ for n in $cases; do
   np=$(sed -n 26p "$d/INDAT" | tr -d ' ')
   labels=(); cmds=()
   for t in $threads; do labels+=("rust-t$t"); cmds+=("$target/sphysics2d --threads $t"); done
+  # Fast mode (sphysics2d --fast) in the same rounds, unless BENCH_FAST=0.
+  if [ "${BENCH_FAST:-1}" != 0 ]; then
+    for t in $threads; do labels+=("fast-t$t"); cmds+=("$target/sphysics2d --fast --threads $t"); done
+  fi
   rv="SPHYSICS_REF_BIN_$n"
   if [ -n "${!rv:-}" ]; then labels+=("reference"); cmds+=("${!rv}"); fi
   declare -A best=()
