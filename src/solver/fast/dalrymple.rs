@@ -1027,7 +1027,7 @@ fn current_list<'a, X: Real>(
             &owned
         }
     };
-    if !matches!(list, Some(v) if v.valid(c, kind)) {
+    if !matches!(list, Some(v) if v.valid(c, kind, par)) {
         // The old list goes first: the two never coexist.
         *list = None;
         *list = Some(Verlet::build(c, kind.clone(), par));

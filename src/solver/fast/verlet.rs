@@ -212,16 +212,30 @@ impl<X: Real> Verlet<X> {
 
     /// Whether the list still holds every pair inside the support for the
     /// current positions and filing (see the module doc).
-    pub fn valid(&self, c: &Common<X>, kind: &[u8]) -> bool {
+    /// A piece of the places per worker ([`Par::parts`]); the answer does
+    /// not depend on how they are cut.
+    pub fn valid(&self, c: &Common<X>, kind: &[u8], par: &Par) -> bool {
         if self.kind != kind {
             return false;
         }
         let lim = self.max_disp * self.max_disp;
-        self.order.iter().enumerate().all(|(a, &k)| {
-            let dx = c.xp[k as usize].dble() - self.x0[a].dble();
-            let dz = c.zp[k as usize].dble() - self.z0[a].dble();
-            dx * dx + dz * dz < lim
-        })
+        let within = |places: std::ops::Range<usize>| {
+            places.into_iter().all(|a| {
+                let k = self.order[a] as usize;
+                let dx = c.xp[k].dble() - self.x0[a].dble();
+                let dz = c.zp[k].dble() - self.z0[a].dble();
+                dx * dx + dz * dz < lim
+            })
+        };
+        let n = self.order.len();
+        let parts = par.parts(n);
+        if parts <= 1 {
+            within(0..n)
+        } else {
+            par.map(parts, |t| within(n * t / parts..n * (t + 1) / parts))
+                .into_iter()
+                .all(|ok| ok)
+        }
     }
 
     /// The list for the current positions of the particles `kind` files.
