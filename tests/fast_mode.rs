@@ -373,33 +373,40 @@ fn case3_fast_same_bytes_at_1_2_8_threads() {
     threads_identical(3);
 }
 
-/// The batched, vectorised pair loop of fast mode's dynamic-boundary kernel
-/// gives the bytes of its scalar loop (`SPHYSICS_FAST_SCALAR=1`): the same
-/// terms added in the same order, at 2 threads.
-fn batched_same_as_scalar(n: u32) {
+/// Fast mode's 30-step run of case `n` at 2 threads with the switch
+/// `switch` set to 1 gives the bytes of the run without it (`what` names
+/// the comparison).
+fn switch_same_bytes(n: u32, switch: &str, what: &str) {
     let Some(case) = common::golden_case(n) else {
         return;
     };
-    let batched = fast_steps_run(&case, n, 2);
-    let scalar = common::generate_file(
+    let plain = fast_steps_run(&case, n, 2);
+    let switched = common::generate_file(
         &case,
         &case.join("steps/case.txt"),
-        &format!("fast-scalar-case{}", n),
+        &format!("fast-{}-case{}", switch, n),
     );
-    run_fast_env(&scalar, 2, Some("SPHYSICS_FAST_SCALAR"));
+    run_fast_env(&switched, 2, Some(switch));
     let report = common::assert_same_dirs(
-        &scalar,
-        &batched,
+        &switched,
+        &plain,
         &common::solver_options(),
-        &format!("case{} --fast: scalar vs batched pair loop", n),
+        &format!("case{} --fast: {}", n, what),
     );
     common::assert_compared(
         &report,
         &["ENERGY", "DT", "EPART", "PART_0030", "run.stdout"],
         "fast",
     );
-    common::cleanup(&scalar);
-    common::cleanup(&batched);
+    common::cleanup(&switched);
+    common::cleanup(&plain);
+}
+
+/// The batched, vectorised pair loop of fast mode's dynamic-boundary kernel
+/// gives the bytes of its scalar loop (`SPHYSICS_FAST_SCALAR=1`): the same
+/// terms added in the same order, at 2 threads.
+fn batched_same_as_scalar(n: u32) {
+    switch_same_bytes(n, "SPHYSICS_FAST_SCALAR", "scalar vs batched pair loop");
 }
 
 /// Case 1: Wendland kernel, artificial viscosity.
@@ -419,29 +426,11 @@ fn case2_fast_batched_same_bytes_as_scalar() {
 /// row of cells of some 65,000 particles needs): the same pairs in the
 /// same order, at 2 threads.
 fn wide_same_as_narrow(n: u32) {
-    let Some(case) = common::golden_case(n) else {
-        return;
-    };
-    let narrow = fast_steps_run(&case, n, 2);
-    let wide = common::generate_file(
-        &case,
-        &case.join("steps/case.txt"),
-        &format!("fast-wide-case{}", n),
+    switch_same_bytes(
+        n,
+        "SPHYSICS_FAST_WIDE",
+        "four-byte vs two-byte list offsets",
     );
-    run_fast_env(&wide, 2, Some("SPHYSICS_FAST_WIDE"));
-    let report = common::assert_same_dirs(
-        &wide,
-        &narrow,
-        &common::solver_options(),
-        &format!("case{} --fast: four-byte vs two-byte list offsets", n),
-    );
-    common::assert_compared(
-        &report,
-        &["ENERGY", "DT", "EPART", "PART_0030", "run.stdout"],
-        "fast",
-    );
-    common::cleanup(&wide);
-    common::cleanup(&narrow);
 }
 
 /// Case 1: the dynamic boundary's batched walk.
