@@ -221,6 +221,38 @@ pub fn settle(
     (rho, pm / rho, p, cs)
 }
 
+/// The arrays of every density update as slices: those it writes
+/// (rhop, pVol, TEp, p, cs) and those it reads.
+pub struct Density<'a> {
+    pub rhop: &'a mut [f32],
+    pub pVol: &'a mut [f32],
+    pub TEp: &'a mut [f32],
+    pub p: &'a mut [f32],
+    pub cs: &'a mut [f32],
+    pub rhoo: &'a [f32],
+    pub rdot: &'a [f32],
+    pub pm: &'a [f32],
+    pub TEo: &'a [f32],
+    pub TEdot: &'a [f32],
+}
+
+impl<'a> Density<'a> {
+    pub fn of<X: Real>(c: &'a mut Common<X>) -> Self {
+        Density {
+            rhop: &mut c.rhop,
+            pVol: &mut c.pVol,
+            TEp: &mut c.TEp,
+            p: &mut c.p,
+            cs: &mut c.cs,
+            rhoo: &c.rhoo,
+            rdot: &c.rdot,
+            pm: &c.pm,
+            TEo: &c.TEo,
+            TEdot: &c.TEdot,
+        }
+    }
+}
+
 /// `rhop = rhoo + dt2 rdot` (at least rho0 when `clamp`: the dynamic
 /// boundary's walls), `pVol = pm / rhop`, `TEp = TEo + dt2 TEdot`, then
 /// the equation of state: the predictor of the predictor-corrector and the
@@ -233,14 +265,18 @@ pub fn half_density<X: Real>(
     par: &Par,
 ) {
     let (dt2, rho0) = (c.dt2, c.rho0);
-    let (rhop, pVol, TEp, p, cs) = (
-        &mut *c.rhop,
-        &mut *c.pVol,
-        &mut *c.TEp,
-        &mut *c.p,
-        &mut *c.cs,
-    );
-    let (rhoo, rdot, pm, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEo, &*c.TEdot);
+    let Density {
+        rhop,
+        pVol,
+        TEp,
+        p,
+        cs,
+        rhoo,
+        rdot,
+        pm,
+        TEo,
+        TEdot,
+    } = Density::of(c);
     crate::par_slices!(par, r, mut [rhop, pVol, TEp, p, cs], [rhoo, rdot, pm, TEo, TEdot], {
         for i in 0..rhop.len() {
             TEp[i] = TEo[i] + dt2 * TEdot[i];
@@ -290,14 +326,17 @@ fn extrapolate_density<X: Real>(
     par: &Par,
 ) {
     let rho0 = c.rho0;
-    let (rhop, pVol, TEp, p, cs) = (
-        &mut *c.rhop,
-        &mut *c.pVol,
-        &mut *c.TEp,
-        &mut *c.p,
-        &mut *c.cs,
-    );
-    let (rhoo, pm, TEo) = (&*c.rhoo, &*c.pm, &*c.TEo);
+    let Density {
+        rhop,
+        pVol,
+        TEp,
+        p,
+        cs,
+        rhoo,
+        pm,
+        TEo,
+        ..
+    } = Density::of(c);
     crate::par_slices!(par, r, mut [rhop, pVol, TEp, p, cs], [rhoo, pm, TEo], {
         for i in 0..rhop.len() {
             TEp[i] = 2.0 * TEp[i] - TEo[i];

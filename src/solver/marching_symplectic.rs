@@ -5,8 +5,9 @@
 
 use super::calculations::Eos;
 use super::common::Common;
-use super::marching::{half_density, half_motion, settle};
+use super::marching::{half_density, half_motion, settle, Density};
 use super::real::Real;
+use super::sweep::Par;
 use super::Sph;
 use crate::error::Result;
 
@@ -45,11 +46,11 @@ impl<X: Real> Sph<X> {
 
         // Full step.
         let c = &mut self.c;
-        full_density(c, fluid.clone(), false, &eos);
+        full_density(c, fluid.clone(), false, &eos, &self.par);
         if iDBC == 1 {
-            full_density(c, walls, true, &eos);
+            full_density(c, walls, true, &eos, &self.par);
         }
-        full_motion(c, fluid);
+        full_motion(c, fluid, &self.par);
 
         self.movingObjects(1)?;
 
@@ -63,33 +64,47 @@ impl<X: Real> Sph<X> {
 
 /// The density from the exact exponential form (at least rho0 when
 /// `clamp`), pVol, `TEp += dt2 TEdot`, the equation of state.
-fn full_density<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, clamp: bool, eos: &Eos) {
+fn full_density<X: Real>(
+    c: &mut Common<X>,
+    r: std::ops::Range<usize>,
+    clamp: bool,
+    eos: &Eos,
+    par: &Par,
+) {
     let (dt, dt2, rho0) = (c.dt, c.dt2, c.rho0);
-    let (rhop, pVol, TEp, p, cs) = (
-        &mut *c.rhop,
-        &mut *c.pVol,
-        &mut *c.TEp,
-        &mut *c.p,
-        &mut *c.cs,
-    );
-    let (rhoo, rdot, pm, TEdot) = (&*c.rhoo, &*c.rdot, &*c.pm, &*c.TEdot);
-    for i in r {
-        let epsilon_rdot = -rdot[i] / rhop[i];
-        let rho = rhoo[i] * (2.0 - epsilon_rdot * dt) / (2.0 + epsilon_rdot * dt);
-        TEp[i] += dt2 * TEdot[i];
-        (rhop[i], pVol[i], p[i], cs[i]) = settle(rho, clamp, rho0, pm[i], TEp[i], eos);
-    }
+    let Density {
+        rhop,
+        pVol,
+        TEp,
+        p,
+        cs,
+        rhoo,
+        rdot,
+        pm,
+        TEdot,
+        ..
+    } = Density::of(c);
+    crate::par_slices!(par, r, mut [rhop, pVol, TEp, p, cs], [rhoo, rdot, pm, TEdot], {
+        for i in 0..rhop.len() {
+            let epsilon_rdot = -rdot[i] / rhop[i];
+            let rho = rhoo[i] * (2.0 - epsilon_rdot * dt) / (2.0 + epsilon_rdot * dt);
+            TEp[i] += dt2 * TEdot[i];
+            (rhop[i], pVol[i], p[i], cs[i]) = settle(rho, clamp, rho0, pm[i], TEp[i], eos);
+        }
+    });
 }
 
 /// `up = uo + dt udot` (and w), then the positions from the mean velocity.
-fn full_motion<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
+fn full_motion<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, par: &Par) {
     let (dt, dt2) = (c.dt, c.dt2);
     let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
     let (xo, zo, uo, wo, udot, wdot) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo, &*c.udot, &*c.wdot);
-    for i in r {
-        up[i] = uo[i] + dt * udot[i];
-        wp[i] = wo[i] + dt * wdot[i];
-        xp[i] = xo[i] + X::w(dt2 * (uo[i] + up[i]));
-        zp[i] = zo[i] + X::w(dt2 * (wo[i] + wp[i]));
-    }
+    crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo, udot, wdot], {
+        for i in 0..xp.len() {
+            up[i] = uo[i] + dt * udot[i];
+            wp[i] = wo[i] + dt * wdot[i];
+            xp[i] = xo[i] + X::w(dt2 * (uo[i] + up[i]));
+            zp[i] = zo[i] + X::w(dt2 * (wo[i] + wp[i]));
+        }
+    });
 }
