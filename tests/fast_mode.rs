@@ -28,14 +28,16 @@ fn run_fast(d: &Path, threads: usize) {
 /// [`run_fast`], with the fast-mode switch `switch` set to 1:
 /// `SPHYSICS_FAST_SCALAR` (the scalar pair loop of the dynamic-boundary
 /// kernel instead of the batched one) or `SPHYSICS_FAST_WIDE` (the
-/// neighbour list's four-byte offsets).
+/// neighbour list's four-byte offsets) or `SPHYSICS_FAST_PORTABLE` (the
+/// batched walk without its AVX2 steps).
 fn run_fast_env(d: &Path, threads: usize, switch: Option<&str>) {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
     cmd.current_dir(d)
         .args(["--fast", "--threads", &threads.to_string()])
         .env_remove("SPHYSICS_THREADS")
         .env_remove("SPHYSICS_FAST_SCALAR")
-        .env_remove("SPHYSICS_FAST_WIDE");
+        .env_remove("SPHYSICS_FAST_WIDE")
+        .env_remove("SPHYSICS_FAST_PORTABLE");
     if let Some(v) = switch {
         cmd.env(v, "1");
     }
@@ -443,4 +445,25 @@ fn case1_fast_wide_offsets_same_bytes() {
 #[test]
 fn case3_fast_wide_offsets_same_bytes() {
     wide_same_as_narrow(3);
+}
+
+/// The batched walk's AVX2 steps (j's values in and the terms out eight
+/// pairs at a time, the sums added as vector lanes) give the bytes of its
+/// portable ones (`SPHYSICS_FAST_PORTABLE=1`, what a processor without
+/// AVX2 runs), at 2 threads. Case 2 as well: its pairs are the cubic
+/// spline's. On a processor without AVX2 both runs take the portable steps.
+fn avx2_same_as_portable(n: u32) {
+    switch_same_bytes(n, "SPHYSICS_FAST_PORTABLE", "AVX2 vs portable batched walk");
+}
+
+/// Case 1: Wendland kernel, artificial viscosity.
+#[test]
+fn case1_fast_avx2_same_bytes_as_portable() {
+    avx2_same_as_portable(1);
+}
+
+/// Case 2: cubic spline, a gate.
+#[test]
+fn case2_fast_avx2_same_bytes_as_portable() {
+    avx2_same_as_portable(2);
 }

@@ -92,6 +92,10 @@ pub struct Par {
     /// would do (environment `SPHYSICS_FAST_WIDE=1`): the same bits; there
     /// so the tests can show the two kinds agree.
     pub fast_wide: bool,
+    /// Fast mode's batched walk without its AVX2 steps, as on a processor
+    /// without AVX2 (environment `SPHYSICS_FAST_PORTABLE=1`): the same
+    /// bits; there so the tests can show the two agree.
+    pub fast_portable: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -149,6 +153,7 @@ impl Par {
             fast: false,
             fast_scalar: false,
             fast_wide: false,
+            fast_portable: false,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -184,6 +189,7 @@ impl Par {
             fast: false,
             fast_scalar: false,
             fast_wide: false,
+            fast_portable: false,
             pool: None,
             spare: Spare::default(),
         }
