@@ -1205,14 +1205,17 @@ mod lanes {
         // offsets from it.
         let base = xz[a..].as_ptr().cast::<f64>();
         let (full, rest) = cs.split_at(cs.len() / 8 * 8);
-        let mut last = [D::of(0); 8];
-        last[..rest.len()].copy_from_slice(rest);
-        for (g, live) in full
+        // The last group's padding lanes are offset 0 (place a itself).
+        let tail = (!rest.is_empty()).then(|| {
+            let o: [u32; 8] = std::array::from_fn(|i| rest.get(i).map_or(0, |d| d.get() as u32));
+            (o, rest.len())
+        });
+        for (o, live) in full
             .chunks_exact(8)
-            .map(|g| (g, 8usize))
-            .chain((!rest.is_empty()).then_some((&last[..], rest.len())))
+            .map(|g| (std::array::from_fn(|i| g[i].get() as u32), 8usize))
+            .chain(tail)
         {
-            let o: [u32; 8] = std::array::from_fn(|i| g[i].get() as u32);
+            let o: [u32; 8] = o;
             // SAFETY: o is eight u32; a and every a + o[i] are places of
             // xz (checked above; the padding lanes are 0).
             let (vo, p, q) = unsafe {
@@ -1484,7 +1487,7 @@ fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
 /// [`Sph::fast_kind`]; the cell lists' own when there is none): `list`
 /// kept while it is still valid, rebuilt otherwise, its worker ranges
 /// fitted to the thread count.
-fn current_list<'a, X: Real>(
+pub(super) fn current_list<'a, X: Real>(
     list: &'a mut Option<Verlet<X>>,
     kind: &Option<Vec<u8>>,
     c: &Common<X>,
