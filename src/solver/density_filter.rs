@@ -15,7 +15,7 @@ use crate::fortran::listwrite::Item;
 
 /// What a density-filter pair adds for particles i and j, from W(r): its
 /// terms (read from the state) and how each side adds them.
-trait FilterPair: Send + Sync + Sized {
+pub(crate) trait FilterPair: Send + Sync + Sized {
     /// The terms of one pair.
     type T<X: Real>: Copy + Send + Sync + 'static;
     /// The arrays the filter's sweep adds to.
@@ -232,8 +232,17 @@ impl<X: Real> Sph<X> {
 
     /// The sweep of pre_self_* / pre_celij_* of one filter: the pairs of
     /// particles from the filter's first one on.
+    ///
+    /// In fast mode without a periodic boundary the pairs come from the
+    /// Verlet list instead ([`crate::solver::fast::filter`]).
     fn filter_sweep<F: FilterPair>(&mut self) {
         let ns = F::nstart(&self.c);
+        if self.fast_walks() {
+            crate::with_kernel!(self.opt.kernel, K => {
+                crate::solver::fast::filter::sweep::<X, K, F>(self, ns)
+            });
+            return;
+        }
         crate::with_kernel!(self.opt.kernel, K => {
             let p = FilterTerms::<K, F> { ns, _t: std::marker::PhantomData };
             terms(&mut self.c, Kinds::default(), &p, &self.par);

@@ -34,13 +34,14 @@ impl<X: Real> Sph<X> {
     /// The neighbour lists for the current positions (the block every step
     /// routine starts its half steps with).
     ///
-    /// In fast mode, when nothing reads the cell lists before the next
-    /// filing ([`Sph::fast_walk_only`]), only the kinds they would give
-    /// the particles are found (what the Verlet list needs), without
-    /// filing them: the same particles, the same checks.
+    /// In fast mode, when nothing reads the cell lists (the interaction
+    /// and the density filter walk the Verlet list: [`Sph::fast_walks`]),
+    /// only the kinds they would give the particles are found (what the
+    /// Verlet list needs), without filing them: the same particles, the
+    /// same checks.
     pub fn rebuild_lists(&mut self) -> Result<()> {
         self.check_limits_2D()?;
-        if self.fast_walk_only() {
+        if self.fast_walks() {
             if let Some(kind) = super::fast::verlet::unfiled_kinds(&self.c, &self.par) {
                 self.fast_kind = Some(kind);
                 return Ok(());
@@ -58,29 +59,16 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// Fast mode: whether the particle interaction walks the Verlet list
-    /// (which reads only the particles' kinds, not the cell lists): not
-    /// with a faithful pair sweep (the periodic gather, kernel correction,
-    /// the floating bodies).
-    fn fast_walks(&self) -> bool {
+    /// Fast mode: whether the particle interaction and the density filter
+    /// walk the Verlet list (which reads only the particles' kinds, not the
+    /// cell lists): not with a faithful pair sweep (the periodic gather,
+    /// kernel correction, the floating bodies).
+    pub(crate) fn fast_walks(&self) -> bool {
         use super::fast::dalrymple::{supports, supports_repulsive};
         let c = &self.c;
         self.par.fast
             && c.i_periodicOBs[0] != 1
             && (supports(&self.opt) || supports_repulsive(&self.opt, c))
-    }
-
-    /// Fast mode: whether nothing reads the cell lists before the next
-    /// step files them: the interaction walks the Verlet list
-    /// ([`Sph::fast_walks`]) and no density filter runs after this step.
-    fn fast_walk_only(&self) -> bool {
-        let c = &self.c;
-        // The main loop filters when the step count after this step is a
-        // multiple of ndt_FilterPerform.
-        let next = c.itime.wrapping_add(1);
-        let n = c.ndt_FilterPerform;
-        let filter = c.i_DensityFilter > 0 && (n <= 0 || next / n * n == next);
-        self.fast_walks() && !filter
     }
 
     /// Lists, pair sweep and `correct`: the rates at the current state (the

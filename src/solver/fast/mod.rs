@@ -8,9 +8,11 @@
 //! of [`verlet`]): each pair evaluated once from a neighbour list kept over
 //! several half steps (for the dynamic boundary without SPS, in batches
 //! compiled to vector code), each particle's sums in an order fixed by the
-//! positions alone. Every other pair routine (the Riemann interactions,
-//! floating bodies, the kernel-correction pre-sweep, the Shepard and MLS
-//! filters) runs on the faithful two-phase sweep
+//! positions alone. Where the interaction walks that list, the Shepard
+//! and MLS density filters walk it too ([`filter`]), and the cell lists
+//! are not filed. Every other pair routine (the Riemann interactions,
+//! floating bodies, the kernel-correction pre-sweep, and the filters of
+//! those runs) runs on the faithful two-phase sweep
 //! ([`crate::solver::sweep::terms`]) in fast mode too, which gives the
 //! faithful bits at any thread count.
 //!
@@ -25,6 +27,7 @@
 //! dx = 0.02 (2 threads): 39.0 s against 26.0 s.
 
 pub mod dalrymple;
+pub mod filter;
 pub mod verlet;
 
 /// `n` consecutive ranges of the particles 0..start.len()-1 with about

@@ -1,0 +1,97 @@
+//! Fast mode's density filters: the pair sweeps of ac_Shepard_2D and
+//! ac_MLS_2D (both MLS parts) over the Verlet list of [`super::verlet`]
+//! instead of the cell lists, each pair evaluated once.
+//!
+//! The pair terms and the way each side adds them are the faithful ones
+//! ([`FilterPair`], whose terms take the pair's particles in list order
+//! and the distance vector from j to i). The walk is that of the fast
+//! particle interaction: worker r owns the places of its range and walks
+//! from the first earlier place with a neighbour in it, adding only the
+//! sides it owns, so every particle receives its terms in the order of one
+//! walk over all places (the pairs where it is the later place, then its
+//! own) at any number of threads. The sums round in another order than
+//! the faithful sweep's, and the pairs are those inside the support at the
+//! current positions (the faithful sweep finds them in the cell lists of
+//! the last filing, before the step's last update).
+
+use crate::solver::common::Common;
+use crate::solver::density_filter::FilterPair;
+use crate::solver::kernels::Kernel;
+use crate::solver::real::Real;
+use crate::solver::sweep::{support, Par};
+use crate::solver::Sph;
+
+use super::dalrymple::current_list;
+use super::verlet::{Later, Offset, Offsets, Verlet};
+
+/// The sweep of filter pair `F` over the pairs of particles from `ns` on
+/// (the filter's first particle), into the arrays `F` adds to.
+pub(crate) fn sweep<X: Real, K: Kernel, F: FilterPair>(s: &mut Sph<X>, ns: usize) {
+    let acc = F::take(&mut s.c);
+    let v = current_list(&mut s.fast_list, &s.fast_kind, &s.c, &s.par);
+    match &v.nb {
+        Offsets::Narrow(nb) => walk::<X, K, F, _>(&s.c, v, v.later(nb), &s.par, &acc, ns),
+        Offsets::Wide(nb) => walk::<X, K, F, _>(&s.c, v, v.later(nb), &s.par, &acc, ns),
+    }
+    F::restore(&mut s.c, acc);
+}
+
+/// [`sweep`] over the list's offsets of one kind.
+fn walk<X: Real, K: Kernel, F: FilterPair, D: Offset>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    l: Later<D>,
+    par: &Par,
+    acc: &F::Acc,
+    ns: usize,
+) {
+    let run = |r: usize| {
+        let (walk, lo, hi) = v.ranges[r];
+        for a in walk..hi {
+            let i = v.order[a] as usize;
+            let later = l.of(a);
+            // An earlier place gives only its pairs with owned places.
+            let (first, last) = if a < lo {
+                (
+                    later.partition_point(|&d| a + d.get() < lo),
+                    later.partition_point(|&d| a + d.get() < hi),
+                )
+            } else {
+                (0, later.len())
+            };
+            if i < ns {
+                continue;
+            }
+            for &d in &later[first..last] {
+                let b = a + d.get();
+                let j = v.order[b] as usize;
+                if j < ns {
+                    continue;
+                }
+                let drx = c.xp[i] - c.xp[j];
+                let drz = c.zp[i] - c.zp[j];
+                let (rr2, within) = support(c, drx, drz);
+                if !within {
+                    continue;
+                }
+                let (Wab, _, _) = K::kernel(c, drx, drz, rr2);
+                let t = F::terms(c, i, j, drx, drz, Wab);
+                // SAFETY: each place, and so each particle, has one owner:
+                // this range's places are lo..hi.
+                unsafe {
+                    if a >= lo {
+                        F::apply(acc, i, 0, &t);
+                    }
+                    if b < hi {
+                        F::apply(acc, j, 1, &t);
+                    }
+                }
+            }
+        }
+    };
+    if v.ranges.len() <= 1 {
+        run(0);
+    } else {
+        par.map(v.ranges.len(), run);
+    }
+}
