@@ -89,7 +89,7 @@ pub struct Sph<X: Real> {
     pub fast_list: Option<fast::verlet::Verlet<X>>,
     /// Fast mode's particle values in the list's order, refilled at every
     /// sweep (kept so no sweep allocates them).
-    pub fast_places: fast::dalrymple::Places<X>,
+    pub fast_places: fast::batched::Places<X>,
     /// Fast mode: each particle's kind in the cell lists as the last
     /// `rebuild_lists` filed them, or would have (see
     /// [`marching::Sph::rebuild_lists`]); None before the first.

@@ -26,6 +26,7 @@
 //! stored, 25.1 s recomputed, 17.2 s on the faithful sweep; the flume at
 //! dx = 0.02 (2 threads): 39.0 s against 26.0 s.
 
+pub mod batched;
 pub mod dalrymple;
 pub mod filter;
 pub mod verlet;

@@ -52,7 +52,7 @@ pub struct Verlet<X: Real> {
     start: Vec<u32>,
     pub(super) nb: Offsets,
     /// Per worker thread: (the first place it walks, the first place it
-    /// owns, the end of its places): see [`Verlet::walk`].
+    /// owns, the end of its places): see [`Verlet::fit_threads`].
     pub(super) ranges: Vec<(usize, usize, usize)>,
     /// The positions at the build, by place (in the positions' own
     /// precision: converted exactly to f64 where compared).

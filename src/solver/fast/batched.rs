@@ -1,0 +1,500 @@
+//! Fast mode's batched walk: the dynamic-boundary interaction over the
+//! Verlet list for the runs without CSPH gradients (SPS) or vorticity
+//! output and with the artificial or laminar viscosity, with the same
+//! result bit for bit as the scalar walk of [`super::dalrymple`] (port of
+//! the fluid body of celij_BC_Dalrymple_2D / self_BC_Dalrymple_2D, each
+//! pair evaluated once).
+//!
+//! A block of places' pairs inside the support is packed with both sides'
+//! values ([`Side`]) into fixed arrays ([`Batch`]), their terms are
+//! computed in one loop the compiler turns into vector code, and they are
+//! then added place by place in the scalar walk's order. Each lane performs
+//! the scalar code's IEEE operations and no multiply-add is fused.
+//!
+//! Where the processor has AVX2 (chosen at run time) a worker range runs
+//! in one AVX2-compiled function whose steps ([`lanes`]) pack eight
+//! candidates at a time, bring j's values in and take the terms out
+//! through 8 x 8 transposes and add the sums as vector lanes: the same
+//! values and additions (`SPHYSICS_FAST_PORTABLE=1` runs the portable
+//! steps; `tests/fast_mode.rs` compares the two, and the scalar walk with
+//! `SPHYSICS_FAST_SCALAR=1`).
+#![allow(non_snake_case)]
+
+use crate::fortran::intrinsics::fmax;
+use crate::solver::calc_viscosity::Viscosity;
+use crate::solver::common::Common;
+use crate::solver::kernels::Kernel;
+use crate::solver::particle_interaction::{Side, SphAcc};
+use crate::solver::real::Real;
+use crate::solver::sweep::{support, Par};
+
+use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Six};
+use super::verlet::{Later, Offset, Offsets, Verlet};
+
+#[cfg(target_arch = "x86_64")]
+mod lanes;
+
+/// The positions and [`Side`]s of the particles of a [`Verlet`] list in
+/// its place order, so the walk reads them in order.
+#[derive(Default)]
+pub struct Places<X> {
+    /// (x, z) side by side: the AVX2 packing loads a place's two in one.
+    xz: Vec<[X; 2]>,
+    sides: Vec<Row>,
+}
+
+/// Fills `p` for the list `v`: on the workers, a run of places each,
+/// written where they belong (no copy joins the runs).
+fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, p: &mut Places<X>) {
+    let n = v.order.len();
+    p.xz.resize(n, [X::w(0.0); 2]);
+    p.sides.resize(n, Row::default());
+    let gather = |lo: usize, xz: &mut [[X; 2]], sides: &mut [Row]| {
+        let ks = &v.order[lo..lo + xz.len()];
+        let (xp, zp) = (&*c.xp, &*c.zp);
+        for (k, p) in ks.iter().zip(xz) {
+            *p = [xp[*k as usize], zp[*k as usize]];
+        }
+        for (k, s) in ks.iter().zip(sides) {
+            *s = Row::of(c, *k as usize);
+        }
+    };
+    if par.threads <= 1 || n < 4096 {
+        gather(0, &mut p.xz, &mut p.sides);
+    } else {
+        let t = par.threads;
+        let mut parts = Vec::with_capacity(t);
+        let (mut xz, mut sides) = (&mut p.xz[..], &mut p.sides[..]);
+        for r in 0..t {
+            let m = n * (r + 1) / t - n * r / t;
+            let (x, xr) = xz.split_at_mut(m);
+            let (s, sr) = sides.split_at_mut(m);
+            parts.push(std::sync::Mutex::new((n * r / t, x, s)));
+            (xz, sides) = (xr, sr);
+        }
+        par.map(t, |r| {
+            let mut g = parts[r].lock().expect("one worker per part");
+            let (lo, x, s) = &mut *g;
+            gather(*lo, x, s);
+        });
+    }
+}
+
+/// The viscosities whose pair terms read the state through the sides'
+/// values only (not the SPS stresses by index), in the force form
+/// `[f32; 4]`: those [`sweep_batched`] runs.
+pub(super) trait ByValue: Viscosity<T = [f32; 4]> {}
+impl ByValue for crate::solver::calc_viscosity::Artificial {}
+impl ByValue for crate::solver::calc_viscosity::Laminar {}
+
+/// Pairs per batch of [`sweep_batched`]: its arrays stay in the level-1
+/// cache. A multiple of eight (the AVX2 lanes).
+const BATCH: usize = 128;
+
+/// A particle's [`Side`] as one row of eight lanes, field by field in
+/// [`Side`]'s order (the eighth lane unused), aligned so that a row is one
+/// vector load.
+#[derive(Clone, Copy, Default)]
+#[repr(C, align(32))]
+struct Row([f32; 8]);
+
+impl Row {
+    #[inline(always)]
+    fn of<X: Real>(c: &Common<X>, k: usize) -> Row {
+        let s = Side::of(c, k);
+        Row([s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, 0.0])
+    }
+}
+
+/// A batch of pairs, one fixed array per quantity in one block (so the
+/// compiler sees that no two overlap, and the loop over them runs on
+/// vector lanes): the inputs, then the terms.
+#[repr(C)]
+struct Batch<X> {
+    /// The pairs' j places, distance vectors and squared distances: eight
+    /// lanes more than a batch, the AVX2 packing storing eight at a time.
+    b: [u32; BATCH + 8],
+    drx: [X; BATCH + 8],
+    drz: [X; BATCH + 8],
+    rr2: [f32; BATCH + 8],
+    /// The two sides' values, field by field (see [`Side`]); i's with
+    /// eight lanes more, the AVX2 walk filling eight at a time.
+    si: [[f32; BATCH + 8]; 7],
+    sj: [[f32; BATCH]; 7],
+    /// Each pair's terms as they are added ([`OUT_I`], [`OUT_J`]).
+    out: [[f32; BATCH]; 13],
+    /// `out` pair by pair (the AVX2 walk): i's seven, j's six.
+    ri: [Row; BATCH],
+    rj: [Row; BATCH],
+}
+
+/// The fields of [`Batch::out`] from 0: i's additions to its [`Six`]
+/// (ax, az, ar, aTE, ux, wx, in [`Six`]'s memory order; ux and wx as the
+/// negated XSPH terms, x - y being x + (-y) in IEEE arithmetic) and the
+/// pair's visc_dt term, then from `OUT_I` j's additions to its [`Six`].
+const OUT_I: usize = 7;
+/// The number of j's fields in [`Batch::out`] after [`OUT_I`].
+const OUT_J: usize = 6;
+
+impl<X: Real> Batch<X> {
+    fn new() -> Box<Batch<X>> {
+        Box::new(Batch {
+            b: [0; BATCH + 8],
+            drx: [X::w(0.0); BATCH + 8],
+            drz: [X::w(0.0); BATCH + 8],
+            rr2: [0.0; BATCH + 8],
+            si: [[0.0; BATCH + 8]; 7],
+            sj: [[0.0; BATCH]; 7],
+            out: [[0.0; BATCH]; 13],
+            ri: [Row::default(); BATCH],
+            rj: [Row::default(); BATCH],
+        })
+    }
+}
+
+#[inline(always)]
+fn side_at<const L: usize>(v: &[[f32; L]; 7], k: usize) -> Side {
+    Side {
+        up: v[0][k],
+        wp: v[1][k],
+        rhop: v[2][k],
+        cs: v[3][k],
+        pr: v[4][k],
+        p: v[5][k],
+        pm: v[6][k],
+    }
+}
+
+/// Row `s` on the lanes `r` of the fields `v`.
+#[inline(always)]
+fn fill_side(v: &mut [[f32; BATCH + 8]; 7], r: std::ops::Range<usize>, s: &Row) {
+    for (f, x) in v.iter_mut().zip(s.0) {
+        f[r.clone()].fill(x);
+    }
+}
+
+/// The [`super::dalrymple::Terms`] of the batch's first `n` pairs: the same calls as the
+/// scalar walk's pair, over the batch's arrays, in a loop without branches or
+/// indexed reads that the compiler turns into vector code.
+#[inline(always)]
+fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    let n = n.min(BATCH);
+    for k in 0..n {
+        let (t, _) = pair_terms::<X, K, V>(
+            c,
+            &side_at(&bt.si, k),
+            &side_at(&bt.sj, k),
+            bt.drx[k],
+            bt.drz[k],
+            bt.rr2[k],
+            0,
+            0,
+        );
+        let f = forces::<V>(&t);
+        let o = &mut bt.out;
+        o[0][k] = f[0];
+        o[1][k] = f[1];
+        o[2][k] = t.ar[0];
+        o[3][k] = t.te[0];
+        o[4][k] = -t.xsph[0];
+        o[5][k] = -t.xsph[1];
+        o[6][k] = t.vd;
+        o[OUT_I][k] = f[2];
+        o[OUT_I + 1][k] = f[3];
+        o[OUT_I + 2][k] = t.ar[1];
+        o[OUT_I + 3][k] = t.te[1];
+        o[OUT_I + 4][k] = t.xsph[2];
+        o[OUT_I + 5][k] = t.xsph[3];
+    }
+}
+
+/// [`batch_terms`] compiled for AVX2 (eight lanes): every lane does the
+/// scalar code's IEEE operations (no fused multiply-add), so the terms are
+/// bit for bit those of the plain build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    batch_terms::<X, K, V>(c, bt, n)
+}
+
+/// The scalar walk (`sweep_verlet`) for the runs without CSPH gradients or vorticity and a
+/// [`ByValue`] viscosity, with the same result bit for bit: the same pairs
+/// and terms, added in the same order. The places are taken in blocks: the
+/// block's pairs inside the support are packed into a [`Batch`] with both
+/// sides' values, their terms computed in one vectorised loop, then added
+/// place by place in the scalar walk's order. The sums of the places a
+/// worker owns are kept one array per quantity.
+pub(super) fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    par: &Par,
+    acc: &SphAcc,
+    places: &mut Places<X>,
+) -> f32 {
+    match &v.nb {
+        Offsets::Narrow(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
+        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
+    }
+}
+
+/// [`sweep_batched`] over the list's offsets of one kind.
+fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    l: Later<D>,
+    par: &Par,
+    acc: &SphAcc,
+    places: &mut Places<X>,
+) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    let avx2 = !par.fast_portable && std::arch::is_x86_feature_detected!("avx2");
+    // The positions and sides by place, so the walk reads them in order
+    // (gathered on the workers, a run of places each).
+    by_place(c, v, par, places);
+    let Places { xz, sides } = std::mem::take(places);
+    let w = Walk {
+        c,
+        v,
+        l,
+        xz: &xz,
+        rows: &sides,
+        acc,
+    };
+    let run = |r: usize| {
+        #[cfg(target_arch = "x86_64")]
+        if avx2 {
+            // SAFETY: the processor has AVX2.
+            return unsafe { batched_range_avx2::<X, K, V, D>(&w, r) };
+        }
+        batched_range::<X, K, V, D, false>(&w, r)
+    };
+    let vd = by_ranges(v, par, run);
+    *places = Places { xz, sides };
+    vd
+}
+
+/// What every worker range of [`batched_walk`] reads.
+struct Walk<'a, X: Real, D> {
+    c: &'a Common<X>,
+    v: &'a Verlet<X>,
+    l: Later<'a, D>,
+    xz: &'a [[X; 2]],
+    rows: &'a [Row],
+    acc: &'a SphAcc,
+}
+
+/// [`batched_range`] compiled for AVX2, with its AVX2 steps.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn batched_range_avx2<X: Real, K: Kernel, V: ByValue, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
+    batched_range::<X, K, V, D, true>(w, r)
+}
+
+/// The place being added across the batches of a range, and the largest
+/// visc_dt term so far.
+#[derive(Clone, Copy)]
+struct Open {
+    si: Six,
+    open: bool,
+    vd: f32,
+}
+
+/// Worker range r of [`batched_walk`]: its pairs in batches, the sums of
+/// the places it owns written into `acc`; its largest visc_dt term. With
+/// `AVX2` (only where the processor has it) j's values come into the batch
+/// and the terms go out of it eight pairs at a time through 8 x 8
+/// transposes instead of value by value; the values and the additions are
+/// the same.
+#[inline(always)]
+fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
+    w: &Walk<X, D>,
+    r: usize,
+) -> f32 {
+    let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
+    let (walk, lo, hi) = v.ranges[r];
+    let m = hi - lo;
+    // One more than the places owned: where the pairs with a later range's
+    // places put j's terms (dropped).
+    let mut own = vec![Six::default(); m + 1];
+    let mut bt = Batch::<X>::new();
+    // The pieces of places in the batch: (place, first pair, end of its
+    // pairs, whether the place's last pair is in it). A place whose
+    // candidates do not fit goes on in the next batch.
+    let mut pieces: Vec<(usize, usize, usize, bool)> = Vec::new();
+    let mut st = Open {
+        si: Six::default(),
+        open: false,
+        vd: f32::NEG_INFINITY,
+    };
+    let mut a = walk;
+    let mut from = 0usize; // the next candidate of place a
+    while a < hi {
+        pieces.clear();
+        let mut n = 0usize;
+        while a < hi && n < BATCH {
+            let later = l.of(a);
+            // An earlier place gives only the pairs with owned places.
+            let cand = if a < lo {
+                let first = later.partition_point(|&d| a + d.get() < lo);
+                let last = later.partition_point(|&d| a + d.get() < hi);
+                &later[first..last]
+            } else {
+                later
+            };
+            let take = (cand.len() - from).min(BATCH - n);
+            let n0 = n;
+            let cs = &cand[from..from + take];
+            #[cfg(target_arch = "x86_64")]
+            let packed = if AVX2 {
+                // SAFETY: AVX2 is set only where the processor has it.
+                as_f32s(xz, &mut bt)
+                    .and_then(|(xz, b)| unsafe { lanes::pack(b, xz, a, cs, c.fourh2, n) })
+            } else {
+                None
+            };
+            #[cfg(not(target_arch = "x86_64"))]
+            let packed = None;
+            if let Some(m) = packed {
+                n = m;
+            } else {
+                n = pack(c, xz, a, cs, &mut bt, n);
+            }
+            // i's values are the same on every lane of the piece: filled
+            // field by field (vector stores; with AVX2 eight lanes at a
+            // time, the lanes after the piece filled again by the next).
+            #[cfg(target_arch = "x86_64")]
+            if AVX2 {
+                // SAFETY: AVX2 is set only where the processor has it.
+                unsafe { lanes::fill_side(&mut bt.si, n0..n, &rows[a]) };
+            } else {
+                fill_side(&mut bt.si, n0..n, &rows[a]);
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            fill_side(&mut bt.si, n0..n, &rows[a]);
+            from += take;
+            let done = from == cand.len();
+            pieces.push((a, n0, n, done));
+            if done {
+                a += 1;
+                from = 0;
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            // SAFETY (all three): AVX2 is set only where the processor has
+            // it.
+            unsafe {
+                lanes::rows_in(&mut bt, rows, n);
+                batch_terms_avx2::<X, K, V>(c, &mut bt, n);
+                lanes::rows_out(&mut bt, n);
+                lanes::add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
+            }
+            continue;
+        }
+        for k in 0..n {
+            let s = &rows[bt.b[k] as usize].0;
+            for (f, x) in bt.sj.iter_mut().zip(s) {
+                f[k] = *x;
+            }
+        }
+        batch_terms::<X, K, V>(c, &mut bt, n);
+        add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
+    }
+    for (k, s) in v.order[lo..hi].iter().zip(&own) {
+        // SAFETY: each place, and so each particle, has one owner.
+        unsafe { put_six(w.acc, *k as usize, s) };
+    }
+    st.vd
+}
+
+/// Place a's candidates `cs` inside the support packed into the batch from
+/// pair n on (their places, distance vectors from j to i and squared
+/// distances); the new number of pairs.
+#[inline(always)]
+fn pack<X: Real, D: Offset>(
+    c: &Common<X>,
+    xz: &[[X; 2]],
+    a: usize,
+    cs: &[D],
+    bt: &mut Batch<X>,
+    mut n: usize,
+) -> usize {
+    let [xi, zi] = xz[a];
+    for &d in cs {
+        let b = a + d.get();
+        let drx = xi - xz[b][0];
+        let drz = zi - xz[b][1];
+        let (rr2, within) = support(c, drx, drz);
+        bt.b[n] = b as u32;
+        bt.drx[n] = drx;
+        bt.drz[n] = drz;
+        bt.rr2[n] = rr2;
+        n += usize::from(within);
+    }
+    n
+}
+
+/// The positions and the batch as f32, where X is f32 (for
+/// [`lanes::pack`]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn as_f32s<'a, X: Real>(
+    xz: &'a [[X; 2]],
+    bt: &'a mut Batch<X>,
+) -> Option<(&'a [[f32; 2]], &'a mut Batch<f32>)> {
+    if std::any::TypeId::of::<X>() != std::any::TypeId::of::<f32>() {
+        return None;
+    }
+    // SAFETY: X is f32, so these are the same types.
+    unsafe {
+        Some((
+            std::slice::from_raw_parts(xz.as_ptr().cast::<[f32; 2]>(), xz.len()),
+            &mut *(bt as *mut Batch<X>).cast::<Batch<f32>>(),
+        ))
+    }
+}
+
+/// Adds the batch's pairs place by place in order: a place starts from its
+/// sums so far (j's terms of the earlier places' pairs; nothing for a place
+/// of an earlier range) unless it goes on from the previous batch (`st`),
+/// and its sums are stored after its last pair. `own[m]` takes the j terms
+/// of the places after the range.
+#[inline(always)]
+fn add_pieces<X>(
+    bt: &Batch<X>,
+    pieces: &[(usize, usize, usize, bool)],
+    own: &mut [Six],
+    lo: usize,
+    hi: usize,
+    st: &mut Open,
+) {
+    let o = &bt.out;
+    let m = hi - lo;
+    for &(a, k0, k1, done) in pieces {
+        if !st.open {
+            st.si = if a >= lo { own[a - lo] } else { Six::default() };
+        }
+        st.open = !done;
+        for k in k0..k1 {
+            let si = &mut st.si;
+            si.ax += o[0][k];
+            si.az += o[1][k];
+            si.ar += o[2][k];
+            si.aTE += o[3][k];
+            si.ux += o[4][k];
+            si.wx += o[5][k];
+            st.vd = fmax(o[6][k], st.vd);
+            let b = bt.b[k] as usize;
+            let sj = &mut own[if b < hi { b - lo } else { m }];
+            sj.ax += o[OUT_I][k];
+            sj.az += o[OUT_I + 1][k];
+            sj.ar += o[OUT_I + 2][k];
+            sj.aTE += o[OUT_I + 3][k];
+            sj.ux += o[OUT_I + 4][k];
+            sj.wx += o[OUT_I + 5][k];
+        }
+        if done && a >= lo {
+            own[a - lo] = st.si;
+        }
+    }
+}
