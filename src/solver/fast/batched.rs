@@ -136,6 +136,20 @@ const OUT_I: usize = 7;
 /// The number of j's fields in [`Batch::out`] after [`OUT_I`].
 const OUT_J: usize = 6;
 
+/// A piece of a place's pairs in a batch: (place, first pair, end of its
+/// pairs, whether the place's last pair is in it).
+type Piece = (usize, usize, usize, bool);
+
+/// The terms of a batch as rows and the pairs' j places, apart from the
+/// batch's type (for [`lanes::add_pieces`], which is not generic).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Rows<'a> {
+    ri: &'a [Row; BATCH],
+    rj: &'a [Row; BATCH],
+    b: &'a [u32; BATCH + 8],
+}
+
 impl<X: Real> Batch<X> {
     fn new() -> Box<Batch<X>> {
         Box::new(Batch {
@@ -317,10 +331,9 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
     // places put j's terms (dropped).
     let mut own = vec![Six::default(); m + 1];
     let mut bt = Batch::<X>::new();
-    // The pieces of places in the batch: (place, first pair, end of its
-    // pairs, whether the place's last pair is in it). A place whose
-    // candidates do not fit goes on in the next batch.
-    let mut pieces: Vec<(usize, usize, usize, bool)> = Vec::new();
+    // The pieces of places in the batch. A place whose candidates do not
+    // fit goes on in the next batch.
+    let mut pieces: Vec<Piece> = Vec::new();
     let mut st = Open {
         si: Six::default(),
         open: false,
@@ -387,7 +400,17 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
                 lanes::rows_in(&mut bt, rows, n);
                 batch_terms_avx2::<X, K, V>(c, &mut bt, n);
                 lanes::rows_out(&mut bt, n);
-                lanes::add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
+                let rows = Rows {
+                    ri: &bt.ri,
+                    rj: &bt.rj,
+                    b: &bt.b,
+                };
+                // Called through an opaque pointer: the compiler inlined it
+                // (ignoring its inline(never)) and then kept the place's
+                // sums on the stack.
+                let add: unsafe fn(Rows, &[Piece], &mut [Six], usize, usize, &mut Open) =
+                    lanes::add_pieces;
+                std::hint::black_box(add)(rows, &pieces, &mut own, lo, hi, &mut st);
             }
             continue;
         }
@@ -462,7 +485,7 @@ fn as_f32s<'a, X: Real>(
 #[inline(always)]
 fn add_pieces<X>(
     bt: &Batch<X>,
-    pieces: &[(usize, usize, usize, bool)],
+    pieces: &[Piece],
     own: &mut [Six],
     lo: usize,
     hi: usize,

@@ -4,7 +4,7 @@
 //! operations as the portable steps of [`super`]. Each function is
 //! compiled for AVX2 and is called only where the processor has it.
 
-use super::{Batch, Offset, Open, Row, Six, BATCH, OUT_I, OUT_J};
+use super::{Batch, Offset, Open, Piece, Row, Rows, Six, BATCH, OUT_I, OUT_J};
 use std::arch::x86_64::*;
 
 /// Rows to columns (and back): lane f of `r[i]` becomes lane i of the
@@ -270,12 +270,14 @@ macro_rules! store_six {
 
 /// [`super::add_pieces`] on the rows: i's six sums one vector, j's
 /// two, the visc_dt term on lane 6 (`_mm256_max_ps(a, b)` is `a > b ?
-/// a : b`, [`super::fmax`]).
+/// a : b`, [`super::fmax`]). Not generic and never inlined: inside the
+/// range's function the place's sums lived on the stack, and their chain
+/// of additions went through memory.
 #[inline(never)]
 #[target_feature(enable = "avx2")]
-pub(super) fn add_pieces<X>(
-    bt: &Batch<X>,
-    pieces: &[(usize, usize, usize, bool)],
+pub(super) fn add_pieces(
+    bt: Rows,
+    pieces: &[Piece],
     own: &mut [Six],
     lo: usize,
     hi: usize,
