@@ -98,6 +98,23 @@ fn case_dx(case: &Path) -> f64 {
         .unwrap()
 }
 
+/// The surge front of frame `name` in `d`: the largest x of the fluid
+/// (the particles after the first `nb`) still connected to the column
+/// along x (the fluid's x sorted; the front is where the next particle is
+/// more than 2h further on, so detached drops do not count).
+fn surge_front(d: &Path, name: &str, nb: usize, h: f64) -> f64 {
+    let mut xs: Vec<f64> = read_table(d, name)[nb..].iter().map(|r| r[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    let mut front = xs[0];
+    for w in xs.windows(2) {
+        if w[1] - w[0] > 2.0 * h {
+            break;
+        }
+        front = w[1];
+    }
+    front
+}
+
 /// The largest relative deviation of the total energy (the sum of the six
 /// energy columns: fluid and boundary kinetic, potential, thermal) over
 /// the ENERGY records.
@@ -201,6 +218,68 @@ fn case7_fast_physics_vs_faithful() {
 #[test]
 fn case8_fast_physics_vs_faithful() {
     physics_vs_faithful(8);
+}
+
+/// Case 1 (the dam break) to 0.7 s, frames every 0.02 s: fast mode's
+/// surge front ([`surge_front`]) within 1 dx of the faithful mode's at
+/// every frame, the issue's tolerance (measured at b436b11 with
+/// `scripts/validate_fast.sh`, which also compares both with Koshizuka &
+/// Oka 1996: 0.000 dx). Both at 2 threads; about 35 s.
+#[test]
+fn case1_fast_surge_front_within_1dx_of_faithful() {
+    let Some(case) = common::golden_case(1) else {
+        return;
+    };
+    let case_txt = std::fs::read(case.join("run/case.txt")).unwrap();
+    // tmax half a frame past 0.7 s, so the 0.70 s frame is written.
+    let short = common::set_case_value(&case_txt, common::TMAX_OUT, "0.71,0.02");
+    let faithful = common::generate(&case, &short, "surge-faithful");
+    let fast = common::generate(&case, &short, "surge-fast");
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .current_dir(&faithful)
+        .args(["--threads", "2"])
+        .env_remove("SPHYSICS_THREADS")
+        .output()
+        .expect("run sphysics2d");
+    assert!(
+        out.status.success(),
+        "faithful run failed in {}",
+        faithful.display()
+    );
+    run_fast(&fast, 2);
+    // INDAT: dx on line 22, h on line 25, nb on line 27.
+    let ind = read_table(&faithful, "INDAT");
+    let (dx, h, nb) = (ind[21][0], ind[24][0], ind[26][0] as usize);
+    let frames = common::frames_in(&faithful);
+    assert_eq!(frames, common::frames_in(&fast), "the two runs' frames");
+    assert!(frames.len() >= 35, "{} frames to 0.7 s", frames.len());
+    let (mut worst, mut first, mut last) = (0f64, f64::NAN, f64::NAN);
+    for name in &frames {
+        let a = surge_front(&faithful, name, nb, h);
+        let b = surge_front(&fast, name, nb, h);
+        worst = worst.max((a - b).abs());
+        if first.is_nan() {
+            first = a;
+        }
+        last = a;
+    }
+    println!(
+        "case1 surge front to 0.7 s, {} frames: fast vs faithful at most {:.4} dx; \
+         faithful front {:.3} -> {:.3} m",
+        frames.len(),
+        worst / dx,
+        first,
+        last
+    );
+    // The surge has run: the front moved by more than a metre.
+    assert!(last - first > 1.0, "front {} -> {} m", first, last);
+    assert!(
+        worst <= dx,
+        "surge fronts differ by {:.3} dx (> 1 dx)",
+        worst / dx
+    );
+    common::cleanup(&faithful);
+    common::cleanup(&fast);
 }
 
 /// Fast mode against the faithful mode over the first 0.1 s of each golden
