@@ -231,13 +231,15 @@ fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batc
     batch_terms::<X, K, V>(c, bt, n)
 }
 
-/// The scalar walk (`sweep_verlet`) for the runs without CSPH gradients or vorticity and a
-/// [`ByValue`] viscosity, with the same result bit for bit: the same pairs
+/// The fast dynamic-boundary sweep for the runs without CSPH gradients or
+/// vorticity and with a [`ByValue`] viscosity, with the same result bit
+/// for bit as the scalar walk (`dalrymple::sweep_verlet`): the same pairs
 /// and terms, added in the same order. The places are taken in blocks: the
 /// block's pairs inside the support are packed into a [`Batch`] with both
 /// sides' values, their terms computed in one vectorised loop, then added
-/// place by place in the scalar walk's order. The sums of the places a
-/// worker owns are kept one array per quantity.
+/// place by place in the scalar walk's order. A worker keeps the six sums
+/// of the places it owns in one array ([`Six`]) and writes them into `acc`
+/// at the end. The largest visc_dt term.
 pub(super) fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     c: &Common<X>,
     v: &Verlet<X>,
