@@ -10,8 +10,10 @@
 # Frames every 0.02 s; the K&O points up to 0.74 s (the last one, at 4.13 m,
 # lies beyond the 4 m tank). Prints the front of both modes at each frame,
 # the largest fast-vs-faithful difference in dx, and the mean and largest
-# relative difference against K&O (faithful mode, per the data's README:
-# mean 3.1 %, max 6.6 %; the issue asks fast mode for <= 4 % and <= 8 %).
+# relative difference against K&O, with the front taken as the simulation's
+# x (the data's README measures the faithful mode that way: mean 3.1 %, max
+# 6.6 %; the issue asks fast mode for <= 4 % and <= 8 %) and minus the
+# column's origin offset.
 #
 # Needs the golden data ($SPHYSICS_GOLDEN) and the validation data
 # ($SPHYSICS_VALIDATION, default ../shared/validation).
@@ -77,8 +79,13 @@ for (t, a), (_, b) in zip(fa, fs):
     worst = max(worst, abs(a - b))
     print(f"{t:6.2f}  {a:8.4f}  {b:8.4f}")
 print(f"fast vs faithful: largest front difference {worst / dx:.3f} dx up to {fa[-1][0]:.2f} s")
-for name, s in (("faithful", fa), ("fast", fs)):
-    rel = [abs(at(s, t) - x) / x for t, x in ko if at(s, t) is not None]
-    print(f"{name} vs Koshizuka & Oka: {len(rel)} points, mean {100 * sum(rel) / len(rel):.1f} %, "
-          f"max {100 * max(rel):.1f} %")
+# Against K&O in both conventions: the front as the simulation's x (how the
+# validation README's 3.1 % / 6.6 % and the issue's 4 % / 8 % are measured),
+# and minus the column's origin offset (the K&O column starts at x = 0).
+for offset, what in ((0.0, "front as x"), (0.03, "front - 0.03 m")):
+    for name, s in (("faithful", fa), ("fast", fs)):
+        s = [(t, x + 0.03 - offset) for t, x in s]
+        rel = [abs(at(s, t) - x) / x for t, x in ko if at(s, t) is not None]
+        print(f"{name} vs Koshizuka & Oka ({what}): {len(rel)} points, "
+              f"mean {100 * sum(rel) / len(rel):.1f} %, max {100 * max(rel):.1f} %")
 PY
