@@ -165,6 +165,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
     if let Some(m) = &a.max_memory {
         std::env::set_var("SPHYSICS_MAX_MEMORY", m);
     }
+    sphysics::memory::return_large_frees();
     let precision = a.precision.as_deref().map(|p| if p == "8" { 8 } else { 4 });
     let kind = match sphysics::solver::precision_of(&dir, precision) {
         Ok(k) => k,

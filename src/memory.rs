@@ -1,0 +1,33 @@
+//! The C allocator's settings for a long run (new, no Fortran
+//! counterpart).
+//!
+//! glibc's malloc serves a block from 128 KiB up in a mapping of its own
+//! and gives it back to the system when it is freed, but after the first
+//! such free it raises that size to the freed block's (up to 32 MiB), so
+//! later blocks of the solver's sizes (a sweep's per-worker sums, the
+//! Verlet list, the place-ordered values) come from the worker threads'
+//! heaps, whose freed memory stays resident and is not shared between
+//! threads. A fast-mode run's resident size then crept up step after step:
+//! golden case 1 at 268,302 particles, 2 threads, 126 steps, peaked at 448
+//! bytes a particle; with the size held at 1 MiB, 387 (at 128 KiB, 385,
+//! but every sweep's per-worker sums of a 75k run then came in fresh
+//! mappings, page by page, and the run was slower).
+
+/// Holds the mapping size at 1 MiB, which stops glibc's adjustment, so
+/// freed blocks from 1 MiB up go back to the system. Elsewhere (no glibc)
+/// nothing is changed. The allocator's choices move no value.
+pub fn return_large_frees() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        extern "C" {
+            fn mallopt(param: i32, value: i32) -> i32;
+        }
+        /// glibc's M_MMAP_THRESHOLD (malloc.h).
+        const M_MMAP_THRESHOLD: i32 = -3;
+        // SAFETY: mallopt only sets an allocator parameter; it is called
+        // before the solver starts its threads.
+        unsafe {
+            mallopt(M_MMAP_THRESHOLD, 1 << 20);
+        }
+    }
+}
