@@ -347,15 +347,7 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
         pieces.clear();
         let mut n = 0usize;
         while a < hi && n < BATCH {
-            let later = l.of(a);
-            // An earlier place gives only the pairs with owned places.
-            let cand = if a < lo {
-                let first = later.partition_point(|&d| a + d.get() < lo);
-                let last = later.partition_point(|&d| a + d.get() < hi);
-                &later[first..last]
-            } else {
-                later
-            };
+            let cand = l.walked(a, lo, hi);
             let take = (cand.len() - from).min(BATCH - n);
             let n0 = n;
             let cs = &cand[from..from + take];

@@ -570,19 +570,14 @@ fn verlet_walk<X: Real, K: Kernel, V: Viscosity, D: Offset>(
         let mut near: Vec<Near<X>> = Vec::new();
         for a in walk..hi {
             let i = v.order[a] as usize;
-            let later = l.of(a);
-            // The neighbours owned here: places below hi (and from lo on,
-            // for an earlier place); then, for an owned place, the rest.
-            let first = if a < lo {
-                later.partition_point(|&d| a + d.get() < lo)
-            } else {
-                0
-            };
+            // The neighbours owned here (places below hi), then, for an
+            // owned place, the rest.
+            let later = l.walked(a, lo, hi);
             let last = later.partition_point(|&d| a + d.get() < hi);
             if near.len() < later.len() {
                 near.resize(later.len(), Near::default());
             }
-            let n1 = inside(c, &v.order, i, a, &later[first..last], &mut near, 0);
+            let n1 = inside(c, &v.order, i, a, &later[..last], &mut near, 0);
             let n2 = if a >= lo {
                 inside(c, &v.order, i, a, &later[last..], &mut near, n1)
             } else {

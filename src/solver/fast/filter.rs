@@ -49,20 +49,10 @@ fn walk<X: Real, K: Kernel, F: FilterPair, D: Offset>(
         let (walk, lo, hi) = v.ranges[r];
         for a in walk..hi {
             let i = v.order[a] as usize;
-            let later = l.of(a);
-            // An earlier place gives only its pairs with owned places.
-            let (first, last) = if a < lo {
-                (
-                    later.partition_point(|&d| a + d.get() < lo),
-                    later.partition_point(|&d| a + d.get() < hi),
-                )
-            } else {
-                (0, later.len())
-            };
             if i < ns {
                 continue;
             }
-            for &d in &later[first..last] {
+            for &d in l.walked(a, lo, hi) {
                 let b = a + d.get();
                 let j = v.order[b] as usize;
                 if j < ns {

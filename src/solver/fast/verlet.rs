@@ -119,6 +119,22 @@ impl<D: Offset> Later<'_, D> {
     pub(super) fn of(&self, a: usize) -> &[D] {
         &self.nb[self.start[a] as usize..self.start[a + 1] as usize]
     }
+
+    /// The offsets of place a's later neighbours that the worker owning
+    /// the places lo..hi walks: for an earlier place (a < lo) those in
+    /// lo..hi only (the pairs whose j side it owns), for its own places
+    /// all of them (j may lie past hi: then it adds i's side only).
+    #[inline(always)]
+    pub(super) fn walked(&self, a: usize, lo: usize, hi: usize) -> &[D] {
+        let later = self.of(a);
+        if a < lo {
+            let first = later.partition_point(|&d| a + d.get() < lo);
+            let last = later.partition_point(|&d| a + d.get() < hi);
+            &later[first..last]
+        } else {
+            later
+        }
+    }
 }
 
 /// Each particle's kind (1: boundary, 2: fluid) as filed in the cell lists
