@@ -20,5 +20,6 @@ pub mod probes;
 pub mod signals;
 pub mod solver;
 pub mod waves;
+pub mod xcheck;
 
 pub use error::{Error, Result};

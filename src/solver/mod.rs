@@ -344,6 +344,9 @@ impl<X: Real> Sph<X> {
                 }
                 return Err(self.interrupted(sig));
             }
+            if self.switches.stop_after.is_some_and(|n| self.c.itime >= n) {
+                break;
+            }
         }
         *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
         Ok(())

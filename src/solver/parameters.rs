@@ -90,6 +90,10 @@ pub struct Switches {
     /// Resume an interrupted run from its exact checkpoint (`--resume`, see
     /// [`crate::solver::checkpoint`]) instead of starting from INDAT.
     pub resume: bool,
+    /// Stop after this many steps even before tmax (the cross-check
+    /// harness's trial run, which finds the times of the first steps; see
+    /// [`crate::xcheck`]). None: run to tmax, as the original does.
+    pub stop_after: Option<i32>,
 }
 
 /// The routine selection for a run.

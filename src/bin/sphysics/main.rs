@@ -1,6 +1,7 @@
 //! `sphysics`: one command for the whole workflow. Subcommands: `gen` (the
 //! generator), `run` (the solver), `diff`, `vtu`, `plot`, and the wave-flume
-//! tools `paddle`, `reflect`, `flume`. The drop-in binaries `sphysicsgen2d`,
+//! tools `paddle`, `reflect`, `flume`, and `xcheck` (the cross-check
+//! against the original built from its source). The drop-in binaries `sphysicsgen2d`,
 //! `sphysics2d` and `sphysics-diff` share the gen, run and diff arguments
 //! (`solve.rs`). Usage errors exit 2.
 
@@ -13,6 +14,7 @@ mod post;
 mod solve;
 mod vtu;
 mod waves;
+mod xcheck;
 
 #[derive(Parser)]
 #[command(
@@ -45,6 +47,9 @@ enum Cmd {
     /// The AAU wave flume: write a description file, build a case folder
     #[command(subcommand)]
     Flume(waves::FlumeCmd),
+    /// Cross-check against the original built from its Fortran source:
+    /// both generators, then both solvers step by step
+    Xcheck(xcheck::XcheckArgs),
 }
 
 fn main() -> ExitCode {
@@ -58,5 +63,6 @@ fn main() -> ExitCode {
         Cmd::Paddle(a) => waves::paddle(a),
         Cmd::Reflect(a) => waves::reflect(a),
         Cmd::Flume(a) => waves::flume(a),
+        Cmd::Xcheck(a) => xcheck::xcheck(a),
     }
 }

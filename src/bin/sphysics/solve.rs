@@ -179,6 +179,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
         threads: a.threads.unwrap_or(0),
         fast: a.fast,
         resume: a.resume,
+        ..Default::default()
     };
     let show = progress && !a.quiet && std::io::stderr().is_terminal();
     let bar = show.then(Bar::new);
