@@ -151,7 +151,10 @@ enum Ran {
 }
 
 /// Runs `exe` in `cwd` with `stdin` bytes, stdout to `stdout_file`, stderr
-/// kept for the message; killed after `timeout`.
+/// kept for the message; killed after `timeout`, or as soon as the file
+/// `overrun` appears (a frame past the last step asked for: a run that
+/// does not reach tmax, e.g. with a time step of 0, would otherwise fill
+/// the disk with frames until the timeout).
 fn run_original(
     exe: &Path,
     cwd: &Path,
@@ -159,6 +162,7 @@ fn run_original(
     stdout_file: &Path,
     stderr_file: &Path,
     timeout: Duration,
+    overrun: Option<&Path>,
 ) -> Result<Ran> {
     let out = std::fs::File::create(stdout_file).map_err(|e| Error::io(stdout_file, e))?;
     let err = std::fs::File::create(stderr_file).map_err(|e| Error::io(stderr_file, e))?;
@@ -184,6 +188,15 @@ fn run_original(
         if let Some(s) = child.try_wait().map_err(|e| Error::io(exe, e))? {
             break s;
         }
+        if let Some(p) = overrun.filter(|p| p.exists()) {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Ok(Ran::Failed(format!(
+                "{} ran past the steps asked for (it wrote {}: tmax is never reached; killed)",
+                exe.file_name().unwrap_or_default().to_string_lossy(),
+                p.file_name().unwrap_or_default().to_string_lossy()
+            )));
+        }
         if start.elapsed() > timeout {
             let _ = child.kill();
             let _ = child.wait();
@@ -199,7 +212,12 @@ fn run_original(
         return Ok(Ran::Ok);
     }
     let text = std::fs::read_to_string(stderr_file).unwrap_or_default();
-    let tail: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    // the runtime's message, not its backtrace
+    let tail: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !(l.is_empty() || l.starts_with('#') || l.starts_with("at ")))
+        .collect();
     let tail = tail[tail.len().saturating_sub(4)..].join(" | ");
     Ok(Ran::Failed(format!(
         "{} exited with {status}{}",
@@ -302,17 +320,33 @@ fn run_ours(dir: &Path, threads: usize, fast: bool, stop_after: Option<i32>) -> 
     Ok(v)
 }
 
-/// The generators' screen output differs by design in one line: the
-/// original says it opens its solver's precision include, ours that it
-/// writes the PRECISION record. That line is left out of the copy compared.
-fn screen_without_precision_line(from: &Path, to: &Path) -> Result<()> {
+/// The generators' screen output as compared. Two lines differ by design:
+/// the original says it opens its solver's precision include, ours that it
+/// writes the PRECISION record (both left out); and after a wall's height
+/// (`Zwall ??`) the original prints the wall's first row index before it
+/// sets it, whatever its stack held (ours prints 0): that last number is
+/// shown as `<unset>` on both sides.
+fn screen_for_comparison(from: &Path, to: &Path) -> Result<()> {
     let bytes = std::fs::read(from).map_err(|e| Error::io(from, e))?;
     let mut kept = Vec::with_capacity(bytes.len());
+    let mut after_zwall = false;
     for line in bytes.split_inclusive(|&b| b == b'\n') {
         let l = String::from_utf8_lossy(line);
-        if !(l.contains("precision_kind.2D") || l.contains("Writing PRECISION")) {
+        if l.contains("precision_kind.2D") || l.contains("Writing PRECISION") {
+            continue;
+        }
+        if after_zwall && l.split_whitespace().count() == 4 {
+            let body = l.trim_end_matches(['\r', '\n']);
+            // the number and the blanks of its field (its width follows its value)
+            let t = body.trim_end();
+            let head = t[..t.rfind(' ').map_or(0, |i| i + 1)].trim_end();
+            kept.extend_from_slice(head.as_bytes());
+            kept.extend_from_slice(b" <unset>");
+            kept.extend_from_slice(&line[body.len()..]);
+        } else {
             kept.extend_from_slice(line);
         }
+        after_zwall = l.trim() == "Zwall ??";
     }
     std::fs::write(to, kept).map_err(|e| Error::io(to, e))
 }
@@ -378,6 +412,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         &froot.join("gen.stdout"),
         &froot.join("gen.stderr"),
         cfg.timeout,
+        None,
     )?;
     let text = String::from_utf8_lossy(&case_bytes).into_owned();
     let gp = sc.root.join("ours-gen.stdout");
@@ -424,8 +459,8 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     if summary.verdict != Verdict::Identical {
         return Ok(finish(summary, start, out));
     }
-    screen_without_precision_line(&froot.join("gen.stdout"), &fcase.join("gen.stdout"))?;
-    screen_without_precision_line(&gp, &ours.join("gen.stdout"))?;
+    screen_for_comparison(&froot.join("gen.stdout"), &fcase.join("gen.stdout"))?;
+    screen_for_comparison(&gp, &ours.join("gen.stdout"))?;
     let gen_report = report::compare_generator(&fcase, &ours)?;
     w(
         out,
@@ -475,16 +510,44 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     copy_files(&ours, &trial)?;
     // the case's own tmax: the trial stops after N steps or there
     rewrite_indat(&trial, None)?;
-    let times = match run_ours(&trial, cfg.threads, cfg.fast_tolerance, Some(cfg.steps)) {
+    let trial_run = run_ours(&trial, cfg.threads, cfg.fast_tolerance, Some(cfg.steps));
+    let _ = std::fs::remove_dir_all(&trial);
+    let times = match trial_run {
         Ok(t) => t,
         Err(e) => {
-            w(out, format!("our solver stopped in the trial run: {e}"));
-            summary.verdict = Verdict::Different;
-            summary.first.get_or_insert(format!("solver: {e}"));
+            // Does the original run it? Its own tmax, stopped after N frames.
+            w(out, format!("solver:   ours refused the run: {e}"));
+            rewrite_indat(&fcase, None)?;
+            let overrun = fcase.join(format!("PART_{:04}", cfg.steps + 1));
+            let fsol = run_original(
+                &solver_exe,
+                &fcase,
+                None,
+                &fcase.join("run.stdout"),
+                &froot.join("run.stderr"),
+                cfg.timeout,
+                Some(&overrun),
+            )?;
+            let frames = (1..=cfg.steps)
+                .take_while(|k| fcase.join(format!("PART_{k:04}")).exists())
+                .count();
+            summary.verdict = match fsol {
+                Ran::Failed(why) if frames < cfg.steps as usize => {
+                    w(
+                        out,
+                        format!("solver:   the original failed too ({frames} frames): {why}"),
+                    );
+                    Verdict::OriginalFailed(format!("solver: {why} (and ours refused: {e})"))
+                }
+                _ => {
+                    w(out, format!("solver:   the original ran ({frames} frames)"));
+                    summary.first = Some(format!("solver: ours refused the run: {e}"));
+                    Verdict::Different
+                }
+            };
             return Ok(finish(summary, start, out));
         }
     };
-    let _ = std::fs::remove_dir_all(&trial);
     let n = times.len().min(cfg.steps.max(0) as usize);
     let tmax = tmax_for_steps(&times, n);
     for d in [&fcase, &ours] {
@@ -506,6 +569,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         &fcase.join("run.stdout"),
         &froot.join("run.stderr"),
         cfg.timeout,
+        Some(&fcase.join(format!("PART_{:04}", n + 1))),
     )?;
     let t_orig = t2.elapsed().as_secs_f64();
     let t3 = Instant::now();
