@@ -362,6 +362,9 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     let case_bytes = std::fs::read(&cfg.case).map_err(|e| Error::io(&cfg.case, e))?;
     let case_name = cfg.case.display().to_string();
     std::fs::create_dir_all(&cfg.cache).map_err(|e| Error::io(&cfg.cache, e))?;
+    // absolute: the original's programs run in the case folders
+    let cache = std::fs::canonicalize(&cfg.cache).map_err(|e| Error::io(&cfg.cache, e))?;
+    let tree = std::fs::canonicalize(&cfg.fortran).map_err(|e| Error::io(&cfg.fortran, e))?;
     let sc = scratch(cfg.keep.as_deref())?;
     let froot = sc.root.join("fortran");
     let fcase = froot.join("run_directory/case");
@@ -403,7 +406,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
 
     // -- the generators
     let t0 = Instant::now();
-    let gen_exe = build::generator(&tc, &cfg.fortran, &cfg.cache)?;
+    let gen_exe = build::generator(&tc, &tree, &cache)?;
     let built = t0.elapsed().as_secs_f64();
     let fgen = run_original(
         &gen_exe,
@@ -494,7 +497,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         )
     })?;
     let t1 = Instant::now();
-    let solver = build::SolverSources::new(&tc, &cfg.fortran, &cfg.cache, &precision)?;
+    let solver = build::SolverSources::new(&tc, &tree, &cache, &precision)?;
     let solver_exe = solver.link(&routines)?;
     w(
         out,
