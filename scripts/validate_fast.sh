@@ -11,9 +11,9 @@
 # lies beyond the 4 m tank). Prints the front of both modes at each frame,
 # the largest fast-vs-faithful difference in dx, and the mean and largest
 # relative difference against K&O, with the front taken as the simulation's
-# x (the data's README measures the faithful mode that way: mean 3.1 %, max
-# 6.6 %; the issue asks fast mode for <= 4 % and <= 8 %) and minus the
-# column's origin offset.
+# x (the convention in which the faithful mode's reference figures, mean
+# 3.1 %, max 6.6 %, and fast mode's goal, <= 4 % and <= 8 %, are stated;
+# docs/validation.md) and minus the column's origin offset.
 #
 # Needs the golden data ($SPHYSICS_GOLDEN) and the validation data
 # ($SPHYSICS_VALIDATION, default ../shared/validation).
@@ -80,7 +80,7 @@ for (t, a), (_, b) in zip(fa, fs):
     print(f"{t:6.2f}  {a:8.4f}  {b:8.4f}")
 print(f"fast vs faithful: largest front difference {worst / dx:.3f} dx up to {fa[-1][0]:.2f} s")
 # Against K&O in both conventions: the front as the simulation's x (how the
-# validation README's 3.1 % / 6.6 % and the issue's 4 % / 8 % are measured),
+# faithful mode's 3.1 % / 6.6 % and fast mode's 4 % / 8 % goal are stated),
 # and minus the column's origin offset (the K&O column starts at x = 0).
 for offset, what in ((0.0, "front as x"), (0.03, "front - 0.03 m")):
     for name, s in (("faithful", fa), ("fast", fs)):

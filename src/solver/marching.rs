@@ -133,8 +133,9 @@ impl<X: Real> Sph<X> {
         let fluid = c.nbp1 as usize..c.np as usize + 1;
         half_density(c, fluid.clone(), false, &eos, &self.par);
 
-        // iDBC is set only for the dynamic boundary; 0 otherwise (see
-        // PORTING.md: an uninitialised slot that reads 0).
+        // iDBC is set only for the dynamic boundary. With any other
+        // boundary the original passes on a local it never assigns; in the
+        // reference build that slot holds 0, so 0 reproduces its outputs.
         let mut iDBC = 0;
         if dbc {
             c.nstep_DBC += 1;

@@ -25,8 +25,9 @@ impl<X: Real> Sph<X> {
         super::marching::save_old(c, false);
         half_density(c, fluid.clone(), false, &eos, &self.par);
 
-        // iDBC: 0 unless the dynamic boundary updates this step (see
-        // PORTING.md on the uninitialised slot).
+        // iDBC: 0 unless the dynamic boundary updates this step. The
+        // original leaves it unassigned for the other boundaries, and the
+        // reference build reads 0 there (as in step_predictor_corrector).
         let mut iDBC = 0;
         if dbc {
             c.nstep_DBC += 1;

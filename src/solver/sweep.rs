@@ -26,10 +26,12 @@
 //! the thread owning i with the pair's place in the sweep ([`PairKey`]) and
 //! combined afterwards in that order ([`PairTerms::finish`]).
 //!
-//! Fast mode runs its own dynamic-boundary kernel ([`super::fast`]) on the
-//! pairs enumerated into a list ([`pair_list`], segments of rows and cells
-//! filled on threads); every other pair routine takes this sweep in both
-//! modes.
+//! Fast mode's own interactions ([`super::fast`]) walk a neighbour list of
+//! their own, not this sweep; [`pair_list`] (the sweep's pairs enumerated
+//! in order, segments of rows and cells filled on threads) serves only its
+//! dynamic-boundary gather through a periodic boundary, where the distance
+//! must be corrected as this sweep corrects it. Every other pair routine
+//! takes this sweep in both modes.
 
 use super::calculations::periodicityCorrection;
 use super::common::{Common, PArr};

@@ -16,15 +16,11 @@
 //! ([`crate::solver::sweep::terms`]) in fast mode too, which gives the
 //! faithful bits at any thread count.
 //!
-//! An earlier fast term phase for those routines (the pairs enumerated
-//! into a list, each pair's terms stored once, then gathered per particle
-//! through incidence lists) gave the same bits but was slower than the
-//! faithful sweep at one and two threads: the stored terms (up to ~220
-//! bytes a pair for the repulsive force with SPS) left the caches, and
-//! recomputing them from both ends instead costs twice the pair formulas.
-//! Measured on golden case 4 (0.1 s, 1363 steps, 1 thread): 28.5 s CPU
-//! stored, 25.1 s recomputed, 17.2 s on the faithful sweep; the flume at
-//! dx = 0.02 (2 threads): 39.0 s against 26.0 s.
+//! Those routines stay on the faithful sweep because it is the fastest
+//! form found for them: storing each pair's terms once and gathering them
+//! per particle makes the stored terms leave the caches, and recomputing
+//! them from both ends costs twice the pair formulas (the measurements are
+//! in docs/performance.md, "Fast mode").
 
 pub mod batched;
 pub mod dalrymple;
