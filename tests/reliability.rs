@@ -539,7 +539,23 @@ fn damaged_checkpoint_is_refused() {
     assert_eq!(std::fs::read(d.join("ENERGY")).unwrap(), energy);
     std::fs::write(&p, b"not a checkpoint\n").unwrap();
     let e = stderr_of(&resume(&d));
-    assert!(e.contains("not a checkpoint of this version"), "{}", e);
+    assert!(e.contains("not a checkpoint of sphysics2d"), "{}", e);
+    // A checkpoint of format 1 (bincode, whose header named no format) is
+    // refused naming the file and both formats.
+    let mut old = b"sphysics-rs checkpoint, version 0.1.0\n".to_vec();
+    old.extend_from_slice(&data[data.iter().position(|&b| b == b'\n').unwrap() + 1..]);
+    std::fs::write(&p, &old).unwrap();
+    let e = failed_naming(&resume(&d), &["CHECKPOINT", "format 1", "only format 2"]);
+    assert!(e.contains("i_restartRun"), "{}", e);
+    // Another version of the same format is refused too.
+    let mut other = b"sphysics-rs checkpoint, format 2, version 0.0.0\n".to_vec();
+    other.extend_from_slice(&old[old.iter().position(|&b| b == b'\n').unwrap() + 1..]);
+    std::fs::write(&p, &other).unwrap();
+    failed_naming(
+        &resume(&d),
+        &["CHECKPOINT", "not a checkpoint of this version"],
+    );
+    assert_eq!(std::fs::read(d.join("ENERGY")).unwrap(), energy);
     common::cleanup(&d);
 }
 

@@ -15,11 +15,15 @@
 //! goes on with the next step: every output file is then the same, byte
 //! for byte, as if the run had never stopped.
 //!
-//! The file is bincode (fixed-width little-endian values), after a magic
-//! line and a CRC-32 of the rest; it is written atomically like the frames
-//! and removed when a run completes. It is tied to this program's version:
-//! one from another version, a damaged one, or one of the other precision
-//! or mode is refused with a message.
+//! The file is a header line naming the checkpoint format and the
+//! program's version, a CRC-32 of the rest, and the state encoded with
+//! postcard (serde, compact variable-length integers, floats as their
+//! little-endian bits, so every value comes back bit for bit). It is
+//! written atomically like the frames and removed when a run completes.
+//! It is tied to the format and to this program's version: a checkpoint of
+//! another format (format 1, whose header names no format, was bincode)
+//! or another version, a damaged one, or one of the other precision or mode is
+//! refused with a message naming the file.
 
 use super::common::Common;
 use super::health::Health;
@@ -29,19 +33,37 @@ use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
 use crate::probes::ProbeState;
-use bincode::Options as _;
 
 /// The checkpoint's file name in the case folder.
 pub const FILE: &str = "CHECKPOINT";
 
-/// The first bytes of a checkpoint; the version changes whenever the state
-/// layout may have changed (any change of [`Common`]).
+/// How every header line starts, whatever its format.
+const HEADER_START: &str = "sphysics-rs checkpoint, ";
+
+/// The encoding of the body: raised whenever the way the state is written
+/// changes. Format 1 (no `format` field in its header) was bincode 1.3.
+const FORMAT: u32 = 2;
+
+/// The first bytes of a checkpoint: the format and the program's version,
+/// which changes whenever the state layout may have changed (any change of
+/// [`Common`]).
 const MAGIC: &[u8] = concat!(
-    "sphysics-rs checkpoint, version ",
+    "sphysics-rs checkpoint, format 2, version ",
     env!("CARGO_PKG_VERSION"),
     "\n"
 )
 .as_bytes();
+
+/// The format a header line names (1 for the headers before formats were
+/// numbered), or None if the line is not a checkpoint header at all.
+fn header_format(line: &str) -> Option<u32> {
+    let rest = line.strip_prefix(HEADER_START)?;
+    match rest.strip_prefix("format ") {
+        Some(f) => f.split(',').next()?.trim().parse().ok(),
+        None if rest.starts_with("version ") => Some(1),
+        None => None,
+    }
+}
 
 /// The main loop's own variables between two steps (the detailed-output
 /// clock and count).
@@ -69,12 +91,6 @@ struct Checkpoint<X: Real> {
     fast_list: Option<super::fast::verlet::Verlet<X>>,
 }
 
-fn codec() -> impl bincode::Options {
-    bincode::DefaultOptions::new()
-        .with_fixint_encoding()
-        .with_little_endian()
-}
-
 impl<X: Real> Sph<X> {
     /// Save the state between two steps (see the module doc); flushes every
     /// open file first, so the recorded lengths are what is on disk.
@@ -98,7 +114,7 @@ impl<X: Real> Sph<X> {
             files,
             fast_list: self.fast_list.take(),
         };
-        let body = codec().serialize(&ck);
+        let body = postcard::to_allocvec(&ck);
         self.fast_list = ck.fast_list;
         let body =
             body.map_err(|e| Error::file(FILE, format!("cannot encode the state: {}", e)))?;
@@ -135,12 +151,24 @@ impl<X: Real> Sph<X> {
         };
         let Some(rest) = data.strip_prefix(MAGIC) else {
             let first = data.split(|&b| b == b'\n').next().unwrap_or(&[]);
-            let first = String::from_utf8_lossy(&first[..first.len().min(60)]).into_owned();
-            return Err(damaged(format!(
-                "not a checkpoint of this version of sphysics2d (it starts {:?}, expected {:?})",
-                first,
-                String::from_utf8_lossy(MAGIC).trim_end()
-            )));
+            let first = String::from_utf8_lossy(&first[..first.len().min(80)]).into_owned();
+            let expected = String::from_utf8_lossy(MAGIC).trim_end().to_string();
+            return Err(damaged(match header_format(&first) {
+                Some(f) if f != FORMAT => format!(
+                    "written in checkpoint format {} ({:?}), and this sphysics2d reads only \
+                     format {} ({:?})",
+                    f, first, FORMAT, expected
+                ),
+                Some(_) => format!(
+                    "not a checkpoint of this version of sphysics2d (it starts {:?}, expected \
+                     {:?})",
+                    first, expected
+                ),
+                None => format!(
+                    "not a checkpoint of sphysics2d (it starts {:?}, expected {:?})",
+                    first, expected
+                ),
+            }));
         };
         if rest.len() < 4 {
             return Err(damaged("the file is cut short".into()));
@@ -151,10 +179,14 @@ impl<X: Real> Sph<X> {
                 "its checksum does not match: the file is damaged".into(),
             ));
         }
-        let ck: Checkpoint<X> = codec()
-            .with_limit(body.len() as u64)
-            .deserialize(body)
+        let (ck, left): (Checkpoint<X>, &[u8]) = postcard::take_from_bytes(body)
             .map_err(|e| damaged(format!("its state does not read back ({})", e)))?;
+        if !left.is_empty() {
+            return Err(damaged(format!(
+                "its state does not read back ({} bytes left over after it)",
+                left.len()
+            )));
+        }
         if ck.kind_xz != X::KIND {
             return Err(Error::file(
                 FILE,
