@@ -175,10 +175,10 @@ pub struct Separated {
 
 impl Separated {
     pub fn hi(&self) -> f64 {
-        2.0 * self.zi.abs()
+        2.0 * self.zi.norm()
     }
     pub fn hr(&self) -> f64 {
-        2.0 * self.zr.abs()
+        2.0 * self.zr.norm()
     }
     pub fn kr(&self) -> f64 {
         self.hr() / self.hi()
@@ -200,9 +200,9 @@ pub fn separate_at(f: f64, a: &[C], s: &Setup) -> Separated {
     let mut r_r = C::default(); // Σ e_n A_n
     for (&x, &an) in s.x.iter().zip(a) {
         let e = C::cis(sign * k * x);
-        s_ee = s_ee + e * e;
-        r_i = r_i + e.conj() * an;
-        r_r = r_r + e * an;
+        s_ee += e * e;
+        r_i += e.conj() * an;
+        r_r += e * an;
     }
     let det = n * n - s_ee.norm_sqr();
     let zi = (r_i.scale(n) - s_ee.conj() * r_r).scale(1.0 / det);
@@ -232,9 +232,9 @@ pub fn amplitude_at(x: &[f64], rate: f64, f: f64) -> C {
             rot = C::cis(-2.0 * PI * f * j as f64 / rate);
         }
         let wj = w(j);
-        sum = sum + rot.scale(wj * v);
+        sum += rot.scale(wj * v);
         wsum += wj;
-        rot = rot * step;
+        rot *= step;
     }
     sum.scale(2.0 / wsum)
 }
