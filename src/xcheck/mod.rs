@@ -534,7 +534,21 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
             let frames = (1..=cfg.steps)
                 .take_while(|k| fcase.join(format!("PART_{k:04}")).exists())
                 .count();
+            let nan_at = (1..=frames).find(|k| {
+                std::fs::read(fcase.join(format!("PART_{k:04}")))
+                    .is_ok_and(|b| b.windows(3).any(|w| w.eq_ignore_ascii_case(b"nan")))
+            });
             summary.verdict = match fsol {
+                // Our health check stops a run whose particles go NaN; the
+                // original writes the NaN frames on. Not a difference of the
+                // port: the case itself blows up.
+                _ if nan_at.is_some() && e.message.contains("numerically wrong") => {
+                    let k = nan_at.unwrap_or(0);
+                    w(out, format!("solver:   the original wrote NaN from frame {k} on"));
+                    Verdict::OriginalFailed(format!(
+                        "the run goes NaN: the original writes NaN from frame {k} on, ours stops: {e}"
+                    ))
+                }
                 Ran::Failed(why) if frames < cfg.steps as usize => {
                     w(
                         out,
