@@ -6,6 +6,10 @@
 use clap::Parser;
 use std::process::ExitCode;
 
+#[macro_use]
+#[path = "sphysics/stdio.rs"]
+mod stdio;
+
 #[path = "sphysics/solve.rs"]
 mod solve;
 

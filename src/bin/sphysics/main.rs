@@ -7,6 +7,10 @@
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+// First, so that its print macros are the ones of every later module.
+#[macro_use]
+mod stdio;
+
 mod frames;
 mod plot;
 mod post;

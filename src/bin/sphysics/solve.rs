@@ -13,15 +13,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-// Messages to stderr must never panic: with stderr closed (`2>&-`) or full
-// (/dev/full) the std macro would abort the program with status 101 before
-// it could report or exit with its own status. This one drops the message.
-macro_rules! eprintln {
-    ($($t:tt)*) => {{
-        let _ = writeln!(std::io::stderr(), $($t)*);
-    }};
-}
-
 #[derive(Args, Debug)]
 pub struct GenArgs {
     /// The case file (default: standard input)
@@ -415,7 +406,13 @@ pub fn parse_or_exit<P: clap::Parser>(prog: &str) -> P {
             match e.kind() {
                 ErrorKind::DisplayHelp
                 | ErrorKind::DisplayVersion
-                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => e.exit(),
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    // clap's own exit would drop a failed write and say 0.
+                    if let Err(w) = e.print().and_then(|_| std::io::stdout().flush()) {
+                        crate::stdio::stdout_failed(&w);
+                    }
+                    std::process::exit(e.exit_code());
+                }
                 _ => {
                     let msg = e.render().to_string();
                     eprint!("{prog}: {msg}");

@@ -100,7 +100,6 @@ pub fn paddle(a: PaddleCmd) -> ExitCode {
 }
 
 fn paddle_run(a: PaddleCmd) -> Result<(), String> {
-    use std::io::Write;
     let PaddleCmd::Regular {
         height,
         period,
@@ -139,9 +138,7 @@ fn paddle_run(a: PaddleCmd) -> Result<(), String> {
         }
         None => {
             // The series goes to stdout, so the summary goes to stderr.
-            std::io::stdout()
-                .write_all(text.as_bytes())
-                .map_err(|e| e.to_string())?;
+            crate::stdio::out_bytes(text.as_bytes());
             eprintln!("{}", summary);
         }
     }
