@@ -322,9 +322,21 @@ fn interrupted_and_restarted(tag: &str, step: i32, full: &Path) -> Option<(PathB
     let restart = std::fs::read_to_string(d.join("RESTART")).unwrap();
     assert!(restart.starts_with("       7"), "RESTART: {}", restart);
 
+    // The frame restart (all that is left after a SIGKILL) starts ENERGY
+    // anew, as the original does; the records so far are kept beside it.
+    let energy_before = std::fs::read(d.join("ENERGY")).unwrap();
     set_line(&d.join("INDAT"), 37, "           1");
     let o = solver(&d, &[]);
     assert!(o.status.success(), "restart: {}", stderr_of(&o));
+    assert_eq!(
+        std::fs::read(d.join("ENERGY.before-restart")).unwrap(),
+        energy_before
+    );
+    assert!(
+        stderr_of(&o).contains("kept in ENERGY.before-restart"),
+        "{}",
+        stderr_of(&o)
+    );
     Some((d, e))
 }
 

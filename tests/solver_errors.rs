@@ -338,6 +338,43 @@ fn wedge_file_shorter_than_its_count() {
     common::cleanup(&d);
 }
 
+/// A wedge file converted to CRLF twice (CR CR LF, what `unix2dos` or
+/// `sed 's/$/\r/'` make of a CRLF file) reads as the plain one: the short
+/// file is found short at the same line, not refused on its first value.
+#[test]
+fn wedge_file_with_doubled_cr_reads() {
+    let d = own_case(WEDGE_CASE, "wedge-crcrlf");
+    let p = d.join(WEDGE_FILE);
+    let s = std::fs::read_to_string(&p).unwrap();
+    let keep: Vec<&str> = s.lines().take(6).collect();
+    std::fs::write(&p, keep.join("\r\r\n") + "\r\r\n").unwrap();
+    let e = fails(&d, &[]);
+    assert!(
+        e.contains(&format!("{}:7:", WEDGE_FILE))
+            && e.contains("i_RBend = 11")
+            && e.contains("ends after 5"),
+        "{}",
+        e
+    );
+    assert_no_run_outputs(&d);
+    common::cleanup(&d);
+}
+
+/// A control character in a bad value is shown as an escape, not printed.
+#[test]
+fn bad_value_shows_control_characters_escaped() {
+    let d = own_case(WEDGE_CASE, "wedge-escape");
+    set_line(&d.join(WEDGE_FILE), 4, "0.010 1.25\u{1b}[2J");
+    let e = fails(&d, &[]);
+    assert!(
+        e.contains(&format!("{}:4:", WEDGE_FILE)) && e.contains("'1.25\\u{1b}[2J'"),
+        "{}",
+        e
+    );
+    assert!(!e.contains('\u{1b}'), "{:?}", e);
+    common::cleanup(&d);
+}
+
 #[test]
 fn wedge_file_huge_count_is_a_short_file() {
     // A wrong count must not make the solver reserve memory for it.

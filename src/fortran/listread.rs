@@ -107,7 +107,10 @@ impl ListReader {
             let mut i = 0usize;
             while i < line.len() && k < n {
                 let c = line[i];
-                if c == ' ' || c == '\t' {
+                // A CR is a blank to gfortran's list-directed READ, as
+                // it is here: a file converted to CRLF twice (CR CR LF)
+                // still reads.
+                if c == ' ' || c == '\t' || c == '\r' {
                     i += 1;
                     continue;
                 }
@@ -146,7 +149,7 @@ impl ListReader {
                         (s, true, j)
                     } else {
                         let mut j = i;
-                        while j < line.len() && !matches!(line[j], ' ' | '\t' | ',' | '/') {
+                        while j < line.len() && !matches!(line[j], ' ' | '\t' | '\r' | ',' | '/') {
                             j += 1;
                         }
                         (line[i..j].iter().collect::<String>(), false, j)
@@ -226,15 +229,31 @@ impl ListReader {
 }
 
 /// At most 40 characters of an offending token for a message, so that a
-/// huge garbage token is not echoed whole.
+/// huge garbage token is not echoed whole; control characters are shown as
+/// escapes (`\r`, `\u{1b}`), since printed as they are a CR or an escape
+/// sequence would hide themselves or garble the terminal.
 pub fn excerpt(tok: &str) -> String {
     const MAX: usize = 40;
-    if tok.chars().count() <= MAX {
-        tok.to_string()
+    let n = tok.chars().count();
+    let head = visible(&tok.chars().take(MAX).collect::<String>());
+    if n <= MAX {
+        head
     } else {
-        let head: String = tok.chars().take(MAX).collect();
-        format!("{}... ({} characters)", head, tok.chars().count())
+        format!("{}... ({} characters)", head, n)
     }
+}
+
+/// `s` with its control characters escaped, everything else as it is.
+pub fn visible(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// A Fortran INTEGER token: `[+-]digits`.
@@ -390,6 +409,32 @@ mod tests {
         assert_eq!(parse_int("-12"), Some(-12));
         assert_eq!(parse_real::<f32>("abc"), None);
         assert_eq!(parse_real::<f32>("1.e-6"), Some(1.0e-6));
+    }
+
+    /// CR CR LF (a CRLF file converted again) reads as LF: a CR is a
+    /// blank to the READ, as to gfortran's.
+    #[test]
+    fn doubled_cr_is_a_blank() {
+        let mut r = ListReader::new("w", "601\r\r\n0\t0\r\r\n0.005\r0.05\r\r\n");
+        let mut n = 0;
+        r.read(&mut [Slot::I(&mut n)], "i_RBend").unwrap();
+        assert_eq!(n, 601);
+        let (mut a, mut b, mut c, mut d) = (9f32, 9f32, 0f32, 0f32);
+        r.read(&mut [Slot::R4(&mut a), Slot::R4(&mut b)], "t,x")
+            .unwrap();
+        r.read(&mut [Slot::R4(&mut c), Slot::R4(&mut d)], "t,x")
+            .unwrap();
+        assert_eq!((a, b, c, d), (0.0, 0.0, 0.005, 0.05));
+    }
+
+    #[test]
+    fn bad_token_shows_control_characters_escaped() {
+        let mut r = ListReader::new("w", "60\u{7}1\n");
+        let mut n = 0;
+        let e = r.read(&mut [Slot::I(&mut n)], "i_RBend").unwrap_err();
+        assert!(e.to_string().contains("'60\\u{7}1'"), "{}", e);
+        assert_eq!(excerpt("a\u{1b}[2Jb"), "a\\u{1b}[2Jb");
+        assert_eq!(excerpt("é"), "é");
     }
 
     #[test]

@@ -903,11 +903,25 @@ impl<X: Real> Sph<X> {
                 ));
             }
             let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
-                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+                Error::at(
+                    name,
+                    i,
+                    format!(
+                        "'{}' is not a number (format 7e16.8)",
+                        crate::fortran::listread::excerpt(&f)
+                    ),
+                )
             })?;
             let rest_line: String = line.chars().skip(32).collect();
             let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
-                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+                Error::at(
+                    name,
+                    i,
+                    format!(
+                        "'{}' is not a number (format 7e16.8)",
+                        crate::fortran::listread::excerpt(&f)
+                    ),
+                )
             })?;
             // NaN, infinity or a density that is not positive make the first
             // step divide by zero or spread NaN through every neighbour.

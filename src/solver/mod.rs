@@ -195,13 +195,18 @@ impl<X: Real> Sph<X> {
             self.io.say(&[Item::S(s)]);
         }
 
-        // DT is (re)opened below; ENERGY and MovingBodyHistory.out now.
-        self.io.open_energy()?;
+        // DT is (re)opened below, MovingBodyHistory.out now, ENERGY once
+        // the input is read: opening it truncates it, and a restart that
+        // then fails on its input would have lost the records for nothing.
         self.io.open_unit_keep(54, "MovingBodyHistory.out")?;
 
         self.c.pi = 4.0f32 * 1.0f32.atan();
 
         self.getdata()?;
+        if (self.c.i_restartRun == 1 || self.c.i_restartRun == 3) && self.c.itime > 0 {
+            self.keep_energy_before_restart()?;
+        }
+        self.io.open_energy()?;
         self.energy(g)?;
         // Wave gauges and pressure transducers, when the case has a PROBES
         // file; they only read the state (see crate::probes).
@@ -224,6 +229,36 @@ impl<X: Real> Sph<X> {
         let _gry = 0.0f32;
         self.c.grz = -g;
         Ok(probes)
+    }
+
+    /// A restart from a frame starts ENERGY anew, as the original does (so
+    /// ENERGY keeps the original's bytes), which would lose the records of
+    /// the runs before it (after a SIGKILL there is no checkpoint to resume
+    /// from instead). They are appended to `ENERGY.before-restart` first,
+    /// written whole or not at all, and stderr says so.
+    fn keep_energy_before_restart(&mut self) -> Result<()> {
+        const KEPT: &str = "ENERGY.before-restart";
+        let dir = self.io.dir.clone();
+        let old = match std::fs::read(dir.join("ENERGY")) {
+            Ok(b) if !b.is_empty() => b,
+            _ => return Ok(()),
+        };
+        let mut all = match std::fs::read(dir.join(KEPT)) {
+            Ok(b) => b,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
+            Err(e) => return Err(Error::file(KEPT, format!("cannot read it: {}", e))),
+        };
+        all.extend_from_slice(&old);
+        output::write_atomic(&dir, KEPT, &all)?;
+        let lines = old.iter().filter(|&&b| b == b'\n').count();
+        let _ = writeln!(
+            std::io::stderr(),
+            "sphysics2d: note: a restart starts ENERGY anew; its {} earlier records are kept \
+             in {}",
+            lines,
+            KEPT
+        );
+        Ok(())
     }
 
     /// The start of a run resumed from its checkpoint: the state, the logs
