@@ -400,3 +400,84 @@ fn the_solver_moves_the_paddle_along_the_series() {
     assert_eq!(first[0].parse::<f64>().unwrap(), rows[0][0]);
     common::cleanup(&d);
 }
+
+/// What the solver would refuse (or run on wrongly) is refused by the
+/// builder itself, naming file, line and value (issue 27).
+#[test]
+fn nonsense_descriptions_are_refused_with_line_and_value() {
+    let gauge = |name: &str, pos: &str| format!("[[gauge]]\nname = \"{name}\"\nposition = {pos}\n");
+    let wall = |name: &str, level: &str, d: &str| {
+        format!(
+            "[[transducer]]\nname = \"{name}\"\non = \"wall\"\nlevel = {level}\ndiameter = {d}\n"
+        )
+    };
+    let cases: Vec<(String, usize, &[&str])> =
+        vec![
+        (gauge("A", "50.0"), 3, &["gauge A", "position = 50", "outside the flume"]),
+        (gauge("A", "-1.0"), 3, &["gauge A", "position = -1", "outside the flume"]),
+        (gauge("A", "nan"), 3, &["position = NaN"]),
+        (
+            gauge("A", "4.0") + &gauge("A", "5.0"),
+            5,
+            &["gauge name \"A\" is already used by gauge number 1"],
+        ),
+        (
+            gauge("P1", "4.0") + &wall("P1", "0.2", "0.01"),
+            5,
+            &["transducer name \"P1\" is already used by gauge number 1"],
+        ),
+        (gauge("time", "4.0"), 2, &["\"time\" is taken"]),
+        (gauge("a,b", "4.0"), 2, &["without commas"]),
+        (wall("P", "5.0", "0.01"), 4, &["transducer P", "level = 5", "off the wall"]),
+        (wall("P", "0.2", "-0.01"), 5, &["transducer P", "diameter = -0.01"]),
+        (
+            "[[transducer]]\nname = \"Q\"\non = \"platform\"\ndistance = 2.0\ndiameter = 0.01\n"
+                .to_string(),
+            4,
+            &["transducer Q", "distance = 2", "off the platform"],
+        ),
+        ("cfl = 100.0\n".to_string(), 1, &["cfl = 100", "at most 1"]),
+        ("\n\ndepth = 0.5\n".to_string(), 3, &["depth = 0.5", "under the platform"]),
+        (
+            "[structure]\nplatform_level = 0.4\n".to_string(),
+            0,
+            &["depth = 0.43", "under the platform"],
+        ),
+    ];
+    for (text, line, want) in cases {
+        let e = flume::parse("bad.toml", &text).unwrap_err();
+        assert_eq!(e.file, "bad.toml");
+        if line > 0 {
+            assert_eq!(e.line, Some(line), "{text}: {e}");
+        }
+        for w in want {
+            assert!(
+                e.message.contains(w),
+                "{text}: expected {w:?} in {}",
+                e.message
+            );
+        }
+    }
+    // The defaults themselves pass.
+    flume::parse("ok.toml", &flume::init_text()).unwrap();
+}
+
+/// `sphysics flume build` on a refused description writes nothing.
+#[test]
+fn a_refused_description_builds_nothing() {
+    let d = common::fresh_dir("flume-refused");
+    std::fs::write(
+        d.join("F.toml"),
+        "[[gauge]]\nname = \"G\"\nposition = 50.0\n",
+    )
+    .unwrap();
+    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("F.toml:3:") && err.contains("position = 50"),
+        "{err}"
+    );
+    assert!(!d.join("case").exists());
+    common::cleanup(&d);
+}

@@ -488,3 +488,95 @@ fn paddle_command() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+fn run_sphysics(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn paddle_past_the_breaking_limit_warns() {
+    // T = 1 s on 0.5 m: L = 1.51 m, kh = 2.08, limit H/L = 0.137: 0.25 m
+    // is past it (H/L = 0.165), 0.1 m is not.
+    let args = |h: &'static str| {
+        vec![
+            "paddle",
+            "regular",
+            "--height",
+            h,
+            "--period",
+            "1",
+            "--depth",
+            "0.5",
+            "--duration",
+            "1",
+        ]
+    };
+    let out = run_sphysics(&args("0.25"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("breaking limit") && err.contains("Miche"),
+        "{err}"
+    );
+    let out = run_sphysics(&args("0.1"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && !err.contains("warning"), "{err}");
+    // the limit itself: 0.142 tanh(kh) in H/L
+    let k = wavenumber(2.0 * PI, 0.5);
+    let hmax = 0.142 * (k * 0.5).tanh() * 2.0 * PI / k;
+    assert!(sphysics::waves::breaking_warning(hmax * 1.001, k, 0.5).is_some());
+    assert!(sphysics::waves::breaking_warning(hmax * 0.999, k, 0.5).is_none());
+}
+
+#[test]
+fn paddle_negative_height_is_a_value_and_refused() {
+    let out = run_sphysics(&[
+        "paddle", "regular", "--height", "-0.1", "--period", "1", "--depth", "0.5",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("height = -0.1 must be a positive number"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn reflect_nan_position_or_coincident_gauges_are_errors() {
+    let d = scratch("reflect-bad");
+    let w = Wave {
+        hi: 0.1,
+        hr: 0.04,
+        t: 1.5,
+        phi_i: 0.3,
+        phi_r: 2.1,
+    };
+    let rec = records(&[w], &X_GROUP1, DEPTH, 1000.0, 10.0, 0.0, false);
+    let csv = d.join("gauges.csv");
+    write_csv(&csv, &["G1A", "G1B", "G1C"], &rec, 1000.0);
+    let c = csv.to_str().unwrap();
+    for (g, x, want) in [
+        ("G1A,G1B,G1C", "15.73,NaN,15.43", "position 2 = NaN"),
+        ("G1A,G1B,G1C", "15.73,15.63,15.73", "positions 1 and 3"),
+        ("G1A,G1A,G1C", "15.73,15.63,15.43", "\"G1A\" is given twice"),
+    ] {
+        let out = run_sphysics(&["reflect", c, "--gauges", g, "--x", x, "--depth", "0.5"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{x}: {err}");
+        assert!(err.contains(want), "{x}: expected {want:?} in {err}");
+        assert!(out.stdout.is_empty());
+    }
+    // the library refuses them too
+    let s = Setup {
+        x: vec![1.0, 1.0, 2.0],
+        depth: 0.5,
+        period: None,
+        toward_increasing_x: false,
+    };
+    assert!(analyse(&rec, 1000.0, &s).unwrap_err().contains("coincide"));
+    let _ = std::fs::remove_dir_all(&d);
+}

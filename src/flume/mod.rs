@@ -266,16 +266,74 @@ pub fn parse(name: &str, text: &str) -> Result<Flume> {
             None => Error::file(name, msg),
         }
     })?;
-    f.check(name)?;
+    f.check_text(name, Some(text))?;
     Ok(f)
+}
+
+/// The 1-based line where `key` is written in a TOML text: in the top level
+/// (`table` ""), in `[table]`, or in the `index`-th (0-based) `[[table]]`;
+/// that table's header line when the key is not written there (a default, or
+/// an inline table); None when neither is found. Only for messages: the
+/// values come from the parsed description.
+fn key_line(text: &str, table: &str, index: Option<usize>, key: &str) -> Option<usize> {
+    let mut count: std::collections::HashMap<String, usize> = Default::default();
+    let mut here = table.is_empty() && index.is_none();
+    let mut header = None;
+    for (i, l) in text.lines().enumerate() {
+        let t = l.trim();
+        if let Some(h) = t.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+            let h = h.trim();
+            let n = count.entry(h.to_string()).or_insert(0);
+            *n += 1;
+            here = h == table && index == Some(*n - 1);
+        } else if let Some(h) = t.strip_prefix('[').and_then(|r| r.split(']').next()) {
+            here = h.trim() == table && index.is_none();
+        } else if here {
+            if let Some(rest) = t.strip_prefix(key) {
+                if rest.trim_start().starts_with('=') {
+                    return Some(i + 1);
+                }
+            }
+            continue;
+        } else {
+            continue;
+        }
+        if here && header.is_none() {
+            header = Some(i + 1);
+        }
+    }
+    header
 }
 
 impl Flume {
     /// Values the builder cannot work with.
     pub fn check(&self, name: &str) -> Result<()> {
+        self.check_text(name, None)
+    }
+
+    /// [`Flume::check`], with the description's text (when there is one)
+    /// to name the line of a bad value. Everything the builder writes that
+    /// the generator or the solver would refuse (or run on wrongly) is
+    /// refused here, in one place, before anything is written.
+    pub fn check_text(&self, name: &str, text: Option<&str>) -> Result<()> {
+        // `what` is "key", "table.key" or "table.sub.key"; entries of the
+        // gauge and transducer lists are checked below with their index.
+        let at = |table: &str, index: Option<usize>, key: &str, msg: String| match text
+            .and_then(|t| key_line(t, table, index, key))
+        {
+            Some(l) => Error::at(name, l, msg),
+            None => Error::file(name, msg),
+        };
+        let locate = |what: &str, msg: String| {
+            let (table, key) = match what.split_once('.') {
+                Some((t, k)) => (t, k.rsplit('.').next().unwrap_or(k)),
+                None => ("", what),
+            };
+            at(table, None, key, msg)
+        };
         let bad = |what: &str, v: f64, need: &str| {
-            Err(Error::file(
-                name,
+            Err(locate(
+                what,
                 format!("{} = {} is not valid: {}", what, v, need),
             ))
         };
@@ -332,6 +390,23 @@ impl Flume {
                 "the platform must be above the toe",
             );
         }
+        if self.depth >= s.platform_level {
+            return bad(
+                "depth",
+                self.depth,
+                &format!(
+                    "the still-water level must be under the platform \
+                     (structure.platform_level = {})",
+                    s.platform_level
+                ),
+            );
+        }
+        // Above 1 the variable step outruns the CFL condition it is named
+        // after; the solver would still run, on a step the physics cannot
+        // follow.
+        if self.cfl > 1.0 {
+            return bad("cfl", self.cfl, "the CFL number must be at most 1");
+        }
         if self.paddle.top <= self.depth {
             return bad(
                 "paddle.top",
@@ -358,15 +433,108 @@ impl Flume {
                 return bad("paddle.regular.ramp", r.ramp, "it must be zero or positive");
             }
         }
-        for t in &self.transducer {
-            if t.on != "wall" && t.on != "platform" {
-                return Err(Error::file(
-                    name,
+        // Gauges and transducers share one list of names in PROBES and in
+        // the probe CSV's header, so the solver's rules for names apply
+        // to both together.
+        let mut names: Vec<(&str, &str, usize)> = Vec::new();
+        let entries = self
+            .gauge
+            .iter()
+            .enumerate()
+            .map(|(k, g)| ("gauge", k, g.name.as_str()))
+            .chain(
+                self.transducer
+                    .iter()
+                    .enumerate()
+                    .map(|(k, t)| ("transducer", k, t.name.as_str())),
+            );
+        for (table, k, n) in entries {
+            let err = |msg: String| Err(at(table, Some(k), "name", msg));
+            if n.is_empty() || n.contains([',', '"', '\n', '\r']) || n != n.trim() {
+                return err(format!(
+                    "{} name {:?} must be non-empty, without commas, quotes or surrounding blanks",
+                    table, n
+                ));
+            }
+            if n == "time" {
+                return err(format!(
+                    "{} name \"time\" is taken by the time column of the probe records",
+                    table
+                ));
+            }
+            if let Some((_, t2, k2)) = names.iter().find(|(m, _, _)| *m == n) {
+                return err(format!(
+                    "{} name {:?} is already used by {} number {}",
+                    table,
+                    n,
+                    t2,
+                    k2 + 1
+                ));
+            }
+            names.push((n, table, k));
+        }
+        let d = self.paddle.distance;
+        for (k, g) in self.gauge.iter().enumerate() {
+            if !(g.position.is_finite() && g.position > 0.0 && g.position < d) {
+                return Err(at(
+                    "gauge",
+                    Some(k),
+                    "position",
                     format!(
-                        "transducer {}: on = \"{}\" must be \"wall\" or \"platform\"",
-                        t.name, t.on
+                        "gauge {}: position = {} is outside the flume: it must be between \
+                         the wall (0) and the paddle (paddle.distance = {})",
+                        g.name, g.position, d
                     ),
                 ));
+            }
+        }
+        for (k, t) in self.transducer.iter().enumerate() {
+            let bad_t = |key: &str, msg: String| {
+                Err(at(
+                    "transducer",
+                    Some(k),
+                    key,
+                    format!("transducer {}: {}", t.name, msg),
+                ))
+            };
+            if t.on != "wall" && t.on != "platform" {
+                return bad_t(
+                    "on",
+                    format!("on = \"{}\" must be \"wall\" or \"platform\"", t.on),
+                );
+            }
+            if !(t.diameter.is_finite() && t.diameter >= 0.0) {
+                return bad_t(
+                    "diameter",
+                    format!("diameter = {} must be zero or positive", t.diameter),
+                );
+            }
+            // The wall's face runs from the toe's top to the platform's
+            // underside; the platform's underside from the wall to its edge.
+            if t.on == "wall"
+                && !(t.level.is_finite() && t.level >= s.toe_height && t.level <= s.platform_level)
+            {
+                return bad_t(
+                    "level",
+                    format!(
+                        "level = {} is off the wall's face, which runs from the toe \
+                         (structure.toe_height = {}) up to the platform \
+                         (structure.platform_level = {})",
+                        t.level, s.toe_height, s.platform_level
+                    ),
+                );
+            }
+            if t.on == "platform"
+                && !(t.distance.is_finite() && t.distance >= 0.0 && t.distance <= s.platform_length)
+            {
+                return bad_t(
+                    "distance",
+                    format!(
+                        "distance = {} is off the platform, which reaches \
+                         structure.platform_length = {} from the wall",
+                        t.distance, s.platform_length
+                    ),
+                );
             }
         }
         Ok(())

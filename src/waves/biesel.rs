@@ -59,6 +59,33 @@ pub struct PaddleSeries {
     pub stroke: f64,
     /// Paddle positions (m) at t = i / rate, i = 0, 1, ...
     pub positions: Vec<f64>,
+    /// Why the wave may not be what was asked for (e.g. past the breaking
+    /// limit); the series is still designed.
+    pub warnings: Vec<String>,
+}
+
+/// Miche's limit of steepness for a regular wave of wavenumber `k` on
+/// `depth`: H/L at most 0.142 tanh(kh). Deep water: H/L < 1/7; shallow:
+/// H < 0.89 h (0.142 * 2 pi).
+pub const MICHE: f64 = 0.142;
+
+/// A warning when a wave of `height` and wavenumber `k` on `depth` is past
+/// Miche's breaking limit: it breaks, so the paddle does not make it.
+pub fn breaking_warning(height: f64, k: f64, depth: f64) -> Option<String> {
+    let l = 2.0 * PI / k;
+    let limit = MICHE * (k * depth).tanh();
+    (height / l > limit).then(|| {
+        format!(
+            "H/L = {:.4} is past the breaking limit {:.4} (Miche: H/L <= 0.142 tanh kh, \
+             kh = {:.4}): a wave of height {} m breaks (highest H = {:.4} m for this period \
+             and depth)",
+            height / l,
+            limit,
+            k * depth,
+            height,
+            limit * l
+        )
+    })
 }
 
 /// The paddle series for `p`; Err names the bad parameter.
@@ -96,6 +123,7 @@ pub fn paddle_regular(p: &RegularPaddle) -> Result<PaddleSeries, String> {
         h_over_s,
         stroke,
         positions,
+        warnings: breaking_warning(p.height, k, p.depth).into_iter().collect(),
     })
 }
 

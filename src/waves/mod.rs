@@ -10,7 +10,7 @@ pub mod biesel;
 pub mod fft;
 pub mod reflect;
 
-pub use biesel::{biesel_h_over_s, paddle_regular, RegularPaddle};
+pub use biesel::{biesel_h_over_s, breaking_warning, paddle_regular, RegularPaddle};
 
 /// Gravity used by the wave tools (the solver's value).
 pub const G: f64 = 9.81;

@@ -250,6 +250,35 @@ pub struct Analysis {
     pub warnings: Vec<String>,
 }
 
+/// Gauges closer than this (m) are one place: their records hold no
+/// information on the phase between the two waves (the system is singular).
+pub const COINCIDENT: f64 = 1e-6;
+
+/// The gauge positions must be finite numbers, no two at one place; Err
+/// names the positions (1-based) and values.
+pub fn check_positions(x: &[f64]) -> std::result::Result<(), String> {
+    for (i, v) in x.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(format!("position {} = {} is not a finite number", i + 1, v));
+        }
+    }
+    for i in 0..x.len() {
+        for j in i + 1..x.len() {
+            if (x[i] - x[j]).abs() < COINCIDENT {
+                return Err(format!(
+                    "positions {} and {} ({} and {}) coincide: the gauges must stand at \
+                     different places",
+                    i + 1,
+                    j + 1,
+                    x[i],
+                    x[j]
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Separates incident and reflected waves in `series` (one per gauge,
 /// equal lengths, sampled at `rate`).
 pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result<Analysis, String> {
@@ -269,6 +298,7 @@ pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result
     if !(s.depth > 0.0 && s.depth.is_finite()) {
         return Err(format!("depth {} must be a positive number", s.depth));
     }
+    check_positions(&s.x)?;
     let n = series[0].len();
     let demeaned: Vec<Vec<f64>> = series
         .iter()

@@ -12,22 +12,22 @@ pub enum PaddleCmd {
     /// t = 0 to --duration, and prints the stroke and wavelength used.
     Regular {
         /// Wave height H (m)
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         height: f64,
         /// Wave period T (s)
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         period: f64,
         /// Still-water depth at the paddle h (m)
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         depth: f64,
         /// Samples per second
-        #[arg(long, default_value_t = 1000.0)]
+        #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
         rate: f64,
         /// Length of the series (s)
-        #[arg(long, default_value_t = 30.0)]
+        #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
         duration: f64,
         /// Half-cosine start-up ramp (s); default two periods
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         ramp: Option<f64>,
         /// Output file (default: standard output)
         #[arg(short, long)]
@@ -53,10 +53,10 @@ pub struct ReflectArgs {
     )]
     pub x: Vec<f64>,
     /// Still-water depth (m)
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub depth: f64,
     /// Wave period (s) of the dominant frequency; default: the spectral peak
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub period: Option<f64>,
     /// Also print the separation at every significant FFT bin
     #[arg(long)]
@@ -118,6 +118,9 @@ fn paddle_run(a: PaddleCmd) -> Result<(), String> {
         ramp: ramp.unwrap_or(2.0 * period),
     };
     let s = sphysics::waves::paddle_regular(&p)?;
+    for w in &s.warnings {
+        eprintln!("sphysics paddle: warning: {}", w);
+    }
     let mut text = String::with_capacity(s.positions.len() * 14);
     for x in &s.positions {
         text.push_str(&format!("{:.9}\n", x));
@@ -158,7 +161,6 @@ pub fn reflect(a: ReflectArgs) -> ExitCode {
 fn reflect_run(a: ReflectArgs) -> Result<(), String> {
     use sphysics::waves::reflect;
     let file = a.file.display().to_string();
-    let rec = reflect::read_csv(&a.file).map_err(|e| e.to_string())?;
     if a.gauges.len() != a.x.len() {
         return Err(format!(
             "{} gauges but {} positions in --x",
@@ -166,6 +168,18 @@ fn reflect_run(a: ReflectArgs) -> Result<(), String> {
             a.x.len()
         ));
     }
+    reflect::check_positions(&a.x).map_err(|e| format!("--x: {}", e))?;
+    for (i, g) in a.gauges.iter().enumerate() {
+        if let Some(j) = a.gauges[..i].iter().position(|h| h == g) {
+            return Err(format!(
+                "--gauges: {:?} is given twice (gauges {} and {})",
+                g,
+                j + 1,
+                i + 1
+            ));
+        }
+    }
+    let rec = reflect::read_csv(&a.file).map_err(|e| e.to_string())?;
     // rows inside --start .. --end (row i of the table is line i + 2)
     let lo = a.start.unwrap_or(f64::NEG_INFINITY);
     let hi = a.end.unwrap_or(f64::INFINITY);
