@@ -731,3 +731,107 @@ fn max_memory_option_is_a_limit() {
     );
     common::cleanup(&d);
 }
+
+// --- runs that would end silently wrong (issue 27) ------------------------
+
+// More case1 steps INDAT lines: 29 ivar_dt, 31 tmax.
+
+/// CFL 100: the first step's variable dt (some 0.05 s) goes past tmax =
+/// 0.005 s. The run stops after computing it, before writing anything of
+/// it, naming the CFL number's line.
+#[test]
+fn cfl_100_first_step_past_tmax_is_refused() {
+    let Some(d) = case1("cfl100") else { return };
+    set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
+    set_line(&d.join("INDAT"), 38, "   100.0");
+    fails_naming(
+        &d,
+        &["INDAT:38", "CFL_number = 100", "past tmax", "no frame"],
+    );
+    assert!(part_files(&d).is_empty());
+    assert!(!d.join("EPART").exists());
+    common::cleanup(&d);
+}
+
+/// A fixed dt of 1 s with tmax 0.005 s: refused before the first step.
+#[test]
+fn fixed_dt_past_tmax_is_refused_before_the_first_step() {
+    let Some(d) = case1("dt1") else { return };
+    set_line(&d.join("INDAT"), 29, "           0");
+    set_line(&d.join("INDAT"), 30, "   1.0");
+    set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
+    let e = fails_naming(&d, &["INDAT:30", "dt = 1 ", "fixed time step", "past tmax"]);
+    assert!(!e.contains("In step"), "{}", e);
+    assert!(part_files(&d).is_empty());
+    // No step was taken: DT holds only its header.
+    let dt = std::fs::read(d.join("DT")).unwrap();
+    assert_eq!(common::line_count(&dt), 1);
+    common::cleanup(&d);
+}
+
+/// A fixed step (1e-4 s) longer than the output interval (5e-5 s): the
+/// run completes as the original does, with one warning on stderr.
+#[test]
+fn step_longer_than_the_output_interval_is_a_warning() {
+    let Some(d) = case1("longstep") else { return };
+    set_line(&d.join("INDAT"), 29, "           0");
+    set_line(&d.join("INDAT"), 31, "   5.0E-04");
+    set_line(&d.join("INDAT"), 32, "   5.0E-05");
+    let o = solver(&d, &[]);
+    let e = stderr_of(&o);
+    assert!(o.status.success(), "{}", e);
+    assert_eq!(e.matches("warning").count(), 1, "{}", e);
+    assert!(
+        e.contains("longer than the output") && e.contains("out = 5e-5"),
+        "{}",
+        e
+    );
+    assert_eq!(part_files(&d).len(), 5);
+    common::cleanup(&d);
+}
+
+/// An output interval (1 s) longer than the run (5e-4 s): no frame; the
+/// run completes, with a warning.
+#[test]
+fn run_without_a_frame_is_a_warning() {
+    let Some(d) = case1("noframe") else { return };
+    set_line(&d.join("INDAT"), 31, "   5.0E-04");
+    set_line(&d.join("INDAT"), 32, "   1.0");
+    let o = solver(&d, &[]);
+    let e = stderr_of(&o);
+    assert!(o.status.success(), "{}", e);
+    assert!(e.contains("without writing a frame"), "{}", e);
+    assert!(part_files(&d).is_empty());
+    assert!(d.join("EPART").exists());
+    common::cleanup(&d);
+}
+
+/// A RESTART record whose time (or dt) is NaN is refused with its line and
+/// value, instead of running NaN into DT and ENERGY.
+#[test]
+fn restart_with_nan_time_is_refused() {
+    for (rec, want) in [
+        (
+            "       7             NaN       2  9.99999975E-05\n",
+            "time = NaN",
+        ),
+        (
+            "       7  7.00000010E-04       2        Infinity\n",
+            "dt = inf",
+        ),
+        (
+            "       0             NaN       0  9.99999975E-05\n",
+            "time = NaN",
+        ),
+    ] {
+        let Some(d) = case1("restartnan") else { return };
+        set_line(&d.join("INDAT"), 37, "           1");
+        std::fs::write(d.join("RESTART"), rec).unwrap();
+        fails_naming(&d, &["RESTART:1", want]);
+        assert!(
+            !d.join("DT").exists()
+                || common::line_count(&std::fs::read(d.join("DT")).unwrap()) == 0
+        );
+        common::cleanup(&d);
+    }
+}

@@ -831,6 +831,26 @@ impl<X: Real> Sph<X> {
                     ),
                 ));
             }
+            // A time or dt that is no finite number (NaN, Infinity, or a
+            // number out of range) would run on into DT and ENERGY as NaN,
+            // or end the run at once without a word.
+            for (what, v, cols) in [("time", self.c.time, "9-24"), ("dt", self.c.dt, "33-48")] {
+                if !v.is_finite() {
+                    return Err(Error::at(
+                        "RESTART",
+                        1,
+                        format!(
+                            "{} = {} is not a finite number (columns {} of the restart record \
+                             '{}'), and i_restartRun = {} reads it",
+                            what,
+                            v,
+                            cols,
+                            crate::fortran::listread::excerpt(line.trim()),
+                            self.c.i_restartRun
+                        ),
+                    ));
+                }
+            }
             if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);

@@ -14,7 +14,13 @@
 //!   row (dt below the resolution of the binary32 time) stops it;
 //! - fluid particles lost from the box are counted on stderr, which is no
 //!   output file of the run, and so is a run that would need more than
-//!   [`CRAWL_STEPS`] more steps (a note only: it would still finish).
+//!   [`CRAWL_STEPS`] more steps (a note only: it would still finish);
+//! - a first step (of a run from IPART) that goes past tmax without a frame
+//!   stops the run, naming dt or CFL_number: the whole run would be that
+//!   one step (a fixed step is checked before it is taken);
+//! - a step longer than the output interval is a warning, once (frames are
+//!   skipped), and so is a run that ends without a frame (see the main
+//!   program).
 
 use super::real::Real;
 use super::Sph;
@@ -38,6 +44,7 @@ pub struct Health {
     stalled: u32,
     lost_reported: usize,
     crawl_noted: bool,
+    long_step_noted: bool,
     /// The interrupt's checkpoint could not be written.
     pub checkpoint_failed: bool,
 }
@@ -138,6 +145,20 @@ impl<X: Real> Sph<X> {
                 where_()
             );
         }
+        // At most one frame is written per step: a step longer than the
+        // output interval skips frames, which the original does silently.
+        if !self.health.long_step_noted && c.out > 0.0 && dt > c.out {
+            self.health.long_step_noted = true;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: warning: the time step dt = {:e} at {} is longer than the output \
+                 interval out = {:e}: at most one frame is written per step, so frames are \
+                 skipped (check dt, CFL_number and out in the case file)",
+                dt,
+                where_(),
+                c.out
+            );
+        }
         let lost = (c.nbp1.max(1) as usize..=np)
             .filter(|&i| c.iflag[i] == 0)
             .count();
@@ -152,6 +173,47 @@ impl<X: Real> Sph<X> {
             );
         }
         Ok(())
+    }
+
+    /// Whether the first step of a run from IPART (time `after` once it is
+    /// done) passes tmax without writing a frame: the whole run would be
+    /// that one step, with nothing but EPART to show for it. An error
+    /// naming the INDAT value that made the step so long.
+    pub fn check_first_step(&self, after: f32) -> Result<()> {
+        let c = &self.c;
+        let frame = (c.time - c.trec_ini) - c.out * (c.ngrab as f32) >= c.out;
+        if c.itime != 0 || frame || after <= c.tmax || c.time >= c.tmax {
+            return Ok(());
+        }
+        let (what, why) = if c.ivar_dt == 1 {
+            (
+                "CFL_number",
+                "the variable time step CFL_number * min(sqrt(h/|a|), h/c)",
+            )
+        } else {
+            ("dt", "the fixed time step (ivar_dt = 0)")
+        };
+        let (line, v) = self
+            .indat_reals
+            .iter()
+            .find(|(w, _, _)| *w == what)
+            .map(|&(_, l, v)| (l, v))
+            .unwrap_or((0, f32::NAN));
+        Err(Error::at(
+            "INDAT",
+            line,
+            format!(
+                "{} = {} makes the first step dt = {:e} go from time {} past tmax = {}: \
+                 the run would be that one step and write no frame ({}; check dt, \
+                 CFL_number and tmax in the case file)",
+                what,
+                v,
+                after - c.time,
+                c.time,
+                c.tmax,
+                why
+            ),
+        ))
     }
 
     /// The stop on a signal between two steps: every log is flushed by the

@@ -143,9 +143,23 @@ impl<X: Real> Sph<X> {
         } else {
             (self.fresh_start(g)?, checkpoint::LoopState::default())
         };
+        let frames_before = self.c.ngrab;
         self.main_loop(g, &mut probes, &mut main_loop)?;
         if let Some(p) = probes.as_mut() {
             p.flush()?;
+        }
+        // A resumed run's frames before the interrupt count as its own.
+        let wrote = self.c.ngrab != frames_before || (self.switches.resume && self.c.ngrab > 0);
+        if !wrote {
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: warning: the run reached time {:e} (tmax = {:e}) without writing a \
+                 frame (out = {:e}, {} steps): only EPART holds its state",
+                self.c.time,
+                self.c.tmax,
+                self.c.out,
+                self.c.itime
+            );
         }
 
         self.poute(33, "EPART")?;
@@ -301,7 +315,13 @@ impl<X: Real> Sph<X> {
             };
 
             let time_before = self.c.time;
+            // A fixed step is known before it is taken; a variable one once
+            // the step has computed it (before anything of it is written).
+            if self.c.ivar_dt == 0 {
+                self.check_first_step(self.c.time + self.c.dt)?;
+            }
             self.step()?;
+            self.check_first_step(self.c.time + self.c.dt)?;
 
             self.c.itime += 1;
             self.c.time += self.c.dt;
