@@ -835,3 +835,88 @@ fn restart_with_nan_time_is_refused() {
         common::cleanup(&d);
     }
 }
+
+// --- the memory limit of the process (issue 27) ---------------------------
+
+/// case1 with particle 5000 at x = 1e5: a cell grid of some 3.5 GB.
+fn case1_far(tag: &str) -> Option<PathBuf> {
+    let d = case1(tag)?;
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[4999];
+    l[4999] = format!("{:>16}{}", "1.00000000E+05", &r[16..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    Some(d)
+}
+
+/// `ulimit -v` (400 MiB) is a limit: the 3.5 GB grid is refused naming
+/// it, where the memory the system reports free would have let it pass.
+#[test]
+fn address_space_limit_is_a_limit() {
+    let Some(d) = case1_far("ulimitv") else {
+        return;
+    };
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 409600 && exec \"$0\" -q --threads 1")
+        .arg(env!("CARGO_BIN_EXE_sphysics2d"))
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    failed_naming(&o, &["IPART:5000", "x = 1e5", "GB", "ulimit -v"]);
+    common::cleanup(&d);
+}
+
+/// A cgroup's limit (a fake cgroup folder: v2's memory.max and
+/// memory.current, then v1's files) is a limit: what it leaves is compared;
+/// "max" is no limit.
+#[test]
+fn cgroup_memory_limit_is_a_limit() {
+    for (files, refused) in [
+        (
+            &[
+                ("memory.max", "1000000000\n"),
+                ("memory.current", "200000000\n"),
+            ][..],
+            true,
+        ),
+        (
+            &[
+                ("memory.limit_in_bytes", "1000000000\n"),
+                ("memory.usage_in_bytes", "0\n"),
+            ][..],
+            true,
+        ),
+        (
+            &[("memory.max", "max\n"), ("memory.current", "0\n")][..],
+            false,
+        ),
+    ] {
+        let cg = common::fresh_dir("rel-cgroup");
+        for (f, v) in files {
+            std::fs::write(cg.join(f), v).unwrap();
+        }
+        let cgs = cg.display().to_string();
+        if refused {
+            let Some(d) = case1_far("cgroup") else { return };
+            let o = solver(&d, &[("SPHYSICS_CGROUP_DIR", &cgs)]);
+            let e = failed_naming(&o, &["IPART:5000", "x = 1e5", "cgroup's memory limit"]);
+            let left = if files[1].1 == "0\n" {
+                "(1.0 GB)"
+            } else {
+                "(800 MB)"
+            };
+            assert!(e.contains(left), "{}", e);
+            common::cleanup(&d);
+        } else {
+            // One step (a tmax below the first dt, a frame every step).
+            let Some(d) = case1("cgroupmax") else { return };
+            set_line(&d.join("INDAT"), 31, "   1.0E-05");
+            let o = solver(&d, &[("SPHYSICS_CGROUP_DIR", &cgs)]);
+            assert!(o.status.success(), "{}", stderr_of(&o));
+            common::cleanup(&d);
+        }
+        common::cleanup(&cg);
+    }
+}

@@ -2,10 +2,22 @@
 //! value (a particle at x = 1e7, np = 2e9) stops with a message naming it
 //! instead of asking the system for any amount of memory and being killed.
 //!
-//! The limit is the smaller of the memory the system reports available
-//! (MemAvailable in /proc/meminfo, where there is one) and
-//! `SPHYSICS_MAX_MEMORY` (`--max-memory`): bytes, or a number with K, M, G
-//! or T. Without either, nothing is checked. A run that fits allocates
+//! The limit is the smallest of
+//! - `SPHYSICS_MAX_MEMORY` (`--max-memory`): bytes, or a number with K, M,
+//!   G or T;
+//! - the memory the system reports available (MemAvailable in
+//!   /proc/meminfo, where there is one);
+//! - the process's address-space limit (`ulimit -v`, RLIMIT_AS) less what
+//!   it already maps (VmSize): past it every allocation fails, and the
+//!   Rust allocator aborts;
+//! - its cgroup's memory limit less the cgroup's usage: cgroup v2's
+//!   memory.max and memory.current, or v1's memory.limit_in_bytes and
+//!   memory.usage_in_bytes, in the cgroup /proc/self/cgroup names (or at
+//!   the top of the hierarchy, as a container sees its own). Past it the
+//!   kernel kills the process. `SPHYSICS_CGROUP_DIR` names another folder
+//!   holding those files (for tests, or a hierarchy mounted elsewhere).
+//!
+//! Without any of them, nothing is checked. A run that fits allocates
 //! exactly what it did before.
 
 use crate::error::{Error, Result};
@@ -60,20 +72,114 @@ pub fn limit() -> Result<Option<(u64, &'static str)>> {
         })?;
         best = Some((v, "the --max-memory limit"));
     }
-    if let Ok(m) = std::fs::read_to_string("/proc/meminfo") {
-        let avail = m
-            .lines()
-            .find(|l| l.starts_with("MemAvailable:"))
-            .and_then(|l| l.split_whitespace().nth(1))
-            .and_then(|k| k.parse::<u64>().ok())
-            .map(|k| k * 1024);
-        if let Some(a) = avail {
+    let avail = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|m| kib_field(&m, "MemAvailable:"));
+    for (v, whose) in [
+        (avail, "the memory available"),
+        (
+            address_space_left(),
+            "what the address-space limit (ulimit -v) leaves",
+        ),
+        (cgroup_left(), "what the cgroup's memory limit leaves"),
+    ] {
+        if let Some(a) = v {
             if best.is_none_or(|(b, _)| a < b) {
-                best = Some((a, "the memory available"));
+                best = Some((a, whose));
             }
         }
     }
     Ok(best)
+}
+
+/// A `Name:   N kB` field of /proc/meminfo or /proc/self/status, in bytes.
+fn kib_field(text: &str, name: &str) -> Option<u64> {
+    text.lines()
+        .find(|l| l.starts_with(name))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|k| k.parse::<u64>().ok())
+        .map(|k| k.saturating_mul(1024))
+}
+
+/// RLIMIT_AS (soft) less the address space already mapped; None when
+/// there is no limit (or no way to read it).
+fn address_space_left() -> Option<u64> {
+    #[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+    {
+        #[repr(C)]
+        struct RLimit {
+            cur: u64,
+            max: u64,
+        }
+        extern "C" {
+            fn getrlimit(resource: i32, rlim: *mut RLimit) -> i32;
+        }
+        /// Linux's RLIMIT_AS (the same number on every architecture).
+        const RLIMIT_AS: i32 = 9;
+        let mut r = RLimit { cur: 0, max: 0 };
+        // SAFETY: getrlimit writes one struct rlimit (two 64-bit rlim_t on
+        // 64-bit Linux) into `r` and reads nothing else.
+        if unsafe { getrlimit(RLIMIT_AS, &mut r) } != 0 || r.cur == u64::MAX {
+            return None;
+        }
+        let mapped = std::fs::read_to_string("/proc/self/status")
+            .ok()
+            .and_then(|s| kib_field(&s, "VmSize:"))
+            .unwrap_or(0);
+        Some(r.cur.saturating_sub(mapped))
+    }
+    #[cfg(not(all(target_os = "linux", target_pointer_width = "64")))]
+    {
+        None
+    }
+}
+
+/// The cgroup's memory limit less its usage; None without a limit.
+fn cgroup_left() -> Option<u64> {
+    let read = |p: &std::path::Path| std::fs::read_to_string(p).ok();
+    let num = |s: Option<String>| s.and_then(|t| t.trim().parse::<u64>().ok());
+    // (folder, limit file, usage file): v2 first, then v1.
+    let mut places: Vec<(std::path::PathBuf, &str, &str)> = Vec::new();
+    let v2 = ("memory.max", "memory.current");
+    let v1 = ("memory.limit_in_bytes", "memory.usage_in_bytes");
+    if let Ok(d) = std::env::var("SPHYSICS_CGROUP_DIR") {
+        let d = std::path::PathBuf::from(d);
+        places.push((d.clone(), v2.0, v2.1));
+        places.push((d, v1.0, v1.1));
+    } else {
+        let root = std::path::Path::new("/sys/fs/cgroup");
+        for l in read(std::path::Path::new("/proc/self/cgroup"))
+            .unwrap_or_default()
+            .lines()
+        {
+            // `0::/path` (v2) or `4:memory:/path` (v1)
+            let mut f = l.splitn(3, ':');
+            let (_, ctl, path) = (f.next(), f.next(), f.next());
+            let path = path.unwrap_or("").trim_start_matches('/');
+            match ctl {
+                Some("") => places.push((root.join(path), v2.0, v2.1)),
+                Some(c) if c.split(',').any(|c| c == "memory") => {
+                    places.push((root.join("memory").join(path), v1.0, v1.1))
+                }
+                _ => {}
+            }
+        }
+        places.push((root.to_path_buf(), v2.0, v2.1));
+        places.push((root.join("memory"), v1.0, v1.1));
+    }
+    let mut best: Option<u64> = None;
+    for (dir, lim, used) in places {
+        // "max" (v2) and v1's huge page-rounded i64::MAX mean no limit.
+        let Some(l) = num(read(&dir.join(lim))) else {
+            continue;
+        };
+        if l >= 1 << 60 {
+            continue;
+        }
+        let left = l.saturating_sub(num(read(&dir.join(used))).unwrap_or(0));
+        best = Some(best.map_or(left, |b| b.min(left)));
+    }
+    best
 }
 
 /// Error if `bytes` is above the limit; `what` says what asks for it.

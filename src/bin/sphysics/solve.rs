@@ -49,8 +49,8 @@ pub struct RunArgs {
     #[arg(long, short = 'q')]
     pub quiet: bool,
     /// Refuse a case whose particle arrays or cell grid would need more
-    /// memory than this (bytes, or with K, M, G, T); the memory available
-    /// is always a limit
+    /// memory than this (bytes, or with K, M, G, T); the memory available,
+    /// `ulimit -v` and the cgroup's memory limit always are limits
     #[arg(long, value_name = "SIZE", env = "SPHYSICS_MAX_MEMORY")]
     pub max_memory: Option<String>,
 }
