@@ -36,9 +36,13 @@ fn differing_folders(name: &str) -> (PathBuf, PathBuf) {
     (a, b)
 }
 
-/// The commands that print to stdout, one per binary and output path.
+/// The commands that print to stdout, one per binary and output path
+/// (`dir`: the test's own folder, tests run in parallel).
 fn printers(dir: &Path) -> Vec<(&'static str, Vec<String>)> {
-    let (a, b) = differing_folders("printers");
+    let (a, b) = differing_folders(&format!(
+        "{}-diff",
+        dir.file_name().unwrap().to_string_lossy()
+    ));
     let s = |p: &Path| p.display().to_string();
     vec![
         ("sphysics-diff", vec![DIFF.into(), s(&a), s(&b)]),

@@ -154,7 +154,7 @@ impl<X: Real> Sph<X> {
             let _ = writeln!(
                 std::io::stderr(),
                 "sphysics2d: warning: the run reached time {:e} (tmax = {:e}) without writing a \
-                 frame (out = {:e}, {} steps): only EPART holds its state",
+                 frame (out = {:e}, {} steps): its state is only in EPART",
                 self.c.time,
                 self.c.tmax,
                 self.c.out,
