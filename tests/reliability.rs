@@ -322,9 +322,21 @@ fn interrupted_and_restarted(tag: &str, step: i32, full: &Path) -> Option<(PathB
     let restart = std::fs::read_to_string(d.join("RESTART")).unwrap();
     assert!(restart.starts_with("       7"), "RESTART: {}", restart);
 
+    // The frame restart (all that is left after a SIGKILL) starts ENERGY
+    // anew, as the original does; the records so far are kept beside it.
+    let energy_before = std::fs::read(d.join("ENERGY")).unwrap();
     set_line(&d.join("INDAT"), 37, "           1");
     let o = solver(&d, &[]);
     assert!(o.status.success(), "restart: {}", stderr_of(&o));
+    assert_eq!(
+        std::fs::read(d.join("ENERGY.before-restart")).unwrap(),
+        energy_before
+    );
+    assert!(
+        stderr_of(&o).contains("kept in ENERGY.before-restart"),
+        "{}",
+        stderr_of(&o)
+    );
     Some((d, e))
 }
 
@@ -734,4 +746,193 @@ fn max_memory_option_is_a_limit() {
         e
     );
     common::cleanup(&d);
+}
+
+// --- runs that would end silently wrong (issue 27) ------------------------
+
+// More case1 steps INDAT lines: 29 ivar_dt, 31 tmax.
+
+/// CFL 100: the first step's variable dt (some 0.05 s) goes past tmax =
+/// 0.005 s. The run stops after computing it, before writing anything of
+/// it, naming the CFL number's line.
+#[test]
+fn cfl_100_first_step_past_tmax_is_refused() {
+    let Some(d) = case1("cfl100") else { return };
+    set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
+    set_line(&d.join("INDAT"), 38, "   100.0");
+    fails_naming(
+        &d,
+        &["INDAT:38", "CFL_number = 100", "past tmax", "no frame"],
+    );
+    assert!(part_files(&d).is_empty());
+    assert!(!d.join("EPART").exists());
+    common::cleanup(&d);
+}
+
+/// A fixed dt of 1 s with tmax 0.005 s: refused before the first step.
+#[test]
+fn fixed_dt_past_tmax_is_refused_before_the_first_step() {
+    let Some(d) = case1("dt1") else { return };
+    set_line(&d.join("INDAT"), 29, "           0");
+    set_line(&d.join("INDAT"), 30, "   1.0");
+    set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
+    let e = fails_naming(&d, &["INDAT:30", "dt = 1 ", "fixed time step", "past tmax"]);
+    assert!(!e.contains("In step"), "{}", e);
+    assert!(part_files(&d).is_empty());
+    // No step was taken: DT holds only its header.
+    let dt = std::fs::read(d.join("DT")).unwrap();
+    assert_eq!(common::line_count(&dt), 1);
+    common::cleanup(&d);
+}
+
+/// A fixed step (1e-4 s) longer than the output interval (5e-5 s): the
+/// run completes as the original does, with one warning on stderr.
+#[test]
+fn step_longer_than_the_output_interval_is_a_warning() {
+    let Some(d) = case1("longstep") else { return };
+    set_line(&d.join("INDAT"), 29, "           0");
+    set_line(&d.join("INDAT"), 31, "   5.0E-04");
+    set_line(&d.join("INDAT"), 32, "   5.0E-05");
+    let o = solver(&d, &[]);
+    let e = stderr_of(&o);
+    assert!(o.status.success(), "{}", e);
+    assert_eq!(e.matches("warning").count(), 1, "{}", e);
+    assert!(
+        e.contains("longer than the output") && e.contains("out = 5e-5"),
+        "{}",
+        e
+    );
+    assert_eq!(part_files(&d).len(), 5);
+    common::cleanup(&d);
+}
+
+/// An output interval (1 s) longer than the run (5e-4 s): no frame; the
+/// run completes, with a warning.
+#[test]
+fn run_without_a_frame_is_a_warning() {
+    let Some(d) = case1("noframe") else { return };
+    set_line(&d.join("INDAT"), 31, "   5.0E-04");
+    set_line(&d.join("INDAT"), 32, "   1.0");
+    let o = solver(&d, &[]);
+    let e = stderr_of(&o);
+    assert!(o.status.success(), "{}", e);
+    assert!(e.contains("without writing a frame"), "{}", e);
+    assert!(part_files(&d).is_empty());
+    assert!(d.join("EPART").exists());
+    common::cleanup(&d);
+}
+
+/// A RESTART record whose time (or dt) is NaN is refused with its line and
+/// value, instead of running NaN into DT and ENERGY.
+#[test]
+fn restart_with_nan_time_is_refused() {
+    for (rec, want) in [
+        (
+            "       7             NaN       2  9.99999975E-05\n",
+            "time = NaN",
+        ),
+        (
+            "       7  7.00000010E-04       2        Infinity\n",
+            "dt = inf",
+        ),
+        (
+            "       0             NaN       0  9.99999975E-05\n",
+            "time = NaN",
+        ),
+    ] {
+        let Some(d) = case1("restartnan") else { return };
+        set_line(&d.join("INDAT"), 37, "           1");
+        std::fs::write(d.join("RESTART"), rec).unwrap();
+        fails_naming(&d, &["RESTART:1", want]);
+        assert!(
+            !d.join("DT").exists()
+                || common::line_count(&std::fs::read(d.join("DT")).unwrap()) == 0
+        );
+        common::cleanup(&d);
+    }
+}
+
+// --- the memory limit of the process (issue 27) ---------------------------
+
+/// case1 with particle 5000 at x = 1e5: a cell grid of some 3.5 GB.
+fn case1_far(tag: &str) -> Option<PathBuf> {
+    let d = case1(tag)?;
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut l: Vec<String> = text.lines().map(|s| s.to_string()).collect();
+    let r = &l[4999];
+    l[4999] = format!("{:>16}{}", "1.00000000E+05", &r[16..]);
+    std::fs::write(&p, l.join("\n") + "\n").unwrap();
+    Some(d)
+}
+
+/// `ulimit -v` (400 MiB) is a limit: the 3.5 GB grid is refused naming
+/// it, where the memory the system reports free would have let it pass.
+#[test]
+fn address_space_limit_is_a_limit() {
+    let Some(d) = case1_far("ulimitv") else {
+        return;
+    };
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 409600 && exec \"$0\" -q --threads 1")
+        .arg(env!("CARGO_BIN_EXE_sphysics2d"))
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    failed_naming(&o, &["IPART:5000", "x = 1e5", "GB", "ulimit -v"]);
+    common::cleanup(&d);
+}
+
+/// A cgroup's limit (a fake cgroup folder: v2's memory.max and
+/// memory.current, then v1's files) is a limit: what it leaves is compared;
+/// "max" is no limit.
+#[test]
+fn cgroup_memory_limit_is_a_limit() {
+    for (files, refused) in [
+        (
+            &[
+                ("memory.max", "1000000000\n"),
+                ("memory.current", "200000000\n"),
+            ][..],
+            true,
+        ),
+        (
+            &[
+                ("memory.limit_in_bytes", "1000000000\n"),
+                ("memory.usage_in_bytes", "0\n"),
+            ][..],
+            true,
+        ),
+        (
+            &[("memory.max", "max\n"), ("memory.current", "0\n")][..],
+            false,
+        ),
+    ] {
+        let cg = common::fresh_dir("rel-cgroup");
+        for (f, v) in files {
+            std::fs::write(cg.join(f), v).unwrap();
+        }
+        let cgs = cg.display().to_string();
+        if refused {
+            let Some(d) = case1_far("cgroup") else { return };
+            let o = solver(&d, &[("SPHYSICS_CGROUP_DIR", &cgs)]);
+            let e = failed_naming(&o, &["IPART:5000", "x = 1e5", "cgroup's memory limit"]);
+            let left = if files[1].1 == "0\n" {
+                "(1.0 GB)"
+            } else {
+                "(800 MB)"
+            };
+            assert!(e.contains(left), "{}", e);
+            common::cleanup(&d);
+        } else {
+            // One step (a tmax below the first dt, a frame every step).
+            let Some(d) = case1("cgroupmax") else { return };
+            set_line(&d.join("INDAT"), 31, "   1.0E-05");
+            let o = solver(&d, &[("SPHYSICS_CGROUP_DIR", &cgs)]);
+            assert!(o.status.success(), "{}", stderr_of(&o));
+            common::cleanup(&d);
+        }
+        common::cleanup(&cg);
+    }
 }

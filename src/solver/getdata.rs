@@ -831,6 +831,26 @@ impl<X: Real> Sph<X> {
                     ),
                 ));
             }
+            // A time or dt that is no finite number (NaN, Infinity, or a
+            // number out of range) would run on into DT and ENERGY as NaN,
+            // or end the run at once without a word.
+            for (what, v, cols) in [("time", self.c.time, "9-24"), ("dt", self.c.dt, "33-48")] {
+                if !v.is_finite() {
+                    return Err(Error::at(
+                        "RESTART",
+                        1,
+                        format!(
+                            "{} = {} is not a finite number (columns {} of the restart record \
+                             '{}'), and i_restartRun = {} reads it",
+                            what,
+                            v,
+                            cols,
+                            crate::fortran::listread::excerpt(line.trim()),
+                            self.c.i_restartRun
+                        ),
+                    ));
+                }
+            }
             if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
@@ -903,11 +923,25 @@ impl<X: Real> Sph<X> {
                 ));
             }
             let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
-                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+                Error::at(
+                    name,
+                    i,
+                    format!(
+                        "'{}' is not a number (format 7e16.8)",
+                        crate::fortran::listread::excerpt(&f)
+                    ),
+                )
             })?;
             let rest_line: String = line.chars().skip(32).collect();
             let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
-                Error::at(name, i, format!("'{}' is not a number (format 7e16.8)", f))
+                Error::at(
+                    name,
+                    i,
+                    format!(
+                        "'{}' is not a number (format 7e16.8)",
+                        crate::fortran::listread::excerpt(&f)
+                    ),
+                )
             })?;
             // NaN, infinity or a density that is not positive make the first
             // step divide by zero or spread NaN through every neighbour.
