@@ -108,7 +108,12 @@ fn assert_identical(case_dir: &Path, tree: &Path) -> f64 {
         case_dir.display()
     );
     assert!(s.steps > 0, "{}: no step compared", case_dir.display());
-    println!("{}: identical, {} steps, {:.1} s", case_dir.display(), s.steps, s.seconds);
+    println!(
+        "{}: identical, {} steps, {:.1} s",
+        case_dir.display(),
+        s.steps,
+        s.seconds
+    );
     s.seconds
 }
 
@@ -116,7 +121,9 @@ fn assert_identical(case_dir: &Path, tree: &Path) -> f64 {
 fn demonstration_cases_identical_to_the_original() {
     let Some(tree) = fortran_tree() else { return };
     for n in [1, 2, 3, 4, 6, 7, 8] {
-        let Some(case) = common::golden_case(n) else { return };
+        let Some(case) = common::golden_case(n) else {
+            return;
+        };
         assert_identical(&case, &tree);
     }
 }
@@ -165,7 +172,10 @@ fn every_own_case_is_cross_checked() {
         let e = e.unwrap();
         if e.path().is_dir() {
             let name = e.file_name().to_string_lossy().into_owned();
-            assert!(listed.contains(&name.as_str()), "own case {name} is not cross-checked");
+            assert!(
+                listed.contains(&name.as_str()),
+                "own case {name} is not cross-checked"
+            );
         }
     }
 }
@@ -196,7 +206,10 @@ fn own_cases_documented_deviations() {
             Verdict::Identical => ("identical", String::new()),
         };
         assert_eq!(&got, kind, "{name}:\n{report}");
-        assert!(msg.contains(words), "{name}: {msg:?} lacks {words:?}:\n{report}");
+        assert!(
+            msg.contains(words),
+            "{name}: {msg:?} lacks {words:?}:\n{report}"
+        );
     }
 }
 
@@ -222,7 +235,11 @@ fn an_altered_original_is_caught_at_its_first_step_and_field() {
     copy_tree(&tree.join("source"), &copy.join("source"));
     let main = copy.join("source/SPHYSICS2D/SPHYSICS_2D.f");
     let text = std::fs::read_to_string(&main).unwrap();
-    assert_eq!(text.matches("g=9.81").count(), 1, "the gravity constant is set once");
+    assert_eq!(
+        text.matches("g=9.81").count(),
+        1,
+        "the gravity constant is set once"
+    );
     std::fs::write(&main, text.replace("g=9.81", "g=9.82")).unwrap();
 
     let case = common::own_golden_dir().join("dambreak");
@@ -230,9 +247,15 @@ fn an_altered_original_is_caught_at_its_first_step_and_field() {
     assert_eq!(s.verdict, Verdict::Different, "{report}");
     assert_eq!(s.first_step, Some(1), "{report}");
     let first = s.first.clone().unwrap();
-    assert!(first.starts_with("PART_0001: particle "), "{first}\n{report}");
+    assert!(
+        first.starts_with("PART_0001: particle "),
+        "{first}\n{report}"
+    );
     assert!(report.contains("step 1: PART_0001 differs"), "{report}");
-    assert!(report.contains("RESULT: DIFFERENT: first at step 1"), "{report}");
+    assert!(
+        report.contains("RESULT: DIFFERENT: first at step 1"),
+        "{report}"
+    );
     // the unchanged tree gives the same case identical
     let (s, report) = check(&case, &tree);
     assert_eq!(s.verdict, Verdict::Identical, "{report}");

@@ -230,6 +230,20 @@ fn run_original(
     )))
 }
 
+/// The last non-blank line of a file (what a program said before it stopped).
+fn last_words(p: &Path) -> String {
+    std::fs::read_to_string(p)
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .rev()
+                .map(str::trim)
+                .find(|l| !l.is_empty())
+                .map(str::to_string)
+        })
+        .unwrap_or_default()
+}
+
 /// Copies every regular file of `from` into `to`.
 fn copy_files(from: &Path, to: &Path) -> Result<()> {
     std::fs::create_dir_all(to).map_err(|e| Error::io(to, e))?;
@@ -514,7 +528,9 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     // the case's own tmax: the trial stops after N steps or there
     rewrite_indat(&trial, None)?;
     let trial_run = run_ours(&trial, cfg.threads, cfg.fast_tolerance, Some(cfg.steps));
-    let _ = std::fs::remove_dir_all(&trial);
+    if trial_run.is_ok() {
+        let _ = std::fs::remove_dir_all(&trial);
+    }
     let times = match trial_run {
         Ok(t) => t,
         Err(e) => {
@@ -534,6 +550,32 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
             let frames = (1..=cfg.steps)
                 .take_while(|k| fcase.join(format!("PART_{k:04}")).exists())
                 .count();
+            // The trial ran with the same INDAT as the original here: the
+            // frames both wrote before stopping are compared.
+            let ours_frames = (1..=cfg.steps)
+                .take_while(|k| trial.join(format!("PART_{k:04}")).exists())
+                .count();
+            let both = frames.min(ours_frames);
+            let parted = (1..=both).find_map(|k| {
+                let name = format!("PART_{k:04}");
+                let f = crate::diff::compare_files(&fcase.join(&name), &trial.join(&name));
+                (!f.is_identical()).then(|| (k, report::first_of(&f)))
+            });
+            let _ = std::fs::remove_dir_all(&trial);
+            if let Some((k, first)) = parted {
+                w(
+                    out,
+                    format!("solver:   the frames part at step {k}: {first}"),
+                );
+                summary.verdict = Verdict::Different;
+                summary.first = Some(first);
+                summary.first_step = Some(k as i32);
+                return Ok(finish(summary, start, out));
+            }
+            w(
+                out,
+                format!("solver:   the {both} frames both wrote before stopping are identical"),
+            );
             let nan_at = (1..=frames).find(|k| {
                 std::fs::read(fcase.join(format!("PART_{k:04}")))
                     .is_ok_and(|b| b.windows(3).any(|w| w.eq_ignore_ascii_case(b"nan")))
@@ -544,7 +586,10 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
                 // port: the case itself blows up.
                 _ if nan_at.is_some() && e.message.contains("numerically wrong") => {
                     let k = nan_at.unwrap_or(0);
-                    w(out, format!("solver:   the original wrote NaN from frame {k} on"));
+                    w(
+                        out,
+                        format!("solver:   the original wrote NaN from frame {k} on"),
+                    );
                     Verdict::OriginalFailed(format!(
                         "the run goes NaN: the original writes NaN from frame {k} on, ours stops: {e}"
                     ))
@@ -555,6 +600,19 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
                         format!("solver:   the original failed too ({frames} frames): {why}"),
                     );
                     Verdict::OriginalFailed(format!("solver: {why} (and ours refused: {e})"))
+                }
+                // it stopped by itself (a Fortran STOP exits 0) before N steps
+                Ran::Ok if frames < cfg.steps as usize => {
+                    let said = last_words(&fcase.join("run.stdout"));
+                    w(
+                        out,
+                        format!(
+                            "solver:   the original stopped too, after {frames} frames: {said}"
+                        ),
+                    );
+                    Verdict::OriginalFailed(format!(
+                        "solver: the original stopped after {frames} frames ({said}); ours refused: {e}"
+                    ))
                 }
                 _ => {
                     w(out, format!("solver:   the original ran ({frames} frames)"));

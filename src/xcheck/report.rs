@@ -46,7 +46,7 @@ fn place(d: &Difference) -> String {
 }
 
 /// `name: where` for a file that is not identical.
-fn first_of(f: &FileReport) -> String {
+pub fn first_of(f: &FileReport) -> String {
     match &f.outcome {
         Outcome::Differs(d) => format!("{}: {}", f.name, place(d)),
         Outcome::MissingInA => format!("{}: only ours wrote it", f.name),
