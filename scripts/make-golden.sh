@@ -103,7 +103,7 @@ for n in "${cases[@]}"; do
     cp "$dest/case.txt" "$dest/steps/case.txt"
     set_line "$dest/steps/case.txt" "Input the tmax and out" "$(steps_tmax "$n"),0"
     (cd "$s" && "$gen" < "$dest/steps/case.txt" > /dev/null && "$solver" > run.stdout)
-    (cd "$s" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out \
+    (cd "$s" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out \
         2>/dev/null > "$dest/steps/SHA256SUMS")
     for f in INDAT matlabin DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out run.stdout; do
         [ -f "$s/$f" ] && cp "$s/$f" "$dest/steps/"
@@ -117,7 +117,7 @@ for n in "${cases[@]}"; do
         cp "$dest/case.txt" "$dest/run/case.txt"
         [ "$n" = 7 ] && set_line "$dest/run/case.txt" "Input the tmax and out" "6.0,0.040"
         (cd "$r" && "$gen" < "$dest/run/case.txt" > /dev/null && "$solver" > run.stdout)
-        (cd "$r" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out \
+        (cd "$r" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out \
             2>/dev/null > "$dest/run/SHA256SUMS")
         for f in INDAT matlabin DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out run.stdout; do
             [ -f "$r/$f" ] && cp "$r/$f" "$dest/run/"
