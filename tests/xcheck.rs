@@ -305,3 +305,49 @@ fn a_folder_that_is_not_a_source_tree_is_a_usage_error() {
     assert!(err.contains("not an SPHysics 2D source tree"), "{err}");
     common::cleanup(&d);
 }
+
+/// Random cases a first campaign reported as differences before the harness
+/// learnt what they are (seeds of `--random --seed 1000`, kept in
+/// `tests/xcheck_cases/`): each is the original failing, with the frames
+/// both programs wrote before stopping identical.
+const RANDOM_REGRESSIONS: &[(&str, &str)] = &[
+    // both go NaN in the first step: the original writes NaN frames on,
+    // our health check stops the run
+    ("seed-1007", "the run goes NaN"),
+    // the Riemann solver finds no wave pattern: the original STOPs (exit 0)
+    ("seed-1072", "the original stopped after 0 frames"),
+    // 116 particles leave in one step: the original STOPs after 14 frames
+    ("seed-1136", "the original stopped after 14 frames"),
+];
+
+#[test]
+fn random_case_regressions_are_the_original_failing() {
+    let Some(tree) = fortran_tree() else { return };
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/xcheck_cases");
+    for (name, words) in RANDOM_REGRESSIONS {
+        let mut c = config(&dir.join(name).join("case.txt"), &tree);
+        c.steps = 20;
+        let mut out = Vec::new();
+        let s = xcheck::xcheck(&c, &mut out).unwrap();
+        let report = String::from_utf8_lossy(&out);
+        match &s.verdict {
+            Verdict::OriginalFailed(why) => assert!(why.contains(words), "{name}: {why}\n{report}"),
+            v => panic!("{name}: {v:?}\n{report}"),
+        }
+        assert!(report.contains("both wrote before stopping are identical"), "{name}:\n{report}");
+    }
+}
+
+#[test]
+fn fast_mode_within_its_tolerances_of_the_original() {
+    let Some(tree) = fortran_tree() else { return };
+    let Some(case) = common::golden_case(3) else { return };
+    let mut c = config(&case.join("case.txt"), &tree);
+    c.fast_tolerance = true;
+    let mut out = Vec::new();
+    let s = xcheck::xcheck(&c, &mut out).unwrap();
+    let report = String::from_utf8_lossy(&out);
+    assert_eq!(s.verdict, Verdict::Identical, "{report}");
+    assert!(report.contains("RESULT: WITHIN TOLERANCE"), "{report}");
+    assert_eq!(report.matches("within tolerance:").count(), 30, "{report}");
+}

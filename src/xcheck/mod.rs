@@ -93,6 +93,8 @@ pub struct Summary {
     pub steps: i32,
     /// Wall time of the whole check.
     pub seconds: f64,
+    /// Judged by fast mode's tolerances (`--fast-tolerance`), not byte for byte.
+    pub by_tolerance: bool,
 }
 
 impl Summary {
@@ -446,6 +448,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         first_step: None,
         steps: 0,
         seconds: 0.0,
+        by_tolerance: cfg.fast_tolerance,
     };
     match (&fgen, &ogen) {
         (Ran::Failed(why), Err(e)) => {
@@ -685,6 +688,11 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
 fn finish(mut s: Summary, start: Instant, out: &mut dyn Write) -> Summary {
     s.seconds = start.elapsed().as_secs_f64();
     let line = match &s.verdict {
+        Verdict::Identical if s.by_tolerance => format!(
+            "RESULT: WITHIN TOLERANCE: generator identical, {} fast-mode steps within fast mode's \
+             tolerances ({:.1} s)",
+            s.steps, s.seconds
+        ),
         Verdict::Identical => format!(
             "RESULT: IDENTICAL: generator and {} solver steps ({:.1} s)",
             s.steps, s.seconds
