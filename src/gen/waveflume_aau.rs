@@ -212,6 +212,25 @@ impl FlumeGeometry {
             && !(under_platform && z >= self.platform_z - hz)
     }
 
+    /// The water lattice's rows: how many, and their spacing. The bottom
+    /// row is one spacing `dz` above the bed's boundary particles, where the
+    /// repulsive-force bed holds it at rest (measured: it settles 0.45 mm
+    /// higher at dz = 0.02, depth 0.40); the rows above it are spaced so that
+    /// the top row's cell ends at `depth`: n rows with (n - 1/2) spacings
+    /// from the bottom row to the surface. The spacing differs from dz by at
+    /// most dz / (2n - 1) (2.6 % for 20 rows); it equals dz when depth / dz
+    /// is a whole number plus one half.
+    pub fn water_rows(&self) -> (i64, f64) {
+        let above = self.depth - self.dz;
+        // round half up, with a tolerance so that depth / dz a whole number
+        // (the common case, a tie) always takes the closer-spaced lattice
+        let n = ((above / self.dz + 1.0 + 1e-9).floor() as i64).max(1);
+        let s = above / (n as f64 - 0.5);
+        // water shallower than a spacing: the one row (if Cutaway keeps it)
+        // keeps the square cell
+        (n, if s > 0.0 { s } else { self.dz })
+    }
+
     /// The corners of the eight fixed boundary pieces of Figure B.3, in the
     /// order the boundary chain runs (water always on its left, so the
     /// normals of normals_Calc_2D point into the water): the bed behind the
@@ -293,10 +312,15 @@ impl Gen {
     }
 
     /// Port of Fill_part_flume (seed, Appendix B.4): water particles on a
-    /// simple cubic lattice from the paddle to the wall, up to the still
-    /// water level, with hydrostatic density; [`FlumeGeometry::Cutaway`]
-    /// decides which lattice points are water. Returns the water box for
-    /// correct_p_boundaries.
+    /// rectangular lattice from the paddle to the wall, with hydrostatic
+    /// density; [`FlumeGeometry::Cutaway`] decides which lattice points are
+    /// water. Returns the water box for correct_p_boundaries.
+    ///
+    /// The rows are placed so that the water's free surface, not its top
+    /// row, is at the still-water level (see [`FlumeGeometry::water_rows`]):
+    /// each particle stands for a cell one row spacing high, so the volume
+    /// reaches half a spacing above the top row, and a lattice whose top row
+    /// sat at `depth` filled to depth + dz/2 (every gauge read +dz/2 at rest).
     pub fn Fill_part_flume(
         &mut self,
         nn: &mut i32,
@@ -304,18 +328,19 @@ impl Gen {
         g: f32,
         expont: f32,
     ) -> Extent {
-        let (dx, dz) = (geo.dx, geo.dz);
+        let dx = geo.dx;
+        let (nk, dzw) = geo.water_rows();
         let first = *nn + 1;
         let ni = ((geo.x_wall - geo.x_paddle) / dx).ceil() as i64;
-        let nk = (geo.depth / dz).floor() as i64 + 1;
         for i in 1..=ni {
             let x = geo.x_paddle + i as f64 * dx;
-            for k in 1..=nk {
-                let z = k as f64 * dz;
+            for k in 0..nk {
+                let z = geo.dz + k as f64 * dzw;
                 if geo.Cutaway(x, z) {
                     *nn += 1;
                     self.pos_veloc(*nn, x, 0.0, z, 0.0, 0.0, 0.0);
-                    self.pressure(*nn, geo.depth, dx, 0.0, dz, expont, g);
+                    // mass rho dx dzw: the particle's volume is its cell
+                    self.pressure(*nn, geo.depth, dx, 0.0, dzw, expont, g);
                 }
             }
         }
@@ -329,7 +354,7 @@ impl Gen {
             XXmax: geo.x_wall,
             YYmin: 0.0,
             YYmax: 0.0,
-            ZZmin: -0.5 * dz,
+            ZZmin: -0.5 * geo.dz,
             ZZmax: geo.depth,
         }
     }
