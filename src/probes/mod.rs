@@ -460,26 +460,66 @@ fn surface_at(near: &[Near], x: f64, h: f64) -> f64 {
     }
 }
 
-/// The Shepard-normalised pressure at (x, z), 0 with no fluid in reach.
-fn pressure_at(near: &[Near], x: f64, z: f64, h: f64) -> f64 {
-    let (mut num, mut den) = (0.0, 0.0);
+/// The fluid fraction Σ V_j W at (x, z).
+fn fraction_at(near: &[Near], x: f64, z: f64, h: f64) -> f64 {
+    near.iter().map(|q| q.v * wendland(dist2(q, x, z), h)).sum()
+}
+
+/// The pressure at the face point (fx, fz) from the sample point (x, z):
+/// the Shepard mean there, moved to the face's height with the hydrostatic
+/// gradient, `rho_g` (ρ0 |g|) times the drop from the kernel-weighted mean
+/// height of the particles summed to the face. The Shepard mean is the
+/// pressure at that mean height (exactly so for a linear field); near a
+/// free surface the support holds only the water below the point, and
+/// the plain mean read high (+30 % at 15 mm under the surface). None with no
+/// fluid in reach.
+fn pressure_at(near: &[Near], (x, z): (f64, f64), fz: f64, h: f64, rho_g: f64) -> Option<f64> {
+    let (mut num, mut zm, mut den) = (0.0, 0.0, 0.0);
     for q in near {
         let w = q.v * wendland(dist2(q, x, z), h);
         num += q.p * w;
+        zm += q.z * w;
         den += w;
     }
-    if den > 0.0 {
-        num / den
-    } else {
-        0.0
-    }
+    (den > 0.0).then(|| num / den + rho_g * (zm / den - fz))
 }
 
-/// The measuring points of a transducer.
-fn face_points(t: &Transducer, h: f64) -> Vec<(f64, f64)> {
+/// The fluid fraction a full lattice of spacing `s` gives at a face point
+/// of `t`: fluid from one spacing off the face on (where the walls hold the
+/// first fluid row), rows parallel to the face, one row through the point.
+fn full_fraction(t: &Transducer, s: f64, h: f64) -> f64 {
     let [nx, nz] = t.normal;
     let (tx, tz) = (-nz, nx);
-    let (cx, cz) = (t.x + h * nx, t.z + h * nz);
+    let reach = (2.0 * h / s).ceil() as i64 + 1;
+    let mut f = 0.0;
+    for a in 1..=reach {
+        for b in -reach..=reach {
+            let (dn, dt) = (a as f64 * s, b as f64 * s);
+            let (rx, rz) = (dn * nx + dt * tx, dn * nz + dt * tz);
+            f += s * s * wendland(rx * rx + rz * rz, h);
+        }
+    }
+    f
+}
+
+/// How far along the normal from the face a transducer's pressure is
+/// sampled, in h. At one h (the first version) the kernel leaned on the
+/// first fluid column of a repulsive-force wall, which the wall's force
+/// holds some 12 % above the hydrostatic pressure (measured in a still flume
+/// at dx = 0.02: +250 to +300 Pa at z = 0.15 to 0.27 m in that column, the
+/// next columns within 50 Pa); at 2h the kernel only grazes it.
+pub const SAMPLE_OFFSET: f64 = 2.0;
+
+/// A face point is wet when the fluid fraction there is at least this part
+/// of a full lattice's (the level the gauges take as the free surface).
+pub const WET_FRACTION: f64 = 0.5;
+
+/// Points spread evenly across a transducer's face (along the surface
+/// tangent), moved `off` along the normal.
+fn face_points(t: &Transducer, off: f64) -> Vec<(f64, f64)> {
+    let [nx, nz] = t.normal;
+    let (tx, tz) = (-nz, nx);
+    let (cx, cz) = (t.x + off * nx, t.z + off * nz);
     if t.diameter == 0.0 {
         return vec![(cx, cz)];
     }
@@ -569,6 +609,9 @@ pub struct Probes {
     /// Time and values (gauges then transducers) after the previous step.
     prev: (f64, Vec<f64>),
     near: Vec<Near>,
+    /// Each transducer's fluid fraction at its face under full water (see
+    /// [`full_fraction`]), for the wetness test.
+    full: Vec<f64>,
 }
 
 impl Probes {
@@ -655,6 +698,23 @@ impl Probes {
             )?)
         };
         let still_water = list.still_water.unwrap_or(c.h_SWL as f64);
+        let full = {
+            // the lattice spacing from the fluid particles' mean volume at
+            // the reference density, m / ρ0 (the solver keeps no spacing;
+            // the masses do not change, so a resumed run gets the same
+            // value); a case without fluid gets h
+            let (nb, np) = (c.nb.max(0) as usize, c.np.max(0) as usize);
+            let m: f64 = (nb + 1..=np).map(|j| c.pm[j] as f64).sum();
+            let s = if np > nb && c.rho0 > 0.0 {
+                (m / (np - nb) as f64 / c.rho0 as f64).sqrt()
+            } else {
+                c.h as f64
+            };
+            list.transducers
+                .iter()
+                .map(|t| full_fraction(t, s, c.h as f64))
+                .collect()
+        };
         Ok(Probes {
             list,
             still_water,
@@ -663,6 +723,7 @@ impl Probes {
             next: 0,
             prev: (0.0, Vec::new()),
             near: Vec::new(),
+            full,
         })
     }
 
@@ -676,17 +737,27 @@ impl Probes {
             fluid_near(c, |x, _| (x - g.x).abs() < reach, &mut near);
             v.push(surface_at(&near, g.x, h) - self.still_water);
         }
-        for t in &self.list.transducers {
-            let pts = face_points(t, h);
-            let r = reach + 0.5 * t.diameter;
-            let (cx, cz) = (t.x + h * t.normal[0], t.z + h * t.normal[1]);
+        let off = SAMPLE_OFFSET * h;
+        let rho_g = c.rho0 as f64 * (c.grx as f64).hypot(c.grz as f64);
+        for (t, &full) in self.list.transducers.iter().zip(&self.full) {
+            let faces = face_points(t, 0.0);
+            let samples = face_points(t, off);
+            // the box around the face and sample points and their supports
+            let r = reach + 0.5 * (off + t.diameter);
+            let (cx, cz) = (t.x + 0.5 * off * t.normal[0], t.z + 0.5 * off * t.normal[1]);
             fluid_near(
                 c,
                 |x, z| (x - cx).abs() < r && (z - cz).abs() < r,
                 &mut near,
             );
-            let sum: f64 = pts.iter().map(|&(x, z)| pressure_at(&near, x, z, h)).sum();
-            v.push(sum / pts.len() as f64);
+            // a dry face point adds 0: the mean is over the whole face
+            let sum: f64 = faces
+                .iter()
+                .zip(&samples)
+                .filter(|(&(fx, fz), _)| fraction_at(&near, fx, fz, h) >= WET_FRACTION * full)
+                .filter_map(|(&(_, fz), &s)| pressure_at(&near, s, fz, h, rho_g))
+                .sum();
+            v.push(sum / faces.len() as f64);
         }
         self.near = near;
         v
