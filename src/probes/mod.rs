@@ -53,14 +53,22 @@
 //!   beyond the wall (boundary particles are not counted), so the fraction
 //!   is lower there and the surface reads low: keep gauges at least 2h from
 //!   walls and the paddle.
-//! * Transducer: the Shepard-normalised pressure Σ_j p_j V_j W / Σ_j V_j W
-//!   at points one h along the normal from the surface point, averaged over
-//!   5 points spread evenly across the face diameter (along the surface
-//!   tangent), so the kernel's support stays in the fluid and the boundary
-//!   particles' pressures are not mixed in. Written in Pa relative to the
-//!   solver's zero (atmospheric); a point with no fluid within 2h reads 0.
-//!   Note that on a floor the points lie h above the surface, so they read
-//!   ρg h less than the floor itself would.
+//! * Transducer: the mean over 5 points spread evenly across the face
+//!   diameter (along the surface tangent) of each point's pressure, 0 for a
+//!   dry point. A point is wet when the fluid fraction Σ_j V_j W at the face
+//!   point is at least half of what a full lattice gives there (fluid from
+//!   one spacing off the face on, the spacing √(m/ρ0) of the fluid
+//!   particles): the level the gauges take as the free surface. A wet
+//!   point's pressure is the Shepard-normalised Σ_j p_j V_j W / Σ_j V_j W at
+//!   the point 2h along the normal from it, moved to the face's height with
+//!   the hydrostatic gradient ρ0 |g| from the kernel-weighted mean height of
+//!   the particles summed: the first fluid column of a repulsive-force wall
+//!   is held above the hydrostatic pressure by the wall's force, and 2h off
+//!   the kernel only grazes it; the weighted mean height removes the
+//!   Shepard mean's bias near a free surface (it reads the pressure at the
+//!   mean height of the water below the point) and brings a floor's or a
+//!   ceiling's sample back to the face. Written in Pa relative to the
+//!   solver's zero (atmospheric).
 //!
 //! # Sampling
 //!
