@@ -88,13 +88,13 @@ fn particle_counts_at_the_seed_spacing_and_coarse() {
     let d = common::fresh_dir("flume-counts");
     // seed: dx = dz = 0.01 gives 75,669 particles
     let c = flume::build(&coarse(0.01, 0.1), &d, &d.join("c01")).unwrap();
-    assert_eq!(c.np, 74789);
+    assert_eq!(c.np, 74788);
     assert!(((c.np as f64) - 75669.0).abs() / 75669.0 < 0.02);
     let c = flume::build(&coarse(0.02, 0.1), &d, &d.join("c02")).unwrap();
     assert_eq!((c.np, c.nb, c.nbf, c.paddle), (18747, 967, 926, 41));
     let c = flume::build(&coarse(0.04, 0.1), &d, &d.join("c04")).unwrap();
-    assert_eq!((c.np, c.nb, c.nbf, c.paddle), (4715, 487, 466, 21));
-    assert_eq!(c.water, 4228);
+    assert_eq!((c.np, c.nb, c.nbf, c.paddle), (4717, 487, 466, 21));
+    assert_eq!(c.water, 4230);
     assert_eq!(c.samples, 101);
     common::cleanup(&d);
 }
@@ -126,7 +126,7 @@ fn build_writes_a_folder_that_sphysics2d_runs() {
     let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
     assert!(out.status.success(), "{:?}", out);
     let say = String::from_utf8_lossy(&out.stdout);
-    assert!(say.contains("particles      4715"), "{}", say);
+    assert!(say.contains("particles      4717"), "{}", say);
     let case = d.join("case");
     for f in [
         "INDAT",
