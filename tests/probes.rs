@@ -182,7 +182,9 @@ fn still_tank_gauges_and_transducers() {
     // its vertical acoustic mode (period about 0.1 s, pressure swings of
     // about ±30 % at 0.6 s, decaying slowly), so two whole periods are
     // averaged. Measured: gauges 1.6 to 1.8 mm below the level (bound dx/2
-    // = 10 mm), transducers +0.6 % to +1.1 % (bound 3 %).
+    // = 10 mm), transducers -0.3 % to +1.9 % (bound 3 %; the floor's F30
+    // +1.9 % now that it reads the floor, not one h above it: issue 24's
+    // transducers sample 2h off the face and correct to it).
     let settled = |rows: &[Vec<f64>], col: usize| -> (f64, f64) {
         let tail: Vec<f64> = rows
             .iter()
@@ -204,16 +206,12 @@ fn still_tank_gauges_and_transducers() {
         );
         assert!(m.abs() < DX / 2.0 && (m + dev).abs() < DX / 2.0 && (m - dev).abs() < DX / 2.0);
     }
-    let h = {
-        // the smoothing length: 0.92 × the particle diagonal
-        0.92 * (2.0f64).sqrt() * DX
-    };
     let rho_g = 1000.0 * 9.81;
     let want = [
         rho_g * (level - 0.10),
         rho_g * (level - 0.20),
         rho_g * (level - 0.25),
-        rho_g * (level - h), // the floor transducer reads one h above the floor
+        rho_g * level, // the floor transducer reads the floor
     ];
     for (j, w) in want.iter().enumerate() {
         let (m, dev) = settled(&p, j + 1);
