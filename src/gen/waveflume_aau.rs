@@ -214,7 +214,7 @@ impl FlumeGeometry {
 
     /// The water lattice's rows: how many, and their spacing. The bottom
     /// row is one spacing `dz` above the bed's boundary particles, where the
-    /// repulsive-force bed holds it at rest (measured: it settles 0.45 mm
+    /// repulsive-force bed holds it at rest (measured: it settles 0.6 mm
     /// higher at dz = 0.02, depth 0.40); the rows above it are spaced so that
     /// the top row's cell ends at `depth`: n rows with (n - 1/2) spacings
     /// from the bottom row to the surface. The spacing differs from dz by at
