@@ -204,14 +204,16 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
 }
 
 /// The full-length still flume of the issue (17 m, the nine default gauges,
-/// dx = 0.02, 2 s): about 4 min of CPU, so not in CI. Run with
-/// `cargo test --test flume_still -- --ignored`. Measured (from 0.5 s):
-/// gauges' mean -0.35 to +0.14 mm, extremes -2.57 mm (G1A, 1.27 m from the
-/// paddle, near 2 s) to +1.51 mm (G3C), G2A-G2C within 0.92 mm: the
-/// issue's 1 mm holds for the means, not for every sample (bound 3 mm from
-/// the measurement); P002 -1.1 %, std 2.3 %, P003 +0.4 %, std 2.6 % (to
-/// 1.4 s); P006 -5.6 %, std 4.1 % (not checked: 0.065 m under the
-/// surface); P007 0; dry 0.
+/// dx = 0.02, 2 s) against the issue's own targets: every gauge sample
+/// within 1 mm after 0.5 s, wall transducers 0.1 m or more under the
+/// surface within 3 % with a standard deviation under 3 %, dry |p| < 20 Pa.
+/// About 4 min of CPU, so not in CI: `cargo test --test flume_still --
+/// --ignored`. It does not pass yet (the acceptance check of what is left
+/// of issue 24). Measured (0.5 to 2 s): gauges' mean -0.35 to +0.14 mm, but
+/// extremes -2.57 mm (G1A, 1.27 m from the paddle, near 2 s) to +1.51 mm
+/// (G3C; G2A-G2C within 0.92 mm); P002 -2.3 %, std 2.5 %; P003 +1.7 %,
+/// std 3.3 % (P465 3.6 %); P006 -7.3 %, std 7.2 % (0.065 m under the
+/// surface, not checked); P007 0; dry 0.
 #[test]
 #[ignore]
 fn still_flume_full_length() {
@@ -222,7 +224,7 @@ fn still_flume_full_length() {
         &case,
         &Bounds {
             gauge_mean: 1e-3,
-            gauge_extreme: 3e-3,
+            gauge_extreme: 1e-3,
             deep: 0.1,
             err: 0.03,
             std: 0.03,
