@@ -233,3 +233,79 @@ fn still_flume_full_length() {
     );
     common::cleanup(&d);
 }
+
+/// Builds and runs the short still flume with density diffusion δ = 0.1
+/// (`SPHYSICS_FAST_DELTA`, the hydrostatic form when `hydrostatic`); the
+/// wall transducers' (mean error, standard deviation) as parts of
+/// rho g (h - z), by name.
+fn with_diffusion(tag: &str, hydrostatic: bool) -> Vec<(String, f64, f64)> {
+    let d = common::fresh_dir(tag);
+    let text = description(0.02, 1.5, 2.0, &[1.0]);
+    std::fs::write(d.join("FLUME.toml"), text).unwrap();
+    std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(["flume", "build", "FLUME.toml", "case"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let case = d.join("case");
+    let mut run = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+    run.args(["--fast", "-q"])
+        .current_dir(&case)
+        .env("SPHYSICS_FAST_DELTA", "0.1");
+    if hydrostatic {
+        run.env("SPHYSICS_FAST_DELTA_HYDROSTATIC", "1");
+    } else {
+        run.env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC");
+    }
+    let out = run.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (ph, p) = series(&case.join("pressure.csv"), 0.5);
+    let list = transducers(&case);
+    let mut v = Vec::new();
+    for (j, name) in ph.iter().enumerate().skip(1) {
+        let (_, z, wall) = list.iter().find(|t| &t.0 == name).unwrap();
+        if *wall && *z < DEPTH {
+            let x: Vec<f64> = p.iter().map(|r| r[j]).collect();
+            let (m, s) = mean_std(&x);
+            let want = RHO_G * (DEPTH - z);
+            eprintln!(
+                "{tag} {name}: {:+.2} %, std {:.2} %",
+                100.0 * (m / want - 1.0),
+                100.0 * s / want
+            );
+            v.push((name.clone(), m / want - 1.0, s / want));
+        }
+    }
+    common::cleanup(&d);
+    v
+}
+
+/// Fast mode's density diffusion (`SPHYSICS_FAST_DELTA=0.1`) on the still
+/// flume: it damps the pressure noise (P006, 0.065 m under the surface:
+/// standard deviation 4.5 % without it), and the plain Molteni-Colagrossi
+/// term diffuses the hydrostatic density gradient itself, so the deep
+/// transducer P002 drifts low, which the hydrostatic correction (Fourtakas
+/// et al. 2019) avoids. Measured to 2 s (from 0.5 s): P002 +0.4 % off,
+/// -7.1 % with the plain term, -2.7 % with the corrected one; P006's
+/// standard deviation 4.5 %, 2.4 %, 2.0 %. This test's 1.5 s: P002 -6.17 %
+/// plain, -1.87 % corrected; P006's standard deviation 1.65 % and 1.40 %
+/// (and P003 +2.7 % / +3.9 %: the diffusion does not cure the wall's
+/// offsets). About 60 s of CPU for the two runs.
+#[test]
+fn density_diffusion_damps_noise_and_the_corrected_form_keeps_hydrostatic() {
+    let plain = with_diffusion("flume-still-delta", false);
+    let hydro = with_diffusion("flume-still-delta-h", true);
+    let get = |v: &[(String, f64, f64)], n: &str| v.iter().find(|t| t.0 == n).unwrap().clone();
+    let (p2, h2) = (get(&plain, "P002"), get(&hydro, "P002"));
+    let (p6, h6) = (get(&plain, "P006"), get(&hydro, "P006"));
+    assert!(p2.1 < -0.05, "plain term: P002 {}", p2.1);
+    assert!(h2.1.abs() < 0.04, "corrected term: P002 {}", h2.1);
+    assert!(h2.1.abs() < p2.1.abs() / 2.0);
+    assert!(p6.2 < 0.03 && h6.2 < 0.03, "P006 std {} {}", p6.2, h6.2);
+}

@@ -432,6 +432,10 @@ fn run_kind<X: Real>(
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");
+    if sw.fast {
+        s.par.delta =
+            fast::DensityDiffusion::from_env().map_err(|e| Error::file("sphysics2d", e))?;
+    }
     s.progress = progress;
     let par = s.par.clone();
     let r = par.install(|| s.main_program());

@@ -96,6 +96,9 @@ pub struct Par {
     /// without AVX2 (environment `SPHYSICS_FAST_PORTABLE=1`): the same
     /// bits; there so the tests can show the two agree.
     pub fast_portable: bool,
+    /// Fast mode's density diffusion (see
+    /// [`super::fast::DensityDiffusion`]); off by default.
+    pub delta: super::fast::DensityDiffusion,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -154,6 +157,7 @@ impl Par {
             fast_scalar: false,
             fast_wide: false,
             fast_portable: false,
+            delta: Default::default(),
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -190,6 +194,7 @@ impl Par {
             fast_scalar: false,
             fast_wide: false,
             fast_portable: false,
+            delta: Default::default(),
             pool: None,
             spare: Spare::default(),
         }

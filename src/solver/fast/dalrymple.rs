@@ -203,6 +203,54 @@ struct Reads {
     /// viscosity only (`Some(amc)`: the angular-momentum form of
     /// monaghanBC or not); None: the dynamic boundary's full terms.
     walls: Option<bool>,
+    /// Density diffusion of fluid-fluid pairs (see
+    /// [`super::DensityDiffusion`]): δ h c0, 0.01 h², and for the
+    /// hydrostatic form ρ0, ρ0 g / B and 1/γ.
+    delta: Option<Delta>,
+}
+
+#[derive(Clone, Copy)]
+struct Delta {
+    dhc: f32,
+    eta2: f32,
+    hydro: Option<(f32, f32, f32)>,
+}
+
+impl Delta {
+    fn of<X: Real>(d: super::DensityDiffusion, c: &Common<X>) -> Option<Delta> {
+        (d.delta > 0.0).then(|| Delta {
+            dhc: d.delta * c.h * c.cs0,
+            eta2: 0.01 * c.h * c.h,
+            hydro: d.hydrostatic.then(|| {
+                let g = c.grx.hypot(c.grz);
+                (c.rho0, c.rho0 * g / c.B, 1.0 / c.gamma)
+            }),
+        })
+    }
+
+    /// The pair's additions to the continuity sums of i and j; `drx`,
+    /// `drz`: x_i - x_j; `frx`, `frz`: ∇_i W.
+    #[inline(always)]
+    fn terms<X: Real>(
+        &self,
+        c: &Common<X>,
+        i: usize,
+        j: usize,
+        e: &Near<X>,
+        fr: (f32, f32),
+    ) -> (f32, f32) {
+        let (drx, drz) = (e.drx.r4(), e.drz.r4());
+        let (ri, rj) = (c.rhop[i], c.rhop[j]);
+        let mut d = rj - ri;
+        if let Some((rho0, k, inv_gamma)) = self.hydro {
+            // ρ^H_j - ρ^H_i: j is deeper (denser) by ρ0 g (z_i - z_j) / B
+            d -= rho0 * ((1.0 + k * drz).powf(inv_gamma) - 1.0);
+        }
+        // (x_j - x_i)·∇_i W ≥ 0
+        let q = -(drx * fr.0 + drz * fr.1) / (e.rr2 + self.eta2);
+        let t = self.dhc * 2.0 * d * q;
+        (t * c.pm[j] / rj, -t * c.pm[i] / ri)
+    }
 }
 
 /// Particle k's sums over its neighbours, and the largest visc_dt term.
@@ -518,6 +566,13 @@ fn pair<X: Real, K: Kernel, V: Viscosity>(
         }
     }
     apply::<V>(&mut si.six, &mut sj.six, &t);
+    if let Some(d) = rd.delta {
+        if i > nb && j > nb {
+            let (ai, aj) = d.terms(c, i, j, e, (st.g.frxi, st.g.frzi));
+            si.six.ar += ai;
+            sj.six.ar += aj;
+        }
+    }
     if rd.curl && i > nb && j > nb {
         let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
         si.curl[0] += cu[0];
@@ -744,10 +799,17 @@ impl<X: Real> Sph<X> {
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        if self.par.delta.delta > 0.0 {
+            return Err(crate::error::Error::file(
+                "sphysics2d",
+                "SPHYSICS_FAST_DELTA (density diffusion) is implemented for the repulsive-force walls (iBC = 1) only",
+            ));
+        }
         let rd = Reads {
             grad,
             curl,
             walls: None,
+            delta: None,
         };
         // getdata sets nstart = 1 for the dynamic boundary: ac_main's
         // ranges are every particle, 1..=np.
@@ -826,6 +888,7 @@ impl<X: Real> Sph<X> {
             grad,
             curl,
             walls: Some(self.opt.monaghan_ang_mom),
+            delta: Delta::of(self.par.delta, &self.c),
         };
         let v = current_list(&mut self.fast_list, &self.fast_kind, &self.c, &self.par);
         // The walls receive no term, and ac_main_start zeroed every sum

@@ -26,6 +26,50 @@
 //! stored, 25.1 s recomputed, 17.2 s on the faithful sweep; the flume at
 //! dx = 0.02 (2 threads): 39.0 s against 26.0 s.
 
+/// Density diffusion (delta-SPH) in fast mode's repulsive-force walk, off
+/// by default: environment `SPHYSICS_FAST_DELTA=δ` (δ > 0, commonly 0.1)
+/// adds to each fluid particle's continuity sum the term of Molteni &
+/// Colagrossi (2009),
+/// δ h c0 Σ_j 2 (ρ_j - ρ_i) (x_j - x_i)·∇_i W_ij / (r_ij² + 0.01 h²) m_j / ρ_j,
+/// over fluid-fluid pairs; `SPHYSICS_FAST_DELTA_HYDROSTATIC=1` takes the
+/// hydrostatic density difference out of ρ_j - ρ_i first (Fourtakas et al.
+/// 2019), ρ^H_ji = ρ0 ((1 + ρ0 g (z_i - z_j) / B)^(1/γ) - 1), so that water at
+/// rest is not diffused toward uniform density. It changes the physics, so
+/// the outputs are no longer the faithful mode's; the faithful mode never
+/// reads it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct DensityDiffusion {
+    /// δ; 0: off.
+    pub delta: f32,
+    /// The hydrostatic-corrected form.
+    pub hydrostatic: bool,
+}
+
+impl DensityDiffusion {
+    /// The switch from the environment (see the type).
+    pub fn from_env() -> std::result::Result<DensityDiffusion, String> {
+        let delta = match std::env::var("SPHYSICS_FAST_DELTA") {
+            Ok(v) if !v.trim().is_empty() => {
+                let d: f32 = v
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("SPHYSICS_FAST_DELTA = {:?} is not a number", v))?;
+                if !(d.is_finite() && d >= 0.0) {
+                    return Err(format!(
+                        "SPHYSICS_FAST_DELTA = {:?} must be zero or positive",
+                        v
+                    ));
+                }
+                d
+            }
+            _ => 0.0,
+        };
+        let hydrostatic =
+            std::env::var("SPHYSICS_FAST_DELTA_HYDROSTATIC").is_ok_and(|v| v.trim() == "1");
+        Ok(DensityDiffusion { delta, hydrostatic })
+    }
+}
+
 pub mod batched;
 pub mod dalrymple;
 pub mod filter;
