@@ -228,8 +228,8 @@ impl Delta {
         })
     }
 
-    /// The pair's additions to the continuity sums of i and j; `drx`,
-    /// `drz`: x_i - x_j; `frx`, `frz`: ∇_i W.
+    /// The pair's additions to the continuity sums of i and j; `e` holds
+    /// x_i - x_j and r², `fr` is ∇_i W.
     #[inline(always)]
     fn terms<X: Real>(
         &self,
