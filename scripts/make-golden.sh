@@ -59,6 +59,31 @@ set_line() {
     sed -i "/$pat/s/^[-0-9.,eE+]*/$val/" "$f"
 }
 
+# solve KIND TMAXOUT: the case run in run_directory/KIND (the generator on
+# OUT/caseN/KIND/case.txt, whose tmax-and-out line gets TMAXOUT unless it is
+# empty, then the solver); its outputs into OUT/caseN/KIND/, the frames
+# gzipped (steps: all of them; run: the first ten and every tenth)
+solve() {
+    local kind=$1 tmaxout=$2 r="$t/run_directory/$1" f k
+    mkdir -p "$r" "$dest/$kind"
+    for e in $extras; do cp "$src/$e" "$r/"; done
+    cp "$dest/case.txt" "$dest/$kind/case.txt"
+    [ -z "$tmaxout" ] || set_line "$dest/$kind/case.txt" "Input the tmax and out" "$tmaxout"
+    (cd "$r" && "$gen" < "$dest/$kind/case.txt" > /dev/null && "$solver" > run.stdout)
+    (cd "$r" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out \
+        2>/dev/null > "$dest/$kind/SHA256SUMS")
+    for f in INDAT matlabin DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out run.stdout; do
+        [ -f "$r/$f" ] && cp "$r/$f" "$dest/$kind/"
+    done
+    for f in "$r"/PART_*; do
+        k=$((10#${f##*_}))
+        if [ "$kind" = steps ] || [ $k -le 10 ] || [ $((k % 10)) = 0 ]; then
+            gzip -9 -n -c "$f" > "$dest/$kind/$(basename "$f").gz"
+        fi
+    done
+    gzip -9 -n -c "$r/EPART" > "$dest/$kind/EPART.gz"
+}
+
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
@@ -69,7 +94,7 @@ for n in "${cases[@]}"; do
     src="$t/run_directory/Case$n"
     dest="$out/case$n"
     rm -rf "$dest"
-    mkdir -p "$dest/gen" "$dest/steps"
+    mkdir -p "$dest/gen"
     cp "$src/Case$n.txt" "$dest/case.txt"
     set_line "$dest/case.txt" "Which compiler is desired" 1
     extras=$(cd "$src" && ls | grep -v -E "^Case$n(\.txt|_.*\.bat)$" || true)
@@ -96,37 +121,10 @@ for n in "${cases[@]}"; do
     (cd "$t/source/SPHYSICS2D" && make -s -f SPHYSICS.mak >/dev/null)
     solver="$t/execs/SPHYSICS_2D"
 
-    # steps/: 30 steps, a frame after each
-    s="$t/run_directory/steps"
-    mkdir -p "$s"
-    for e in $extras; do cp "$src/$e" "$s/"; done
-    cp "$dest/case.txt" "$dest/steps/case.txt"
-    set_line "$dest/steps/case.txt" "Input the tmax and out" "$(steps_tmax "$n"),0"
-    (cd "$s" && "$gen" < "$dest/steps/case.txt" > /dev/null && "$solver" > run.stdout)
-    (cd "$s" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out \
-        2>/dev/null > "$dest/steps/SHA256SUMS")
-    for f in INDAT matlabin DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out run.stdout; do
-        [ -f "$s/$f" ] && cp "$s/$f" "$dest/steps/"
-    done
-    for f in "$s"/PART_* "$s/EPART"; do gzip -9 -n -c "$f" > "$dest/steps/$(basename "$f").gz"; done
-
+    # steps/: 30 steps, a frame after each; run/ (RUNS=1): the whole run
+    solve steps "$(steps_tmax "$n"),0"
     if [ "${RUNS:-0}" = 1 ]; then
-        r="$t/run_directory/run"
-        mkdir -p "$r" "$dest/run"
-        for e in $extras; do cp "$src/$e" "$r/"; done
-        cp "$dest/case.txt" "$dest/run/case.txt"
-        [ "$n" = 7 ] && set_line "$dest/run/case.txt" "Input the tmax and out" "6.0,0.040"
-        (cd "$r" && "$gen" < "$dest/run/case.txt" > /dev/null && "$solver" > run.stdout)
-        (cd "$r" && sha256sum PART_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out \
-            2>/dev/null > "$dest/run/SHA256SUMS")
-        for f in INDAT matlabin DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out sph.out run.stdout; do
-            [ -f "$r/$f" ] && cp "$r/$f" "$dest/run/"
-        done
-        for f in "$r"/PART_*; do
-            k=$((10#${f##*_}))
-            if [ $k -le 10 ] || [ $((k % 10)) = 0 ]; then gzip -9 -n -c "$f" > "$dest/run/$(basename "$f").gz"; fi
-        done
-        gzip -9 -n -c "$r/EPART" > "$dest/run/EPART.gz"
+        if [ "$n" = 7 ]; then solve run "6.0,0.040"; else solve run ""; fi
     fi
     rm -rf "$t"
 done

@@ -246,10 +246,12 @@ fn an_altered_original_is_caught_at_its_first_step_and_field() {
     let (s, report) = check(&case, &copy);
     assert_eq!(s.verdict, Verdict::Different, "{report}");
     assert_eq!(s.first_step, Some(1), "{report}");
-    let first = s.first.clone().unwrap();
-    assert!(
-        first.starts_with("PART_0001: particle "),
-        "{first}\n{report}"
+    // gravity reaches the vertical velocity of the first fluid particle first
+    // (the boundary particles come first in a frame: nb = 483 here)
+    assert_eq!(
+        s.first.as_deref(),
+        Some("PART_0001: particle 484 w"),
+        "{report}"
     );
     assert!(report.contains("step 1: PART_0001 differs"), "{report}");
     assert!(
