@@ -336,14 +336,19 @@ fn random_case_regressions_are_the_original_failing() {
             Verdict::OriginalFailed(why) => assert!(why.contains(words), "{name}: {why}\n{report}"),
             v => panic!("{name}: {v:?}\n{report}"),
         }
-        assert!(report.contains("both wrote before stopping are identical"), "{name}:\n{report}");
+        assert!(
+            report.contains("both wrote before stopping are identical"),
+            "{name}:\n{report}"
+        );
     }
 }
 
 #[test]
 fn fast_mode_within_its_tolerances_of_the_original() {
     let Some(tree) = fortran_tree() else { return };
-    let Some(case) = common::golden_case(3) else { return };
+    let Some(case) = common::golden_case(3) else {
+        return;
+    };
     let mut c = config(&case.join("case.txt"), &tree);
     c.fast_tolerance = true;
     let mut out = Vec::new();
