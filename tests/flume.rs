@@ -481,3 +481,29 @@ fn a_refused_description_builds_nothing() {
     assert!(!d.join("case").exists());
     common::cleanup(&d);
 }
+
+#[test]
+fn a_designed_wave_past_the_breaking_limit_is_built_with_a_warning() {
+    // T = 1 s on the default 0.43 m: L = 1.43 m, kh = 1.89, Miche's highest
+    // wave 0.19 m; 0.3 m breaks, 0.1 m does not
+    let d = common::fresh_dir("flume-breaking");
+    for (h, warns) in [(0.3, true), (0.1, false)] {
+        std::fs::write(
+            d.join("F.toml"),
+            format!(
+                "dx = 0.04\ntmax = 0.04\nout = 0.02\n[paddle]\nregular = {{ height = {h}, period = 1.0, ramp = 0.0 }}\n"
+            ),
+        )
+        .unwrap();
+        let _ = std::fs::remove_dir_all(d.join("case"));
+        let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "H = {h}: {err}");
+        assert_eq!(
+            err.contains("warning") && err.contains("breaking limit"),
+            warns,
+            "H = {h}: {err}"
+        );
+    }
+    common::cleanup(&d);
+}

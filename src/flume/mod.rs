@@ -23,6 +23,7 @@ use crate::gen::waveflume_aau::FlumeGeometry;
 use crate::gen::Gen;
 use serde::{Deserialize, Serialize};
 use series::{Layout, PaddleSeries};
+use std::io::Write;
 use std::path::Path;
 
 /// The name of the paddle series the builder writes into the case folder.
@@ -563,6 +564,15 @@ pub fn regular_series(r: Regular, depth: f64, rate: f64, duration: f64) -> Resul
         ramp: r.ramp,
     })
     .map_err(|e| Error::file("flume description", format!("[paddle] regular: {}", e)))?;
+    // The series is still built (as `sphysics paddle regular` does), but a
+    // wave past the breaking limit is not what the flume will show.
+    for w in &d.warnings {
+        let _ = writeln!(
+            std::io::stderr(),
+            "sphysics flume build: warning: [paddle] regular: {}",
+            w
+        );
+    }
     let time = (0..d.positions.len()).map(|i| i as f64 / rate).collect();
     Ok(PaddleSeries::new(Layout::Rate(rate), time, d.positions))
 }
