@@ -309,3 +309,25 @@ fn density_diffusion_damps_noise_and_the_corrected_form_keeps_hydrostatic() {
     assert!(h2.1.abs() < p2.1.abs() / 2.0);
     assert!(p6.2 < 0.03 && h6.2 < 0.03, "P006 std {} {}", p6.2, h6.2);
 }
+
+/// Density diffusion lives in the repulsive-force walk only: a case that
+/// takes another path (here the dynamic boundary's walk) is refused, not
+/// run without it.
+#[test]
+fn density_diffusion_off_its_walk_is_refused() {
+    let own = common::own_golden_dir().join("dambreak");
+    let case = common::generate_file(&own, &own.join("case.txt"), "delta-dbc");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .arg("--fast")
+        .current_dir(&case)
+        .env("SPHYSICS_FAST_DELTA", "0.1")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("runs only in fast mode's repulsive-force walk"),
+        "{err}"
+    );
+    common::cleanup(&case);
+}

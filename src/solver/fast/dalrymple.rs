@@ -799,12 +799,6 @@ impl<X: Real> Sph<X> {
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
-        if self.par.delta.delta > 0.0 {
-            return Err(crate::error::Error::file(
-                "sphysics2d",
-                "SPHYSICS_FAST_DELTA (density diffusion) is implemented for the repulsive-force walls (iBC = 1) only",
-            ));
-        }
         let rd = Reads {
             grad,
             curl,

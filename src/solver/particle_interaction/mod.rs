@@ -477,10 +477,22 @@ impl<X: Real> Sph<X> {
     pub fn ac(&mut self) -> Result<()> {
         // Fast mode's own kernel where it applies; its other cases run
         // these routines on the faithful sweep (see `fast`).
+        let repulsive =
+            self.par.fast && super::fast::dalrymple::supports_repulsive(&self.opt, &self.c);
+        // Density diffusion lives in the repulsive-force walk only: any
+        // other path would run without it and say nothing.
+        if self.par.delta.delta > 0.0 && !repulsive {
+            return Err(crate::error::Error::file(
+                "sphysics2d",
+                "SPHYSICS_FAST_DELTA (density diffusion) runs only in fast mode's repulsive-force \
+                 walk (--fast, iBC = 1, without floating bodies, kernel correction or \
+                 periodicity); this case takes another path",
+            ));
+        }
         if self.par.fast && super::fast::dalrymple::supports(&self.opt) {
             return self.ac_fast_dalrymple();
         }
-        if self.par.fast && super::fast::dalrymple::supports_repulsive(&self.opt, &self.c) {
+        if repulsive {
             return self.ac_fast_repulsive();
         }
         match self.opt.correction {
