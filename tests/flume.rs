@@ -507,3 +507,36 @@ fn a_designed_wave_past_the_breaking_limit_is_built_with_a_warning() {
     }
     common::cleanup(&d);
 }
+
+#[test]
+fn build_refuses_what_memory_cannot_hold_before_writing_anything() {
+    let d = common::fresh_dir("flume-too-large");
+    for (text, want) in [
+        ("dx = 1e-5\n", "F.toml:1: dx = 0.00001 makes about 7.3e10 particles"),
+        (
+            "dx = 0.04\n\ntmax = 1e9\n",
+            "F.toml:3: tmax = 1000000000 at paddle.rate = 1000 makes a paddle series of about 1.0e12 samples",
+        ),
+    ] {
+        std::fs::write(d.join("F.toml"), text).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+            .args(["flume", "build", "F.toml", "case"])
+            .current_dir(&d)
+            .env("SPHYSICS_MAX_MEMORY", "1G")
+            .output()
+            .expect("run sphysics");
+        assert_eq!(out.status.code(), Some(1), "{text:?}: {out:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(want), "{text:?}: {err}");
+        assert!(!d.join("case").exists(), "{text:?}: a case folder was left");
+    }
+    // a description that fits is built as before
+    std::fs::write(d.join("F.toml"), "dx = 0.04\ntmax = 0.01\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(["flume", "build", "F.toml", "case"])
+        .current_dir(&d)
+        .env("SPHYSICS_MAX_MEMORY", "1G")
+        .output()
+        .expect("run sphysics");
+    assert!(out.status.success(), "{out:?}");
+}

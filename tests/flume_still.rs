@@ -235,12 +235,17 @@ fn still_flume_full_length() {
 }
 
 /// Builds and runs the short still flume with density diffusion δ = 0.1
-/// (`SPHYSICS_FAST_DELTA`, the hydrostatic form when `hydrostatic`); the
+/// (the description's `[numerics]`, the hydrostatic form when
+/// `hydrostatic`); the
 /// wall transducers' (mean error, standard deviation) as parts of
 /// rho g (h - z), by name.
 fn with_diffusion(tag: &str, hydrostatic: bool) -> Vec<(String, f64, f64)> {
     let d = common::fresh_dir(tag);
-    let text = description(0.02, 1.5, 2.0, &[1.0]);
+    let text = format!(
+        "{}\n[numerics]\nmode = \"fast\"\ndensity_diffusion = 0.1\n\
+         density_diffusion_hydrostatic = {hydrostatic}\n",
+        description(0.02, 1.5, 2.0, &[1.0])
+    );
     std::fs::write(d.join("FLUME.toml"), text).unwrap();
     std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
@@ -248,22 +253,23 @@ fn with_diffusion(tag: &str, hydrostatic: bool) -> Vec<(String, f64, f64)> {
         .current_dir(&d)
         .output()
         .unwrap();
-    assert!(out.status.success());
+    assert!(out.status.success(), "{out:?}");
     let case = d.join("case");
-    let mut run = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
-    run.args(["--fast", "-q"])
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q"])
         .current_dir(&case)
-        .env("SPHYSICS_FAST_DELTA", "0.1");
-    if hydrostatic {
-        run.env("SPHYSICS_FAST_DELTA_HYDROSTATIC", "1");
-    } else {
-        run.env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC");
-    }
-    let out = run.output().unwrap();
+        .env_remove("SPHYSICS_FAST_DELTA")
+        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+        .output()
+        .unwrap();
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("density diffusion δ = 0.1"),
+        "{out:?}"
     );
     let (ph, p) = series(&case.join("pressure.csv"), 0.5);
     let list = transducers(&case);

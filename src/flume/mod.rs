@@ -21,6 +21,7 @@ pub mod series;
 use crate::error::{Error, Result};
 use crate::gen::waveflume_aau::FlumeGeometry;
 use crate::gen::Gen;
+use crate::solver::numerics::{self, Numerics};
 use serde::{Deserialize, Serialize};
 use series::{Layout, PaddleSeries};
 use std::io::Write;
@@ -64,6 +65,9 @@ pub struct Flume {
     pub gauge: Vec<Gauge>,
     /// Pressure transducers (Table C.2).
     pub transducer: Vec<Transducer>,
+    /// The numerics the case runs with (written to the case's `NUMERICS`,
+    /// which `sphysics2d` reads; see [`crate::solver::numerics`]).
+    pub numerics: Numerics,
 }
 
 /// The piston paddle.
@@ -165,6 +169,7 @@ impl Default for Flume {
             structure: Structure::default(),
             gauge: default_gauges(),
             transducer: default_transducers(),
+            numerics: Numerics::default(),
         }
     }
 }
@@ -338,6 +343,7 @@ impl Flume {
                 format!("{} = {} is not valid: {}", what, v, need),
             ))
         };
+        self.numerics.check(name, text, "numerics.")?;
         let s = &self.structure;
         for (what, v) in [
             ("dx", self.dx),
@@ -619,8 +625,22 @@ platform_level = {pl:?}   # underside of the platform above the bed
 platform_length = {plen:?}  # how far the platform reaches out from the wall (inferred)
 thickness = {thk:?}       # wall and platform (20 mm plywood)
 
+[numerics]
+# What the case runs with; the builder writes it to the case's NUMERICS file,
+# which sphysics2d reads (--fast / --faithful choose the mode over it).
+mode = "{mode}"         # "fast" or "faithful" (the original's numerics, byte for byte)
+density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: off; fast mode only
+density_diffusion_hydrostatic = {ddh}  # the hydrostatic-corrected form (Fourtakas et al. 2019)
+
 # Wave gauges of Table C.3; position = distance from the wall toward the paddle.
 "#,
+        mode = if d.numerics.mode == numerics::Mode::Fast {
+            "fast"
+        } else {
+            "faithful"
+        },
+        dd = d.numerics.density_diffusion,
+        ddh = d.numerics.density_diffusion_hydrostatic,
         dx = d.dx,
         depth = d.depth,
         tmax = d.tmax,
@@ -810,14 +830,111 @@ pub fn paddle_series(f: &Flume, base: &Path) -> Result<PaddleSeries> {
 /// Build the case folder `dir` for the description in the file `toml_path`.
 pub fn build_file(toml_path: &Path, dir: &Path) -> Result<Counts> {
     let text = std::fs::read_to_string(toml_path).map_err(|e| Error::io(toml_path, e))?;
-    let f = parse(&toml_path.display().to_string(), &text)?;
+    let name = toml_path.display().to_string();
+    let f = parse(&name, &text)?;
+    f.check_size(&name, Some(&text))?;
     let base = toml_path.parent().unwrap_or(Path::new("."));
     build(&f, base, dir)
 }
 
+/// Bytes the builder holds per particle (the generator's arrays) and per
+/// sample of a designed paddle series (time and position, and the text).
+const BUILD_BYTES_PER_SAMPLE: f64 = 64.0;
+
+impl Flume {
+    /// About how many particles the description makes (the water body and
+    /// the boundary chains) and how many samples its designed paddle series
+    /// has (0 for a series file, which is as long as the file).
+    pub fn estimate(&self) -> (f64, f64) {
+        let s = &self.structure;
+        let length = self.paddle.x + self.paddle.distance + s.thickness;
+        let water = self.depth * self.paddle.distance / (self.dx * self.dx);
+        let boundary =
+            (2.0 * length + 2.0 * self.paddle.top + 2.0 * s.platform_length + s.toe_length)
+                / self.dx;
+        let samples = if self.regular().is_some() {
+            self.tmax * self.paddle.rate
+        } else {
+            0.0
+        };
+        (water + boundary, samples)
+    }
+
+    /// Refuse a description whose build would need more memory than the
+    /// process may use (the memory available, `ulimit -v`, the cgroup's
+    /// limit, `SPHYSICS_MAX_MEMORY`: see [`crate::solver::limits`]), naming
+    /// the value responsible, before anything is written.
+    pub fn check_size(&self, name: &str, text: Option<&str>) -> Result<()> {
+        let Some((lim, whose)) = crate::solver::limits::limit()? else {
+            return Ok(());
+        };
+        let (np, samples) = self.estimate();
+        let particles = np * crate::gen::input::GEN_BYTES_PER_PARTICLE as f64;
+        let series = samples * BUILD_BYTES_PER_SAMPLE;
+        let human = |b: f64| crate::solver::limits::human(b.min(u64::MAX as f64) as u64);
+        let refuse = |table: &str, key: &str, msg: String| match text
+            .and_then(|t| key_line(t, table, None, key))
+        {
+            Some(l) => Err(Error::at(name, l, msg)),
+            None => Err(Error::file(name, msg)),
+        };
+        if particles.is_nan() || particles > lim as f64 {
+            return refuse(
+                "",
+                "dx",
+                format!(
+                    "dx = {} makes about {:.1e} particles, which need about {} to build, more \
+                     than {} ({})",
+                    self.dx,
+                    np,
+                    human(particles),
+                    whose,
+                    crate::solver::limits::human(lim)
+                ),
+            );
+        }
+        if series.is_nan() || particles + series > lim as f64 {
+            return refuse(
+                "",
+                "tmax",
+                format!(
+                    "tmax = {} at paddle.rate = {} makes a paddle series of about {:.1e} \
+                     samples, which need about {}, more than {} ({})",
+                    self.tmax,
+                    self.paddle.rate,
+                    samples,
+                    human(series),
+                    whose,
+                    crate::solver::limits::human(lim)
+                ),
+            );
+        }
+        Ok(())
+    }
+}
+
 /// Build the case folder `dir` for the flume `f` (`base`: where a relative
 /// series path starts). The generator's screen output goes to `gen.log`.
+/// Nothing is left of a build that fails: a folder it made is removed, and
+/// in a folder that was there the files it wrote before the generator's
+/// commit are.
 pub fn build(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
+    f.check_size("flume description", None)?;
+    let existed = dir.exists();
+    let r = build_in(f, base, dir);
+    if r.is_err() {
+        if existed {
+            for name in [SERIES_FILE, "gen.log"] {
+                let _ = std::fs::remove_file(dir.join(name));
+            }
+        } else {
+            let _ = std::fs::remove_dir_all(dir);
+        }
+    }
+    r
+}
+
+fn build_in(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
     let s = paddle_series(f, base)?;
     let x_start = f.paddle.x + s.x[0];
     if x_start - f.dx < 0.0 {
@@ -844,6 +961,7 @@ pub fn build(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
     g.main_program()?;
     g.commit()?;
     crate::gen::write_atomic(&dir.join(PROBES_FILE), probes_text(f, &geo).as_bytes())?;
+    crate::gen::write_atomic(&dir.join(numerics::FILE), f.numerics.to_text().as_bytes())?;
     let c = &g.c;
     Ok(Counts {
         np: c.np,

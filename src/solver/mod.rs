@@ -39,6 +39,7 @@ pub mod marching_conservative;
 pub mod marching_symplectic;
 pub mod marching_verlet;
 pub mod moving_obj;
+pub mod numerics;
 pub mod output;
 pub mod parameters;
 pub mod particle_interaction;
@@ -486,14 +487,18 @@ fn run_kind<X: Real>(
     let mut s: Sph<X> = Sph::new(dir, scr);
     s.switches = sw;
     s.par = sweep::Par::new(sw.threads).map_err(|e| Error::file("sphysics2d", e))?;
-    s.par.fast = sw.fast;
+    // The mode and density diffusion: the flags, the folder's NUMERICS
+    // (a flume case's), the environment.
+    let (fast, delta, said) = numerics::choose(dir, sw.fast, sw.faithful)?;
+    if let Some(line) = said {
+        let _ = writeln!(std::io::stderr(), "sphysics2d: {line}");
+    }
+    s.switches.fast = fast;
+    s.par.fast = fast;
+    s.par.delta = delta;
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");
-    if sw.fast {
-        s.par.delta =
-            fast::DensityDiffusion::from_env().map_err(|e| Error::file("sphysics2d", e))?;
-    }
     s.progress = progress;
     let par = s.par.clone();
     let r = par.install(|| s.main_program());

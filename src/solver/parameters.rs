@@ -87,6 +87,9 @@ pub struct Switches {
     /// the pair sweeps arranged for speed; the output bytes still do not
     /// depend on the thread count.
     pub fast: bool,
+    /// The faithful mode even where the folder's NUMERICS asks for fast
+    /// mode (`--faithful`, see [`crate::solver::numerics`]).
+    pub faithful: bool,
     /// Resume an interrupted run from its exact checkpoint (`--resume`, see
     /// [`crate::solver::checkpoint`]) instead of starting from INDAT.
     pub resume: bool,

@@ -41,6 +41,10 @@ pub struct RunArgs {
     /// arranged for speed (the bytes still do not depend on --threads)
     #[arg(long)]
     pub fast: bool,
+    /// The faithful mode even in a folder whose NUMERICS file (a flume
+    /// case's) asks for fast mode
+    #[arg(long, conflicts_with = "fast")]
+    pub faithful: bool,
     /// Go on from the exact checkpoint (CHECKPOINT) an interrupted run left:
     /// the outputs are then those of the uninterrupted run
     #[arg(long)]
@@ -169,6 +173,7 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
         monaghan_ang_mom: a.monaghan_ang_mom_correction,
         threads: a.threads.unwrap_or(0),
         fast: a.fast,
+        faithful: a.faithful,
         resume: a.resume,
         ..Default::default()
     };

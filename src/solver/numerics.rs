@@ -1,0 +1,285 @@
+//! The numerics a case folder asks for: the file `NUMERICS` (TOML), which
+//! `sphysics flume build` writes from the description's `[numerics]` table,
+//! so that `sphysics2d` / `sphysics run` in a flume case runs the numerics
+//! the flume was described with, without flags, and says which on stderr.
+//!
+//! A folder without the file runs as the original would (the faithful mode
+//! unless `--fast`): the original's cases never have one. The flags still
+//! choose over the file: `--fast` runs fast mode, `--faithful` the faithful
+//! mode (refused where the file asks for physics only fast mode has).
+//!
+//! Keys (all optional):
+//! - `mode`: `"fast"` (default) or `"faithful"`;
+//! - `density_diffusion`: δ of the Molteni & Colagrossi (2009) density
+//!   diffusion term, 0 (default: off) to 1 (DualSPHysics' usual 0.1);
+//! - `density_diffusion_hydrostatic`: the hydrostatic-corrected form of
+//!   Fourtakas et al. (2019) (needs δ > 0).
+//!
+//! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
+//! are the way to try a δ on a folder without the file; with the file they
+//! are refused, so that a run never takes two answers to one question.
+
+use super::fast::DensityDiffusion;
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The file's name in a case folder.
+pub const FILE: &str = "NUMERICS";
+
+/// The solver mode a case asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// The original's numerics, byte for byte.
+    Faithful,
+    /// Fast mode (`--fast`): the same physics arranged for speed, and the
+    /// new physics options.
+    Fast,
+}
+
+/// The contents of `NUMERICS` (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Numerics {
+    pub mode: Mode,
+    /// δ of the density diffusion (0: off).
+    pub density_diffusion: f64,
+    /// The hydrostatic-corrected form of the density diffusion.
+    pub density_diffusion_hydrostatic: bool,
+}
+
+impl Default for Numerics {
+    fn default() -> Self {
+        Numerics {
+            mode: Mode::Fast,
+            density_diffusion: 0.0,
+            density_diffusion_hydrostatic: false,
+        }
+    }
+}
+
+/// The 1-based line of `key = ...` in `text`, for messages.
+fn line_of(text: &str, key: &str) -> Option<usize> {
+    text.lines()
+        .position(|l| {
+            l.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|r| r.trim_start().starts_with('='))
+        })
+        .map(|i| i + 1)
+}
+
+impl Numerics {
+    /// Values no run can use, refused with the line that gives them
+    /// (`text`: the file's text, when there is one; `table`: the prefix of
+    /// the keys in messages, e.g. "numerics." in a flume description).
+    pub fn check(&self, name: &str, text: Option<&str>, table: &str) -> Result<()> {
+        let err = |key: &str, msg: String| match text.and_then(|t| line_of(t, key)) {
+            Some(l) => Error::at(name, l, msg),
+            None => Error::file(name, msg),
+        };
+        let d = self.density_diffusion;
+        if !(d.is_finite() && (0.0..=1.0).contains(&d)) {
+            return Err(err(
+                "density_diffusion",
+                format!(
+                    "{table}density_diffusion = {d} is not valid: δ must be from 0 (off) to 1 \
+                     (0.1 is the usual value)"
+                ),
+            ));
+        }
+        if self.density_diffusion_hydrostatic && d == 0.0 {
+            return Err(err(
+                "density_diffusion_hydrostatic",
+                format!(
+                    "{table}density_diffusion_hydrostatic = true needs {table}density_diffusion \
+                     above 0 (the correction is of the diffusion term)"
+                ),
+            ));
+        }
+        if self.mode == Mode::Faithful && d > 0.0 {
+            return Err(err(
+                "density_diffusion",
+                format!(
+                    "{table}density_diffusion = {d} needs {table}mode = \"fast\": the faithful \
+                     mode runs the original's numerics only"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The file's text parsed and checked (`name` for messages).
+    pub fn parse(name: &str, text: &str) -> Result<Numerics> {
+        let n: Numerics = toml::from_str(text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let msg = e.message().to_string();
+            match line {
+                Some(l) => Error::at(name, l, msg),
+                None => Error::file(name, msg),
+            }
+        })?;
+        n.check(name, Some(text), "")?;
+        Ok(n)
+    }
+
+    /// The folder's `NUMERICS`, if it has one.
+    pub fn read(dir: &Path) -> Result<Option<Numerics>> {
+        let path = dir.join(FILE);
+        match std::fs::read_to_string(&path) {
+            Ok(t) => Numerics::parse(FILE, &t).map(Some),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+            Err(e) => Err(Error::io(&path, e)),
+        }
+    }
+
+    /// The file as the flume builder writes it.
+    pub fn to_text(&self) -> String {
+        let mode = match self.mode {
+            Mode::Fast => "fast",
+            Mode::Faithful => "faithful",
+        };
+        format!(
+            "# The numerics of this case (written by `sphysics flume build` from the\n\
+             # description's [numerics] table); sphysics2d reads it. --fast and\n\
+             # --faithful choose the mode over it.\n\
+             mode = \"{mode}\"\n\
+             density_diffusion = {:?}   # delta of Molteni & Colagrossi (2009); 0: off\n\
+             density_diffusion_hydrostatic = {}   # Fourtakas et al. (2019) form\n",
+            self.density_diffusion, self.density_diffusion_hydrostatic
+        )
+    }
+
+    /// The density diffusion switch of fast mode.
+    pub fn diffusion(&self) -> DensityDiffusion {
+        DensityDiffusion {
+            delta: self.density_diffusion as f32,
+            hydrostatic: self.density_diffusion_hydrostatic,
+        }
+    }
+}
+
+/// The mode and the density diffusion a run takes, from the flags
+/// (`--fast`, `--faithful`), the folder's `NUMERICS` and the environment;
+/// and the line that says so (None: a folder without `NUMERICS`, where
+/// nothing new is said).
+pub fn choose(
+    dir: &Path,
+    fast_flag: bool,
+    faithful_flag: bool,
+) -> Result<(bool, DensityDiffusion, Option<String>)> {
+    if fast_flag && faithful_flag {
+        return Err(Error::file(
+            "sphysics2d",
+            "--fast and --faithful: choose one mode",
+        ));
+    }
+    let env = || DensityDiffusion::from_env().map_err(|e| Error::file("sphysics2d", e));
+    let Some(n) = Numerics::read(dir)? else {
+        let fast = fast_flag;
+        let d = if fast { env()? } else { Default::default() };
+        return Ok((fast, d, None));
+    };
+    if std::env::var_os("SPHYSICS_FAST_DELTA").is_some()
+        || std::env::var_os("SPHYSICS_FAST_DELTA_HYDROSTATIC").is_some()
+    {
+        return Err(Error::file(
+            FILE,
+            "the folder's NUMERICS sets the density diffusion: unset SPHYSICS_FAST_DELTA \
+             and SPHYSICS_FAST_DELTA_HYDROSTATIC, or edit NUMERICS",
+        ));
+    }
+    let fast = if fast_flag {
+        true
+    } else if faithful_flag {
+        if n.density_diffusion > 0.0 {
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "density_diffusion = {} needs fast mode: run without --faithful, or set \
+                     density_diffusion = 0 in NUMERICS",
+                    n.density_diffusion
+                ),
+            ));
+        }
+        false
+    } else {
+        n.mode == Mode::Fast
+    };
+    let d = if fast {
+        n.diffusion()
+    } else {
+        Default::default()
+    };
+    let how = if fast_flag || faithful_flag {
+        "the flag over NUMERICS"
+    } else {
+        "from NUMERICS"
+    };
+    let mut line = format!(
+        "numerics {how}: {} mode",
+        if fast { "fast" } else { "faithful" }
+    );
+    if d.delta > 0.0 {
+        line.push_str(&format!(
+            ", density diffusion δ = {} ({})",
+            d.delta,
+            if d.hydrostatic {
+                "Molteni & Colagrossi 2009, hydrostatic-corrected as Fourtakas et al. 2019"
+            } else {
+                "Molteni & Colagrossi 2009"
+            }
+        ));
+    } else {
+        line.push_str(", no density diffusion");
+    }
+    Ok((fast, d, Some(line)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_and_round_trip() {
+        let n = Numerics::parse("NUMERICS", "").unwrap();
+        assert_eq!(n, Numerics::default());
+        let m = Numerics {
+            mode: Mode::Fast,
+            density_diffusion: 0.1,
+            density_diffusion_hydrostatic: true,
+        };
+        assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
+    }
+
+    #[test]
+    fn bad_values_name_their_line() {
+        for (text, line, what) in [
+            (
+                "mode = \"fast\"\ndensity_diffusion = 2.0\n",
+                2,
+                "density_diffusion = 2",
+            ),
+            ("density_diffusion = -0.1\n", 1, "density_diffusion = -0.1"),
+            (
+                "mode = \"fast\"\n\ndensity_diffusion_hydrostatic = true\n",
+                3,
+                "needs density_diffusion",
+            ),
+            (
+                "mode = \"faithful\"\ndensity_diffusion = 0.1\n",
+                2,
+                "needs mode = \"fast\"",
+            ),
+            ("mode = \"quick\"\n", 1, "unknown variant"),
+            ("\nspeed = 1\n", 2, "unknown field"),
+        ] {
+            let e = Numerics::parse("NUMERICS", text).unwrap_err();
+            assert_eq!(e.line, Some(line), "{text:?}: {e}");
+            assert!(e.to_string().contains(what), "{text:?}: {e}");
+        }
+    }
+}
