@@ -158,9 +158,42 @@ impl Viscosity for LaminarSps {
         j: usize,
         g: &Grad,
     ) -> ([[f32; 4]; 2], f32, f32) {
-        let tau_xx_c = c.tau_xx_uno_rho2[i] + c.tau_xx_uno_rho2[j];
-        let tau_xz_c = c.tau_xz_uno_rho2[i] + c.tau_xz_uno_rho2[j];
-        let tau_zz_c = c.tau_zz_uno_rho2[i] + c.tau_zz_uno_rho2[j];
+        let tau_c = [
+            c.tau_xx_uno_rho2[i] + c.tau_xx_uno_rho2[j],
+            c.tau_xz_uno_rho2[i] + c.tau_xz_uno_rho2[j],
+            c.tau_zz_uno_rho2[i] + c.tau_zz_uno_rho2[j],
+        ];
+        LaminarSps::terms_of(c, a, g, tau_c)
+    }
+    #[inline(always)]
+    fn add_i(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
+        *ax += t[0][0];
+        *az += t[0][1];
+        *ax += t[1][0];
+        *az += t[1][1];
+    }
+    #[inline(always)]
+    fn add_j(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
+        *ax -= t[0][2];
+        *az -= t[0][3];
+        *ax -= t[1][2];
+        *az -= t[1][3];
+    }
+}
+
+impl LaminarSps {
+    /// [`Viscosity::terms`] from the pair's summed SPS stresses per unit
+    /// rho^2, `tau_c` = (xx, xz, zz) of i plus those of j: fast mode's
+    /// batched walk carries them with the sides' values instead of reading
+    /// them by index.
+    #[inline(always)]
+    pub fn terms_of<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        g: &Grad,
+        tau_c: [f32; 3],
+    ) -> ([[f32; 4]; 2], f32, f32) {
+        let [tau_xx_c, tau_xz_c, tau_zz_c] = tau_c;
         let sps = [
             a.pmj * (tau_xx_c * g.frxi + tau_xz_c * g.frzi),
             a.pmj * (tau_xz_c * g.frxi + tau_zz_c * g.frzi),
@@ -179,20 +212,6 @@ impl Viscosity for LaminarSps {
                 * (a.dux * (tau_xx_c * g.frxj + tau_xz_c * g.frzj)
                     + a.duz * (tau_xz_c * g.frxj + tau_zz_c * g.frzj));
         ([sps, lam], term2i, term2j)
-    }
-    #[inline(always)]
-    fn add_i(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
-        *ax += t[0][0];
-        *az += t[0][1];
-        *ax += t[1][0];
-        *az += t[1][1];
-    }
-    #[inline(always)]
-    fn add_j(ax: &mut f32, az: &mut f32, t: &[[f32; 4]; 2]) {
-        *ax -= t[0][2];
-        *az -= t[0][3];
-        *ax -= t[1][2];
-        *az -= t[1][3];
     }
 }
 

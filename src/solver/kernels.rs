@@ -15,6 +15,26 @@ pub trait Kernel: Send + Sync {
     fn tensile<X: Real>(c: &Common<X>) -> bool;
     /// W(r) and grad W for the pair vector (drx, drz) with r^2 = rr2.
     fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32);
+    /// [`Kernel::kernel`] with the same operations and without a branch
+    /// (each branch computed, the one the test picks selected), for fast
+    /// mode's loops on vector lanes.
+    #[inline(always)]
+    fn kernel_lanes<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        Self::kernel(c, drx, drz, rr2)
+    }
+}
+
+/// `K` with [`Kernel::kernel_lanes`] as its kernel.
+pub struct Lanes<K>(std::marker::PhantomData<K>);
+impl<K: Kernel> Kernel for Lanes<K> {
+    #[inline(always)]
+    fn tensile<X: Real>(c: &Common<X>) -> bool {
+        K::tensile(c)
+    }
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        K::kernel_lanes(c, drx, drz, rr2)
+    }
 }
 
 /// Port of kernel_gaussian_2D.
@@ -86,6 +106,30 @@ impl Kernel for Cubic {
             let frz = (X::w(fac) * drz).r4();
             (Wab, frx, frz)
         }
+    }
+    #[inline(always)]
+    fn kernel_lanes<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let rad = rr2.sqrt();
+        let qq = rad / c.h;
+        let tmq = 2.0 - qq;
+        let tm2 = tmq * tmq;
+        let tm3 = tm2 * tmq;
+        let q2 = qq * qq;
+        let q3 = q2 * qq;
+        let outer = rr2 > c.h2;
+        let Wab = if outer {
+            c.a24 * tm3
+        } else {
+            c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3)
+        };
+        let fac = if outer {
+            c.c2 * tm2 / rad
+        } else {
+            (c.c1 * qq + c.d1 * q2) / rad
+        };
+        let frx = (X::w(fac) * drx).r4();
+        let frz = (X::w(fac) * drz).r4();
+        (Wab, frx, frz)
     }
 }
 

@@ -90,6 +90,8 @@ pub struct Sph<X: Real> {
     /// Fast mode's particle values in the list's order, refilled at every
     /// sweep (kept so no sweep allocates them).
     pub fast_places: fast::batched::Places<X>,
+    /// The repulsive-force walk's values by place (fast mode).
+    pub fast_wall_places: fast::repulsive::WallPlaces<X>,
     /// Fast mode: each particle's kind in the cell lists as the last
     /// `rebuild_lists` filed them, or would have (see
     /// [`marching::Sph::rebuild_lists`]); None before the first.
@@ -129,6 +131,7 @@ impl<X: Real> Sph<X> {
             indat_lines: Vec::new(),
             fast_list: None,
             fast_places: Default::default(),
+            fast_wall_places: Default::default(),
             fast_kind: None,
         }
     }

@@ -53,7 +53,7 @@
 
 use crate::error::Result;
 use crate::fortran::intrinsics::fmax;
-use crate::solver::calc_viscosity::Viscosity;
+use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
@@ -184,10 +184,10 @@ impl<X: Real> Neighbours<X> {
 /// One particle's sums: the six every run needs, and the CSPH gradients and
 /// vorticity terms the scalar walks add when the run reads them.
 #[derive(Clone, Copy, Default)]
-struct Sums {
-    six: Six,
-    grad: [f32; 8],
-    curl: [f32; 2],
+pub(super) struct Sums {
+    pub(super) six: Six,
+    pub(super) grad: [f32; 8],
+    pub(super) curl: [f32; 2],
 }
 
 /// What a sweep sums besides the six sums every run needs: the CSPH
@@ -195,22 +195,22 @@ struct Sums {
 /// Run-time flags, not type parameters: the scalar walks run only where
 /// the batched one cannot, and one compiled copy serves all four cases.
 #[derive(Clone, Copy)]
-struct Reads {
-    grad: bool,
-    curl: bool,
+pub(super) struct Reads {
+    pub(super) grad: bool,
+    pub(super) curl: bool,
     /// Repulsive-force walls (iBC = 1): a pair of a wall particle with a
     /// fluid one gives the fluid particle the wall force and the wall
     /// viscosity only (`Some(amc)`: the angular-momentum form of
     /// monaghanBC or not); None: the dynamic boundary's full terms.
-    walls: Option<bool>,
+    pub(super) walls: Option<bool>,
     /// Density diffusion of fluid-fluid pairs (see
     /// [`super::DensityDiffusion`]): δ h c0, 0.01 h², and for the
     /// hydrostatic form ρ0, ρ0 g / B and 1/γ.
-    delta: Option<Delta>,
+    pub(super) delta: Option<Delta>,
 }
 
 #[derive(Clone, Copy)]
-struct Delta {
+pub(super) struct Delta {
     dhc: f32,
     eta2: f32,
     hydro: Option<(f32, f32, f32)>,
@@ -239,8 +239,19 @@ impl Delta {
         e: &Near<X>,
         fr: (f32, f32),
     ) -> (f32, f32) {
+        self.terms_of(e, [c.rhop[i], c.rhop[j]], [c.pm[i], c.pm[j]], fr)
+    }
+
+    /// [`Delta::terms`] from the densities and masses of i and j.
+    #[inline(always)]
+    pub(super) fn terms_of<X: Real>(
+        &self,
+        e: &Near<X>,
+        [ri, rj]: [f32; 2],
+        [pmi, pmj]: [f32; 2],
+        fr: (f32, f32),
+    ) -> (f32, f32) {
         let (drx, drz) = (e.drx.r4(), e.drz.r4());
-        let (ri, rj) = (c.rhop[i], c.rhop[j]);
         let mut d = rj - ri;
         if let Some((rho0, k, inv_gamma)) = self.hydro {
             // ρ^H_j - ρ^H_i: j is deeper (denser) by ρ0 g (z_i - z_j) / B
@@ -249,7 +260,7 @@ impl Delta {
         // (x_j - x_i)·∇_i W ≥ 0
         let q = -(drx * fr.0 + drz * fr.1) / (e.rr2 + self.eta2);
         let t = self.dhc * 2.0 * d * q;
-        (t * c.pm[j] / rj, -t * c.pm[i] / ri)
+        (t * pmj / rj, -t * pmi / ri)
     }
 }
 
@@ -341,12 +352,12 @@ fn largest(parts: Vec<f32>) -> f32 {
 /// A pair inside the support: the later place b, its particle j, the
 /// distance vector from j to the earlier particle and r^2.
 #[derive(Clone, Copy, Default)]
-struct Near<X> {
-    b: u32,
-    j: u32,
-    drx: X,
-    drz: X,
-    rr2: f32,
+pub(super) struct Near<X> {
+    pub(super) b: u32,
+    pub(super) j: u32,
+    pub(super) drx: X,
+    pub(super) drz: X,
+    pub(super) rr2: f32,
 }
 
 /// The pairs of particle i with the places `later` that lie inside the
@@ -421,12 +432,27 @@ pub(super) fn pair_terms<X: Real, K: Kernel, V: Viscosity>(
     i: usize,
     j: usize,
 ) -> (Terms<V::T>, PairStart<X>) {
+    pair_terms_by::<X, K, V::T>(c, a, b, drx, drz, rr2, |va, g| V::terms(c, va, i, j, g))
+}
+
+/// [`pair_terms`] with the viscosity's terms from `visc` (the batched
+/// repulsive-force walk gives them from values it carries).
+#[inline(always)]
+pub(super) fn pair_terms_by<X: Real, K: Kernel, VT>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    visc: impl FnOnce(&ViscArgs<X>, &Grad) -> (VT, f32, f32),
+) -> (Terms<VT>, PairStart<X>) {
     let st = pair_start_values::<X, K>(c, a, b, drx, drz, rr2);
     let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
     let (frx, frz) = (g.frxi, g.frzi);
     let p_v = pressure_term_values::<X, K>(c, a, b, Wab);
     let (pmi, pmj) = (a.pm, b.pm);
-    let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
+    let (visc, term2i, term2j) = visc(&st.visc, &g);
     let term1 = 0.5 * p_v * (frx * dux + frz * duz);
     let dot2 = dux * frx + duz * frz;
     let wi = pmj * Wab * st.one_over_rhobar;
@@ -503,7 +529,7 @@ fn apply<V: Viscosity>(si: &mut Six, sj: &mut Six, t: &Terms<V::T>) {
 /// those [`gather`] sums from either end (the distance vector from j's end
 /// is the exact negation of this one), each computed once.
 #[inline(always)]
-fn pair<X: Real, K: Kernel, V: Viscosity>(
+pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
     i: usize,
     e: &Near<X>,
@@ -697,7 +723,7 @@ pub(super) unsafe fn put_six(acc: &SphAcc, k: usize, s: &Six) {
 /// # Safety
 /// The caller owns index k of `acc`'s arrays.
 #[inline(always)]
-unsafe fn put_sums(acc: &SphAcc, k: usize, s: &Sums, rd: Reads) {
+pub(super) unsafe fn put_sums(acc: &SphAcc, k: usize, s: &Sums, rd: Reads) {
     put_six(acc, k, &s.six);
     if rd.grad {
         let g = [
@@ -891,10 +917,18 @@ impl<X: Real> Sph<X> {
         // keep their zeros.
         let [_, all] = ac_main_spans(&self.c);
         let acc = SphAcc::take(&mut self.c);
-        let visc_dt = crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
-            self.opt.viscosity,
-            V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
-        ));
+        let visc_dt = if curl || self.par.fast_scalar {
+            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+                self.opt.viscosity,
+                V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
+            ))
+        } else {
+            let places = &mut self.fast_wall_places;
+            crate::with_kernel_static!(self.opt.kernel, K => crate::with_viscosity!(
+                self.opt.viscosity,
+                V => super::repulsive::sweep_repulsive::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start, places)
+            ))
+        };
         acc.restore(&mut self.c);
         let c = &mut self.c;
         c.visc_dt = fmax(visc_dt, c.visc_dt);

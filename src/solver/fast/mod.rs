@@ -69,6 +69,7 @@ impl DensityDiffusion {
 pub mod batched;
 pub mod dalrymple;
 pub mod filter;
+pub mod repulsive;
 pub mod verlet;
 
 /// `n` consecutive ranges of the particles 0..start.len()-1 with about

@@ -1,0 +1,569 @@
+//! Fast mode's batched walk for the repulsive-force walls (Monaghan 1994;
+//! golden cases 3 and 4, the AAU flume), with the laminar + SPS viscosity
+//! or another, and with fast mode's density diffusion: the same result bit
+//! for bit as the scalar walk of [`super::dalrymple`] (its `pair` and
+//! `sweep_verlet`), each pair evaluated once.
+//!
+//! A block of places' pairs inside the support is packed with both sides'
+//! values ([`Row`]: the dynamic boundary's [`Side`] and, for the SPS
+//! viscosity, the SPS stresses per unit rho^2 and the volume) into fixed
+//! arrays ([`Batch`]); the fluid-fluid terms of every pair, the four CSPH
+//! velocity gradients the SPS stresses read and the density-diffusion
+//! terms are computed in loops without branches or indexed reads, which the
+//! compiler turns into vector code (compiled for AVX2 where the processor
+//! has it); then the pairs are added place by place in the scalar walk's
+//! order. A pair of a wall particle with a fluid one is left to the scalar
+//! walk's `pair` at its place in that order (it reads the wall's normals by
+//! index, and walls are a small share of the pairs).
+//!
+//! What is summed is what the run reads: of the eight CSPH gradients only
+//! the velocity ones (the SPS stresses' input; the density and energy ones
+//! are read by the Riemann solver only, which does not run here), and no
+//! vorticity (frames that write it run the scalar walk).
+#![allow(non_snake_case)]
+
+use crate::fortran::intrinsics::fmax;
+use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
+use crate::solver::common::Common;
+use crate::solver::kernels::{Kernel, Lanes};
+use crate::solver::particle_interaction::{Side, SphAcc};
+use crate::solver::real::Real;
+use crate::solver::sweep::{support, Par};
+
+use super::dalrymple::{by_ranges, forces, pair, pair_terms_by, put_sums, Near, Reads, Sums};
+use super::verlet::{Later, Offset, Offsets, Verlet};
+
+/// The viscosities of the batched walk: their terms from the values the
+/// batch carries (the SPS stresses of both sides) instead of by index.
+pub(super) trait ByTau: Viscosity {
+    /// [`Viscosity::terms`] with the SPS stresses per unit rho^2 (xx, xz,
+    /// zz) of i and of j.
+    fn terms_tau<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        g: &Grad,
+        ti: [f32; 3],
+        tj: [f32; 3],
+    ) -> (Self::T, f32, f32);
+}
+
+impl ByTau for Artificial {
+    #[inline(always)]
+    fn terms_tau<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        g: &Grad,
+        _: [f32; 3],
+        _: [f32; 3],
+    ) -> ([f32; 4], f32, f32) {
+        Artificial::terms(c, a, 0, 0, g)
+    }
+}
+
+impl ByTau for Laminar {
+    #[inline(always)]
+    fn terms_tau<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        g: &Grad,
+        _: [f32; 3],
+        _: [f32; 3],
+    ) -> ([f32; 4], f32, f32) {
+        Laminar::terms(c, a, 0, 0, g)
+    }
+}
+
+impl ByTau for LaminarSps {
+    #[inline(always)]
+    fn terms_tau<X: Real>(
+        c: &Common<X>,
+        a: &ViscArgs<X>,
+        g: &Grad,
+        ti: [f32; 3],
+        tj: [f32; 3],
+    ) -> ([[f32; 4]; 2], f32, f32) {
+        // i's stress plus j's, as the faithful routine adds them
+        let tau_c = [ti[0] + tj[0], ti[1] + tj[1], ti[2] + tj[2]];
+        LaminarSps::terms_of(c, a, g, tau_c)
+    }
+}
+
+/// The fields of a [`Row`]: [`Side`]'s, then the SPS stresses per unit
+/// rho^2 and the particle volume.
+const UP: usize = 0;
+const WP: usize = 1;
+const RHOP: usize = 2;
+const CS: usize = 3;
+const PR: usize = 4;
+const P: usize = 5;
+const PM: usize = 6;
+const TXX: usize = 7;
+const TXZ: usize = 8;
+const TZZ: usize = 9;
+const VOL: usize = 10;
+/// The number of fields of a [`Row`] in use.
+const FIELDS: usize = 11;
+
+/// A particle's values as the walk reads them, by place.
+#[derive(Clone, Copy, Default)]
+#[repr(C, align(16))]
+pub(super) struct Row([f32; 12]);
+
+impl Row {
+    #[inline(always)]
+    fn of<X: Real>(c: &Common<X>, k: usize, sps: bool) -> Row {
+        let s = Side::of(c, k);
+        let (txx, txz, tzz, vol) = if sps {
+            (
+                c.tau_xx_uno_rho2[k],
+                c.tau_xz_uno_rho2[k],
+                c.tau_zz_uno_rho2[k],
+                c.pVol[k],
+            )
+        } else {
+            (0.0, 0.0, 0.0, 0.0)
+        };
+        Row([
+            s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, txx, txz, tzz, vol, 0.0,
+        ])
+    }
+}
+
+/// The positions and [`Row`]s of the particles of a [`Verlet`] list in its
+/// place order, kept between calls (their buffers are reused).
+#[derive(Default)]
+pub struct WallPlaces<X> {
+    xz: Vec<[X; 2]>,
+    rows: Vec<Row>,
+}
+
+/// Fills `p` for the list `v`: on the workers, a run of places each.
+fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, sps: bool, p: &mut WallPlaces<X>) {
+    let n = v.order.len();
+    p.xz.resize(n, [X::w(0.0); 2]);
+    p.rows.resize(n, Row::default());
+    let gather = |lo: usize, xz: &mut [[X; 2]], rows: &mut [Row]| {
+        let ks = &v.order[lo..lo + xz.len()];
+        for ((k, x), r) in ks.iter().zip(xz).zip(rows) {
+            let k = *k as usize;
+            *x = [c.xp[k], c.zp[k]];
+            *r = Row::of(c, k, sps);
+        }
+    };
+    if par.threads <= 1 || n < 4096 {
+        gather(0, &mut p.xz, &mut p.rows);
+        return;
+    }
+    let t = par.threads;
+    let mut parts = Vec::with_capacity(t);
+    let (mut xz, mut rows) = (&mut p.xz[..], &mut p.rows[..]);
+    for r in 0..t {
+        let m = n * (r + 1) / t - n * r / t;
+        let (x, xr) = xz.split_at_mut(m);
+        let (s, sr) = rows.split_at_mut(m);
+        parts.push(std::sync::Mutex::new((n * r / t, x, s)));
+        (xz, rows) = (xr, sr);
+    }
+    par.map(t, |r| {
+        let mut g = parts[r].lock().expect("one worker per part");
+        let (lo, x, s) = &mut *g;
+        gather(*lo, x, s);
+    });
+}
+
+/// Pairs per batch: its arrays stay in the level-1 cache.
+const BATCH: usize = 128;
+
+/// The fields of [`Batch::out`]: i's force (x, z), continuity, thermal
+/// energy and XSPH terms (negated: x - y is x + (-y) in IEEE arithmetic),
+/// the pair's visc_dt term, j's force, continuity, thermal energy and XSPH
+/// terms, i's and j's four velocity gradients (each subtracted), i's and
+/// j's density-diffusion terms, and the kernel gradient (for those).
+const O_FI: usize = 0;
+const O_VD: usize = 6;
+const O_FJ: usize = 7;
+const O_GI: usize = 13;
+const O_GJ: usize = 17;
+const O_DI: usize = 21;
+const O_DJ: usize = 22;
+const O_FR: usize = 23;
+const OUTS: usize = 25;
+
+/// A batch of pairs, one fixed array per quantity.
+#[repr(C)]
+struct Batch<X> {
+    /// The pairs' j places, distance vectors and squared distances.
+    b: [u32; BATCH],
+    drx: [X; BATCH],
+    drz: [X; BATCH],
+    rr2: [f32; BATCH],
+    si: [[f32; BATCH]; FIELDS],
+    sj: [[f32; BATCH]; FIELDS],
+    out: [[f32; BATCH]; OUTS],
+}
+
+impl<X: Real> Batch<X> {
+    fn new() -> Box<Batch<X>> {
+        Box::new(Batch {
+            b: [0; BATCH],
+            drx: [X::w(0.0); BATCH],
+            drz: [X::w(0.0); BATCH],
+            rr2: [0.0; BATCH],
+            si: [[0.0; BATCH]; FIELDS],
+            sj: [[0.0; BATCH]; FIELDS],
+            out: [[0.0; BATCH]; OUTS],
+        })
+    }
+}
+
+#[inline(always)]
+fn side_at(v: &[[f32; BATCH]; FIELDS], k: usize) -> Side {
+    Side {
+        up: v[UP][k],
+        wp: v[WP][k],
+        rhop: v[RHOP][k],
+        cs: v[CS][k],
+        pr: v[PR][k],
+        p: v[P][k],
+        pm: v[PM][k],
+    }
+}
+
+#[inline(always)]
+fn tau_at(v: &[[f32; BATCH]; FIELDS], k: usize) -> [f32; 3] {
+    [v[TXX][k], v[TXZ][k], v[TZZ][k]]
+}
+
+/// The fluid-fluid terms of the batch's first `n` pairs (the wall pairs'
+/// lanes too, which the additions ignore): the scalar walk's calls over
+/// the batch's arrays.
+#[inline(never)]
+fn batch_terms<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+) {
+    let n = n.min(BATCH);
+    for k in 0..n {
+        let (ti, tj) = (tau_at(&bt.si, k), tau_at(&bt.sj, k));
+        let (t, st) = pair_terms_by::<X, Lanes<K>, V::T>(
+            c,
+            &side_at(&bt.si, k),
+            &side_at(&bt.sj, k),
+            bt.drx[k],
+            bt.drz[k],
+            bt.rr2[k],
+            |va, g| V::terms_tau(c, va, g, ti, tj),
+        );
+        let f = forces::<V>(&t);
+        let o = &mut bt.out;
+        o[O_FI][k] = f[0];
+        o[O_FI + 1][k] = f[1];
+        o[O_FI + 2][k] = t.ar[0];
+        o[O_FI + 3][k] = t.te[0];
+        o[O_FI + 4][k] = -t.xsph[0];
+        o[O_FI + 5][k] = -t.xsph[1];
+        o[O_VD][k] = t.vd;
+        o[O_FJ][k] = f[2];
+        o[O_FJ + 1][k] = f[3];
+        o[O_FJ + 2][k] = t.ar[1];
+        o[O_FJ + 3][k] = t.te[1];
+        o[O_FJ + 4][k] = t.xsph[2];
+        o[O_FJ + 5][k] = t.xsph[3];
+        if GRAD {
+            // gradients_terms' velocity part, from the volumes carried
+            let (dux, duz, g) = (st.dux, st.duz, st.g);
+            let (fxi, fzi) = (bt.sj[VOL][k] * g.frxi, bt.sj[VOL][k] * g.frzi);
+            let (fxj, fzj) = (bt.si[VOL][k] * g.frxj, bt.si[VOL][k] * g.frzj);
+            o[O_GI][k] = dux * fxi;
+            o[O_GI + 1][k] = dux * fzi;
+            o[O_GI + 2][k] = duz * fxi;
+            o[O_GI + 3][k] = duz * fzi;
+            o[O_GJ][k] = dux * fxj;
+            o[O_GJ + 1][k] = dux * fzj;
+            o[O_GJ + 2][k] = duz * fxj;
+            o[O_GJ + 3][k] = duz * fzj;
+        }
+        // stored for every run: a store under a run-time flag would keep
+        // the loop off the vector lanes
+        o[O_FR][k] = st.g.frxi;
+        o[O_FR + 1][k] = st.g.frzi;
+    }
+}
+
+/// The density-diffusion terms of the batch's first `n` pairs (a loop of
+/// its own: the hydrostatic form's power does not run on vector lanes).
+#[inline(always)]
+fn batch_delta<X: Real>(d: &super::dalrymple::Delta, bt: &mut Batch<X>, n: usize) {
+    for k in 0..n.min(BATCH) {
+        let e = Near {
+            b: 0,
+            j: 0,
+            drx: bt.drx[k],
+            drz: bt.drz[k],
+            rr2: bt.rr2[k],
+        };
+        let o = &mut bt.out;
+        let (ai, aj) = d.terms_of(
+            &e,
+            [bt.si[RHOP][k], bt.sj[RHOP][k]],
+            [bt.si[PM][k], bt.sj[PM][k]],
+            (o[O_FR][k], o[O_FR + 1][k]),
+        );
+        o[O_DI][k] = ai;
+        o[O_DJ][k] = aj;
+    }
+}
+
+/// A piece of a place's pairs in a batch: (place, first pair, end of its
+/// pairs, whether the place's last pair is in it).
+type Piece = (usize, usize, usize, bool);
+
+/// What every worker range reads.
+struct Walk<'a, X: Real, D> {
+    c: &'a Common<X>,
+    v: &'a Verlet<X>,
+    l: Later<'a, D>,
+    xz: &'a [[X; 2]],
+    rows: &'a [Row],
+    acc: &'a SphAcc,
+    rd: Reads,
+    first: usize,
+}
+
+/// The scalar walk's result (`dalrymple::sweep_verlet` with `rd`, whose
+/// `walls` is set and `curl` is not), batched: every listed particle's
+/// sums from particle `first` on written into `acc`; the largest visc_dt
+/// term.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn sweep_repulsive<X: Real, K: Kernel, V: ByTau>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    par: &Par,
+    rd: Reads,
+    acc: &SphAcc,
+    first: usize,
+    places: &mut WallPlaces<X>,
+) -> f32 {
+    debug_assert!(rd.walls.is_some() && !rd.curl);
+    match &v.nb {
+        Offsets::Narrow(nb) => walk::<X, K, V, _>(c, v, v.later(nb), par, rd, acc, first, places),
+        Offsets::Wide(nb) => walk::<X, K, V, _>(c, v, v.later(nb), par, rd, acc, first, places),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn walk<X: Real, K: Kernel, V: ByTau, D: Offset>(
+    c: &Common<X>,
+    v: &Verlet<X>,
+    l: Later<D>,
+    par: &Par,
+    rd: Reads,
+    acc: &SphAcc,
+    first: usize,
+    places: &mut WallPlaces<X>,
+) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    let avx2 = !par.fast_portable && std::arch::is_x86_feature_detected!("avx2");
+    by_place(c, v, par, rd.grad, places);
+    let w = Walk {
+        c,
+        v,
+        l,
+        xz: &places.xz,
+        rows: &places.rows,
+        acc,
+        rd,
+        first,
+    };
+    let run = |r: usize| {
+        #[cfg(target_arch = "x86_64")]
+        if avx2 {
+            // SAFETY: the processor has AVX2.
+            return unsafe { range_avx2::<X, K, V, D>(&w, r) };
+        }
+        range::<X, K, V, D>(&w, r)
+    };
+    by_ranges(v, par, run)
+}
+
+/// [`range`] compiled for AVX2: every lane does the scalar code's IEEE
+/// operations (no multiply-add is fused), so the terms are bit for bit
+/// those of the plain build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn range_avx2<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
+    range::<X, K, V, D>(w, r)
+}
+
+/// Worker range r: its pairs in batches, the sums of the places it owns
+/// written into `acc` (from particle `first` on); its largest visc_dt term.
+#[inline(always)]
+fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
+    let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
+    let (walk, lo, hi) = v.ranges[r];
+    let m = hi - lo;
+    // One more than the places owned: where the pairs with a later range's
+    // places put j's terms (dropped).
+    let mut own = vec![Sums::default(); m + 1];
+    let mut bt = Batch::<X>::new();
+    let mut pieces: Vec<Piece> = Vec::new();
+    let mut st = Open {
+        si: Sums::default(),
+        open: false,
+        vd: f32::NEG_INFINITY,
+    };
+    let mut a = walk;
+    let mut from = 0usize;
+    while a < hi {
+        pieces.clear();
+        let mut n = 0usize;
+        while a < hi && n < BATCH {
+            let cand = l.walked(a, lo, hi);
+            let take = (cand.len() - from).min(BATCH - n);
+            let n0 = n;
+            n = pack(c, xz, a, &cand[from..from + take], &mut bt, n);
+            let s = &rows[a].0;
+            for (f, x) in bt.si.iter_mut().zip(s) {
+                f[n0..n].fill(*x);
+            }
+            from += take;
+            let done = from == cand.len();
+            pieces.push((a, n0, n, done));
+            if done {
+                a += 1;
+                from = 0;
+            }
+        }
+        for k in 0..n {
+            let s = &rows[bt.b[k] as usize].0;
+            for (f, x) in bt.sj.iter_mut().zip(s) {
+                f[k] = *x;
+            }
+        }
+        if w.rd.grad {
+            batch_terms::<X, K, V, true>(c, &mut bt, n);
+        } else {
+            batch_terms::<X, K, V, false>(c, &mut bt, n);
+        }
+        if let Some(d) = &w.rd.delta {
+            batch_delta(d, &mut bt, n);
+        }
+        add_pieces::<X, K, V, D>(w, &bt, &pieces, &mut own, lo, hi, &mut st);
+    }
+    for (k, s) in v.order[lo..hi].iter().zip(&own) {
+        let k = *k as usize;
+        if k >= w.first {
+            // SAFETY: each place, and so each particle, has one owner.
+            unsafe { put_sums(w.acc, k, s, w.rd) };
+        }
+    }
+    st.vd
+}
+
+/// Place a's candidates `cs` inside the support packed into the batch from
+/// pair n on; the new number of pairs.
+#[inline(always)]
+fn pack<X: Real, D: Offset>(
+    c: &Common<X>,
+    xz: &[[X; 2]],
+    a: usize,
+    cs: &[D],
+    bt: &mut Batch<X>,
+    mut n: usize,
+) -> usize {
+    let [xi, zi] = xz[a];
+    for &d in cs {
+        let b = a + d.get();
+        let drx = xi - xz[b][0];
+        let drz = zi - xz[b][1];
+        let (rr2, within) = support(c, drx, drz);
+        bt.b[n] = b as u32;
+        bt.drx[n] = drx;
+        bt.drz[n] = drz;
+        bt.rr2[n] = rr2;
+        n += usize::from(within);
+    }
+    n
+}
+
+/// The place being added across the batches of a range, and the largest
+/// visc_dt term so far.
+struct Open {
+    si: Sums,
+    open: bool,
+    vd: f32,
+}
+
+/// Adds the batch's pairs place by place in the scalar walk's order; a
+/// wall pair through the scalar walk's `pair`, a fluid pair from the
+/// batch's terms in the order `pair` adds them.
+#[inline(always)]
+fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
+    w: &Walk<X, D>,
+    bt: &Batch<X>,
+    pieces: &[Piece],
+    own: &mut [Sums],
+    lo: usize,
+    hi: usize,
+    st: &mut Open,
+) {
+    let (c, order, rd) = (w.c, &w.v.order, w.rd);
+    let nb = c.nb as usize;
+    let o = &bt.out;
+    let m = hi - lo;
+    for &(a, k0, k1, done) in pieces {
+        if !st.open {
+            st.si = if a >= lo {
+                own[a - lo]
+            } else {
+                Sums::default()
+            };
+        }
+        st.open = !done;
+        let i = order[a] as usize;
+        for k in k0..k1 {
+            let b = bt.b[k] as usize;
+            let j = order[b] as usize;
+            let sj = &mut own[if b < hi { b - lo } else { m }];
+            let si = &mut st.si;
+            if i <= nb || j <= nb {
+                let e = Near {
+                    b: b as u32,
+                    j: j as u32,
+                    drx: bt.drx[k],
+                    drz: bt.drz[k],
+                    rr2: bt.rr2[k],
+                };
+                pair::<X, K, V>(c, i, &e, si, sj, &mut st.vd, rd);
+                continue;
+            }
+            st.vd = fmax(o[O_VD][k], st.vd);
+            if rd.grad {
+                for q in 0..4 {
+                    si.grad[q] -= o[O_GI + q][k];
+                    sj.grad[q] -= o[O_GJ + q][k];
+                }
+            }
+            si.six.ax += o[O_FI][k];
+            si.six.az += o[O_FI + 1][k];
+            sj.six.ax += o[O_FJ][k];
+            sj.six.az += o[O_FJ + 1][k];
+            si.six.aTE += o[O_FI + 3][k];
+            sj.six.aTE += o[O_FJ + 3][k];
+            si.six.ar += o[O_FI + 2][k];
+            sj.six.ar += o[O_FJ + 2][k];
+            si.six.ux += o[O_FI + 4][k];
+            si.six.wx += o[O_FI + 5][k];
+            sj.six.ux += o[O_FJ + 4][k];
+            sj.six.wx += o[O_FJ + 5][k];
+            if rd.delta.is_some() {
+                si.six.ar += o[O_DI][k];
+                sj.six.ar += o[O_DJ][k];
+            }
+        }
+        if done && a >= lo {
+            own[a - lo] = st.si;
+        }
+    }
+}
