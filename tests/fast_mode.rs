@@ -502,6 +502,22 @@ fn case2_fast_batched_same_bytes_as_scalar() {
     batched_same_as_scalar(2);
 }
 
+/// Case 3: the repulsive-force walk batched (src/solver/fast/repulsive.rs):
+/// cubic spline, laminar + SPS viscosity (the CSPH velocity gradients and
+/// the SPS stresses carried per pair), wall pairs at their places in the
+/// order, double-precision positions, symplectic stepping, a paddle.
+#[test]
+fn case3_fast_batched_same_bytes_as_scalar() {
+    batched_same_as_scalar(3);
+}
+
+/// Case 4: the repulsive-force walk batched with the quadratic kernel, a
+/// sliding wedge.
+#[test]
+fn case4_fast_batched_same_bytes_as_scalar() {
+    batched_same_as_scalar(4);
+}
+
 /// The neighbour list's two-byte offsets (what every golden case gets)
 /// give the bytes of its four-byte ones (`SPHYSICS_FAST_WIDE=1`, what a
 /// row of cells of some 65,000 particles needs): the same pairs in the
@@ -545,4 +561,11 @@ fn case1_fast_avx2_same_bytes_as_portable() {
 #[test]
 fn case2_fast_avx2_same_bytes_as_portable() {
     avx2_same_as_portable(2);
+}
+
+/// Case 3: the repulsive-force walk's terms on AVX2 lanes against the
+/// portable build of the same loop.
+#[test]
+fn case3_fast_avx2_same_bytes_as_portable() {
+    avx2_same_as_portable(3);
 }

@@ -11,7 +11,9 @@
 //! velocity gradients the SPS stresses read and the density-diffusion
 //! terms are computed in loops without branches or indexed reads, which the
 //! compiler turns into vector code (compiled for AVX2 where the processor
-//! has it); then the pairs are added place by place in the scalar walk's
+//! has it, in a function of its own: inlined into the walk, or with the
+//! batch's arrays reached through one borrow, the loop stays scalar, the
+//! compiler giving up on the checks that its stores change no input); then the pairs are added place by place in the scalar walk's
 //! order. A pair of a wall particle with a fluid one is left to the scalar
 //! walk's `pair` at its place in that order (it reads the wall's normals by
 //! index, and walls are a small share of the pairs).
@@ -89,7 +91,7 @@ impl ByTau for LaminarSps {
 }
 
 /// The fields of a [`Row`]: [`Side`]'s, then the SPS stresses per unit
-/// rho^2 and the particle volume.
+/// rho^2, the particle volume and whether it is a wall particle.
 const UP: usize = 0;
 const WP: usize = 1;
 const RHOP: usize = 2;
@@ -101,8 +103,10 @@ const TXX: usize = 7;
 const TXZ: usize = 8;
 const TZZ: usize = 9;
 const VOL: usize = 10;
-/// The number of fields of a [`Row`] in use.
-const FIELDS: usize = 11;
+/// 1 for a wall particle, 0 for a fluid one.
+const WALL: usize = 11;
+/// The number of fields of a [`Row`].
+const FIELDS: usize = 12;
 
 /// A particle's values as the walk reads them, by place.
 #[derive(Clone, Copy, Default)]
@@ -123,8 +127,9 @@ impl Row {
         } else {
             (0.0, 0.0, 0.0, 0.0)
         };
+        let wall = if k <= c.nb as usize { 1.0 } else { 0.0 };
         Row([
-            s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, txx, txz, tzz, vol, 0.0,
+            s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, txx, txz, tzz, vol, wall,
         ])
     }
 }
@@ -237,26 +242,81 @@ fn tau_at(v: &[[f32; BATCH]; FIELDS], k: usize) -> [f32; 3] {
 /// The fluid-fluid terms of the batch's first `n` pairs (the wall pairs'
 /// lanes too, which the additions ignore): the scalar walk's calls over
 /// the batch's arrays.
-#[inline(never)]
+#[inline(always)]
 fn batch_terms<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
     c: &Common<X>,
     bt: &mut Batch<X>,
     n: usize,
+    avx2: bool,
+) {
+    // The arrays as separate borrows: the compiler then knows that no
+    // store to `out` changes an input, and runs the loop on vector lanes
+    // without run-time overlap checks (which it gives up on).
+    let Batch {
+        drx,
+        drz,
+        rr2,
+        si,
+        sj,
+        out,
+        ..
+    } = bt;
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: the processor has AVX2.
+        return unsafe { lanes_avx2::<X, K, V, GRAD>(c, drx, drz, rr2, si, sj, out, n) };
+    }
+    let _ = avx2;
+    lanes::<X, K, V, GRAD>(c, drx, drz, rr2, si, sj, out, n)
+}
+
+/// [`lanes`] compiled for AVX2 (eight lanes), on its own: inlined into the
+/// walk, the loop stays scalar.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn lanes_avx2<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
+    c: &Common<X>,
+    drx: &[X; BATCH],
+    drz: &[X; BATCH],
+    rr2: &[f32; BATCH],
+    si: &[[f32; BATCH]; FIELDS],
+    sj: &[[f32; BATCH]; FIELDS],
+    out: &mut [[f32; BATCH]; OUTS],
+    n: usize,
+) {
+    lanes::<X, K, V, GRAD>(c, drx, drz, rr2, si, sj, out, n)
+}
+
+/// The fluid-fluid terms of the first `n` pairs of the batch whose arrays
+/// these are: the scalar walk's calls, lane by lane.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
+    c: &Common<X>,
+    drx: &[X; BATCH],
+    drz: &[X; BATCH],
+    rr2: &[f32; BATCH],
+    si: &[[f32; BATCH]; FIELDS],
+    sj: &[[f32; BATCH]; FIELDS],
+    out: &mut [[f32; BATCH]; OUTS],
+    n: usize,
 ) {
     let n = n.min(BATCH);
     for k in 0..n {
-        let (ti, tj) = (tau_at(&bt.si, k), tau_at(&bt.sj, k));
+        let (ti, tj) = (tau_at(si, k), tau_at(sj, k));
         let (t, st) = pair_terms_by::<X, Lanes<K>, V::T>(
             c,
-            &side_at(&bt.si, k),
-            &side_at(&bt.sj, k),
-            bt.drx[k],
-            bt.drz[k],
-            bt.rr2[k],
+            &side_at(si, k),
+            &side_at(sj, k),
+            drx[k],
+            drz[k],
+            rr2[k],
             |va, g| V::terms_tau(c, va, g, ti, tj),
         );
         let f = forces::<V>(&t);
-        let o = &mut bt.out;
+        let o = &mut *out;
         o[O_FI][k] = f[0];
         o[O_FI + 1][k] = f[1];
         o[O_FI + 2][k] = t.ar[0];
@@ -273,8 +333,8 @@ fn batch_terms<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
         if GRAD {
             // gradients_terms' velocity part, from the volumes carried
             let (dux, duz, g) = (st.dux, st.duz, st.g);
-            let (fxi, fzi) = (bt.sj[VOL][k] * g.frxi, bt.sj[VOL][k] * g.frzi);
-            let (fxj, fzj) = (bt.si[VOL][k] * g.frxj, bt.si[VOL][k] * g.frzj);
+            let (fxi, fzi) = (sj[VOL][k] * g.frxi, sj[VOL][k] * g.frzi);
+            let (fxj, fzj) = (si[VOL][k] * g.frxj, si[VOL][k] * g.frzj);
             o[O_GI][k] = dux * fxi;
             o[O_GI + 1][k] = dux * fzi;
             o[O_GI + 2][k] = duz * fxi;
@@ -329,6 +389,8 @@ struct Walk<'a, X: Real, D> {
     acc: &'a SphAcc,
     rd: Reads,
     first: usize,
+    /// The processor has AVX2 and the portable steps are not asked for.
+    avx2: bool,
 }
 
 /// The scalar walk's result (`dalrymple::sweep_verlet` with `rd`, whose
@@ -365,6 +427,8 @@ fn walk<X: Real, K: Kernel, V: ByTau, D: Offset>(
 ) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = !par.fast_portable && std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2 = false;
     by_place(c, v, par, rd.grad, places);
     let w = Walk {
         c,
@@ -375,6 +439,7 @@ fn walk<X: Real, K: Kernel, V: ByTau, D: Offset>(
         acc,
         rd,
         first,
+        avx2,
     };
     let run = |r: usize| {
         #[cfg(target_arch = "x86_64")]
@@ -442,9 +507,9 @@ fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f
             }
         }
         if w.rd.grad {
-            batch_terms::<X, K, V, true>(c, &mut bt, n);
+            batch_terms::<X, K, V, true>(c, &mut bt, n, w.avx2);
         } else {
-            batch_terms::<X, K, V, false>(c, &mut bt, n);
+            batch_terms::<X, K, V, false>(c, &mut bt, n, w.avx2);
         }
         if let Some(d) = &w.rd.delta {
             batch_delta(d, &mut bt, n);
@@ -522,15 +587,15 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
         }
         st.open = !done;
         let i = order[a] as usize;
+        let i_wall = i <= nb;
         for k in k0..k1 {
             let b = bt.b[k] as usize;
-            let j = order[b] as usize;
             let sj = &mut own[if b < hi { b - lo } else { m }];
             let si = &mut st.si;
-            if i <= nb || j <= nb {
+            if i_wall || bt.sj[WALL][k] != 0.0 {
                 let e = Near {
                     b: b as u32,
-                    j: j as u32,
+                    j: order[b],
                     drx: bt.drx[k],
                     drz: bt.drz[k],
                     rr2: bt.rr2[k],
