@@ -24,7 +24,8 @@ fn solver(args: &[&str], dir: &Path, env: &[(&str, &str)]) -> Output {
         .current_dir(dir)
         .env("SPHYSICS_THREADS", "1")
         .env_remove("SPHYSICS_FAST_DELTA")
-        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC");
+        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+        .env_remove("SPHYSICS_FAST_SCALAR");
     for (k, v) in env {
         c.env(k, v);
     }
@@ -124,19 +125,39 @@ fn a_flume_case_runs_the_mode_its_description_names() {
 
 #[test]
 fn density_diffusion_comes_from_the_description() {
-    let case = built("numerics-delta", "density_diffusion = 0.1\n");
+    let case = built(
+        "numerics-delta",
+        "density_diffusion = 0.1\ndensity_diffusion_hydrostatic = true\n",
+    );
     let out = solver(&["-q"], &case, &[]);
     assert!(out.status.success(), "{:?}", out);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("fast mode, density diffusion δ = 0.1 (Molteni & Colagrossi 2009)"),
+        err.contains(
+            "fast mode, density diffusion δ = 0.1 (Molteni & Colagrossi 2009, \
+             hydrostatic-corrected as Fourtakas et al. 2019)"
+        ),
         "{err}"
     );
     // the same run as the environment's switch on the folder without the file
     let bare = without_numerics(&case, "numerics-delta-bare");
-    let out = solver(&["-q", "--fast"], &bare, &[("SPHYSICS_FAST_DELTA", "0.1")]);
+    let out = solver(
+        &["-q", "--fast"],
+        &bare,
+        &[
+            ("SPHYSICS_FAST_DELTA", "0.1"),
+            ("SPHYSICS_FAST_DELTA_HYDROSTATIC", "1"),
+        ],
+    );
     assert!(out.status.success(), "{:?}", out);
     same_outputs(&case, &bare);
+    // the batched repulsive-force walk carries the diffusion term as the
+    // scalar walk adds it: the same bytes
+    let scalar = without_numerics(&case, "numerics-delta-scalar");
+    std::fs::copy(case.join("NUMERICS"), scalar.join("NUMERICS")).unwrap();
+    let out = solver(&["-q"], &scalar, &[("SPHYSICS_FAST_SCALAR", "1")]);
+    assert!(out.status.success(), "{:?}", out);
+    same_outputs(&case, &scalar);
 
     // two answers to one question are refused, before any frame is written
     let twice = without_numerics(&case, "numerics-delta-twice");
