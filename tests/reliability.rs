@@ -936,3 +936,31 @@ fn cgroup_memory_limit_is_a_limit() {
         common::cleanup(&cg);
     }
 }
+
+/// A run that goes unstable and throws a particle far up grows the cell
+/// grid: where the grid would pass the memory limit the run stops with an
+/// error naming the step, the height and the likely causes, instead of an
+/// allocation that aborts (XSPH eps = 1e11 grew the grid to 3.7 GB and
+/// aborted with exit 134 before).
+#[test]
+fn a_cell_grid_growing_past_the_memory_limit_is_an_error() {
+    let Some(d) = case1("grid-growth") else {
+        return;
+    };
+    set_line(&d.join("INDAT"), 15, "   1.0E11");
+    let o = run_args(
+        &d,
+        &["-q", "--threads", "1"],
+        &[("SPHYSICS_MAX_MEMORY", "300M")],
+    );
+    failed_naming(
+        &o,
+        &[
+            "at step 1",
+            "grows the cell grid to",
+            "more than the --max-memory limit",
+            "XSPH eps",
+        ],
+    );
+    common::cleanup(&d);
+}

@@ -129,6 +129,7 @@ impl<X: Real> Sph<X> {
             c.nct = c.ncx.wrapping_mul(c.ncz);
             if c.ncz >= 1 && c.nct >= 1 {
                 let nct = c.nct as usize;
+                grid_fits(c, nct)?;
                 c.ensure_cells(nct);
                 for i in (c.nct_ini + 1) as usize..=nct {
                     c.ibox[0][i].clear();
@@ -517,4 +518,34 @@ pub fn periodicityCorrection<X: Real>(c: &Common<X>, i: usize, j: usize, drx: &m
 #[inline(always)]
 pub fn max4(a: f32, b: f32) -> f32 {
     fmax(a, b)
+}
+
+/// Before the cell grid grows to `nct` cells during the run (a particle
+/// thrown up raises zmax; the original stops at its fixed nct_max, this port
+/// grows the grid): an error, instead of an allocation that aborts the
+/// process, where the grid would need more memory than the process may use
+/// (see [`super::limits`]). It names the height reached and the step, and
+/// what usually throws particles up. Checked only when the grid grows past
+/// what it holds, so a run that does not grow it pays nothing.
+fn grid_fits<X: Real>(c: &Common<X>, nct: usize) -> Result<()> {
+    if c.ibox[0].len() > nct {
+        return Ok(());
+    }
+    let bytes = (nct as u64).saturating_mul(super::limits::BYTES_PER_CELL);
+    super::limits::check(
+        "sph.out",
+        None,
+        bytes,
+        &format!(
+            "at step {} (time {:e}) a particle at z = {:e} m grows the cell grid to {} cells, which",
+            c.itime, c.time, c.zmax, nct
+        ),
+    )
+    .map_err(|mut e| {
+        e.message.push_str(
+            ": the run has gone unstable (check the XSPH eps, the time step or CFL number, \
+             and h in INDAT)",
+        );
+        e
+    })
 }

@@ -17,8 +17,11 @@
 //! order of one walk over the whole list at any thread count. No thread
 //! writes another's particles, and there is no atomic.
 //!
-//! Without CSPH gradients (SPS) or vorticity output, and with the artificial
-//! or laminar viscosity, the same walk runs batched
+//! For the repulsive-force walls without vorticity output the walk runs
+//! batched in [`super::repulsive`] (SPS and density diffusion included),
+//! with the same bits. For the dynamic boundary without CSPH gradients
+//! (SPS) or vorticity output, and with the artificial or laminar viscosity,
+//! the same walk runs batched
 //! ([`super::batched::sweep_batched`]): a
 //! block of places' pairs inside the support is packed with both sides'
 //! values ([`Side`]) into fixed arrays, their terms are computed in one loop

@@ -6,8 +6,9 @@
 //! boundary and of the repulsive-force walls without floating bodies,
 //! kernel correction or Riemann solver ([`dalrymple`], over the Verlet list
 //! of [`verlet`]): each pair evaluated once from a neighbour list kept over
-//! several half steps (for the dynamic boundary without SPS, in batches
-//! compiled to vector code), each particle's sums in an order fixed by the
+//! several half steps (in batches compiled to vector code: [`batched`] for
+//! the dynamic boundary without SPS, [`repulsive`] for the repulsive-force
+//! walls with any viscosity and density diffusion), each particle's sums in an order fixed by the
 //! positions alone. Where the interaction walks that list, the Shepard
 //! and MLS density filters walk it too ([`filter`]), and the cell lists
 //! are not filed. Every other pair routine (the Riemann interactions,
