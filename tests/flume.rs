@@ -540,3 +540,31 @@ fn build_refuses_what_memory_cannot_hold_before_writing_anything() {
         .expect("run sphysics");
     assert!(out.status.success(), "{out:?}");
 }
+
+/// A probe rate far too fine for the run's length is refused by the solver
+/// before it starts, naming PROBES' rate.
+#[test]
+fn probe_series_that_cannot_fit_on_the_disk_are_refused() {
+    let d = common::fresh_dir("flume-probe-disk");
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 1000.0\nout = 1000.0\nprobe_rate = 1e15\n\
+         [paddle]\nregular = { height = 0.05, period = 1.0, ramp = 0.5 }\nrate = 10.0\n",
+    )
+    .unwrap();
+    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+    assert!(out.status.success(), "{:?}", out);
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .arg("-q")
+        .current_dir(d.join("case"))
+        .output()
+        .expect("run sphysics2d");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("PROBES: rate = 1000000000000000 samples per second"),
+        "{err}"
+    );
+    assert!(err.contains("free on the disk"), "{err}");
+    assert!(!d.join("case/gauges.csv").exists());
+}

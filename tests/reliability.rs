@@ -964,3 +964,26 @@ fn a_cell_grid_growing_past_the_memory_limit_is_an_error() {
     );
     common::cleanup(&d);
 }
+
+/// A frame interval far too fine for the run's length (here a frame each
+/// 1e-9 s to tmax = 1000 s) is refused before the run starts, naming the
+/// values, instead of filling the disk frame by frame.
+#[test]
+fn frames_that_cannot_fit_on_the_disk_are_refused() {
+    let Some(d) = case1("disk-frames") else {
+        return;
+    };
+    set_line(&d.join("INDAT"), 31, "   1000.0");
+    set_line(&d.join("INDAT"), 32, "   1.0E-9");
+    let e = fails_naming(
+        &d,
+        &[
+            "INDAT: ",
+            "frames of 5123 particles",
+            "would write at least",
+            "free on the disk",
+        ],
+    );
+    assert!(part_files(&d).is_empty(), "{e}");
+    common::cleanup(&d);
+}

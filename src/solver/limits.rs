@@ -202,3 +202,47 @@ pub fn check(file: &str, line: Option<usize>, bytes: u64, what: &str) -> Result<
     }
     Ok(())
 }
+
+/// Bytes free to an unprivileged writer on the filesystem holding `dir`
+/// (statvfs' f_bavail blocks of f_frsize bytes); None where it cannot be
+/// read.
+pub fn disk_free(dir: &std::path::Path) -> Option<u64> {
+    use std::os::unix::ffi::OsStrExt;
+    let path = std::ffi::CString::new(dir.as_os_str().as_bytes()).ok()?;
+    // SAFETY: statvfs reads the NUL-terminated path and writes one struct
+    // statvfs into `st`, which is zeroed plain data of that type.
+    unsafe {
+        let mut st: libc::statvfs = std::mem::zeroed();
+        if libc::statvfs(path.as_ptr(), &mut st) != 0 {
+            return None;
+        }
+        Some((st.f_bavail as u64).saturating_mul(st.f_frsize as u64))
+    }
+}
+
+/// Bytes a frame of `np` particles takes in PART_nnnn (seven 16-character
+/// fields and a newline a particle).
+pub const BYTES_PER_FRAME_PARTICLE: u64 = 7 * 16 + 1;
+
+/// The least a run will write (`bytes`, from the frames and the probe
+/// series it is set up for) against the disk's free space: an error in
+/// `file` naming `what` (the values responsible) when even that does not fit, so a run
+/// that would fill the disk is refused before it starts.
+pub fn check_disk(dir: &std::path::Path, bytes: f64, file: &str, what: &str) -> Result<()> {
+    let Some(free) = disk_free(dir) else {
+        return Ok(());
+    };
+    if bytes.is_nan() || bytes > free as f64 {
+        return Err(Error::file(
+            file,
+            format!(
+                "{} would write at least {}, more than the {} free on the disk of {}",
+                what,
+                human(bytes.min(u64::MAX as f64) as u64),
+                human(free),
+                dir.display()
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -226,6 +226,7 @@ impl<X: Real> Sph<X> {
         }
         self.io.open_energy()?;
         self.energy(g)?;
+        self.outputs_fit()?;
         // Wave gauges and pressure transducers, when the case has a PROBES
         // file; they only read the state (see crate::probes).
         let probes = crate::probes::Probes::open(&self.io.dir, &self.c)?;
@@ -247,6 +248,46 @@ impl<X: Real> Sph<X> {
         let _gry = 0.0f32;
         self.c.grz = -g;
         Ok(probes)
+    }
+
+    /// The least the run will write, its frames (one each `out` from the
+    /// start time to tmax) and probe series (a row each 1/rate, two bytes a
+    /// value at least), refused where it exceeds the disk's free space
+    /// (see [`limits::check_disk`]): a frame interval or probe rate far too
+    /// fine for the run's length is caught before the disk fills.
+    fn outputs_fit(&self) -> Result<()> {
+        let c = &self.c;
+        let span = (c.tmax as f64 - c.time as f64).max(0.0);
+        let frames = if c.out > 0.0 {
+            (span / c.out as f64).floor()
+        } else {
+            0.0
+        };
+        let frame_bytes = frames * c.np.max(0) as f64 * limits::BYTES_PER_FRAME_PARTICLE as f64;
+        let (rows, columns, rate) = match crate::probes::ProbeList::read(&self.io.dir, c)? {
+            Some(l) => (
+                (span * l.rate).floor(),
+                (2 + l.gauges.len() + l.transducers.len()) as f64,
+                l.rate,
+            ),
+            None => (0.0, 0.0, 0.0),
+        };
+        let probe_bytes = rows * columns * 2.0;
+        let (file, what) = if probe_bytes > frame_bytes {
+            (
+                "PROBES",
+                format!("rate = {rate} samples per second over the {span:e} s to tmax"),
+            )
+        } else {
+            (
+                "INDAT",
+                format!(
+                    "{frames:e} frames of {} particles (out = {:e}, tmax = {:e})",
+                    c.np, c.out, c.tmax
+                ),
+            )
+        };
+        limits::check_disk(&self.io.dir, frame_bytes + probe_bytes, file, &what)
     }
 
     /// A restart from a frame starts ENERGY anew, as the original does (so
