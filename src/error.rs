@@ -43,6 +43,19 @@ impl Error {
         }
     }
 
+    /// A TOML file's parse error (`text` the file's text, `name` for the
+    /// message): at the line where the error starts, when it has one.
+    pub fn toml(name: &str, text: &str, e: &toml::de::Error) -> Self {
+        let line = e
+            .span()
+            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+        let msg = e.message().to_string();
+        match line {
+            Some(l) => Error::at(name, l, msg),
+            None => Error::file(name, msg),
+        }
+    }
+
     /// Wrap an I/O error about `path`.
     pub fn io(path: impl AsRef<Path>, err: std::io::Error) -> Self {
         Error::file(path.as_ref().display().to_string(), err.to_string())

@@ -262,16 +262,7 @@ pub fn default_transducers() -> Vec<Transducer> {
 
 /// A flume description from its TOML text (`name` in errors).
 pub fn parse(name: &str, text: &str) -> Result<Flume> {
-    let f: Flume = toml::from_str(text).map_err(|e| {
-        let line = e
-            .span()
-            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-        let msg = e.message().to_string();
-        match line {
-            Some(l) => Error::at(name, l, msg),
-            None => Error::file(name, msg),
-        }
-    })?;
+    let f: Flume = toml::from_str(text).map_err(|e| Error::toml(name, text, &e))?;
     f.check_text(name, Some(text))?;
     Ok(f)
 }

@@ -112,16 +112,7 @@ impl Numerics {
 
     /// The file's text parsed and checked (`name` for messages).
     pub fn parse(name: &str, text: &str) -> Result<Numerics> {
-        let n: Numerics = toml::from_str(text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-            let msg = e.message().to_string();
-            match line {
-                Some(l) => Error::at(name, l, msg),
-                None => Error::file(name, msg),
-            }
-        })?;
+        let n: Numerics = toml::from_str(text).map_err(|e| Error::toml(name, text, &e))?;
         n.check(name, Some(text), "")?;
         Ok(n)
     }

@@ -36,44 +36,25 @@ use super::dalrymple::{by_ranges, forces, pair, pair_terms_by, put_sums, Near, R
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 /// The viscosities of the batched walk: their terms from the values the
-/// batch carries (the SPS stresses of both sides) instead of by index.
+/// batch carries (the SPS stresses of both sides) instead of by index. The
+/// default is for the viscosities that read nothing by index.
 pub(super) trait ByTau: Viscosity {
     /// [`Viscosity::terms`] with the SPS stresses per unit rho^2 (xx, xz,
     /// zz) of i and of j.
-    fn terms_tau<X: Real>(
-        c: &Common<X>,
-        a: &ViscArgs<X>,
-        g: &Grad,
-        ti: [f32; 3],
-        tj: [f32; 3],
-    ) -> (Self::T, f32, f32);
-}
-
-impl ByTau for Artificial {
     #[inline(always)]
     fn terms_tau<X: Real>(
         c: &Common<X>,
         a: &ViscArgs<X>,
         g: &Grad,
-        _: [f32; 3],
-        _: [f32; 3],
-    ) -> ([f32; 4], f32, f32) {
-        Artificial::terms(c, a, 0, 0, g)
+        _ti: [f32; 3],
+        _tj: [f32; 3],
+    ) -> (Self::T, f32, f32) {
+        Self::terms(c, a, 0, 0, g)
     }
 }
 
-impl ByTau for Laminar {
-    #[inline(always)]
-    fn terms_tau<X: Real>(
-        c: &Common<X>,
-        a: &ViscArgs<X>,
-        g: &Grad,
-        _: [f32; 3],
-        _: [f32; 3],
-    ) -> ([f32; 4], f32, f32) {
-        Laminar::terms(c, a, 0, 0, g)
-    }
-}
+impl ByTau for Artificial {}
+impl ByTau for Laminar {}
 
 impl ByTau for LaminarSps {
     #[inline(always)]
