@@ -170,6 +170,33 @@ fn vtu_frames_read_back_with_vtkio() {
     }
     assert!(!d.join("plots/pressure.png").exists());
 
+    // --exaggerate stretches z: the snapshot grows taller, as wide as before.
+    let flat = check_png(&d.join("plots/particles_PART_0002.png"));
+    let out = sphysics(
+        &[
+            "plot",
+            ".",
+            "--frame",
+            "2",
+            "--exaggerate",
+            "3",
+            "--out",
+            "tall",
+        ],
+        &d,
+    );
+    assert!(out.status.success(), "{out:?}");
+    let tall = check_png(&d.join("tall/particles_PART_0002.png"));
+    assert_eq!(tall.0, flat.0);
+    assert!(tall.1 > flat.1, "{flat:?} -> {tall:?}");
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(["plot", ".", "--exaggerate", "0"])
+        .current_dir(&d)
+        .output()
+        .expect("run sphysics");
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("must be from 0.001 to 1000"));
+
     // --fluid-only keeps the np - nb fluid particles.
     sphysics(&["vtu", ".", "--fluid-only", "--out", "fluid"], &d);
     let vtk = vtkio::Vtk::import(d.join("fluid/PART_0001.vtu")).unwrap();
@@ -185,7 +212,8 @@ fn vtu_frames_read_back_with_vtkio() {
 
 /// A PNG as `sphysics plot` writes it: signature, IHDR (8-bit RGB), chunk
 /// CRCs, and IDAT that inflates to height rows of 1 + 3 × width bytes.
-fn check_png(p: &Path) {
+/// Checks the PNG at `p` (see the call) and gives its (width, height).
+fn check_png(p: &Path) -> (u32, u32) {
     use std::io::Read;
     let b = std::fs::read(p).unwrap();
     assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "{}", p.display());
@@ -222,4 +250,5 @@ fn check_png(p: &Path) {
     assert_eq!(raw.len(), (h * (1 + 3 * w)) as usize, "{}", p.display());
     // Not blank: some pixels are not white.
     assert!(raw.iter().any(|&v| v < 200), "{} is blank", p.display());
+    (w, h)
 }

@@ -287,6 +287,7 @@ pub fn particles_png(
     stem: &str,
     time: f64,
     by: ColorBy,
+    exaggerate: f64,
     out: &Path,
 ) -> Result<PathBuf, String> {
     // The axes span the walls (the boundary particles), or every particle
@@ -326,9 +327,15 @@ pub fn particles_png(
             }
         }
     };
-    // Equal scales in x and z: the plot area follows the domain's shape.
+    // Equal scales in x and z (z stretched `exaggerate` times): the plot
+    // area follows the domain's shape.
     let plot_w = 820.0;
-    let plot_h = (plot_w * (z1 - z0) / (x1 - x0)).clamp(200.0, 900.0);
+    let plot_h = (plot_w * exaggerate * (z1 - z0) / (x1 - x0)).clamp(200.0, 900.0);
+    let stretched = if exaggerate == 1.0 {
+        String::new()
+    } else {
+        format!(", z x{exaggerate}")
+    };
     let (w, h) = (plot_w as u32 + 200, plot_h as u32 + 110);
     let (what, unit) = match by {
         ColorBy::Pressure => ("pressure", "Pa"),
@@ -346,9 +353,11 @@ pub fn particles_png(
         let mut chart = ChartBuilder::on(&main)
             .caption(
                 if outside > 0 {
-                    format!("{stem}  t = {time:.3} s  ({what}; {outside} out of the tank)")
+                    format!(
+                        "{stem}  t = {time:.3} s  ({what}{stretched}; {outside} out of the tank)"
+                    )
                 } else {
-                    format!("{stem}  t = {time:.3} s  ({what})")
+                    format!("{stem}  t = {time:.3} s  ({what}{stretched})")
                 },
                 (FONT_NAME, 22),
             )

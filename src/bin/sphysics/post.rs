@@ -33,6 +33,23 @@ pub struct PlotArgs {
     /// Folder for the PNG files (default: DIR/plots)
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Vertical exaggeration of the particle snapshot: z drawn N times the
+    /// scale of x (a 23 m flume at 1:1 shows no waves; try 10)
+    #[arg(long, value_name = "N", default_value_t = 1.0, value_parser = exaggeration)]
+    pub exaggerate: f64,
+}
+
+/// `--exaggerate`: a finite number from 1/1000 to 1000.
+fn exaggeration(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
+    if v.is_finite() && (1e-3..=1e3).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("{v} must be from 0.001 to 1000"))
+    }
 }
 
 pub fn vtu(a: VtuArgs) -> ExitCode {
@@ -95,7 +112,13 @@ fn plot_all(a: &PlotArgs, out: &std::path::Path) -> Result<Vec<PathBuf>, String>
     let ps = crate::frames::read_particles(&f.path, indat.np)?;
     let stem = vtu::vtu_stem(&f);
     files.push(plot::particles_png(
-        &ps, &indat, &stem, f.time, a.color, out,
+        &ps,
+        &indat,
+        &stem,
+        f.time,
+        a.color,
+        a.exaggerate,
+        out,
     )?);
     for (csv, unit) in [
         ("gauges.csv", "surface elevation (m)"),
