@@ -59,25 +59,7 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, p: &mut Places<X>)
             *s = Row::of(c, *k as usize);
         }
     };
-    if par.threads <= 1 || n < 4096 {
-        gather(0, &mut p.xz, &mut p.sides);
-    } else {
-        let t = par.threads;
-        let mut parts = Vec::with_capacity(t);
-        let (mut xz, mut sides) = (&mut p.xz[..], &mut p.sides[..]);
-        for r in 0..t {
-            let m = n * (r + 1) / t - n * r / t;
-            let (x, xr) = xz.split_at_mut(m);
-            let (s, sr) = sides.split_at_mut(m);
-            parts.push(std::sync::Mutex::new((n * r / t, x, s)));
-            (xz, sides) = (xr, sr);
-        }
-        par.map(t, |r| {
-            let mut g = parts[r].lock().expect("one worker per part");
-            let (lo, x, s) = &mut *g;
-            gather(*lo, x, s);
-        });
-    }
+    super::by_place_runs(par, &mut p.xz, &mut p.sides, gather);
 }
 
 /// The viscosities whose pair terms read the state through the sides'

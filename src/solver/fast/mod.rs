@@ -90,3 +90,37 @@ pub(crate) fn balanced_ranges(start: &[u32], n: usize) -> Vec<(usize, usize)> {
     out.push((lo, np1));
     out
 }
+
+/// Fills two place-ordered arrays of the same length with `fill(lo, a, b)`
+/// over consecutive runs of places (`lo`: the run's first place), one run
+/// per worker thread where the list is large enough: each run is written
+/// where it belongs, so no copy joins them. The batched walks' values by
+/// place are filled so.
+pub(crate) fn by_place_runs<A: Send, B: Send>(
+    par: &crate::solver::sweep::Par,
+    a: &mut [A],
+    b: &mut [B],
+    fill: impl Fn(usize, &mut [A], &mut [B]) + Sync,
+) {
+    let n = a.len();
+    debug_assert_eq!(n, b.len());
+    if par.threads <= 1 || n < 4096 {
+        fill(0, a, b);
+        return;
+    }
+    let t = par.threads;
+    let mut parts = Vec::with_capacity(t);
+    let (mut ra, mut rb) = (a, b);
+    for r in 0..t {
+        let m = n * (r + 1) / t - n * r / t;
+        let (x, xr) = ra.split_at_mut(m);
+        let (y, yr) = rb.split_at_mut(m);
+        parts.push(std::sync::Mutex::new((n * r / t, x, y)));
+        (ra, rb) = (xr, yr);
+    }
+    par.map(t, |r| {
+        let mut g = parts[r].lock().expect("one worker per part");
+        let (lo, x, y) = &mut *g;
+        fill(*lo, x, y);
+    });
+}

@@ -136,25 +136,7 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, sps: bool, p: &mut
             *r = Row::of(c, k, sps);
         }
     };
-    if par.threads <= 1 || n < 4096 {
-        gather(0, &mut p.xz, &mut p.rows);
-        return;
-    }
-    let t = par.threads;
-    let mut parts = Vec::with_capacity(t);
-    let (mut xz, mut rows) = (&mut p.xz[..], &mut p.rows[..]);
-    for r in 0..t {
-        let m = n * (r + 1) / t - n * r / t;
-        let (x, xr) = xz.split_at_mut(m);
-        let (s, sr) = rows.split_at_mut(m);
-        parts.push(std::sync::Mutex::new((n * r / t, x, s)));
-        (xz, rows) = (xr, sr);
-    }
-    par.map(t, |r| {
-        let mut g = parts[r].lock().expect("one worker per part");
-        let (lo, x, s) = &mut *g;
-        gather(*lo, x, s);
-    });
+    super::by_place_runs(par, &mut p.xz, &mut p.rows, gather);
 }
 
 /// Pairs per batch: its arrays stay in the level-1 cache.
