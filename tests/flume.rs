@@ -99,10 +99,11 @@ fn particle_counts_at_the_seed_spacing_and_coarse() {
     assert_eq!((c.np, c.nb, c.nbf, c.paddle), (4717, 487, 466, 21));
     assert_eq!(c.water, 4230);
     assert_eq!(c.samples, 101);
-    // the default numerics: the dynamic boundary's two rows
+    // the default numerics: the dynamic boundary, five rows behind each
+    // fixed face
     let f = flume::parse("d.toml", "dx = 0.04\ntmax = 0.1\nout = 0.1\n").unwrap();
     let c = flume::build(&f, &d, &d.join("d04")).unwrap();
-    assert_eq!((c.np, c.water), (5202, 4230));
+    assert_eq!((c.np, c.nb, c.water), (7064, 2834, 4230));
     common::cleanup(&d);
 }
 
@@ -418,8 +419,7 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             "[[transducer]]\nname = \"{name}\"\non = \"wall\"\nlevel = {level}\ndiameter = {d}\n"
         )
     };
-    let cases: Vec<(String, usize, &[&str])> =
-        vec![
+    let cases: Vec<(String, usize, &[&str])> = vec![
         (
             gauge("A", "50.0"),
             3,
@@ -474,11 +474,6 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             "[numerics]\nwall_viscosity = 2.0\n".to_string(),
             2,
             &["numerics.wall_viscosity = 2", "from 0 to 1"],
-        ),
-        (
-            "[numerics]\ndensity_diffusion = 0.1\n".to_string(),
-            2,
-            &["numerics.density_diffusion = 0.1", "repulsive-force walls only"],
         ),
         (
             "\n\ndepth = 0.5\n".to_string(),
@@ -693,17 +688,21 @@ fn frame_xz(case: &Path, name: &str) -> (usize, Vec<(f64, f64)>) {
 }
 
 /// `boundary = "dynamic"`: the generator's dynamic boundary (INDAT's iBC
-/// 2) with a second, staggered row behind every wall piece; the paddle
+/// 2) with rows behind every fixed piece, half a spacing apart and
+/// staggered, deep enough for the kernel's reach (five at the default h),
+/// each at the hydrostatic density where it is under the water; the paddle
 /// stands half a spacing back (its series says so), so that its staggered
 /// row, which the generator puts on the water's side, is a spacing from
 /// the water. Fast mode runs it (the dynamic boundary's batched walk) and
 /// stays with the faithful mode: measured 2.6e-4 dx apart after 0.5 s at
-/// dx = 0.04; held here to 0.01 dx after 0.2 s.
+/// dx = 0.04; held here to 0.01 dx after 0.2 s (without the density
+/// diffusion the faithful mode cannot run).
 #[test]
 fn the_dynamic_boundary_flume_builds_and_runs() {
     let d = common::fresh_dir("flume-dbc");
     let text = "dx = 0.04\ntmax = 0.2\nout = 0.2\n[paddle]\nregular = { height = 0.1, period = 2.0, ramp = 0.5 }\n\
-                [numerics]\nboundary = \"dynamic\"\nviscosity = \"artificial\"\nalpha = 0.01\n";
+                [numerics]\nboundary = \"dynamic\"\nviscosity = \"artificial\"\nalpha = 0.01\n\
+                density_diffusion = 0.0\n";
     std::fs::write(d.join("F.toml"), text).unwrap();
     let out = sphysics(&["flume", "build", "F.toml", "fast"], &d);
     assert!(out.status.success(), "{:?}", out);
@@ -712,16 +711,44 @@ fn the_dynamic_boundary_flume_builds_and_runs() {
     assert_eq!(indat.lines().nth(4).unwrap().trim(), "2", "iBC");
     let (nb, xz) = frame_xz(&fast, "IPART");
     // the repulsive-force flume at this spacing has 487 boundary particles
-    // (one row); two rows about double them
-    assert!((900..1000).contains(&nb), "nb = {nb}");
-    let behind_bed = xz[..nb]
-        .iter()
-        .filter(|p| (p.1 + 0.02).abs() < 1e-6)
-        .count();
+    // (one row); six rows about sextuple them
+    assert!((2700..2950).contains(&nb), "nb = {nb}");
+    for row in 1..=5 {
+        let z = -0.02 * row as f64;
+        let n = xz[..nb].iter().filter(|p| (p.1 - z).abs() < 1e-6).count();
+        assert!(n > 400, "{n} particles in the bed's row at z = {z}");
+    }
+    assert_eq!(xz[..nb].iter().filter(|p| p.1 < -0.1 - 1e-6).count(), 0);
+    // the deepest row under the water holds the water's bed pressure
+    let rho: Vec<(f64, f64, f64)> = std::fs::read_to_string(fast.join("IPART"))
+        .unwrap()
+        .lines()
+        .take(nb)
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|s| s.parse().unwrap()).collect();
+            (v[0], v[1], v[4])
+        })
+        .collect();
+    // (the excess over rho0 grows with the depth under the surface, 0.43 m
+    // at the bed, 0.53 m at the deepest row: nearly linearly)
+    let at = |z: f64| {
+        rho.iter()
+            .find(|p| (p.1 - z).abs() < 1e-6 && (p.0 - 8.0).abs() < 0.03)
+            .map(|p| p.2 - 1000.0)
+            .unwrap_or_else(|| panic!("no boundary particle at x = 8, z = {z}"))
+    };
+    let (bed, deepest) = (at(0.0), at(-0.1));
+    assert!(bed > 1.0, "bed rho - rho0 = {bed}");
+    let ratio = deepest / bed / (0.53 / 0.43);
     assert!(
-        behind_bed > 400,
-        "{behind_bed} particles in the bed's second row"
+        (ratio - 1.0).abs() < 0.01,
+        "deepest/bed excess {deepest}/{bed}"
     );
+    for &(x, z, r) in &rho {
+        if z < 0.0 && (1.0..17.0).contains(&x) {
+            assert!(r > 1000.0 + bed, "rho {r} at ({x}, {z}): not hydrostatic");
+        }
+    }
     let series = std::fs::read_to_string(fast.join(flume::SERIES_FILE)).unwrap();
     assert_eq!(series.lines().nth(1).unwrap().trim(), "0.48", "{series}");
     let nbf: usize = indat.lines().nth(27).unwrap().trim().parse().unwrap();

@@ -34,11 +34,35 @@ use std::process::Command;
 const RHO_G: f64 = 1000.0 * 9.81;
 const DEPTH: f64 = 0.40;
 
-/// The still flume's description: `distance` from paddle to wall, gauges at
-/// `gauges` m from the wall, the default structure and transducers.
+/// The still flume's description with the seed's numerics: `distance`
+/// from paddle to wall, gauges at `gauges` m from the wall, the default
+/// structure and transducers.
 fn description(dx: f64, tmax: f64, distance: f64, gauges: &[f64]) -> String {
+    // the figures here are of the seed's numerics (repulsive-force walls,
+    // laminar + SPS, sound-speed coefficient 16), which the flume's defaults
+    // no longer are; the table is last, so that callers may add keys to it
+    flume_text(
+        dx,
+        tmax,
+        distance,
+        gauges,
+        "sound_coefficient = 16.0\n",
+        REPULSIVE,
+    )
+}
+
+/// [`description`] with `top` (top-level keys) and `numerics` (the
+/// `[numerics]` table, last) given.
+fn flume_text(
+    dx: f64,
+    tmax: f64,
+    distance: f64,
+    gauges: &[f64],
+    top: &str,
+    numerics: &str,
+) -> String {
     let mut t = format!(
-        "dx = {dx}\ndepth = {DEPTH}\ntmax = {tmax}\nout = {tmax}\nsound_coefficient = 16.0\n\
+        "dx = {dx}\ndepth = {DEPTH}\ntmax = {tmax}\nout = {tmax}\n{top}\
          [paddle]\nseries = \"still.txt\"\ndistance = {distance}\n"
     );
     for (k, g) in gauges.iter().enumerate() {
@@ -47,10 +71,7 @@ fn description(dx: f64, tmax: f64, distance: f64, gauges: &[f64]) -> String {
             k + 1
         ));
     }
-    // the figures here are of the seed's numerics (repulsive-force walls,
-    // laminar + SPS), which the flume's defaults no longer are; the table
-    // is last, so that callers may add keys to it
-    t.push_str(REPULSIVE);
+    t.push_str(numerics);
     t
 }
 
@@ -210,6 +231,40 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
     common::cleanup(&d);
 }
 
+/// The flume's default numerics at rest (the dynamic boundary five rows
+/// deep, artificial viscosity α = 0.01, density diffusion δ = 0.1 in the
+/// hydrostatic form, sound-speed coefficient 12), the short flume of
+/// [`still_flume_reads_level_hydrostatic_and_dry`]: the issue's bounds for
+/// the transducers, down to P006 (0.065 m under the surface; P007, 15 mm
+/// under, is left out), and for the gauges' means, the short flume's seiche
+/// bounding their extremes as it does there. Measured over 0.5-2 s:
+/// gauges' mean +0.13 to -0.39 mm, extremes 3.04 mm; P002 -1.62 %, std
+/// 2.05 %; P003 -0.95 %, 2.18 %; P006 +1.02 %, 2.31 %; P007 +7.4 %, 14.9 %;
+/// dry 0. This test's 1.5 s: gauges' mean +0.29 to -0.67 mm, extremes
+/// 3.04 mm; P002 -1.42 %, std 2.26 %; P003 -1.27 %, 2.46 %; P006 +0.32 %,
+/// 2.29 %; dry 0. With the original's two staggered rows (one behind the face)
+/// the standard deviations were 5.3-6.6 %, without density diffusion
+/// 3.4-4.5 % (docs/flume.md).
+#[test]
+fn the_default_flume_at_rest_reads_level_hydrostatic_and_dry() {
+    let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", "");
+    let (d, case) = build_and_run("flume-still-default", &text);
+    let numerics = std::fs::read_to_string(case.join("NUMERICS")).unwrap();
+    assert!(numerics.contains("density_diffusion = 0.1"), "{numerics}");
+    check(
+        &case,
+        &Bounds {
+            gauge_mean: 1e-3,
+            gauge_extreme: 5e-3,
+            deep: 0.06,
+            err: 0.03,
+            std: 0.03,
+            dry: 20.0,
+        },
+    );
+    common::cleanup(&d);
+}
+
 /// The full-length still flume of the issue (17 m, the nine default gauges,
 /// dx = 0.02, 2 s) against the issue's own targets: every gauge sample
 /// within 1 mm after 0.5 s, wall transducers 0.1 m or more under the
@@ -323,13 +378,13 @@ fn density_diffusion_damps_noise_and_the_corrected_form_keeps_hydrostatic() {
     assert!(p6.2 < 0.03 && h6.2 < 0.03, "P006 std {} {}", p6.2, h6.2);
 }
 
-/// Density diffusion lives in the repulsive-force walk only: a case that
-/// takes another path (here the dynamic boundary's walk) is refused, not
-/// run without it.
+/// Density diffusion lives in fast mode's Verlet-list walks only: a case
+/// that takes another path (here kernel correction, on the faithful sweep)
+/// is refused, not run without it.
 #[test]
 fn density_diffusion_off_its_walk_is_refused() {
-    let own = common::own_golden_dir().join("dambreak");
-    let case = common::generate_file(&own, &own.join("case.txt"), "delta-dbc");
+    let own = common::own_golden_dir().join("gauss_verlet");
+    let case = common::generate_file(&own, &own.join("case.txt"), "delta-kc");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
         .arg("--fast")
         .current_dir(&case)
@@ -339,8 +394,12 @@ fn density_diffusion_off_its_walk_is_refused() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
-        err.contains("runs only in fast mode's repulsive-force walk"),
+        err.contains("runs only in fast mode's Verlet-list walks"),
         "{err}"
+    );
+    assert!(
+        !case.join("PART_0001").exists(),
+        "no frame before the refusal"
     );
     common::cleanup(&case);
 }

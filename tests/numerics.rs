@@ -50,6 +50,24 @@ fn built(tag: &str, numerics: &str) -> std::path::PathBuf {
     d.join("case")
 }
 
+/// A coarse flume built as [`built`] but with the whole `[numerics]`
+/// table given (no numerics pinned).
+fn built_as(tag: &str, numerics: &str) -> std::path::PathBuf {
+    let d = common::fresh_dir(tag);
+    std::fs::write(
+        d.join("F.toml"),
+        format!(
+            "dx = 0.04\ntmax = 0.03\nout = 0.01\n\
+             [paddle]\nregular = {{ height = 0.1, period = 2.0, ramp = 0.0 }}\n\
+             [numerics]\n{numerics}"
+        ),
+    )
+    .unwrap();
+    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+    assert!(out.status.success(), "{:?}", out);
+    d.join("case")
+}
+
 /// A copy of `case` without its NUMERICS file.
 fn without_numerics(case: &Path, tag: &str) -> std::path::PathBuf {
     let d = common::fresh_dir(tag);
@@ -220,4 +238,45 @@ fn bad_numerics_are_refused_with_file_and_line() {
         assert!(err.contains(want), "{text:?}: {err}");
         assert!(!case.join("PART_0001").exists(), "{text:?}");
     }
+}
+
+/// The dynamic boundary's walks take the density diffusion too: the
+/// batched walk (AVX2 and portable) joins it to each fluid-fluid pair's
+/// continuity term as the scalar walk does, so the three write the same
+/// bytes, and the run differs from the one without it.
+#[test]
+fn density_diffusion_runs_on_the_dynamic_boundary() {
+    let case = built_as(
+        "numerics-delta-dbc",
+        "boundary = \"dynamic\"\ndensity_diffusion = 0.1\ndensity_diffusion_hydrostatic = true\n",
+    );
+    let indat = std::fs::read_to_string(case.join("INDAT")).unwrap();
+    assert_eq!(
+        indat.lines().nth(4).map(str::trim),
+        Some("2"),
+        "iBC: {indat}"
+    );
+    let out = solver(&["-q"], &case, &[]);
+    assert!(out.status.success(), "{:?}", out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("density diffusion δ = 0.1"), "{err}");
+    for (tag, var) in [
+        ("numerics-delta-dbc-scalar", "SPHYSICS_FAST_SCALAR"),
+        ("numerics-delta-dbc-portable", "SPHYSICS_FAST_PORTABLE"),
+    ] {
+        let other = without_numerics(&case, tag);
+        std::fs::copy(case.join("NUMERICS"), other.join("NUMERICS")).unwrap();
+        let out = solver(&["-q"], &other, &[(var, "1")]);
+        assert!(out.status.success(), "{:?}", out);
+        same_outputs(&case, &other);
+    }
+    let off = without_numerics(&case, "numerics-delta-dbc-off");
+    std::fs::write(off.join("NUMERICS"), "mode = \"fast\"\n").unwrap();
+    let out = solver(&["-q"], &off, &[]);
+    assert!(out.status.success(), "{:?}", out);
+    assert_ne!(
+        std::fs::read(case.join("PART_0002")).unwrap(),
+        std::fs::read(off.join("PART_0002")).unwrap(),
+        "the diffusion changes the run"
+    );
 }

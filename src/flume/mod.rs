@@ -104,8 +104,9 @@ pub enum Boundary {
     /// Monaghan & Kos (1999) repulsive-force walls, one row of particles
     /// with normals (the seed's).
     Repulsive,
-    /// Dalrymple & Knio (2001) dynamic boundary: two staggered rows of
-    /// fixed particles that take part in the sums as fluid does.
+    /// Dalrymple & Knio (2001) dynamic boundary: fixed particles in
+    /// staggered rows deep enough for the kernel's reach, which take part
+    /// in the sums as fluid does.
     Dynamic,
 }
 
@@ -137,8 +138,12 @@ impl Default for FlumeNumerics {
         let n = Numerics::default();
         FlumeNumerics {
             mode: n.mode,
-            density_diffusion: n.density_diffusion,
-            density_diffusion_hydrostatic: n.density_diffusion_hydrostatic,
+            // with the dynamic boundary in fast mode (see
+            // [`FlumeNumerics::settle_defaults`] for the other numerics):
+            // the still flume's pressure noise halved, the waves as high
+            // at dx = 0.02 (docs/flume.md)
+            density_diffusion: 0.1,
+            density_diffusion_hydrostatic: true,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -152,6 +157,28 @@ impl Default for FlumeNumerics {
 }
 
 impl FlumeNumerics {
+    /// The defaults that follow the other choices, for a `[numerics]`
+    /// table parsed from `text`: density diffusion runs with the dynamic
+    /// boundary in fast mode only unless the table names it, so the
+    /// faithful mode and the seed's repulsive-force numerics stay as they
+    /// were (no diffusion) without a word.
+    fn settle_defaults(&mut self, text: &str) {
+        let written = |key: &str| {
+            text.parse::<toml::Table>()
+                .ok()
+                .and_then(|t| t.get("numerics").and_then(|n| n.get(key)).map(|_| ()))
+                .is_some()
+        };
+        let diffusion = self.mode == numerics::Mode::Fast && self.boundary == Boundary::Dynamic;
+        if !diffusion && !written("density_diffusion") {
+            self.density_diffusion = 0.0;
+        }
+        // the hydrostatic form goes with the diffusion it corrects
+        if self.density_diffusion == 0.0 && !written("density_diffusion_hydrostatic") {
+            self.density_diffusion_hydrostatic = false;
+        }
+    }
+
     /// What the case's `NUMERICS` holds.
     pub fn solver(&self) -> Numerics {
         Numerics {
@@ -366,7 +393,8 @@ pub fn default_transducers() -> Vec<Transducer> {
 
 /// A flume description from its TOML text (`name` in errors).
 pub fn parse(name: &str, text: &str) -> Result<Flume> {
-    let f: Flume = toml::from_str(text).map_err(|e| Error::toml(name, text, &e))?;
+    let mut f: Flume = toml::from_str(text).map_err(|e| Error::toml(name, text, &e))?;
+    f.numerics.settle_defaults(text);
     f.check_text(name, Some(text))?;
     Ok(f)
 }
@@ -442,14 +470,6 @@ impl Flume {
         let n = &self.numerics;
         if !(n.alpha.is_finite() && n.alpha > 0.0 && n.alpha <= 1.0) {
             return bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
-        }
-        if n.density_diffusion > 0.0 && n.boundary == Boundary::Dynamic {
-            return bad(
-                "numerics.density_diffusion",
-                n.density_diffusion,
-                "density diffusion runs on the repulsive-force walls only: add \
-                 numerics.boundary = \"repulsive\"",
-            );
         }
         if !(n.wall_viscosity.is_finite() && (0.0..=1.0).contains(&n.wall_viscosity)) {
             return bad(
@@ -753,7 +773,8 @@ thickness = {thk:?}       # wall and platform (20 mm plywood)
 # defaults come from a measured wave-height study (docs/flume.md); the
 # seed's numerics: boundary = "repulsive", viscosity = "laminar_sps".
 mode = "{mode}"         # "fast" or "faithful" (the original's numerics, byte for byte)
-density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: off; fast mode, repulsive walls only
+density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: off; fast mode only
+                          # (left out: 0.1 with the dynamic boundary in fast mode, else 0)
 density_diffusion_hydrostatic = {ddh}  # the hydrostatic-corrected form (Fourtakas et al. 2019)
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
@@ -848,7 +869,23 @@ pub fn geometry(f: &Flume, x_start: f64) -> FlumeGeometry {
         platform_length: s.platform_length,
         thickness: s.thickness,
         paddle_top: f.paddle.top,
+        rows_behind: rows_behind(f),
     }
+}
+
+/// The dynamic boundary's rows behind each fixed face (half a spacing
+/// apart): enough that a water particle half a spacing off the face finds
+/// boundary particles wherever its kernel reaches, 2h. The original's two
+/// staggered rows (one behind the face) are half a spacing thick; against
+/// the 2.6 dx of the default kernel they leave the wall's kernel sums
+/// short, the water at the wall out of balance, and the still flume rings
+/// (measured, short still flume at dx = 0.02: the wall transducers'
+/// standard deviation 5-7 % of rho g (h - z) with one row behind, 4-5 %
+/// with three, 2.0-2.3 % with five; docs/flume.md).
+fn rows_behind(f: &Flume) -> u32 {
+    let h = f.h_coefficient * (2.0 * f.dx * f.dx).sqrt();
+    let half = 0.5 * f.dx;
+    ((2.0 * h - half) / half).ceil().max(1.0) as u32
 }
 
 /// The case text the generator reads for the flume: the answers to its

@@ -160,6 +160,10 @@ pub struct FlumeGeometry {
     pub thickness: f64,
     /// Top of the paddle (and of the domain).
     pub paddle_top: f64,
+    /// With the dynamic boundary (iBC = 2): the rows of boundary particles
+    /// behind each fixed piece, half a spacing apart (1: the original's
+    /// two staggered rows; see `flume::geometry` for the flume's choice).
+    pub rows_behind: u32,
 }
 
 impl FlumeGeometry {
@@ -272,7 +276,13 @@ impl Gen {
     /// One straight boundary piece from `a` to `b`, about one spacing
     /// between particles; its end point is left to the next piece (or
     /// written when `last`), so corners get one particle.
-    fn flume_piece(&mut self, nn: &mut i32, name: &str, a: (f64, f64), b: (f64, f64), last: bool) {
+    fn flume_piece(
+        &mut self,
+        nn: &mut i32,
+        (name, a, b): (&str, (f64, f64), (f64, f64)),
+        last: bool,
+        rows_behind: u32,
+    ) {
         let (lx, lz) = (b.0 - a.0, b.1 - a.1);
         let n = ((lx.abs() / self.c.dpx as f64).round() as i64)
             .max((lz.abs() / self.c.dpz as f64).round() as i64);
@@ -290,27 +300,36 @@ impl Gen {
             self.pos_veloc(*nn, a.0 + f * lx, 0.0, a.1 + f * lz, 0.0, 0.0, 0.0);
         }
         if self.c.iBC == 2 {
-            // The dynamic boundary's second layer, staggered as the box's
-            // walls are: half a spacing along the piece and half a spacing
-            // behind it, on the side away from the water (the water is on
-            // the chain's left, so behind is its right).
+            // The dynamic boundary's rows behind the piece, on the side
+            // away from the water (the water is on the chain's left, so
+            // behind is its right), half a spacing apart and staggered as
+            // the box's two walls are (every other row half a spacing
+            // along), as many as [`FlumeGeometry::rows_behind`] says.
             let len = lx.hypot(lz);
             let (ox, oz) = (
                 0.5 * self.c.dpx as f64 * lz / len,
                 -0.5 * self.c.dpz as f64 * lx / len,
             );
-            for k in 0..n {
-                let f = (k as f64 + 0.5) / n as f64;
-                *nn += 1;
-                self.pos_veloc(
-                    *nn,
-                    a.0 + f * lx + ox,
-                    0.0,
-                    a.1 + f * lz + oz,
-                    0.0,
-                    0.0,
-                    0.0,
-                );
+            for l in 1..=rows_behind {
+                // odd rows staggered, even rows over the piece's own
+                let (half, count) = if l % 2 == 1 {
+                    (0.5, n)
+                } else {
+                    (0.0, stop + 1)
+                };
+                for k in 0..count {
+                    let f = (k as f64 + half) / n as f64;
+                    *nn += 1;
+                    self.pos_veloc(
+                        *nn,
+                        a.0 + f * lx + ox * l as f64,
+                        0.0,
+                        a.1 + f * lz + oz * l as f64,
+                        0.0,
+                        0.0,
+                        0.0,
+                    );
+                }
             }
         }
     }
@@ -319,8 +338,8 @@ impl Gen {
     /// flume, pieces vlxp, vlx1, vlx2 and vlx3 (behind the paddle, along
     /// the flume, up the toe's slope and along its crest to the wall).
     pub fn Boundaries_bottom_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
-        for (name, a, b) in geo.pieces().into_iter().take(4) {
-            self.flume_piece(nn, name, a, b, false);
+        for piece in geo.pieces().into_iter().take(4) {
+            self.flume_piece(nn, piece, false, geo.rows_behind);
         }
     }
 
@@ -330,8 +349,8 @@ impl Gen {
     /// seaward edge and its top back over the wall, where the domain ends so
     /// that water going over the wall leaves the computation).
     pub fn Boundaries_right_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
-        for (k, (name, a, b)) in geo.pieces().into_iter().enumerate().skip(4) {
-            self.flume_piece(nn, name, a, b, k == 7);
+        for (k, piece) in geo.pieces().into_iter().enumerate().skip(4) {
+            self.flume_piece(nn, piece, k == 7, geo.rows_behind);
         }
     }
 
@@ -373,12 +392,23 @@ impl Gen {
             Item::I(first),
             Item::I(*nn),
         ]);
+        // The dynamic boundary's rows behind the bed and the wall, and its
+        // paddle (half a spacing back), lie outside the water's own box:
+        // left there at rho0 they would start softer than the hydrostatic
+        // water they hold. The box reaches half a spacing past the last
+        // row (a spacing past the paddle). The repulsive-force walls'
+        // densities play no part, and the seed's box stays as it was.
+        let reach = if self.c.iBC == 2 {
+            0.5 * (geo.rows_behind.max(1) + 1) as f64
+        } else {
+            0.0
+        };
         Extent {
-            XXmin: geo.x_paddle,
-            XXmax: geo.x_wall,
+            XXmin: geo.x_paddle - reach * dx,
+            XXmax: geo.x_wall + reach * dx,
             YYmin: 0.0,
             YYmax: 0.0,
-            ZZmin: -0.5 * geo.dz,
+            ZZmin: -0.5 * geo.dz - reach * geo.dz,
             ZZmax: geo.depth,
         }
     }

@@ -28,7 +28,7 @@ use crate::solver::particle_interaction::{Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Six};
+use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Delta, Near, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -105,6 +105,8 @@ struct Batch<X> {
     sj: [[f32; BATCH]; 7],
     /// Each pair's terms as they are added ([`OUT_I`], [`OUT_J`]).
     out: [[f32; BATCH]; 13],
+    /// ∇_i W of each pair (x, z), kept for the density diffusion only.
+    fr: [[f32; BATCH]; 2],
     /// `out` pair by pair (the AVX2 walk): i's seven, j's six.
     ri: [Row; BATCH],
     rj: [Row; BATCH],
@@ -142,6 +144,7 @@ impl<X: Real> Batch<X> {
             si: [[0.0; BATCH + 8]; 7],
             sj: [[0.0; BATCH]; 7],
             out: [[0.0; BATCH]; 13],
+            fr: [[0.0; BATCH]; 2],
             ri: [Row::default(); BATCH],
             rj: [Row::default(); BATCH],
         })
@@ -171,12 +174,17 @@ fn fill_side(v: &mut [[f32; BATCH + 8]; 7], r: std::ops::Range<usize>, s: &Row) 
 
 /// The [`super::dalrymple::Terms`] of the batch's first `n` pairs: the same calls as the
 /// scalar walk's pair, over the batch's arrays, in a loop without branches or
-/// indexed reads that the compiler turns into vector code.
+/// indexed reads that the compiler turns into vector code. With `DELTA`
+/// each pair's kernel gradient is kept too (for [`batch_delta`]).
 #[inline(always)]
-fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+fn batch_terms<X: Real, K: Kernel, V: ByValue, const DELTA: bool>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+) {
     let n = n.min(BATCH);
     for k in 0..n {
-        let (t, _) = pair_terms::<X, K, V>(
+        let (t, st) = pair_terms::<X, K, V>(
             c,
             &side_at(&bt.si, k),
             &side_at(&bt.sj, k),
@@ -201,6 +209,53 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
         o[OUT_I + 3][k] = t.te[1];
         o[OUT_I + 4][k] = t.xsph[2];
         o[OUT_I + 5][k] = t.xsph[3];
+        if DELTA {
+            bt.fr[0][k] = st.g.frxi;
+            bt.fr[1][k] = st.g.frzi;
+        }
+    }
+}
+
+/// Density diffusion of the batch's fluid-fluid pairs joined to their
+/// continuity terms (as the scalar walk joins them). `order` gives each
+/// place's particle, the fluid ones being those after `nb`: the pairs'
+/// kinds are marked first, then one loop without branches computes every
+/// pair's term and keeps it where both are fluid.
+#[inline(always)]
+fn batch_delta<X: Real>(
+    d: &Delta,
+    order: &[u32],
+    nb: usize,
+    pieces: &[Piece],
+    bt: &mut Batch<X>,
+    n: usize,
+) {
+    const RHOP: usize = 2;
+    const PM: usize = 6;
+    let mut both = [false; BATCH];
+    for &(a, k0, k1, _) in pieces {
+        let fi = order[a] as usize > nb;
+        for k in k0..k1.min(BATCH) {
+            both[k] = fi && order[bt.b[k] as usize] as usize > nb;
+        }
+    }
+    for k in 0..n.min(BATCH) {
+        let e = Near {
+            b: 0,
+            j: 0,
+            drx: bt.drx[k],
+            drz: bt.drz[k],
+            rr2: bt.rr2[k],
+        };
+        let (ai, aj) = d.terms_of(
+            &e,
+            [bt.si[RHOP][k], bt.sj[RHOP][k]],
+            [bt.si[PM][k], bt.sj[PM][k]],
+            (bt.fr[0][k], bt.fr[1][k]),
+        );
+        let (oi, oj) = (bt.out[2][k], bt.out[OUT_I + 2][k]);
+        bt.out[2][k] = if both[k] { oi + ai } else { oi };
+        bt.out[OUT_I + 2][k] = if both[k] { oj + aj } else { oj };
     }
 }
 
@@ -209,8 +264,12 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
 /// bit for bit those of the plain build.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
-    batch_terms::<X, K, V>(c, bt, n)
+fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue, const DELTA: bool>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+) {
+    batch_terms::<X, K, V, DELTA>(c, bt, n)
 }
 
 /// The fast dynamic-boundary sweep for the runs without CSPH gradients or
@@ -221,17 +280,22 @@ fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batc
 /// sides' values, their terms computed in one vectorised loop, then added
 /// place by place in the scalar walk's order. A worker keeps the six sums
 /// of the places it owns in one array ([`Six`]) and writes them into `acc`
-/// at the end. The largest visc_dt term.
+/// at the end. The largest visc_dt term. With `delta` the fluid-fluid
+/// pairs' continuity terms carry the density diffusion, as the scalar
+/// walk's do.
 pub(super) fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     c: &Common<X>,
     v: &Verlet<X>,
     par: &Par,
     acc: &SphAcc,
     places: &mut Places<X>,
+    delta: Option<Delta>,
 ) -> f32 {
     match &v.nb {
-        Offsets::Narrow(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
-        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places),
+        Offsets::Narrow(nb) => {
+            batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, delta)
+        }
+        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, delta),
     }
 }
 
@@ -243,6 +307,7 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
     par: &Par,
     acc: &SphAcc,
     places: &mut Places<X>,
+    delta: Option<Delta>,
 ) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = !par.fast_portable && std::arch::is_x86_feature_detected!("avx2");
@@ -257,14 +322,21 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
         xz: &xz,
         rows: &sides,
         acc,
+        delta,
     };
     let run = |r: usize| {
         #[cfg(target_arch = "x86_64")]
         if avx2 {
-            // SAFETY: the processor has AVX2.
-            return unsafe { batched_range_avx2::<X, K, V, D>(&w, r) };
+            // SAFETY (both): the processor has AVX2.
+            return match delta {
+                None => unsafe { batched_range_avx2::<X, K, V, D, false>(&w, r) },
+                Some(_) => unsafe { batched_range_avx2::<X, K, V, D, true>(&w, r) },
+            };
         }
-        batched_range::<X, K, V, D, false>(&w, r)
+        match delta {
+            None => batched_range::<X, K, V, D, false, false>(&w, r),
+            Some(_) => batched_range::<X, K, V, D, false, true>(&w, r),
+        }
     };
     let vd = by_ranges(v, par, run);
     *places = Places { xz, sides };
@@ -279,13 +351,18 @@ struct Walk<'a, X: Real, D> {
     xz: &'a [[X; 2]],
     rows: &'a [Row],
     acc: &'a SphAcc,
+    /// The density diffusion, where it is on.
+    delta: Option<Delta>,
 }
 
 /// [`batched_range`] compiled for AVX2, with its AVX2 steps.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn batched_range_avx2<X: Real, K: Kernel, V: ByValue, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
-    batched_range::<X, K, V, D, true>(w, r)
+fn batched_range_avx2<X: Real, K: Kernel, V: ByValue, D: Offset, const DELTA: bool>(
+    w: &Walk<X, D>,
+    r: usize,
+) -> f32 {
+    batched_range::<X, K, V, D, true, DELTA>(w, r)
 }
 
 /// The place being added across the batches of a range, and the largest
@@ -302,13 +379,14 @@ struct Open {
 /// `AVX2` (only where the processor has it) j's values come into the batch
 /// and the terms go out of it eight pairs at a time through 8 x 8
 /// transposes instead of value by value; the values and the additions are
-/// the same.
+/// the same. `DELTA`: `w.delta` is set.
 #[inline(always)]
-fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
+fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, const DELTA: bool>(
     w: &Walk<X, D>,
     r: usize,
 ) -> f32 {
     let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
+    let nb = c.nb.max(0) as usize;
     let (walk, lo, hi) = v.ranges[r];
     let m = hi - lo;
     // One more than the places owned: where the pairs with a later range's
@@ -374,7 +452,10 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
             // it.
             unsafe {
                 lanes::rows_in(&mut bt, rows, n);
-                batch_terms_avx2::<X, K, V>(c, &mut bt, n);
+                batch_terms_avx2::<X, K, V, DELTA>(c, &mut bt, n);
+                if let (true, Some(d)) = (DELTA, &w.delta) {
+                    batch_delta(d, &v.order, nb, &pieces, &mut bt, n);
+                }
                 lanes::rows_out(&mut bt, n);
                 let rows = Rows {
                     ri: &bt.ri,
@@ -396,7 +477,10 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool>(
                 f[k] = *x;
             }
         }
-        batch_terms::<X, K, V>(c, &mut bt, n);
+        batch_terms::<X, K, V, DELTA>(c, &mut bt, n);
+        if let (true, Some(d)) = (DELTA, &w.delta) {
+            batch_delta(d, &v.order, nb, &pieces, &mut bt, n);
+        }
         add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
     }
     for (k, s) in v.order[lo..hi].iter().zip(&own) {

@@ -256,9 +256,17 @@ impl Delta {
     ) -> (f32, f32) {
         let (drx, drz) = (e.drx.r4(), e.drz.r4());
         let mut d = rj - ri;
-        if let Some((rho0, k, inv_gamma)) = self.hydro {
-            // ρ^H_j - ρ^H_i: j is deeper (denser) by ρ0 g (z_i - z_j) / B
-            d -= rho0 * ((1.0 + k * drz).powf(inv_gamma) - 1.0);
+        if let Some((rho0, k, a)) = self.hydro {
+            // ρ^H_j - ρ^H_i: j is deeper (denser) by ρ0 ((1 + x)^(1/γ) - 1),
+            // x = ρ0 g (z_i - z_j) / B. Within a kernel's reach x is small
+            // (about 0.01 in the flume at dx = 0.02), and the power's series
+            // to x³ leaves an error of order x⁴ (1e-6 kg/m³ there, under the
+            // densities' f32 spacing), without a power per pair, so the
+            // loop runs on vector lanes.
+            let x = k * drz;
+            let series =
+                x * (a + x * (0.5 * a * (a - 1.0) + x * (a * (a - 1.0) * (a - 2.0) / 6.0)));
+            d -= rho0 * series;
         }
         // (x_j - x_i)·∇_i W ≥ 0
         let q = -(drx * fr.0 + drz * fr.1) / (e.rr2 + self.eta2);
@@ -574,7 +582,7 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
             return;
         }
     }
-    let (t, st) = pair_terms::<X, K, V>(
+    let (mut t, st) = pair_terms::<X, K, V>(
         c,
         &Side::of(c, i),
         &Side::of(c, j),
@@ -585,6 +593,15 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
         j,
     );
     *vd = fmax(t.vd, *vd);
+    // With the dynamic boundary the diffusion joins the pair's continuity
+    // term before it is added (the batched walk adds it so); the
+    // repulsive-force walk adds it on its own after the pair's terms.
+    let delta = rd.delta.filter(|_| i > nb && j > nb);
+    if let (Some(d), None) = (delta, rd.walls) {
+        let (ai, aj) = d.terms(c, i, j, e, (st.g.frxi, st.g.frzi));
+        t.ar[0] += ai;
+        t.ar[1] += aj;
+    }
     if rd.grad {
         let gt = gradients_terms(c, i, j, st.dux, st.duz, &st.g);
         for (a, t) in si.grad.iter_mut().zip(gt[0]) {
@@ -595,12 +612,10 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
         }
     }
     apply::<V>(&mut si.six, &mut sj.six, &t);
-    if let Some(d) = rd.delta {
-        if i > nb && j > nb {
-            let (ai, aj) = d.terms(c, i, j, e, (st.g.frxi, st.g.frzi));
-            si.six.ar += ai;
-            sj.six.ar += aj;
-        }
+    if let (Some(d), Some(_)) = (delta, rd.walls) {
+        let (ai, aj) = d.terms(c, i, j, e, (st.g.frxi, st.g.frzi));
+        si.six.ar += ai;
+        sj.six.ar += aj;
     }
     if rd.curl && i > nb && j > nb {
         let cu = vorticity_terms(c, i, j, st.dux, st.duz, &st.g);
@@ -832,7 +847,7 @@ impl<X: Real> Sph<X> {
             grad,
             curl,
             walls: None,
-            delta: None,
+            delta: Delta::of(self.par.delta, &self.c),
         };
         // getdata sets nstart = 1 for the dynamic boundary: ac_main's
         // ranges are every particle, 1..=np.
@@ -870,10 +885,10 @@ impl<X: Real> Sph<X> {
             let batched = !grad && !curl && !self.par.fast_scalar;
             match self.opt.viscosity {
                 VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast_places)
+                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast_places, rd.delta)
                 }),
                 VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast_places)
+                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast_places, rd.delta)
                 }),
                 _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
                     self.opt.viscosity,

@@ -8,8 +8,8 @@
 //! of [`verlet`]): each pair evaluated once from a neighbour list kept over
 //! several half steps (in batches compiled to vector code: [`batched`] for
 //! the dynamic boundary without SPS, [`repulsive`] for the repulsive-force
-//! walls with any viscosity and density diffusion), each particle's sums in an order fixed by the
-//! positions alone. Where the interaction walks that list, the Shepard
+//! walls with any viscosity; both with or without density diffusion), each
+//! particle's sums in an order fixed by the positions alone. Where the interaction walks that list, the Shepard
 //! and MLS density filters walk it too ([`filter`]), and the cell lists
 //! are not filed. Every other pair routine (the Riemann interactions,
 //! floating bodies, the kernel-correction pre-sweep, and the filters of
@@ -23,15 +23,17 @@
 //! them from both ends costs twice the pair formulas (the measurements are
 //! in docs/performance.md, "Fast mode").
 
-/// Density diffusion (delta-SPH) in fast mode's repulsive-force walk, off
-/// by default: environment `SPHYSICS_FAST_DELTA=δ` (δ > 0, commonly 0.1)
-/// adds to each fluid particle's continuity sum the term of Molteni &
-/// Colagrossi (2009),
+/// Density diffusion (delta-SPH) in fast mode's two Verlet-list walks (the
+/// dynamic boundary's and the repulsive-force walls'), off by default:
+/// NUMERICS' `density_diffusion`, or environment `SPHYSICS_FAST_DELTA=δ`
+/// (δ > 0, commonly 0.1), adds to each fluid particle's continuity sum the
+/// term of Molteni & Colagrossi (2009),
 /// δ h c0 Σ_j 2 (ρ_j - ρ_i) (x_j - x_i)·∇_i W_ij / (r_ij² + 0.01 h²) m_j / ρ_j,
-/// over fluid-fluid pairs; `SPHYSICS_FAST_DELTA_HYDROSTATIC=1` takes the
-/// hydrostatic density difference out of ρ_j - ρ_i first (Fourtakas et al.
-/// 2019), ρ^H_ji = ρ0 ((1 + ρ0 g (z_i - z_j) / B)^(1/γ) - 1), so that water at
-/// rest is not diffused toward uniform density. It changes the physics, so
+/// over fluid-fluid pairs (as DualSPHysics applies it); the hydrostatic
+/// form (`SPHYSICS_FAST_DELTA_HYDROSTATIC=1`) takes the hydrostatic density
+/// difference out of ρ_j - ρ_i first (Fourtakas et al. 2019),
+/// ρ^H_ji = ρ0 ((1 + ρ0 g (z_i - z_j) / B)^(1/γ) - 1) (its series to third
+/// order), so that water at rest is not diffused toward uniform density. It changes the physics, so
 /// the outputs are no longer the faithful mode's; the faithful mode never
 /// reads it.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -479,17 +479,18 @@ impl<X: Real> Sph<X> {
         // these routines on the faithful sweep (see `fast`).
         let repulsive =
             self.par.fast && super::fast::dalrymple::supports_repulsive(&self.opt, &self.c);
-        // Density diffusion lives in the repulsive-force walk only: any
-        // other path would run without it and say nothing.
-        if self.par.delta.delta > 0.0 && !repulsive {
+        let dynamic = self.par.fast && super::fast::dalrymple::supports(&self.opt);
+        // Density diffusion lives in fast mode's two Verlet-list walks
+        // only: any other path would run without it and say nothing.
+        if self.par.delta.delta > 0.0 && !repulsive && !(dynamic && self.c.i_periodicOBs[0] != 1) {
             return Err(crate::error::Error::file(
                 "sphysics2d",
-                "SPHYSICS_FAST_DELTA (density diffusion) runs only in fast mode's repulsive-force \
-                 walk (--fast, iBC = 1, without floating bodies, kernel correction or \
+                "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \
+                 or 2, without floating bodies, kernel correction, Riemann solver or \
                  periodicity); this case takes another path",
             ));
         }
-        if self.par.fast && super::fast::dalrymple::supports(&self.opt) {
+        if dynamic {
             return self.ac_fast_dalrymple();
         }
         if repulsive {
