@@ -11,7 +11,8 @@
 #   env: TMAX (simulated seconds, default 1.0), SPHYSICS_THREADS (workers),
 #        FAITHFUL=1 (run the faithful mode instead, for comparison),
 #        NUMERICS (lines of the description's [numerics] table, e.g.
-#        NUMERICS=$'boundary = "dynamic"\nviscosity = "artificial"\nalpha = 0.01').
+#        NUMERICS=$'boundary = "dynamic"\nviscosity = "artificial"\nalpha = 0.01'),
+#        TOP (top-level description lines, e.g. TOP='h_coefficient = 1.2').
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 DX="${1:-0.01}"
@@ -33,6 +34,7 @@ cat >FLUME.toml <<EOF
 dx = $DX
 tmax = $TMAX
 out = $TMAX
+${TOP:-}
 [numerics]
 ${NUMERICS:-}
 EOF

@@ -12,7 +12,10 @@
 #   env: H (designed height, m, default 0.10), T (period, s, default 2.0),
 #        RAMP (s, default T), WAVES (periods analysed per group, default 3),
 #        SPHYSICS_THREADS (solver workers), OUT (folder, default
-#        target/flume_study/dxDX_NAME).
+#        target/flume_study/dxDX_NAME), EDIT (a shell command run in the
+#        built case folder before the run, for options the description has
+#        no key for, e.g. EDIT="sed -i '15s/.*/0.0/' INDAT": XSPH off),
+#        TOP (top-level description lines, e.g. TOP='h_coefficient = 1.2').
 # Prints one table row (markdown) and leaves study.txt in the folder.
 #
 # Each group's window is computed from linear theory: the full-height wave
@@ -69,6 +72,7 @@ EOF
 {
   echo "# written by scripts/flume_study.sh"
   echo "dx = $DX"
+  if [ -n "${TOP:-}" ]; then echo "$TOP"; fi
   echo "tmax = $TMAX"
   echo "out = 1.0"
   echo "[paddle]"
@@ -78,6 +82,7 @@ EOF
 } >FLUME.toml
 "$bin/sphysics" flume build FLUME.toml case >build.log
 cd case
+if [ -n "${EDIT:-}" ]; then bash -c "$EDIT"; fi
 TIMEFORMAT='%R %U %S'
 times=$( { time "$bin/sphysics2d" -q >run.stdout 2>run.stderr; } 2>&1 )
 read -r wall user sys <<<"$times"
@@ -100,6 +105,6 @@ done
 row="$row $(python3 -c "print(f'{$user + $sys:.0f} s CPU, {$wall:.0f} s wall for $TMAX s')") |"
 {
   echo "designed H = $H m, T = $T s; $np"
-  echo "numerics: $*"
+  echo "numerics: $*${TOP:+; $TOP}${EDIT:+; edited: $EDIT}"
   echo "$row"
 } | tee study.txt

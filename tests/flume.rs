@@ -99,11 +99,11 @@ fn particle_counts_at_the_seed_spacing_and_coarse() {
     assert_eq!((c.np, c.nb, c.nbf, c.paddle), (4717, 487, 466, 21));
     assert_eq!(c.water, 4230);
     assert_eq!(c.samples, 101);
-    // the default numerics: the dynamic boundary, five rows behind each
-    // fixed face
+    // the default numerics: the dynamic boundary, six rows behind each
+    // fixed face (at the default h coefficient 1.2)
     let f = flume::parse("d.toml", "dx = 0.04\ntmax = 0.1\nout = 0.1\n").unwrap();
     let c = flume::build(&f, &d, &d.join("d04")).unwrap();
-    assert_eq!((c.np, c.nb, c.water), (7064, 2834, 4230));
+    assert_eq!((c.np, c.nb, c.water), (7530, 3300, 4230));
     common::cleanup(&d);
 }
 
@@ -689,7 +689,7 @@ fn frame_xz(case: &Path, name: &str) -> (usize, Vec<(f64, f64)>) {
 
 /// `boundary = "dynamic"`: the generator's dynamic boundary (INDAT's iBC
 /// 2) with rows behind every fixed piece, half a spacing apart and
-/// staggered, deep enough for the kernel's reach (five at the default h),
+/// staggered, deep enough for the kernel's reach (six at the default h),
 /// each at the hydrostatic density where it is under the water; the paddle
 /// stands half a spacing back (its series says so), so that its staggered
 /// row, which the generator puts on the water's side, is a spacing from
@@ -711,14 +711,14 @@ fn the_dynamic_boundary_flume_builds_and_runs() {
     assert_eq!(indat.lines().nth(4).unwrap().trim(), "2", "iBC");
     let (nb, xz) = frame_xz(&fast, "IPART");
     // the repulsive-force flume at this spacing has 487 boundary particles
-    // (one row); six rows about sextuple them
-    assert!((2700..2950).contains(&nb), "nb = {nb}");
-    for row in 1..=5 {
+    // (one row); seven rows about septuple them
+    assert!((3150..3450).contains(&nb), "nb = {nb}");
+    for row in 1..=6 {
         let z = -0.02 * row as f64;
         let n = xz[..nb].iter().filter(|p| (p.1 - z).abs() < 1e-6).count();
         assert!(n > 400, "{n} particles in the bed's row at z = {z}");
     }
-    assert_eq!(xz[..nb].iter().filter(|p| p.1 < -0.1 - 1e-6).count(), 0);
+    assert_eq!(xz[..nb].iter().filter(|p| p.1 < -0.12 - 1e-6).count(), 0);
     // the deepest row under the water holds the water's bed pressure
     let rho: Vec<(f64, f64, f64)> = std::fs::read_to_string(fast.join("IPART"))
         .unwrap()
@@ -730,16 +730,16 @@ fn the_dynamic_boundary_flume_builds_and_runs() {
         })
         .collect();
     // (the excess over rho0 grows with the depth under the surface, 0.43 m
-    // at the bed, 0.53 m at the deepest row: nearly linearly)
+    // at the bed, 0.55 m at the deepest row: nearly linearly)
     let at = |z: f64| {
         rho.iter()
             .find(|p| (p.1 - z).abs() < 1e-6 && (p.0 - 8.0).abs() < 0.03)
             .map(|p| p.2 - 1000.0)
             .unwrap_or_else(|| panic!("no boundary particle at x = 8, z = {z}"))
     };
-    let (bed, deepest) = (at(0.0), at(-0.1));
+    let (bed, deepest) = (at(0.0), at(-0.12));
     assert!(bed > 1.0, "bed rho - rho0 = {bed}");
-    let ratio = deepest / bed / (0.53 / 0.43);
+    let ratio = deepest / bed / (0.55 / 0.43);
     assert!(
         (ratio - 1.0).abs() < 0.01,
         "deepest/bed excess {deepest}/{bed}"

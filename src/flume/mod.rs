@@ -290,7 +290,11 @@ impl Default for Flume {
             out: 0.1,
             dt: 1.0e-4,
             cfl: 0.2,
-            h_coefficient: 0.92,
+            // 1.2, not the seed's 0.92: the kernel reaches 3.4 spacings
+            // (about 36 neighbours, not 21), and the designed wave keeps
+            // its height far better along the flume for 1.4 times the
+            // time (measured, docs/flume.md, "the kernel's reach")
+            h_coefficient: 1.2,
             // 12, not case 3's 16: 1.32 times fewer steps, the water's
             // density within 0.82 % of rho0 and the waves as high or higher
             // (measured, docs/performance.md)
