@@ -33,25 +33,17 @@ fn solver(args: &[&str], dir: &Path, env: &[(&str, &str)]) -> Output {
 }
 
 /// A coarse flume built from `numerics` (the text of its `[numerics]`
-/// table) into `<dir>/case`, 30 ms of simulated time.
+/// table, after the seed's walls and viscosity) into `<dir>/case`, 30 ms
+/// of simulated time.
 fn built(tag: &str, numerics: &str) -> std::path::PathBuf {
-    let d = common::fresh_dir(tag);
-    std::fs::write(
-        d.join("F.toml"),
-        format!(
-            "dx = 0.04\ntmax = 0.03\nout = 0.01\n\
-             [paddle]\nregular = {{ height = 0.1, period = 2.0, ramp = 0.0 }}\n\
-             [numerics]\nboundary = \"repulsive\"\nviscosity = \"laminar_sps\"\n{numerics}"
-        ),
+    built_as(
+        tag,
+        &format!("boundary = \"repulsive\"\nviscosity = \"laminar_sps\"\n{numerics}"),
     )
-    .unwrap();
-    let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
-    assert!(out.status.success(), "{:?}", out);
-    d.join("case")
 }
 
-/// A coarse flume built as [`built`] but with the whole `[numerics]`
-/// table given (no numerics pinned).
+/// A coarse flume (dx = 0.04, 30 ms) built from the whole `[numerics]`
+/// table given into `<dir>/case`.
 fn built_as(tag: &str, numerics: &str) -> std::path::PathBuf {
     let d = common::fresh_dir(tag);
     std::fs::write(

@@ -28,7 +28,7 @@ use crate::solver::particle_interaction::{Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Delta, Near, Six};
+use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Delta, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -240,15 +240,8 @@ fn batch_delta<X: Real>(
         }
     }
     for k in 0..n.min(BATCH) {
-        let e = Near {
-            b: 0,
-            j: 0,
-            drx: bt.drx[k],
-            drz: bt.drz[k],
-            rr2: bt.rr2[k],
-        };
-        let (ai, aj) = d.terms_of(
-            &e,
+        let (ai, aj) = d.batch_terms(
+            (bt.drx[k], bt.drz[k], bt.rr2[k]),
             [bt.si[RHOP][k], bt.sj[RHOP][k]],
             [bt.si[PM][k], bt.sj[PM][k]],
             (bt.fr[0][k], bt.fr[1][k]),

@@ -250,6 +250,26 @@ impl Delta {
         self.terms_of(e, [c.rhop[i], c.rhop[j]], [c.pm[i], c.pm[j]], fr)
     }
 
+    /// [`Delta::terms_of`] of a batch's pair: its distance vector and r²,
+    /// the two sides' densities and masses, ∇_i W.
+    #[inline(always)]
+    pub(super) fn batch_terms<X: Real>(
+        &self,
+        (drx, drz, rr2): (X, X, f32),
+        rho: [f32; 2],
+        pm: [f32; 2],
+        fr: (f32, f32),
+    ) -> (f32, f32) {
+        let e = Near {
+            b: 0,
+            j: 0,
+            drx,
+            drz,
+            rr2,
+        };
+        self.terms_of(&e, rho, pm, fr)
+    }
+
     /// [`Delta::terms`] from the densities and masses of i and j.
     #[inline(always)]
     pub(super) fn terms_of<X: Real>(

@@ -319,16 +319,9 @@ fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
 #[inline(always)]
 fn batch_delta<X: Real>(d: &super::dalrymple::Delta, bt: &mut Batch<X>, n: usize) {
     for k in 0..n.min(BATCH) {
-        let e = Near {
-            b: 0,
-            j: 0,
-            drx: bt.drx[k],
-            drz: bt.drz[k],
-            rr2: bt.rr2[k],
-        };
         let o = &mut bt.out;
-        let (ai, aj) = d.terms_of(
-            &e,
+        let (ai, aj) = d.batch_terms(
+            (bt.drx[k], bt.drz[k], bt.rr2[k]),
             [bt.si[RHOP][k], bt.sj[RHOP][k]],
             [bt.si[PM][k], bt.sj[PM][k]],
             (o[O_FR][k], o[O_FR + 1][k]),
