@@ -216,10 +216,11 @@ pub(super) struct Reads {
 pub(super) struct Delta {
     dhc: f32,
     eta2: f32,
-    /// ρ0, ρ0 g / B and 1/γ of the hydrostatic form; zeros without it
-    /// (the correction is then exactly 0, with no branch in the pair
-    /// loop).
-    hydro: (f32, f32, f32),
+    /// The hydrostatic form: ρ0, ρ0 g / B and the coefficients of the
+    /// series of (1 + x)^(1/γ) - 1 to x³ (see [`Delta::terms_of`]); zeros
+    /// without it (the correction is then exactly 0, with no branch in the
+    /// pair loop).
+    hydro: (f32, f32, [f32; 3]),
 }
 
 impl Delta {
@@ -229,9 +230,11 @@ impl Delta {
             eta2: 0.01 * c.h * c.h,
             hydro: if d.hydrostatic {
                 let g = c.grx.hypot(c.grz);
-                (c.rho0, c.rho0 * g / c.B, 1.0 / c.gamma)
+                let a = 1.0 / c.gamma;
+                let series = [a, 0.5 * a * (a - 1.0), a * (a - 1.0) * (a - 2.0) / 6.0];
+                (c.rho0, c.rho0 * g / c.B, series)
             } else {
-                (0.0, 0.0, 0.0)
+                (0.0, 0.0, [0.0; 3])
             },
         })
     }
@@ -285,13 +288,12 @@ impl Delta {
         // x = ρ0 g (z_i - z_j) / B. Within a kernel's reach x is small
         // (about 0.01 in the flume at dx = 0.02), and the power's series to
         // x³ leaves an error of order x⁴ (1e-6 kg/m³ there, under the
-        // densities' f32 spacing), without a power per pair, so the loop
-        // runs on vector lanes. Without the hydrostatic form the
-        // coefficients are 0 and so is the correction (d - 0 = d exactly).
-        let (rho0, k, a) = self.hydro;
+        // densities' f32 spacing), without a power per pair. Without the
+        // hydrostatic form the coefficients are 0 and so is the correction
+        // (d - 0 = d exactly).
+        let (rho0, k, [a1, a2, a3]) = self.hydro;
         let x = k * drz;
-        let series = x * (a + x * (0.5 * a * (a - 1.0) + x * (a * (a - 1.0) * (a - 2.0) / 6.0)));
-        d -= rho0 * series;
+        d -= rho0 * (x * (a1 + x * (a2 + x * a3)));
         // (x_j - x_i)·∇_i W ≥ 0
         let q = -(drx * fr.0 + drz * fr.1) / (e.rr2 + self.eta2);
         let t = self.dhc * 2.0 * d * q;

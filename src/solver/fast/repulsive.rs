@@ -315,7 +315,8 @@ fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
 }
 
 /// The density-diffusion terms of the batch's first `n` pairs (a loop of
-/// its own: the hydrostatic form's power does not run on vector lanes).
+/// its own: joined to the pair loop it was measured slower on the dynamic
+/// boundary's walk, docs/performance.md).
 #[inline(always)]
 fn batch_delta<X: Real>(d: &super::dalrymple::Delta, bt: &mut Batch<X>, n: usize) {
     for k in 0..n.min(BATCH) {
