@@ -164,6 +164,22 @@ struct Bounds {
     dry: f64,
 }
 
+impl Bounds {
+    /// The issue's bounds for the transducers (0.1 m and more under the
+    /// surface: 3 % error, 3 % standard deviation; dry under 20 Pa) with
+    /// the gauges' given.
+    fn of_issue(gauge_mean: f64, gauge_extreme: f64) -> Bounds {
+        Bounds {
+            gauge_mean,
+            gauge_extreme,
+            deep: 0.1,
+            err: 0.03,
+            std: 0.03,
+            dry: 20.0,
+        }
+    }
+}
+
 fn check(case: &Path, b: &Bounds) {
     let (gh, g) = series(&case.join("gauges.csv"), 0.5);
     assert!(g.len() > 100, "{} gauge rows", g.len());
@@ -218,17 +234,7 @@ fn check(case: &Path, b: &Bounds) {
 fn still_flume_reads_level_hydrostatic_and_dry() {
     let text = description(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6]);
     let (d, case) = build_and_run("flume-still", &text);
-    check(
-        &case,
-        &Bounds {
-            gauge_mean: 1.5e-3,
-            gauge_extreme: 5e-3,
-            deep: 0.1,
-            err: 0.03,
-            std: 0.03,
-            dry: 20.0,
-        },
-    );
+    check(&case, &Bounds::of_issue(1.5e-3, 5e-3));
     common::cleanup(&d);
 }
 
@@ -253,17 +259,7 @@ fn the_default_flume_at_rest_reads_level_hydrostatic_and_dry() {
     let (d, case) = build_and_run("flume-still-default", &text);
     let numerics = std::fs::read_to_string(case.join("NUMERICS")).unwrap();
     assert!(numerics.contains("density_diffusion = 0.1"), "{numerics}");
-    check(
-        &case,
-        &Bounds {
-            gauge_mean: 2e-3,
-            gauge_extreme: 5e-3,
-            deep: 0.1,
-            err: 0.03,
-            std: 0.03,
-            dry: 20.0,
-        },
-    );
+    check(&case, &Bounds::of_issue(2e-3, 5e-3));
     common::cleanup(&d);
 }
 
@@ -284,17 +280,7 @@ fn still_flume_full_length() {
     let gauges = [15.73, 15.63, 15.43, 11.73, 11.63, 11.43, 4.14, 4.04, 3.84];
     let text = description(0.02, 2.0, 17.0, &gauges);
     let (d, case) = build_and_run("flume-still-full", &text);
-    check(
-        &case,
-        &Bounds {
-            gauge_mean: 1e-3,
-            gauge_extreme: 1e-3,
-            deep: 0.1,
-            err: 0.03,
-            std: 0.03,
-            dry: 20.0,
-        },
-    );
+    check(&case, &Bounds::of_issue(1e-3, 1e-3));
     common::cleanup(&d);
 }
 
