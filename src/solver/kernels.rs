@@ -1,8 +1,9 @@
 //! The smoothing kernels (kernel_gaussian/quadratic/cubic/wendland5_2D).
 //!
 //! Each kernel is a zero-sized type; `kernel` returns the COMMON values it
-//! sets: (Wab, frx, frz). The pair loops take [`AnyKernel`], which picks the
-//! run's kernel pair by pair (one compiled copy of each loop); fast mode's
+//! sets: (Wab, frx, frz), from W and the gradient's factor (`w_fac`) and
+//! [`gradient`]. The pair loops take [`AnyKernel`], which picks the run's
+//! kernel pair by pair (one compiled copy of each loop); fast mode's
 //! vectorised terms take the kernel's own type (`with_kernel_static!`).
 
 use super::common::Common;
@@ -13,18 +14,33 @@ pub trait Kernel: Send + Sync {
     /// The `index_tensile` value the kernel routine sets (1: the pair
     /// routines add Monaghan's tensile correction).
     fn tensile<X: Real>(c: &Common<X>) -> bool;
-    /// W(r) and grad W for the pair vector (drx, drz) with r^2 = rr2.
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32);
-    /// [`Kernel::kernel`] with the same operations and without a branch
+    /// W(r) and the gradient's factor `fac` (grad W = fac (drx, drz)) for
+    /// r^2 = rr2: the kernel routine up to its last two products.
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32);
+    /// [`Kernel::w_fac`] with the same operations and without a branch
     /// (each branch computed, the one the test picks selected), for fast
     /// mode's loops on vector lanes.
     #[inline(always)]
-    fn kernel_lanes<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
-        Self::kernel(c, drx, drz, rr2)
+    fn w_fac_lanes<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
+        Self::w_fac(c, rr2)
+    }
+    /// W(r) and grad W for the pair vector (drx, drz) with r^2 = rr2.
+    #[inline(always)]
+    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+        let (Wab, fac) = Self::w_fac(c, rr2);
+        let (frx, frz) = gradient(fac, drx, drz);
+        (Wab, frx, frz)
     }
 }
 
-/// `K` with [`Kernel::kernel_lanes`] as its kernel.
+/// The kernel routines' last step: grad W = fac (drx, drz), each product
+/// in the positions' precision and rounded to REAL(4).
+#[inline(always)]
+pub fn gradient<X: Real>(fac: f32, drx: X, drz: X) -> (f32, f32) {
+    ((X::w(fac) * drx).r4(), (X::w(fac) * drz).r4())
+}
+
+/// `K` with [`Kernel::w_fac_lanes`] as its kernel.
 pub struct Lanes<K>(std::marker::PhantomData<K>);
 impl<K: Kernel> Kernel for Lanes<K> {
     #[inline(always)]
@@ -32,8 +48,8 @@ impl<K: Kernel> Kernel for Lanes<K> {
         K::tensile(c)
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
-        K::kernel_lanes(c, drx, drz, rr2)
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
+        K::w_fac_lanes(c, rr2)
     }
 }
 
@@ -45,16 +61,14 @@ impl Kernel for Gaussian {
         true
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let gauss = 1.0f32;
         let gauss2 = gauss * gauss;
         let rad = rr2.sqrt();
         let qq = rad / c.h;
         let Wab = c.a2 * (-qq * qq / gauss2).exp();
         let fac = c.f1 * qq * (-qq * qq / gauss2).exp() / rad;
-        let frx = (X::w(fac) * drx).r4();
-        let frz = (X::w(fac) * drz).r4();
-        (Wab, frx, frz)
+        (Wab, fac)
     }
 }
 
@@ -66,14 +80,12 @@ impl Kernel for Quadratic {
         false
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
         let qq = rad / c.h;
         let Wab = c.b1 * (0.25 * qq * qq - qq + 1.0);
         let fac = c.e1 * (0.5 * qq - 1.0) / rad;
-        let frx = (X::w(fac) * drx).r4();
-        let frz = (X::w(fac) * drz).r4();
-        (Wab, frx, frz)
+        (Wab, fac)
     }
 }
 
@@ -85,30 +97,25 @@ impl Kernel for Cubic {
         true
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
         let qq = rad / c.h;
         if rr2 > c.h2 {
             let tmq = 2.0 - qq;
             let tm2 = tmq * tmq;
             let tm3 = tm2 * tmq;
-            let Wab = c.a24 * tm3;
-            let fac = c.c2 * tm2 / rad;
-            let frx = (X::w(fac) * drx).r4();
-            let frz = (X::w(fac) * drz).r4();
-            (Wab, frx, frz)
+            (c.a24 * tm3, c.c2 * tm2 / rad)
         } else {
             let q2 = qq * qq;
             let q3 = q2 * qq;
-            let Wab = c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3);
-            let fac = (c.c1 * qq + c.d1 * q2) / rad;
-            let frx = (X::w(fac) * drx).r4();
-            let frz = (X::w(fac) * drz).r4();
-            (Wab, frx, frz)
+            (
+                c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3),
+                (c.c1 * qq + c.d1 * q2) / rad,
+            )
         }
     }
     #[inline(always)]
-    fn kernel_lanes<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac_lanes<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
         let qq = rad / c.h;
         let tmq = 2.0 - qq;
@@ -127,9 +134,7 @@ impl Kernel for Cubic {
         } else {
             (c.c1 * qq + c.d1 * q2) / rad
         };
-        let frx = (X::w(fac) * drx).r4();
-        let frz = (X::w(fac) * drz).r4();
-        (Wab, frx, frz)
+        (Wab, fac)
     }
 }
 
@@ -141,7 +146,7 @@ impl Kernel for Wendland5 {
         false
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
         let qq = rad / c.h;
         let wqq = 2.0 * qq + 1.0;
@@ -151,9 +156,7 @@ impl Kernel for Wendland5 {
         let wqq4 = wqq3 * wqq1;
         let Wab = c.Awen * wqq * wqq4;
         let fac = c.Bwen * qq * wqq3 / rad;
-        let frx = (X::w(fac) * drx).r4();
-        let frz = (X::w(fac) * drz).r4();
-        (Wab, frx, frz)
+        (Wab, fac)
     }
 }
 
@@ -174,13 +177,13 @@ impl Kernel for AnyKernel {
         }
     }
     #[inline(always)]
-    fn kernel<X: Real>(c: &Common<X>, drx: X, drz: X, rr2: f32) -> (f32, f32, f32) {
+    fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         // i_kernel is one of 1, 2, 3, 5 (Options::new refuses the others).
         match c.i_kernel {
-            1 => Gaussian::kernel(c, drx, drz, rr2),
-            2 => Quadratic::kernel(c, drx, drz, rr2),
-            3 => Cubic::kernel(c, drx, drz, rr2),
-            _ => Wendland5::kernel(c, drx, drz, rr2),
+            1 => Gaussian::w_fac(c, rr2),
+            2 => Quadratic::w_fac(c, rr2),
+            3 => Cubic::w_fac(c, rr2),
+            _ => Wendland5::w_fac(c, rr2),
         }
     }
 }

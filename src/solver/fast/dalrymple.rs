@@ -485,6 +485,18 @@ pub(super) fn pair_terms_by<X: Real, K: Kernel, VT>(
     visc: impl FnOnce(&ViscArgs<X>, &Grad) -> (VT, f32, f32),
 ) -> (Terms<VT>, PairStart<X>) {
     let st = pair_start_values::<X, K>(c, a, b, drx, drz, rr2);
+    pair_terms_from::<X, K, VT>(c, a, b, st, visc)
+}
+
+/// [`pair_terms_by`] from the pair's start terms `st`.
+#[inline(always)]
+pub(super) fn pair_terms_from<X: Real, K: Kernel, VT>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    st: PairStart<X>,
+    visc: impl FnOnce(&ViscArgs<X>, &Grad) -> (VT, f32, f32),
+) -> (Terms<VT>, PairStart<X>) {
     let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
     let (frx, frz) = (g.frxi, g.frzi);
     let p_v = pressure_term_values::<X, K>(c, a, b, Wab);

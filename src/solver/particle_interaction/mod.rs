@@ -174,10 +174,35 @@ pub fn pair_start_values<X: Real, K: super::kernels::Kernel>(
     drz: X,
     rr2: f32,
 ) -> PairStart<X> {
+    let kern = K::kernel(c, drx, drz, rr2);
+    let dot = approach(a, b, drx, drz);
+    pair_start_with(c, a, b, drx, drz, rr2, kern, dot)
+}
+
+/// The pair's r . (u_a - u_b) in the positions' precision, rounded to
+/// REAL(4) (the `dot` of the viscosity and visc_dt).
+#[inline(always)]
+pub fn approach<X: Real>(a: &Side, b: &Side, drx: X, drz: X) -> f32 {
+    (drx * X::w(a.up - b.up) + drz * X::w(a.wp - b.wp)).r4()
+}
+
+/// [`pair_start_values`] with the kernel's (Wab, frx, frz) and the pair's
+/// [`approach`] given: fast mode's batched walks compute those in loops of
+/// their own (each loop of one precision, which the compiler vectorises).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn pair_start_with<X: Real>(
+    c: &Common<X>,
+    a: &Side,
+    b: &Side,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    (Wab, frx, frz): (f32, f32, f32),
+    dot: f32,
+) -> PairStart<X> {
     let dux = a.up - b.up;
     let duz = a.wp - b.wp;
-
-    let (Wab, frx, frz) = K::kernel(c, drx, drz, rr2);
     let g = super::calc_viscosity::Grad {
         frxi: frx,
         frzi: frz,
@@ -189,7 +214,6 @@ pub fn pair_start_values<X: Real, K: super::kernels::Kernel>(
     let one_over_rhobar = 2.0 / (a.rhop + b.rhop);
     let cbar = 0.5 * (a.cs + b.cs);
 
-    let dot = (drx * X::w(dux) + drz * X::w(duz)).r4();
     PairStart {
         dux,
         duz,
