@@ -23,12 +23,12 @@
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::common::Common;
-use crate::solver::kernels::Kernel;
-use crate::solver::particle_interaction::{Side, SphAcc};
+use crate::solver::kernels::{gradient, Kernel};
+use crate::solver::particle_interaction::{pair_start_with, Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::dalrymple::{by_ranges, forces, pair_terms, put_six, Delta, Six};
+use super::dalrymple::{by_ranges, forces, pair_terms_from, put_six, Delta, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -74,8 +74,8 @@ impl ByValue for crate::solver::calc_viscosity::Laminar {}
 const BATCH: usize = 128;
 
 /// A particle's [`Side`] as one row of eight lanes, field by field in
-/// [`Side`]'s order (the eighth lane unused), aligned so that a row is one
-/// vector load.
+/// [`Side`]'s order, the eighth 1 for a fluid particle and 0 for a
+/// boundary one ([`FLUID`]), aligned so that a row is one vector load.
 #[derive(Clone, Copy, Default)]
 #[repr(C, align(32))]
 struct Row([f32; 8]);
@@ -84,7 +84,8 @@ impl Row {
     #[inline(always)]
     fn of<X: Real>(c: &Common<X>, k: usize) -> Row {
         let s = Side::of(c, k);
-        Row([s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, 0.0])
+        let fluid = if k > c.nb.max(0) as usize { 1.0 } else { 0.0 };
+        Row([s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, fluid])
     }
 }
 
@@ -101,16 +102,25 @@ struct Batch<X> {
     rr2: [f32; BATCH + 8],
     /// The two sides' values, field by field (see [`Side`]); i's with
     /// eight lanes more, the AVX2 walk filling eight at a time.
-    si: [[f32; BATCH + 8]; 7],
-    sj: [[f32; BATCH]; 7],
+    si: [[f32; BATCH + 8]; FIELDS],
+    sj: [[f32; BATCH]; FIELDS],
     /// Each pair's terms as they are added ([`OUT_I`], [`OUT_J`]).
     out: [[f32; BATCH]; 13],
-    /// ∇_i W of each pair (x, z), kept for the density diffusion only.
+    /// Each pair's W, the kernel gradient's factor, ∇_i W (x, z) and r . u
+    /// ([`batch_terms`]' first two loops).
+    wab: [f32; BATCH],
+    fac: [f32; BATCH],
     fr: [[f32; BATCH]; 2],
+    dot: [f32; BATCH],
     /// `out` pair by pair (the AVX2 walk): i's seven, j's six.
     ri: [Row; BATCH],
     rj: [Row; BATCH],
 }
+
+/// The fields of a [`Row`] and of [`Batch::si`] and [`Batch::sj`].
+const FIELDS: usize = 8;
+/// The field that is 1 for a fluid particle, 0 for a boundary one.
+const FLUID: usize = 7;
 
 /// The fields of [`Batch::out`] from 0: i's additions to its [`Six`]
 /// (ax, az, ar, aTE, ux, wx, in [`Six`]'s memory order; ux and wx as the
@@ -141,10 +151,13 @@ impl<X: Real> Batch<X> {
             drx: [X::w(0.0); BATCH + 8],
             drz: [X::w(0.0); BATCH + 8],
             rr2: [0.0; BATCH + 8],
-            si: [[0.0; BATCH + 8]; 7],
-            sj: [[0.0; BATCH]; 7],
+            si: [[0.0; BATCH + 8]; FIELDS],
+            sj: [[0.0; BATCH]; FIELDS],
             out: [[0.0; BATCH]; 13],
+            wab: [0.0; BATCH],
+            fac: [0.0; BATCH],
             fr: [[0.0; BATCH]; 2],
+            dot: [0.0; BATCH],
             ri: [Row::default(); BATCH],
             rj: [Row::default(); BATCH],
         })
@@ -152,7 +165,7 @@ impl<X: Real> Batch<X> {
 }
 
 #[inline(always)]
-fn side_at<const L: usize>(v: &[[f32; L]; 7], k: usize) -> Side {
+fn side_at<const L: usize>(v: &[[f32; L]; FIELDS], k: usize) -> Side {
     Side {
         up: v[0][k],
         wp: v[1][k],
@@ -166,34 +179,45 @@ fn side_at<const L: usize>(v: &[[f32; L]; 7], k: usize) -> Side {
 
 /// Row `s` on the lanes `r` of the fields `v`.
 #[inline(always)]
-fn fill_side(v: &mut [[f32; BATCH + 8]; 7], r: std::ops::Range<usize>, s: &Row) {
+fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &Row) {
     for (f, x) in v.iter_mut().zip(s.0) {
         f[r.clone()].fill(x);
     }
 }
 
-/// The [`super::dalrymple::Terms`] of the batch's first `n` pairs: the same calls as the
-/// scalar walk's pair, over the batch's arrays, in a loop without branches or
-/// indexed reads that the compiler turns into vector code. With `DELTA`
-/// each pair's kernel gradient is kept too (for [`batch_delta`]).
+/// The [`super::dalrymple::Terms`] of the batch's first `n` pairs: the same
+/// operations as the scalar walk's pair, over the batch's arrays, in loops
+/// without branches or indexed reads that the compiler turns into vector
+/// code. Three loops, so that each runs in one precision where it can: the
+/// kernel (REAL(4)), then the products with the distance vector (in the
+/// positions' precision: with double-precision positions one loop mixing
+/// the two was left scalar by the compiler's cost model), then the terms.
+/// Each pair's kernel gradient stays in `fr` (for [`batch_delta`]).
 #[inline(always)]
-fn batch_terms<X: Real, K: Kernel, V: ByValue, const DELTA: bool>(
-    c: &Common<X>,
-    bt: &mut Batch<X>,
-    n: usize,
-) {
+fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    const UP: usize = 0;
+    const WP: usize = 1;
     let n = n.min(BATCH);
     for k in 0..n {
-        let (t, st) = pair_terms::<X, K, V>(
-            c,
-            &side_at(&bt.si, k),
-            &side_at(&bt.sj, k),
-            bt.drx[k],
-            bt.drz[k],
-            bt.rr2[k],
-            0,
-            0,
-        );
+        let (w, fac) = K::w_fac_lanes(c, bt.rr2[k]);
+        bt.wab[k] = w;
+        bt.fac[k] = fac;
+    }
+    for k in 0..n {
+        let (drx, drz) = (bt.drx[k], bt.drz[k]);
+        let (frx, frz) = gradient(bt.fac[k], drx, drz);
+        bt.fr[0][k] = frx;
+        bt.fr[1][k] = frz;
+        let dux = bt.si[UP][k] - bt.sj[UP][k];
+        let duz = bt.si[WP][k] - bt.sj[WP][k];
+        bt.dot[k] = (drx * X::w(dux) + drz * X::w(duz)).r4();
+    }
+    for k in 0..n {
+        let (a, b) = (side_at(&bt.si, k), side_at(&bt.sj, k));
+        let (drx, drz, rr2) = (bt.drx[k], bt.drz[k], bt.rr2[k]);
+        let kern = (bt.wab[k], bt.fr[0][k], bt.fr[1][k]);
+        let st = pair_start_with(c, &a, &b, drx, drz, rr2, kern, bt.dot[k]);
+        let (t, _) = pair_terms_from::<X, K, V::T>(c, &a, &b, st, |va, g| V::terms(c, va, 0, 0, g));
         let f = forces::<V>(&t);
         let o = &mut bt.out;
         o[0][k] = f[0];
@@ -209,36 +233,17 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue, const DELTA: bool>(
         o[OUT_I + 3][k] = t.te[1];
         o[OUT_I + 4][k] = t.xsph[2];
         o[OUT_I + 5][k] = t.xsph[3];
-        if DELTA {
-            bt.fr[0][k] = st.g.frxi;
-            bt.fr[1][k] = st.g.frzi;
-        }
     }
 }
 
 /// Density diffusion of the batch's fluid-fluid pairs joined to their
-/// continuity terms (as the scalar walk joins them). `order` gives each
-/// place's particle, the fluid ones being those after `nb`: the pairs'
-/// kinds are marked first, then one loop without branches computes every
-/// pair's term and keeps it where both are fluid.
+/// continuity terms (as the scalar walk joins them): one loop without
+/// branches computes every pair's term and keeps it where both sides'
+/// [`FLUID`] fields are 1.
 #[inline(always)]
-fn batch_delta<X: Real>(
-    d: &Delta,
-    order: &[u32],
-    nb: usize,
-    pieces: &[Piece],
-    bt: &mut Batch<X>,
-    n: usize,
-) {
+fn batch_delta<X: Real>(d: &Delta, bt: &mut Batch<X>, n: usize) {
     const RHOP: usize = 2;
     const PM: usize = 6;
-    let mut both = [false; BATCH];
-    for &(a, k0, k1, _) in pieces {
-        let fi = order[a] as usize > nb;
-        for k in k0..k1.min(BATCH) {
-            both[k] = fi && order[bt.b[k] as usize] as usize > nb;
-        }
-    }
     for k in 0..n.min(BATCH) {
         let (ai, aj) = d.batch_terms(
             (bt.drx[k], bt.drz[k], bt.rr2[k]),
@@ -246,9 +251,10 @@ fn batch_delta<X: Real>(
             [bt.si[PM][k], bt.sj[PM][k]],
             (bt.fr[0][k], bt.fr[1][k]),
         );
+        let both = bt.si[FLUID][k] > 0.0 && bt.sj[FLUID][k] > 0.0;
         let (oi, oj) = (bt.out[2][k], bt.out[OUT_I + 2][k]);
-        bt.out[2][k] = if both[k] { oi + ai } else { oi };
-        bt.out[OUT_I + 2][k] = if both[k] { oj + aj } else { oj };
+        bt.out[2][k] = if both { oi + ai } else { oi };
+        bt.out[OUT_I + 2][k] = if both { oj + aj } else { oj };
     }
 }
 
@@ -257,12 +263,8 @@ fn batch_delta<X: Real>(
 /// bit for bit those of the plain build.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue, const DELTA: bool>(
-    c: &Common<X>,
-    bt: &mut Batch<X>,
-    n: usize,
-) {
-    batch_terms::<X, K, V, DELTA>(c, bt, n)
+fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+    batch_terms::<X, K, V>(c, bt, n)
 }
 
 /// The fast dynamic-boundary sweep for the runs without CSPH gradients or
@@ -379,7 +381,6 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
     r: usize,
 ) -> f32 {
     let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
-    let nb = c.nb.max(0) as usize;
     let (walk, lo, hi) = v.ranges[r];
     let m = hi - lo;
     // One more than the places owned: where the pairs with a later range's
@@ -407,8 +408,13 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
             #[cfg(target_arch = "x86_64")]
             let packed = if AVX2 {
                 // SAFETY: AVX2 is set only where the processor has it.
-                as_f32s(xz, &mut bt)
-                    .and_then(|(xz, b)| unsafe { lanes::pack(b, xz, a, cs, c.fourh2, n) })
+                if let Some((xz, b)) = as_real::<X, f32>(xz, &mut bt) {
+                    unsafe { lanes::pack(b, xz, a, cs, c.fourh2, n) }
+                } else if let Some((xz, b)) = as_real::<X, f64>(xz, &mut bt) {
+                    unsafe { lanes::pack64(b, xz, a, cs, c.fourh2, n) }
+                } else {
+                    None
+                }
             } else {
                 None
             };
@@ -445,9 +451,9 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
             // it.
             unsafe {
                 lanes::rows_in(&mut bt, rows, n);
-                batch_terms_avx2::<X, K, V, DELTA>(c, &mut bt, n);
+                batch_terms_avx2::<X, K, V>(c, &mut bt, n);
                 if let (true, Some(d)) = (DELTA, &w.delta) {
-                    batch_delta(d, &v.order, nb, &pieces, &mut bt, n);
+                    batch_delta(d, &mut bt, n);
                 }
                 lanes::rows_out(&mut bt, n);
                 let rows = Rows {
@@ -470,9 +476,9 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
                 f[k] = *x;
             }
         }
-        batch_terms::<X, K, V, DELTA>(c, &mut bt, n);
+        batch_terms::<X, K, V>(c, &mut bt, n);
         if let (true, Some(d)) = (DELTA, &w.delta) {
-            batch_delta(d, &v.order, nb, &pieces, &mut bt, n);
+            batch_delta(d, &mut bt, n);
         }
         add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
     }
@@ -510,22 +516,22 @@ fn pack<X: Real, D: Offset>(
     n
 }
 
-/// The positions and the batch as f32, where X is f32 (for
-/// [`lanes::pack`]).
+/// The positions and the batch as `T`'s, where X is T (for
+/// [`lanes::pack`] and [`lanes::pack64`]).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn as_f32s<'a, X: Real>(
+fn as_real<'a, X: Real, T: 'static>(
     xz: &'a [[X; 2]],
     bt: &'a mut Batch<X>,
-) -> Option<(&'a [[f32; 2]], &'a mut Batch<f32>)> {
-    if std::any::TypeId::of::<X>() != std::any::TypeId::of::<f32>() {
+) -> Option<(&'a [[T; 2]], &'a mut Batch<T>)> {
+    if std::any::TypeId::of::<X>() != std::any::TypeId::of::<T>() {
         return None;
     }
-    // SAFETY: X is f32, so these are the same types.
+    // SAFETY: X is T, so these are the same types.
     unsafe {
         Some((
-            std::slice::from_raw_parts(xz.as_ptr().cast::<[f32; 2]>(), xz.len()),
-            &mut *(bt as *mut Batch<X>).cast::<Batch<f32>>(),
+            std::slice::from_raw_parts(xz.as_ptr().cast::<[T; 2]>(), xz.len()),
+            &mut *(bt as *mut Batch<X>).cast::<Batch<T>>(),
         ))
     }
 }

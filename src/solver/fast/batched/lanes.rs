@@ -4,7 +4,7 @@
 //! operations as the portable steps of [`super`]. Each function is
 //! compiled for AVX2 and is called only where the processor has it.
 
-use super::{Batch, Offset, Open, Piece, Row, Rows, Six, BATCH, OUT_I, OUT_J};
+use super::{Batch, Offset, Open, Piece, Row, Rows, Six, BATCH, FIELDS, OUT_I, OUT_J};
 use std::arch::x86_64::*;
 
 /// Rows to columns (and back): lane f of `r[i]` becomes lane i of the
@@ -77,7 +77,7 @@ const COUNT: [u8; 256] = {
 /// seven lanes past r.end (the arrays have eight to spare).
 #[inline]
 #[target_feature(enable = "avx2")]
-pub(super) fn fill_side(v: &mut [[f32; BATCH + 8]; 7], r: std::ops::Range<usize>, s: &Row) {
+pub(super) fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &Row) {
     for (f, x) in v.iter_mut().zip(s.0) {
         let x = _mm256_set1_ps(x);
         for k in r.clone().step_by(8) {
@@ -166,6 +166,116 @@ pub(super) fn pack<D: Offset>(
                 _mm256_permutevar8x32_epi32(vb, perm),
             )
         };
+        n += COUNT[mask as usize] as usize;
+    }
+    Some(n)
+}
+
+/// For a mask of four f64 lanes, the f32 lanes (two per f64) that move
+/// the set ones to the front in order (the rest: lane 0's).
+const FRONT_PD: [[u32; 8]; 16] = {
+    let mut t = [[0u32; 8]; 16];
+    let mut m = 0;
+    while m < 16 {
+        let (mut k, mut i) = (0, 0);
+        while i < 4 {
+            if m & (1 << i) != 0 {
+                t[m][2 * k] = 2 * i as u32;
+                t[m][2 * k + 1] = 2 * i as u32 + 1;
+                k += 1;
+            }
+            i += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
+/// [`pack`] for f64 positions: eight candidates at a time, their
+/// distance vectors and squares in f64 as four lanes twice, r^2 rounded
+/// to f32 and tested as eight; the candidates inside moved to the front
+/// four at a time. The same values as [`super::pack`] and the same
+/// conditions for None.
+#[inline]
+#[target_feature(enable = "avx2")]
+pub(super) fn pack64<D: Offset>(
+    bt: &mut Batch<f64>,
+    xz: &[[f64; 2]],
+    a: usize,
+    cs: &[D],
+    fourh2: f32,
+    mut n: usize,
+) -> Option<usize> {
+    if a >= xz.len() || cs.last().is_some_and(|d| a + d.get() >= xz.len()) || n + cs.len() > BATCH {
+        return None;
+    }
+    let (xi, zi) = (_mm256_set1_pd(xz[a][0]), _mm256_set1_pd(xz[a][1]));
+    let (lim, tiny) = (_mm256_set1_ps(fourh2), _mm256_set1_ps(1.0e-18));
+    let va = _mm256_set1_epi32(a as i32);
+    let base = xz[a..].as_ptr().cast::<f64>();
+    let (full, rest) = cs.split_at(cs.len() / 8 * 8);
+    let tail = (!rest.is_empty()).then(|| {
+        let o: [u32; 8] = std::array::from_fn(|i| rest.get(i).map_or(0, |d| d.get() as u32));
+        (o, rest.len())
+    });
+    for (o, live) in full
+        .chunks_exact(8)
+        .map(|g| (std::array::from_fn(|i| g[i].get() as u32), 8usize))
+        .chain(tail)
+    {
+        let o: [u32; 8] = o;
+        // Candidates h..h + 4: (x, z) each one 16-byte load, then x and z
+        // as four lanes each.
+        let half = |h: usize| {
+            // SAFETY: a and every a + o[i] are places of xz (checked
+            // above; the padding lanes are 0).
+            let at = |i: usize| unsafe { _mm_loadu_pd(base.add(2 * o[h + i] as usize)) };
+            let p = _mm256_set_m128d(at(2), at(0));
+            let q = _mm256_set_m128d(at(3), at(1));
+            let drx = _mm256_sub_pd(xi, _mm256_unpacklo_pd(p, q));
+            let drz = _mm256_sub_pd(zi, _mm256_unpackhi_pd(p, q));
+            let rr2 = _mm256_add_pd(_mm256_mul_pd(drx, drx), _mm256_mul_pd(drz, drz));
+            (drx, drz, _mm256_cvtpd_ps(rr2))
+        };
+        let (x0, z0, r0) = half(0);
+        let (x1, z1, r1) = half(4);
+        let rr2 = _mm256_set_m128(r1, r0);
+        let within = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_LT_OQ>(rr2, lim),
+            _mm256_cmp_ps::<_CMP_GT_OQ>(rr2, tiny),
+        );
+        let mask = (_mm256_movemask_ps(within) as u32) & ((1u32 << live) - 1);
+        let perm = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(FRONT[mask as usize] as i64));
+        let s: &mut [f32; 8] = (&mut bt.rr2[n..n + 8]).try_into().expect("eight lanes");
+        // SAFETY: s is eight f32.
+        unsafe { _mm256_storeu_ps(s.as_mut_ptr(), _mm256_permutevar8x32_ps(rr2, perm)) };
+        let s: &mut [u32; 8] = (&mut bt.b[n..n + 8]).try_into().expect("eight lanes");
+        // SAFETY (both): o and s are eight u32.
+        let vb = _mm256_add_epi32(va, unsafe {
+            _mm256_loadu_si256(o.as_ptr().cast::<__m256i>())
+        });
+        unsafe {
+            _mm256_storeu_si256(
+                s.as_mut_ptr().cast::<__m256i>(),
+                _mm256_permutevar8x32_epi32(vb, perm),
+            )
+        };
+        // The distance vectors four lanes at a time: the first four's
+        // inside at n, the last four's after them.
+        let (m0, m1) = ((mask & 15) as usize, (mask >> 4) as usize);
+        let put = |d: &mut [f64; BATCH + 8], at: usize, v: __m256d, m: usize| {
+            // SAFETY: a row of FRONT_PD is eight u32.
+            let p = unsafe { _mm256_loadu_si256(FRONT_PD[m].as_ptr().cast::<__m256i>()) };
+            let moved = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), p));
+            let s: &mut [f64; 4] = (&mut d[at..at + 4]).try_into().expect("four lanes");
+            // SAFETY: s is four f64.
+            unsafe { _mm256_storeu_pd(s.as_mut_ptr(), moved) };
+        };
+        let n1 = n + COUNT[m0] as usize;
+        put(&mut bt.drx, n, x0, m0);
+        put(&mut bt.drz, n, z0, m0);
+        put(&mut bt.drx, n1, x1, m1);
+        put(&mut bt.drz, n1, z1, m1);
         n += COUNT[mask as usize] as usize;
     }
     Some(n)
@@ -432,6 +542,65 @@ mod tests {
         }
     }
 
+    /// [`pack64`]: the portable loop's pairs and bits for f64 positions,
+    /// the same candidate lists as above (the differences' low bits set
+    /// apart from f32's by an offset of the positions).
+    #[test]
+    fn pack64_gives_the_portable_pairs() {
+        if !avx2() {
+            return;
+        }
+        let mut c = Common::<f64>::new();
+        c.fourh2 = 0.04;
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let n = 400;
+        let mut xz: Vec<[f64; 2]> = (0..n)
+            .map(|_| {
+                [
+                    rng.next() as f64 + 7.1e-9,
+                    rng.next() as f64 * 0.3 + 1.0 / 3.0,
+                ]
+            })
+            .collect();
+        xz[11] = xz[10];
+        xz[13] = [xz[10][0] + 0.2, xz[10][1]];
+        let mut a_bt = Batch::<f64>::new();
+        let mut p_bt = Batch::<f64>::new();
+        let mut tested = 0;
+        for (a, len, n0) in [
+            (10usize, 12usize, 0usize),
+            (10, 40, 5),
+            (3, 0, 0),
+            (50, 7, 100),
+            (200, 23, 64),
+            (300, 97, 31),
+        ] {
+            let cs: Vec<u16> = (1..=len as u16).collect();
+            // SAFETY: AVX2 checked above.
+            let got = unsafe { pack64(&mut a_bt, &xz, a, &cs, c.fourh2, n0) }.expect("in range");
+            let want = pack_portable(&c, &xz, a, &cs, &mut p_bt, n0);
+            tested += want - n0;
+            assert_eq!(got, want, "place {} ({} candidates): pairs", a, len);
+            assert_eq!(a_bt.b[n0..got], p_bt.b[n0..want], "place {}: j places", a);
+            for k in n0..got {
+                assert_eq!(a_bt.drx[k].to_bits(), p_bt.drx[k].to_bits(), "drx {}", k);
+                assert_eq!(a_bt.drz[k].to_bits(), p_bt.drz[k].to_bits(), "drz {}", k);
+                assert_eq!(a_bt.rr2[k].to_bits(), p_bt.rr2[k].to_bits(), "rr2 {}", k);
+            }
+        }
+        // 53 of the 179 candidates are in reach, across full and short
+        // groups: the comparison is not vacuous.
+        assert!(tested > 40, "only {} pairs compared", tested);
+        // SAFETY: AVX2 checked above.
+        unsafe {
+            assert_eq!(pack64(&mut a_bt, &xz, n - 2, &[1u16, 2], c.fourh2, 0), None);
+            assert_eq!(
+                pack64(&mut a_bt, &xz, 0, &[1u16, 2], c.fourh2, BATCH - 1),
+                None
+            );
+        }
+    }
+
     /// Filling i's values: the lanes of the piece hold the row's fields,
     /// whatever the piece's start and length.
     #[test]
@@ -439,14 +608,14 @@ mod tests {
         if !avx2() {
             return;
         }
-        let row = Row([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 0.0]);
+        let row = Row([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
         for (lo, hi) in [(0usize, 0usize), (0, 1), (3, 12), (120, 128)] {
-            let mut v = [[0f32; BATCH + 8]; 7];
-            let mut w = [[0f32; BATCH + 8]; 7];
+            let mut v = [[0f32; BATCH + 8]; FIELDS];
+            let mut w = [[0f32; BATCH + 8]; FIELDS];
             // SAFETY: AVX2 checked above.
             unsafe { fill_side(&mut v, lo..hi, &row) };
             fill_portable(&mut w, lo..hi, &row);
-            for f in 0..7 {
+            for f in 0..FIELDS {
                 assert_eq!(
                     v[f][lo..hi],
                     w[f][lo..hi],
