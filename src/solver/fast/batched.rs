@@ -112,6 +112,9 @@ struct Batch<X> {
     fac: [f32; BATCH],
     fr: [[f32; BATCH]; 2],
     dot: [f32; BATCH],
+    /// The distance vector rounded to REAL(4), for [`batch_delta`] (whose
+    /// loop then has no f64 lanes).
+    dr4: [[f32; BATCH]; 2],
     /// `out` pair by pair (the AVX2 walk): i's seven, j's six.
     ri: [Row; BATCH],
     rj: [Row; BATCH],
@@ -158,6 +161,7 @@ impl<X: Real> Batch<X> {
             fac: [0.0; BATCH],
             fr: [[0.0; BATCH]; 2],
             dot: [0.0; BATCH],
+            dr4: [[0.0; BATCH]; 2],
             ri: [Row::default(); BATCH],
             rj: [Row::default(); BATCH],
         })
@@ -208,6 +212,8 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
         let (frx, frz) = gradient(bt.fac[k], drx, drz);
         bt.fr[0][k] = frx;
         bt.fr[1][k] = frz;
+        bt.dr4[0][k] = drx.r4();
+        bt.dr4[1][k] = drz.r4();
         let dux = bt.si[UP][k] - bt.sj[UP][k];
         let duz = bt.si[WP][k] - bt.sj[WP][k];
         bt.dot[k] = (drx * X::w(dux) + drz * X::w(duz)).r4();
@@ -245,8 +251,9 @@ fn batch_delta<X: Real>(d: &Delta, bt: &mut Batch<X>, n: usize) {
     const RHOP: usize = 2;
     const PM: usize = 6;
     for k in 0..n.min(BATCH) {
+        // The f32 distance vector: Delta::terms_of rounds it so first.
         let (ai, aj) = d.batch_terms(
-            (bt.drx[k], bt.drz[k], bt.rr2[k]),
+            (bt.dr4[0][k], bt.dr4[1][k], bt.rr2[k]),
             [bt.si[RHOP][k], bt.sj[RHOP][k]],
             [bt.si[PM][k], bt.sj[PM][k]],
             (bt.fr[0][k], bt.fr[1][k]),
