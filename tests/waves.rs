@@ -580,3 +580,175 @@ fn reflect_nan_position_or_coincident_gauges_are_errors() {
     assert!(analyse(&rec, 1000.0, &s).unwrap_err().contains("coincide"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// `sphysics flume profile`: synthetic records at the default description's
+/// nine gauges (an incident wave that loses 2 % of its height per metre,
+/// and a reflected one); each station's row is the `sphysics reflect`
+/// answer over the same window, its Hi the height at the station; the PNG is
+/// written; a station the records do not reach says so; a description whose
+/// paddle follows a series needs --period.
+#[test]
+fn flume_profile_command() {
+    let d = scratch("profile");
+    let desc = d.join("FLUME.toml");
+    let out = run_sphysics(&["flume", "init", desc.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let case = d.join("case");
+    std::fs::create_dir_all(&case).unwrap();
+    let gauges = sphysics::flume::default_gauges();
+    let (t, depth, rate) = (2.0, 0.43, 100.0);
+    let w = 2.0 * PI / t;
+    let k = wavenumber(w, depth);
+    let hi_at = |pos: f64| 0.1 * (1.0 - 0.02 * (17.0 - pos));
+    let rec: Vec<Vec<f64>> = gauges
+        .iter()
+        .map(|g| {
+            let h = hi_at(g.position);
+            (0..2000)
+                .map(|i| {
+                    let s = i as f64 / rate;
+                    0.5 * h * (w * s + k * g.position).cos()
+                        + 0.15 * h * (w * s - k * g.position + 1.0).cos()
+                })
+                .collect()
+        })
+        .collect();
+    let names: Vec<&str> = gauges.iter().map(|g| g.name.as_str()).collect();
+    write_csv(&case.join("gauges.csv"), &names, &rec, rate);
+    let png = d.join("profile.png");
+    let out = run_sphysics(&[
+        "flume",
+        "profile",
+        desc.to_str().unwrap(),
+        case.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(out.status.success(), "{}", stderr);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines[0],
+        "gauges,from_paddle_m,start_s,end_s,Hi_m,Hr_m,Kr,Hi_over_H"
+    );
+    assert_eq!(lines.len(), 4, "{}", stdout);
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    for (g, l) in ["G1", "G2", "G3"].iter().zip(&lines[1..]) {
+        let v: Vec<&str> = l.split(',').collect();
+        let group: Vec<&sphysics::flume::Gauge> =
+            gauges.iter().filter(|x| x.name.starts_with(g)).collect();
+        assert_eq!(
+            v[0],
+            group
+                .iter()
+                .map(|x| x.name.as_str())
+                .collect::<Vec<_>>()
+                .join("+")
+        );
+        let from: f64 = v[1].parse().unwrap();
+        let hi: f64 = v[4].parse().unwrap();
+        // Measured: within 0.07 % of the height at the station's mean
+        // position (its gauges' heights differ by up to 0.6 %).
+        assert!(
+            rel(hi, hi_at(17.0 - from)) < 0.002,
+            "{}: Hi {} at {}",
+            g,
+            hi,
+            from
+        );
+        let x: Vec<String> = group.iter().map(|x| x.position.to_string()).collect();
+        let r = run_sphysics(&[
+            "reflect",
+            case.join("gauges.csv").to_str().unwrap(),
+            "--gauges",
+            &v[0].replace('+', ","),
+            "--x",
+            &x.join(","),
+            "--depth",
+            "0.43",
+            "--period",
+            "2",
+            "--start",
+            v[2],
+            "--end",
+            v[3],
+        ]);
+        let r = String::from_utf8_lossy(&r.stdout).to_string();
+        assert_eq!(
+            r.lines().next().unwrap(),
+            format!("Hi = {} m", v[4]),
+            "{}",
+            g
+        );
+    }
+    // Records cut at 12 s: G3's window is past their end.
+    let short: Vec<Vec<f64>> = rec.iter().map(|r| r[..1200].to_vec()).collect();
+    write_csv(&case.join("gauges.csv"), &names, &short, rate);
+    let out = run_sphysics(&[
+        "flume",
+        "profile",
+        desc.to_str().unwrap(),
+        case.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(out.status.success(), "{}", stderr);
+    assert!(
+        stdout.lines().nth(3).unwrap().ends_with("NaN,NaN,NaN,NaN"),
+        "{}",
+        stdout
+    );
+    assert!(
+        stderr.contains("G3A, G3B, G3C: not analysed: the records end at 11.99 s"),
+        "{}",
+        stderr
+    );
+    // Records of one second: no station analysed, an error.
+    let one: Vec<Vec<f64>> = rec.iter().map(|r| r[..100].to_vec()).collect();
+    write_csv(&case.join("gauges.csv"), &names, &one, rate);
+    let out = run_sphysics(&[
+        "flume",
+        "profile",
+        desc.to_str().unwrap(),
+        case.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr);
+    assert!(
+        stderr.contains("no station could be analysed"),
+        "{}",
+        stderr
+    );
+    // A paddle series: no period to analyse at unless given.
+    std::fs::write(d.join("p.txt"), "0\n0\n").unwrap();
+    std::fs::write(&desc, "[paddle]\nseries = \"p.txt\"\n").unwrap();
+    let out = run_sphysics(&[
+        "flume",
+        "profile",
+        desc.to_str().unwrap(),
+        case.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr.contains("give --period"), "{}", stderr);
+    let out = run_sphysics(&[
+        "flume",
+        "profile",
+        desc.to_str().unwrap(),
+        case.to_str().unwrap(),
+        "--period",
+        "-2",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        !out.status.success() && stderr.contains("--period -2"),
+        "{}",
+        stderr
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -8,6 +8,7 @@
 
 pub mod biesel;
 pub mod fft;
+pub mod profile;
 pub mod reflect;
 
 pub use biesel::{biesel_h_over_s, breaking_warning, paddle_regular, RegularPaddle};

@@ -1,7 +1,8 @@
 //! `sphysics plot`: PNG figures of a run folder: the fluid energies over
 //! time (ENERGY), a particle snapshot coloured by pressure or speed, and the
 //! probe series of `gauges.csv` / `pressure.csv` when present (header
-//! `time,NAME,...`, one row per sample).
+//! `time,NAME,...`, one row per sample); and `sphysics flume profile -o`'s
+//! incident height along the flume.
 //!
 //! Drawn with plotters into an RGB buffer, encoded here as PNG (zlib through
 //! flate2); labels use DejaVu Sans, embedded in the binary (see
@@ -255,6 +256,69 @@ pub fn csv_png(
     let p = out.join(format!("{}.png", file.trim_end_matches(".csv")));
     line_chart(&p, file, ylabel, &t, &series)?;
     Ok(Some(p))
+}
+
+/// `sphysics flume profile -o`: the stations' incident heights against
+/// their distance from the paddle, the designed height as a dashed line,
+/// the flume from the paddle (0) to the wall (`to_wall`).
+pub fn profile_png(
+    path: &Path,
+    points: &[(f64, f64)],
+    design: Option<f64>,
+    to_wall: f64,
+) -> Result<(), String> {
+    let top = points
+        .iter()
+        .map(|p| p.1)
+        .chain(design)
+        .filter(|h| h.is_finite())
+        .fold(0.0f64, f64::max);
+    let y1 = if top > 0.0 { 1.15 * top } else { 1.0 };
+    render(path, (900, 480), |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("Incident wave height along the flume", (FONT_NAME, 24))
+            .margin(12)
+            .x_label_area_size(46)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..to_wall, 0.0..y1)
+            .map_err(draw_err)?;
+        chart
+            .configure_mesh()
+            .x_desc("distance from the paddle (m)")
+            .y_desc("incident height Hi (m)")
+            .label_style((FONT_NAME, 15))
+            .axis_desc_style((FONT_NAME, 17))
+            .draw()
+            .map_err(draw_err)?;
+        if let Some(h) = design {
+            let dashes = (0..40).map(|i| {
+                let a = to_wall * i as f64 / 40.0;
+                PathElement::new(vec![(a, h), (a + 0.5 * to_wall / 40.0, h)], BLACK)
+            });
+            chart
+                .draw_series(dashes)
+                .map_err(draw_err)?
+                .label(format!("designed H = {} m", h))
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+        }
+        let c = Palette99::pick(0).to_rgba();
+        chart
+            .draw_series(LineSeries::new(points.iter().copied(), c.stroke_width(2)))
+            .map_err(draw_err)?
+            .label("Hi of each station (sphysics reflect)")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 5, c.filled())))
+            .map_err(draw_err)?;
+        chart
+            .configure_series_labels()
+            .label_font((FONT_NAME, 15))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(draw_err)?;
+        Ok(())
+    })
 }
 
 /// A colour from blue (0) through cyan, green, yellow to red (1).

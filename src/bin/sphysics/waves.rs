@@ -1,4 +1,5 @@
-//! `sphysics paddle`, `sphysics reflect`, `sphysics flume`.
+//! `sphysics paddle`, `sphysics reflect`, `sphysics flume` (init, build,
+//! profile).
 
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
@@ -86,6 +87,35 @@ pub enum FlumeCmd {
         file: PathBuf,
         /// Case folder to write (created if missing)
         dir: PathBuf,
+    },
+    /// Incident wave height along the flume after a run, against the design
+    ///
+    /// Takes the gauges of the description in stations of three neighbours
+    /// (less than a quarter wavelength apart), separates each station's
+    /// incident wave from the reflected one over a window of --waves
+    /// periods in which the designed wave has its full height there and the
+    /// paddle has not re-reflected the structure's wave (linear theory),
+    /// and prints one CSV row per station.
+    Profile {
+        /// The flume description the case was built from (TOML)
+        file: PathBuf,
+        /// The case folder, holding the run's gauges.csv
+        dir: PathBuf,
+        /// Periods analysed per station
+        #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
+        waves: f64,
+        /// Wave period (s); default: the description's regular wave
+        #[arg(long, allow_negative_numbers = true)]
+        period: Option<f64>,
+        /// Designed wave height (m); default: the description's regular wave
+        #[arg(long, allow_negative_numbers = true)]
+        height: Option<f64>,
+        /// The paddle's start-up ramp (s); default: the description's
+        #[arg(long, allow_negative_numbers = true)]
+        ramp: Option<f64>,
+        /// Also draw the profile into this PNG file
+        #[arg(short, long)]
+        o: Option<PathBuf>,
     },
 }
 
@@ -294,5 +324,168 @@ pub fn flume(a: FlumeCmd) -> ExitCode {
                 ExitCode::from(1)
             }
         },
+        FlumeCmd::Profile {
+            file,
+            dir,
+            waves,
+            period,
+            height,
+            ramp,
+            o,
+        } => {
+            let want = Wanted {
+                waves,
+                period,
+                height,
+                ramp,
+            };
+            match profile_run(&file, &dir, want, o.as_deref()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("sphysics flume profile: {}", e);
+                    ExitCode::from(1)
+                }
+            }
+        }
     }
+}
+
+/// `sphysics flume profile`'s options over the description's wave.
+struct Wanted {
+    waves: f64,
+    period: Option<f64>,
+    height: Option<f64>,
+    ramp: Option<f64>,
+}
+
+/// A positive finite option value, or an error naming it.
+fn positive(name: &str, v: f64) -> Result<f64, String> {
+    if v > 0.0 && v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("--{} {}: must be a positive number", name, v))
+    }
+}
+
+fn profile_run(
+    file: &std::path::Path,
+    dir: &std::path::Path,
+    w: Wanted,
+    png: Option<&std::path::Path>,
+) -> Result<(), String> {
+    use sphysics::waves::profile::{profile, stations, At, Design};
+    let name = file.display().to_string();
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {}", name, e))?;
+    let f = sphysics::flume::parse(&name, &text).map_err(|e| e.to_string())?;
+    let reg = f.regular();
+    let period = match (w.period, reg) {
+        (Some(t), _) => positive("period", t)?,
+        (None, Some(r)) => r.period,
+        (None, None) => {
+            return Err(format!(
+                "{}: the paddle follows a series, not a regular wave: give --period (and \
+                 --ramp, --height)",
+                name
+            ))
+        }
+    };
+    let height = match w.height {
+        Some(h) => Some(positive("height", h)?),
+        None => reg.map(|r| r.height),
+    };
+    let ramp = match w.ramp {
+        Some(r) if r >= 0.0 && r.is_finite() => r,
+        Some(r) => return Err(format!("--ramp {}: must be 0 or more", r)),
+        None => reg.map_or(0.0, |r| r.ramp),
+    };
+    let waves = positive("waves", w.waves)?;
+    let d = Design {
+        height,
+        period,
+        ramp,
+        depth: f.depth,
+        paddle_to_wall: f.paddle.distance,
+    };
+    let gauges: Vec<At> = f
+        .gauge
+        .iter()
+        .map(|g| At {
+            name: g.name.clone(),
+            position: g.position,
+        })
+        .collect();
+    let (_, small) = stations(&gauges, d.wavelength());
+    for c in &small {
+        let names: Vec<&str> = c.iter().map(|&i| gauges[i].name.as_str()).collect();
+        eprintln!(
+            "sphysics flume profile: {} not analysed: fewer than three gauges within a \
+             quarter wavelength ({:.2} m) of each other",
+            names.join(", "),
+            d.wavelength() / 4.0
+        );
+    }
+    let csv = dir.join("gauges.csv");
+    let rec = sphysics::waves::reflect::read_csv(&csv).map_err(|e| e.to_string())?;
+    let rows = profile(&rec, &gauges, &d, waves);
+    if rows.is_empty() {
+        return Err(format!(
+            "{}: no three gauges within a quarter wavelength of each other: nothing to separate",
+            name
+        ));
+    }
+    eprintln!(
+        "sphysics flume profile: T = {} s, depth {} m: L = {:.4} m, cg = {:.4} m/s; {}",
+        period,
+        d.depth,
+        d.wavelength(),
+        d.cg(),
+        height.map_or("no designed height".to_string(), |h| format!(
+            "designed H = {} m",
+            h
+        ))
+    );
+    println!("gauges,from_paddle_m,start_s,end_s,Hi_m,Hr_m,Kr,Hi_over_H");
+    let mut points = Vec::new();
+    for s in &rows {
+        let (t0, t1) = s.window.map_or((f64::NAN, f64::NAN), |w| w);
+        match &s.result {
+            Ok(r) => {
+                let ratio = height.map_or(f64::NAN, |h| r.hi() / h);
+                println!(
+                    "{},{:.4},{:.3},{:.3},{:.6},{:.6},{:.4},{:.4}",
+                    s.names.join("+"),
+                    s.from_paddle,
+                    t0,
+                    t1,
+                    r.hi(),
+                    r.hr(),
+                    r.kr(),
+                    ratio
+                );
+                points.push((s.from_paddle, r.hi()));
+            }
+            Err(e) => {
+                println!(
+                    "{},{:.4},{:.3},{:.3},NaN,NaN,NaN,NaN",
+                    s.names.join("+"),
+                    s.from_paddle,
+                    t0,
+                    t1
+                );
+                eprintln!(
+                    "sphysics flume profile: {}: not analysed: {}",
+                    s.names.join(", "),
+                    e
+                );
+            }
+        }
+    }
+    if points.is_empty() {
+        return Err("no station could be analysed (the reasons above)".into());
+    }
+    if let Some(p) = png {
+        crate::plot::profile_png(p, &points, height, f.paddle.distance)?;
+        eprintln!("sphysics flume profile: wrote {}", p.display());
+    }
+    Ok(())
 }
