@@ -9,8 +9,8 @@
 //! viscosity, the SPS stresses per unit rho^2 and the volume) into fixed
 //! arrays ([`Batch`]); the fluid-fluid terms of every pair, the four CSPH
 //! velocity gradients the SPS stresses read and the density-diffusion
-//! terms are computed in loops without branches or indexed reads, which the
-//! compiler turns into vector code (compiled for AVX2 where the processor
+//! terms are computed in loops without branches or indexed reads, each of
+//! one precision (see [`lanes`]), which the compiler turns into vector code (compiled for AVX2 where the processor
 //! has it, in a function of its own: inlined into the walk, or with the
 //! batch's arrays reached through one borrow, the loop stays scalar, the
 //! compiler giving up on the checks that its stores change no input); then the pairs are added place by place in the scalar walk's
@@ -27,12 +27,12 @@
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
 use crate::solver::common::Common;
-use crate::solver::kernels::{Kernel, Lanes};
-use crate::solver::particle_interaction::{Side, SphAcc};
+use crate::solver::kernels::{gradient, Kernel, Lanes};
+use crate::solver::particle_interaction::{pair_start_with, Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::dalrymple::{by_ranges, forces, pair, pair_terms_by, put_sums, Near, Reads, Sums};
+use super::dalrymple::{by_ranges, forces, pair, pair_terms_from, put_sums, Near, Reads, Sums};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 /// The viscosities of the batched walk: their terms from the values the
@@ -267,17 +267,31 @@ fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
     n: usize,
 ) {
     let n = n.min(BATCH);
+    // Three loops, each of one precision: one loop mixing the f64
+    // positions of the flume and case 3 with the f32 terms is one LLVM
+    // leaves scalar ("vectorization is not beneficial"). The kernel's W and
+    // gradient factor (f32), then the gradient and r . (u_i - u_j) in the
+    // positions' precision, then the rest from those.
+    let mut wab = [0.0f32; BATCH];
+    let mut fac = [0.0f32; BATCH];
+    for k in 0..n {
+        (wab[k], fac[k]) = K::w_fac_lanes(c, rr2[k]);
+    }
+    let mut fr = [[0.0f32; BATCH]; 2];
+    let mut dot = [0.0f32; BATCH];
+    for k in 0..n {
+        (fr[0][k], fr[1][k]) = gradient(fac[k], drx[k], drz[k]);
+        let (dux, duz) = (si[UP][k] - sj[UP][k], si[WP][k] - sj[WP][k]);
+        dot[k] = (drx[k] * X::w(dux) + drz[k] * X::w(duz)).r4();
+    }
     for k in 0..n {
         let (ti, tj) = (tau_at(si, k), tau_at(sj, k));
-        let (t, st) = pair_terms_by::<X, Lanes<K>, V::T>(
-            c,
-            &side_at(si, k),
-            &side_at(sj, k),
-            drx[k],
-            drz[k],
-            rr2[k],
-            |va, g| V::terms_tau(c, va, g, ti, tj),
-        );
+        let (a, b) = (side_at(si, k), side_at(sj, k));
+        let kern = (wab[k], fr[0][k], fr[1][k]);
+        let st = pair_start_with(c, &a, &b, drx[k], drz[k], rr2[k], kern, dot[k]);
+        let (t, st) = pair_terms_from::<X, Lanes<K>, V::T>(c, &a, &b, st, |va, g| {
+            V::terms_tau(c, va, g, ti, tj)
+        });
         let f = forces::<V>(&t);
         let o = &mut *out;
         o[O_FI][k] = f[0];
