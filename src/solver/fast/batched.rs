@@ -32,7 +32,7 @@ use super::dalrymple::{by_ranges, forces, pair_terms_from, put_six, Delta, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
-mod lanes;
+pub(super) mod lanes;
 
 /// The positions and [`Side`]s of the particles of a [`Verlet`] list in
 /// its place order, so the walk reads them in order.

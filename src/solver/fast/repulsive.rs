@@ -35,6 +35,9 @@ use crate::solver::sweep::{support, Par};
 use super::dalrymple::{by_ranges, forces, pair, pair_terms_from, put_sums, Near, Reads, Sums};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
+
 /// The viscosities of the batched walk: their terms from the values the
 /// batch carries (the SPS stresses of both sides) instead of by index. The
 /// default is for the viscosities that read nothing by index.
@@ -436,7 +439,7 @@ fn range_avx2<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize)
 /// written into `acc` (from particle `first` on); its largest visc_dt term.
 #[inline(always)]
 fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
-    let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
+    let (c, v, l, rows) = (w.c, w.v, w.l, w.rows);
     let (walk, lo, hi) = v.ranges[r];
     let m = hi - lo;
     // One more than the places owned: where the pairs with a later range's
@@ -458,7 +461,7 @@ fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f
             let cand = l.walked(a, lo, hi);
             let take = (cand.len() - from).min(BATCH - n);
             let n0 = n;
-            n = pack(c, xz, a, &cand[from..from + take], &mut bt, n);
+            n = pack(c, w.xz, a, &cand[from..from + take], &mut bt, n);
             let s = &rows[a].0;
             for (f, x) in bt.si.iter_mut().zip(s) {
                 f[n0..n].fill(*x);
@@ -471,12 +474,7 @@ fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f
                 from = 0;
             }
         }
-        for k in 0..n {
-            let s = &rows[bt.b[k] as usize].0;
-            for (f, x) in bt.sj.iter_mut().zip(s) {
-                f[k] = *x;
-            }
-        }
+        sj_in(w, &mut bt, n);
         if w.rd.grad {
             batch_terms::<X, K, V, true>(c, &mut bt, n, w.avx2);
         } else {
@@ -495,6 +493,23 @@ fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f
         }
     }
     st.vd
+}
+
+/// j's values of the batch's first `n` pairs, from the rows of their places
+/// (with AVX2 by transposes, [`avx2::rows_in`]).
+#[inline(always)]
+fn sj_in<X: Real, D>(w: &Walk<X, D>, bt: &mut Batch<X>, n: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if w.avx2 {
+        // SAFETY: the processor has AVX2.
+        return unsafe { avx2::rows_in(bt, w.rows, n) };
+    }
+    for k in 0..n {
+        let s = &w.rows[bt.b[k] as usize].0;
+        for (f, x) in bt.sj.iter_mut().zip(s) {
+            f[k] = *x;
+        }
+    }
 }
 
 /// Place a's candidates `cs` inside the support packed into the batch from
