@@ -284,6 +284,25 @@ fn still_flume_full_length() {
     common::cleanup(&d);
 }
 
+/// [`still_flume_full_length`] with the flume's default numerics (dynamic
+/// boundary six rows deep, artificial viscosity, density diffusion, h
+/// coefficient 1.2): the issue's targets on the whole flume. Ignored for
+/// its time as the other (about 50 s of CPU); it does not pass yet.
+/// Measured (0.5 to 2 s): the three gauges 1.3-1.6 m from the paddle
+/// -1.07 to -1.17 mm on average (extremes to -1.76 mm), the other six
+/// -0.17 to -0.43 mm (extremes -0.92 to +0.49 mm); P002 -0.9 %, std 1.4 %;
+/// P003 -1.5 %, std 1.5 %; P006 +3.9 %, std 3.1 % (not checked); every
+/// dry transducer 0.
+#[test]
+#[ignore]
+fn still_flume_full_length_defaults() {
+    let gauges = [15.73, 15.63, 15.43, 11.73, 11.63, 11.43, 4.14, 4.04, 3.84];
+    let text = flume_text(0.02, 2.0, 17.0, &gauges, "", "");
+    let (d, case) = build_and_run("flume-still-full-defaults", &text);
+    check(&case, &Bounds::of_issue(1e-3, 1e-3));
+    common::cleanup(&d);
+}
+
 /// Builds and runs the short still flume with density diffusion δ = 0.1
 /// (the description's `[numerics]`, the hydrostatic form when
 /// `hydrostatic`); the
