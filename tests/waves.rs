@@ -620,14 +620,17 @@ fn flume_profile_command() {
     let names: Vec<&str> = gauges.iter().map(|g| g.name.as_str()).collect();
     write_csv(&case.join("gauges.csv"), &names, &rec, rate);
     let png = d.join("profile.png");
-    let out = run_sphysics(&[
-        "flume",
-        "profile",
-        desc.to_str().unwrap(),
-        case.to_str().unwrap(),
-        "-o",
-        png.to_str().unwrap(),
-    ]);
+    let profile = |more: &[&str]| {
+        let mut args = vec![
+            "flume",
+            "profile",
+            desc.to_str().unwrap(),
+            case.to_str().unwrap(),
+        ];
+        args.extend_from_slice(more);
+        run_sphysics(&args)
+    };
+    let out = profile(&["-o", png.to_str().unwrap()]);
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(out.status.success(), "{}", stderr);
@@ -689,12 +692,7 @@ fn flume_profile_command() {
     // Records cut at 12 s: G3's window is past their end.
     let short: Vec<Vec<f64>> = rec.iter().map(|r| r[..1200].to_vec()).collect();
     write_csv(&case.join("gauges.csv"), &names, &short, rate);
-    let out = run_sphysics(&[
-        "flume",
-        "profile",
-        desc.to_str().unwrap(),
-        case.to_str().unwrap(),
-    ]);
+    let out = profile(&[]);
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(out.status.success(), "{}", stderr);
@@ -711,12 +709,7 @@ fn flume_profile_command() {
     // Records of one second: no station analysed, an error.
     let one: Vec<Vec<f64>> = rec.iter().map(|r| r[..100].to_vec()).collect();
     write_csv(&case.join("gauges.csv"), &names, &one, rate);
-    let out = run_sphysics(&[
-        "flume",
-        "profile",
-        desc.to_str().unwrap(),
-        case.to_str().unwrap(),
-    ]);
+    let out = profile(&[]);
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(1), "{}", stderr);
     assert!(
@@ -727,23 +720,11 @@ fn flume_profile_command() {
     // A paddle series: no period to analyse at unless given.
     std::fs::write(d.join("p.txt"), "0\n0\n").unwrap();
     std::fs::write(&desc, "[paddle]\nseries = \"p.txt\"\n").unwrap();
-    let out = run_sphysics(&[
-        "flume",
-        "profile",
-        desc.to_str().unwrap(),
-        case.to_str().unwrap(),
-    ]);
+    let out = profile(&[]);
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr.contains("give --period"), "{}", stderr);
-    let out = run_sphysics(&[
-        "flume",
-        "profile",
-        desc.to_str().unwrap(),
-        case.to_str().unwrap(),
-        "--period",
-        "-2",
-    ]);
+    let out = profile(&["--period", "-2"]);
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(
         !out.status.success() && stderr.contains("--period -2"),

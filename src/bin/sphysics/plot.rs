@@ -9,6 +9,7 @@
 //! assets/fonts/LICENSE-DejaVu.txt).
 
 use crate::frames::{self, Indat, Particles};
+use plotters::coord::types::RangedCoordf64 as Rf64;
 use plotters::prelude::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -138,15 +139,21 @@ fn line_chart(
                     PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
                 });
         }
-        chart
-            .configure_series_labels()
-            .label_font((FONT_NAME, 15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(draw_err)?;
-        Ok(())
+        legend(&mut chart)
     })
+}
+
+/// The charts' legend box, drawn last.
+fn legend<'a, 'b: 'a>(
+    chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<Rf64, Rf64>>,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .label_font((FONT_NAME, 15))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(draw_err)
 }
 
 /// (min, max) with a margin; a flat or empty range is widened.
@@ -310,14 +317,7 @@ pub fn profile_png(
         chart
             .draw_series(points.iter().map(|&p| Circle::new(p, 5, c.filled())))
             .map_err(draw_err)?;
-        chart
-            .configure_series_labels()
-            .label_font((FONT_NAME, 15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(draw_err)?;
-        Ok(())
+        legend(&mut chart)
     })
 }
 

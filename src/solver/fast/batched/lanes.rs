@@ -96,6 +96,28 @@ pub(super) fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<u
 /// load (on AMD's processors cheaper than a gather). None, and nothing
 /// packed, unless every candidate's place is in the array (the offsets
 /// ascend: the last is checked) and the batch has room.
+/// Whether place a's candidates `cs` can be packed from pair n on: every
+/// candidate's place is in the `len` positions (the offsets ascend: the
+/// last is checked) and the batch has room.
+#[inline(always)]
+fn fits<D: Offset>(len: usize, a: usize, cs: &[D], n: usize) -> bool {
+    a < len && cs.last().is_none_or(|d| a + d.get() < len) && n + cs.len() <= BATCH
+}
+
+/// The candidates' offsets eight at a time, with the number of live lanes;
+/// the last group's padding lanes are offset 0 (place a itself).
+#[inline(always)]
+fn eights<D: Offset>(cs: &[D]) -> impl Iterator<Item = ([u32; 8], usize)> + '_ {
+    let (full, rest) = cs.split_at(cs.len() / 8 * 8);
+    let tail = (!rest.is_empty()).then(|| {
+        let o: [u32; 8] = std::array::from_fn(|i| rest.get(i).map_or(0, |d| d.get() as u32));
+        (o, rest.len())
+    });
+    full.chunks_exact(8)
+        .map(|g| (std::array::from_fn(|i| g[i].get() as u32), 8usize))
+        .chain(tail)
+}
+
 #[inline]
 #[target_feature(enable = "avx2")]
 pub(super) fn pack<D: Offset>(
@@ -106,7 +128,7 @@ pub(super) fn pack<D: Offset>(
     fourh2: f32,
     mut n: usize,
 ) -> Option<usize> {
-    if a >= xz.len() || cs.last().is_some_and(|d| a + d.get() >= xz.len()) || n + cs.len() > BATCH {
+    if !fits(xz.len(), a, cs, n) {
         return None;
     }
     let (xi, zi) = (_mm256_set1_ps(xz[a][0]), _mm256_set1_ps(xz[a][1]));
@@ -115,18 +137,7 @@ pub(super) fn pack<D: Offset>(
     // Place a's (x, z) as one f64's bytes: the candidates' are at the
     // offsets from it.
     let base = xz[a..].as_ptr().cast::<f64>();
-    let (full, rest) = cs.split_at(cs.len() / 8 * 8);
-    // The last group's padding lanes are offset 0 (place a itself).
-    let tail = (!rest.is_empty()).then(|| {
-        let o: [u32; 8] = std::array::from_fn(|i| rest.get(i).map_or(0, |d| d.get() as u32));
-        (o, rest.len())
-    });
-    for (o, live) in full
-        .chunks_exact(8)
-        .map(|g| (std::array::from_fn(|i| g[i].get() as u32), 8usize))
-        .chain(tail)
-    {
-        let o: [u32; 8] = o;
+    for (o, live) in eights(cs) {
         // SAFETY: o is eight u32; a and every a + o[i] are places of
         // xz (checked above; the padding lanes are 0).
         let (vo, p, q) = unsafe {
@@ -206,24 +217,14 @@ pub(super) fn pack64<D: Offset>(
     fourh2: f32,
     mut n: usize,
 ) -> Option<usize> {
-    if a >= xz.len() || cs.last().is_some_and(|d| a + d.get() >= xz.len()) || n + cs.len() > BATCH {
+    if !fits(xz.len(), a, cs, n) {
         return None;
     }
     let (xi, zi) = (_mm256_set1_pd(xz[a][0]), _mm256_set1_pd(xz[a][1]));
     let (lim, tiny) = (_mm256_set1_ps(fourh2), _mm256_set1_ps(1.0e-18));
     let va = _mm256_set1_epi32(a as i32);
     let base = xz[a..].as_ptr().cast::<f64>();
-    let (full, rest) = cs.split_at(cs.len() / 8 * 8);
-    let tail = (!rest.is_empty()).then(|| {
-        let o: [u32; 8] = std::array::from_fn(|i| rest.get(i).map_or(0, |d| d.get() as u32));
-        (o, rest.len())
-    });
-    for (o, live) in full
-        .chunks_exact(8)
-        .map(|g| (std::array::from_fn(|i| g[i].get() as u32), 8usize))
-        .chain(tail)
-    {
-        let o: [u32; 8] = o;
+    for (o, live) in eights(cs) {
         // Candidates h..h + 4: (x, z) each one 16-byte load, then x and z
         // as four lanes each.
         let half = |h: usize| {
