@@ -19,13 +19,58 @@
 //! are the way to try a δ on a folder without the file; with the file they
 //! are refused, so that a run never takes two answers to one question.
 
-use super::fast::DensityDiffusion;
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The file's name in a case folder.
 pub const FILE: &str = "NUMERICS";
+
+/// Density diffusion (delta-SPH) in fast mode's two Verlet-list walks (the
+/// dynamic boundary's and the repulsive-force walls'), off by default:
+/// NUMERICS' `density_diffusion`, or environment `SPHYSICS_FAST_DELTA=δ`
+/// (δ > 0, commonly 0.1), adds to each fluid particle's continuity sum the
+/// term of Molteni & Colagrossi (2009),
+/// δ h c0 Σ_j 2 (ρ_j - ρ_i) (x_j - x_i)·∇_i W_ij / (r_ij² + 0.01 h²) m_j / ρ_j,
+/// over fluid-fluid pairs (as DualSPHysics applies it); the hydrostatic
+/// form (`SPHYSICS_FAST_DELTA_HYDROSTATIC=1`) takes the hydrostatic density
+/// difference out of ρ_j - ρ_i first (Fourtakas et al. 2019),
+/// ρ^H_ji = ρ0 ((1 + ρ0 g (z_i - z_j) / B)^(1/γ) - 1) (its series to third
+/// order), so that water at rest is not diffused toward uniform density. It changes the physics, so
+/// the outputs are no longer the faithful mode's; the faithful mode never
+/// reads it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct DensityDiffusion {
+    /// δ; 0: off.
+    pub delta: f32,
+    /// The hydrostatic-corrected form.
+    pub hydrostatic: bool,
+}
+
+impl DensityDiffusion {
+    /// The switch from the environment (see the type).
+    pub fn from_env() -> std::result::Result<DensityDiffusion, String> {
+        let delta = match std::env::var("SPHYSICS_FAST_DELTA") {
+            Ok(v) if !v.trim().is_empty() => {
+                let d: f32 = v
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("SPHYSICS_FAST_DELTA = {:?} is not a number", v))?;
+                if !(d.is_finite() && d >= 0.0) {
+                    return Err(format!(
+                        "SPHYSICS_FAST_DELTA = {:?} must be zero or positive",
+                        v
+                    ));
+                }
+                d
+            }
+            _ => 0.0,
+        };
+        let hydrostatic =
+            std::env::var("SPHYSICS_FAST_DELTA_HYDROSTATIC").is_ok_and(|v| v.trim() == "1");
+        Ok(DensityDiffusion { delta, hydrostatic })
+    }
+}
 
 /// The solver mode a case asks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]

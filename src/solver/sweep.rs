@@ -99,8 +99,8 @@ pub struct Par {
     /// bits; there so the tests can show the two agree.
     pub fast_portable: bool,
     /// Fast mode's density diffusion (see
-    /// [`super::fast::DensityDiffusion`]); off by default.
-    pub delta: super::fast::DensityDiffusion,
+    /// [`super::numerics::DensityDiffusion`]); off by default.
+    pub delta: super::numerics::DensityDiffusion,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on

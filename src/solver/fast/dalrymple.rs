@@ -207,7 +207,7 @@ pub(super) struct Reads {
     /// monaghanBC or not); None: the dynamic boundary's full terms.
     pub(super) walls: Option<bool>,
     /// Density diffusion of fluid-fluid pairs (see
-    /// [`super::DensityDiffusion`]): δ h c0, 0.01 h², and for the
+    /// [`crate::solver::numerics::DensityDiffusion`]): δ h c0, 0.01 h², and for the
     /// hydrostatic form ρ0, ρ0 g / B and 1/γ.
     pub(super) delta: Option<Delta>,
 }
@@ -224,7 +224,7 @@ pub(super) struct Delta {
 }
 
 impl Delta {
-    fn of<X: Real>(d: super::DensityDiffusion, c: &Common<X>) -> Option<Delta> {
+    fn of<X: Real>(d: crate::solver::numerics::DensityDiffusion, c: &Common<X>) -> Option<Delta> {
         (d.delta > 0.0).then(|| Delta {
             dhc: d.delta * c.h * c.cs0,
             eta2: 0.01 * c.h * c.h,
