@@ -783,3 +783,45 @@ fn the_dynamic_boundary_flume_builds_and_runs() {
     assert!(worst < 0.01 * 0.04, "fast and faithful {worst} m apart");
     common::cleanup(&d);
 }
+
+/// `[numerics] kernel`: the generator's kernel answer, so INDAT's first line
+/// (i_kernel) is 5 for "wendland" and 3 (the seed's cubic spline) by
+/// default; the built Wendland case runs; a name that is not a kernel is
+/// refused with its line.
+#[test]
+fn the_kernel_is_a_numerics_key() {
+    let d = common::fresh_dir("flume-kernel");
+    for (extra, want) in [("", "3"), ("kernel = \"wendland\"\n", "5")] {
+        std::fs::write(
+            d.join("F.toml"),
+            format!("dx = 0.04\ntmax = 0.004\nout = 0.004\n[numerics]\n{extra}"),
+        )
+        .unwrap();
+        let _ = std::fs::remove_dir_all(d.join("case"));
+        let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+        assert!(out.status.success(), "{:?}", out);
+        let indat = std::fs::read_to_string(d.join("case/INDAT")).unwrap();
+        assert_eq!(indat.lines().next().unwrap().trim(), want, "{extra}");
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(["-q"])
+        .current_dir(d.join("case"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let e = flume::parse("k.toml", "dx = 0.04\n[numerics]\nkernel = \"spline\"\n").unwrap_err();
+    assert_eq!(e.line, Some(3), "{}", e.message);
+    assert!(e.message.contains("spline"), "{}", e.message);
+    assert_eq!(
+        flume::parse("k.toml", "[numerics]\nkernel = \"wendland\"\n")
+            .unwrap()
+            .numerics
+            .kernel,
+        flume::KernelKind::Wendland
+    );
+    common::cleanup(&d);
+}

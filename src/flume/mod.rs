@@ -97,6 +97,32 @@ impl Viscosity {
     }
 }
 
+/// The smoothing kernel of a flume case: the generator's four kinds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelKind {
+    /// Gaussian (Gingold & Monaghan 1977).
+    Gaussian,
+    /// Quadratic (Johnson, Stryk & Beissel 1996).
+    Quadratic,
+    /// Cubic spline (Monaghan & Lattanzio 1985): the seed's.
+    Cubic,
+    /// Quintic Wendland (Wendland 1995), as DualSPHysics' flumes use.
+    Wendland,
+}
+
+impl KernelKind {
+    /// The generator's answer to "Kernel" (INDAT's first line).
+    fn code(self) -> i32 {
+        match self {
+            KernelKind::Gaussian => 1,
+            KernelKind::Quadratic => 2,
+            KernelKind::Cubic => 3,
+            KernelKind::Wendland => 5,
+        }
+    }
+}
+
 /// The walls of a flume case: the generator's two boundary kinds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -131,6 +157,8 @@ pub struct FlumeNumerics {
     pub wall_viscosity: f64,
     /// The walls (and the paddle): repulsive-force or dynamic boundary.
     pub boundary: Boundary,
+    /// The smoothing kernel.
+    pub kernel: KernelKind,
 }
 
 impl Default for FlumeNumerics {
@@ -152,6 +180,10 @@ impl Default for FlumeNumerics {
             nu: 1.0e-6,
             wall_viscosity: 1.0e-5,
             boundary: Boundary::Dynamic,
+            // the seed's; the Wendland kernel kept less of the wave at
+            // dx = 0.04 (docs/flume.md, "What else the wave's height
+            // depends on")
+            kernel: KernelKind::Cubic,
         }
     }
 }
@@ -785,6 +817,7 @@ alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
 wall_viscosity = {wv:?}  # friction of the repulsive-force walls (Monaghan & Kos 1999)
 boundary = "{bc}"  # "repulsive" (Monaghan & Kos 1999, the seed's) or "dynamic" (Dalrymple & Knio 2001)
+kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendland" (Wendland 1995), "quadratic", "gaussian"
 
 # Wave gauges of Table C.3; position = distance from the wall toward the paddle.
 "#,
@@ -806,6 +839,12 @@ boundary = "{bc}"  # "repulsive" (Monaghan & Kos 1999, the seed's) or "dynamic" 
         bc = match d.numerics.boundary {
             Boundary::Repulsive => "repulsive",
             Boundary::Dynamic => "dynamic",
+        },
+        kernel = match d.numerics.kernel {
+            KernelKind::Gaussian => "gaussian",
+            KernelKind::Quadratic => "quadratic",
+            KernelKind::Cubic => "cubic",
+            KernelKind::Wendland => "wendland",
         },
         dx = d.dx,
         depth = d.depth,
@@ -896,10 +935,11 @@ fn rows_behind(f: &Flume) -> u32 {
 /// prompts, with the box geometry (1), which the flume replaces.
 fn case_text(f: &Flume, x_start: f64) -> String {
     format!(
-        "0\n3\n3\n1\n30\n0\n{vk}\n{vv:?}\n0\n1\n{depth}\n{sc}\n{bc}\n1\n1\n\
+        "0\n{kernel}\n3\n1\n30\n0\n{vk}\n{vv:?}\n0\n1\n{depth}\n{sc}\n{bc}\n1\n1\n\
          0\n1\n3\n{xp}\n{series}\n{depth}\n{zmin},{top}\n0.0\n1\n0.0\n1.0\n0\n0\n0\n\
          0\n0\n\
          {tmax},{out}\n0.0\n0.0,1.0,-1.0\n{dt},1\n{cfl}\n{hc}\n0\n1\n2\n",
+        kernel = f.numerics.kernel.code(),
         vk = f.numerics.viscosity_answers().0,
         vv = f.numerics.viscosity_answers().1,
         bc = match f.numerics.boundary {
