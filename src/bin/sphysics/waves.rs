@@ -373,39 +373,11 @@ fn profile_run(
     w: Wanted,
     png: Option<&std::path::Path>,
 ) -> Result<(), String> {
-    use sphysics::waves::profile::{profile, stations, At, Design};
-    let name = file.display().to_string();
-    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {}", name, e))?;
-    let f = sphysics::flume::parse(&name, &text).map_err(|e| e.to_string())?;
-    let reg = f.regular();
-    let period = match (w.period, reg) {
-        (Some(t), _) => positive("period", t)?,
-        (None, Some(r)) => r.period,
-        (None, None) => {
-            return Err(format!(
-                "{}: the paddle follows a series, not a regular wave: give --period (and \
-                 --ramp, --height)",
-                name
-            ))
-        }
-    };
-    let height = match w.height {
-        Some(h) => Some(positive("height", h)?),
-        None => reg.map(|r| r.height),
-    };
-    let ramp = match w.ramp {
-        Some(r) if r >= 0.0 && r.is_finite() => r,
-        Some(r) => return Err(format!("--ramp {}: must be 0 or more", r)),
-        None => reg.map_or(0.0, |r| r.ramp),
-    };
+    use sphysics::waves::profile::{profile, stations, At};
+    let (f, d) = design_of(file, &w)?;
+    let (height, period) = (d.height, d.period);
     let waves = positive("waves", w.waves)?;
-    let d = Design {
-        height,
-        period,
-        ramp,
-        depth: f.depth,
-        paddle_to_wall: f.paddle.distance,
-    };
+    let name = file.display().to_string();
     let gauges: Vec<At> = f
         .gauge
         .iter()
@@ -444,9 +416,63 @@ fn profile_run(
             h
         ))
     );
-    println!("gauges,from_paddle_m,start_s,end_s,Hi_m,Hr_m,Kr,Hi_over_H");
+    let points = print_rows(&rows, height);
+    if points.is_empty() {
+        return Err("no station could be analysed (the reasons above)".into());
+    }
+    if let Some(p) = png {
+        crate::plot::profile_png(p, &points, height, f.paddle.distance)?;
+        eprintln!("sphysics flume profile: wrote {}", p.display());
+    }
+    Ok(())
+}
+
+/// The description `file` and the designed wave the profile is measured
+/// against: the description's regular wave, or the options over it.
+fn design_of(
+    file: &std::path::Path,
+    w: &Wanted,
+) -> Result<(sphysics::flume::Flume, sphysics::waves::profile::Design), String> {
+    let name = file.display().to_string();
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {}", name, e))?;
+    let f = sphysics::flume::parse(&name, &text).map_err(|e| e.to_string())?;
+    let reg = f.regular();
+    let period = match (w.period, reg) {
+        (Some(t), _) => positive("period", t)?,
+        (None, Some(r)) => r.period,
+        (None, None) => {
+            return Err(format!(
+                "{}: the paddle follows a series, not a regular wave: give --period (and \
+                 --ramp, --height)",
+                name
+            ))
+        }
+    };
+    let height = match w.height {
+        Some(h) => Some(positive("height", h)?),
+        None => reg.map(|r| r.height),
+    };
+    let ramp = match w.ramp {
+        Some(r) if r >= 0.0 && r.is_finite() => r,
+        Some(r) => return Err(format!("--ramp {}: must be 0 or more", r)),
+        None => reg.map_or(0.0, |r| r.ramp),
+    };
+    let d = sphysics::waves::profile::Design {
+        height,
+        period,
+        ramp,
+        depth: f.depth,
+        paddle_to_wall: f.paddle.distance,
+    };
+    Ok((f, d))
+}
+
+/// The stations as CSV rows on stdout (a row of NaN and the reason on
+/// stderr for those not analysed); the (distance, Hi) of those analysed.
+fn print_rows(rows: &[sphysics::waves::profile::Station], height: Option<f64>) -> Vec<(f64, f64)> {
     let mut points = Vec::new();
-    for s in &rows {
+    println!("gauges,from_paddle_m,start_s,end_s,Hi_m,Hr_m,Kr,Hi_over_H");
+    for s in rows {
         let (t0, t1) = s.window.map_or((f64::NAN, f64::NAN), |w| w);
         match &s.result {
             Ok(r) => {
@@ -480,12 +506,5 @@ fn profile_run(
             }
         }
     }
-    if points.is_empty() {
-        return Err("no station could be analysed (the reasons above)".into());
-    }
-    if let Some(p) = png {
-        crate::plot::profile_png(p, &points, height, f.paddle.distance)?;
-        eprintln!("sphysics flume profile: wrote {}", p.display());
-    }
-    Ok(())
+    points
 }
