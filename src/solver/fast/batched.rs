@@ -24,7 +24,7 @@ use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::common::Common;
 use crate::solver::kernels::{gradient, Kernel};
-use crate::solver::particle_interaction::{pair_start_with, Side, SphAcc};
+use crate::solver::particle_interaction::{approach, pair_start_with, Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
@@ -199,8 +199,6 @@ fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &
 /// Each pair's kernel gradient stays in `fr` (for [`batch_delta`]).
 #[inline(always)]
 fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
-    const UP: usize = 0;
-    const WP: usize = 1;
     let n = n.min(BATCH);
     for k in 0..n {
         let (w, fac) = K::w_fac_lanes(c, bt.rr2[k]);
@@ -214,9 +212,7 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
         bt.fr[1][k] = frz;
         bt.dr4[0][k] = drx.r4();
         bt.dr4[1][k] = drz.r4();
-        let dux = bt.si[UP][k] - bt.sj[UP][k];
-        let duz = bt.si[WP][k] - bt.sj[WP][k];
-        bt.dot[k] = (drx * X::w(dux) + drz * X::w(duz)).r4();
+        bt.dot[k] = approach(&side_at(&bt.si, k), &side_at(&bt.sj, k), drx, drz);
     }
     for k in 0..n {
         let (a, b) = (side_at(&bt.si, k), side_at(&bt.sj, k));

@@ -28,7 +28,7 @@ use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
 use crate::solver::common::Common;
 use crate::solver::kernels::{gradient, Kernel, Lanes};
-use crate::solver::particle_interaction::{pair_start_with, Side, SphAcc};
+use crate::solver::particle_interaction::{approach, pair_start_with, Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
@@ -284,8 +284,7 @@ fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
     let mut dot = [0.0f32; BATCH];
     for k in 0..n {
         (fr[0][k], fr[1][k]) = gradient(fac[k], drx[k], drz[k]);
-        let (dux, duz) = (si[UP][k] - sj[UP][k], si[WP][k] - sj[WP][k]);
-        dot[k] = (drx[k] * X::w(dux) + drz[k] * X::w(duz)).r4();
+        dot[k] = approach(&side_at(si, k), &side_at(sj, k), drx[k], drz[k]);
     }
     for k in 0..n {
         let (ti, tj) = (tau_at(si, k), tau_at(sj, k));
