@@ -15,6 +15,7 @@ pub mod error;
 pub mod flume;
 pub mod fortran;
 pub mod gen;
+pub mod inputs;
 pub mod memory;
 pub mod probes;
 pub mod signals;

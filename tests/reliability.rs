@@ -752,18 +752,19 @@ fn max_memory_option_is_a_limit() {
 
 // More case1 steps INDAT lines: 29 ivar_dt, 31 tmax.
 
-/// CFL 100: the first step's variable dt (some 0.05 s) goes past tmax =
-/// 0.005 s. The run stops after computing it, before writing anything of
-/// it, naming the CFL number's line.
+/// CFL 100 is refused on its line by the table of input values (at most
+/// 1). With CFL 1 and tmax = 1e-5 s the first step's variable dt (some
+/// 5e-4 s) goes past tmax: the run stops after computing it, before
+/// writing anything of it, naming the CFL number's line.
 #[test]
-fn cfl_100_first_step_past_tmax_is_refused() {
+fn cfl_first_step_past_tmax_is_refused() {
     let Some(d) = case1("cfl100") else { return };
     set_line(&d.join("INDAT"), 32, "   5.00000024E-04");
     set_line(&d.join("INDAT"), 38, "   100.0");
-    fails_naming(
-        &d,
-        &["INDAT:38", "CFL_number = 100", "past tmax", "no frame"],
-    );
+    fails_naming(&d, &["INDAT:38", "CFL_number = 100", "at most 1"]);
+    set_line(&d.join("INDAT"), 31, "   1.0E-05");
+    set_line(&d.join("INDAT"), 38, "   1.0");
+    fails_naming(&d, &["INDAT:38", "CFL_number = 1", "past tmax", "no frame"]);
     assert!(part_files(&d).is_empty());
     assert!(!d.join("EPART").exists());
     common::cleanup(&d);
@@ -947,7 +948,16 @@ fn a_cell_grid_growing_past_the_memory_limit_is_an_error() {
     let Some(d) = case1("grid-growth") else {
         return;
     };
-    set_line(&d.join("INDAT"), 15, "   1.0E11");
+    // Particle 901 (a fluid one) thrown up at 1e9 m/s: at step 1 it is
+    // some 1e5 m up. (XSPH eps = 1e11 did it before; the table of input
+    // values now refuses that eps on INDAT's line.) The first step's
+    // predictor already carries it there (step 0 in the message).
+    let p = d.join("IPART");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let l = &lines[900];
+    lines[900] = format!("{}{:16.8E}{}", &l[..48], 1.0e9, &l[64..]);
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
     let o = run_args(
         &d,
         &["-q", "--threads", "1"],
@@ -956,7 +966,7 @@ fn a_cell_grid_growing_past_the_memory_limit_is_an_error() {
     failed_naming(
         &o,
         &[
-            "at step 1",
+            "at step 0",
             "grows the cell grid to",
             "more than the --max-memory limit",
             "XSPH eps",

@@ -128,6 +128,29 @@ impl Gen {
         Ok(())
     }
 
+    /// The table of input values' "inside the tank" for a fluid block
+    /// ([`crate::inputs`]): a block reaching more than half a spacing past
+    /// the tank's walls, floor or top (0..LX, 0..LZ) puts particles into or
+    /// beyond the walls, which the original only reports as close pairs on
+    /// the screen.
+    fn check_block_in_tank(&self, e: &Extent, dx: f64, dz: f64) -> Result<()> {
+        let (vlx, vlz) = (self.c.vlx as f64, self.c.vlz as f64);
+        let out = [
+            ("XMin", e.XXmin, e.XXmin < -0.5 * dx),
+            ("XMax", e.XXmax, e.XXmax > vlx + 0.5 * dx),
+            ("ZMin", e.ZZmin, e.ZZmin < -0.5 * dz),
+            ("ZMax", e.ZZmax, e.ZZmax > vlz + 0.5 * dz),
+        ];
+        match out.iter().find(|o| o.2) {
+            Some((what, v, _)) => Err(self.bad_line(format!(
+                "the fluid block's {} = {}: the block must lie inside the tank, x 0 to {}, \
+                 z 0 to {} (the box dimension LX, LZ)",
+                what, v, vlx, vlz
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// Port of fill_part: fill a rectangular region with a lattice of water
     /// particles (SC, or BCC with the staggered second set), skipping the
     /// places taken by the wavemaker, the Raichlen wedge, trapezoid
@@ -159,6 +182,7 @@ impl Gen {
             "Cube containing particles: ZMin, Zmax",
         )?;
         self.say(&[Item::R8(e.ZZmin), Item::R8(e.ZZmax)]);
+        self.check_block_in_tank(e, dx, dz)?;
 
         let per_point = if self.c.lattice == 2 { 2.0 } else { 1.0 };
         let count = ((e.XXmax - e.XXmin) / dx + 1.0).max(0.0)

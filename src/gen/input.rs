@@ -130,6 +130,8 @@ impl Gen {
     ) -> Result<i32> {
         let mut v = 0;
         self.read(&mut [Slot::I(&mut v)], prompt)?;
+        // The table of input values has already checked the option; this
+        // only guards a prompt missing from it.
         if !allowed.contains(&v) {
             return Err(self.bad_option(what, v, names));
         }

@@ -49,6 +49,9 @@ pub struct Gen {
     /// The case-file line, name and value of the floor or beach slope, for
     /// the message when the geometry it makes leaves the checking grid.
     pub slope_read: Option<(usize, &'static str, f32)>,
+    /// The case-file values read so far, checked against the table of
+    /// input values ([`crate::inputs`]) as they are read.
+    pub seen: crate::inputs::Seen,
     open_units: BTreeMap<i32, (String, Vec<u8>)>,
     finished: Vec<(String, Vec<u8>)>,
 }
@@ -69,6 +72,7 @@ impl Gen {
             dir: dir.into(),
             flume: None,
             slope_read: None,
+            seen: Default::default(),
             open_units: BTreeMap::new(),
             finished: Vec::new(),
         }
@@ -92,7 +96,11 @@ impl Gen {
 
     /// `read(*,*)` of a list from the case file; `what` names the prompt.
     pub fn read(&mut self, slots: &mut [Slot], what: &str) -> Result<()> {
-        self.inp.read(slots, what)
+        self.inp.read(slots, what)?;
+        let line = self.inp.line().max(1);
+        self.seen
+            .record_slots(crate::inputs::File::CaseFile, what, slots, line)
+            .map_err(|m| self.bad_line(m))
     }
 
     /// `open(unit, file=name)`: a new, empty file.

@@ -1509,7 +1509,7 @@ mod tests {
         let mut nn = 0;
         let e = g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap_err();
         assert_eq!((e.file.as_str(), e.line), ("case.txt", Some(1)));
-        assert!(e.message.contains("found 4"), "{}", e);
+        assert!(e.message.contains("paddle type = 4"), "{}", e);
     }
 
     #[test]

@@ -10,6 +10,7 @@ use crate::fortran::intrinsics::{int32, nint32, powc32};
 use crate::fortran::listread::{fixed_fields, parse_int, parse_real};
 use crate::fortran::listwrite::Item;
 use crate::fortran::{ListReader, Slot};
+use crate::inputs::File;
 
 impl<X: Real> Sph<X> {
     fn open_input(&self, name: &str) -> Result<ListReader> {
@@ -29,14 +30,21 @@ impl<X: Real> Sph<X> {
                 (I $v:expr, $what:expr) => {{
                     r.read(&mut [Slot::I(&mut $v)], $what)?;
                     self.indat_lines.push(($what, r.line()));
+                    self.indat_seen
+                        .record(File::Indat, $what, 0, $v as f64, r.line())
+                        .map_err(|m| Error::at("INDAT", r.line(), m))?;
                 }};
                 (R $v:expr, $what:expr) => {{
                     r.read(&mut [Slot::R4(&mut $v)], $what)?;
                     self.indat_reals.push(($what, r.line(), $v));
+                    self.indat_seen
+                        .record(File::Indat, $what, 0, $v as f64, r.line())
+                        .map_err(|m| Error::at("INDAT", r.line(), m))?;
                 }};
             }
             self.indat_reals.clear();
             self.indat_lines.clear();
+            self.indat_seen.clear();
             let mut coef = 0f32;
             rd!(I c.i_kernel, "i_kernel");
             rd!(I c.i_algorithm, "i_algorithm");
@@ -118,12 +126,6 @@ impl<X: Real> Sph<X> {
                 ),
             ));
         }
-        if self.c.i_DensityFilter > 0 && self.c.ndt_FilterPerform == 0 {
-            return Err(Error::file(
-                "INDAT",
-                "ndt_FilterPerform = 0 with a density filter: the filter period must not be 0",
-            ));
-        }
         self.opt = Options::select(
             self.c.i_kernel,
             self.c.i_algorithm,
@@ -148,19 +150,6 @@ impl<X: Real> Sph<X> {
             }
             self.opt.monaghan_ang_mom = true;
         }
-        if self.c.i_algorithm == 2 && self.c.ndt_VerletPerform == 0 {
-            return Err(Error::file(
-                "INDAT",
-                "ndt_VerletPerform = 0 with Verlet time stepping (i_algorithm = 2): the Euler-step \
-                 period must not be 0 (the original divides by it)",
-            ));
-        }
-        if self.c.iBC == 2 && self.c.ndt_DBCPerform == 0 {
-            return Err(Error::file(
-                "INDAT",
-                "ndt_DBCPerform = 0 with the dynamic boundary (iBC = 2): the period must not be 0",
-            ));
-        }
         let np_line = self
             .indat_lines
             .iter()
@@ -176,13 +165,10 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// INDAT values with which the original cannot run correctly, reported
-    /// with their line: a NaN or infinite number in a quantity every run
-    /// uses, a smoothing length, density or time step that is not positive,
-    /// a CFL number that is not positive with the variable time step, and a
-    /// Tait sound speed sqrt(gamma*B/rho0) that is not a positive number.
-    /// Values of quantities a case does not use are left alone, as the
-    /// original leaves them.
+    /// The one INDAT check the table of input values ([`crate::inputs`],
+    /// applied as each record is read) cannot make: the Tait sound speed
+    /// sqrt(gamma*B/rho0) must be a positive number even where B, gamma and
+    /// rho0 each are (their product can overflow single precision).
     fn check_indat_values(&self) -> Result<()> {
         let c = &self.c;
         let find = |what: &str| {
@@ -205,34 +191,6 @@ impl<X: Real> Sph<X> {
                 ),
             ))
         };
-        for what in [
-            "h_SWL", "B", "gamma", "rho0", "dx0", "dz0", "h", "dt", "tmax", "out",
-        ] {
-            if !find(what).1.is_finite() {
-                return bad(what, "is not a finite number");
-            }
-        }
-        for what in ["h", "rho0"] {
-            if find(what).1 <= 0.0 {
-                return bad(what, "must be positive");
-            }
-        }
-        if c.ivar_dt == 1 {
-            let cfl = find("CFL_number").1;
-            if !(cfl.is_finite() && cfl > 0.0) {
-                return bad(
-                    "CFL_number",
-                    "must be a positive number with the variable time step (ivar_dt = 1): \
-                     the time step would be 0 or NaN and the run would never end",
-                );
-            }
-        }
-        if c.ivar_dt == 0 && c.dt <= 0.0 {
-            return bad(
-                "dt",
-                "must be positive with a fixed time step (ivar_dt = 0): the run would never end",
-            );
-        }
         if c.i_EoS == 1 {
             let cs2 = c.gamma * c.B / c.rho0;
             if !(cs2.is_finite() && cs2 > 0.0) {
@@ -910,6 +868,12 @@ impl<X: Real> Sph<X> {
                 ));
             }
         }
+        // The table's rules for the seven columns, looked up once.
+        let columns: Vec<Vec<&crate::inputs::Input>> = ["x", "z", "u", "w", "rho", "p", "mass"]
+            .iter()
+            .map(|k| crate::inputs::entries(File::Ipart, k, 0).collect())
+            .collect();
+        let no_earlier = crate::inputs::Seen::default();
         for i in 1..=np {
             let line = lines[i - 1].trim_end_matches('\r');
             let line = line.strip_prefix('\u{feff}').unwrap_or(line);
@@ -943,40 +907,17 @@ impl<X: Real> Sph<X> {
                     ),
                 )
             })?;
-            // NaN, infinity or a density that is not positive make the first
-            // step divide by zero or spread NaN through every neighbour.
-            let labels = ["u", "w", "rho", "p", "mass"];
-            for (k, v) in rest.iter().enumerate() {
-                if !v.is_finite() || (k == 2 && *v <= 0.0) {
-                    return Err(Error::at(
-                        name,
-                        i,
-                        format!(
-                            "particle {}: {} = {} is not {}",
-                            i,
-                            labels[k],
-                            v,
-                            if k == 2 {
-                                "a positive number"
-                            } else {
-                                "a finite number"
-                            }
-                        ),
-                    ));
-                }
-            }
-            for (k, v) in pos.iter().enumerate() {
-                if !v.dble().is_finite() {
-                    return Err(Error::at(
-                        name,
-                        i,
-                        format!(
-                            "particle {}: {} = {} is not a finite number",
-                            i,
-                            ["x", "z"][k],
-                            v.dble()
-                        ),
-                    ));
+            // The table of input values: NaN, infinity, a density or mass that
+            // is not positive (a 6-column record reads its mass as 0) make the
+            // first step divide by zero or spread NaN through every neighbour.
+            let values = pos
+                .iter()
+                .map(|v| v.dble())
+                .chain(rest.iter().map(|&v| v as f64));
+            for (rules, v) in columns.iter().zip(values) {
+                for e in rules {
+                    e.check(v, &no_earlier)
+                        .map_err(|m| Error::at(name, i, format!("particle {}: {}", i, m)))?;
                 }
             }
             let c = &mut self.c;
@@ -1076,16 +1017,44 @@ impl<X: Real> Sph<X> {
     fn read_moving_objects(&mut self, MovingObjectsFile: &str) -> Result<()> {
         // --- gate ---
         let mut r = self.open_input("gate")?;
+        let mut seen = crate::inputs::Seen::default();
         let c = &mut self.c;
-        r.read(&mut [Slot::I(&mut c.iopt_gate)], "iopt_gate")?;
+        crate::inputs::read(
+            &mut r,
+            &mut seen,
+            File::Gate,
+            &mut [Slot::I(&mut c.iopt_gate)],
+            "iopt_gate",
+        )?;
         if c.iopt_gate == 1 {
-            r.read(&mut [Slot::I(&mut c.ngate_ini)], "ngate_ini")?;
-            r.read(&mut [Slot::I(&mut c.ngate_end)], "ngate_end")?;
-            r.read(
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Gate,
+                &mut [Slot::I(&mut c.ngate_ini)],
+                "ngate_ini",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Gate,
+                &mut [Slot::I(&mut c.ngate_end)],
+                "ngate_end",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Gate,
                 &mut [Slot::R4(&mut c.VXgate), Slot::R4(&mut c.VZgate)],
                 "VXgate,VZgate",
             )?;
-            r.read(&mut [Slot::R4(&mut c.tgate)], "tgate")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Gate,
+                &mut [Slot::R4(&mut c.tgate)],
+                "tgate",
+            )?;
             check_range(
                 "gate",
                 r.line(),
@@ -1101,25 +1070,98 @@ impl<X: Real> Sph<X> {
 
         // --- wavemaker ---
         let mut r = self.open_input("wavemaker")?;
+        let mut seen = crate::inputs::Seen::default();
         let c = &mut self.c;
-        r.read(&mut [Slot::I(&mut c.iopt_wavemaker)], "iopt_wavemaker")?;
+        crate::inputs::read(
+            &mut r,
+            &mut seen,
+            File::Wavemaker,
+            &mut [Slot::I(&mut c.iopt_wavemaker)],
+            "iopt_wavemaker",
+        )?;
         if c.iopt_wavemaker == 1 {
             let mut X_PaddleStart = 0f32;
-            r.read(&mut [Slot::I(&mut c.i_paddleType)], "i_paddleType")?;
-            r.read(&mut [Slot::I(&mut c.nwavemaker_ini)], "nwavemaker_ini")?;
-            r.read(&mut [Slot::I(&mut c.nwavemaker_end)], "nwavemaker_end")?;
-            r.read(&mut [Slot::R4(&mut c.X_PaddleCentre)], "X_PaddleCentre")?;
-            r.read(&mut [Slot::R4(&mut X_PaddleStart)], "X_PaddleStart")?;
-            r.read(&mut [Slot::R4(&mut c.paddle_SWL)], "paddle_SWL")?;
-            r.read(&mut [Slot::R4(&mut c.flap_length)], "flap_length")?;
-            r.read(&mut [Slot::R4(&mut c.stroke)], "stroke")?;
-            r.read(&mut [Slot::R4(&mut c.twavemaker)], "twavemaker")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::I(&mut c.i_paddleType)],
+                "i_paddleType",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::I(&mut c.nwavemaker_ini)],
+                "nwavemaker_ini",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::I(&mut c.nwavemaker_end)],
+                "nwavemaker_end",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut c.X_PaddleCentre)],
+                "X_PaddleCentre",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut X_PaddleStart)],
+                "X_PaddleStart",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut c.paddle_SWL)],
+                "paddle_SWL",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut c.flap_length)],
+                "flap_length",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut c.stroke)],
+                "stroke",
+            )?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::R4(&mut c.twavemaker)],
+                "twavemaker",
+            )?;
             let mut paddle_fileName = String::new();
-            r.read(&mut [Slot::S(&mut paddle_fileName)], "paddle_fileName")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::S(&mut paddle_fileName)],
+                "paddle_fileName",
+            )?;
             let paddle_line = r.line();
             // character(LEN=40): longer names are cut, as in the original.
             let paddle_fileName: String = paddle_fileName.chars().take(40).collect();
-            r.read(&mut [Slot::I(&mut c.Nfreq)], "Nfreq")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wavemaker,
+                &mut [Slot::I(&mut c.Nfreq)],
+                "Nfreq",
+            )?;
             check_range(
                 "wavemaker",
                 r.line(),
@@ -1143,10 +1185,34 @@ impl<X: Real> Sph<X> {
             }
             for _ in 1..=nf {
                 let (mut a, mut per, mut ph, mut tw) = (0f32, 0f32, 0f32, 0f32);
-                r.read(&mut [Slot::R4(&mut a)], "A_wavemaker")?;
-                r.read(&mut [Slot::R4(&mut per)], "Period")?;
-                r.read(&mut [Slot::R4(&mut ph)], "phase")?;
-                r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::Wavemaker,
+                    &mut [Slot::R4(&mut a)],
+                    "A_wavemaker",
+                )?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::Wavemaker,
+                    &mut [Slot::R4(&mut per)],
+                    "Period",
+                )?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::Wavemaker,
+                    &mut [Slot::R4(&mut ph)],
+                    "phase",
+                )?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::Wavemaker,
+                    &mut [Slot::R4(&mut tw)],
+                    "twinitial",
+                )?;
                 c.A_wavemaker.push(a);
                 c.Period.push(per);
                 c.phase.push(ph);
@@ -1180,13 +1246,23 @@ impl<X: Real> Sph<X> {
 
         // --- Raichlen wedge ---
         let mut r = self.open_input("Tsunami_Landslide.txt")?;
+        let mut seen = crate::inputs::Seen::default();
         let c = &mut self.c;
-        r.read(
+        crate::inputs::read(
+            &mut r,
+            &mut seen,
+            File::Wedge,
             &mut [Slot::I(&mut c.iopt_RaichlenWedge)],
             "iopt_RaichlenWedge",
         )?;
         if c.iopt_RaichlenWedge == 1 {
-            r.read(&mut [Slot::R4(&mut c.bslope)], "bslope")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::Wedge,
+                &mut [Slot::R4(&mut c.bslope)],
+                "bslope",
+            )?;
             let io = &mut self.io;
             io.log(&[Item::S(" ")])?;
             io.log(&[Item::S("-- Opening Raichlen Wedge Input Files --")])?;
@@ -1209,8 +1285,12 @@ impl<X: Real> Sph<X> {
 
         // --- floating bodies ---
         let mut r = self.open_input(MovingObjectsFile)?;
+        let mut seen = crate::inputs::Seen::default();
         let c = &mut self.c;
-        r.read(
+        crate::inputs::read(
+            &mut r,
+            &mut seen,
+            File::FloatingBodies,
             &mut [Slot::I(&mut c.iopt_FloatingBodies)],
             "iopt_FloatingBodies",
         )?;
@@ -1218,7 +1298,13 @@ impl<X: Real> Sph<X> {
             *v = 0;
         }
         if c.iopt_FloatingBodies == 1 {
-            r.read(&mut [Slot::I(&mut c.nbfm)], "nbfm")?;
+            crate::inputs::read(
+                &mut r,
+                &mut seen,
+                File::FloatingBodies,
+                &mut [Slot::I(&mut c.nbfm)],
+                "nbfm",
+            )?;
             self.io.say(&[]);
             self.io
                 .say(&[Item::S("-- Opening Floating Body Input Files --")]);
@@ -1247,26 +1333,56 @@ impl<X: Real> Sph<X> {
                 }
                 let k = i_num_FB as usize;
                 let c = &mut self.c;
-                r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
-                r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
-                r.read(
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
+                    &mut [Slot::R4(&mut c.bigMass[k])],
+                    "bigMass",
+                )?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
+                    &mut [Slot::R4(&mut c.bigInertiaYY[k])],
+                    "bigInertiaYY",
+                )?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
                     &mut [
                         Slot::R4(&mut c.XcylinderDimension[k]),
                         Slot::R4(&mut c.ZcylinderDimension[k]),
                     ],
                     "XcylinderDimension,ZcylinderDimension",
                 )?;
-                r.read(
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
                     &mut [Slot::R4(&mut c.cylinderDensity[k])],
                     "cylinderDensity",
                 )?;
-                r.read(
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
                     &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
                     "FB_SpecificWeight",
                 )?;
-                r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
+                    &mut [Slot::R4(&mut c.friction_coeff[k])],
+                    "friction_coeff",
+                )?;
                 read_pair_x(&mut r, &mut c.Box_XC[k], &mut c.Box_ZC[k], "Box_XC,Box_ZC")?;
-                r.read(
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
                     &mut [
                         Slot::R4(&mut c.bigU[k]),
                         Slot::R4(&mut c.bigW[k]),
@@ -1274,7 +1390,13 @@ impl<X: Real> Sph<X> {
                     ],
                     "bigU,bigW,bigOmegaY",
                 )?;
-                r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
+                crate::inputs::read(
+                    &mut r,
+                    &mut seen,
+                    File::FloatingBodies,
+                    &mut [Slot::I(&mut c.nb_FB[k])],
+                    "nb_FB",
+                )?;
                 if c.nb_FB[k] > c.np {
                     return Err(Error::at(
                         MovingObjectsFile,
@@ -1421,17 +1543,25 @@ impl<X: Real> Sph<X> {
             )
         })?;
         let c = &mut self.c;
+        let mut seen = crate::inputs::Seen::default();
         // Index 0 is unused: the Fortran arrays start at 1.
         c.time_paddle = vec![0.0];
         c.x_paddle = vec![0.0];
         c.u_paddle = vec![0.0];
         loop {
             let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
+            const ROW: &str = "time_paddle,x_paddle,u_paddle (prescribed paddle motion)";
             let more = read_or_end(
                 &mut r,
                 &mut [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)],
-                "time_paddle,x_paddle,u_paddle (prescribed paddle motion)",
+                ROW,
             )?;
+            if more {
+                let line = r.line();
+                let slots = [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)];
+                seen.record_slots(File::PaddleTable, ROW, &slots, line)
+                    .map_err(|m| Error::at(name, line, m))?;
+            }
             // At the end of file this is the partly read (or untouched, 0)
             // slot after the data, as in the original's arrays.
             c.time_paddle.push(t);
@@ -1440,6 +1570,20 @@ impl<X: Real> Sph<X> {
             if !more {
                 break;
             }
+        }
+        if let Some((line, m)) = seen.warnings.first() {
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: warning: {}:{}: {}{}",
+                name,
+                line,
+                m,
+                match seen.warnings.len() {
+                    1 => String::new(),
+                    n => format!(" ({} rows like it)", n),
+                }
+            );
         }
         let records = c.time_paddle.len() - 2;
         if records == 0 {
@@ -1508,21 +1652,28 @@ impl<X: Real> Sph<X> {
             .open_input(NAME)
             .map_err(|e| Error::file(NAME, format!("{} ({})", e.message, why)))?;
         let c = &mut self.c;
-        r78.read(&mut [Slot::I(&mut c.i_RBend)], "i_RBend")
-            .map_err(|e| {
-                if is_eof(&e) {
-                    Error::file(
-                        NAME,
-                        format!(
-                            "the file is empty: its first value must be i_RBend, the number of \
+        let mut seen = crate::inputs::Seen::default();
+        crate::inputs::read(
+            &mut r78,
+            &mut seen,
+            File::Wedge,
+            &mut [Slot::I(&mut c.i_RBend)],
+            "i_RBend",
+        )
+        .map_err(|e| {
+            if is_eof(&e) {
+                Error::file(
+                    NAME,
+                    format!(
+                        "the file is empty: its first value must be i_RBend, the number of \
                              time measurements that follow ({})",
-                            why
-                        ),
-                    )
-                } else {
-                    e
-                }
-            })?;
+                        why
+                    ),
+                )
+            } else {
+                e
+            }
+        })?;
         let i_RBend = c.i_RBend;
         self.io.both(&[
             Item::S("Number of time measurements, i_RBend "),
@@ -1534,7 +1685,10 @@ impl<X: Real> Sph<X> {
         c.RBxpos = vec![0.0];
         for i in 1..=i_RBend.max(0) {
             let (mut t, mut x) = (0f32, 0f32);
-            r78.read(
+            crate::inputs::read(
+                &mut r78,
+                &mut seen,
+                File::Wedge,
                 &mut [Slot::R4(&mut t), Slot::R4(&mut x)],
                 "RBtime,RBxpos (time, wedge position in cm)",
             )

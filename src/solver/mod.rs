@@ -85,6 +85,9 @@ pub struct Sph<X: Real> {
     pub indat_reals: Vec<(&'static str, usize, f32)>,
     /// The line of each integer INDAT value (for messages).
     pub indat_lines: Vec<(&'static str, usize)>,
+    /// INDAT's values as read, checked against the table of input values
+    /// ([`crate::inputs`]).
+    pub indat_seen: crate::inputs::Seen,
     /// Fast mode's neighbour list, kept from one half step to the next
     /// (see [`fast::verlet`]).
     pub fast_list: Option<fast::verlet::Verlet<X>>,
@@ -130,6 +133,7 @@ impl<X: Real> Sph<X> {
             health: health::Health::default(),
             indat_reals: Vec::new(),
             indat_lines: Vec::new(),
+            indat_seen: Default::default(),
             fast_list: None,
             fast_places: Default::default(),
             fast_wall_places: Default::default(),
