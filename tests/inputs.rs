@@ -388,3 +388,30 @@ fn moving_object_files_are_checked_against_the_table() {
     );
     common::cleanup(&d);
 }
+
+/// RESTART's fields and PROBES' values come from the table too: a negative
+/// frame number is refused, a PROBES rate of 0 or a negative face diameter
+/// is refused on its line with the table's words.
+#[test]
+fn restart_fields_and_probes_values_are_checked_against_the_table() {
+    let e = inputs::check_one(File::Restart, "ngrab", -1.0).unwrap_err();
+    assert!(
+        e.contains("ngrab = -1") && e.contains("at least 0"),
+        "{}",
+        e
+    );
+    assert!(inputs::check_one(File::Restart, "time", -0.5).is_ok());
+    let e = sphysics::probes::ProbeList::parse("rate = 0\n", "PROBES").unwrap_err();
+    assert_eq!(e.line, Some(1), "{}", e);
+    assert!(e.message.contains("rate = 0: it must be positive"), "{}", e);
+    let text =
+        "[[transducer]]\nname = \"P\"\nx = 0\nz = 0.1\ndiameter = -0.01\nnormal = [1.0, 0.0]\n";
+    let e = sphysics::probes::ProbeList::parse(text, "PROBES").unwrap_err();
+    assert_eq!(e.line, Some(5), "{}", e);
+    assert!(
+        e.message
+            .contains("diameter = -0.01: it must be zero or positive"),
+        "{}",
+        e
+    );
+}

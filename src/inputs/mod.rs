@@ -42,10 +42,14 @@ pub enum File {
     Wedge,
     /// The floating-body file (Floating_Bodies.txt).
     FloatingBodies,
+    /// The frame restart's record (RESTART), keyed by field.
+    Restart,
+    /// The probes' description (PROBES, TOML), keyed by key.
+    Probes,
 }
 
 /// Every file, in the order the docs list them.
-pub const FILES: [File; 8] = [
+pub const FILES: [File; 10] = [
     File::CaseFile,
     File::Indat,
     File::Ipart,
@@ -54,6 +58,8 @@ pub const FILES: [File; 8] = [
     File::PaddleTable,
     File::Wedge,
     File::FloatingBodies,
+    File::Restart,
+    File::Probes,
 ];
 
 impl File {
@@ -68,6 +74,8 @@ impl File {
             File::PaddleTable => "the prescribed paddle motion (sphysics2d)",
             File::Wedge => "Tsunami_Landslide.txt and Benchmark_4_run30.txt (sphysics2d)",
             File::FloatingBodies => "Floating_Bodies.txt (sphysics2d)",
+            File::Restart => "RESTART (sphysics2d, i_restartRun 1 or 3)",
+            File::Probes => "PROBES (sphysics2d, gauges and transducers)",
         }
     }
 }
@@ -259,6 +267,14 @@ pub fn entries(file: File, key: &str, slot: usize) -> impl Iterator<Item = &'sta
     TABLE
         .iter()
         .filter(move |e| e.slot == slot && e.matches(file, key))
+}
+
+/// The rules for one value with no earlier values to depend on (a record
+/// of its own, as RESTART's fields and PROBES' keys): `Err` with the
+/// message of the first it breaks.
+pub fn check_one(file: File, key: &str, v: f64) -> Result<(), String> {
+    let seen = Seen::default();
+    entries(file, key, 0).try_for_each(|e| e.check(v, &seen))
 }
 
 /// A list-directed read of `r` whose values are then checked against the

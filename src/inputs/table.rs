@@ -2,7 +2,9 @@
 //! them: the generator's case file (by prompt), the solver's INDAT (by
 //! record) and IPART (by column).
 
-use super::File::{CaseFile, FloatingBodies, Gate, Indat, Ipart, PaddleTable, Wavemaker, Wedge};
+use super::File::{
+    CaseFile, FloatingBodies, Gate, Indat, Ipart, PaddleTable, Probes, Restart, Wavemaker, Wedge,
+};
 use super::Rule::*;
 use super::When::{self, Always, Is, IsNot};
 use super::{File, Input, Rule};
@@ -378,4 +380,15 @@ pub static TABLE: &[Input] = &[
     e(FloatingBodies, "bigU,bigW,bigOmegaY", 1, "bigW", "bigW", Finite, Always, "m/s"),
     e(FloatingBodies, "bigU,bigW,bigOmegaY", 2, "bigOmegaY", "bigOmegaY", Finite, Always, "rad/s"),
     f(FloatingBodies, "nb_FB", 0, "nb_FB", AtLeast(0), Always, "checked against np by getdata"),
+    // --- RESTART: the record the frame restart reads (i8,e16.8,i8,e16.8) ---
+    f(Restart, "itime", 0, "itime", AtLeast(0), Always, "the step of the frame"),
+    f(Restart, "time", 0, "time", Finite, Always, "s; below 0 accepted, as the original reads it"),
+    f(Restart, "ngrab", 0, "ngrab", AtLeast(0), Always, "the frame number: PART_ngrab"),
+    f(Restart, "dt", 0, "dt", Finite, Always, "s"),
+    // --- PROBES (TOML): the values; names and normals are checked by probes::ProbeList::parse ---
+    f(Probes, "rate", 0, "rate", Positive, Always, "samples per second"),
+    f(Probes, "still_water", 0, "still_water", Finite, Always, "m, the gauges' zero"),
+    f(Probes, "x", 0, "x", Finite, Always, "m; inside the boundary particles' box (probes::ProbeList::check)"),
+    f(Probes, "z", 0, "z", Finite, Always, "m; within 2h of a boundary particle (probes::ProbeList::check)"),
+    f(Probes, "diameter", 0, "diameter", NonNegative, Always, "m, a transducer's face; 0 a point"),
 ];

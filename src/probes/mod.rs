@@ -200,35 +200,19 @@ impl ProbeList {
             )
         })?;
         let at = |sp: std::ops::Range<usize>| line_of(text, sp.start);
+        // Each value against the table of input values (crate::inputs).
+        let value = |v: &Spanned<f64>, key: &str| -> Result<f64> {
+            let x = *v.get_ref();
+            crate::inputs::check_one(crate::inputs::File::Probes, key, x)
+                .map_err(|m| Error::at(file, at(v.span()), m))?;
+            Ok(x)
+        };
         let rate = match &spec.rate {
-            Some(r) => {
-                let v = *r.get_ref();
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::at(
-                        file,
-                        at(r.span()),
-                        format!(
-                            "rate = {} must be a positive number of samples per second",
-                            v
-                        ),
-                    ));
-                }
-                v
-            }
+            Some(r) => value(r, "rate")?,
             None => 1000.0,
         };
         let still_water = match &spec.still_water {
-            Some(s) => {
-                let v = *s.get_ref();
-                if !v.is_finite() {
-                    return Err(Error::at(
-                        file,
-                        at(s.span()),
-                        format!("still_water = {} is not a finite number", v),
-                    ));
-                }
-                Some(v)
-            }
+            Some(s) => Some(value(s, "still_water")?),
             None => None,
         };
         let mut names: Vec<(String, usize)> = Vec::new();
@@ -262,23 +246,11 @@ impl ProbeList {
             names.push((s.clone(), line));
             Ok(s)
         };
-        let finite = |v: &Spanned<f64>, what: &str| -> Result<f64> {
-            let x = *v.get_ref();
-            if x.is_finite() {
-                Ok(x)
-            } else {
-                Err(Error::at(
-                    file,
-                    at(v.span()),
-                    format!("{} = {} is not a finite number", what, x),
-                ))
-            }
-        };
         let mut gauges = Vec::new();
         let mut gauge_lines = Vec::new();
         for g in &spec.gauge {
             let name = check_name(&g.name)?;
-            let x = finite(&g.x, "x")?;
+            let x = value(&g.x, "x")?;
             gauge_lines.push(at(g.x.span()));
             gauges.push(Gauge { name, x });
         }
@@ -286,16 +258,9 @@ impl ProbeList {
         let mut transducer_lines = Vec::new();
         for t in &spec.transducer {
             let name = check_name(&t.name)?;
-            let x = finite(&t.x, "x")?;
-            let z = finite(&t.z, "z")?;
-            let diameter = finite(&t.diameter, "diameter")?;
-            if diameter < 0.0 {
-                return Err(Error::at(
-                    file,
-                    at(t.diameter.span()),
-                    format!("diameter = {} must be >= 0", diameter),
-                ));
-            }
+            let x = value(&t.x, "x")?;
+            let z = value(&t.z, "z")?;
+            let diameter = value(&t.diameter, "diameter")?;
             let n = *t.normal.get_ref();
             let len = n[0].hypot(n[1]);
             if !(len.is_finite() && (len - 1.0).abs() <= 1e-3) {

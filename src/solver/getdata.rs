@@ -792,22 +792,27 @@ impl<X: Real> Sph<X> {
             // A time or dt that is no finite number (NaN, Infinity, or a
             // number out of range) would run on into DT and ENERGY as NaN,
             // or end the run at once without a word.
-            for (what, v, cols) in [("time", self.c.time, "9-24"), ("dt", self.c.dt, "33-48")] {
-                if !v.is_finite() {
-                    return Err(Error::at(
+            let c = &self.c;
+            for (what, v, cols) in [
+                ("itime", c.itime as f64, "1-8"),
+                ("time", c.time as f64, "9-24"),
+                ("ngrab", c.ngrab as f64, "25-32"),
+                ("dt", c.dt as f64, "33-48"),
+            ] {
+                crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
+                    Error::at(
                         "RESTART",
                         1,
                         format!(
-                            "{} = {} is not a finite number (columns {} of the restart record \
-                             '{}'), and i_restartRun = {} reads it",
-                            what,
-                            v,
+                            "{} (columns {} of the restart record '{}'), and i_restartRun = {} \
+                             reads it",
+                            m,
                             cols,
                             crate::fortran::listread::excerpt(line.trim()),
-                            self.c.i_restartRun
+                            c.i_restartRun
                         ),
-                    ));
-                }
+                    )
+                })?;
             }
             if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
