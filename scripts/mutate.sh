@@ -26,7 +26,8 @@
 #
 # Usage: scripts/mutate.sh [GOLDEN_DIR]   (default ../shared/golden)
 # Environment: MUTATE_TIMEOUT (seconds per run, default 60), MUTATE_LIMIT
-# (stop after this many mutants), MUTATE_KEEP=1 keeps the work folder.
+# (stop after this many mutants), MUTATE_KEEP=1 keeps the work folder,
+# MUTATE_SHOW_ACCEPTED=1 names every accepted mutant too.
 # Binaries: MUTATE_BIN_DIR if set (e.g. target/debug after `cargo test`,
 # whose test profile is optimised), else `cargo build --release`.
 set -u
@@ -88,7 +89,8 @@ classify() { # $1 status, $2 stderr file, $3 folder, $4 label
     fi
     count[tried]=$((count[tried] + 1))
     count[$kind]=$((count[$kind] + 1))
-    [ "$kind" = clean ] || [ "$kind" = accepted ] || echo "$kind: $what (exit $st): $(head -c 200 "$err")"
+    [ "$kind" = clean ] || { [ "$kind" = accepted ] && [ "${MUTATE_SHOW_ACCEPTED:-0}" != 1 ]; } ||
+        echo "$kind: $what (exit $st): $(head -c 200 "$err")"
 }
 
 base=$work/base

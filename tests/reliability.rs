@@ -975,6 +975,30 @@ fn a_cell_grid_growing_past_the_memory_limit_is_an_error() {
     common::cleanup(&d);
 }
 
+/// Frames that fit the disk but would take more than half its free space
+/// (here three quarters, by the estimate of one frame each `out` to tmax)
+/// are said on stderr before the run, which then goes on (at most one
+/// frame a step is written, so this short run writes a few frames only).
+#[test]
+fn frames_taking_over_half_the_free_disk_are_noted() {
+    let Some(d) = case1("disk-half") else {
+        return;
+    };
+    let free = sphysics::solver::limits::disk_free(&d).expect("statvfs") as f64;
+    let per_frame = 5123.0 * sphysics::solver::limits::BYTES_PER_FRAME_PARTICLE as f64;
+    let frames = 0.75 * free / per_frame;
+    set_line(&d.join("INDAT"), 31, "   1.0E-03");
+    set_line(&d.join("INDAT"), 32, &format!("   {:e}", 1.0e-3 / frames));
+    let o = solver(&d, &[]);
+    let e = stderr_of(&o);
+    assert_eq!(o.status.code(), Some(0), "{e}");
+    assert!(
+        e.contains("note: ") && e.contains("more than half the") && e.contains("free on the disk"),
+        "{e}"
+    );
+    common::cleanup(&d);
+}
+
 /// A frame interval far too fine for the run's length (here a frame each
 /// 1e-9 s to tmax = 1000 s) is refused before the run starts, naming the
 /// values, instead of filling the disk frame by frame.

@@ -21,6 +21,7 @@
 //! exactly what it did before.
 
 use crate::error::{Error, Result};
+use std::io::Write;
 
 /// Bytes the particle arrays take per particle (about 90 arrays of 4 or 8
 /// bytes; a generous round figure, only compared against the limit).
@@ -243,6 +244,21 @@ pub fn check_disk(dir: &std::path::Path, bytes: f64, file: &str, what: &str) -> 
                 dir.display()
             ),
         ));
+    }
+    // What fits but would take more than half the free space is said
+    // before the run, so that a mistyped `out` or `rate` is caught before
+    // the disk fills (the run goes on: it may be meant).
+    if bytes > free as f64 / 2.0 {
+        let _ = writeln!(
+            std::io::stderr(),
+            "sphysics2d: note: {} will write at least {}, more than half the {} free on the \
+             disk of {} ({})",
+            what,
+            human(bytes as u64),
+            human(free),
+            dir.display(),
+            file
+        );
     }
     Ok(())
 }
