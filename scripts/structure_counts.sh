@@ -47,7 +47,10 @@ for p in files:
 
 faithful_fast = []
 for p in files:
-    if p.startswith("src/solver/") and "/fast/" not in p and not p.endswith("solver/mod.rs"):
+    # solver/mod.rs holds the state (fast mode's caches among it) and
+    # solver/backend.rs is the seam that chooses between the two modes.
+    if (p.startswith("src/solver/") and "/fast/" not in p
+            and not p.endswith(("solver/mod.rs", "solver/backend.rs"))):
         for k, l in enumerate(open(p, encoding="utf-8")):
             if re.search(r"\bfast::|super::fast\b|solver::fast\b", l) and not l.strip().startswith("//"):
                 faithful_fast.append(p)

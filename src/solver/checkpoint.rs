@@ -88,7 +88,7 @@ struct Checkpoint<X: Real> {
     main_loop: LoopState,
     probes: Option<ProbeState>,
     files: Vec<(i32, String, u64)>,
-    fast_list: Option<super::fast::verlet::Verlet<X>>,
+    backend: super::backend::Saved<X>,
 }
 
 impl<X: Real> Sph<X> {
@@ -112,10 +112,10 @@ impl<X: Real> Sph<X> {
             main_loop,
             probes,
             files,
-            fast_list: self.fast_list.take(),
+            backend: self.take_saved(),
         };
         let body = postcard::to_allocvec(&ck);
-        self.fast_list = ck.fast_list;
+        self.restore_saved(ck.backend);
         let body =
             body.map_err(|e| Error::file(FILE, format!("cannot encode the state: {}", e)))?;
         let mut data = Vec::with_capacity(MAGIC.len() + 4 + body.len());
@@ -222,7 +222,7 @@ impl<X: Real> Sph<X> {
         self.ddt_c = ck.ddt_c;
         self.sampled_paddle = ck.sampled_paddle;
         self.health = ck.health;
-        self.fast_list = ck.fast_list;
+        self.restore_saved(ck.backend);
         Ok((ck.main_loop, ck.probes))
     }
 

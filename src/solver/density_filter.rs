@@ -234,13 +234,10 @@ impl<X: Real> Sph<X> {
     /// particles from the filter's first one on.
     ///
     /// In fast mode without a periodic boundary the pairs come from the
-    /// Verlet list instead ([`crate::solver::fast::filter`]).
+    /// Verlet list instead ([`Sph::filter_pairs`]).
     fn filter_sweep<F: FilterPair>(&mut self) {
         let ns = F::nstart(&self.c);
-        if self.fast_walks() {
-            crate::with_kernel!(self.opt.kernel, K => {
-                crate::solver::fast::filter::sweep::<X, K, F>(self, ns)
-            });
+        if self.filter_pairs::<F>(ns) {
             return;
         }
         crate::with_kernel!(self.opt.kernel, K => {

@@ -31,51 +31,32 @@ impl<X: Real> Sph<X> {
         }
     }
 
-    /// The neighbour lists for the current positions (the block every step
-    /// routine starts its half steps with).
-    ///
-    /// In fast mode, when nothing reads the cell lists (the interaction
-    /// and the density filter walk the Verlet list: [`Sph::fast_walks`]),
-    /// only the kinds they would give the particles are found (what the
-    /// Verlet list needs), without filing them: the same particles, the
-    /// same checks.
+    /// The original's neighbour lists for the current positions: the
+    /// limits check, then every particle filed into its cell (the block
+    /// every step routine starts its half steps with, through
+    /// [`Sph::lists`], which fast mode may answer without filing).
     pub fn rebuild_lists(&mut self) -> Result<()> {
         self.check_limits_2D()?;
-        if self.fast_walks() {
-            if let Some(kind) = super::fast::verlet::unfiled_kinds(&self.c, &self.par) {
-                self.fast_kind = Some(kind);
-                return Ok(());
-            }
-        }
+        self.file_lists()
+    }
+
+    /// The cell lists filed (ini_divide and divide; the moving objects'
+    /// boundary particles again where they move).
+    pub(crate) fn file_lists(&mut self) -> Result<()> {
         self.ini_divide(2);
         self.divide(self.c.nbp1, self.c.np, 2)?;
         if self.c.iopt_movingObject == 1 {
             self.recover_list();
             self.divide(self.c.nbfp1, self.c.nb, 1)?;
         }
-        if self.fast_walks() {
-            self.fast_kind = Some(super::fast::verlet::filed_kinds(&self.c));
-        }
         Ok(())
-    }
-
-    /// Fast mode: whether the particle interaction and the density filter
-    /// walk the Verlet list (which reads only the particles' kinds, not the
-    /// cell lists): not with a faithful pair sweep (the periodic gather,
-    /// kernel correction, the floating bodies).
-    pub(crate) fn fast_walks(&self) -> bool {
-        use super::fast::dalrymple::{supports, supports_repulsive};
-        let c = &self.c;
-        self.par.fast
-            && c.i_periodicOBs[0] != 1
-            && (supports(&self.opt) || supports_repulsive(&self.opt, c))
     }
 
     /// Lists, pair sweep and `correct`: the rates at the current state (the
     /// block each half step of every scheme starts with).
     pub fn rates(&mut self) -> Result<()> {
-        self.rebuild_lists()?;
-        self.ac()?;
+        self.lists()?;
+        self.interact()?;
         self.correct();
         Ok(())
     }

@@ -34,7 +34,7 @@ impl<X: Real> Sph<X> {
         let dt_sq = c.dt * c.dt;
         self.step_banner()?;
 
-        self.rebuild_lists()?;
+        self.lists()?;
         let c = &mut self.c;
         for i in c.nstart.max(1) as usize..=c.np as usize {
             c.udotm1[i] = c.udoto[i];
@@ -50,7 +50,7 @@ impl<X: Real> Sph<X> {
         }
 
         // Predictor.
-        self.ac()?;
+        self.interact()?;
         self.correct();
         if self.c.ivar_dt == 1 {
             self.variable_time_step();

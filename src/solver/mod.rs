@@ -21,6 +21,7 @@
     clippy::manual_range_contains
 )]
 
+pub mod backend;
 pub mod calc_viscosity;
 pub mod calculations;
 pub mod checkpoint;
@@ -88,18 +89,10 @@ pub struct Sph<X: Real> {
     /// INDAT's values as read, checked against the table of input values
     /// ([`crate::inputs`]).
     pub indat_seen: crate::inputs::Seen,
-    /// Fast mode's neighbour list, kept from one half step to the next
-    /// (see [`fast::verlet`]).
-    pub fast_list: Option<fast::verlet::Verlet<X>>,
-    /// Fast mode's particle values in the list's order, refilled at every
-    /// sweep (kept so no sweep allocates them).
-    pub fast_places: fast::batched::Places<X>,
-    /// The repulsive-force walk's values by place (fast mode).
-    pub fast_wall_places: fast::repulsive::WallPlaces<X>,
-    /// Fast mode: each particle's kind in the cell lists as the last
-    /// `rebuild_lists` filed them, or would have (see
-    /// [`marching::Sph::rebuild_lists`]); None before the first.
-    pub fast_kind: Option<Vec<u8>>,
+    /// Fast mode's caches (its neighbour list and the values it walks),
+    /// empty in the faithful mode: see [`backend`], the one place that
+    /// chooses between the two.
+    pub fast: fast::State<X>,
 }
 
 /// A step observer: (simulated time, tmax, step number).
@@ -134,10 +127,7 @@ impl<X: Real> Sph<X> {
             indat_reals: Vec::new(),
             indat_lines: Vec::new(),
             indat_seen: Default::default(),
-            fast_list: None,
-            fast_places: Default::default(),
-            fast_wall_places: Default::default(),
-            fast_kind: None,
+            fast: Default::default(),
         }
     }
 

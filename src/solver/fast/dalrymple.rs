@@ -830,7 +830,7 @@ fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
 }
 
 /// The Verlet list for the current positions and filing (`kind`: see
-/// [`Sph::fast_kind`]; the cell lists' own when there is none): `list`
+/// [`super::State::kind`]; the cell lists' own when there is none): `list`
 /// kept while it is still valid, rebuilt otherwise, its worker ranges
 /// fitted to the thread count.
 pub(super) fn current_list<'a, X: Real>(
@@ -917,16 +917,16 @@ impl<X: Real> Sph<X> {
                 sweep::<X, K, V>(&self.c, &nbs, &self.par, rd, &acc)
             }))
         } else {
-            let v = current_list(&mut self.fast_list, &self.fast_kind, &self.c, &self.par);
+            let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
             use crate::solver::calc_viscosity::{Artificial, Laminar};
             use crate::solver::parameters::ViscosityKind as VK;
             let batched = !grad && !curl && !self.par.fast_scalar;
             match self.opt.viscosity {
                 VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast_places, rd.delta)
+                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast.places, rd.delta)
                 }),
                 VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast_places, rd.delta)
+                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast.places, rd.delta)
                 }),
                 _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
                     self.opt.viscosity,
@@ -939,7 +939,7 @@ impl<X: Real> Sph<X> {
         if c.i_periodicOBs[0] != 1 {
             // The particles in no cell list have no pair in the Verlet
             // list: zero sums (the gather wrote every particle's).
-            let v = self.fast_list.as_ref().expect("built by current_list");
+            let v = self.fast.list.as_ref().expect("built by current_list");
             for k in v.absent() {
                 zero_sums(c, k, rd);
             }
@@ -966,7 +966,7 @@ impl<X: Real> Sph<X> {
             walls: Some(self.opt.monaghan_ang_mom),
             delta: Delta::of(self.par.delta, &self.c),
         };
-        let v = current_list(&mut self.fast_list, &self.fast_kind, &self.c, &self.par);
+        let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
         // The walls receive no term, and ac_main_start zeroed every sum
         // (the sums start from +0 too): only the particles from the start
         // of ac_2D's second span on are written, those in no cell list
@@ -979,7 +979,7 @@ impl<X: Real> Sph<X> {
                 V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
             ))
         } else {
-            let places = &mut self.fast_wall_places;
+            let places = &mut self.fast.wall_places;
             crate::with_kernel_static!(self.opt.kernel, K => crate::with_viscosity!(
                 self.opt.viscosity,
                 V => super::repulsive::sweep_repulsive::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start, places)

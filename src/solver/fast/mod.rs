@@ -29,6 +29,34 @@ pub mod filter;
 pub mod repulsive;
 pub mod verlet;
 
+/// Fast mode's caches, kept by the solver from step to step (one field of
+/// [`crate::solver::Sph`]); the faithful mode leaves them empty.
+pub struct State<X: crate::solver::real::Real> {
+    /// The neighbour list, kept from one half step to the next (see
+    /// [`verlet`]); the checkpoint saves it (the sums follow its order).
+    pub list: Option<verlet::Verlet<X>>,
+    /// The particle values in the list's order, refilled at every sweep
+    /// (kept so no sweep allocates them).
+    pub places: batched::Places<X>,
+    /// The repulsive-force walk's values by place.
+    pub wall_places: repulsive::WallPlaces<X>,
+    /// Each particle's kind in the cell lists as the last list rebuild
+    /// filed them, or would have (see [`crate::solver::Sph::lists`]); None
+    /// before the first.
+    pub kind: Option<Vec<u8>>,
+}
+
+impl<X: crate::solver::real::Real> Default for State<X> {
+    fn default() -> Self {
+        State {
+            list: None,
+            places: Default::default(),
+            wall_places: Default::default(),
+            kind: None,
+        }
+    }
+}
+
 /// `n` consecutive ranges of the particles 0..start.len()-1 with about
 /// equal entry counts (`start`: the prefix sums of the per-particle
 /// counts), so each worker thread gets about the same work.

@@ -497,29 +497,9 @@ pub(crate) fn ac_main_spans<X: Real>(c: &Common<X>) -> [std::ops::Range<usize>; 
 
 impl<X: Real> Sph<X> {
     /// Port of ac_NONE_2D (`ac` without kernel correction); the corrected
-    /// variants (ac_KC, ac_KGC) are selected here too.
+    /// variants (ac_KC, ac_KGC) are selected here too. The step routines
+    /// reach it through [`Sph::interact`], where fast mode may take over.
     pub fn ac(&mut self) -> Result<()> {
-        // Fast mode's own kernel where it applies; its other cases run
-        // these routines on the faithful sweep (see `fast`).
-        let repulsive =
-            self.par.fast && super::fast::dalrymple::supports_repulsive(&self.opt, &self.c);
-        let dynamic = self.par.fast && super::fast::dalrymple::supports(&self.opt);
-        // Density diffusion lives in fast mode's two Verlet-list walks
-        // only: any other path would run without it and say nothing.
-        if self.par.delta.delta > 0.0 && !repulsive && !(dynamic && self.c.i_periodicOBs[0] != 1) {
-            return Err(crate::error::Error::file(
-                "sphysics2d",
-                "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \
-                 or 2, without floating bodies, kernel correction, Riemann solver or \
-                 periodicity); this case takes another path",
-            ));
-        }
-        if dynamic {
-            return self.ac_fast_dalrymple();
-        }
-        if repulsive {
-            return self.ac_fast_repulsive();
-        }
         match self.opt.correction {
             KernelCorrection::None => self.ac_main(),
             KernelCorrection::Kc => self.ac_KC(),

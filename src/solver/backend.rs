@@ -1,0 +1,105 @@
+//! The one seam between the faithful routines and fast mode.
+//!
+//! The step routines (`marching*`) ask this module for the three things
+//! fast mode does its own way: the neighbour lists ([`Sph::lists`]), the
+//! particle interaction ([`Sph::interact`]) and the density filter's pair
+//! walk ([`Sph::filter_pairs`]); the checkpoint asks it what fast mode must
+//! keep across an interrupt ([`Saved`]). Here the run kind (the faithful
+//! mode, or `--fast` and a case its walks support) picks the faithful
+//! routine of `linklist`, `particle_interaction` and `density_filter` or the
+//! walk of [`super::fast`]; no faithful module names fast mode.
+
+use super::density_filter::FilterPair;
+use super::fast;
+use super::real::Real;
+use super::Sph;
+use crate::error::{Error, Result};
+
+/// What fast mode keeps across an interrupt: its neighbour list, whose order
+/// every particle's sums follow (None in the faithful mode). The checkpoint
+/// stores it as it is (serde, transparent).
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "", transparent)]
+pub struct Saved<X: Real>(Option<fast::verlet::Verlet<X>>);
+
+impl<X: Real> Sph<X> {
+    /// Whether the particle interaction and the density filter walk fast
+    /// mode's Verlet list (which reads only the particles' kinds, not the
+    /// cell lists): fast mode, and not a faithful pair sweep (the periodic
+    /// gather, kernel correction, the floating bodies).
+    pub(crate) fn fast_walks(&self) -> bool {
+        use fast::dalrymple::{supports, supports_repulsive};
+        let c = &self.c;
+        self.par.fast
+            && c.i_periodicOBs[0] != 1
+            && (supports(&self.opt) || supports_repulsive(&self.opt, c))
+    }
+
+    /// The neighbour lists for the current positions (the block every step
+    /// routine starts its half steps with): `rebuild_lists` (the
+    /// original's). When fast mode's walks read no cell list, only the kinds
+    /// they would give the particles are found (what the Verlet list needs),
+    /// without filing them: the same particles, the same checks.
+    pub fn lists(&mut self) -> Result<()> {
+        if !self.fast_walks() {
+            return self.rebuild_lists();
+        }
+        self.check_limits_2D()?;
+        if let Some(kind) = fast::verlet::unfiled_kinds(&self.c, &self.par) {
+            self.fast.kind = Some(kind);
+            return Ok(());
+        }
+        self.file_lists()?;
+        self.fast.kind = Some(fast::verlet::filed_kinds(&self.c));
+        Ok(())
+    }
+
+    /// The particle interaction: fast mode's walk where it applies (the
+    /// dynamic boundary's or the repulsive-force walls'), else `ac` (the
+    /// original's, on the faithful sweep, in fast mode too).
+    pub fn interact(&mut self) -> Result<()> {
+        let repulsive = self.par.fast && fast::dalrymple::supports_repulsive(&self.opt, &self.c);
+        let dynamic = self.par.fast && fast::dalrymple::supports(&self.opt);
+        // Density diffusion lives in fast mode's two Verlet-list walks
+        // only: any other path would run without it and say nothing.
+        if self.par.delta.delta > 0.0 && !repulsive && !(dynamic && self.c.i_periodicOBs[0] != 1) {
+            return Err(Error::file(
+                "sphysics2d",
+                "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \
+                 or 2, without floating bodies, kernel correction, Riemann solver or \
+                 periodicity); this case takes another path",
+            ));
+        }
+        if dynamic {
+            return self.ac_fast_dalrymple();
+        }
+        if repulsive {
+            return self.ac_fast_repulsive();
+        }
+        self.ac()
+    }
+
+    /// The density filter's pairs from its first particle `ns` on, over fast
+    /// mode's Verlet list: true when done here, false when the filter walks
+    /// the cell lists itself (the faithful sweep).
+    pub(crate) fn filter_pairs<F: FilterPair>(&mut self, ns: usize) -> bool {
+        if !self.fast_walks() {
+            return false;
+        }
+        crate::with_kernel!(self.opt.kernel, K => {
+            fast::filter::sweep::<X, K, F>(self, ns)
+        });
+        true
+    }
+
+    /// Take what fast mode keeps across an interrupt (for the checkpoint;
+    /// give it back with [`Sph::restore_saved`]).
+    pub(crate) fn take_saved(&mut self) -> Saved<X> {
+        Saved(self.fast.list.take())
+    }
+
+    /// Put back what [`Sph::take_saved`] took, or a checkpoint held.
+    pub(crate) fn restore_saved(&mut self, s: Saved<X>) {
+        self.fast.list = s.0;
+    }
+}
