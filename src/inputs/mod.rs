@@ -293,6 +293,38 @@ pub fn read(
         .map_err(|m| crate::Error::at(r.name(), line, m))
 }
 
+/// A list-directed reader whose every read is checked against the table
+/// ([`read`]): the readers of the solver's moving-object files read through
+/// it as through the [`crate::fortran::ListReader`] it wraps.
+pub struct Reader {
+    /// The file's reader.
+    pub r: crate::fortran::ListReader,
+    /// The values read so far.
+    pub seen: Seen,
+    file: File,
+}
+
+impl Reader {
+    /// `r`, whose records are those of `file` in the table.
+    pub fn new(r: crate::fortran::ListReader, file: File) -> Self {
+        Reader {
+            r,
+            seen: Seen::default(),
+            file,
+        }
+    }
+
+    /// One list-directed read of the record named `what`, checked.
+    pub fn read(&mut self, slots: &mut [Slot], what: &str) -> crate::Result<()> {
+        read(&mut self.r, &mut self.seen, self.file, slots, what)
+    }
+
+    /// The line of the last record read.
+    pub fn line(&self) -> usize {
+        self.r.line()
+    }
+}
+
 /// A number as the messages show it: integers without a fraction.
 fn shown(v: f64) -> String {
     if v.is_finite() && v.fract() == 0.0 && v.abs() < 1e15 {

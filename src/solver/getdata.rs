@@ -1018,48 +1018,29 @@ impl<X: Real> Sph<X> {
         Ok(())
     }
 
-    /// gate, wavemaker, Tsunami_Landslide.txt and the floating-body file.
+    /// gate, wavemaker, Tsunami_Landslide.txt and the floating-body file,
+    /// in the original's order, each value checked against the table of
+    /// input values as it is read.
     fn read_moving_objects(&mut self, MovingObjectsFile: &str) -> Result<()> {
-        // --- gate ---
-        let mut r = self.open_input("gate")?;
-        let mut seen = crate::inputs::Seen::default();
+        self.read_gate_file()?;
+        self.read_wavemaker_file()?;
+        self.read_wedge_files()?;
+        self.read_floating_bodies_file(MovingObjectsFile)
+    }
+
+    /// read_moving_objects, the gate file: whether a gate moves, its particles, velocity and start.
+    fn read_gate_file(&mut self) -> Result<()> {
+        let mut r = crate::inputs::Reader::new(self.open_input("gate")?, File::Gate);
         let c = &mut self.c;
-        crate::inputs::read(
-            &mut r,
-            &mut seen,
-            File::Gate,
-            &mut [Slot::I(&mut c.iopt_gate)],
-            "iopt_gate",
-        )?;
+        r.read(&mut [Slot::I(&mut c.iopt_gate)], "iopt_gate")?;
         if c.iopt_gate == 1 {
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Gate,
-                &mut [Slot::I(&mut c.ngate_ini)],
-                "ngate_ini",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Gate,
-                &mut [Slot::I(&mut c.ngate_end)],
-                "ngate_end",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Gate,
+            r.read(&mut [Slot::I(&mut c.ngate_ini)], "ngate_ini")?;
+            r.read(&mut [Slot::I(&mut c.ngate_end)], "ngate_end")?;
+            r.read(
                 &mut [Slot::R4(&mut c.VXgate), Slot::R4(&mut c.VZgate)],
                 "VXgate,VZgate",
             )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Gate,
-                &mut [Slot::R4(&mut c.tgate)],
-                "tgate",
-            )?;
+            r.read(&mut [Slot::R4(&mut c.tgate)], "tgate")?;
             check_range(
                 "gate",
                 r.line(),
@@ -1072,101 +1053,31 @@ impl<X: Real> Sph<X> {
             c.ngate_ini = 1;
             c.ngate_end = 0;
         }
+        Ok(())
+    }
 
-        // --- wavemaker ---
-        let mut r = self.open_input("wavemaker")?;
-        let mut seen = crate::inputs::Seen::default();
+    /// read_moving_objects, the wavemaker file: the paddle's type, particles and motion (and the prescribed motion's table).
+    fn read_wavemaker_file(&mut self) -> Result<()> {
+        let mut r = crate::inputs::Reader::new(self.open_input("wavemaker")?, File::Wavemaker);
         let c = &mut self.c;
-        crate::inputs::read(
-            &mut r,
-            &mut seen,
-            File::Wavemaker,
-            &mut [Slot::I(&mut c.iopt_wavemaker)],
-            "iopt_wavemaker",
-        )?;
+        r.read(&mut [Slot::I(&mut c.iopt_wavemaker)], "iopt_wavemaker")?;
         if c.iopt_wavemaker == 1 {
             let mut X_PaddleStart = 0f32;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::I(&mut c.i_paddleType)],
-                "i_paddleType",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::I(&mut c.nwavemaker_ini)],
-                "nwavemaker_ini",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::I(&mut c.nwavemaker_end)],
-                "nwavemaker_end",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut c.X_PaddleCentre)],
-                "X_PaddleCentre",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut X_PaddleStart)],
-                "X_PaddleStart",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut c.paddle_SWL)],
-                "paddle_SWL",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut c.flap_length)],
-                "flap_length",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut c.stroke)],
-                "stroke",
-            )?;
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::R4(&mut c.twavemaker)],
-                "twavemaker",
-            )?;
+            r.read(&mut [Slot::I(&mut c.i_paddleType)], "i_paddleType")?;
+            r.read(&mut [Slot::I(&mut c.nwavemaker_ini)], "nwavemaker_ini")?;
+            r.read(&mut [Slot::I(&mut c.nwavemaker_end)], "nwavemaker_end")?;
+            r.read(&mut [Slot::R4(&mut c.X_PaddleCentre)], "X_PaddleCentre")?;
+            r.read(&mut [Slot::R4(&mut X_PaddleStart)], "X_PaddleStart")?;
+            r.read(&mut [Slot::R4(&mut c.paddle_SWL)], "paddle_SWL")?;
+            r.read(&mut [Slot::R4(&mut c.flap_length)], "flap_length")?;
+            r.read(&mut [Slot::R4(&mut c.stroke)], "stroke")?;
+            r.read(&mut [Slot::R4(&mut c.twavemaker)], "twavemaker")?;
             let mut paddle_fileName = String::new();
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::S(&mut paddle_fileName)],
-                "paddle_fileName",
-            )?;
+            r.read(&mut [Slot::S(&mut paddle_fileName)], "paddle_fileName")?;
             let paddle_line = r.line();
             // character(LEN=40): longer names are cut, as in the original.
             let paddle_fileName: String = paddle_fileName.chars().take(40).collect();
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wavemaker,
-                &mut [Slot::I(&mut c.Nfreq)],
-                "Nfreq",
-            )?;
+            r.read(&mut [Slot::I(&mut c.Nfreq)], "Nfreq")?;
             check_range(
                 "wavemaker",
                 r.line(),
@@ -1190,34 +1101,10 @@ impl<X: Real> Sph<X> {
             }
             for _ in 1..=nf {
                 let (mut a, mut per, mut ph, mut tw) = (0f32, 0f32, 0f32, 0f32);
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::Wavemaker,
-                    &mut [Slot::R4(&mut a)],
-                    "A_wavemaker",
-                )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::Wavemaker,
-                    &mut [Slot::R4(&mut per)],
-                    "Period",
-                )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::Wavemaker,
-                    &mut [Slot::R4(&mut ph)],
-                    "phase",
-                )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::Wavemaker,
-                    &mut [Slot::R4(&mut tw)],
-                    "twinitial",
-                )?;
+                r.read(&mut [Slot::R4(&mut a)], "A_wavemaker")?;
+                r.read(&mut [Slot::R4(&mut per)], "Period")?;
+                r.read(&mut [Slot::R4(&mut ph)], "phase")?;
+                r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
                 c.A_wavemaker.push(a);
                 c.Period.push(per);
                 c.phase.push(ph);
@@ -1248,26 +1135,20 @@ impl<X: Real> Sph<X> {
             c.nwavemaker_ini = 1;
             c.nwavemaker_end = 0;
         }
+        Ok(())
+    }
 
-        // --- Raichlen wedge ---
-        let mut r = self.open_input("Tsunami_Landslide.txt")?;
-        let mut seen = crate::inputs::Seen::default();
+    /// read_moving_objects, Tsunami_Landslide.txt: whether the Raichlen wedge slides, its slope, and its measured motion.
+    fn read_wedge_files(&mut self) -> Result<()> {
+        let mut r =
+            crate::inputs::Reader::new(self.open_input("Tsunami_Landslide.txt")?, File::Wedge);
         let c = &mut self.c;
-        crate::inputs::read(
-            &mut r,
-            &mut seen,
-            File::Wedge,
+        r.read(
             &mut [Slot::I(&mut c.iopt_RaichlenWedge)],
             "iopt_RaichlenWedge",
         )?;
         if c.iopt_RaichlenWedge == 1 {
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::Wedge,
-                &mut [Slot::R4(&mut c.bslope)],
-                "bslope",
-            )?;
+            r.read(&mut [Slot::R4(&mut c.bslope)], "bslope")?;
             let io = &mut self.io;
             io.log(&[Item::S(" ")])?;
             io.log(&[Item::S("-- Opening Raichlen Wedge Input Files --")])?;
@@ -1287,15 +1168,16 @@ impl<X: Real> Sph<X> {
             io.say(&[Item::S("Wedge info loaded")]);
             io.say(&[Item::S(" ")]);
         }
+        Ok(())
+    }
 
-        // --- floating bodies ---
-        let mut r = self.open_input(MovingObjectsFile)?;
-        let mut seen = crate::inputs::Seen::default();
+    /// read_moving_objects, the floating-body file: each body's mass, inertia, size, motion and particles; then the moving-objects summary.
+    #[allow(non_snake_case)]
+    fn read_floating_bodies_file(&mut self, MovingObjectsFile: &str) -> Result<()> {
+        let mut r =
+            crate::inputs::Reader::new(self.open_input(MovingObjectsFile)?, File::FloatingBodies);
         let c = &mut self.c;
-        crate::inputs::read(
-            &mut r,
-            &mut seen,
-            File::FloatingBodies,
+        r.read(
             &mut [Slot::I(&mut c.iopt_FloatingBodies)],
             "iopt_FloatingBodies",
         )?;
@@ -1303,13 +1185,7 @@ impl<X: Real> Sph<X> {
             *v = 0;
         }
         if c.iopt_FloatingBodies == 1 {
-            crate::inputs::read(
-                &mut r,
-                &mut seen,
-                File::FloatingBodies,
-                &mut [Slot::I(&mut c.nbfm)],
-                "nbfm",
-            )?;
+            r.read(&mut [Slot::I(&mut c.nbfm)], "nbfm")?;
             self.io.say(&[]);
             self.io
                 .say(&[Item::S("-- Opening Floating Body Input Files --")]);
@@ -1317,7 +1193,7 @@ impl<X: Real> Sph<X> {
             let mut num_FB_counter = 0;
             loop {
                 let mut i_num_FB = 0i32;
-                if !read_or_end(&mut r, &mut [Slot::I(&mut i_num_FB)], "i_num_FB")? {
+                if !read_or_end(&mut r.r, &mut [Slot::I(&mut i_num_FB)], "i_num_FB")? {
                     // END=76: no more bodies.
                     self.io.say(&[]);
                     break;
@@ -1338,56 +1214,31 @@ impl<X: Real> Sph<X> {
                 }
                 let k = i_num_FB as usize;
                 let c = &mut self.c;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
-                    &mut [Slot::R4(&mut c.bigMass[k])],
-                    "bigMass",
-                )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
-                    &mut [Slot::R4(&mut c.bigInertiaYY[k])],
-                    "bigInertiaYY",
-                )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
+                r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
+                r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
+                r.read(
                     &mut [
                         Slot::R4(&mut c.XcylinderDimension[k]),
                         Slot::R4(&mut c.ZcylinderDimension[k]),
                     ],
                     "XcylinderDimension,ZcylinderDimension",
                 )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
+                r.read(
                     &mut [Slot::R4(&mut c.cylinderDensity[k])],
                     "cylinderDensity",
                 )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
+                r.read(
                     &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
                     "FB_SpecificWeight",
                 )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
-                    &mut [Slot::R4(&mut c.friction_coeff[k])],
-                    "friction_coeff",
+                r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
+                read_pair_x(
+                    &mut r.r,
+                    &mut c.Box_XC[k],
+                    &mut c.Box_ZC[k],
+                    "Box_XC,Box_ZC",
                 )?;
-                read_pair_x(&mut r, &mut c.Box_XC[k], &mut c.Box_ZC[k], "Box_XC,Box_ZC")?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
+                r.read(
                     &mut [
                         Slot::R4(&mut c.bigU[k]),
                         Slot::R4(&mut c.bigW[k]),
@@ -1395,13 +1246,7 @@ impl<X: Real> Sph<X> {
                     ],
                     "bigU,bigW,bigOmegaY",
                 )?;
-                crate::inputs::read(
-                    &mut r,
-                    &mut seen,
-                    File::FloatingBodies,
-                    &mut [Slot::I(&mut c.nb_FB[k])],
-                    "nb_FB",
-                )?;
+                r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
                 if c.nb_FB[k] > c.np {
                     return Err(Error::at(
                         MovingObjectsFile,
