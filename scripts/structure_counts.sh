@@ -56,6 +56,69 @@ for p in files:
                 faithful_fast.append(p)
                 break
 
+# Import circles between modules: an edge from a file's module to every
+# module its paths name (crate::a::b, super::x, and plain child paths),
+# resolved to the longest module that has a file. An edge from a module to
+# one of its ancestors is left out (a child naming its parent's types is
+# how a Rust module tree is built), so a circle is one between modules
+# neither of which contains the other, e.g. probes <-> solver.
+def module_of(path):
+    parts = path[len("src/"):-len(".rs")].split("/")
+    if parts[-1] in ("mod", "lib", "main"):
+        parts = parts[:-1]
+    return tuple(parts)
+mods = {module_of(p): p for p in files if not p.startswith("src/bin/")}
+def resolve(segs):
+    for k in range(len(segs), 0, -1):
+        if tuple(segs[:k]) in mods:
+            return tuple(segs[:k])
+    return None
+edges = {m: set() for m in mods}
+for m, p in mods.items():
+    text = open(p, encoding="utf-8").read()
+    text = re.sub(r"//[^\n]*", "", text)
+    text = re.sub(r"#\[cfg\(test\)\]\s*mod tests\s*\{.*", "", text, flags=re.S)
+    for path in re.findall(r"\b((?:crate|super|self)(?:::\w+)+)", text):
+        segs = path.split("::")
+        if segs[0] == "crate":
+            base = []
+        else:
+            base = list(m) if p.endswith(("mod.rs", "lib.rs")) else list(m)
+            # a file's own module is `m`; `super` from it is its parent
+            if segs[0] == "super":
+                base = base[:-1]
+            segs_rest = segs[1:]
+            while segs_rest and segs_rest[0] == "super":
+                base = base[:-1]
+                segs_rest = segs_rest[1:]
+            segs = ["crate"] + segs_rest
+        t = resolve(base + segs[1:])
+        if t is None or t == m or m[:len(t)] == t:
+            continue
+        edges[m].add(t)
+# strongly connected components (Tarjan)
+index, low, stack, on, sccs, counter = {}, {}, [], set(), [], [0]
+sys.setrecursionlimit(10000)
+def strong(v):
+    index[v] = low[v] = counter[0]; counter[0] += 1
+    stack.append(v); on.add(v)
+    for w in edges[v]:
+        if w not in index:
+            strong(w); low[v] = min(low[v], low[w])
+        elif w in on:
+            low[v] = min(low[v], index[w])
+    if low[v] == index[v]:
+        comp = []
+        while True:
+            w = stack.pop(); on.discard(w); comp.append(w)
+            if w == v:
+                break
+        if len(comp) > 1:
+            sccs.append(sorted("::".join(c) or "crate" for c in comp))
+for v in sorted(edges):
+    if v not in index:
+        strong(v)
+
 struct_fields.sort(reverse=True)
 long_fns.sort(reverse=True)
 long_files.sort(reverse=True)
@@ -68,6 +131,7 @@ print(f"functions over 80 lines: {len(long_fns)}"
 print(f"files over 600 lines: {len(long_files)}"
       + (f" (longest {long_files[0][1]}, {long_files[0][0]} lines)" if long_files else ""))
 print(f"faithful solver modules that name fast mode: {len(faithful_fast)}")
+print(f"import circles (groups of modules that import each other): {len(sccs)}")
 print(f"README lines: {readme}")
 if listing:
     print("\nfunctions over 80 lines:")
@@ -79,4 +143,7 @@ if listing:
     print("\nfaithful solver modules that name fast mode:")
     for p in faithful_fast:
         print(f"  {p}")
+    print("\nimport circles:")
+    for c in sccs:
+        print("  " + " <-> ".join(c))
 EOF

@@ -28,7 +28,7 @@ impl<X: Real> Sph<X> {
     /// cell lists): fast mode, and not a faithful pair sweep (the periodic
     /// gather, kernel correction, the floating bodies).
     pub(crate) fn fast_walks(&self) -> bool {
-        use fast::dalrymple::{supports, supports_repulsive};
+        use fast::{dalrymple::supports, repulsive::supports_repulsive};
         let c = &self.c;
         self.par.fast
             && c.i_periodicOBs[0] != 1
@@ -58,7 +58,7 @@ impl<X: Real> Sph<X> {
     /// dynamic boundary's or the repulsive-force walls'), else `ac` (the
     /// original's, on the faithful sweep, in fast mode too).
     pub fn interact(&mut self) -> Result<()> {
-        let repulsive = self.par.fast && fast::dalrymple::supports_repulsive(&self.opt, &self.c);
+        let repulsive = self.par.fast && fast::repulsive::supports_repulsive(&self.opt, &self.c);
         let dynamic = self.par.fast && fast::dalrymple::supports(&self.opt);
         // Density diffusion lives in fast mode's two Verlet-list walks
         // only: any other path would run without it and say nothing.

@@ -215,45 +215,4 @@ impl<X: Real> Sph<X> {
             ),
         ))
     }
-
-    /// The stop on a signal between two steps: every log is flushed by the
-    /// caller ([`super::run`] flushes on any error); RESTART already names
-    /// the last complete frame, which is where a restart goes on from.
-    pub fn interrupted(&mut self, sig: i32) -> Error {
-        let _ = self.io.flush_live();
-        let c = &self.c;
-        let name = match sig {
-            2 => "SIGINT".to_string(),
-            15 => "SIGTERM".to_string(),
-            s => format!("signal {}", s),
-        };
-        let from_frame = if c.ngrab > 0 {
-            format!(
-                "RESTART names the last frame PART_{}: to continue from it, set i_restartRun \
-                 to 1 in INDAT (or regenerate with i_restartRun = 3) and run again",
-                crate::fortran::edit::im(c.ngrab, 4, 4)
-            )
-        } else {
-            "no frame was written yet: run again from the start".to_string()
-        };
-        let resume = if self.health.checkpoint_failed {
-            from_frame
-        } else {
-            format!(
-                "to continue exactly from here, run again with --resume (the state is in {}); \
-                 or, as the original, {}",
-                super::checkpoint::FILE,
-                from_frame
-            )
-        };
-        Error {
-            file: "sphysics2d".into(),
-            line: None,
-            message: format!(
-                "interrupted by {} at simulated time {:e} (step {}); {}",
-                name, c.time, c.itime, resume
-            ),
-            signal: Some(sig),
-        }
-    }
 }

@@ -28,7 +28,7 @@ use crate::solver::particle_interaction::{approach, pair_start_with, Side, SphAc
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::dalrymple::{by_ranges, forces, pair_terms_from, put_six, Delta, Six};
+use super::scalar::{by_ranges, forces, pair_terms_from, put_six, Delta, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -189,7 +189,7 @@ fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &
     }
 }
 
-/// The [`super::dalrymple::Terms`] of the batch's first `n` pairs: the same
+/// The [`super::scalar::Terms`] of the batch's first `n` pairs: the same
 /// operations as the scalar walk's pair, over the batch's arrays, in loops
 /// without branches or indexed reads that the compiler turns into vector
 /// code. Three loops, so that each runs in one precision where it can: the
@@ -272,7 +272,7 @@ fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batc
 
 /// The fast dynamic-boundary sweep for the runs without CSPH gradients or
 /// vorticity and with a [`ByValue`] viscosity, with the same result bit
-/// for bit as the scalar walk (`dalrymple::sweep_verlet`): the same pairs
+/// for bit as the scalar walk (`scalar::sweep_verlet`): the same pairs
 /// and terms, added in the same order. The places are taken in blocks: the
 /// block's pairs inside the support are packed into a [`Batch`] with both
 /// sides' values, their terms computed in one vectorised loop, then added

@@ -21,7 +21,7 @@ use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 use crate::solver::Sph;
 
-use super::dalrymple::current_list;
+use super::scalar::current_list;
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 /// The sweep of filter pair `F` over the pairs of particles from `ns` on

@@ -27,6 +27,7 @@ pub mod batched;
 pub mod dalrymple;
 pub mod filter;
 pub mod repulsive;
+pub mod scalar;
 pub mod verlet;
 
 /// Fast mode's caches, kept by the solver from step to step (one field of

@@ -24,15 +24,20 @@
 //! vorticity (frames that write it run the scalar walk).
 #![allow(non_snake_case)]
 
+use crate::error::Result;
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscArgs, Viscosity};
 use crate::solver::common::Common;
 use crate::solver::kernels::{gradient, Kernel, Lanes};
+use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
+use crate::solver::particle_interaction::{ac_main_end, ac_main_spans, ac_main_start};
 use crate::solver::particle_interaction::{approach, pair_start_with, Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
+use crate::solver::Sph;
 
-use super::dalrymple::{by_ranges, forces, pair, pair_terms_from, put_sums, Near, Reads, Sums};
+use super::scalar::{by_ranges, forces, pair, pair_terms_from, put_sums, Near, Reads, Sums};
+use super::scalar::{current_list, sweep_verlet, Delta};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -334,7 +339,7 @@ fn lanes<X: Real, K: Kernel, V: ByTau, const GRAD: bool>(
 /// its own: joined to the pair loop it was measured slower on the dynamic
 /// boundary's walk, docs/performance.md).
 #[inline(always)]
-fn batch_delta<X: Real>(d: &super::dalrymple::Delta, bt: &mut Batch<X>, n: usize) {
+fn batch_delta<X: Real>(d: &Delta, bt: &mut Batch<X>, n: usize) {
     for k in 0..n.min(BATCH) {
         let o = &mut bt.out;
         let (ai, aj) = d.batch_terms(
@@ -366,7 +371,7 @@ struct Walk<'a, X: Real, D> {
     avx2: bool,
 }
 
-/// The scalar walk's result (`dalrymple::sweep_verlet` with `rd`, whose
+/// The scalar walk's result (`scalar::sweep_verlet` with `rd`, whose
 /// `walls` is set and `curl` is not), batched: every listed particle's
 /// sums from particle `first` on written into `acc`; the largest visc_dt
 /// term.
@@ -615,5 +620,63 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
         if done && a >= lo {
             own[a - lo] = st.si;
         }
+    }
+}
+
+/// Whether [`Sph::ac_fast_repulsive`] runs this case's `ac`: the
+/// repulsive-force boundary without floating bodies, kernel correction,
+/// Riemann solver or periodic boundary (with those fast mode runs the
+/// faithful sweep).
+pub fn supports_repulsive<X: Real>(opt: &Options, c: &Common<X>) -> bool {
+    opt.bc == Boundary::Monaghan
+        && !opt.floating_bodies
+        && opt.correction == KernelCorrection::None
+        && opt.riemann == Riemann::None
+        && !opt.conservative
+        && c.i_periodicOBs[0] != 1
+}
+
+impl<X: Real> Sph<X> {
+    /// Fast-mode `ac` for the repulsive-force walls ([`supports_repulsive`]):
+    /// ac_2D's set-up and ending, and between them the scalar walk over the
+    /// Verlet list instead of the faithful sweep. Fluid-fluid pairs have
+    /// the dynamic boundary's terms (the repulsive-force routines' fluid
+    /// body is the same), a fluid-wall pair gives the fluid particle the
+    /// wall force and the wall viscosity ([`fluid_wall_ops`]); the walls
+    /// receive nothing, as in the faithful routine.
+    pub fn ac_fast_repulsive(&mut self) -> Result<()> {
+        ac_main_start(&mut self.c);
+        let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
+        let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        let rd = Reads {
+            grad,
+            curl,
+            walls: Some(self.opt.monaghan_ang_mom),
+            delta: Delta::of(self.par.delta, &self.c),
+        };
+        let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
+        // The walls receive no term, and ac_main_start zeroed every sum
+        // (the sums start from +0 too): only the particles from the start
+        // of ac_2D's second span on are written, those in no cell list
+        // keep their zeros.
+        let [_, all] = ac_main_spans(&self.c);
+        let acc = SphAcc::take(&mut self.c);
+        let visc_dt = if curl || self.par.fast_scalar {
+            crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
+                self.opt.viscosity,
+                V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
+            ))
+        } else {
+            let places = &mut self.fast.wall_places;
+            crate::with_kernel_static!(self.opt.kernel, K => crate::with_viscosity!(
+                self.opt.viscosity,
+                V => sweep_repulsive::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start, places)
+            ))
+        };
+        acc.restore(&mut self.c);
+        let c = &mut self.c;
+        c.visc_dt = fmax(visc_dt, c.visc_dt);
+        ac_main_end(c);
+        Ok(())
     }
 }
