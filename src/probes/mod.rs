@@ -562,12 +562,62 @@ impl Series {
     }
 }
 
-/// The sampling state of [`Probes`] (saved in an exact checkpoint).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct ProbeState {
-    pub next: i64,
-    pub prev_time: f64,
-    pub prev: Vec<f64>,
+/// The sampling state of [`Probes`] (saved in an exact checkpoint): the
+/// next sample's index, the previous evaluation's time and values.
+pub type ProbeState = crate::solver::observer::ObserverState;
+
+/// The probes as the solver's observer: made from the case folder's PROBES
+/// file, if it has one (pass `&InFolder` to [`crate::solver::run_observed`]).
+pub struct InFolder;
+
+impl crate::solver::observer::Observers for InFolder {
+    fn open<X: Real>(
+        &self,
+        dir: &Path,
+        c: &Common<X>,
+    ) -> Result<Option<Box<dyn crate::solver::observer::Observer<X>>>> {
+        Ok(Probes::open(dir, c)?.map(|p| Box::new(p) as _))
+    }
+    fn resume<X: Real>(
+        &self,
+        dir: &Path,
+        c: &Common<X>,
+        st: &ProbeState,
+    ) -> Result<Option<Box<dyn crate::solver::observer::Observer<X>>>> {
+        Ok(Probes::resume(dir, c, st)?.map(|p| Box::new(p) as _))
+    }
+    /// A row each 1/rate to tmax, at least two bytes a value.
+    fn output_bytes<X: Real>(
+        &self,
+        dir: &Path,
+        c: &Common<X>,
+        span: f64,
+    ) -> Result<Option<(f64, &'static str, String)>> {
+        Ok(ProbeList::read(dir, c)?.map(|l| {
+            let rows = (span * l.rate).floor();
+            let columns = (2 + l.gauges.len() + l.transducers.len()) as f64;
+            (
+                rows * columns * 2.0,
+                "PROBES",
+                format!(
+                    "rate = {} samples per second over the {span:e} s to tmax",
+                    l.rate
+                ),
+            )
+        }))
+    }
+}
+
+impl<X: Real> crate::solver::observer::Observer<X> for Probes {
+    fn after_step(&mut self, c: &Common<X>, frame: bool) -> Result<()> {
+        Probes::after_step(self, c, frame)
+    }
+    fn flush(&mut self) -> Result<()> {
+        Probes::flush(self)
+    }
+    fn state(&self) -> ProbeState {
+        Probes::state(self)
+    }
 }
 
 /// The probes of a run: what to measure, where to write, and the sampling

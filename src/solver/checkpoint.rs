@@ -28,11 +28,11 @@
 use super::common::Common;
 use super::health::Health;
 use super::moving_obj::SampledPaddle;
+use super::observer::ObserverState as ProbeState;
 use super::parameters::Options;
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
-use crate::probes::ProbeState;
 
 /// The checkpoint's file name in the case folder.
 pub const FILE: &str = "CHECKPOINT";

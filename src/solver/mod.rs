@@ -41,6 +41,7 @@ pub mod marching_symplectic;
 pub mod marching_verlet;
 pub mod moving_obj;
 pub mod numerics;
+pub mod observer;
 pub mod output;
 pub mod parameters;
 pub mod particle_interaction;
@@ -134,12 +135,12 @@ impl<X: Real> Sph<X> {
     /// Port of the main program SPHYSICS (SPHYSICS_2D.f), without the CPU
     /// timing, which the caller adds; with `--resume`, the same from the
     /// state of an exact checkpoint (see [`checkpoint`]).
-    pub fn main_program(&mut self) -> Result<()> {
+    pub fn main_program<O: observer::Observers>(&mut self, obs: &O) -> Result<()> {
         let g = 9.81f32;
         let (mut probes, mut main_loop) = if self.switches.resume {
-            self.resume_start()?
+            self.resume_start(obs)?
         } else {
-            (self.fresh_start(g)?, checkpoint::LoopState::default())
+            (self.fresh_start(g, obs)?, checkpoint::LoopState::default())
         };
         let frames_before = self.c.ngrab;
         self.main_loop(g, &mut probes, &mut main_loop)?;
@@ -167,7 +168,11 @@ impl<X: Real> Sph<X> {
 
     /// The start of a run from INDAT and IPART (or from RESTART, as the
     /// original restarts): up to the main loop.
-    fn fresh_start(&mut self, g: f32) -> Result<Option<crate::probes::Probes>> {
+    fn fresh_start<O: observer::Observers>(
+        &mut self,
+        g: f32,
+        obs: &O,
+    ) -> Result<observer::Observed<X>> {
         self.io.open_sph()?;
         self.remove_checkpoint()?;
         for s in [
@@ -220,10 +225,10 @@ impl<X: Real> Sph<X> {
         }
         self.io.open_energy()?;
         self.energy(g)?;
-        self.outputs_fit()?;
-        // Wave gauges and pressure transducers, when the case has a PROBES
-        // file; they only read the state (see crate::probes).
-        let probes = crate::probes::Probes::open(&self.io.dir, &self.c)?;
+        self.outputs_fit(obs)?;
+        // The observer (the wave gauges and pressure transducers of a case
+        // with a PROBES file): it only reads the state.
+        let probes = obs.open(&self.io.dir, &self.c)?;
 
         self.ini_divide(1);
         self.divide(1, self.c.nbf, 1)?;
@@ -249,7 +254,7 @@ impl<X: Real> Sph<X> {
     /// value at least), refused where it exceeds the disk's free space
     /// (see [`limits::check_disk`]): a frame interval or probe rate far too
     /// fine for the run's length is caught before the disk fills.
-    fn outputs_fit(&self) -> Result<()> {
+    fn outputs_fit<O: observer::Observers>(&self, obs: &O) -> Result<()> {
         let c = &self.c;
         let span = (c.tmax as f64 - c.time as f64).max(0.0);
         let frames = if c.out > 0.0 {
@@ -258,28 +263,17 @@ impl<X: Real> Sph<X> {
             0.0
         };
         let frame_bytes = frames * c.np.max(0) as f64 * limits::BYTES_PER_FRAME_PARTICLE as f64;
-        let (rows, columns, rate) = match crate::probes::ProbeList::read(&self.io.dir, c)? {
-            Some(l) => (
-                (span * l.rate).floor(),
-                (2 + l.gauges.len() + l.transducers.len()) as f64,
-                l.rate,
-            ),
-            None => (0.0, 0.0, 0.0),
-        };
-        let probe_bytes = rows * columns * 2.0;
-        let (file, what) = if probe_bytes > frame_bytes {
-            (
-                "PROBES",
-                format!("rate = {rate} samples per second over the {span:e} s to tmax"),
-            )
-        } else {
-            (
+        let observed = obs.output_bytes(&self.io.dir, c, span)?;
+        let probe_bytes = observed.as_ref().map_or(0.0, |o| o.0);
+        let (file, what) = match observed {
+            Some((bytes, file, what)) if bytes > frame_bytes => (file, what),
+            _ => (
                 "INDAT",
                 format!(
                     "{frames:e} frames of {} particles (out = {:e}, tmax = {:e})",
                     c.np, c.out, c.tmax
                 ),
-            )
+            ),
         };
         limits::check_disk(&self.io.dir, frame_bytes + probe_bytes, file, &what)
     }
@@ -316,10 +310,13 @@ impl<X: Real> Sph<X> {
 
     /// The start of a run resumed from its checkpoint: the state, the logs
     /// reopened where they stood, the probes' sampling.
-    fn resume_start(&mut self) -> Result<(Option<crate::probes::Probes>, checkpoint::LoopState)> {
+    fn resume_start<O: observer::Observers>(
+        &mut self,
+        obs: &O,
+    ) -> Result<(observer::Observed<X>, checkpoint::LoopState)> {
         let (main_loop, probe_state) = self.read_checkpoint()?;
         let probes = match probe_state {
-            Some(st) => crate::probes::Probes::resume(&self.io.dir, &self.c, &st)?,
+            Some(st) => obs.resume(&self.io.dir, &self.c, &st)?,
             None => None,
         };
         let _ = writeln!(
@@ -337,7 +334,7 @@ impl<X: Real> Sph<X> {
     fn main_loop(
         &mut self,
         g: f32,
-        probes: &mut Option<crate::probes::Probes>,
+        probes: &mut observer::Observed<X>,
         main_loop: &mut checkpoint::LoopState,
     ) -> Result<()> {
         let checkpoint::LoopState {
@@ -514,11 +511,12 @@ fn cpu_time(start: std::time::Instant) -> f32 {
     from_proc().unwrap_or_else(|| start.elapsed().as_secs_f32())
 }
 
-fn run_kind<X: Real>(
+fn run_kind<X: Real, O: observer::Observers>(
     dir: &Path,
     scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
     progress: Option<Progress>,
+    obs: &O,
 ) -> Result<()> {
     let start = std::time::Instant::now();
     let time_begin = cpu_time(start);
@@ -539,7 +537,7 @@ fn run_kind<X: Real>(
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");
     s.progress = progress;
     let par = s.par.clone();
-    let r = par.install(|| s.main_program());
+    let r = par.install(|| s.main_program(obs));
     match r {
         Ok(()) => {
             let time_end = cpu_time(start);
@@ -566,20 +564,23 @@ pub fn run_with(
     scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
 ) -> Result<()> {
-    run_observed(dir, kind_xz, scr, sw, None)
+    run_observed(dir, kind_xz, scr, sw, None, &observer::Unobserved)
 }
 
-/// [`run_with`] with a step observer (see [`Sph::progress`]).
-pub fn run_observed(
+/// [`run_with`] with a progress hook (see [`Sph::progress`]) and the
+/// maker of the run's observer (the probes: `crate::probes::InFolder`;
+/// see [`observer`]).
+pub fn run_observed<O: observer::Observers>(
     dir: &Path,
     kind_xz: i32,
     scr: Box<dyn Write + Send>,
     sw: parameters::Switches,
     progress: Option<Progress>,
+    obs: &O,
 ) -> Result<()> {
     match kind_xz {
-        4 => run_kind::<f32>(dir, scr, sw, progress),
-        8 => run_kind::<f64>(dir, scr, sw, progress),
+        4 => run_kind::<f32, O>(dir, scr, sw, progress, obs),
+        8 => run_kind::<f64, O>(dir, scr, sw, progress, obs),
         k => Err(Error::file(
             "PRECISION",
             format!("kind_XZ = {} is not a valid precision (4 or 8)", k),

@@ -331,6 +331,7 @@ fn run_ours(dir: &Path, threads: usize, fast: bool, stop_after: Option<i32>) -> 
         Box::new(std::io::BufWriter::new(scr)),
         sw,
         Some(observer),
+        &crate::probes::InFolder,
     )?;
     let v = times.lock().expect("not poisoned").clone();
     Ok(v)

@@ -200,7 +200,14 @@ pub fn run(a: RunArgs, prog: &str, progress: bool) -> ExitCode {
         eprintln!("{prog}: warning: cannot install the interrupt handlers: {e}");
     }
     let observer = interrupt_hook(observer);
-    let r = sphysics::solver::run_observed(&dir, kind, scr, switches, observer);
+    let r = sphysics::solver::run_observed(
+        &dir,
+        kind,
+        scr,
+        switches,
+        observer,
+        &sphysics::probes::InFolder,
+    );
     match r {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.signal.is_some() => {
