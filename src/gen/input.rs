@@ -321,16 +321,6 @@ impl Gen {
             self.say_str("Laminar Viscosity Nu  ??");
             self.read(&mut [Slot::R4(&mut viscos_val)], "Laminar Viscosity Nu  ??")?;
         }
-        self.require(
-            if self.c.i_viscos == 1 {
-                "the artificial viscosity alpha"
-            } else {
-                "the laminar viscosity nu"
-            },
-            viscos_val,
-            viscos_val >= 0.0,
-            "zero or positive",
-        )?;
         self.c.viscos_val = viscos_val;
         self.say(&[Item::R4(viscos_val)]);
         Ok(())
@@ -375,16 +365,6 @@ impl Gen {
             &mut [Slot::R4(&mut h_SWL)],
             "Maximum Depth in the simulation, h_SWL",
         )?;
-        if i_EoS == 1 || i_EoS == 3 {
-            // B = coef^2 rho0 g h_SWL / 7 (below): a zero or negative depth
-            // makes every pressure and sound speed Infinity or NaN.
-            self.require(
-                "the maximum depth h_SWL",
-                h_SWL,
-                h_SWL > 0.0,
-                "positive (it sets B, the equation of state's stiffness)",
-            )?;
-        }
         self.c.h_SWL = h_SWL;
         self.say(&[Item::R4(h_SWL)]);
         Ok(())
@@ -399,14 +379,6 @@ impl Gen {
             self.read(
                 &mut [Slot::R4(&mut coef)],
                 "Coefficient of Speed of sound ( 10 , 40 ) ??",
-            )?;
-            // B = coef^2 rho0 g h_SWL / 7: a zero or negative B makes every
-            // pressure and sound speed Infinity or NaN.
-            self.require(
-                "the sound-speed coefficient",
-                coef,
-                coef > 0.0,
-                "positive (typically 10 to 40)",
             )?;
             self.say(&[Item::R4(coef)]);
             m.coef = coef;
@@ -472,7 +444,6 @@ impl Gen {
                 "Enter wall viscosity value for Monaghan & Kos (1999)",
             )?;
             m.visc_wall = v;
-            self.require("the wall viscosity", v, v >= 0.0, "zero or positive")?;
             self.say(&[Item::S(" visc_wall = "), Item::R4(m.visc_wall)]);
             return Ok(());
         }
@@ -560,30 +531,12 @@ impl Gen {
             &mut [Slot::R4(&mut tmax), Slot::R4(&mut out)],
             "please input the tmax and out:",
         )?;
-        self.require(
-            "tmax",
-            tmax,
-            tmax > 0.0,
-            "positive (the simulated time in s)",
-        )?;
-        self.require(
-            "out",
-            out,
-            out >= 0.0,
-            "zero (a frame every step) or positive (the frame interval in s)",
-        )?;
         self.c.tmax = tmax;
         self.c.out = out;
         self.say(&[Item::R4(tmax), Item::R4(out)]);
         self.say_str(" initial recording time");
         let mut trec_ini = 0f32;
         self.read(&mut [Slot::R4(&mut trec_ini)], "initial recording time")?;
-        self.require(
-            "the initial output time",
-            trec_ini,
-            true,
-            "a finite time in s",
-        )?;
         self.c.trec_ini = trec_ini;
         self.say(&[Item::R4(trec_ini)]);
         self.say_str(" For detailed recording during RUN");
@@ -614,7 +567,6 @@ impl Gen {
             &mut [Slot::R4(&mut dt), Slot::I(&mut ivar_dt)],
             "input dt:, Variable time step (1=y)",
         )?;
-        self.require("dt", dt, dt > 0.0, "positive (the first time step in s)")?;
         self.c.dt = dt;
         m.ivar_dt = ivar_dt;
         self.say(&[Item::R4(dt), Item::I(ivar_dt)]);
@@ -622,16 +574,6 @@ impl Gen {
         self.say_str("CFL number (0.1 - 0.5)");
         let mut CFL_number = 0f32;
         self.read(&mut [Slot::R4(&mut CFL_number)], "CFL number (0.1 - 0.5)")?;
-        // The variable time step is CFL times the smallest admissible dt;
-        // with a fixed dt the number is not used.
-        if ivar_dt == 1 {
-            self.require(
-                "the CFL number",
-                CFL_number,
-                CFL_number > 0.0,
-                "positive with a variable time step (typically 0.1 to 0.5)",
-            )?;
-        }
         self.c.CFL_number = CFL_number;
         self.say(&[Item::R4(CFL_number)]);
 
@@ -642,15 +584,6 @@ impl Gen {
             &mut [Slot::R4(&mut coefficient)],
             "h=coefficient*sqrt(dx*dx+dy*dy+dz*dz): Coefficient ??",
         )?;
-        // h = 0 or NaN divides every cell index by zero (the cell counts
-        // overflow); the original then writes a case no solver can run.
-        if !(coefficient.is_finite() && coefficient > 0.0) {
-            return Err(self.bad_line(format!(
-                "the smoothing-length coefficient is {}: it must be a positive number \
-                 (h = coefficient * sqrt(dx*dx + dz*dz))",
-                coefficient
-            )));
-        }
         m.coefficient = coefficient;
         self.say(&[Item::R4(coefficient)]);
         Ok(())
