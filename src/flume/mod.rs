@@ -435,6 +435,39 @@ pub fn parse(name: &str, text: &str) -> Result<Flume> {
     Ok(f)
 }
 
+/// Where a bad value of a flume description is: the file's name and, when
+/// there is one, its text (for the line of the key).
+struct Place<'a> {
+    name: &'a str,
+    text: Option<&'a str>,
+}
+
+impl Place<'_> {
+    /// The error for the key `key` of table `table` (entry `index` of a
+    /// list of tables): at its line where the text has it.
+    fn at(&self, table: &str, index: Option<usize>, key: &str, msg: String) -> Error {
+        match self.text.and_then(|t| key_line(t, table, index, key)) {
+            Some(l) => Error::at(self.name, l, msg),
+            None => Error::file(self.name, msg),
+        }
+    }
+
+    /// [`Place::at`] for `what` written "key", "table.key" or
+    /// "table.sub.key".
+    fn locate(&self, what: &str, msg: String) -> Error {
+        let (table, key) = match what.split_once('.') {
+            Some((t, k)) => (t, k.rsplit('.').next().unwrap_or(k)),
+            None => ("", what),
+        };
+        self.at(table, None, key, msg)
+    }
+
+    /// `what = v` is not valid, because `need`.
+    fn bad(&self, what: &str, v: f64, need: &str) -> Result<()> {
+        Err(self.locate(what, format!("{} = {} is not valid: {}", what, v, need)))
+    }
+}
+
 /// The 1-based line where `key` is written in a TOML text: in the top level
 /// (`table` ""), in `[table]`, or in the `index`-th (0-based) `[[table]]`;
 /// that table's header line when the key is not written there (a default, or
@@ -481,46 +514,40 @@ impl Flume {
     /// the generator or the solver would refuse (or run on wrongly) is
     /// refused here, in one place, before anything is written.
     pub fn check_text(&self, name: &str, text: Option<&str>) -> Result<()> {
-        // `what` is "key", "table.key" or "table.sub.key"; entries of the
-        // gauge and transducer lists are checked below with their index.
-        let at = |table: &str, index: Option<usize>, key: &str, msg: String| match text
-            .and_then(|t| key_line(t, table, index, key))
-        {
-            Some(l) => Error::at(name, l, msg),
-            None => Error::file(name, msg),
-        };
-        let locate = |what: &str, msg: String| {
-            let (table, key) = match what.split_once('.') {
-                Some((t, k)) => (t, k.rsplit('.').next().unwrap_or(k)),
-                None => ("", what),
-            };
-            at(table, None, key, msg)
-        };
-        let bad = |what: &str, v: f64, need: &str| {
-            Err(locate(
-                what,
-                format!("{} = {} is not valid: {}", what, v, need),
-            ))
-        };
-        self.numerics.solver().check(name, text, "numerics.")?;
+        let p = Place { name, text };
+        self.check_numerics(&p)?;
+        self.check_structure(&p)?;
+        self.check_paddle(&p)?;
+        self.check_probe_names(&p)?;
+        self.check_probes(&p)
+    }
+
+    /// check_text: the numerical options: the solver's, alpha, the wall viscosity and nu.
+    fn check_numerics(&self, p: &Place) -> Result<()> {
+        self.numerics.solver().check(p.name, p.text, "numerics.")?;
         let n = &self.numerics;
         if !(n.alpha.is_finite() && n.alpha > 0.0 && n.alpha <= 1.0) {
-            return bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
+            return p.bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
         }
         if !(n.wall_viscosity.is_finite() && (0.0..=1.0).contains(&n.wall_viscosity)) {
-            return bad(
+            return p.bad(
                 "numerics.wall_viscosity",
                 n.wall_viscosity,
                 "the wall viscosity must be from 0 to 1",
             );
         }
         if !(n.nu.is_finite() && n.nu > 0.0 && n.nu <= 1.0) {
-            return bad(
+            return p.bad(
                 "numerics.nu",
                 n.nu,
                 "the laminar viscosity nu must be above 0 and at most 1 m^2/s (water: 1e-6)",
             );
         }
+        Ok(())
+    }
+
+    /// check_text: the structure's dimensions against each other, the paddle's distance and the depth.
+    fn check_structure(&self, p: &Place) -> Result<()> {
         let s = &self.structure;
         for (what, v) in [
             ("dx", self.dx),
@@ -538,7 +565,7 @@ impl Flume {
             ("structure.platform_level", s.platform_level),
         ] {
             if !(v > 0.0 && v.is_finite()) {
-                return bad(what, v, "it must be a positive number");
+                return p.bad(what, v, "it must be a positive number");
             }
         }
         for (what, v) in [
@@ -550,32 +577,32 @@ impl Flume {
             ("structure.thickness", s.thickness),
         ] {
             if !(v >= 0.0 && v.is_finite()) {
-                return bad(what, v, "it must be zero or positive");
+                return p.bad(what, v, "it must be zero or positive");
             }
         }
         if s.toe_length >= self.paddle.distance {
-            return bad(
+            return p.bad(
                 "structure.toe_length",
                 s.toe_length,
                 "the toe must be shorter than the paddle's distance to the wall",
             );
         }
         if s.toe_height >= self.depth {
-            return bad(
+            return p.bad(
                 "structure.toe_height",
                 s.toe_height,
                 "the toe must stay under the still-water level",
             );
         }
         if s.platform_level <= s.toe_height {
-            return bad(
+            return p.bad(
                 "structure.platform_level",
                 s.platform_level,
                 "the platform must be above the toe",
             );
         }
         if self.depth >= s.platform_level {
-            return bad(
+            return p.bad(
                 "depth",
                 self.depth,
                 &format!(
@@ -585,14 +612,19 @@ impl Flume {
                 ),
             );
         }
+        Ok(())
+    }
+
+    /// check_text: the CFL number and the paddle: its height, and one motion (a series or a regular wave) with sensible values.
+    fn check_paddle(&self, p: &Place) -> Result<()> {
         // Above 1 the variable step outruns the CFL condition it is named
         // after; the solver would still run, on a step the physics cannot
         // follow.
         if self.cfl > 1.0 {
-            return bad("cfl", self.cfl, "the CFL number must be at most 1");
+            return p.bad("cfl", self.cfl, "the CFL number must be at most 1");
         }
         if self.paddle.top <= self.depth {
-            return bad(
+            return p.bad(
                 "paddle.top",
                 self.paddle.top,
                 "the paddle must reach above the still-water level",
@@ -600,7 +632,7 @@ impl Flume {
         }
         if self.paddle.series.is_some() && self.paddle.regular.is_some() {
             return Err(Error::file(
-                name,
+                p.name,
                 "[paddle] has both series and regular: give one of them",
             ));
         }
@@ -610,13 +642,18 @@ impl Flume {
                 ("paddle.regular.period", r.period),
             ] {
                 if !(v > 0.0 && v.is_finite()) {
-                    return bad(what, v, "it must be a positive number");
+                    return p.bad(what, v, "it must be a positive number");
                 }
             }
             if !(r.ramp >= 0.0 && r.ramp.is_finite()) {
-                return bad("paddle.regular.ramp", r.ramp, "it must be zero or positive");
+                return p.bad("paddle.regular.ramp", r.ramp, "it must be zero or positive");
             }
         }
+        Ok(())
+    }
+
+    /// check_text: the gauges' and transducers' names: the solver's rules for PROBES' names, over both lists together.
+    fn check_probe_names(&self, p: &Place) -> Result<()> {
         // Gauges and transducers share one list of names in PROBES and in
         // the probe CSV's header, so the solver's rules for names apply
         // to both together.
@@ -633,7 +670,7 @@ impl Flume {
                     .map(|(k, t)| ("transducer", k, t.name.as_str())),
             );
         for (table, k, n) in entries {
-            let err = |msg: String| Err(at(table, Some(k), "name", msg));
+            let err = |msg: String| Err(p.at(table, Some(k), "name", msg));
             if n.is_empty() || n.contains([',', '"', '\n', '\r']) || n != n.trim() {
                 return err(format!(
                     "{} name {:?} must be non-empty, without commas, quotes or surrounding blanks",
@@ -657,10 +694,16 @@ impl Flume {
             }
             names.push((n, table, k));
         }
+        Ok(())
+    }
+
+    /// check_text: the gauges inside the flume, the transducers on the wall's face or under the platform.
+    fn check_probes(&self, p: &Place) -> Result<()> {
+        let s = &self.structure;
         let d = self.paddle.distance;
         for (k, g) in self.gauge.iter().enumerate() {
             if !(g.position.is_finite() && g.position > 0.0 && g.position < d) {
-                return Err(at(
+                return Err(p.at(
                     "gauge",
                     Some(k),
                     "position",
@@ -674,7 +717,7 @@ impl Flume {
         }
         for (k, t) in self.transducer.iter().enumerate() {
             let bad_t = |key: &str, msg: String| {
-                Err(at(
+                Err(p.at(
                     "transducer",
                     Some(k),
                     key,

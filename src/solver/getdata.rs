@@ -466,6 +466,14 @@ impl<X: Real> Sph<X> {
 
     /// Domain limits from the particles and the cell grid over them.
     fn domain_and_cell_grid(&mut self, dx0: f32) -> Result<()> {
+        self.container_limits(dx0)?;
+        self.fluid_limits()?;
+        self.cell_counts()?;
+        self.cell_grid()
+    }
+
+    /// domain_and_cell_grid, the container: the limits of the boundary particles (and the periodic container's).
+    fn container_limits(&mut self, dx0: f32) -> Result<()> {
         let io = &mut self.io;
         let c = &mut self.c;
         // Domain limits from the boundary particles.
@@ -512,7 +520,13 @@ impl<X: Real> Sph<X> {
         io.say(&l1);
         io.say(&l2);
         io.say(&[Item::S(" ")]);
+        Ok(())
+    }
 
+    /// domain_and_cell_grid, the domain: widened to the fluid particles, by 0.1 h, and for a piston-flap paddle's stroke; 1/h and 1/2h.
+    fn fluid_limits(&mut self) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         for i in c.nbp1 as usize..=c.np as usize {
             if c.xp[i] > X::w(c.xmax) {
                 c.xmax = c.xp[i].r4();
@@ -553,7 +567,13 @@ impl<X: Real> Sph<X> {
 
         c.one_over_h = 1.0 / c.h;
         c.one_over_2h = 1.0 / (2.0 * c.h);
+        Ok(())
+    }
 
+    /// domain_and_cell_grid, the cell counts (corrected for X-periodicity), after refusing a particle too far away to count cells for.
+    fn cell_counts(&mut self) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // A particle far away (x = 1e30) makes the cell counts overflow an
         // integer before any estimate can be made: refuse it here, naming it.
         let span_x = (c.xmax as f64 - c.xmin as f64) * c.one_over_2h as f64;
@@ -610,7 +630,13 @@ impl<X: Real> Sph<X> {
                 Item::R8(c.xmax_container_double),
             ]);
         }
+        Ok(())
+    }
 
+    /// domain_and_cell_grid, the grid: its size against the memory limit, then its constants and cells.
+    fn cell_grid(&mut self) -> Result<()> {
+        let io = &mut self.io;
+        let c = &mut self.c;
         // Before the grid is made (and before ncx*ncz, which can overflow):
         // one far-away particle makes it arbitrarily large.
         let cells = (c.ncx.max(0) as u64) * (c.ncz.max(0) as u64);

@@ -368,12 +368,35 @@ fn screen_for_comparison(from: &Path, to: &Path) -> Result<()> {
     std::fs::write(to, kept).map_err(|e| Error::io(to, e))
 }
 
-/// Runs one cross-check, writing its report to `out`.
-pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
-    let start = Instant::now();
-    let w = |out: &mut dyn Write, s: String| {
-        let _ = writeln!(out, "{s}");
-    };
+/// The folders and tools of one cross-check: the toolchain, the case, the
+/// cache and the original's tree, and the scratch folders both runs use.
+struct Setup {
+    tc: build::Toolchain,
+    case_bytes: Vec<u8>,
+    case_name: String,
+    cache: PathBuf,
+    tree: PathBuf,
+    sc: Scratch,
+    froot: PathBuf,
+    fcase: PathBuf,
+    fsrc: PathBuf,
+    ours: PathBuf,
+}
+
+/// A line of the report.
+fn w(out: &mut dyn Write, s: String) {
+    let _ = writeln!(out, "{s}");
+}
+
+/// Whether a cross-check goes on after a stage, or has its verdict.
+enum Flow {
+    Go,
+    Stop,
+}
+
+/// xcheck, set-up: the toolchain, the folders, the extra files, the
+/// report's head.
+fn setup(cfg: &Config, out: &mut dyn Write) -> Result<Setup> {
     let tc = build::Toolchain::find()?;
     build::check_tree(&cfg.fortran)?;
     let case_bytes = std::fs::read(&cfg.case).map_err(|e| Error::io(&cfg.case, e))?;
@@ -421,37 +444,86 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         ),
     );
 
+    Ok(Setup {
+        tc,
+        case_bytes,
+        case_name,
+        cache,
+        tree,
+        sc,
+        froot,
+        fcase,
+        fsrc,
+        ours,
+    })
+}
+
+/// xcheck, the generators: both run on the case file and their files are
+/// compared; a failure of either ends the check.
+fn generators(
+    cfg: &Config,
+    st: &Setup,
+    summary: &mut Summary,
+    out: &mut dyn Write,
+) -> Result<Flow> {
+    let Setup {
+        tc,
+        case_bytes,
+        case_name,
+        cache,
+        tree,
+        sc,
+        froot,
+        fcase,
+        ours,
+        ..
+    } = st;
     // -- the generators
     let t0 = Instant::now();
-    let gen_exe = build::generator(&tc, &tree, &cache)?;
+    let gen_exe = build::generator(tc, tree, cache)?;
     let built = t0.elapsed().as_secs_f64();
     let fgen = run_original(
         &gen_exe,
-        &fcase,
-        Some(&case_bytes),
+        fcase,
+        Some(case_bytes),
         &froot.join("gen.stdout"),
         &froot.join("gen.stderr"),
         cfg.timeout,
         None,
     )?;
-    let text = String::from_utf8_lossy(&case_bytes).into_owned();
+    let text = String::from_utf8_lossy(case_bytes).into_owned();
     let gp = sc.root.join("ours-gen.stdout");
     let gout = std::fs::File::create(&gp).map_err(|e| Error::io(&gp, e))?;
     let ogen = crate::gen::run(
-        &case_name,
+        case_name,
         &text,
         Box::new(std::io::BufWriter::new(gout)),
-        &ours,
+        ours,
     );
-    let mut summary = Summary {
-        verdict: Verdict::Identical,
-        first: None,
-        first_step: None,
-        steps: 0,
-        seconds: 0.0,
-        by_tolerance: cfg.fast_tolerance,
-    };
-    match (&fgen, &ogen) {
+    generator_verdict(&fgen, &ogen, summary, out);
+    if summary.verdict != Verdict::Identical {
+        return Ok(Flow::Stop);
+    }
+    screen_for_comparison(&froot.join("gen.stdout"), &fcase.join("gen.stdout"))?;
+    screen_for_comparison(&gp, &ours.join("gen.stdout"))?;
+    let gen_report = report::compare_generator(fcase, ours)?;
+    w(
+        out,
+        format!("generator: {} (build {built:.1} s)", gen_report.line),
+    );
+    if !gen_report.identical {
+        let _ = write!(out, "{}", gen_report.detail);
+        summary.verdict = Verdict::Different;
+        summary.first = gen_report.first.clone();
+        summary.first_step = Some(0);
+    }
+
+    Ok(Flow::Go)
+}
+
+/// xcheck, the generators' outcomes: where either failed, the verdict.
+fn generator_verdict(fgen: &Ran, ogen: &Result<()>, summary: &mut Summary, out: &mut dyn Write) {
+    match (fgen, ogen) {
         (Ran::Failed(why), Err(e)) => {
             w(
                 out,
@@ -477,23 +549,20 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         }
         (Ran::Ok, Ok(())) => {}
     }
-    if summary.verdict != Verdict::Identical {
-        return Ok(finish(summary, start, out));
-    }
-    screen_for_comparison(&froot.join("gen.stdout"), &fcase.join("gen.stdout"))?;
-    screen_for_comparison(&gp, &ours.join("gen.stdout"))?;
-    let gen_report = report::compare_generator(&fcase, &ours)?;
-    w(
-        out,
-        format!("generator: {} (build {built:.1} s)", gen_report.line),
-    );
-    if !gen_report.identical {
-        let _ = write!(out, "{}", gen_report.detail);
-        summary.verdict = Verdict::Different;
-        summary.first = gen_report.first.clone();
-        summary.first_step = Some(0);
-    }
+}
 
+/// xcheck, the original solver: linked from the routines its generator
+/// chose, at the precision it chose.
+fn link_solver(st: &Setup, out: &mut dyn Write) -> Result<PathBuf> {
+    let Setup {
+        tc,
+        case_name,
+        cache,
+        tree,
+        fcase,
+        fsrc,
+        ..
+    } = st;
     // -- the original solver, linked from what its generator chose
     let prec_path = fsrc.join(build::PRECISION_FILE);
     let precision = std::fs::read(&prec_path).map_err(|_| {
@@ -515,7 +584,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         )
     })?;
     let t1 = Instant::now();
-    let solver = build::SolverSources::new(&tc, &tree, &cache, &precision)?;
+    let solver = build::SolverSources::new(tc, tree, cache, &precision)?;
     let solver_exe = solver.link(&routines)?;
     w(
         out,
@@ -527,109 +596,168 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         ),
     );
 
+    Ok(solver_exe)
+}
+
+/// xcheck, the trial run: how long the first N steps take (their times),
+/// or, where ours refuses the run, whether the original runs it (the
+/// verdict is then made here: None).
+fn trial(
+    cfg: &Config,
+    st: &Setup,
+    solver_exe: &Path,
+    summary: &mut Summary,
+    out: &mut dyn Write,
+) -> Result<Option<Vec<f32>>> {
+    let Setup { sc, ours, .. } = st;
     // -- the trial run: how long the first N steps take
     let trial = sc.root.join("trial");
-    copy_files(&ours, &trial)?;
+    copy_files(ours, &trial)?;
     // the case's own tmax: the trial stops after N steps or there
     rewrite_indat(&trial, None)?;
     let trial_run = run_ours(&trial, cfg.threads, cfg.fast_tolerance, Some(cfg.steps));
     if trial_run.is_ok() {
         let _ = std::fs::remove_dir_all(&trial);
     }
-    let times = match trial_run {
-        Ok(t) => t,
+    match trial_run {
+        Ok(t) => Ok(Some(t)),
         Err(e) => {
-            // Does the original run it? Its own tmax, stopped after N frames.
-            w(out, format!("solver:   ours refused the run: {e}"));
-            rewrite_indat(&fcase, None)?;
-            let overrun = fcase.join(format!("PART_{:04}", cfg.steps + 1));
-            let fsol = run_original(
-                &solver_exe,
-                &fcase,
-                None,
-                &fcase.join("run.stdout"),
-                &froot.join("run.stderr"),
-                cfg.timeout,
-                Some(&overrun),
-            )?;
-            let frames = (1..=cfg.steps)
-                .take_while(|k| fcase.join(format!("PART_{k:04}")).exists())
-                .count();
-            // The trial ran with the same INDAT as the original here: the
-            // frames both wrote before stopping are compared.
-            let ours_frames = (1..=cfg.steps)
-                .take_while(|k| trial.join(format!("PART_{k:04}")).exists())
-                .count();
-            let both = frames.min(ours_frames);
-            let parted = (1..=both).find_map(|k| {
-                let name = format!("PART_{k:04}");
-                let f = crate::diff::compare_files(&fcase.join(&name), &trial.join(&name));
-                (!f.is_identical()).then(|| (k, report::first_of(&f)))
-            });
-            let _ = std::fs::remove_dir_all(&trial);
-            if let Some((k, first)) = parted {
-                w(
-                    out,
-                    format!("solver:   the frames part at step {k}: {first}"),
-                );
-                summary.verdict = Verdict::Different;
-                summary.first = Some(first);
-                summary.first_step = Some(k as i32);
-                return Ok(finish(summary, start, out));
-            }
+            ours_refused(cfg, st, solver_exe, &trial, &e, summary, out)?;
+            Ok(None)
+        }
+    }
+}
+
+/// xcheck, where ours refused the run: whether the original runs it (its
+/// own tmax, stopped after N frames), the frames both wrote compared, and
+/// the verdict.
+fn ours_refused(
+    cfg: &Config,
+    st: &Setup,
+    solver_exe: &Path,
+    trial: &Path,
+    e: &Error,
+    summary: &mut Summary,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let Setup { froot, fcase, .. } = st;
+    // Does the original run it? Its own tmax, stopped after N frames.
+    w(out, format!("solver:   ours refused the run: {e}"));
+    rewrite_indat(fcase, None)?;
+    let overrun = fcase.join(format!("PART_{:04}", cfg.steps + 1));
+    let fsol = run_original(
+        solver_exe,
+        fcase,
+        None,
+        &fcase.join("run.stdout"),
+        &froot.join("run.stderr"),
+        cfg.timeout,
+        Some(&overrun),
+    )?;
+    let frames = (1..=cfg.steps)
+        .take_while(|k| fcase.join(format!("PART_{k:04}")).exists())
+        .count();
+    // The trial ran with the same INDAT as the original here: the
+    // frames both wrote before stopping are compared.
+    let ours_frames = (1..=cfg.steps)
+        .take_while(|k| trial.join(format!("PART_{k:04}")).exists())
+        .count();
+    let both = frames.min(ours_frames);
+    let parted = (1..=both).find_map(|k| {
+        let name = format!("PART_{k:04}");
+        let f = crate::diff::compare_files(&fcase.join(&name), &trial.join(&name));
+        (!f.is_identical()).then(|| (k, report::first_of(&f)))
+    });
+    let _ = std::fs::remove_dir_all(trial);
+    if let Some((k, first)) = parted {
+        w(
+            out,
+            format!("solver:   the frames part at step {k}: {first}"),
+        );
+        summary.verdict = Verdict::Different;
+        summary.first = Some(first);
+        summary.first_step = Some(k as i32);
+        return Ok(());
+    }
+    w(
+        out,
+        format!("solver:   the {both} frames both wrote before stopping are identical"),
+    );
+    summary.verdict = refusal_verdict(cfg, fcase, &fsol, frames, e, summary, out);
+    Ok(())
+}
+
+/// xcheck, the verdict where ours refused the run and the frames both
+/// wrote agree: the run goes NaN, the original failed or stopped too, or
+/// ours refused what the original ran.
+fn refusal_verdict(
+    cfg: &Config,
+    fcase: &Path,
+    fsol: &Ran,
+    frames: usize,
+    e: &Error,
+    summary: &mut Summary,
+    out: &mut dyn Write,
+) -> Verdict {
+    let nan_at = (1..=frames).find(|k| {
+        std::fs::read(fcase.join(format!("PART_{k:04}")))
+            .is_ok_and(|b| b.windows(3).any(|w| w.eq_ignore_ascii_case(b"nan")))
+    });
+    match fsol {
+        // Our health check stops a run whose particles go NaN; the
+        // original writes the NaN frames on. Not a difference of the
+        // port: the case itself blows up.
+        _ if nan_at.is_some() && e.message.contains("numerically wrong") => {
+            let k = nan_at.unwrap_or(0);
             w(
                 out,
-                format!("solver:   the {both} frames both wrote before stopping are identical"),
+                format!("solver:   the original wrote NaN from frame {k} on"),
             );
-            let nan_at = (1..=frames).find(|k| {
-                std::fs::read(fcase.join(format!("PART_{k:04}")))
-                    .is_ok_and(|b| b.windows(3).any(|w| w.eq_ignore_ascii_case(b"nan")))
-            });
-            summary.verdict = match fsol {
-                // Our health check stops a run whose particles go NaN; the
-                // original writes the NaN frames on. Not a difference of the
-                // port: the case itself blows up.
-                _ if nan_at.is_some() && e.message.contains("numerically wrong") => {
-                    let k = nan_at.unwrap_or(0);
-                    w(
-                        out,
-                        format!("solver:   the original wrote NaN from frame {k} on"),
-                    );
-                    Verdict::OriginalFailed(format!(
-                        "the run goes NaN: the original writes NaN from frame {k} on, ours stops: {e}"
-                    ))
-                }
-                Ran::Failed(why) if frames < cfg.steps as usize => {
-                    w(
-                        out,
-                        format!("solver:   the original failed too ({frames} frames): {why}"),
-                    );
-                    Verdict::OriginalFailed(format!("solver: {why} (and ours refused: {e})"))
-                }
-                // it stopped by itself (a Fortran STOP exits 0) before N steps
-                Ran::Ok if frames < cfg.steps as usize => {
-                    let said = last_words(&fcase.join("run.stdout"));
-                    w(
-                        out,
-                        format!(
-                            "solver:   the original stopped too, after {frames} frames: {said}"
-                        ),
-                    );
-                    Verdict::OriginalFailed(format!(
-                        "solver: the original stopped after {frames} frames ({said}); ours refused: {e}"
-                    ))
-                }
-                _ => {
-                    w(out, format!("solver:   the original ran ({frames} frames)"));
-                    summary.first = Some(format!("solver: ours refused the run: {e}"));
-                    Verdict::Different
-                }
-            };
-            return Ok(finish(summary, start, out));
+            Verdict::OriginalFailed(format!(
+                "the run goes NaN: the original writes NaN from frame {k} on, ours stops: {e}"
+            ))
         }
-    };
+        Ran::Failed(why) if frames < cfg.steps as usize => {
+            w(
+                out,
+                format!("solver:   the original failed too ({frames} frames): {why}"),
+            );
+            Verdict::OriginalFailed(format!("solver: {why} (and ours refused: {e})"))
+        }
+        // it stopped by itself (a Fortran STOP exits 0) before N steps
+        Ran::Ok if frames < cfg.steps as usize => {
+            let said = last_words(&fcase.join("run.stdout"));
+            w(
+                out,
+                format!("solver:   the original stopped too, after {frames} frames: {said}"),
+            );
+            Verdict::OriginalFailed(format!(
+                "solver: the original stopped after {frames} frames ({said}); ours refused: {e}"
+            ))
+        }
+        _ => {
+            w(out, format!("solver:   the original ran ({frames} frames)"));
+            summary.first = Some(format!("solver: ours refused the run: {e}"));
+            Verdict::Different
+        }
+    }
+}
+
+/// xcheck, both solvers over the N steps, and their outputs compared step
+/// by step.
+fn both_solvers(
+    cfg: &Config,
+    st: &Setup,
+    solver_exe: &Path,
+    times: &[f32],
+    summary: &mut Summary,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let Setup {
+        froot, fcase, ours, ..
+    } = st;
     let n = times.len().min(cfg.steps.max(0) as usize);
-    let tmax = tmax_for_steps(&times, n);
+    let tmax = tmax_for_steps(times, n);
     for d in [&fcase, &ours] {
         rewrite_indat(d, Some(tmax))?;
     }
@@ -643,8 +771,8 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     // -- both solvers
     let t2 = Instant::now();
     let fsol = run_original(
-        &solver_exe,
-        &fcase,
+        solver_exe,
+        fcase,
         None,
         &fcase.join("run.stdout"),
         &froot.join("run.stderr"),
@@ -653,7 +781,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
     )?;
     let t_orig = t2.elapsed().as_secs_f64();
     let t3 = Instant::now();
-    let osol = run_ours(&ours, cfg.threads, cfg.fast_tolerance, None);
+    let osol = run_ours(ours, cfg.threads, cfg.fast_tolerance, None);
     let t_ours = t3.elapsed().as_secs_f64();
     w(
         out,
@@ -666,7 +794,7 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         w(out, format!("solver: ours stopped: {e}"));
     }
     summary.steps = n as i32;
-    let rep = report::compare_steps(&fcase, &ours, n, cfg.fast_tolerance, out)?;
+    let rep = report::compare_steps(fcase, ours, n, cfg.fast_tolerance, out)?;
     if !rep.identical {
         if summary.verdict == Verdict::Identical {
             summary.first = rep.first.clone();
@@ -684,6 +812,29 @@ pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
         }
         _ => {}
     }
+    Ok(())
+}
+
+/// Runs one cross-check, writing its report to `out`.
+pub fn xcheck(cfg: &Config, out: &mut dyn Write) -> Result<Summary> {
+    let start = Instant::now();
+    let st = setup(cfg, out)?;
+    let mut summary = Summary {
+        verdict: Verdict::Identical,
+        first: None,
+        first_step: None,
+        steps: 0,
+        seconds: 0.0,
+        by_tolerance: cfg.fast_tolerance,
+    };
+    if let Flow::Stop = generators(cfg, &st, &mut summary, out)? {
+        return Ok(finish(summary, start, out));
+    }
+    let solver_exe = link_solver(&st, out)?;
+    let Some(times) = trial(cfg, &st, &solver_exe, &mut summary, out)? else {
+        return Ok(finish(summary, start, out));
+    };
+    both_solvers(cfg, &st, &solver_exe, &times, &mut summary, out)?;
     Ok(finish(summary, start, out))
 }
 
