@@ -735,111 +735,7 @@ impl<X: Real> Sph<X> {
             ("IPART".to_string(), "Floating_Bodies.txt".to_string())
         };
         let r = if self.c.i_restartRun >= 1 {
-            let p = self.io.dir.join("RESTART");
-            let text = std::fs::read(&p).map_err(|e| {
-                Error::file(
-                    "RESTART",
-                    format!(
-                        "i_restartRun = {} but RESTART cannot be read: {}",
-                        self.c.i_restartRun, e
-                    ),
-                )
-            })?;
-            let text = String::from_utf8_lossy(&text);
-            let line = match text.split('\n').next() {
-                Some(l) if !text.is_empty() => l.trim_end_matches('\r').to_string(),
-                _ => {
-                    return Err(Error::at(
-                        "RESTART",
-                        1,
-                        "the file is empty (the original stops at end of file here)",
-                    ))
-                }
-            };
-            // (i8,e16.8,i8,e16.8): fields are stored as they are read; a bad
-            // field ends the READ (err=) with the earlier ones kept.
-            let field = |a: usize, b: usize| -> String {
-                line.chars()
-                    .skip(a)
-                    .take(b - a)
-                    .filter(|c| *c != ' ')
-                    .collect()
-            };
-            let mut ok = true;
-            let f = field(0, 8);
-            match if f.is_empty() { Some(0) } else { parse_int(&f) } {
-                Some(v) => self.c.itime = v,
-                None => ok = false,
-            }
-            if ok {
-                let f = field(8, 24);
-                match if f.is_empty() {
-                    Some(0.0)
-                } else {
-                    parse_real::<f32>(&f)
-                } {
-                    Some(v) => self.c.time = v,
-                    None => ok = false,
-                }
-            }
-            if ok {
-                let f = field(24, 32);
-                match if f.is_empty() { Some(0) } else { parse_int(&f) } {
-                    Some(v) => self.c.ngrab = v,
-                    None => ok = false,
-                }
-            }
-            if ok {
-                let f = field(32, 48);
-                match if f.is_empty() {
-                    Some(0.0)
-                } else {
-                    parse_real::<f32>(&f)
-                } {
-                    Some(v) => self.c.dt = v,
-                    None => ok = false,
-                }
-            }
-            // The original's READ takes the err= branch on a field that is
-            // no number and starts afresh from IPART without a word; a
-            // restart the user asked for then silently is not one.
-            if !ok {
-                return Err(Error::at(
-                    "RESTART",
-                    1,
-                    format!(
-                        "'{}' is not a restart record (itime, time, ngrab, dt in format \
-                         i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
-                        crate::fortran::listread::excerpt(line.trim()),
-                        self.c.i_restartRun
-                    ),
-                ));
-            }
-            // A time or dt that is no finite number (NaN, Infinity, or a
-            // number out of range) would run on into DT and ENERGY as NaN,
-            // or end the run at once without a word.
-            let c = &self.c;
-            for (what, v, cols) in [
-                ("itime", c.itime as f64, "1-8"),
-                ("time", c.time as f64, "9-24"),
-                ("ngrab", c.ngrab as f64, "25-32"),
-                ("dt", c.dt as f64, "33-48"),
-            ] {
-                crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
-                    Error::at(
-                        "RESTART",
-                        1,
-                        format!(
-                            "{} (columns {} of the restart record '{}'), and i_restartRun = {} \
-                             reads it",
-                            m,
-                            cols,
-                            crate::fortran::listread::excerpt(line.trim()),
-                            c.i_restartRun
-                        ),
-                    )
-                })?;
-            }
+            self.read_restart_record()?;
             if self.c.itime > 0 {
                 let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
@@ -856,6 +752,83 @@ impl<X: Real> Sph<X> {
             r
         };
         Ok(r)
+    }
+
+    /// restart_choice, the record: RESTART's first line read as the
+    /// original's (i8,e16.8,i8,e16.8) into itime, time, ngrab and dt, each
+    /// checked against the table of input values.
+    fn read_restart_record(&mut self) -> Result<()> {
+        let line = self.restart_line()?;
+        let (vals, ok) = restart_fields(&line);
+        // Exact: each value came from an i32 or an f32.
+        self.c.itime = vals[0] as i32;
+        self.c.time = vals[1] as f32;
+        self.c.ngrab = vals[2] as i32;
+        self.c.dt = vals[3] as f32;
+        // The original's READ takes the err= branch on a field that is
+        // no number and starts afresh from IPART without a word; a
+        // restart the user asked for then silently is not one.
+        if !ok {
+            return Err(Error::at(
+                "RESTART",
+                1,
+                format!(
+                    "'{}' is not a restart record (itime, time, ngrab, dt in format \
+                     i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
+                    crate::fortran::listread::excerpt(line.trim()),
+                    self.c.i_restartRun
+                ),
+            ));
+        }
+        // A time or dt that is no finite number (NaN, Infinity, or a
+        // number out of range) would run on into DT and ENERGY as NaN,
+        // or end the run at once without a word.
+        let c = &self.c;
+        for (what, v, cols) in [
+            ("itime", c.itime as f64, "1-8"),
+            ("time", c.time as f64, "9-24"),
+            ("ngrab", c.ngrab as f64, "25-32"),
+            ("dt", c.dt as f64, "33-48"),
+        ] {
+            crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
+                Error::at(
+                    "RESTART",
+                    1,
+                    format!(
+                        "{} (columns {} of the restart record '{}'), and i_restartRun = {} \
+                         reads it",
+                        m,
+                        cols,
+                        crate::fortran::listread::excerpt(line.trim()),
+                        c.i_restartRun
+                    ),
+                )
+            })?;
+        }
+        Ok(())
+    }
+
+    /// RESTART's first line (the restart record), or why there is none.
+    fn restart_line(&self) -> Result<String> {
+        let p = self.io.dir.join("RESTART");
+        let text = std::fs::read(&p).map_err(|e| {
+            Error::file(
+                "RESTART",
+                format!(
+                    "i_restartRun = {} but RESTART cannot be read: {}",
+                    self.c.i_restartRun, e
+                ),
+            )
+        })?;
+        let text = String::from_utf8_lossy(&text);
+        match text.split('\n').next() {
+            Some(l) if !text.is_empty() => Ok(l.trim_end_matches('\r').to_string()),
+            _ => Err(Error::at(
+                "RESTART",
+                1,
+                "the file is empty (the original stops at end of file here)",
+            )),
+        }
     }
 
     /// The particle loop of getdata: `(7e16.8)` records, the equation of
@@ -904,99 +877,59 @@ impl<X: Real> Sph<X> {
             .iter()
             .map(|k| crate::inputs::entries(File::Ipart, k, 0).collect())
             .collect();
-        let no_earlier = crate::inputs::Seen::default();
         for i in 1..=np {
-            let line = lines[i - 1].trim_end_matches('\r');
-            let line = line.strip_prefix('\u{feff}').unwrap_or(line);
-            // A blank record would read as a particle at (0, 0) with zero
-            // density and mass, which divides by zero at once.
-            if line.trim().is_empty() {
-                return Err(Error::at(
-                    name,
-                    i,
-                    format!("blank particle record (particle {} of np = {})", i, np),
-                ));
-            }
-            let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
-                Error::at(
-                    name,
-                    i,
-                    format!(
-                        "'{}' is not a number (format 7e16.8)",
-                        crate::fortran::listread::excerpt(&f)
-                    ),
-                )
-            })?;
-            let rest_line: String = line.chars().skip(32).collect();
-            let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
-                Error::at(
-                    name,
-                    i,
-                    format!(
-                        "'{}' is not a number (format 7e16.8)",
-                        crate::fortran::listread::excerpt(&f)
-                    ),
-                )
-            })?;
-            // The table of input values: NaN, infinity, a density or mass that
-            // is not positive (a 6-column record reads its mass as 0) make the
-            // first step divide by zero or spread NaN through every neighbour.
-            let values = pos
-                .iter()
-                .map(|v| v.dble())
-                .chain(rest.iter().map(|&v| v as f64));
-            for (rules, v) in columns.iter().zip(values) {
-                for e in rules {
-                    e.check(v, &no_earlier)
-                        .map_err(|m| Error::at(name, i, format!("particle {}: {}", i, m)))?;
-                }
-            }
-            let c = &mut self.c;
-            c.xp[i] = pos[0];
-            c.zp[i] = pos[1];
-            c.up[i] = rest[0];
-            c.wp[i] = rest[1];
-            c.rhop[i] = rest[2];
-            c.p[i] = rest[3];
-            c.pm[i] = rest[4];
-            let (pp, cs) = self.equation_of_state(self.c.rhop[i], self.c.TEp[i]);
-            let c = &mut self.c;
-            c.p[i] = pp;
-            c.cs[i] = cs;
-
-            if c.i_algorithm == 2 {
-                c.xo[i] = c.xp[i];
-                c.zo[i] = c.zp[i];
-                c.rhoo[i] = c.rhop[i];
-                c.uo[i] = c.up[i];
-                c.wo[i] = c.wp[i];
-                c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-                c.TEo[i] = c.TEp[i];
-            } else if c.i_algorithm == 4 {
-                c.udot[i] = 0.0;
-                c.wdot[i] = 0.0;
-                c.udoto[i] = 0.0;
-                c.wdoto[i] = 0.0;
-                c.udotm1[i] = 0.0;
-                c.wdotm1[i] = 0.0;
-                c.rdot[i] = 0.0;
-                c.rdoto[i] = 0.0;
-                c.rdotm1[i] = 0.0;
-            }
-
-            c.iflag[i] = 1;
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-
-            if c.iRiemannSolver == 1 {
-                c.Volrho[i] = c.pm[i];
-                c.Volrhou[i] = c.pVol[i] * c.rhop[i] * c.up[i];
-                c.Volrhow[i] = c.pVol[i] * c.rhop[i] * c.wp[i];
-                c.TotalE[i] =
-                    c.rhop[i] * (c.TEp[i] + 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]));
-                c.VolTotalE[i] = c.pVol[i] * c.TotalE[i];
-            }
+            let (pos, rest) = particle_record::<X>(name, i, np, lines[i - 1], &columns)?;
+            self.set_particle(i, &pos, &rest);
         }
         Ok(())
+    }
+
+    /// Particle i's state from its IPART record, and what each time-stepping
+    /// scheme starts from.
+    fn set_particle(&mut self, i: usize, pos: &[X], rest: &[f32]) {
+        let c = &mut self.c;
+        c.xp[i] = pos[0];
+        c.zp[i] = pos[1];
+        c.up[i] = rest[0];
+        c.wp[i] = rest[1];
+        c.rhop[i] = rest[2];
+        c.p[i] = rest[3];
+        c.pm[i] = rest[4];
+        let (pp, cs) = self.equation_of_state(self.c.rhop[i], self.c.TEp[i]);
+        let c = &mut self.c;
+        c.p[i] = pp;
+        c.cs[i] = cs;
+
+        if c.i_algorithm == 2 {
+            c.xo[i] = c.xp[i];
+            c.zo[i] = c.zp[i];
+            c.rhoo[i] = c.rhop[i];
+            c.uo[i] = c.up[i];
+            c.wo[i] = c.wp[i];
+            c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
+            c.TEo[i] = c.TEp[i];
+        } else if c.i_algorithm == 4 {
+            c.udot[i] = 0.0;
+            c.wdot[i] = 0.0;
+            c.udoto[i] = 0.0;
+            c.wdoto[i] = 0.0;
+            c.udotm1[i] = 0.0;
+            c.wdotm1[i] = 0.0;
+            c.rdot[i] = 0.0;
+            c.rdoto[i] = 0.0;
+            c.rdotm1[i] = 0.0;
+        }
+
+        c.iflag[i] = 1;
+        c.pVol[i] = c.pm[i] / c.rhop[i];
+
+        if c.iRiemannSolver == 1 {
+            c.Volrho[i] = c.pm[i];
+            c.Volrhou[i] = c.pVol[i] * c.rhop[i] * c.up[i];
+            c.Volrhow[i] = c.pVol[i] * c.rhop[i] * c.wp[i];
+            c.TotalE[i] = c.rhop[i] * (c.TEp[i] + 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]));
+            c.VolTotalE[i] = c.pVol[i] * c.TotalE[i];
+        }
     }
 
     /// NORMALS.init of the repulsive-force boundary (iBC = 1).
@@ -1239,84 +1172,9 @@ impl<X: Real> Sph<X> {
                     ));
                 }
                 let k = i_num_FB as usize;
+                self.read_floating_body(&mut r, k, MovingObjectsFile)?;
+                self.say_floating_body(i_num_FB, k);
                 let c = &mut self.c;
-                r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
-                r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
-                r.read(
-                    &mut [
-                        Slot::R4(&mut c.XcylinderDimension[k]),
-                        Slot::R4(&mut c.ZcylinderDimension[k]),
-                    ],
-                    "XcylinderDimension,ZcylinderDimension",
-                )?;
-                r.read(
-                    &mut [Slot::R4(&mut c.cylinderDensity[k])],
-                    "cylinderDensity",
-                )?;
-                r.read(
-                    &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
-                    "FB_SpecificWeight",
-                )?;
-                r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
-                read_pair_x(
-                    &mut r.r,
-                    &mut c.Box_XC[k],
-                    &mut c.Box_ZC[k],
-                    "Box_XC,Box_ZC",
-                )?;
-                r.read(
-                    &mut [
-                        Slot::R4(&mut c.bigU[k]),
-                        Slot::R4(&mut c.bigW[k]),
-                        Slot::R4(&mut c.bigOmegaY[k]),
-                    ],
-                    "bigU,bigW,bigOmegaY",
-                )?;
-                r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
-                if c.nb_FB[k] > c.np {
-                    return Err(Error::at(
-                        MovingObjectsFile,
-                        r.line(),
-                        format!("nb_FB = {} is beyond np = {}", c.nb_FB[k], c.np),
-                    ));
-                }
-                let io = &mut self.io;
-                io.say(&[Item::S("i_num_FB     "), Item::I(i_num_FB)]);
-                io.say(&[Item::S("bigMass      "), Item::R4(c.bigMass[k])]);
-                io.say(&[Item::S("bigInertiaYY "), Item::R4(c.bigInertiaYY[k])]);
-                io.say(&[
-                    Item::S("XcylinderDimension "),
-                    Item::R4(c.XcylinderDimension[k]),
-                ]);
-                io.say(&[
-                    Item::S("ZcylinderDimension "),
-                    Item::R4(c.ZcylinderDimension[k]),
-                ]);
-                io.say(&[
-                    Item::S("cylinderDensity    "),
-                    Item::R4(c.cylinderDensity[k]),
-                ]);
-                io.say(&[
-                    Item::S("SpecificWeight     "),
-                    Item::R4(c.FB_SpecificWeight[k]),
-                ]);
-                io.say(&[
-                    Item::S("friction_coeff     "),
-                    Item::R4(c.friction_coeff[k]),
-                ]);
-                io.say(&[Item::S("Initial Conditions:")]);
-                io.say(&[
-                    Item::S("Box_XC, Box_ZC    "),
-                    c.Box_XC[k].item(),
-                    c.Box_ZC[k].item(),
-                ]);
-                io.say(&[
-                    Item::S("bigU, bigW  "),
-                    Item::R4(c.bigU[k]),
-                    Item::R4(c.bigW[k]),
-                ]);
-                io.say(&[Item::S("OmegaY  "), Item::R4(c.bigOmegaY[k])]);
-                io.say(&[Item::S("nb_FB        "), Item::I(c.nb_FB[k])]);
                 for i in i_ini.max(1) as usize..=c.nb_FB[k].max(0) as usize {
                     c.i_FB_Pointer_Info[i] = i_num_FB;
                     c.xp_minus_R0[i] = c.xp[i] - c.Box_XC[k];
@@ -1349,6 +1207,109 @@ impl<X: Real> Sph<X> {
         }
         self.opt.floating_bodies = self.c.iopt_FloatingBodies == 1;
 
+        self.moving_objects_summary()
+    }
+
+    /// read_floating_bodies_file, one body's record k: its mass, inertia,
+    /// size, density, specific weight, friction, centre, motion and last
+    /// particle.
+    #[allow(non_snake_case)]
+    fn read_floating_body(
+        &mut self,
+        r: &mut crate::inputs::Reader,
+        k: usize,
+        MovingObjectsFile: &str,
+    ) -> Result<()> {
+        let c = &mut self.c;
+        r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
+        r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
+        r.read(
+            &mut [
+                Slot::R4(&mut c.XcylinderDimension[k]),
+                Slot::R4(&mut c.ZcylinderDimension[k]),
+            ],
+            "XcylinderDimension,ZcylinderDimension",
+        )?;
+        r.read(
+            &mut [Slot::R4(&mut c.cylinderDensity[k])],
+            "cylinderDensity",
+        )?;
+        r.read(
+            &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
+            "FB_SpecificWeight",
+        )?;
+        r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
+        read_pair_x(
+            &mut r.r,
+            &mut c.Box_XC[k],
+            &mut c.Box_ZC[k],
+            "Box_XC,Box_ZC",
+        )?;
+        r.read(
+            &mut [
+                Slot::R4(&mut c.bigU[k]),
+                Slot::R4(&mut c.bigW[k]),
+                Slot::R4(&mut c.bigOmegaY[k]),
+            ],
+            "bigU,bigW,bigOmegaY",
+        )?;
+        r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
+        if c.nb_FB[k] > c.np {
+            return Err(Error::at(
+                MovingObjectsFile,
+                r.line(),
+                format!("nb_FB = {} is beyond np = {}", c.nb_FB[k], c.np),
+            ));
+        }
+        Ok(())
+    }
+
+    /// read_floating_bodies_file, body `i_num_FB` (record k) on the screen.
+    #[allow(non_snake_case)]
+    fn say_floating_body(&mut self, i_num_FB: i32, k: usize) {
+        let c = &self.c;
+        let io = &mut self.io;
+        io.say(&[Item::S("i_num_FB     "), Item::I(i_num_FB)]);
+        io.say(&[Item::S("bigMass      "), Item::R4(c.bigMass[k])]);
+        io.say(&[Item::S("bigInertiaYY "), Item::R4(c.bigInertiaYY[k])]);
+        io.say(&[
+            Item::S("XcylinderDimension "),
+            Item::R4(c.XcylinderDimension[k]),
+        ]);
+        io.say(&[
+            Item::S("ZcylinderDimension "),
+            Item::R4(c.ZcylinderDimension[k]),
+        ]);
+        io.say(&[
+            Item::S("cylinderDensity    "),
+            Item::R4(c.cylinderDensity[k]),
+        ]);
+        io.say(&[
+            Item::S("SpecificWeight     "),
+            Item::R4(c.FB_SpecificWeight[k]),
+        ]);
+        io.say(&[
+            Item::S("friction_coeff     "),
+            Item::R4(c.friction_coeff[k]),
+        ]);
+        io.say(&[Item::S("Initial Conditions:")]);
+        io.say(&[
+            Item::S("Box_XC, Box_ZC    "),
+            c.Box_XC[k].item(),
+            c.Box_ZC[k].item(),
+        ]);
+        io.say(&[
+            Item::S("bigU, bigW  "),
+            Item::R4(c.bigU[k]),
+            Item::R4(c.bigW[k]),
+        ]);
+        io.say(&[Item::S("OmegaY  "), Item::R4(c.bigOmegaY[k])]);
+        io.say(&[Item::S("nb_FB        "), Item::I(c.nb_FB[k])]);
+    }
+
+    /// read_moving_objects, the end: whether anything moves
+    /// (iopt_movingObject), logged.
+    fn moving_objects_summary(&mut self) -> Result<()> {
         let c = &mut self.c;
         c.iopt_movingObject = if c.iopt_gate == 1
             || c.iopt_wavemaker == 1
@@ -1394,19 +1355,8 @@ impl<X: Real> Sph<X> {
         ]);
         // gfortran drops the trailing blanks of a file name.
         let name = paddle_fileName.trim_end();
-        // A position-only series (what `sphysics flume build` writes) is
-        // marked by its header line; the original's tables stay unused.
-        if let Ok(bytes) = std::fs::read(self.io.dir.join(name)) {
-            let text = String::from_utf8_lossy(&bytes);
-            if crate::flume::series::has_header(&text) {
-                let s = crate::flume::series::parse_series(name, &text, None)?;
-                self.io.say(&[]);
-                self.io.say(&[Item::S("Sampled paddle position series")]);
-                self.io
-                    .say(&[Item::S("  samples = "), Item::I(s.len() as i32)]);
-                self.sampled_paddle = Some(super::moving_obj::SampledPaddle::new(s));
-                return Ok(());
-            }
+        if self.read_sampled_series(name)? {
+            return Ok(());
         }
         let mut r = self.open_input(name).map_err(|e| {
             Error::file(
@@ -1483,6 +1433,35 @@ impl<X: Real> Sph<X> {
                 ),
             )
         })?;
+        self.say_paddle_sample();
+        Ok(())
+    }
+
+    /// read_paddle_file, a position-only series (what `sphysics flume
+    /// build` writes, marked by its header line): read as the sampled
+    /// paddle, the original's tables left unused. False for any other file.
+    fn read_sampled_series(&mut self, name: &str) -> Result<bool> {
+        // A position-only series (what `sphysics flume build` writes) is
+        // marked by its header line; the original's tables stay unused.
+        if let Ok(bytes) = std::fs::read(self.io.dir.join(name)) {
+            let text = String::from_utf8_lossy(&bytes);
+            if crate::flume::series::has_header(&text) {
+                let s = crate::flume::series::parse_series(name, &text, None)?;
+                self.io.say(&[]);
+                self.io.say(&[Item::S("Sampled paddle position series")]);
+                self.io
+                    .say(&[Item::S("  samples = "), Item::I(s.len() as i32)]);
+                self.sampled_paddle = Some(super::moving_obj::SampledPaddle::new(s));
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    /// read_paddle_file, the sample print: the first ten (time, x, u)
+    /// entries on the screen.
+    fn say_paddle_sample(&mut self) {
+        let c = &mut self.c;
         // The sample print reads entries 1..10 whether or not they exist;
         // the original's arrays are zero there.
         for v in [&mut c.time_paddle, &mut c.x_paddle, &mut c.u_paddle] {
@@ -1506,7 +1485,6 @@ impl<X: Real> Sph<X> {
             ]);
         }
         io.say(&[]);
-        Ok(())
     }
 
     /// The sliding wedge's measured motion, Benchmark_4_run30.txt (unit 78
@@ -1591,6 +1569,101 @@ impl<X: Real> Sph<X> {
         }
         Ok(())
     }
+}
+
+/// One record of IPART (or of a restart frame), format 7e16.8: x and z at
+/// the positions' precision, then u, w, rho, p and mass, each checked
+/// against the table of input values ([`crate::inputs`]).
+fn particle_record<X: Real>(
+    name: &str,
+    i: usize,
+    np: usize,
+    record: &str,
+    columns: &[Vec<&crate::inputs::Input>],
+) -> Result<(Vec<X>, Vec<f32>)> {
+    let no_earlier = crate::inputs::Seen::default();
+    let line = record.trim_end_matches('\r');
+    let line = line.strip_prefix('\u{feff}').unwrap_or(line);
+    // A blank record would read as a particle at (0, 0) with zero
+    // density and mass, which divides by zero at once.
+    if line.trim().is_empty() {
+        return Err(Error::at(
+            name,
+            i,
+            format!("blank particle record (particle {} of np = {})", i, np),
+        ));
+    }
+    let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
+        Error::at(
+            name,
+            i,
+            format!(
+                "'{}' is not a number (format 7e16.8)",
+                crate::fortran::listread::excerpt(&f)
+            ),
+        )
+    })?;
+    let rest_line: String = line.chars().skip(32).collect();
+    let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
+        Error::at(
+            name,
+            i,
+            format!(
+                "'{}' is not a number (format 7e16.8)",
+                crate::fortran::listread::excerpt(&f)
+            ),
+        )
+    })?;
+    // The table of input values: NaN, infinity, a density or mass that
+    // is not positive (a 6-column record reads its mass as 0) make the
+    // first step divide by zero or spread NaN through every neighbour.
+    let values = pos
+        .iter()
+        .map(|v| v.dble())
+        .chain(rest.iter().map(|&v| v as f64));
+    for (rules, v) in columns.iter().zip(values) {
+        for e in rules {
+            e.check(v, &no_earlier)
+                .map_err(|m| Error::at(name, i, format!("particle {}: {}", i, m)))?;
+        }
+    }
+    Ok((pos, rest))
+}
+
+/// The restart record's four fields, format (i8,e16.8,i8,e16.8): itime,
+/// time, ngrab, dt (a blank field reads as 0), and whether every field was
+/// a number (the original's READ takes its err= branch at the first that
+/// is not, the earlier ones kept).
+fn restart_fields(line: &str) -> ([f64; 4], bool) {
+    let field = |a: usize, b: usize| -> String {
+        line.chars()
+            .skip(a)
+            .take(b - a)
+            .filter(|c| *c != ' ')
+            .collect()
+    };
+    let mut vals = [0f64; 4];
+    let columns = [
+        (0, 8, true),
+        (8, 24, false),
+        (24, 32, true),
+        (32, 48, false),
+    ];
+    for (k, (lo, hi, int)) in columns.into_iter().enumerate() {
+        let f = field(lo, hi);
+        let v = if f.is_empty() {
+            Some(0.0)
+        } else if int {
+            parse_int(&f).map(|v| v as f64)
+        } else {
+            parse_real::<f32>(&f).map(|v| v as f64)
+        };
+        match v {
+            Some(v) => vals[k] = v,
+            None => return (vals, false),
+        }
+    }
+    (vals, true)
 }
 
 /// A READ with `END=`: false at end of file (only blank records left).
