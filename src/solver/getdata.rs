@@ -1270,28 +1270,17 @@ impl<X: Real> Sph<X> {
         let c = &self.c;
         let io = &mut self.io;
         io.say(&[Item::S("i_num_FB     "), Item::I(i_num_FB)]);
-        io.say(&[Item::S("bigMass      "), Item::R4(c.bigMass[k])]);
-        io.say(&[Item::S("bigInertiaYY "), Item::R4(c.bigInertiaYY[k])]);
-        io.say(&[
-            Item::S("XcylinderDimension "),
-            Item::R4(c.XcylinderDimension[k]),
-        ]);
-        io.say(&[
-            Item::S("ZcylinderDimension "),
-            Item::R4(c.ZcylinderDimension[k]),
-        ]);
-        io.say(&[
-            Item::S("cylinderDensity    "),
-            Item::R4(c.cylinderDensity[k]),
-        ]);
-        io.say(&[
-            Item::S("SpecificWeight     "),
-            Item::R4(c.FB_SpecificWeight[k]),
-        ]);
-        io.say(&[
-            Item::S("friction_coeff     "),
-            Item::R4(c.friction_coeff[k]),
-        ]);
+        for (label, v) in [
+            ("bigMass      ", c.bigMass[k]),
+            ("bigInertiaYY ", c.bigInertiaYY[k]),
+            ("XcylinderDimension ", c.XcylinderDimension[k]),
+            ("ZcylinderDimension ", c.ZcylinderDimension[k]),
+            ("cylinderDensity    ", c.cylinderDensity[k]),
+            ("SpecificWeight     ", c.FB_SpecificWeight[k]),
+            ("friction_coeff     ", c.friction_coeff[k]),
+        ] {
+            io.say(&[Item::S(label), Item::R4(v)]);
+        }
         io.say(&[Item::S("Initial Conditions:")]);
         io.say(&[
             Item::S("Box_XC, Box_ZC    "),
