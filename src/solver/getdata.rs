@@ -1582,7 +1582,7 @@ fn particle_record<X: Real>(
             format!("blank particle record (particle {} of np = {})", i, np),
         ));
     }
-    let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(|f| {
+    let not_a_number = |f: String| {
         Error::at(
             name,
             i,
@@ -1591,18 +1591,10 @@ fn particle_record<X: Real>(
                 crate::fortran::listread::excerpt(&f)
             ),
         )
-    })?;
+    };
+    let pos: Vec<X> = fixed_fields::<X>(line, 16, 2).map_err(not_a_number)?;
     let rest_line: String = line.chars().skip(32).collect();
-    let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(|f| {
-        Error::at(
-            name,
-            i,
-            format!(
-                "'{}' is not a number (format 7e16.8)",
-                crate::fortran::listread::excerpt(&f)
-            ),
-        )
-    })?;
+    let rest: Vec<f32> = fixed_fields::<f32>(&rest_line, 16, 5).map_err(not_a_number)?;
     // The table of input values: NaN, infinity, a density or mass that
     // is not positive (a 6-column record reads its mass as 0) make the
     // first step divide by zero or spread NaN through every neighbour.
