@@ -152,7 +152,7 @@ fn check_case(case: &Case) {
     let mut s: Sph<f32> = Sph::new(&probe, Box::new(std::io::sink()));
     s.io.open_sph().unwrap();
     s.getdata().unwrap();
-    let (indat_dt, algorithm, ivar_dt) = (s.c.dt, s.c.i_algorithm, s.c.ivar_dt);
+    let (indat_dt, algorithm, ivar_dt) = (s.c.clock.dt, s.c.phys.i_algorithm, s.c.clock.ivar_dt);
     drop(s);
     common::cleanup(&probe);
     assert_eq!(algorithm, 4, "{}: INDAT i_algorithm", name);

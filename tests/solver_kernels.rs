@@ -97,7 +97,7 @@ fn solver_for_kernel(kernel: i32) -> (Sph<f32>, std::path::PathBuf) {
     let mut s: Sph<f32> = Sph::new(&d, Box::new(std::io::sink()));
     s.io.open_sph().unwrap();
     s.getdata().unwrap();
-    assert_eq!(s.c.i_kernel, kernel);
+    assert_eq!(s.c.phys.i_kernel, kernel);
     (s, d)
 }
 
@@ -109,13 +109,13 @@ fn solver_for_kernel(kernel: i32) -> (Sph<f32>, std::path::PathBuf) {
 /// normalised kernel vanishing at the cut-off).
 fn lattice_sums<K: Kernel>(s: &Sph<f32>, dx: f32) -> (f64, f64) {
     let c = &s.c;
-    let n = (2.0 * c.h / dx).ceil() as i32 + 1;
+    let n = (2.0 * c.kern.h / dx).ceil() as i32 + 1;
     let (mut w_sum, mut g_sum) = (0f64, 0f64);
     for i in -n..=n {
         for j in -n..=n {
             let (drx, drz) = (i as f32 * dx, j as f32 * dx);
             let rr2 = drx * drx + drz * drz;
-            if rr2 >= c.fourh2 {
+            if rr2 >= c.kern.fourh2 {
                 continue;
             }
             let (w, frx, _frz) = K::kernel::<f32>(c, drx, drz, rr2);
@@ -157,7 +157,7 @@ fn kernels_are_normalised() {
     let mut failures = Vec::new();
     for (kernel, name, w_want, g_want) in cases {
         let (s, d) = solver_for_kernel(kernel);
-        let h = s.c.h;
+        let h = s.c.kern.h;
         for (ratio, tol) in [(10.0f32, 0.005f64), (h / 0.02, 0.06)] {
             let dx = h / ratio;
             let (w, g) = match kernel {

@@ -296,7 +296,7 @@ impl ProbeList {
     /// run): inside the boundary particles' box, transducers near a
     /// boundary particle.
     pub fn check<X: Real>(&self, c: &Common<X>, file: &str) -> Result<()> {
-        let nb = c.nb.max(0) as usize;
+        let nb = c.phys.nb.max(0) as usize;
         if nb == 0 {
             return Err(Error::file(
                 file,
@@ -305,7 +305,7 @@ impl ProbeList {
         }
         let (mut x0, mut x1, mut z0, mut z1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for i in 1..=nb {
-            let (x, z) = (c.xp[i].dble(), c.zp[i].dble());
+            let (x, z) = (c.part.xp[i].dble(), c.part.zp[i].dble());
             x0 = x0.min(x);
             x1 = x1.max(x);
             z0 = z0.min(z);
@@ -323,7 +323,7 @@ impl ProbeList {
                 ));
             }
         }
-        let reach = 2.0 * c.h as f64;
+        let reach = 2.0 * c.kern.h as f64;
         for (t, &line) in self.transducers.iter().zip(&self.transducer_lines) {
             if t.x < x0 || t.x > x1 || t.z < z0 || t.z > z1 {
                 return Err(Error::at(
@@ -336,7 +336,7 @@ impl ProbeList {
                 ));
             }
             let d = (1..=nb)
-                .map(|i| (c.xp[i].dble() - t.x).hypot(c.zp[i].dble() - t.z))
+                .map(|i| (c.part.xp[i].dble() - t.x).hypot(c.part.zp[i].dble() - t.z))
                 .fold(f64::MAX, f64::min);
             if d > reach {
                 return Err(Error::at(
@@ -377,17 +377,17 @@ struct Near {
 
 fn fluid_near<X: Real>(c: &Common<X>, keep: impl Fn(f64, f64) -> bool, out: &mut Vec<Near>) {
     out.clear();
-    let (nb, np) = (c.nb.max(0) as usize, c.np.max(0) as usize);
+    let (nb, np) = (c.phys.nb.max(0) as usize, c.phys.np.max(0) as usize);
     for j in nb + 1..=np {
-        let (x, z) = (c.xp[j].dble(), c.zp[j].dble());
+        let (x, z) = (c.part.xp[j].dble(), c.part.zp[j].dble());
         if keep(x, z) {
-            let rho = c.rhop[j] as f64;
+            let rho = c.part.rhop[j] as f64;
             if rho > 0.0 {
                 out.push(Near {
                     x,
                     z,
-                    v: c.pm[j] as f64 / rho,
-                    p: c.p[j] as f64,
+                    v: c.part.pm[j] as f64 / rho,
+                    p: c.part.p[j] as f64,
                 });
             }
         }
@@ -646,7 +646,7 @@ impl Probes {
             return Ok(None);
         };
         let rate = list.rate;
-        let t0 = c.time as f64;
+        let t0 = c.clock.time as f64;
         // The first k with k/rate >= t0. The solver's time is single
         // precision, so a restart time meant as k/rate may sit a little off
         // it: within a thousandth of a sample interval counts as on it.
@@ -655,7 +655,7 @@ impl Probes {
         if ((k - 1) as f64 / rate - t0).abs() <= tol {
             k -= 1;
         }
-        let restart = c.i_restartRun == 1 || c.i_restartRun == 3;
+        let restart = c.clock.i_restartRun == 1 || c.clock.i_restartRun == 3;
         let resume_from = restart.then(|| (k as f64 - 0.5) / rate);
         let mut pr = Probes::with_files(dir, c, list, resume_from)?;
         let v0 = pr.measure(c);
@@ -720,22 +720,22 @@ impl Probes {
                 resume_from,
             )?)
         };
-        let still_water = list.still_water.unwrap_or(c.h_SWL as f64);
+        let still_water = list.still_water.unwrap_or(c.phys.h_SWL as f64);
         let full = {
             // the lattice spacing from the fluid particles' mean volume at
             // the reference density, m / ρ0 (the solver keeps no spacing;
             // the masses do not change, so a resumed run gets the same
             // value); a case without fluid gets h
-            let (nb, np) = (c.nb.max(0) as usize, c.np.max(0) as usize);
-            let m: f64 = (nb + 1..=np).map(|j| c.pm[j] as f64).sum();
-            let s = if np > nb && c.rho0 > 0.0 {
-                (m / (np - nb) as f64 / c.rho0 as f64).sqrt()
+            let (nb, np) = (c.phys.nb.max(0) as usize, c.phys.np.max(0) as usize);
+            let m: f64 = (nb + 1..=np).map(|j| c.part.pm[j] as f64).sum();
+            let s = if np > nb && c.phys.rho0 > 0.0 {
+                (m / (np - nb) as f64 / c.phys.rho0 as f64).sqrt()
             } else {
-                c.h as f64
+                c.kern.h as f64
             };
             list.transducers
                 .iter()
-                .map(|t| full_fraction(t, s, c.h as f64))
+                .map(|t| full_fraction(t, s, c.kern.h as f64))
                 .collect()
         };
         Ok(Probes {
@@ -752,7 +752,7 @@ impl Probes {
 
     /// Every probe's value in the state `c`: gauges, then transducers.
     pub fn measure<X: Real>(&mut self, c: &Common<X>) -> Vec<f64> {
-        let h = c.h as f64;
+        let h = c.kern.h as f64;
         let reach = 2.0 * h;
         let mut v = Vec::with_capacity(self.list.gauges.len() + self.list.transducers.len());
         let mut near = std::mem::take(&mut self.near);
@@ -761,7 +761,7 @@ impl Probes {
             v.push(surface_at(&near, g.x, h) - self.still_water);
         }
         let off = SAMPLE_OFFSET * h;
-        let rho_g = c.rho0 as f64 * (c.grx as f64).hypot(c.grz as f64);
+        let rho_g = c.phys.rho0 as f64 * (c.phys.grx as f64).hypot(c.phys.grz as f64);
         for (t, &full) in self.list.transducers.iter().zip(&self.full) {
             let faces = face_points(t, 0.0);
             let samples = face_points(t, off);
@@ -801,14 +801,14 @@ impl Probes {
     /// interpolated between the previous step's values and this state's;
     /// `flush` (a frame was written) flushes the files.
     pub fn after_step<X: Real>(&mut self, c: &Common<X>, flush: bool) -> Result<()> {
-        let t1 = c.time as f64;
+        let t1 = c.clock.time as f64;
         let rate = self.list.rate;
         // Evaluating is as costly as a good part of a step, so steps that
         // end more than two steps' length before the next sample time are
         // skipped: the step before the one that passes it is still
         // evaluated unless dt more than doubles in one step, and if it
         // does the interpolation simply spans the last evaluated step.
-        if (self.next as f64 / rate) > t1 + 2.0 * c.dt as f64 {
+        if (self.next as f64 / rate) > t1 + 2.0 * c.clock.dt as f64 {
             if flush {
                 self.flush()?;
             }

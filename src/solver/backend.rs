@@ -31,7 +31,7 @@ impl<X: Real> Sph<X> {
         use fast::{dalrymple::supports, repulsive::supports_repulsive};
         let c = &self.c;
         self.par.fast
-            && c.i_periodicOBs[0] != 1
+            && c.cells.i_periodicOBs[0] != 1
             && (supports(&self.opt) || supports_repulsive(&self.opt, c))
     }
 
@@ -62,7 +62,10 @@ impl<X: Real> Sph<X> {
         let dynamic = self.par.fast && fast::dalrymple::supports(&self.opt);
         // Density diffusion lives in fast mode's two Verlet-list walks
         // only: any other path would run without it and say nothing.
-        if self.par.delta.delta > 0.0 && !repulsive && !(dynamic && self.c.i_periodicOBs[0] != 1) {
+        if self.par.delta.delta > 0.0
+            && !repulsive
+            && !(dynamic && self.c.cells.i_periodicOBs[0] != 1)
+        {
             return Err(Error::file(
                 "sphysics2d",
                 "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \

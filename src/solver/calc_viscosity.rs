@@ -68,8 +68,8 @@ impl Viscosity for Artificial {
         // Computed for every pair and then chosen without a branch
         // (approaching and receding pairs mix unpredictably); the value
         // chosen is the one of the original's IF.
-        let amubar = c.h * a.dot / (a.rr2 + c.eta2);
-        let approaching = -c.viscos_val * a.cbar * amubar / a.robar;
+        let amubar = c.kern.h * a.dot / (a.rr2 + c.phys.eta2);
+        let approaching = -c.phys.viscos_val * a.cbar * amubar / a.robar;
         let pi_visc = std::hint::select_unpredictable(a.dot <= 0.0, approaching, 0.0);
         let t = [
             a.pmj * pi_visc * g.frxi,
@@ -96,8 +96,8 @@ impl Viscosity for Artificial {
 /// The laminar part shared by the laminar and SPS routines.
 #[inline(always)]
 fn laminar_temps<X: Real>(c: &Common<X>, a: &ViscArgs<X>, g: &Grad) -> (f32, f32) {
-    let den = X::w(a.rr2 + c.eta2);
-    let k = 2.0 * c.viscos_val * a.one_over_rhobar;
+    let den = X::w(a.rr2 + c.phys.eta2);
+    let k = 2.0 * c.phys.viscos_val * a.one_over_rhobar;
     let tempi = (X::w(k) * ((a.drx * X::w(g.frxi) + a.drz * X::w(g.frzi)) / den)).r4();
     let tempj = (X::w(k) * ((a.drx * X::w(g.frxj) + a.drz * X::w(g.frzj)) / den)).r4();
     (tempi, tempj)
@@ -159,9 +159,9 @@ impl Viscosity for LaminarSps {
         g: &Grad,
     ) -> ([[f32; 4]; 2], f32, f32) {
         let tau_c = [
-            c.tau_xx_uno_rho2[i] + c.tau_xx_uno_rho2[j],
-            c.tau_xz_uno_rho2[i] + c.tau_xz_uno_rho2[j],
-            c.tau_zz_uno_rho2[i] + c.tau_zz_uno_rho2[j],
+            c.visc.tau_xx_uno_rho2[i] + c.visc.tau_xx_uno_rho2[j],
+            c.visc.tau_xz_uno_rho2[i] + c.visc.tau_xz_uno_rho2[j],
+            c.visc.tau_zz_uno_rho2[i] + c.visc.tau_zz_uno_rho2[j],
         ];
         LaminarSps::terms_of(c, a, g, tau_c)
     }

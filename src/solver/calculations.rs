@@ -28,20 +28,22 @@ impl<X: Real> Sph<X> {
         let mut Eki_b = 0f32;
         let mut Epo_b = 0f32;
         let mut TE_b = 0f32;
-        for i in c.nstart.max(1) as usize..=c.nb as usize {
-            Eki_b += 0.5 * c.pm[i] * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
-            Epo_b = (X::w(Epo_b) + X::w(g * c.pm[i]) * c.zp[i]).r4();
-            TE_b += c.TEp[i] * c.pm[i];
+        for i in c.bp.nstart.max(1) as usize..=c.phys.nb as usize {
+            Eki_b +=
+                0.5 * c.part.pm[i] * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
+            Epo_b = (X::w(Epo_b) + X::w(g * c.part.pm[i]) * c.part.zp[i]).r4();
+            TE_b += c.part.TEp[i] * c.part.pm[i];
         }
         let mut Eki_p = 0f32;
         let mut Epo_p = 0f32;
         let mut TE_p = 0f32;
-        for i in c.nbp1 as usize..=c.np as usize {
-            Eki_p += 0.5 * c.pm[i] * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
-            Epo_p = (X::w(Epo_p) + X::w(g * c.pm[i]) * c.zp[i]).r4();
-            TE_p += c.TEp[i] * c.pm[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            Eki_p +=
+                0.5 * c.part.pm[i] * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
+            Epo_p = (X::w(Epo_p) + X::w(g * c.part.pm[i]) * c.part.zp[i]).r4();
+            TE_p += c.part.TEp[i] * c.part.pm[i];
         }
-        let rec: String = [c.time, Eki_p, Epo_p, TE_p, Eki_b, Epo_b, TE_b]
+        let rec: String = [c.clock.time, Eki_p, Epo_p, TE_p, Eki_b, Epo_b, TE_b]
             .iter()
             .map(|v| edit::e32(*v, 16, 8))
             .collect();
@@ -58,91 +60,96 @@ impl<X: Real> Sph<X> {
         let mut ncases = 0i32;
         {
             let c = &mut self.c;
-            c.zmax = 0.0;
+            c.cells.zmax = 0.0;
         }
-        for i in self.c.nbp1 as usize..=self.c.np as usize {
+        for i in self.c.phys.nbp1 as usize..=self.c.phys.np as usize {
             let c = &mut self.c;
-            if c.zp[i] > X::w(c.zmax) {
-                c.zmax = c.zp[i].r4();
+            if c.part.zp[i] > X::w(c.cells.zmax) {
+                c.cells.zmax = c.part.zp[i].r4();
             }
-            if c.iflag[i] == 1
-                && (c.xp[i] > X::w(c.xmax_container)
-                    || c.xp[i] < X::w(c.xmin_container)
-                    || c.zp[i] < X::w(c.zmin_container))
+            if c.cells.iflag[i] == 1
+                && (c.part.xp[i] > X::w(c.cells.xmax_container)
+                    || c.part.xp[i] < X::w(c.cells.xmin_container)
+                    || c.part.zp[i] < X::w(c.cells.zmin_container))
             {
-                if c.i_periodicOBs[0] == 1 && i as i32 > c.nb && c.zp[i] > X::w(c.zmin_container) {
-                    if c.xp[i] > X::w(c.xmax_container) {
-                        let dxp_dble = c.xp[i].dble() - c.xmax_container_double;
-                        c.xp[i] = X::w((dxp_dble + c.xmin_container_double) as f32);
-                    } else if c.xp[i] < X::w(c.xmin_container) {
-                        let dxp_dble = c.xmin_container_double - c.xp[i].dble();
-                        c.xp[i] = X::w((c.xmax_container_double - dxp_dble) as f32);
+                if c.cells.i_periodicOBs[0] == 1
+                    && i as i32 > c.phys.nb
+                    && c.part.zp[i] > X::w(c.cells.zmin_container)
+                {
+                    if c.part.xp[i] > X::w(c.cells.xmax_container) {
+                        let dxp_dble = c.part.xp[i].dble() - c.cells.xmax_container_double;
+                        c.part.xp[i] = X::w((dxp_dble + c.cells.xmin_container_double) as f32);
+                    } else if c.part.xp[i] < X::w(c.cells.xmin_container) {
+                        let dxp_dble = c.cells.xmin_container_double - c.part.xp[i].dble();
+                        c.part.xp[i] = X::w((c.cells.xmax_container_double - dxp_dble) as f32);
                     }
                 } else {
                     let l = [
                         Item::S("Particle out of limits: "),
                         Item::I(i as i32),
                         Item::S("  last X position: "),
-                        c.xp[i].item(),
+                        c.part.xp[i].item(),
                         Item::S("  last Z-position: "),
-                        c.zp[i].item(),
+                        c.part.zp[i].item(),
                     ];
                     self.io.both(&l)?;
                     let c = &mut self.c;
-                    c.iflag[i] = 0;
+                    c.cells.iflag[i] = 0;
                     ncases += 1;
-                    c.xp[i] = X::w(c.xtrash);
-                    c.zp[i] = X::w(c.ztrash);
-                    c.up[i] = 0.0;
-                    c.wp[i] = 0.0;
-                    c.um1[i] = 0.0;
-                    c.uo[i] = 0.0;
-                    c.wm1[i] = 0.0;
-                    c.wo[i] = 0.0;
+                    c.part.xp[i] = X::w(c.cells.xtrash);
+                    c.part.zp[i] = X::w(c.cells.ztrash);
+                    c.part.up[i] = 0.0;
+                    c.part.wp[i] = 0.0;
+                    c.march.um1[i] = 0.0;
+                    c.part.uo[i] = 0.0;
+                    c.march.wm1[i] = 0.0;
+                    c.part.wo[i] = 0.0;
                 }
             }
         }
 
         let c = &mut self.c;
-        if c.i_periodicOBs[0] == 1 {
-            for i in c.nbf as usize + 1..=c.nb as usize {
-                if c.zp[i] > X::w(c.zmax) {
-                    c.zmax = c.zp[i].r4();
+        if c.cells.i_periodicOBs[0] == 1 {
+            for i in c.moving.nbf as usize + 1..=c.phys.nb as usize {
+                if c.part.zp[i] > X::w(c.cells.zmax) {
+                    c.cells.zmax = c.part.zp[i].r4();
                 }
-                if c.xp[i] > X::w(c.xmax_container) || c.xp[i] < X::w(c.xmin_container) {
-                    if c.xp[i] > X::w(c.xmax_container) {
-                        let dxp_dble = c.xp[i].dble() - c.xmax_container_double;
-                        c.xp[i] = X::w((dxp_dble + c.xmin_container_double) as f32);
-                    } else if c.xp[i] < X::w(c.xmin_container) {
-                        let dxp_dble = c.xmin_container_double - c.xp[i].dble();
-                        c.xp[i] = X::w((c.xmax_container_double - dxp_dble) as f32);
+                if c.part.xp[i] > X::w(c.cells.xmax_container)
+                    || c.part.xp[i] < X::w(c.cells.xmin_container)
+                {
+                    if c.part.xp[i] > X::w(c.cells.xmax_container) {
+                        let dxp_dble = c.part.xp[i].dble() - c.cells.xmax_container_double;
+                        c.part.xp[i] = X::w((dxp_dble + c.cells.xmin_container_double) as f32);
+                    } else if c.part.xp[i] < X::w(c.cells.xmin_container) {
+                        let dxp_dble = c.cells.xmin_container_double - c.part.xp[i].dble();
+                        c.part.xp[i] = X::w((c.cells.xmax_container_double - dxp_dble) as f32);
                     }
                 }
             }
         }
 
-        let differ = c.zmax - c.zcontrol;
+        let differ = c.cells.zmax - c.cells.zcontrol;
         if differ > 0.0 {
-            let nn = int32(differ * c.one_over_2h) + 1;
-            c.zmax = c.zcontrol + c.two_h * (nn as f32);
-            c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
-            c.nct = c.ncx.wrapping_mul(c.ncz);
-            if c.ncz >= 1 && c.nct >= 1 {
-                let nct = c.nct as usize;
+            let nn = int32(differ * c.kern.one_over_2h) + 1;
+            c.cells.zmax = c.cells.zcontrol + c.kern.two_h * (nn as f32);
+            c.cells.ncz = int32((c.cells.zmax - c.cells.zmin) * c.kern.one_over_2h) + 1;
+            c.cells.nct = c.cells.ncx.wrapping_mul(c.cells.ncz);
+            if c.cells.ncz >= 1 && c.cells.nct >= 1 {
+                let nct = c.cells.nct as usize;
                 grid_fits(c, nct)?;
                 c.ensure_cells(nct);
-                for i in (c.nct_ini + 1) as usize..=nct {
-                    c.ibox[0][i].clear();
+                for i in (c.cells.nct_ini + 1) as usize..=nct {
+                    c.cells.ibox[0][i].clear();
                 }
             }
         } else {
-            c.zmax = c.zcontrol;
-            c.nct = c.nct_ini;
-            c.ncz = c.ncz_ini;
+            c.cells.zmax = c.cells.zcontrol;
+            c.cells.nct = c.cells.nct_ini;
+            c.cells.ncz = c.cells.ncz_ini;
         }
 
         if ncases != 0 {
-            let t = self.c.time;
+            let t = self.c.clock.time;
             self.io.both(&[
                 Item::S("Number "),
                 Item::I(ncases),
@@ -155,20 +162,24 @@ impl<X: Real> Sph<X> {
                 "sph.out",
                 format!(
                     "{} particles left the domain in one step at time {} (the original stops here)",
-                    ncases, self.c.time
+                    ncases, self.c.clock.time
                 ),
             ));
         }
 
         let c = &self.c;
-        if c.ncz < 1 {
+        if c.cells.ncz < 1 {
             let lines: Vec<Vec<Item>> = vec![
                 vec![Item::S(" ")],
                 vec![Item::S("ERROR in check_limits_2D.f")],
                 vec![Item::S("nct.gt.nct_max.or.ncz.lt.1")],
-                vec![Item::S("ncx/z    = "), Item::I(c.ncx), Item::I(c.ncz)],
-                vec![Item::S("nct= "), Item::I(c.nct)],
-                vec![Item::S("itime  "), Item::I(c.itime)],
+                vec![
+                    Item::S("ncx/z    = "),
+                    Item::I(c.cells.ncx),
+                    Item::I(c.cells.ncz),
+                ],
+                vec![Item::S("nct= "), Item::I(c.cells.nct)],
+                vec![Item::S("itime  "), Item::I(c.clock.itime)],
             ];
             for l in &lines {
                 self.io.log(l)?;
@@ -180,7 +191,7 @@ impl<X: Real> Sph<X> {
                 "sph.out",
                 format!(
                     "the cell grid collapsed (ncz = {}) at step {}",
-                    self.c.ncz, self.c.itime
+                    self.c.cells.ncz, self.c.clock.itime
                 ),
             ));
         }
@@ -204,22 +215,22 @@ impl<X: Real> Sph<X> {
     pub fn correct_SPS(&mut self) {
         self.correct_2D();
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            let Prr = 2.0 * (powc32(c.dudx_CSPH[i], 2) + powc32(c.dwdz_CSPH[i], 2))
-                + powc32(c.dudz_CSPH[i] + c.dwdx_CSPH[i], 2);
-            let visc_SPS = c.Smag * Prr.sqrt();
-            let div_u = c.dudx_CSPH[i] + c.dwdz_CSPH[i];
-            let sps_k = c.twoThirds * visc_SPS * div_u;
-            let sps_Blin_etal = c.blin_const * Prr;
-            let tau_xx = 2.0 * visc_SPS * c.dudx_CSPH[i] - sps_k - sps_Blin_etal;
-            let tau_xz = visc_SPS * (c.dudz_CSPH[i] + c.dwdx_CSPH[i]);
-            let tau_zz = 2.0 * visc_SPS * c.dwdz_CSPH[i] - sps_k - sps_Blin_etal;
-            let uno_rho2 = 1.0 / c.rhop[i];
-            c.tau_xx_uno_rho2[i] = tau_xx * uno_rho2;
-            c.tau_xz_uno_rho2[i] = tau_xz * uno_rho2;
-            c.tau_zz_uno_rho2[i] = tau_zz * uno_rho2;
-            if visc_SPS > c.visc_SPS_max {
-                c.visc_SPS_max = visc_SPS;
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            let Prr = 2.0 * (powc32(c.visc.dudx_CSPH[i], 2) + powc32(c.visc.dwdz_CSPH[i], 2))
+                + powc32(c.visc.dudz_CSPH[i] + c.visc.dwdx_CSPH[i], 2);
+            let visc_SPS = c.visc.Smag * Prr.sqrt();
+            let div_u = c.visc.dudx_CSPH[i] + c.visc.dwdz_CSPH[i];
+            let sps_k = c.visc.twoThirds * visc_SPS * div_u;
+            let sps_Blin_etal = c.visc.blin_const * Prr;
+            let tau_xx = 2.0 * visc_SPS * c.visc.dudx_CSPH[i] - sps_k - sps_Blin_etal;
+            let tau_xz = visc_SPS * (c.visc.dudz_CSPH[i] + c.visc.dwdx_CSPH[i]);
+            let tau_zz = 2.0 * visc_SPS * c.visc.dwdz_CSPH[i] - sps_k - sps_Blin_etal;
+            let uno_rho2 = 1.0 / c.part.rhop[i];
+            c.visc.tau_xx_uno_rho2[i] = tau_xx * uno_rho2;
+            c.visc.tau_xz_uno_rho2[i] = tau_xz * uno_rho2;
+            c.visc.tau_zz_uno_rho2[i] = tau_zz * uno_rho2;
+            if visc_SPS > c.visc.visc_SPS_max {
+                c.visc.visc_SPS_max = visc_SPS;
             }
         }
     }
@@ -227,11 +238,23 @@ impl<X: Real> Sph<X> {
     /// Port of correct_2D: gravity and the XSPH velocity.
     pub fn correct_2D(&mut self) {
         let c = &mut self.c;
-        let r = c.nbp1.max(1) as usize..(c.np.max(0) as usize + 1).max(c.nbp1.max(1) as usize);
-        let (grx, grz) = (c.grx, c.grz);
+        let r = c.phys.nbp1.max(1) as usize
+            ..(c.phys.np.max(0) as usize + 1).max(c.phys.nbp1.max(1) as usize);
+        let (grx, grz) = (c.phys.grx, c.phys.grz);
         // Over slices, a piece per worker (see par_slices!).
-        let (udot, wdot, xdot, zdot) = (&mut *c.udot, &mut *c.wdot, &mut *c.xdot, &mut *c.zdot);
-        let (iflag, up, wp, xcor, zcor) = (&*c.iflag, &*c.up, &*c.wp, &*c.xcor, &*c.zcor);
+        let (udot, wdot, xdot, zdot) = (
+            &mut *c.part.udot,
+            &mut *c.part.wdot,
+            &mut *c.part.xdot,
+            &mut *c.part.zdot,
+        );
+        let (iflag, up, wp, xcor, zcor) = (
+            &*c.cells.iflag,
+            &*c.part.up,
+            &*c.part.wp,
+            &*c.phys.xcor,
+            &*c.phys.zcor,
+        );
         crate::par_slices!(&self.par, r, mut [udot, wdot, xdot, zdot], [iflag, up, wp, xcor, zcor], {
             for i in 0..udot.len() {
                 udot[i] += grx * (iflag[i] as f32);
@@ -249,8 +272,8 @@ impl<X: Real> Sph<X> {
     /// with dynamic boundaries only the fluid.
     pub fn nstart_VTS(&self) -> i32 {
         match self.opt.bc {
-            Boundary::Monaghan => self.c.nstart,
-            Boundary::Dalrymple => self.c.nbp1,
+            Boundary::Monaghan => self.c.bp.nstart,
+            Boundary::Dalrymple => self.c.phys.nbp1,
         }
     }
 
@@ -264,11 +287,11 @@ impl<X: Real> Sph<X> {
         variable_time_step_with(
             &mut self.c,
             nstart_VTS,
-            |c, i| (c.ax[i] * c.ax[i] + c.az[i] * c.az[i]).sqrt(),
-            |c, i| (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt() / c.pm[i],
+            |c, i| (c.part.ax[i] * c.part.ax[i] + c.part.az[i] * c.part.az[i]).sqrt(),
+            |c, i| (powc32(c.part.ax[i], 2) + powc32(c.part.az[i], 2)).sqrt() / c.part.pm[i],
             |c, k| {
                 powr32(
-                    powc32(c.ax[k] + c.grx, 2) + powc32(c.az[k] + c.grz, 2),
+                    powc32(c.part.ax[k] + c.phys.grx, 2) + powc32(c.part.az[k] + c.phys.grz, 2),
                     0.25,
                 )
             },
@@ -292,27 +315,27 @@ pub fn variable_time_step_with<X: Real>(
     let mut Fa_max = -1000f32;
     let mut cs_max = -1000f32;
     let mut i_fa: i32 = -1000;
-    for i in nstart_VTS.max(1) as usize..=c.np as usize {
+    for i in nstart_VTS.max(1) as usize..=c.phys.np as usize {
         let Fa = fluid_fa(c, i);
         if Fa >= Fa_max {
             i_fa = i as i32;
             Fa_max = Fa;
         }
-        if c.cs[i] >= cs_max {
-            cs_max = c.cs[i];
+        if c.part.cs[i] >= cs_max {
+            cs_max = c.part.cs[i];
         }
     }
-    if c.num_FB > 0 {
-        for i in (c.nbfm + 1).max(1) as usize..=c.nb as usize {
+    if c.rigid.num_FB > 0 {
+        for i in (c.moving.nbfm + 1).max(1) as usize..=c.phys.nb as usize {
             let Fa = body_fa(c, i);
             if Fa >= Fa_max {
                 i_fa = i as i32;
                 Fa_max = Fa;
             }
-            if c.cs[i] >= cs_max {
-                cs_max = c.cs[i];
+            if c.part.cs[i] >= cs_max {
+                cs_max = c.part.cs[i];
             }
-            let vel_magnitude = (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]).sqrt();
+            let vel_magnitude = (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]).sqrt();
             if vel_magnitude >= cs_max {
                 cs_max = vel_magnitude;
             }
@@ -326,15 +349,15 @@ pub fn variable_time_step_with<X: Real>(
     let Fa_sqrt = if i_fa > 0 {
         fa_sqrt(c, i_fa as usize)
     } else {
-        powr32(powc32(c.grx, 2) + powc32(c.grz, 2), 0.25)
+        powr32(powc32(c.phys.grx, 2) + powc32(c.phys.grz, 2), 0.25)
     };
-    c.dt_1 = c.h.sqrt() / Fa_sqrt;
+    c.clock.dt_1 = c.kern.h.sqrt() / Fa_sqrt;
     if cs_max > 0.0 {
-        c.dt_2 = c.h / (cs_max + c.h * c.visc_dt);
+        c.clock.dt_2 = c.kern.h / (cs_max + c.kern.h * c.clock.visc_dt);
     } else {
-        c.dt_2 = c.dt_1;
+        c.clock.dt_2 = c.clock.dt_1;
     }
-    c.dt_new = c.CFL_number * fmin(c.dt_1, c.dt_2);
+    c.clock.dt_new = c.clock.CFL_number * fmin(c.clock.dt_1, c.clock.dt_2);
 }
 
 /// Port of EoS_Tait_2D, EoS_IdealGas_2D and EoS_Morris_2D: (p, cs) for a
@@ -367,11 +390,11 @@ impl Eos {
     pub fn of<X: Real>(c: &Common<X>, eos: EquationOfState) -> Eos {
         Eos {
             eos,
-            rho0: c.rho0,
-            B: c.B,
-            i_gamma: c.i_gamma,
-            cs0: c.cs0,
-            gamma: c.gamma,
+            rho0: c.phys.rho0,
+            B: c.phys.B,
+            i_gamma: c.phys.i_gamma,
+            cs0: c.phys.cs0,
+            gamma: c.phys.gamma,
         }
     }
 
@@ -416,14 +439,14 @@ pub fn gradients_terms<X: Real>(
     duz: f32,
     g: &Grad,
 ) -> [[f32; 8]; 2] {
-    let Vj = c.pVol[j];
+    let Vj = c.filter.pVol[j];
     let frx_norm_i = Vj * g.frxi;
     let frz_norm_i = Vj * g.frzi;
-    let Vi = c.pVol[i];
+    let Vi = c.filter.pVol[i];
     let frx_norm_j = Vi * g.frxj;
     let frz_norm_j = Vi * g.frzj;
-    let drho = c.rhop[i] - c.rhop[j];
-    let dTE = c.TEp[i] - c.TEp[j];
+    let drho = c.part.rhop[i] - c.part.rhop[j];
+    let dTE = c.part.TEp[i] - c.part.TEp[j];
     [
         [
             dux * frx_norm_i,
@@ -486,8 +509,8 @@ pub fn vorticity_terms<X: Real>(
     duz: f32,
     g: &Grad,
 ) -> [f32; 4] {
-    let pmj_over_rhoi = c.pm[j] / c.rhop[i];
-    let pmi_over_rhoj = c.pm[i] / c.rhop[j];
+    let pmj_over_rhoi = c.part.pm[j] / c.part.rhop[i];
+    let pmi_over_rhoj = c.part.pm[i] / c.part.rhop[j];
     [
         duz * g.frxi * pmj_over_rhoi,
         dux * g.frzi * pmj_over_rhoi,
@@ -501,15 +524,15 @@ pub fn vorticity_terms<X: Real>(
 /// neighbour cell would have without periodicity.
 #[inline(always)]
 pub fn periodicityCorrection<X: Real>(c: &Common<X>, i: usize, j: usize, drx: &mut X, lx2: i32) {
-    if lx2 > c.ncx {
-        if *drx > X::w(c.four_h) {
-            let dxp_dble1 = c.xmax_container_double - c.xp[i].dble();
-            let dxp_dble2 = c.xp[j].dble() - c.xmin_container_double;
+    if lx2 > c.cells.ncx {
+        if *drx > X::w(c.kern.four_h) {
+            let dxp_dble1 = c.cells.xmax_container_double - c.part.xp[i].dble();
+            let dxp_dble2 = c.part.xp[j].dble() - c.cells.xmin_container_double;
             *drx = X::w(-((dxp_dble1 + dxp_dble2) as f32));
         }
-    } else if lx2 < 3 && *drx < X::w(-c.four_h) {
-        let dxp_dble1 = c.xp[i].dble() - c.xmin_container_double;
-        let dxp_dble2 = c.xmax_container_double - c.xp[j].dble();
+    } else if lx2 < 3 && *drx < X::w(-c.kern.four_h) {
+        let dxp_dble1 = c.part.xp[i].dble() - c.cells.xmin_container_double;
+        let dxp_dble2 = c.cells.xmax_container_double - c.part.xp[j].dble();
         *drx = X::w((dxp_dble1 + dxp_dble2) as f32);
     }
 }
@@ -528,7 +551,7 @@ pub fn max4(a: f32, b: f32) -> f32 {
 /// what usually throws particles up. Checked only when the grid grows past
 /// what it holds, so a run that does not grow it pays nothing.
 fn grid_fits<X: Real>(c: &Common<X>, nct: usize) -> Result<()> {
-    if c.ibox[0].len() > nct {
+    if c.cells.ibox[0].len() > nct {
         return Ok(());
     }
     let bytes = (nct as u64).saturating_mul(super::limits::BYTES_PER_CELL);
@@ -538,7 +561,7 @@ fn grid_fits<X: Real>(c: &Common<X>, nct: usize) -> Result<()> {
         bytes,
         &format!(
             "at step {} (time {:e}) a particle at z = {:e} m grows the cell grid to {} cells, which",
-            c.itime, c.time, c.zmax, nct
+            c.clock.itime, c.clock.time, c.cells.zmax, nct
         ),
     )
     .map_err(|mut e| {

@@ -41,14 +41,16 @@ pub const FILE: &str = "CHECKPOINT";
 const HEADER_START: &str = "sphysics-rs checkpoint, ";
 
 /// The encoding of the body: raised whenever the way the state is written
-/// changes. Format 1 (no `format` field in its header) was bincode 1.3.
-const FORMAT: u32 = 2;
+/// changes. Format 1 (no `format` field in its header) was bincode 1.3;
+/// format 2 the state as one struct of all COMMON blocks, before it was
+/// split into parts (the same values in another order).
+const FORMAT: u32 = 3;
 
-/// The first bytes of a checkpoint: the format and the program's version,
-/// which changes whenever the state layout may have changed (any change of
-/// [`Common`]).
+/// The first bytes of a checkpoint: the format, raised whenever the state's
+/// layout changes (a test holds the layout's fingerprint), and the
+/// program's version.
 const MAGIC: &[u8] = concat!(
-    "sphysics-rs checkpoint, format 2, version ",
+    "sphysics-rs checkpoint, format 3, version ",
     env!("CARGO_PKG_VERSION"),
     "\n"
 )
@@ -103,11 +105,11 @@ impl<X: Real> Sph<X> {
             15 => "SIGTERM".to_string(),
             s => format!("signal {}", s),
         };
-        let from_frame = if c.ngrab > 0 {
+        let from_frame = if c.clock.ngrab > 0 {
             format!(
                 "RESTART names the last frame PART_{}: to continue from it, set i_restartRun \
                  to 1 in INDAT (or regenerate with i_restartRun = 3) and run again",
-                crate::fortran::edit::im(c.ngrab, 4, 4)
+                crate::fortran::edit::im(c.clock.ngrab, 4, 4)
             )
         } else {
             "no frame was written yet: run again from the start".to_string()
@@ -126,7 +128,7 @@ impl<X: Real> Sph<X> {
             line: None,
             message: format!(
                 "interrupted by {} at simulated time {:e} (step {}); {}",
-                name, c.time, c.itime, resume
+                name, c.clock.time, c.clock.itime, resume
             ),
             signal: Some(sig),
         }
@@ -274,5 +276,42 @@ impl<X: Real> Sph<X> {
             Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(&p, e)),
             _ => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sha2::Digest;
+
+    /// The state's layout (every part, field, name and order, as serde
+    /// sees it) as a short fingerprint: postcard writes the values in this
+    /// order without their names, so a checkpoint of another layout would
+    /// read back as other values.
+    fn layout_fingerprint() -> String {
+        let mut c = Common::<f64>::default();
+        c.alloc(1);
+        let text = toml::to_string(&c).expect("the state as TOML");
+        let names: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.split_once(" = ").map(|(k, _)| k).or(Some(l)))
+            .filter(|k| !k.is_empty())
+            .collect();
+        let digest = sha2::Sha256::digest(names.join("\n").as_bytes());
+        digest[..8].iter().map(|b| format!("{:02x}", b)).collect()
+    }
+
+    #[test]
+    fn a_changed_state_layout_raises_the_format() {
+        // When this fails, the parts of Common changed: raise FORMAT (and
+        // the header in MAGIC), then put the new fingerprint here.
+        assert_eq!(
+            (FORMAT, layout_fingerprint().as_str()),
+            (3, "31335d5a3a9999d2"),
+            "the state's layout changed: raise checkpoint::FORMAT"
+        );
+        assert!(std::str::from_utf8(MAGIC)
+            .unwrap()
+            .contains(&format!("format {},", FORMAT)));
     }
 }

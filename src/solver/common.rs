@@ -1,4 +1,10 @@
-//! The COMMON blocks of SPHYSICS_2D (`common.2D`) as one state struct.
+//! The COMMON blocks of SPHYSICS_2D (`common.2D`) as the solver's state.
+//!
+//! [`Common`] holds them in twelve parts, each a struct of whole COMMON
+//! blocks named in its doc (`/kern/`, `/val_kernel/` and `/KGC/` are
+//! [`Kern`], `c.kern`; the particle arrays of `/ccloc/` to `/newac/` are
+//! [`Particles`], `c.part`; ...), so a routine can be handed the parts it
+//! reads and writes. Inside a part every variable keeps its Fortran name.
 //!
 //! Conventions:
 //! * every variable keeps its Fortran name and type (implicit typing: i..n
@@ -101,13 +107,12 @@ impl<T> DerefMut for PArr<T> {
     }
 }
 
-/// All COMMON blocks of common.2D.
-///
-/// Serialisable as a whole for the exact checkpoints of
-/// [`super::checkpoint`]: a field added here is saved with no further work.
+/// The particles: positions, velocities, densities and pressures now, at the
+/// step before, their rates and the accelerations: `/ccloc/`, `/ccloc2/`,
+/// `/ccold/`, `/cdot/`, `/newac/` (31 variables).
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 #[serde(bound = "")]
-pub struct Common<X: Real> {
+pub struct Particles<X: Real> {
     // /ccloc/
     pub xp: PArr<X>,
     pub zp: PArr<X>,
@@ -135,6 +140,21 @@ pub struct Common<X: Real> {
     pub wdot: PArr<f32>,
     pub rdot: PArr<f32>,
     pub TEdot: PArr<f32>,
+    // /newac/, /newac2/
+    pub ax: PArr<f32>,
+    pub az: PArr<f32>,
+    pub ar: PArr<f32>,
+    pub ux: PArr<f32>,
+    pub wx: PArr<f32>,
+    pub zx: PArr<f32>,
+    pub aTE: PArr<f32>,
+    pub aVol: PArr<f32>,
+}
+
+/// The conservative formulation's volume-weighted variables and the Riemann
+/// solver's options: `/cdot2/`, `/Riemann/` (17 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Conservative {
     // /cdot2/ (conservative formulation)
     pub Volrudot: PArr<f32>,
     pub Volrwdot: PArr<f32>,
@@ -150,6 +170,17 @@ pub struct Common<X: Real> {
     pub VolTotalEo: PArr<f32>,
     pub Volo: PArr<f32>,
     pub TotalE: PArr<f32>,
+    // /Riemann/
+    pub iRiemannSolver: i32,
+    pub iTVD: i32,
+    pub beta_lim: f32,
+}
+
+/// Time, the step and its controls, output times, step counters and restarts:
+/// `/cctime/`, `/detailed/`, `/time_step/`, `/marching/`, `/savedata/`,
+/// `/DBC/`, `/restartruns/` (38 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Clock {
     // /cctime/
     pub time: f32,
     pub dt: f32,
@@ -167,17 +198,41 @@ pub struct Common<X: Real> {
     pub dtrec_det: f32,
     pub t_sta_det: f32,
     pub t_end_det: f32,
-    // /bcs/
-    pub D: f32,
-    pub r0: f32,
-    pub ip1: i32,
-    pub ip2: i32,
-    pub nb: i32,
-    pub nbp1: i32,
-    pub np: i32,
-    pub nb1: i32,
-    pub nb2: i32,
-    pub nb3: i32,
+    // /time_step/
+    pub dt_1: f32,
+    pub dt_2: f32,
+    pub dt_new: f32,
+    // /marching/
+    pub ncall1: i32,
+    pub ncall2: i32,
+    pub ncall3: i32,
+    pub ncall4: i32,
+    pub ncall5: i32,
+    pub ncall6: i32,
+    pub ncall7: i32,
+    pub ncall8: i32,
+    pub ncall9: i32,
+    pub ncall10: i32,
+    pub ncall11: i32,
+    pub ncall12: i32,
+    pub ncall13: i32,
+    // /savedata/
+    pub ipoute: i32,
+    // /DBC/
+    pub nstep_DBC: i32,
+    pub ndt_DBCPerform: i32,
+    // /restartruns/
+    pub ngrab: i32,
+    pub grab_P: f32,
+    pub grab_E: f32,
+    pub i_restartRun: i32,
+}
+
+/// The domain, its cell grid and cell lists, the container and the geometry:
+/// `/fast/`, `/keeplist/`, `/container/`, `/geometry/`, `/double_vars/`,
+/// `/periodicBCs/`, `/fluidgrid/` (30 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Cells {
     // /fast/ (nc and ibox: see the module doc)
     pub xmin: f32,
     pub xmax: f32,
@@ -188,6 +243,40 @@ pub struct Common<X: Real> {
     pub nct: i32,
     /// `ibox(ii,kind,1:nc(ii,kind))` as `ibox[kind-1][ii]`.
     pub ibox: [Vec<Vec<u32>>; 2],
+    // /keeplist/ (per cell, 1-based)
+    pub keep_nc: Vec<i32>,
+    // /container/
+    pub xmax_container: f32,
+    pub xmin_container: f32,
+    pub zmin_container: f32,
+    pub iflag: PArr<i32>,
+    pub xtrash: f32,
+    pub ytrash: f32,
+    pub ztrash: f32,
+    pub nct_ini: i32,
+    pub zmax_ini: f32,
+    pub ncz_ini: i32,
+    pub zcontrol: f32,
+    // /geometry/
+    pub i_geometry: i32,
+    pub vlx1: f32,
+    pub vlx2: f32,
+    pub vlx: f32,
+    pub vlz: f32,
+    // /double_vars/
+    pub xmin_container_double: f64,
+    pub xmax_container_double: f64,
+    // /periodicBCs/: `i_periodicOBs(1:3)` as `i_periodicOBs[0..3]`
+    pub i_periodicOBs: [i32; 3],
+    // /fluidgrid/
+    pub lattice: i32,
+    pub vnorm_mass: f32,
+}
+
+/// The kernel's constants, the values a kernel call hands back, and the kernel
+/// gradient correction: `/kern/`, `/val_kernel/`, `/KGC/` (43 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Kern {
     // /kern/
     pub h: f32,
     pub c1: f32,
@@ -214,6 +303,47 @@ pub struct Common<X: Real> {
     pub six_h: f32,
     pub h_over_100: f32,
     pub h_over_1000: f32,
+    // /val_kernel/ (Wab, frx, frz travel as values between the kernel and
+    // the pair routines; the fields are kept for completeness)
+    pub sum_wab: PArr<f32>,
+    pub rhop_sum: PArr<f32>,
+    pub Wab: f32,
+    pub frx: f32,
+    pub fry: f32,
+    pub frz: f32,
+    // /KGC/ (frxi.. travel as values between the kernel correction and the
+    // pair routines; the fields are kept for completeness)
+    pub frxi: f32,
+    pub frzi: f32,
+    pub frxj: f32,
+    pub frzj: f32,
+    pub aM_a11: PArr<f32>,
+    pub aM_a12: PArr<f32>,
+    pub aM_a21: PArr<f32>,
+    pub aM_a22: PArr<f32>,
+    pub aL_a11: PArr<f32>,
+    pub aL_a12: PArr<f32>,
+    pub aL_a21: PArr<f32>,
+    pub aL_a22: PArr<f32>,
+}
+
+/// The particle counts, the repulsive force, the equation of state, gravity,
+/// viscosity and XSPH constants, and the compiled options: `/bcs/`, `/cvis/`,
+/// `/state/`, `/damp/`, `/body/`, `/xsph/`, `/compiling_options/` (43
+/// variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Physics {
+    // /bcs/
+    pub D: f32,
+    pub r0: f32,
+    pub ip1: i32,
+    pub ip2: i32,
+    pub nb: i32,
+    pub nbp1: i32,
+    pub np: i32,
+    pub nb1: i32,
+    pub nb2: i32,
+    pub nb3: i32,
     // /cvis/
     pub viscos_val: f32,
     pub eta: f32,
@@ -233,10 +363,6 @@ pub struct Common<X: Real> {
     // /damp/
     pub gg: f32,
     pub damp: f32,
-    // /xsph/
-    pub xcor: PArr<f32>,
-    pub zcor: PArr<f32>,
-    pub eps: f32,
     // /body/
     pub grx: f32,
     pub grz: f32,
@@ -246,45 +372,39 @@ pub struct Common<X: Real> {
     pub gy: f32,
     pub stheta: f32,
     pub orig: f32,
-    // /wbc/
-    pub mw1: i32,
-    pub mw2: i32,
-    pub xamp: f32,
-    pub xfreq: f32,
-    pub h0: f32,
-    pub xorig: PArr<f32>,
-    pub iwmcase: i32,
-    // /newac/, /newac2/
-    pub ax: PArr<f32>,
-    pub az: PArr<f32>,
-    pub ar: PArr<f32>,
-    pub ux: PArr<f32>,
-    pub wx: PArr<f32>,
-    pub zx: PArr<f32>,
-    pub aTE: PArr<f32>,
-    pub aVol: PArr<f32>,
-    // /val_kernel/ (Wab, frx, frz travel as values between the kernel and
-    // the pair routines; the fields are kept for completeness)
-    pub sum_wab: PArr<f32>,
-    pub rhop_sum: PArr<f32>,
-    pub Wab: f32,
-    pub frx: f32,
-    pub fry: f32,
-    pub frz: f32,
-    // /marching/
-    pub ncall1: i32,
-    pub ncall2: i32,
-    pub ncall3: i32,
-    pub ncall4: i32,
-    pub ncall5: i32,
-    pub ncall6: i32,
-    pub ncall7: i32,
-    pub ncall8: i32,
-    pub ncall9: i32,
-    pub ncall10: i32,
-    pub ncall11: i32,
-    pub ncall12: i32,
-    pub ncall13: i32,
+    // /xsph/
+    pub xcor: PArr<f32>,
+    pub zcor: PArr<f32>,
+    pub eps: f32,
+    // /compiling_options/
+    pub i_viscos: i32,
+    pub i_kernel: i32,
+    pub i_algorithm: i32,
+    pub iBC: i32,
+    pub i_DensityFilter: i32,
+    pub i_kernelcorrection: i32,
+}
+
+/// The sub-particle-scale stresses, the corrected (CSPH) gradients and the
+/// vorticity: `/SPS/`, `/vorticity/`, `/CSPH/`, `/CSPHo/` (42 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Viscous {
+    // /SPS/
+    pub twoThirds: f32,
+    pub blin_const: f32,
+    pub Smag: f32,
+    pub dp: f32,
+    pub dpx: f32,
+    pub dpy: f32,
+    pub dpz: f32,
+    pub tau_xx_uno_rho2: PArr<f32>,
+    pub tau_xz_uno_rho2: PArr<f32>,
+    pub tau_zz_uno_rho2: PArr<f32>,
+    pub visc_SPS_max: f32,
+    // /vorticity/
+    pub i_vort: i32,
+    pub curl3y_a: PArr<f32>,
+    pub curl3y_b: PArr<f32>,
     // /CSPH/
     pub dudx_CSPH: PArr<f32>,
     pub dudz_CSPH: PArr<f32>,
@@ -315,27 +435,12 @@ pub struct Common<X: Real> {
     pub drhowdz_CSPHo: PArr<f32>,
     pub dTotalEdx_CSPHo: PArr<f32>,
     pub dTotalEdz_CSPHo: PArr<f32>,
-    // /SPS/
-    pub twoThirds: f32,
-    pub blin_const: f32,
-    pub Smag: f32,
-    pub dp: f32,
-    pub dpx: f32,
-    pub dpy: f32,
-    pub dpz: f32,
-    pub tau_xx_uno_rho2: PArr<f32>,
-    pub tau_xz_uno_rho2: PArr<f32>,
-    pub tau_zz_uno_rho2: PArr<f32>,
-    pub visc_SPS_max: f32,
-    // /vorticity/
-    pub i_vort: i32,
-    pub curl3y_a: PArr<f32>,
-    pub curl3y_b: PArr<f32>,
-    // /savedata/
-    pub ipoute: i32,
-    // /DBC/
-    pub nstep_DBC: i32,
-    pub ndt_DBCPerform: i32,
+}
+
+/// The Verlet and Beeman schemes' values of earlier steps: `/verlet/`,
+/// `/Beeman/` (13 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Marching {
     // /verlet/
     pub rhom1: PArr<f32>,
     pub ndt_VerletPerform: i32,
@@ -344,12 +449,42 @@ pub struct Common<X: Real> {
     pub dtsq: f32,
     pub TEm1: PArr<f32>,
     pub nstep_verlet: i32,
+    // /Beeman/
+    pub udotm1: PArr<f32>,
+    pub wdotm1: PArr<f32>,
+    pub udoto: PArr<f32>,
+    pub wdoto: PArr<f32>,
+    pub rdotm1: PArr<f32>,
+    pub rdoto: PArr<f32>,
+}
+
+/// The density filters: Shepard and moving least squares: `/density_filter/`,
+/// `/Shepard/`, `/MovingLeastSquares/` (13 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Filters {
     // /density_filter/
     pub index_tensile: i32,
     pub adh: f32,
     pub pVol: PArr<f32>,
     pub ndt_FilterPerform: i32,
     pub one_over_rhop: PArr<f32>,
+    // /Shepard/
+    pub nstart_Shepard: i32,
+    // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`
+    pub nstart_MLS: i32,
+    pub i_MLS_part: i32,
+    pub beta0_MLS: PArr<f32>,
+    pub beta1x_MLS: PArr<f32>,
+    pub beta1z_MLS: PArr<f32>,
+    pub rhop_sum_MLS: PArr<f32>,
+    pub A_MLS: PArr<[[f32; 3]; 3]>,
+}
+
+/// The repulsive-force walls' normals and the particles' pointers to their wall
+/// pieces: `/BP_Normals/`, `/BP_normalInfo/`, `/BP_correctionInfo/` (13
+/// variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct BoundaryNormals {
     // /BP_Normals/
     pub nstart: i32,
     pub nstart_minus1: i32,
@@ -369,11 +504,21 @@ pub struct Common<X: Real> {
     pub rNum_h: f32,
     pub one_over_rNum_h: f32,
     pub one_over_r_ij_dot_n: f32,
-    // /periodicBCs/: `i_periodicOBs(1:3)` as `i_periodicOBs[0..3]`
-    pub i_periodicOBs: [i32; 3],
-    // /double_vars/
-    pub xmin_container_double: f64,
-    pub xmax_container_double: f64,
+}
+
+/// The moving walls: wavemaker, gate, wedge and moving-object counts: `/wbc/`,
+/// `/mobilgate/`, `/wave_maker/`, `/RaichlenWedge_Vars/`, `/mobilparticles/`
+/// (44 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct Moving {
+    // /wbc/
+    pub mw1: i32,
+    pub mw2: i32,
+    pub xamp: f32,
+    pub xfreq: f32,
+    pub h0: f32,
+    pub xorig: PArr<f32>,
+    pub iwmcase: i32,
     // /mobilgate/
     pub iopt_gate: i32,
     pub ngate_ini: i32,
@@ -411,6 +556,17 @@ pub struct Common<X: Real> {
     pub RBxpos: Vec<f32>,
     pub xp_Wedge_initial: PArr<f32>,
     pub zp_Wedge_initial: PArr<f32>,
+    // /mobilparticles/
+    pub nbf: i32,
+    pub nbfp1: i32,
+    pub nbfm: i32,
+    pub iopt_movingObject: i32,
+}
+
+/// The floating bodies: `/rigidbody/`, `/rigidbody_Dbles/` (42 variables).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+#[serde(bound = "")]
+pub struct RigidBodies<X: Real> {
     // /rigidbody/ (per-body arrays 1-based, sized num_FB_max + 1)
     pub iopt_FloatingBodies: i32,
     pub num_FB: i32,
@@ -455,85 +611,29 @@ pub struct Common<X: Real> {
     pub zp_minus_R0: PArr<X>,
     pub rp_minus_R0_2: PArr<X>,
     pub rp_minus_R0_2_init: PArr<X>,
-    // /mobilparticles/
-    pub nbf: i32,
-    pub nbfp1: i32,
-    pub nbfm: i32,
-    pub iopt_movingObject: i32,
-    // /keeplist/ (per cell, 1-based)
-    pub keep_nc: Vec<i32>,
-    // /compiling_options/
-    pub i_viscos: i32,
-    pub i_kernel: i32,
-    pub i_algorithm: i32,
-    pub iBC: i32,
-    pub i_DensityFilter: i32,
-    pub i_kernelcorrection: i32,
-    // /time_step/
-    pub dt_1: f32,
-    pub dt_2: f32,
-    pub dt_new: f32,
-    // /container/
-    pub xmax_container: f32,
-    pub xmin_container: f32,
-    pub zmin_container: f32,
-    pub iflag: PArr<i32>,
-    pub xtrash: f32,
-    pub ytrash: f32,
-    pub ztrash: f32,
-    pub nct_ini: i32,
-    pub zmax_ini: f32,
-    pub ncz_ini: i32,
-    pub zcontrol: f32,
-    // /geometry/
-    pub i_geometry: i32,
-    pub vlx1: f32,
-    pub vlx2: f32,
-    pub vlx: f32,
-    pub vlz: f32,
-    // /fluidgrid/
-    pub lattice: i32,
-    pub vnorm_mass: f32,
-    // /restartruns/
-    pub ngrab: i32,
-    pub grab_P: f32,
-    pub grab_E: f32,
-    pub i_restartRun: i32,
-    // /Shepard/
-    pub nstart_Shepard: i32,
-    // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`
-    pub nstart_MLS: i32,
-    pub i_MLS_part: i32,
-    pub beta0_MLS: PArr<f32>,
-    pub beta1x_MLS: PArr<f32>,
-    pub beta1z_MLS: PArr<f32>,
-    pub rhop_sum_MLS: PArr<f32>,
-    pub A_MLS: PArr<[[f32; 3]; 3]>,
-    // /Beeman/
-    pub udotm1: PArr<f32>,
-    pub wdotm1: PArr<f32>,
-    pub udoto: PArr<f32>,
-    pub wdoto: PArr<f32>,
-    pub rdotm1: PArr<f32>,
-    pub rdoto: PArr<f32>,
-    // /KGC/ (frxi.. travel as values between the kernel correction and the
-    // pair routines; the fields are kept for completeness)
-    pub frxi: f32,
-    pub frzi: f32,
-    pub frxj: f32,
-    pub frzj: f32,
-    pub aM_a11: PArr<f32>,
-    pub aM_a12: PArr<f32>,
-    pub aM_a21: PArr<f32>,
-    pub aM_a22: PArr<f32>,
-    pub aL_a11: PArr<f32>,
-    pub aL_a12: PArr<f32>,
-    pub aL_a21: PArr<f32>,
-    pub aL_a22: PArr<f32>,
-    // /Riemann/
-    pub iRiemannSolver: i32,
-    pub iTVD: i32,
-    pub beta_lim: f32,
+}
+
+/// All COMMON blocks of common.2D, in twelve parts (each part's doc names
+/// its blocks; inside a part every variable keeps its Fortran name).
+///
+/// Serialisable as a whole for the exact checkpoints of
+/// [`super::checkpoint`]: a field added to a part is saved with no further
+/// work.
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+#[serde(bound = "")]
+pub struct Common<X: Real> {
+    pub part: Particles<X>,
+    pub cons: Conservative,
+    pub clock: Clock,
+    pub cells: Cells,
+    pub kern: Kern,
+    pub phys: Physics,
+    pub visc: Viscous,
+    pub march: Marching,
+    pub filter: Filters,
+    pub bp: BoundaryNormals,
+    pub moving: Moving,
+    pub rigid: RigidBodies<X>,
 
     // Beyond the COMMON blocks: what a pair routine hands to the caller.
     /// Records the non-conservative Riemann self routine writes to unit 146
@@ -561,43 +661,22 @@ macro_rules! zeroed_p {
     };
 }
 
-impl<X: Real> Common<X> {
-    /// Zero-initialised state (no particles yet).
-    pub fn new() -> Self {
-        Self::default()
+impl<X: Real> Particles<X> {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self, n, xp, zp, xo, zo, up, wp, rhop, p, pm, cs, TEp, uo, wo, rhoo, po, pr, TEo, xdot,
+            zdot, udot, wdot, rdot, TEdot, ax, az, ar, ux, wx, zx, aTE, aVol
+        );
     }
+}
 
-    /// Allocate the particle arrays for `np` particles (1-based: np + 1
-    /// slots), all zero; the boundary-only arrays get the same size so any
-    /// boundary index is valid.
-    pub fn alloc(&mut self, np: usize) {
-        let n = np + 1;
+impl Conservative {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
         zeroed_p!(
             self,
             n,
-            xp,
-            zp,
-            xo,
-            zo,
-            up,
-            wp,
-            rhop,
-            p,
-            pm,
-            cs,
-            TEp,
-            uo,
-            wo,
-            rhoo,
-            po,
-            pr,
-            TEo,
-            xdot,
-            zdot,
-            udot,
-            wdot,
-            rdot,
-            TEdot,
             Volrudot,
             Volrwdot,
             Volrdot,
@@ -611,20 +690,46 @@ impl<X: Real> Common<X> {
             Volrhowo,
             VolTotalEo,
             Volo,
-            TotalE,
-            xcor,
-            zcor,
-            xorig,
-            ax,
-            az,
-            ar,
-            ux,
-            wx,
-            zx,
-            aTE,
-            aVol,
-            sum_wab,
-            rhop_sum,
+            TotalE
+        );
+    }
+}
+
+impl Cells {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(self, n, iflag);
+    }
+}
+
+impl Kern {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self, n, sum_wab, rhop_sum, aM_a11, aM_a12, aM_a21, aM_a22, aL_a11, aL_a12, aL_a21,
+            aL_a22
+        );
+    }
+}
+
+impl Physics {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(self, n, xcor, zcor);
+    }
+}
+
+impl Viscous {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self,
+            n,
+            tau_xx_uno_rho2,
+            tau_xz_uno_rho2,
+            tau_zz_uno_rho2,
+            curl3y_a,
+            curl3y_b,
             dudx_CSPH,
             dudz_CSPH,
             dwdx_CSPH,
@@ -652,53 +757,71 @@ impl<X: Real> Common<X> {
             drhowdx_CSPHo,
             drhowdz_CSPHo,
             dTotalEdx_CSPHo,
-            dTotalEdz_CSPHo,
-            tau_xx_uno_rho2,
-            tau_xz_uno_rho2,
-            tau_zz_uno_rho2,
-            curl3y_a,
-            curl3y_b,
-            rhom1,
-            um1,
-            wm1,
-            TEm1,
+            dTotalEdz_CSPHo
+        );
+    }
+}
+
+impl Marching {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(self, n, rhom1, um1, wm1, TEm1, udotm1, wdotm1, udoto, wdoto, rdotm1, rdoto);
+    }
+}
+
+impl Filters {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self,
+            n,
             pVol,
             one_over_rhop,
+            beta0_MLS,
+            beta1x_MLS,
+            beta1z_MLS,
+            rhop_sum_MLS,
+            A_MLS
+        );
+    }
+}
+
+impl BoundaryNormals {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self,
+            n,
             xnb,
             znb,
             xtb,
             ztb,
             deltaptb,
             iBP_Pointer_Info,
-            BP_xz_Data,
-            xp_ini,
-            xp_Wedge_initial,
-            zp_Wedge_initial,
+            BP_xz_Data
+        );
+    }
+}
+
+impl Moving {
+    /// Zero the per-particle arrays for `n` slots.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(self, n, xorig, xp_ini, xp_Wedge_initial, zp_Wedge_initial);
+    }
+}
+
+impl<X: Real> RigidBodies<X> {
+    /// Zero the per-particle arrays for `n` slots and the per-body arrays
+    /// for the original's fixed number of bodies.
+    fn alloc(&mut self, n: usize) {
+        zeroed_p!(
+            self,
+            n,
             i_FB_Pointer_Info,
             xp_minus_R0,
             zp_minus_R0,
             rp_minus_R0_2,
-            rp_minus_R0_2_init,
-            iflag,
-            beta0_MLS,
-            beta1x_MLS,
-            beta1z_MLS,
-            rhop_sum_MLS,
-            A_MLS,
-            udotm1,
-            wdotm1,
-            udoto,
-            wdoto,
-            rdotm1,
-            rdoto,
-            aM_a11,
-            aM_a12,
-            aM_a21,
-            aM_a22,
-            aL_a11,
-            aL_a12,
-            aL_a21,
-            aL_a22,
+            rp_minus_R0_2_init
         );
         let nfb = NUM_FB_MAX as usize + 1;
         zeroed!(
@@ -733,25 +856,50 @@ impl<X: Real> Common<X> {
             Box_XC,
             Box_ZC,
             Box_XC_old,
-            Box_ZC_old,
+            Box_ZC_old
         );
+    }
+}
+
+impl<X: Real> Common<X> {
+    /// Zero-initialised state (no particles yet).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Allocate the particle arrays for `np` particles (1-based: np + 1
+    /// slots), all zero; the boundary-only arrays get the same size so any
+    /// boundary index is valid.
+    pub fn alloc(&mut self, np: usize) {
+        let n = np + 1;
+        self.part.alloc(n);
+        self.cons.alloc(n);
+        self.cells.alloc(n);
+        self.kern.alloc(n);
+        self.phys.alloc(n);
+        self.visc.alloc(n);
+        self.march.alloc(n);
+        self.filter.alloc(n);
+        self.bp.alloc(n);
+        self.moving.alloc(n);
+        self.rigid.alloc(n);
     }
 
     /// Make the cell lists cover cells 1..=n (new cells empty).
     pub fn ensure_cells(&mut self, n: usize) {
         for k in 0..2 {
-            if self.ibox[k].len() < n + 1 {
-                self.ibox[k].resize_with(n + 1, Vec::new);
+            if self.cells.ibox[k].len() < n + 1 {
+                self.cells.ibox[k].resize_with(n + 1, Vec::new);
             }
         }
-        if self.keep_nc.len() < n + 1 {
-            self.keep_nc.resize(n + 1, 0);
+        if self.cells.keep_nc.len() < n + 1 {
+            self.cells.keep_nc.resize(n + 1, 0);
         }
     }
 
     /// `nc(ii,kind)`.
     #[inline(always)]
     pub fn nc(&self, ii: i32, kind: i32) -> i32 {
-        self.ibox[(kind - 1) as usize][ii as usize].len() as i32
+        self.cells.ibox[(kind - 1) as usize][ii as usize].len() as i32
     }
 }

@@ -34,7 +34,7 @@ pub(crate) trait FilterPair: Send + Sync + Sized {
 
 accumulators!(
     /// The Shepard sums.
-    ShepardAcc { sum_wab, rhop_sum }
+    ShepardAcc { kern.sum_wab, kern.rhop_sum }
 );
 
 /// Port of the pair body of pre_self_Shepard_2D / pre_celij_Shepard_2D.
@@ -45,7 +45,7 @@ impl FilterPair for ShepardPair {
     type Acc = ShepardAcc;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
-        c.nstart_Shepard.max(0) as usize
+        c.filter.nstart_Shepard.max(0) as usize
     }
     fn take<X: Real>(c: &mut Common<X>) -> ShepardAcc {
         ShepardAcc::take(c)
@@ -55,10 +55,10 @@ impl FilterPair for ShepardPair {
     }
     #[inline(always)]
     fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, _drx: X, _drz: X, Wab: f32) -> Self::T<X> {
-        let ns = c.nstart_Shepard.max(0) as usize;
+        let ns = c.filter.nstart_Shepard.max(0) as usize;
         let side = |k: usize| {
             if k >= ns {
-                Some((Wab * c.pVol[k], c.pm[k] * Wab))
+                Some((Wab * c.filter.pVol[k], c.part.pm[k] * Wab))
             } else {
                 None
             }
@@ -92,13 +92,13 @@ impl FilterPair for MlsMatrixPair {
     type Acc = Col<[[f32; 3]; 3]>;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
-        c.nstart_MLS.max(0) as usize
+        c.filter.nstart_MLS.max(0) as usize
     }
     fn take<X: Real>(c: &mut Common<X>) -> Self::Acc {
-        Col::take(&mut c.A_MLS)
+        Col::take(&mut c.filter.A_MLS)
     }
     fn restore<X: Real>(c: &mut Common<X>, acc: Self::Acc) {
-        c.A_MLS = acc.into_inner();
+        c.filter.A_MLS = acc.into_inner();
     }
     #[inline(always)]
     fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) -> Self::T<X> {
@@ -116,7 +116,7 @@ impl FilterPair for MlsMatrixPair {
                 ],
             }
         };
-        [side(c.pVol[j]), side(c.pVol[i])]
+        [side(c.filter.pVol[j]), side(c.filter.pVol[i])]
     }
     #[inline(always)]
     unsafe fn apply<X: Real>(acc: &Self::Acc, k: usize, side: usize, t: &Self::T<X>) {
@@ -139,7 +139,7 @@ impl FilterPair for MlsMatrixPair {
 
 accumulators!(
     /// The MLS density sums.
-    MlsDensityAcc { rhop_sum_MLS }
+    MlsDensityAcc { filter.rhop_sum_MLS }
 );
 
 /// Port of the second sweep of pre_self_MLS_2D / pre_celij_MLS_2D
@@ -150,7 +150,7 @@ impl FilterPair for MlsDensityPair {
     type Acc = MlsDensityAcc;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
-        c.nstart_MLS.max(0) as usize
+        c.filter.nstart_MLS.max(0) as usize
     }
     fn take<X: Real>(c: &mut Common<X>) -> MlsDensityAcc {
         MlsDensityAcc::take(c)
@@ -160,15 +160,17 @@ impl FilterPair for MlsDensityPair {
     }
     #[inline(always)]
     fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, drx: X, drz: X, Wab: f32) -> [f32; 2] {
-        let Wab_MLSi =
-            ((X::w(c.beta0_MLS[i]) + X::w(c.beta1x_MLS[i]) * drx + X::w(c.beta1z_MLS[i]) * drz)
-                * X::w(Wab))
-            .r4();
-        let Wab_MLSj =
-            ((X::w(c.beta0_MLS[j]) - X::w(c.beta1x_MLS[j]) * drx - X::w(c.beta1z_MLS[j]) * drz)
-                * X::w(Wab))
-            .r4();
-        [c.pm[j] * Wab_MLSi, c.pm[i] * Wab_MLSj]
+        let Wab_MLSi = ((X::w(c.filter.beta0_MLS[i])
+            + X::w(c.filter.beta1x_MLS[i]) * drx
+            + X::w(c.filter.beta1z_MLS[i]) * drz)
+            * X::w(Wab))
+        .r4();
+        let Wab_MLSj = ((X::w(c.filter.beta0_MLS[j])
+            - X::w(c.filter.beta1x_MLS[j]) * drx
+            - X::w(c.filter.beta1z_MLS[j]) * drz)
+            * X::w(Wab))
+        .r4();
+        [c.part.pm[j] * Wab_MLSi, c.part.pm[i] * Wab_MLSj]
     }
     #[inline(always)]
     unsafe fn apply<X: Real>(a: &MlsDensityAcc, k: usize, side: usize, t: &[f32; 2]) {
@@ -249,9 +251,9 @@ impl<X: Real> Sph<X> {
     /// Port of ac_Shepard_2D.
     pub fn ac_Shepard(&mut self) {
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.sum_wab[i] = 0.0;
-            c.rhop_sum[i] = 0.0;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.kern.sum_wab[i] = 0.0;
+            c.kern.rhop_sum[i] = 0.0;
         }
         self.filter_sweep::<ShepardPair>();
     }
@@ -259,25 +261,25 @@ impl<X: Real> Sph<X> {
     /// Port of densityFilter_Shepard_2D: zeroth-order (Shepard) density
     /// re-initialisation of the fluid.
     pub fn densityFilter_Shepard(&mut self) -> Result<()> {
-        self.c.nstart_Shepard = self.c.nbp1;
+        self.c.filter.nstart_Shepard = self.c.phys.nbp1;
         self.ac_Shepard();
         let eos = self.opt.eos;
         let c = &mut self.c;
-        for i in c.nstart_Shepard.max(1) as usize..=c.np as usize {
-            c.sum_wab[i] += c.adh * c.pm[i] / c.rhop[i];
-            c.rhop_sum[i] += c.adh * c.pm[i];
-            c.rhop[i] = c.rhop_sum[i] / c.sum_wab[i];
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+        for i in c.filter.nstart_Shepard.max(1) as usize..=c.phys.np as usize {
+            c.kern.sum_wab[i] += c.filter.adh * c.part.pm[i] / c.part.rhop[i];
+            c.kern.rhop_sum[i] += c.filter.adh * c.part.pm[i];
+            c.part.rhop[i] = c.kern.rhop_sum[i] / c.kern.sum_wab[i];
+            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
         Ok(())
     }
 
     /// Port of ac_MLS_2D (the sweep of part `i_MLS_part`).
     pub fn ac_MLS(&mut self) {
-        if self.c.i_MLS_part == 1 {
+        if self.c.filter.i_MLS_part == 1 {
             self.filter_sweep::<MlsMatrixPair>();
         } else {
             self.filter_sweep::<MlsDensityPair>();
@@ -288,15 +290,15 @@ impl<X: Real> Sph<X> {
     /// density re-initialisation of the fluid (Colagrossi & Landrini 2003).
     pub fn densityFilter_MLS(&mut self) -> Result<()> {
         let c = &mut self.c;
-        c.nstart_MLS = c.nbp1;
-        for i in c.nstart_MLS.max(1) as usize..=c.np as usize {
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            c.sum_wab[i] = 0.0;
-            c.rhop_sum[i] = 0.0;
-            c.rhop_sum_MLS[i] = 0.0;
-            c.A_MLS[i] = [[0.0; 3]; 3];
+        c.filter.nstart_MLS = c.phys.nbp1;
+        for i in c.filter.nstart_MLS.max(1) as usize..=c.phys.np as usize {
+            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+            c.kern.sum_wab[i] = 0.0;
+            c.kern.rhop_sum[i] = 0.0;
+            c.filter.rhop_sum_MLS[i] = 0.0;
+            c.filter.A_MLS[i] = [[0.0; 3]; 3];
         }
-        c.i_MLS_part = 1;
+        c.filter.i_MLS_part = 1;
         self.ac_MLS();
 
         let mut i_singularMatrix_count = 0;
@@ -307,15 +309,15 @@ impl<X: Real> Sph<X> {
         let mut b_input_vector = [0f32; 3];
         let mut x_solution = [0f32; 3];
         let mut A_MLS_inverse = [[0f32; 3]; 3];
-        let nstart = self.c.nstart_MLS.max(1) as usize;
-        for i in nstart..=self.c.np as usize {
+        let nstart = self.c.filter.nstart_MLS.max(1) as usize;
+        for i in nstart..=self.c.phys.np as usize {
             let c = &mut self.c;
-            c.A_MLS[i][0][0] += c.adh * c.pm[i] / c.rhop[i];
-            let A_MLS_11 = c.A_MLS[i][0][0];
-            c.A_MLS[i][1][0] = c.A_MLS[i][0][1];
-            c.A_MLS[i][2][0] = c.A_MLS[i][0][2];
-            c.A_MLS[i][2][1] = c.A_MLS[i][1][2];
-            let A_input_matrix = c.A_MLS[i];
+            c.filter.A_MLS[i][0][0] += c.filter.adh * c.part.pm[i] / c.part.rhop[i];
+            let A_MLS_11 = c.filter.A_MLS[i][0][0];
+            c.filter.A_MLS[i][1][0] = c.filter.A_MLS[i][0][1];
+            c.filter.A_MLS[i][2][0] = c.filter.A_MLS[i][0][2];
+            c.filter.A_MLS[i][2][1] = c.filter.A_MLS[i][1][2];
+            let A_input_matrix = c.filter.A_MLS[i];
             let mut i_Singular = 0;
             LU_decomposition(
                 &A_input_matrix,
@@ -333,15 +335,15 @@ impl<X: Real> Sph<X> {
                         "sph.out",
                         format!(
                             "MLS density filter: empty moment matrix for particle {} at step {}",
-                            i, self.c.itime
+                            i, self.c.clock.itime
                         ),
                     ));
                 }
                 i_singularMatrix_count += 1;
                 let c = &mut self.c;
-                c.beta0_MLS[i] = 1.0 / A_MLS_11;
-                c.beta1x_MLS[i] = 0.0;
-                c.beta1z_MLS[i] = 0.0;
+                c.filter.beta0_MLS[i] = 1.0 / A_MLS_11;
+                c.filter.beta1x_MLS[i] = 0.0;
+                c.filter.beta1z_MLS[i] = 0.0;
             } else {
                 for jj in 0..3 {
                     b_input_vector = [0.0; 3];
@@ -360,27 +362,27 @@ impl<X: Real> Sph<X> {
                     }
                 }
                 let c = &mut self.c;
-                c.beta0_MLS[i] = A_MLS_inverse[0][0];
-                c.beta1x_MLS[i] = A_MLS_inverse[1][0];
-                c.beta1z_MLS[i] = A_MLS_inverse[2][0];
+                c.filter.beta0_MLS[i] = A_MLS_inverse[0][0];
+                c.filter.beta1x_MLS[i] = A_MLS_inverse[1][0];
+                c.filter.beta1z_MLS[i] = A_MLS_inverse[2][0];
             }
         }
         let _ = i_singularMatrix_count;
 
         let c = &mut self.c;
-        c.sum_wab.iter_mut().for_each(|v| *v = 0.0);
-        c.rhop_sum.iter_mut().for_each(|v| *v = 0.0);
-        c.i_MLS_part = 2;
+        c.kern.sum_wab.iter_mut().for_each(|v| *v = 0.0);
+        c.kern.rhop_sum.iter_mut().for_each(|v| *v = 0.0);
+        c.filter.i_MLS_part = 2;
         self.ac_MLS();
 
         let eos = self.opt.eos;
         let c = &mut self.c;
-        for i in nstart..=c.np as usize {
-            c.rhop_sum_MLS[i] += c.beta0_MLS[i] * c.adh * c.pm[i];
-            c.rhop[i] = c.rhop_sum_MLS[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+        for i in nstart..=c.phys.np as usize {
+            c.filter.rhop_sum_MLS[i] += c.filter.beta0_MLS[i] * c.filter.adh * c.part.pm[i];
+            c.part.rhop[i] = c.filter.rhop_sum_MLS[i];
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
         Ok(())
     }

@@ -46,55 +46,55 @@ impl<X: Real> Sph<X> {
             self.indat_lines.clear();
             self.indat_seen.clear();
             let mut coef = 0f32;
-            rd!(I c.i_kernel, "i_kernel");
-            rd!(I c.i_algorithm, "i_algorithm");
-            rd!(I c.i_DensityFilter, "i_densityFilter");
-            rd!(I c.i_viscos, "i_viscos");
-            rd!(I c.iBC, "iBC");
-            rd!(I c.i_periodicOBs[0], "i_periodicOBs(1)");
-            rd!(I c.i_periodicOBs[1], "i_periodicOBs(2)");
-            rd!(I c.i_periodicOBs[2], "i_periodicOBs(3)");
-            rd!(I c.lattice, "lattice");
-            rd!(I c.i_EoS, "i_EoS");
-            rd!(R c.h_SWL, "h_SWL");
-            rd!(R c.B, "B");
-            rd!(R c.gamma, "gamma");
+            rd!(I c.phys.i_kernel, "i_kernel");
+            rd!(I c.phys.i_algorithm, "i_algorithm");
+            rd!(I c.phys.i_DensityFilter, "i_densityFilter");
+            rd!(I c.phys.i_viscos, "i_viscos");
+            rd!(I c.phys.iBC, "iBC");
+            rd!(I c.cells.i_periodicOBs[0], "i_periodicOBs(1)");
+            rd!(I c.cells.i_periodicOBs[1], "i_periodicOBs(2)");
+            rd!(I c.cells.i_periodicOBs[2], "i_periodicOBs(3)");
+            rd!(I c.cells.lattice, "lattice");
+            rd!(I c.phys.i_EoS, "i_EoS");
+            rd!(R c.phys.h_SWL, "h_SWL");
+            rd!(R c.phys.B, "B");
+            rd!(R c.phys.gamma, "gamma");
             rd!(R coef, "coef");
-            rd!(R c.eps, "eps");
-            rd!(R c.rho0, "rho0");
-            rd!(R c.viscos_val, "viscos_val");
-            rd!(R c.visc_wall, "visc_wall");
-            rd!(R c.vlx, "vlx");
+            rd!(R c.phys.eps, "eps");
+            rd!(R c.phys.rho0, "rho0");
+            rd!(R c.phys.viscos_val, "viscos_val");
+            rd!(R c.phys.visc_wall, "visc_wall");
+            rd!(R c.cells.vlx, "vlx");
             let mut vly = 0f32;
             rd!(R vly, "vly");
-            rd!(R c.vlz, "vlz");
+            rd!(R c.cells.vlz, "vlz");
             let (mut dx0, mut dy0, mut dz0) = (0f32, 0f32, 0f32);
             rd!(R dx0, "dx0");
             rd!(R dy0, "dy0");
             rd!(R dz0, "dz0");
-            rd!(R c.h, "h");
-            rd!(I c.np, "np");
-            rd!(I c.nb, "nb");
-            rd!(I c.nbf, "nbf");
-            rd!(I c.ivar_dt, "ivar_dt");
-            rd!(R c.dt, "dt");
-            rd!(R c.tmax, "tmax");
-            rd!(R c.out, "out");
-            rd!(R c.trec_ini, "trec_ini");
-            rd!(R c.dtrec_det, "dtrec_det");
-            rd!(R c.t_sta_det, "t_sta_det");
-            rd!(R c.t_end_det, "t_end_det");
-            rd!(I c.i_restartRun, "i_restartRun");
-            rd!(R c.CFL_number, "CFL_number");
-            rd!(R c.TE0, "TE0");
-            rd!(I c.i_kernelcorrection, "i_kernelcorrection");
-            rd!(I c.iRiemannSolver, "iRiemannSolver");
-            rd!(I c.iTVD, "iTVD");
-            rd!(R c.beta_lim, "beta_lim");
-            rd!(I c.i_vort, "i_vort");
-            rd!(I c.ndt_VerletPerform, "ndt_VerletPerform");
-            rd!(I c.ndt_FilterPerform, "ndt_FilterPerform");
-            rd!(I c.ndt_DBCPerform, "ndt_DBCPerform");
+            rd!(R c.kern.h, "h");
+            rd!(I c.phys.np, "np");
+            rd!(I c.phys.nb, "nb");
+            rd!(I c.moving.nbf, "nbf");
+            rd!(I c.clock.ivar_dt, "ivar_dt");
+            rd!(R c.clock.dt, "dt");
+            rd!(R c.clock.tmax, "tmax");
+            rd!(R c.clock.out, "out");
+            rd!(R c.clock.trec_ini, "trec_ini");
+            rd!(R c.clock.dtrec_det, "dtrec_det");
+            rd!(R c.clock.t_sta_det, "t_sta_det");
+            rd!(R c.clock.t_end_det, "t_end_det");
+            rd!(I c.clock.i_restartRun, "i_restartRun");
+            rd!(R c.clock.CFL_number, "CFL_number");
+            rd!(R c.phys.TE0, "TE0");
+            rd!(I c.phys.i_kernelcorrection, "i_kernelcorrection");
+            rd!(I c.cons.iRiemannSolver, "iRiemannSolver");
+            rd!(I c.cons.iTVD, "iTVD");
+            rd!(R c.cons.beta_lim, "beta_lim");
+            rd!(I c.visc.i_vort, "i_vort");
+            rd!(I c.march.ndt_VerletPerform, "ndt_VerletPerform");
+            rd!(I c.filter.ndt_FilterPerform, "ndt_FilterPerform");
+            rd!(I c.clock.ndt_DBCPerform, "ndt_DBCPerform");
             self.getdata_rest(coef, dx0, dy0, dz0)?;
         }
         Ok(())
@@ -117,34 +117,38 @@ impl<X: Real> Sph<X> {
     /// selection (kernel, stepping, boundary, ...) and the particle arrays.
     fn check_indat_and_select_routines(&mut self) -> Result<()> {
         self.check_indat_values()?;
-        if self.c.np < 1 || self.c.nb < 0 || self.c.nb > self.c.np || self.c.nbf > self.c.nb {
+        if self.c.phys.np < 1
+            || self.c.phys.nb < 0
+            || self.c.phys.nb > self.c.phys.np
+            || self.c.moving.nbf > self.c.phys.nb
+        {
             return Err(Error::file(
                 "INDAT",
                 format!(
                     "inconsistent particle counts np = {}, nb = {}, nbf = {} (need 0 <= nbf <= nb <= np, np >= 1)",
-                    self.c.np, self.c.nb, self.c.nbf
+                    self.c.phys.np, self.c.phys.nb, self.c.moving.nbf
                 ),
             ));
         }
         self.opt = Options::select(
-            self.c.i_kernel,
-            self.c.i_algorithm,
-            self.c.iBC,
+            self.c.phys.i_kernel,
+            self.c.phys.i_algorithm,
+            self.c.phys.iBC,
             0,
-            self.c.i_DensityFilter,
-            self.c.i_viscos,
-            self.c.i_EoS,
-            self.c.i_kernelcorrection,
-            self.c.iRiemannSolver,
+            self.c.phys.i_DensityFilter,
+            self.c.phys.i_viscos,
+            self.c.phys.i_EoS,
+            self.c.phys.i_kernelcorrection,
+            self.c.cons.iRiemannSolver,
         )?;
         if self.switches.monaghan_ang_mom {
-            if self.c.iBC != 1 {
+            if self.c.phys.iBC != 1 {
                 return Err(Error::file(
                     "INDAT",
                     format!(
                         "the angular-momentum correction of monaghanBC needs the repulsive-force \
                          boundary, but iBC = {}",
-                        self.c.iBC
+                        self.c.phys.iBC
                     ),
                 ));
             }
@@ -158,10 +162,10 @@ impl<X: Real> Sph<X> {
         super::limits::check(
             "INDAT",
             np_line,
-            (self.c.np as u64).saturating_mul(super::limits::BYTES_PER_PARTICLE),
-            &format!("np = {} particles", self.c.np),
+            (self.c.phys.np as u64).saturating_mul(super::limits::BYTES_PER_PARTICLE),
+            &format!("np = {} particles", self.c.phys.np),
         )?;
-        self.c.alloc(self.c.np as usize);
+        self.c.alloc(self.c.phys.np as usize);
         Ok(())
     }
 
@@ -191,8 +195,8 @@ impl<X: Real> Sph<X> {
                 ),
             ))
         };
-        if c.i_EoS == 1 {
-            let cs2 = c.gamma * c.B / c.rho0;
+        if c.phys.i_EoS == 1 {
+            let cs2 = c.phys.gamma * c.phys.B / c.phys.rho0;
             if !(cs2.is_finite() && cs2 > 0.0) {
                 return bad(
                     "B",
@@ -214,28 +218,28 @@ impl<X: Real> Sph<X> {
         io.log(&[Item::S(" ")])?;
         io.log(&[Item::S("Periodicity ")])?;
         io.log(&[Item::S("i_periodicOBs")])?;
-        io.log(&[Item::S("X-Direction: "), Item::I(c.i_periodicOBs[0])])?;
-        io.log(&[Item::S("Y-Direction: "), Item::I(c.i_periodicOBs[1])])?;
-        io.log(&[Item::S("Z-Direction: "), Item::I(c.i_periodicOBs[2])])?;
+        io.log(&[Item::S("X-Direction: "), Item::I(c.cells.i_periodicOBs[0])])?;
+        io.log(&[Item::S("Y-Direction: "), Item::I(c.cells.i_periodicOBs[1])])?;
+        io.log(&[Item::S("Z-Direction: "), Item::I(c.cells.i_periodicOBs[2])])?;
         io.log(&[Item::S(" ")])?;
         io.say(&[]);
         io.say(&[Item::S("Periodicity ")]);
         io.say(&[Item::S("i_periodicOBs")]);
-        io.say(&[Item::S("X-Direction: "), Item::I(c.i_periodicOBs[0])]);
-        io.say(&[Item::S("Y-Direction: "), Item::I(c.i_periodicOBs[1])]);
-        io.say(&[Item::S("Z-Direction: "), Item::I(c.i_periodicOBs[2])]);
+        io.say(&[Item::S("X-Direction: "), Item::I(c.cells.i_periodicOBs[0])]);
+        io.say(&[Item::S("Y-Direction: "), Item::I(c.cells.i_periodicOBs[1])]);
+        io.say(&[Item::S("Z-Direction: "), Item::I(c.cells.i_periodicOBs[2])]);
         io.say(&[]);
 
         // (npar and nb_max limits of the original: arrays are sized to fit.)
         let l1 = [
             Item::S("np, nb, nbf, ivar_dt, dt "),
-            Item::I(c.np),
-            Item::I(c.nb),
-            Item::I(c.nbf),
-            Item::I(c.ivar_dt),
-            Item::R4(c.dt),
+            Item::I(c.phys.np),
+            Item::I(c.phys.nb),
+            Item::I(c.moving.nbf),
+            Item::I(c.clock.ivar_dt),
+            Item::R4(c.clock.dt),
         ];
-        let l2 = [Item::S("h = "), Item::R4(c.h)];
+        let l2 = [Item::S("h = "), Item::R4(c.kern.h)];
         let l3 = [
             Item::S("(dx0,dy0,dz0)="),
             Item::R4(dx0),
@@ -243,24 +247,30 @@ impl<X: Real> Sph<X> {
             Item::R4(dz0),
         ];
         let l4 = [
-            Item::R4(c.B),
-            Item::R4(c.viscos_val),
-            Item::R4(c.gamma),
-            Item::R4(c.rho0),
+            Item::R4(c.phys.B),
+            Item::R4(c.phys.viscos_val),
+            Item::R4(c.phys.gamma),
+            Item::R4(c.phys.rho0),
         ];
-        let l5 = [Item::S("Still Water Depth h_SWL = "), Item::R4(c.h_SWL)];
-        let l6 = [Item::S("CFL_number = "), Item::R4(c.CFL_number)];
-        let l7 = [Item::S("Using TVD, beta_lim =  "), Item::R4(c.beta_lim)];
+        let l5 = [
+            Item::S("Still Water Depth h_SWL = "),
+            Item::R4(c.phys.h_SWL),
+        ];
+        let l6 = [Item::S("CFL_number = "), Item::R4(c.clock.CFL_number)];
+        let l7 = [
+            Item::S("Using TVD, beta_lim =  "),
+            Item::R4(c.cons.beta_lim),
+        ];
         for l in [&l1[..], &l2, &l3, &l4, &l5, &l6] {
             io.log(l)?;
         }
-        if c.iTVD == 1 {
+        if c.cons.iTVD == 1 {
             io.log(&l7)?;
         }
         for l in [&l1[..], &l2, &l3, &l4, &l5, &l6] {
             io.say(l);
         }
-        if c.iTVD == 1 {
+        if c.cons.iTVD == 1 {
             io.say(&l7);
         }
         Ok(())
@@ -271,56 +281,56 @@ impl<X: Real> Sph<X> {
     fn derived_constants(&mut self, coef: f32) -> Result<()> {
         let io = &mut self.io;
         let c = &mut self.c;
-        c.nbfp1 = c.nbf + 1;
-        c.nbp1 = c.nb + 1;
+        c.moving.nbfp1 = c.moving.nbf + 1;
+        c.phys.nbp1 = c.phys.nb + 1;
 
-        if c.i_EoS == 1 {
-            c.cs0 = (c.gamma * c.B / c.rho0).sqrt();
-            io.both(&[Item::S("cs0=sqrt(gamma*B/rho0)= "), Item::R4(c.cs0)])?;
-            c.i_gamma = nint32(c.gamma);
+        if c.phys.i_EoS == 1 {
+            c.phys.cs0 = (c.phys.gamma * c.phys.B / c.phys.rho0).sqrt();
+            io.both(&[Item::S("cs0=sqrt(gamma*B/rho0)= "), Item::R4(c.phys.cs0)])?;
+            c.phys.i_gamma = nint32(c.phys.gamma);
             io.both(&[
                 Item::S("Integer gamma, i_gamma = nint(gamma) = "),
-                Item::I(c.i_gamma),
+                Item::I(c.phys.i_gamma),
             ])?;
         }
 
-        if c.i_algorithm == 2 {
-            c.nstep_verlet = 0;
+        if c.phys.i_algorithm == 2 {
+            c.march.nstep_verlet = 0;
         }
 
-        if c.iBC == 2 {
-            c.nstep_DBC = 0;
-            io.both(&[Item::S("ndt_DBCPerform "), Item::I(c.ndt_DBCPerform)])?;
+        if c.phys.iBC == 2 {
+            c.clock.nstep_DBC = 0;
+            io.both(&[Item::S("ndt_DBCPerform "), Item::I(c.clock.ndt_DBCPerform)])?;
         } else {
-            c.nstep_DBC = -1;
+            c.clock.nstep_DBC = -1;
         }
 
-        if c.lattice == 1 {
-            c.vnorm_mass = 1.0;
-        } else if c.lattice == 2 {
-            c.vnorm_mass = 0.5;
+        if c.cells.lattice == 1 {
+            c.cells.vnorm_mass = 1.0;
+        } else if c.cells.lattice == 2 {
+            c.cells.vnorm_mass = 0.5;
         }
-        io.both(&[Item::S("lattice    "), Item::I(c.lattice)])?;
-        io.both(&[Item::S("vnorm_mass "), Item::R4(c.vnorm_mass)])?;
-        if c.iBC == 1 {
+        io.both(&[Item::S("lattice    "), Item::I(c.cells.lattice)])?;
+        io.both(&[Item::S("vnorm_mass "), Item::R4(c.cells.vnorm_mass)])?;
+        if c.phys.iBC == 1 {
             let beta_coef2 = powc32(coef / 10.0, 2);
             let beta_coef = coef / 10.0;
-            c.one_over_beta_coef2 = 1.0 / beta_coef2;
-            c.one_over_beta_coef = 1.0 / beta_coef;
+            c.phys.one_over_beta_coef2 = 1.0 / beta_coef2;
+            c.phys.one_over_beta_coef = 1.0 / beta_coef;
         } else {
-            c.one_over_beta_coef2 = 0.0;
-            c.one_over_beta_coef = 0.0;
+            c.phys.one_over_beta_coef2 = 0.0;
+            c.phys.one_over_beta_coef = 0.0;
         }
 
-        if c.i_DensityFilter > 0 {
+        if c.phys.i_DensityFilter > 0 {
             io.both(&[
                 Item::S("Initialising ndt_FilterPerform "),
-                Item::I(c.ndt_FilterPerform),
+                Item::I(c.filter.ndt_FilterPerform),
             ])?;
         }
 
-        for i in 1..=c.np as usize {
-            c.TEp[i] = 0.0;
+        for i in 1..=c.phys.np as usize {
+            c.part.TEp[i] = 0.0;
         }
         Ok(())
     }
@@ -333,11 +343,11 @@ impl<X: Real> Sph<X> {
         let normals_ini = "NORMALS.init";
         let io = &mut self.io;
         let c = &self.c;
-        let l1 = [Item::S("i_restartRun "), Item::I(c.i_restartRun)];
+        let l1 = [Item::S("i_restartRun "), Item::I(c.clock.i_restartRun)];
         let n40 = format!("{:<40}", name_ini);
         let m40 = format!("{:<40}", normals_ini);
         let l2 = [Item::S("Reading in "), Item::S(&n40), Item::S(&m40)];
-        let l3 = [Item::S("Using dt "), Item::R4(c.dt)];
+        let l3 = [Item::S("Using dt "), Item::R4(c.clock.dt)];
         io.log(&l1)?;
         io.log(&l2)?;
         io.log(&l3)?;
@@ -348,19 +358,19 @@ impl<X: Real> Sph<X> {
 
         self.read_particles(&name_ini)?;
 
-        if self.c.iBC == 1 {
+        if self.c.phys.iBC == 1 {
             self.read_normals(normals_ini)?;
         } else {
-            self.c.nstart = 1;
+            self.c.bp.nstart = 1;
         }
-        self.c.nstart_minus1 = self.c.nstart - 1;
+        self.c.bp.nstart_minus1 = self.c.bp.nstart - 1;
 
         self.read_moving_objects(&MovingObjectsFile)?;
         let io = &mut self.io;
         let c = &self.c;
         io.both(&[
             Item::S(" All "),
-            Item::I(c.np),
+            Item::I(c.phys.np),
             Item::S(" initial points read successfully"),
         ])?;
         Ok(())
@@ -370,10 +380,10 @@ impl<X: Real> Sph<X> {
     fn sub_particle_scale_constants(&mut self, dx0: f32, dz0: f32) {
         let c = &mut self.c;
         // Sub-particle-scale constants.
-        c.dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
-        c.Smag = powc32(0.12 * c.dp, 2);
-        c.twoThirds = 2.0 / 3.0;
-        c.blin_const = c.twoThirds * 0.0066 * c.dp * c.dp;
+        c.visc.dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
+        c.visc.Smag = powc32(0.12 * c.visc.dp, 2);
+        c.visc.twoThirds = 2.0 / 3.0;
+        c.visc.blin_const = c.visc.twoThirds * 0.0066 * c.visc.dp * c.visc.dp;
     }
 
     /// pi, the multiples of h and the constants of the chosen kernel.
@@ -381,86 +391,94 @@ impl<X: Real> Sph<X> {
         let io = &mut self.io;
         let c = &mut self.c;
         // pi = 4.d0*datan(1.d0), stored in a REAL(4).
-        c.pi = (4.0f64 * 1.0f64.atan()) as f32;
-        c.twopi = 2.0 * c.pi;
+        c.kern.pi = (4.0f64 * 1.0f64.atan()) as f32;
+        c.kern.twopi = 2.0 * c.kern.pi;
 
         io.log(&[Item::S(" ")])?;
         io.log(&[Item::S(" -- Kernel Information --")])?;
-        io.log(&[Item::S("Kernel Choice = "), Item::I(c.i_kernel)])?;
+        io.log(&[Item::S("Kernel Choice = "), Item::I(c.phys.i_kernel)])?;
         io.log(&[Item::S(" ")])?;
 
-        c.two_h = 2.0 * c.h;
-        c.four_h = 4.0 * c.h;
-        c.six_h = 6.0 * c.h;
-        c.h_over_100 = 0.01 * c.h;
-        c.h_over_1000 = 0.001 * c.h;
+        c.kern.two_h = 2.0 * c.kern.h;
+        c.kern.four_h = 4.0 * c.kern.h;
+        c.kern.six_h = 6.0 * c.kern.h;
+        c.kern.h_over_100 = 0.01 * c.kern.h;
+        c.kern.h_over_1000 = 0.001 * c.kern.h;
 
-        c.h2 = c.h * c.h;
-        c.fourh2 = 4.0 * c.h2;
+        c.kern.h2 = c.kern.h * c.kern.h;
+        c.kern.fourh2 = 4.0 * c.kern.h2;
 
-        let pi = c.pi;
-        match c.i_kernel {
+        let pi = c.kern.pi;
+        match c.phys.i_kernel {
             1 => {
                 let gauss = 1.0f32;
                 let gauss2 = gauss * gauss;
-                c.a1 = 1.0 / pi;
-                c.a2 = c.a1 / (c.h * c.h);
-                c.aa = c.a1 / (c.h * c.h * c.h);
-                c.adh = c.a2;
-                c.f1 = -2.0 * c.aa / gauss2;
+                c.kern.a1 = 1.0 / pi;
+                c.kern.a2 = c.kern.a1 / (c.kern.h * c.kern.h);
+                c.kern.aa = c.kern.a1 / (c.kern.h * c.kern.h * c.kern.h);
+                c.filter.adh = c.kern.a2;
+                c.kern.f1 = -2.0 * c.kern.aa / gauss2;
                 io.log(&[Item::S("Gaussian kernel")])?;
-                io.log(&[Item::R4(c.a2), Item::R4(c.f1)])?;
+                io.log(&[Item::R4(c.kern.a2), Item::R4(c.kern.f1)])?;
                 let deltap2 = 0.5f32;
-                let Wdeltap = c.a2 * (-deltap2 / gauss2).exp();
-                c.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.od_Wdeltap)])?;
+                let Wdeltap = c.kern.a2 * (-deltap2 / gauss2).exp();
+                c.kern.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
             }
             2 => {
-                c.a1 = 10.0 / (pi * 7.0);
-                c.a2 = c.a1 / c.h2;
-                c.aa = c.a1 / (c.h2 * c.h);
-                c.b1 = 21.0 * c.a2 / 20.0;
-                c.e1 = 21.0 * c.aa / 20.0;
-                c.adh = c.b1;
-                io.log(&[Item::S("Quadratic Kernel"), Item::R4(c.aa)])?;
-                io.log(&[Item::S("b1,e1 "), Item::R4(c.b1), Item::R4(c.e1)])?;
+                c.kern.a1 = 10.0 / (pi * 7.0);
+                c.kern.a2 = c.kern.a1 / c.kern.h2;
+                c.kern.aa = c.kern.a1 / (c.kern.h2 * c.kern.h);
+                c.kern.b1 = 21.0 * c.kern.a2 / 20.0;
+                c.kern.e1 = 21.0 * c.kern.aa / 20.0;
+                c.filter.adh = c.kern.b1;
+                io.log(&[Item::S("Quadratic Kernel"), Item::R4(c.kern.aa)])?;
+                io.log(&[Item::S("b1,e1 "), Item::R4(c.kern.b1), Item::R4(c.kern.e1)])?;
             }
             3 => {
-                c.a1 = 10.0 / (pi * 7.0);
-                c.a2 = c.a1 / c.h2;
-                c.aa = c.a1 / (c.h2 * c.h);
-                c.adh = c.a2;
-                c.a24 = 0.25 * c.a2;
-                c.c1 = -3.0 * c.aa;
-                c.d1 = 9.0 * c.aa / 4.0;
-                c.c2 = -3.0 * c.aa / 4.0;
-                io.log(&[Item::S("cubic spline"), Item::R4(c.aa), Item::R4(c.a24)])?;
-                io.log(&[Item::R4(c.c1), Item::R4(c.a2), Item::R4(c.d1)])?;
+                c.kern.a1 = 10.0 / (pi * 7.0);
+                c.kern.a2 = c.kern.a1 / c.kern.h2;
+                c.kern.aa = c.kern.a1 / (c.kern.h2 * c.kern.h);
+                c.filter.adh = c.kern.a2;
+                c.kern.a24 = 0.25 * c.kern.a2;
+                c.kern.c1 = -3.0 * c.kern.aa;
+                c.kern.d1 = 9.0 * c.kern.aa / 4.0;
+                c.kern.c2 = -3.0 * c.kern.aa / 4.0;
+                io.log(&[
+                    Item::S("cubic spline"),
+                    Item::R4(c.kern.aa),
+                    Item::R4(c.kern.a24),
+                ])?;
+                io.log(&[
+                    Item::R4(c.kern.c1),
+                    Item::R4(c.kern.a2),
+                    Item::R4(c.kern.d1),
+                ])?;
                 let deltap = 1.0f32 / 1.5;
                 let Wdeltap =
-                    c.a2 * (1.0 - 1.5 * deltap * deltap + 0.75 * deltap * deltap * deltap);
-                c.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.od_Wdeltap)])?;
+                    c.kern.a2 * (1.0 - 1.5 * deltap * deltap + 0.75 * deltap * deltap * deltap);
+                c.kern.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
             }
             5 => {
-                c.Awen = 0.557 / c.h2;
-                c.Bwen = -2.7852 / (c.h2 * c.h);
-                c.adh = c.Awen;
+                c.kern.Awen = 0.557 / c.kern.h2;
+                c.kern.Bwen = -2.7852 / (c.kern.h2 * c.kern.h);
+                c.filter.adh = c.kern.Awen;
                 io.log(&[Item::S("Wendland kernel")])?;
-                io.log(&[Item::R4(c.Awen), Item::R4(c.Bwen)])?;
+                io.log(&[Item::R4(c.kern.Awen), Item::R4(c.kern.Bwen)])?;
                 let deltap = 0.5f32;
                 // (1-deltap*0.5)**4.0 is a real exponent: powf.
-                let Wdeltap = c.Awen
+                let Wdeltap = c.kern.Awen
                     * crate::fortran::intrinsics::powr32(1.0 - deltap * 0.5, 4.0)
                     * (2.0 * deltap + 1.0);
-                c.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.od_Wdeltap)])?;
+                c.kern.od_Wdeltap = 1.0 / Wdeltap;
+                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
             }
             _ => unreachable!("kernel validated by Options::select"),
         }
 
-        c.eta = 0.1 * c.h;
-        c.eta2 = c.eta * c.eta;
+        c.phys.eta = 0.1 * c.kern.h;
+        c.phys.eta2 = c.phys.eta * c.phys.eta;
         Ok(())
     }
 
@@ -477,41 +495,41 @@ impl<X: Real> Sph<X> {
         let io = &mut self.io;
         let c = &mut self.c;
         // Domain limits from the boundary particles.
-        c.xmin = c.xp[1].r4();
-        c.xmax = c.xp[1].r4();
-        c.zmin = c.zp[1].r4();
-        c.zmax = c.zp[1].r4();
-        for i in 2..=c.nb as usize {
-            if c.xp[i] > X::w(c.xmax) {
-                c.xmax = c.xp[i].r4();
+        c.cells.xmin = c.part.xp[1].r4();
+        c.cells.xmax = c.part.xp[1].r4();
+        c.cells.zmin = c.part.zp[1].r4();
+        c.cells.zmax = c.part.zp[1].r4();
+        for i in 2..=c.phys.nb as usize {
+            if c.part.xp[i] > X::w(c.cells.xmax) {
+                c.cells.xmax = c.part.xp[i].r4();
             }
-            if c.xp[i] < X::w(c.xmin) {
-                c.xmin = c.xp[i].r4();
+            if c.part.xp[i] < X::w(c.cells.xmin) {
+                c.cells.xmin = c.part.xp[i].r4();
             }
-            if c.zp[i] > X::w(c.zmax) {
-                c.zmax = c.zp[i].r4();
+            if c.part.zp[i] > X::w(c.cells.zmax) {
+                c.cells.zmax = c.part.zp[i].r4();
             }
-            if c.zp[i] < X::w(c.zmin) {
-                c.zmin = c.zp[i].r4();
+            if c.part.zp[i] < X::w(c.cells.zmin) {
+                c.cells.zmin = c.part.zp[i].r4();
             }
         }
 
-        c.xmax_container = c.xmax;
-        c.xmin_container = c.xmin;
-        c.zmin_container = c.zmin;
+        c.cells.xmax_container = c.cells.xmax;
+        c.cells.xmin_container = c.cells.xmin;
+        c.cells.zmin_container = c.cells.zmin;
 
-        if c.i_periodicOBs[0] == 1 {
-            c.xmax_container = c.xmax + c.vnorm_mass * dx0;
+        if c.cells.i_periodicOBs[0] == 1 {
+            c.cells.xmax_container = c.cells.xmax + c.cells.vnorm_mass * dx0;
         }
-        c.xmax_container_double = c.xmax_container as f64;
-        c.xmin_container_double = c.xmin_container as f64;
+        c.cells.xmax_container_double = c.cells.xmax_container as f64;
+        c.cells.xmin_container_double = c.cells.xmin_container as f64;
 
         let l1 = [
             Item::S("xmin_container, xmax_container = "),
-            Item::R4(c.xmin_container),
-            Item::R4(c.xmax_container),
+            Item::R4(c.cells.xmin_container),
+            Item::R4(c.cells.xmax_container),
         ];
-        let l2 = [Item::S("zmin_container = "), Item::R4(c.zmin)];
+        let l2 = [Item::S("zmin_container = "), Item::R4(c.cells.zmin)];
         io.log(&[Item::S(" ")])?;
         io.log(&l1)?;
         io.log(&l2)?;
@@ -527,46 +545,49 @@ impl<X: Real> Sph<X> {
     fn fluid_limits(&mut self) -> Result<()> {
         let io = &mut self.io;
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            if c.xp[i] > X::w(c.xmax) {
-                c.xmax = c.xp[i].r4();
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            if c.part.xp[i] > X::w(c.cells.xmax) {
+                c.cells.xmax = c.part.xp[i].r4();
             }
-            if c.xp[i] < X::w(c.xmin) {
-                c.xmin = c.xp[i].r4();
+            if c.part.xp[i] < X::w(c.cells.xmin) {
+                c.cells.xmin = c.part.xp[i].r4();
             }
-            if c.zp[i] > X::w(c.zmax) {
-                c.zmax = c.zp[i].r4();
+            if c.part.zp[i] > X::w(c.cells.zmax) {
+                c.cells.zmax = c.part.zp[i].r4();
             }
-            if c.zp[i] < X::w(c.zmin) {
-                c.zmin = c.zp[i].r4();
+            if c.part.zp[i] < X::w(c.cells.zmin) {
+                c.cells.zmin = c.part.zp[i].r4();
             }
         }
 
-        if c.i_periodicOBs[0] != 1 {
-            c.xmax += 0.1 * c.h;
+        if c.cells.i_periodicOBs[0] != 1 {
+            c.cells.xmax += 0.1 * c.kern.h;
         }
-        c.xmin -= 0.1 * c.h;
-        c.zmax += 0.1 * c.h;
-        c.zmin -= 0.1 * c.h;
+        c.cells.xmin -= 0.1 * c.kern.h;
+        c.cells.zmax += 0.1 * c.kern.h;
+        c.cells.zmin -= 0.1 * c.kern.h;
 
-        if c.iopt_wavemaker == 1 && c.i_paddleType == 2 {
+        if c.moving.iopt_wavemaker == 1 && c.moving.i_paddleType == 2 {
             io.say(&[Item::S("Correcting xmin for paddle ")]);
-            io.say(&[Item::S("Current xmin   = "), Item::R4(c.xmin)]);
-            io.say(&[Item::S("X_PaddleCentre = "), Item::R4(c.X_PaddleCentre)]);
-            io.say(&[Item::S("stroke         = "), Item::R4(c.stroke)]);
+            io.say(&[Item::S("Current xmin   = "), Item::R4(c.cells.xmin)]);
+            io.say(&[
+                Item::S("X_PaddleCentre = "),
+                Item::R4(c.moving.X_PaddleCentre),
+            ]);
+            io.say(&[Item::S("stroke         = "), Item::R4(c.moving.stroke)]);
             io.say(&[]);
-            let xmin_check = c.X_PaddleCentre - 1.5 * c.stroke;
-            if xmin_check < c.xmin {
-                c.xmin = xmin_check;
+            let xmin_check = c.moving.X_PaddleCentre - 1.5 * c.moving.stroke;
+            if xmin_check < c.cells.xmin {
+                c.cells.xmin = xmin_check;
             }
         }
 
-        c.zmax_ini = c.zmax;
-        c.xtrash = 2.0 * c.xmax;
-        c.ztrash = 0.0;
+        c.cells.zmax_ini = c.cells.zmax;
+        c.cells.xtrash = 2.0 * c.cells.xmax;
+        c.cells.ztrash = 0.0;
 
-        c.one_over_h = 1.0 / c.h;
-        c.one_over_2h = 1.0 / (2.0 * c.h);
+        c.kern.one_over_h = 1.0 / c.kern.h;
+        c.kern.one_over_2h = 1.0 / (2.0 * c.kern.h);
         Ok(())
     }
 
@@ -576,16 +597,16 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         // A particle far away (x = 1e30) makes the cell counts overflow an
         // integer before any estimate can be made: refuse it here, naming it.
-        let span_x = (c.xmax as f64 - c.xmin as f64) * c.one_over_2h as f64;
-        let span_z = (c.zmax as f64 - c.zmin as f64) * c.one_over_2h as f64;
+        let span_x = (c.cells.xmax as f64 - c.cells.xmin as f64) * c.kern.one_over_2h as f64;
+        let span_z = (c.cells.zmax as f64 - c.cells.zmin as f64) * c.kern.one_over_2h as f64;
         let fits = |s: f64| s.is_finite() && s < 1e9;
         if !(fits(span_x) && fits(span_z)) {
             let (axis, far) = if fits(span_z) {
-                ("x", &c.xp)
+                ("x", &c.part.xp)
             } else {
-                ("z", &c.zp)
+                ("z", &c.part.zp)
             };
-            let i = (1..=c.np as usize)
+            let i = (1..=c.phys.np as usize)
                 .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
                 .unwrap_or(1);
             return Err(Error::at(
@@ -597,37 +618,41 @@ impl<X: Real> Sph<X> {
                     axis,
                     far[i].r4(),
                     i,
-                    2.0 * c.h
+                    2.0 * c.kern.h
                 ),
             ));
         }
-        c.ncx = int32((c.xmax - c.xmin) * c.one_over_2h) + 1;
-        c.ncz = int32((c.zmax - c.zmin) * c.one_over_2h) + 1;
+        c.cells.ncx = int32((c.cells.xmax - c.cells.xmin) * c.kern.one_over_2h) + 1;
+        c.cells.ncz = int32((c.cells.zmax - c.cells.zmin) * c.kern.one_over_2h) + 1;
 
-        c.zcontrol = c.zmin + ((c.ncz * 2) as f32) * c.h;
+        c.cells.zcontrol = c.cells.zmin + ((c.cells.ncz * 2) as f32) * c.kern.h;
         io.log(&[
             Item::S("zcontrol "),
-            Item::R4(c.zcontrol),
-            Item::R4(c.zmax_ini),
+            Item::R4(c.cells.zcontrol),
+            Item::R4(c.cells.zmax_ini),
         ])?;
 
-        if c.i_periodicOBs[0] == 1 {
-            let ncx_min = int32((c.xmax_container - c.xmin) * c.one_over_2h);
-            if c.ncx > ncx_min {
-                c.ncx = ncx_min;
+        if c.cells.i_periodicOBs[0] == 1 {
+            let ncx_min = int32((c.cells.xmax_container - c.cells.xmin) * c.kern.one_over_2h);
+            if c.cells.ncx > ncx_min {
+                c.cells.ncx = ncx_min;
             }
             io.log(&[Item::S("Corrected ncx for X-Periodicity")])?;
             io.say(&[Item::S("Corrected ncx for X-Periodicity")]);
-            io.say(&[Item::S("ncx, ncx_min"), Item::I(c.ncx), Item::I(ncx_min)]);
+            io.say(&[
+                Item::S("ncx, ncx_min"),
+                Item::I(c.cells.ncx),
+                Item::I(ncx_min),
+            ]);
             io.say(&[
                 Item::S("xmin, xmax_container"),
-                Item::R4(c.xmin),
-                Item::R4(c.xmax_container),
+                Item::R4(c.cells.xmin),
+                Item::R4(c.cells.xmax_container),
             ]);
             io.say(&[
                 Item::S("xmin_container_double, xmax_container_double "),
-                Item::R8(c.xmin_container_double),
-                Item::R8(c.xmax_container_double),
+                Item::R8(c.cells.xmin_container_double),
+                Item::R8(c.cells.xmax_container_double),
             ]);
         }
         Ok(())
@@ -639,12 +664,12 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         // Before the grid is made (and before ncx*ncz, which can overflow):
         // one far-away particle makes it arbitrarily large.
-        let cells = (c.ncx.max(0) as u64) * (c.ncz.max(0) as u64);
+        let cells = (c.cells.ncx.max(0) as u64) * (c.cells.ncz.max(0) as u64);
         let cells_bytes = cells.saturating_mul(super::limits::BYTES_PER_CELL);
         let too_many = cells > i32::MAX as u64;
         if too_many || super::limits::check("", None, cells_bytes, "").is_err() {
             let ext = |f: &dyn Fn(usize) -> f64, max: bool| {
-                (1..=c.np as usize)
+                (1..=c.phys.np as usize)
                     .max_by(|&a, &b| {
                         let o = f(a).total_cmp(&f(b));
                         if max {
@@ -655,34 +680,34 @@ impl<X: Real> Sph<X> {
                     })
                     .unwrap_or(1)
             };
-            let ix = ext(&|i| c.xp[i].dble(), true);
-            let jx = ext(&|i| c.xp[i].dble(), false);
-            let iz = ext(&|i| c.zp[i].dble(), true);
-            let jz = ext(&|i| c.zp[i].dble(), false);
+            let ix = ext(&|i| c.part.xp[i].dble(), true);
+            let jx = ext(&|i| c.part.xp[i].dble(), false);
+            let iz = ext(&|i| c.part.zp[i].dble(), true);
+            let jz = ext(&|i| c.part.zp[i].dble(), false);
             // The axis with more cells, and its extreme farther from 0.
-            let (ext_i, axis, v) = if c.ncx >= c.ncz {
-                let i = if c.xp[ix].dble().abs() >= c.xp[jx].dble().abs() {
+            let (ext_i, axis, v) = if c.cells.ncx >= c.cells.ncz {
+                let i = if c.part.xp[ix].dble().abs() >= c.part.xp[jx].dble().abs() {
                     ix
                 } else {
                     jx
                 };
-                (i, "x", c.xp[i].dble())
+                (i, "x", c.part.xp[i].dble())
             } else {
-                let i = if c.zp[iz].dble().abs() >= c.zp[jz].dble().abs() {
+                let i = if c.part.zp[iz].dble().abs() >= c.part.zp[jz].dble().abs() {
                     iz
                 } else {
                     jz
                 };
-                (i, "z", c.zp[i].dble())
+                (i, "z", c.part.zp[i].dble())
             };
             let what = format!(
                 "{} = {:e} (particle {}) makes the cell grid {} x {} cells of 2h = {:e}, which",
                 axis,
                 v,
                 ext_i,
-                c.ncx,
-                c.ncz,
-                2.0 * c.h
+                c.cells.ncx,
+                c.cells.ncz,
+                2.0 * c.kern.h
             );
             if too_many {
                 return Err(Error::at(
@@ -697,29 +722,41 @@ impl<X: Real> Sph<X> {
             }
             return super::limits::check("IPART", Some(ext_i), cells_bytes, &what);
         }
-        c.nct = c.ncx * c.ncz;
-        if c.ncx < 1 || c.ncz < 1 {
+        c.cells.nct = c.cells.ncx * c.cells.ncz;
+        if c.cells.ncx < 1 || c.cells.ncz < 1 {
             return Err(Error::file(
                 "IPART",
                 format!(
                     "the particles span no cell (ncx = {}, ncz = {}): check the positions and h",
-                    c.ncx, c.ncz
+                    c.cells.ncx, c.cells.ncz
                 ),
             ));
         }
-        c.ncz_ini = c.ncz;
-        c.nct_ini = c.nct;
+        c.cells.ncz_ini = c.cells.ncz;
+        c.cells.nct_ini = c.cells.nct;
 
-        io.log(&[Item::S("xmin, xmax = "), Item::R4(c.xmin), Item::R4(c.xmax)])?;
-        io.log(&[Item::S("zmin, zmax = "), Item::R4(c.zmin), Item::R4(c.zmax)])?;
-        io.log(&[Item::S("ncx/z    = "), Item::I(c.ncx), Item::I(c.ncz)])?;
-        io.log(&[Item::S("nct= "), Item::I(c.nct)])?;
+        io.log(&[
+            Item::S("xmin, xmax = "),
+            Item::R4(c.cells.xmin),
+            Item::R4(c.cells.xmax),
+        ])?;
+        io.log(&[
+            Item::S("zmin, zmax = "),
+            Item::R4(c.cells.zmin),
+            Item::R4(c.cells.zmax),
+        ])?;
+        io.log(&[
+            Item::S("ncx/z    = "),
+            Item::I(c.cells.ncx),
+            Item::I(c.cells.ncz),
+        ])?;
+        io.log(&[Item::S("nct= "), Item::I(c.cells.nct)])?;
 
-        c.ncall11 = 1 - c.ncx;
-        c.ncall12 = c.ncx - 1 + c.ncx;
-        c.ncall13 = c.ncx + 1 - c.ncx;
+        c.clock.ncall11 = 1 - c.cells.ncx;
+        c.clock.ncall12 = c.cells.ncx - 1 + c.cells.ncx;
+        c.clock.ncall13 = c.cells.ncx + 1 - c.cells.ncx;
 
-        let nct = c.nct as usize;
+        let nct = c.cells.nct as usize;
         c.ensure_cells(nct);
         Ok(())
     }
@@ -728,16 +765,16 @@ impl<X: Real> Sph<X> {
     /// floating-body file to read.
     fn restart_choice(&mut self) -> Result<(String, String)> {
         let fresh = |c: &mut super::Common<X>| {
-            c.itime = 0;
-            c.ngrab = 0;
-            c.grab_P = 0.0;
-            c.grab_E = 0.0;
+            c.clock.itime = 0;
+            c.clock.ngrab = 0;
+            c.clock.grab_P = 0.0;
+            c.clock.grab_E = 0.0;
             ("IPART".to_string(), "Floating_Bodies.txt".to_string())
         };
-        let r = if self.c.i_restartRun >= 1 {
+        let r = if self.c.clock.i_restartRun >= 1 {
             self.read_restart_record()?;
-            if self.c.itime > 0 {
-                let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
+            if self.c.clock.itime > 0 {
+                let supp = crate::fortran::edit::im(self.c.clock.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
                 self.io.say(&[Item::S(&format!("{:<40}", name))]);
                 (name, "Floating_Bodies.RESTART".to_string())
@@ -761,10 +798,10 @@ impl<X: Real> Sph<X> {
         let line = self.restart_line()?;
         let (vals, ok) = restart_fields(&line);
         // Exact: each value came from an i32 or an f32.
-        self.c.itime = vals[0] as i32;
-        self.c.time = vals[1] as f32;
-        self.c.ngrab = vals[2] as i32;
-        self.c.dt = vals[3] as f32;
+        self.c.clock.itime = vals[0] as i32;
+        self.c.clock.time = vals[1] as f32;
+        self.c.clock.ngrab = vals[2] as i32;
+        self.c.clock.dt = vals[3] as f32;
         // The original's READ takes the err= branch on a field that is
         // no number and starts afresh from IPART without a word; a
         // restart the user asked for then silently is not one.
@@ -776,7 +813,7 @@ impl<X: Real> Sph<X> {
                     "'{}' is not a restart record (itime, time, ngrab, dt in format \
                      i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
                     crate::fortran::listread::excerpt(line.trim()),
-                    self.c.i_restartRun
+                    self.c.clock.i_restartRun
                 ),
             ));
         }
@@ -785,10 +822,10 @@ impl<X: Real> Sph<X> {
         // or end the run at once without a word.
         let c = &self.c;
         for (what, v, cols) in [
-            ("itime", c.itime as f64, "1-8"),
-            ("time", c.time as f64, "9-24"),
-            ("ngrab", c.ngrab as f64, "25-32"),
-            ("dt", c.dt as f64, "33-48"),
+            ("itime", c.clock.itime as f64, "1-8"),
+            ("time", c.clock.time as f64, "9-24"),
+            ("ngrab", c.clock.ngrab as f64, "25-32"),
+            ("dt", c.clock.dt as f64, "33-48"),
         ] {
             crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
                 Error::at(
@@ -800,7 +837,7 @@ impl<X: Real> Sph<X> {
                         m,
                         cols,
                         crate::fortran::listread::excerpt(line.trim()),
-                        c.i_restartRun
+                        c.clock.i_restartRun
                     ),
                 )
             })?;
@@ -816,7 +853,7 @@ impl<X: Real> Sph<X> {
                 "RESTART",
                 format!(
                     "i_restartRun = {} but RESTART cannot be read: {}",
-                    self.c.i_restartRun, e
+                    self.c.clock.i_restartRun, e
                 ),
             )
         })?;
@@ -842,7 +879,7 @@ impl<X: Real> Sph<X> {
         if text.ends_with('\n') {
             lines.pop();
         }
-        let np = self.c.np as usize;
+        let np = self.c.phys.np as usize;
         if lines.len() < np {
             return Err(Error::at(
                 name,
@@ -888,61 +925,63 @@ impl<X: Real> Sph<X> {
     /// scheme starts from.
     fn set_particle(&mut self, i: usize, pos: &[X], rest: &[f32]) {
         let c = &mut self.c;
-        c.xp[i] = pos[0];
-        c.zp[i] = pos[1];
-        c.up[i] = rest[0];
-        c.wp[i] = rest[1];
-        c.rhop[i] = rest[2];
-        c.p[i] = rest[3];
-        c.pm[i] = rest[4];
-        let (pp, cs) = self.equation_of_state(self.c.rhop[i], self.c.TEp[i]);
+        c.part.xp[i] = pos[0];
+        c.part.zp[i] = pos[1];
+        c.part.up[i] = rest[0];
+        c.part.wp[i] = rest[1];
+        c.part.rhop[i] = rest[2];
+        c.part.p[i] = rest[3];
+        c.part.pm[i] = rest[4];
+        let (pp, cs) = self.equation_of_state(self.c.part.rhop[i], self.c.part.TEp[i]);
         let c = &mut self.c;
-        c.p[i] = pp;
-        c.cs[i] = cs;
+        c.part.p[i] = pp;
+        c.part.cs[i] = cs;
 
-        if c.i_algorithm == 2 {
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.rhoo[i] = c.rhop[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-            c.TEo[i] = c.TEp[i];
-        } else if c.i_algorithm == 4 {
-            c.udot[i] = 0.0;
-            c.wdot[i] = 0.0;
-            c.udoto[i] = 0.0;
-            c.wdoto[i] = 0.0;
-            c.udotm1[i] = 0.0;
-            c.wdotm1[i] = 0.0;
-            c.rdot[i] = 0.0;
-            c.rdoto[i] = 0.0;
-            c.rdotm1[i] = 0.0;
+        if c.phys.i_algorithm == 2 {
+            c.part.xo[i] = c.part.xp[i];
+            c.part.zo[i] = c.part.zp[i];
+            c.part.rhoo[i] = c.part.rhop[i];
+            c.part.uo[i] = c.part.up[i];
+            c.part.wo[i] = c.part.wp[i];
+            c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
+            c.part.TEo[i] = c.part.TEp[i];
+        } else if c.phys.i_algorithm == 4 {
+            c.part.udot[i] = 0.0;
+            c.part.wdot[i] = 0.0;
+            c.march.udoto[i] = 0.0;
+            c.march.wdoto[i] = 0.0;
+            c.march.udotm1[i] = 0.0;
+            c.march.wdotm1[i] = 0.0;
+            c.part.rdot[i] = 0.0;
+            c.march.rdoto[i] = 0.0;
+            c.march.rdotm1[i] = 0.0;
         }
 
-        c.iflag[i] = 1;
-        c.pVol[i] = c.pm[i] / c.rhop[i];
+        c.cells.iflag[i] = 1;
+        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
 
-        if c.iRiemannSolver == 1 {
-            c.Volrho[i] = c.pm[i];
-            c.Volrhou[i] = c.pVol[i] * c.rhop[i] * c.up[i];
-            c.Volrhow[i] = c.pVol[i] * c.rhop[i] * c.wp[i];
-            c.TotalE[i] = c.rhop[i] * (c.TEp[i] + 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]));
-            c.VolTotalE[i] = c.pVol[i] * c.TotalE[i];
+        if c.cons.iRiemannSolver == 1 {
+            c.cons.Volrho[i] = c.part.pm[i];
+            c.cons.Volrhou[i] = c.filter.pVol[i] * c.part.rhop[i] * c.part.up[i];
+            c.cons.Volrhow[i] = c.filter.pVol[i] * c.part.rhop[i] * c.part.wp[i];
+            c.cons.TotalE[i] = c.part.rhop[i]
+                * (c.part.TEp[i]
+                    + 0.5 * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]));
+            c.cons.VolTotalE[i] = c.filter.pVol[i] * c.cons.TotalE[i];
         }
     }
 
     /// NORMALS.init of the repulsive-force boundary (iBC = 1).
     fn read_normals(&mut self, name: &str) -> Result<()> {
         let mut r = self.open_input(name)?;
-        for i in 1..=self.c.nb as usize {
+        for i in 1..=self.c.phys.nb as usize {
             let c = &mut self.c;
-            let [a, b, cc, d] = &mut c.iBP_Pointer_Info[i];
-            let [e, f] = &mut c.BP_xz_Data[i];
+            let [a, b, cc, d] = &mut c.bp.iBP_Pointer_Info[i];
+            let [e, f] = &mut c.bp.BP_xz_Data[i];
             r.read(
                 &mut [
-                    Slot::R4(&mut c.xnb[i]),
-                    Slot::R4(&mut c.znb[i]),
+                    Slot::R4(&mut c.bp.xnb[i]),
+                    Slot::R4(&mut c.bp.znb[i]),
                     Slot::I(a),
                     Slot::I(b),
                     Slot::I(cc),
@@ -953,8 +992,8 @@ impl<X: Real> Sph<X> {
                 "boundary normal record",
             )?;
             for k in [2usize, 3] {
-                let n = c.iBP_Pointer_Info[i][k];
-                if n < 1 || n > c.np {
+                let n = c.bp.iBP_Pointer_Info[i][k];
+                if n < 1 || n > c.phys.np {
                     return Err(Error::at(
                         name,
                         r.line(),
@@ -967,13 +1006,13 @@ impl<X: Real> Sph<X> {
             }
         }
         let c = &mut self.c;
-        c.nstart = c.nbp1;
-        self.updateNormals_2D(1, self.c.nb);
+        c.bp.nstart = c.phys.nbp1;
+        self.updateNormals_2D(1, self.c.phys.nb);
         let c = &mut self.c;
-        c.two_alpha_h = 2.0 * 1.3;
-        c.rNum_h = 3.0 * c.h;
-        c.one_over_rNum_h = 1.0 / c.rNum_h;
-        c.one_over_r_ij_dot_n = 1.3 / c.h;
+        c.bp.two_alpha_h = 2.0 * 1.3;
+        c.bp.rNum_h = 3.0 * c.kern.h;
+        c.bp.one_over_rNum_h = 1.0 / c.bp.rNum_h;
+        c.bp.one_over_r_ij_dot_n = 1.3 / c.kern.h;
         Ok(())
     }
 
@@ -991,26 +1030,29 @@ impl<X: Real> Sph<X> {
     fn read_gate_file(&mut self) -> Result<()> {
         let mut r = crate::inputs::Reader::new(self.open_input("gate")?, File::Gate);
         let c = &mut self.c;
-        r.read(&mut [Slot::I(&mut c.iopt_gate)], "iopt_gate")?;
-        if c.iopt_gate == 1 {
-            r.read(&mut [Slot::I(&mut c.ngate_ini)], "ngate_ini")?;
-            r.read(&mut [Slot::I(&mut c.ngate_end)], "ngate_end")?;
+        r.read(&mut [Slot::I(&mut c.moving.iopt_gate)], "iopt_gate")?;
+        if c.moving.iopt_gate == 1 {
+            r.read(&mut [Slot::I(&mut c.moving.ngate_ini)], "ngate_ini")?;
+            r.read(&mut [Slot::I(&mut c.moving.ngate_end)], "ngate_end")?;
             r.read(
-                &mut [Slot::R4(&mut c.VXgate), Slot::R4(&mut c.VZgate)],
+                &mut [
+                    Slot::R4(&mut c.moving.VXgate),
+                    Slot::R4(&mut c.moving.VZgate),
+                ],
                 "VXgate,VZgate",
             )?;
-            r.read(&mut [Slot::R4(&mut c.tgate)], "tgate")?;
+            r.read(&mut [Slot::R4(&mut c.clock.tgate)], "tgate")?;
             check_range(
                 "gate",
                 r.line(),
                 "ngate_ini..ngate_end",
-                c.ngate_ini,
-                c.ngate_end,
-                c.np,
+                c.moving.ngate_ini,
+                c.moving.ngate_end,
+                c.phys.np,
             )?;
         } else {
-            c.ngate_ini = 1;
-            c.ngate_end = 0;
+            c.moving.ngate_ini = 1;
+            c.moving.ngate_end = 0;
         }
         Ok(())
     }
@@ -1019,41 +1061,53 @@ impl<X: Real> Sph<X> {
     fn read_wavemaker_file(&mut self) -> Result<()> {
         let mut r = crate::inputs::Reader::new(self.open_input("wavemaker")?, File::Wavemaker);
         let c = &mut self.c;
-        r.read(&mut [Slot::I(&mut c.iopt_wavemaker)], "iopt_wavemaker")?;
-        if c.iopt_wavemaker == 1 {
+        r.read(
+            &mut [Slot::I(&mut c.moving.iopt_wavemaker)],
+            "iopt_wavemaker",
+        )?;
+        if c.moving.iopt_wavemaker == 1 {
             let mut X_PaddleStart = 0f32;
-            r.read(&mut [Slot::I(&mut c.i_paddleType)], "i_paddleType")?;
-            r.read(&mut [Slot::I(&mut c.nwavemaker_ini)], "nwavemaker_ini")?;
-            r.read(&mut [Slot::I(&mut c.nwavemaker_end)], "nwavemaker_end")?;
-            r.read(&mut [Slot::R4(&mut c.X_PaddleCentre)], "X_PaddleCentre")?;
+            r.read(&mut [Slot::I(&mut c.moving.i_paddleType)], "i_paddleType")?;
+            r.read(
+                &mut [Slot::I(&mut c.moving.nwavemaker_ini)],
+                "nwavemaker_ini",
+            )?;
+            r.read(
+                &mut [Slot::I(&mut c.moving.nwavemaker_end)],
+                "nwavemaker_end",
+            )?;
+            r.read(
+                &mut [Slot::R4(&mut c.moving.X_PaddleCentre)],
+                "X_PaddleCentre",
+            )?;
             r.read(&mut [Slot::R4(&mut X_PaddleStart)], "X_PaddleStart")?;
-            r.read(&mut [Slot::R4(&mut c.paddle_SWL)], "paddle_SWL")?;
-            r.read(&mut [Slot::R4(&mut c.flap_length)], "flap_length")?;
-            r.read(&mut [Slot::R4(&mut c.stroke)], "stroke")?;
-            r.read(&mut [Slot::R4(&mut c.twavemaker)], "twavemaker")?;
+            r.read(&mut [Slot::R4(&mut c.moving.paddle_SWL)], "paddle_SWL")?;
+            r.read(&mut [Slot::R4(&mut c.moving.flap_length)], "flap_length")?;
+            r.read(&mut [Slot::R4(&mut c.moving.stroke)], "stroke")?;
+            r.read(&mut [Slot::R4(&mut c.clock.twavemaker)], "twavemaker")?;
             let mut paddle_fileName = String::new();
             r.read(&mut [Slot::S(&mut paddle_fileName)], "paddle_fileName")?;
             let paddle_line = r.line();
             // character(LEN=40): longer names are cut, as in the original.
             let paddle_fileName: String = paddle_fileName.chars().take(40).collect();
-            r.read(&mut [Slot::I(&mut c.Nfreq)], "Nfreq")?;
+            r.read(&mut [Slot::I(&mut c.moving.Nfreq)], "Nfreq")?;
             check_range(
                 "wavemaker",
                 r.line(),
                 "nwavemaker_ini..nwavemaker_end",
-                c.nwavemaker_ini,
-                c.nwavemaker_end,
-                c.np,
+                c.moving.nwavemaker_ini,
+                c.moving.nwavemaker_end,
+                c.phys.np,
             )?;
-            let nf = c.Nfreq.max(0) as usize;
+            let nf = c.moving.Nfreq.max(0) as usize;
             // Index 0 is unused (the Fortran arrays start at 1); the tables
             // grow as the records are read, so a wrong, huge Nfreq ends as a
             // short-file error, not as an attempt to reserve the memory.
             for v in [
-                &mut c.A_wavemaker,
-                &mut c.Period,
-                &mut c.phase,
-                &mut c.twinitial,
+                &mut c.moving.A_wavemaker,
+                &mut c.moving.Period,
+                &mut c.moving.phase,
+                &mut c.moving.twinitial,
             ] {
                 v.clear();
                 v.push(0.0);
@@ -1064,35 +1118,35 @@ impl<X: Real> Sph<X> {
                 r.read(&mut [Slot::R4(&mut per)], "Period")?;
                 r.read(&mut [Slot::R4(&mut ph)], "phase")?;
                 r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
-                c.A_wavemaker.push(a);
-                c.Period.push(per);
-                c.phase.push(ph);
-                c.twinitial.push(tw);
+                c.moving.A_wavemaker.push(a);
+                c.moving.Period.push(per);
+                c.moving.phase.push(ph);
+                c.moving.twinitial.push(tw);
             }
             for v in [
-                &mut c.A_wavemaker,
-                &mut c.Period,
-                &mut c.phase,
-                &mut c.twinitial,
+                &mut c.moving.A_wavemaker,
+                &mut c.moving.Period,
+                &mut c.moving.phase,
+                &mut c.moving.twinitial,
             ] {
                 v.push(0.0);
             }
-            for i in 1..=c.nb as usize {
-                c.xp_ini[i] = c.xp[i].r4();
+            for i in 1..=c.phys.nb as usize {
+                c.moving.xp_ini[i] = c.part.xp[i].r4();
             }
-            c.A_wavemaker[nf + 1] = c.A_wavemaker[nf];
-            c.Period[nf + 1] = c.Period[nf];
-            c.phase[nf + 1] = 0.0;
-            c.twinitial[nf + 1] = 100.0 * c.tmax;
-            c.ind_wm = 0;
-            c.ind1_wm = 1;
+            c.moving.A_wavemaker[nf + 1] = c.moving.A_wavemaker[nf];
+            c.moving.Period[nf + 1] = c.moving.Period[nf];
+            c.moving.phase[nf + 1] = 0.0;
+            c.moving.twinitial[nf + 1] = 100.0 * c.clock.tmax;
+            c.moving.ind_wm = 0;
+            c.moving.ind1_wm = 1;
 
-            if c.i_paddleType == 3 {
+            if c.moving.i_paddleType == 3 {
                 self.read_paddle_file(&paddle_fileName, paddle_line)?;
             }
         } else {
-            c.nwavemaker_ini = 1;
-            c.nwavemaker_end = 0;
+            c.moving.nwavemaker_ini = 1;
+            c.moving.nwavemaker_end = 0;
         }
         Ok(())
     }
@@ -1103,11 +1157,11 @@ impl<X: Real> Sph<X> {
             crate::inputs::Reader::new(self.open_input("Tsunami_Landslide.txt")?, File::Wedge);
         let c = &mut self.c;
         r.read(
-            &mut [Slot::I(&mut c.iopt_RaichlenWedge)],
+            &mut [Slot::I(&mut c.moving.iopt_RaichlenWedge)],
             "iopt_RaichlenWedge",
         )?;
-        if c.iopt_RaichlenWedge == 1 {
-            r.read(&mut [Slot::R4(&mut c.bslope)], "bslope")?;
+        if c.moving.iopt_RaichlenWedge == 1 {
+            r.read(&mut [Slot::R4(&mut c.moving.bslope)], "bslope")?;
             let io = &mut self.io;
             io.log(&[Item::S(" ")])?;
             io.log(&[Item::S("-- Opening Raichlen Wedge Input Files --")])?;
@@ -1117,9 +1171,9 @@ impl<X: Real> Sph<X> {
             io.say(&[Item::S(" ")]);
             self.read_wedge_file()?;
             let c = &mut self.c;
-            for i in c.nbf as usize + 1..=c.nb as usize {
-                c.xp_Wedge_initial[i - c.nbf as usize] = c.xp[i].r4();
-                c.zp_Wedge_initial[i - c.nbf as usize] = c.zp[i].r4();
+            for i in c.moving.nbf as usize + 1..=c.phys.nb as usize {
+                c.moving.xp_Wedge_initial[i - c.moving.nbf as usize] = c.part.xp[i].r4();
+                c.moving.zp_Wedge_initial[i - c.moving.nbf as usize] = c.part.zp[i].r4();
             }
             let io = &mut self.io;
             io.log(&[Item::S("Wedge info loaded")])?;
@@ -1137,18 +1191,18 @@ impl<X: Real> Sph<X> {
             crate::inputs::Reader::new(self.open_input(MovingObjectsFile)?, File::FloatingBodies);
         let c = &mut self.c;
         r.read(
-            &mut [Slot::I(&mut c.iopt_FloatingBodies)],
+            &mut [Slot::I(&mut c.rigid.iopt_FloatingBodies)],
             "iopt_FloatingBodies",
         )?;
-        for v in c.i_FB_Pointer_Info.iter_mut() {
+        for v in c.rigid.i_FB_Pointer_Info.iter_mut() {
             *v = 0;
         }
-        if c.iopt_FloatingBodies == 1 {
-            r.read(&mut [Slot::I(&mut c.nbfm)], "nbfm")?;
+        if c.rigid.iopt_FloatingBodies == 1 {
+            r.read(&mut [Slot::I(&mut c.moving.nbfm)], "nbfm")?;
             self.io.say(&[]);
             self.io
                 .say(&[Item::S("-- Opening Floating Body Input Files --")]);
-            let mut i_ini = self.c.nbfm + 1;
+            let mut i_ini = self.c.moving.nbfm + 1;
             let mut num_FB_counter = 0;
             loop {
                 let mut i_num_FB = 0i32;
@@ -1175,37 +1229,41 @@ impl<X: Real> Sph<X> {
                 self.read_floating_body(&mut r, k, MovingObjectsFile)?;
                 self.say_floating_body(i_num_FB, k);
                 let c = &mut self.c;
-                for i in i_ini.max(1) as usize..=c.nb_FB[k].max(0) as usize {
-                    c.i_FB_Pointer_Info[i] = i_num_FB;
-                    c.xp_minus_R0[i] = c.xp[i] - c.Box_XC[k];
-                    c.zp_minus_R0[i] = c.zp[i] - c.Box_ZC[k];
+                for i in i_ini.max(1) as usize..=c.rigid.nb_FB[k].max(0) as usize {
+                    c.rigid.i_FB_Pointer_Info[i] = i_num_FB;
+                    c.rigid.xp_minus_R0[i] = c.part.xp[i] - c.rigid.Box_XC[k];
+                    c.rigid.zp_minus_R0[i] = c.part.zp[i] - c.rigid.Box_ZC[k];
                 }
-                c.BodyForce_x = 0.0;
-                c.BodyForce_z = 0.0;
-                for v in c.X_nonFriction.iter_mut() {
+                c.rigid.BodyForce_x = 0.0;
+                c.rigid.BodyForce_z = 0.0;
+                for v in c.rigid.X_nonFriction.iter_mut() {
                     *v = 0.0;
                 }
-                for v in c.Z_nonFriction.iter_mut() {
+                for v in c.rigid.Z_nonFriction.iter_mut() {
                     *v = 0.0;
                 }
-                i_ini = c.nb_FB[k] + 1;
+                i_ini = c.rigid.nb_FB[k] + 1;
                 num_FB_counter += 1;
-                c.u_parallel_max = c.cs0 * 1.0e-4;
-                c.one_over_u_parallel_max = 1.0 / c.u_parallel_max;
+                c.rigid.u_parallel_max = c.phys.cs0 * 1.0e-4;
+                c.rigid.one_over_u_parallel_max = 1.0 / c.rigid.u_parallel_max;
                 self.io.say(&[]);
             }
             let c = &mut self.c;
-            c.num_FB = num_FB_counter;
+            c.rigid.num_FB = num_FB_counter;
             let io = &mut self.io;
             io.say(&[
                 Item::S("Number of Floating Bodies, num_FB "),
-                Item::I(c.num_FB),
+                Item::I(c.rigid.num_FB),
             ]);
-            io.say(&[Item::S("nbfm, nstart "), Item::I(c.nbfm), Item::I(c.nstart)]);
+            io.say(&[
+                Item::S("nbfm, nstart "),
+                Item::I(c.moving.nbfm),
+                Item::I(c.bp.nstart),
+            ]);
             io.say(&[Item::S("--- Floating Body info loaded ---")]);
             io.say(&[]);
         }
-        self.opt.floating_bodies = self.c.iopt_FloatingBodies == 1;
+        self.opt.floating_bodies = self.c.rigid.iopt_FloatingBodies == 1;
 
         self.moving_objects_summary()
     }
@@ -1221,44 +1279,50 @@ impl<X: Real> Sph<X> {
         MovingObjectsFile: &str,
     ) -> Result<()> {
         let c = &mut self.c;
-        r.read(&mut [Slot::R4(&mut c.bigMass[k])], "bigMass")?;
-        r.read(&mut [Slot::R4(&mut c.bigInertiaYY[k])], "bigInertiaYY")?;
+        r.read(&mut [Slot::R4(&mut c.rigid.bigMass[k])], "bigMass")?;
+        r.read(
+            &mut [Slot::R4(&mut c.rigid.bigInertiaYY[k])],
+            "bigInertiaYY",
+        )?;
         r.read(
             &mut [
-                Slot::R4(&mut c.XcylinderDimension[k]),
-                Slot::R4(&mut c.ZcylinderDimension[k]),
+                Slot::R4(&mut c.rigid.XcylinderDimension[k]),
+                Slot::R4(&mut c.rigid.ZcylinderDimension[k]),
             ],
             "XcylinderDimension,ZcylinderDimension",
         )?;
         r.read(
-            &mut [Slot::R4(&mut c.cylinderDensity[k])],
+            &mut [Slot::R4(&mut c.rigid.cylinderDensity[k])],
             "cylinderDensity",
         )?;
         r.read(
-            &mut [Slot::R4(&mut c.FB_SpecificWeight[k])],
+            &mut [Slot::R4(&mut c.rigid.FB_SpecificWeight[k])],
             "FB_SpecificWeight",
         )?;
-        r.read(&mut [Slot::R4(&mut c.friction_coeff[k])], "friction_coeff")?;
+        r.read(
+            &mut [Slot::R4(&mut c.rigid.friction_coeff[k])],
+            "friction_coeff",
+        )?;
         read_pair_x(
             &mut r.r,
-            &mut c.Box_XC[k],
-            &mut c.Box_ZC[k],
+            &mut c.rigid.Box_XC[k],
+            &mut c.rigid.Box_ZC[k],
             "Box_XC,Box_ZC",
         )?;
         r.read(
             &mut [
-                Slot::R4(&mut c.bigU[k]),
-                Slot::R4(&mut c.bigW[k]),
-                Slot::R4(&mut c.bigOmegaY[k]),
+                Slot::R4(&mut c.rigid.bigU[k]),
+                Slot::R4(&mut c.rigid.bigW[k]),
+                Slot::R4(&mut c.rigid.bigOmegaY[k]),
             ],
             "bigU,bigW,bigOmegaY",
         )?;
-        r.read(&mut [Slot::I(&mut c.nb_FB[k])], "nb_FB")?;
-        if c.nb_FB[k] > c.np {
+        r.read(&mut [Slot::I(&mut c.rigid.nb_FB[k])], "nb_FB")?;
+        if c.rigid.nb_FB[k] > c.phys.np {
             return Err(Error::at(
                 MovingObjectsFile,
                 r.line(),
-                format!("nb_FB = {} is beyond np = {}", c.nb_FB[k], c.np),
+                format!("nb_FB = {} is beyond np = {}", c.rigid.nb_FB[k], c.phys.np),
             ));
         }
         Ok(())
@@ -1271,39 +1335,39 @@ impl<X: Real> Sph<X> {
         let io = &mut self.io;
         io.say(&[Item::S("i_num_FB     "), Item::I(i_num_FB)]);
         for (label, v) in [
-            ("bigMass      ", c.bigMass[k]),
-            ("bigInertiaYY ", c.bigInertiaYY[k]),
-            ("XcylinderDimension ", c.XcylinderDimension[k]),
-            ("ZcylinderDimension ", c.ZcylinderDimension[k]),
-            ("cylinderDensity    ", c.cylinderDensity[k]),
-            ("SpecificWeight     ", c.FB_SpecificWeight[k]),
-            ("friction_coeff     ", c.friction_coeff[k]),
+            ("bigMass      ", c.rigid.bigMass[k]),
+            ("bigInertiaYY ", c.rigid.bigInertiaYY[k]),
+            ("XcylinderDimension ", c.rigid.XcylinderDimension[k]),
+            ("ZcylinderDimension ", c.rigid.ZcylinderDimension[k]),
+            ("cylinderDensity    ", c.rigid.cylinderDensity[k]),
+            ("SpecificWeight     ", c.rigid.FB_SpecificWeight[k]),
+            ("friction_coeff     ", c.rigid.friction_coeff[k]),
         ] {
             io.say(&[Item::S(label), Item::R4(v)]);
         }
         io.say(&[Item::S("Initial Conditions:")]);
         io.say(&[
             Item::S("Box_XC, Box_ZC    "),
-            c.Box_XC[k].item(),
-            c.Box_ZC[k].item(),
+            c.rigid.Box_XC[k].item(),
+            c.rigid.Box_ZC[k].item(),
         ]);
         io.say(&[
             Item::S("bigU, bigW  "),
-            Item::R4(c.bigU[k]),
-            Item::R4(c.bigW[k]),
+            Item::R4(c.rigid.bigU[k]),
+            Item::R4(c.rigid.bigW[k]),
         ]);
-        io.say(&[Item::S("OmegaY  "), Item::R4(c.bigOmegaY[k])]);
-        io.say(&[Item::S("nb_FB        "), Item::I(c.nb_FB[k])]);
+        io.say(&[Item::S("OmegaY  "), Item::R4(c.rigid.bigOmegaY[k])]);
+        io.say(&[Item::S("nb_FB        "), Item::I(c.rigid.nb_FB[k])]);
     }
 
     /// read_moving_objects, the end: whether anything moves
     /// (iopt_movingObject), logged.
     fn moving_objects_summary(&mut self) -> Result<()> {
         let c = &mut self.c;
-        c.iopt_movingObject = if c.iopt_gate == 1
-            || c.iopt_wavemaker == 1
-            || c.iopt_RaichlenWedge == 1
-            || c.iopt_FloatingBodies == 1
+        c.moving.iopt_movingObject = if c.moving.iopt_gate == 1
+            || c.moving.iopt_wavemaker == 1
+            || c.moving.iopt_RaichlenWedge == 1
+            || c.rigid.iopt_FloatingBodies == 1
         {
             1
         } else {
@@ -1311,7 +1375,7 @@ impl<X: Real> Sph<X> {
         };
         let l = [
             Item::S("Moving Objects:iopt_movingObject "),
-            Item::I(c.iopt_movingObject),
+            Item::I(c.moving.iopt_movingObject),
         ];
         self.io.log(&[Item::S(" ")])?;
         self.io.log(&l)?;
@@ -1360,9 +1424,9 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         let mut seen = crate::inputs::Seen::default();
         // Index 0 is unused: the Fortran arrays start at 1.
-        c.time_paddle = vec![0.0];
-        c.x_paddle = vec![0.0];
-        c.u_paddle = vec![0.0];
+        c.moving.time_paddle = vec![0.0];
+        c.moving.x_paddle = vec![0.0];
+        c.moving.u_paddle = vec![0.0];
         loop {
             let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
             const ROW: &str = "time_paddle,x_paddle,u_paddle (prescribed paddle motion)";
@@ -1379,9 +1443,9 @@ impl<X: Real> Sph<X> {
             }
             // At the end of file this is the partly read (or untouched, 0)
             // slot after the data, as in the original's arrays.
-            c.time_paddle.push(t);
-            c.x_paddle.push(x);
-            c.u_paddle.push(u);
+            c.moving.time_paddle.push(t);
+            c.moving.x_paddle.push(x);
+            c.moving.u_paddle.push(u);
             if !more {
                 break;
             }
@@ -1400,7 +1464,7 @@ impl<X: Real> Sph<X> {
                 }
             );
         }
-        let records = c.time_paddle.len() - 2;
+        let records = c.moving.time_paddle.len() - 2;
         if records == 0 {
             // The original runs on with a paddle that never moves.
             return Err(Error::file(
@@ -1413,7 +1477,7 @@ impl<X: Real> Sph<X> {
                 ),
             ));
         }
-        c.n_paddleData = i32::try_from(records).map_err(|_| {
+        c.moving.n_paddleData = i32::try_from(records).map_err(|_| {
             Error::file(
                 name,
                 format!(
@@ -1453,7 +1517,11 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         // The sample print reads entries 1..10 whether or not they exist;
         // the original's arrays are zero there.
-        for v in [&mut c.time_paddle, &mut c.x_paddle, &mut c.u_paddle] {
+        for v in [
+            &mut c.moving.time_paddle,
+            &mut c.moving.x_paddle,
+            &mut c.moving.u_paddle,
+        ] {
             if v.len() < 12 {
                 v.resize(12, 0.0);
             }
@@ -1461,16 +1529,16 @@ impl<X: Real> Sph<X> {
         let io = &mut self.io;
         io.say(&[]);
         io.say(&[Item::S("Sample print-out of prescribed paddle motion")]);
-        io.say(&[Item::S("  n_paddleData = "), Item::I(c.n_paddleData)]);
+        io.say(&[Item::S("  n_paddleData = "), Item::I(c.moving.n_paddleData)]);
         io.say(&[Item::S(
             "  i,  time_paddle(i),    x_paddle(i),   u_paddle(i)",
         )]);
         for i in 1..=10usize {
             io.say(&[
                 Item::I(i as i32),
-                Item::R4(c.time_paddle[i]),
-                Item::R4(c.x_paddle[i]),
-                Item::R4(c.u_paddle[i]),
+                Item::R4(c.moving.time_paddle[i]),
+                Item::R4(c.moving.x_paddle[i]),
+                Item::R4(c.moving.u_paddle[i]),
             ]);
         }
         io.say(&[]);
@@ -1500,7 +1568,7 @@ impl<X: Real> Sph<X> {
             &mut r78,
             &mut seen,
             File::Wedge,
-            &mut [Slot::I(&mut c.i_RBend)],
+            &mut [Slot::I(&mut c.moving.i_RBend)],
             "i_RBend",
         )
         .map_err(|e| {
@@ -1517,15 +1585,15 @@ impl<X: Real> Sph<X> {
                 e
             }
         })?;
-        let i_RBend = c.i_RBend;
+        let i_RBend = c.moving.i_RBend;
         self.io.both(&[
             Item::S("Number of time measurements, i_RBend "),
             Item::I(i_RBend),
         ])?;
         let c = &mut self.c;
         // Index 0 is unused: the Fortran arrays start at 1.
-        c.RBtime = vec![0.0];
-        c.RBxpos = vec![0.0];
+        c.moving.RBtime = vec![0.0];
+        c.moving.RBxpos = vec![0.0];
         for i in 1..=i_RBend.max(0) {
             let (mut t, mut x) = (0f32, 0f32);
             crate::inputs::read(
@@ -1552,9 +1620,9 @@ impl<X: Real> Sph<X> {
                     e
                 }
             })?;
-            c.RBtime.push(t);
+            c.moving.RBtime.push(t);
             // conversion from cm to m
-            c.RBxpos.push(x * 0.01);
+            c.moving.RBxpos.push(x * 0.01);
         }
         Ok(())
     }

@@ -54,12 +54,12 @@ impl<X: Real> Sph<X> {
     /// by the main loop after `time += dt`, before any frame is written.
     pub fn check_health(&mut self, time_before: f32) -> Result<()> {
         let c = &self.c;
-        let (itime, time, dt) = (c.itime, c.time, c.dt);
+        let (itime, time, dt) = (c.clock.itime, c.clock.time, c.clock.dt);
         let where_ = || format!("step {} (time {:e})", itime, time);
         // A variable step recomputes dt every step, so only a NaN or a
         // fixed step that is not positive is hopeless at once; a zero dt
         // otherwise is caught as a stall below.
-        if !dt.is_finite() || (c.ivar_dt == 0 && dt <= 0.0) {
+        if !dt.is_finite() || (c.clock.ivar_dt == 0 && dt <= 0.0) {
             return Err(Error::file(
                 "sph.out",
                 format!(
@@ -67,19 +67,19 @@ impl<X: Real> Sph<X> {
                      (check CFL_number, dt and the sound speed coefficient in the case file)",
                     dt,
                     where_(),
-                    c.tmax
+                    c.clock.tmax
                 ),
             ));
         }
-        let np = c.np as usize;
+        let np = c.phys.np as usize;
         let fields: [(&str, &dyn Fn(usize) -> f64); 7] = [
-            ("x", &|i| c.xp[i].dble()),
-            ("z", &|i| c.zp[i].dble()),
-            ("u", &|i| c.up[i] as f64),
-            ("w", &|i| c.wp[i] as f64),
-            ("rho", &|i| c.rhop[i] as f64),
-            ("p", &|i| c.p[i] as f64),
-            ("mass", &|i| c.pm[i] as f64),
+            ("x", &|i| c.part.xp[i].dble()),
+            ("z", &|i| c.part.zp[i].dble()),
+            ("u", &|i| c.part.up[i] as f64),
+            ("w", &|i| c.part.wp[i] as f64),
+            ("rho", &|i| c.part.rhop[i] as f64),
+            ("p", &|i| c.part.p[i] as f64),
+            ("mass", &|i| c.part.pm[i] as f64),
         ];
         // Every value first, in loops without an early exit (they run on
         // vector lanes; this check follows every step), then the field by
@@ -87,12 +87,12 @@ impl<X: Real> Sph<X> {
         let finite = |v: &[f32]| v.iter().fold(true, |ok, x| ok & x.is_finite());
         let r = 1..np + 1;
         let all_finite = (1..=np).fold(true, |ok, i| {
-            ok & c.xp[i].dble().is_finite() & c.zp[i].dble().is_finite()
-        }) && finite(&(*c.up)[r.clone()])
-            && finite(&(*c.wp)[r.clone()])
-            && finite(&(*c.rhop)[r.clone()])
-            && finite(&(*c.p)[r.clone()])
-            && finite(&(*c.pm)[r]);
+            ok & c.part.xp[i].dble().is_finite() & c.part.zp[i].dble().is_finite()
+        }) && finite(&(*c.part.up)[r.clone()])
+            && finite(&(*c.part.wp)[r.clone()])
+            && finite(&(*c.part.rhop)[r.clone()])
+            && finite(&(*c.part.p)[r.clone()])
+            && finite(&(*c.part.pm)[r]);
         for (name, get) in fields.iter() {
             if all_finite {
                 break;
@@ -123,7 +123,7 @@ impl<X: Real> Sph<X> {
                     format!(
                         "the simulated time has stayed at {:e} for {} steps (dt = {:e} is below \
                          the resolution of the time there): the run would never reach tmax = {:e}",
-                        time, STALL_STEPS, dt, self.c.tmax
+                        time, STALL_STEPS, dt, self.c.clock.tmax
                     ),
                 ));
             }
@@ -132,7 +132,7 @@ impl<X: Real> Sph<X> {
         }
         let c = &self.c;
         // After a few steps, when a variable dt has left its start value.
-        let remaining = (c.tmax as f64 - time as f64) / dt as f64;
+        let remaining = (c.clock.tmax as f64 - time as f64) / dt as f64;
         if !self.health.crawl_noted && itime >= 10 && dt > 0.0 && remaining > CRAWL_STEPS {
             self.health.crawl_noted = true;
             let _ = writeln!(
@@ -141,13 +141,13 @@ impl<X: Real> Sph<X> {
                  tmax = {:e} (at {}); check dt, CFL_number and tmax in the case file",
                 dt,
                 remaining,
-                c.tmax,
+                c.clock.tmax,
                 where_()
             );
         }
         // At most one frame is written per step: a step longer than the
         // output interval skips frames, which the original does silently.
-        if !self.health.long_step_noted && c.out > 0.0 && dt > c.out {
+        if !self.health.long_step_noted && c.clock.out > 0.0 && dt > c.clock.out {
             self.health.long_step_noted = true;
             let _ = writeln!(
                 std::io::stderr(),
@@ -156,11 +156,11 @@ impl<X: Real> Sph<X> {
                  skipped (check dt, CFL_number and out in the case file)",
                 dt,
                 where_(),
-                c.out
+                c.clock.out
             );
         }
-        let lost = (c.nbp1.max(1) as usize..=np)
-            .filter(|&i| c.iflag[i] == 0)
+        let lost = (c.phys.nbp1.max(1) as usize..=np)
+            .filter(|&i| c.cells.iflag[i] == 0)
             .count();
         if lost > self.health.lost_reported {
             self.health.lost_reported = lost;
@@ -168,7 +168,7 @@ impl<X: Real> Sph<X> {
                 std::io::stderr(),
                 "sphysics2d: note: {} of {} fluid particles have left the box by {}",
                 lost,
-                np.saturating_sub(c.nb as usize),
+                np.saturating_sub(c.phys.nb as usize),
                 where_()
             );
         }
@@ -181,11 +181,12 @@ impl<X: Real> Sph<X> {
     /// naming the INDAT value that made the step so long.
     pub fn check_first_step(&self, after: f32) -> Result<()> {
         let c = &self.c;
-        let frame = (c.time - c.trec_ini) - c.out * (c.ngrab as f32) >= c.out;
-        if c.itime != 0 || frame || after <= c.tmax || c.time >= c.tmax {
+        let frame =
+            (c.clock.time - c.clock.trec_ini) - c.clock.out * (c.clock.ngrab as f32) >= c.clock.out;
+        if c.clock.itime != 0 || frame || after <= c.clock.tmax || c.clock.time >= c.clock.tmax {
             return Ok(());
         }
-        let (what, why) = if c.ivar_dt == 1 {
+        let (what, why) = if c.clock.ivar_dt == 1 {
             (
                 "CFL_number",
                 "the variable time step CFL_number * min(sqrt(h/|a|), h/c)",
@@ -208,9 +209,9 @@ impl<X: Real> Sph<X> {
                  CFL_number and tmax in the case file)",
                 what,
                 v,
-                after - c.time,
-                c.time,
-                c.tmax,
+                after - c.clock.time,
+                c.clock.time,
+                c.clock.tmax,
                 why
             ),
         ))

@@ -23,7 +23,7 @@ struct KgcTerms<K>(std::marker::PhantomData<K>);
 
 accumulators!(
     /// The M matrices, summed by the KGC pre-sweep.
-    KgcAcc { aM_a11, aM_a12, aM_a21, aM_a22 }
+    KgcAcc { kern.aM_a11, kern.aM_a12, kern.aM_a21, kern.aM_a22 }
 );
 
 impl<X: Real, K: Kernel> PairTerms<X> for KgcTerms<K> {
@@ -54,7 +54,7 @@ impl<X: Real, K: Kernel> PairTerms<X> for KgcTerms<K> {
                 X::w(frzh) * drz,
             ]
         };
-        [side(c.pVol[j]), side(c.pVol[i])]
+        [side(c.filter.pVol[j]), side(c.filter.pVol[i])]
     }
 
     #[inline(always)]
@@ -90,15 +90,15 @@ impl<X: Real> Sph<X> {
     pub fn ac_KC(&mut self) -> Result<()> {
         self.ac_main()?;
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.sum_wab[i] += c.adh * c.pm[i] / c.rhop[i];
-            let one_over_sum_wab = if c.sum_wab[i] < 0.1 {
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.kern.sum_wab[i] += c.filter.adh * c.part.pm[i] / c.part.rhop[i];
+            let one_over_sum_wab = if c.kern.sum_wab[i] < 0.1 {
                 1.0
             } else {
-                1.0 / c.sum_wab[i]
+                1.0 / c.kern.sum_wab[i]
             };
-            c.xcor[i] = c.eps * c.ux[i] * one_over_sum_wab;
-            c.zcor[i] = c.eps * c.wx[i] * one_over_sum_wab;
+            c.phys.xcor[i] = c.phys.eps * c.part.ux[i] * one_over_sum_wab;
+            c.phys.zcor[i] = c.phys.eps * c.part.wx[i] * one_over_sum_wab;
         }
         Ok(())
     }
@@ -107,42 +107,46 @@ impl<X: Real> Sph<X> {
     /// from a pre-sweep, then ac_main with the corrected gradients.
     pub fn ac_KGC(&mut self) -> Result<()> {
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.aM_a11[i] = 0.0;
-            c.aM_a12[i] = 0.0;
-            c.aM_a21[i] = 0.0;
-            c.aM_a22[i] = 0.0;
-            c.aL_a11[i] = 0.0;
-            c.aL_a12[i] = 0.0;
-            c.aL_a21[i] = 0.0;
-            c.aL_a22[i] = 0.0;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.kern.aM_a11[i] = 0.0;
+            c.kern.aM_a12[i] = 0.0;
+            c.kern.aM_a21[i] = 0.0;
+            c.kern.aM_a22[i] = 0.0;
+            c.kern.aL_a11[i] = 0.0;
+            c.kern.aL_a12[i] = 0.0;
+            c.kern.aL_a21[i] = 0.0;
+            c.kern.aL_a22[i] = 0.0;
         }
         crate::with_kernel!(self.opt.kernel, K => {
             terms(&mut self.c, Kinds::default(), &KgcTerms::<K>(Default::default()), &self.par);
         });
 
         let c = &mut self.c;
-        let nb = c.nb as usize;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
+        let nb = c.phys.nb as usize;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
             let mut corrected = false;
-            if i > nb && c.iflag[i] > 0 {
-                c.aM_a12[i] = 0.5 * (c.aM_a12[i] + c.aM_a21[i]);
-                c.aM_a21[i] = c.aM_a12[i];
-                let detM = c.aM_a11[i] * c.aM_a22[i] - c.aM_a12[i] * c.aM_a21[i];
-                if detM.abs() > 0.01 && c.aM_a11[i].abs() > 0.25 && c.aM_a22[i].abs() > 0.25 {
+            if i > nb && c.cells.iflag[i] > 0 {
+                c.kern.aM_a12[i] = 0.5 * (c.kern.aM_a12[i] + c.kern.aM_a21[i]);
+                c.kern.aM_a21[i] = c.kern.aM_a12[i];
+                let detM =
+                    c.kern.aM_a11[i] * c.kern.aM_a22[i] - c.kern.aM_a12[i] * c.kern.aM_a21[i];
+                if detM.abs() > 0.01
+                    && c.kern.aM_a11[i].abs() > 0.25
+                    && c.kern.aM_a22[i].abs() > 0.25
+                {
                     let one_over_detM = 1.0 / detM;
-                    c.aL_a11[i] = c.aM_a22[i] * one_over_detM;
-                    c.aL_a22[i] = c.aM_a11[i] * one_over_detM;
-                    c.aL_a12[i] = -c.aM_a12[i] * one_over_detM;
-                    c.aL_a21[i] = -c.aM_a21[i] * one_over_detM;
+                    c.kern.aL_a11[i] = c.kern.aM_a22[i] * one_over_detM;
+                    c.kern.aL_a22[i] = c.kern.aM_a11[i] * one_over_detM;
+                    c.kern.aL_a12[i] = -c.kern.aM_a12[i] * one_over_detM;
+                    c.kern.aL_a21[i] = -c.kern.aM_a21[i] * one_over_detM;
                     corrected = true;
                 }
             }
             if !corrected {
-                c.aL_a11[i] = 1.0;
-                c.aL_a12[i] = 0.0;
-                c.aL_a21[i] = 0.0;
-                c.aL_a22[i] = 1.0;
+                c.kern.aL_a11[i] = 1.0;
+                c.kern.aL_a12[i] = 0.0;
+                c.kern.aL_a21[i] = 0.0;
+                c.kern.aL_a22[i] = 1.0;
             }
         }
         self.ac_main()

@@ -65,9 +65,9 @@ impl Kernel for Gaussian {
         let gauss = 1.0f32;
         let gauss2 = gauss * gauss;
         let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let Wab = c.a2 * (-qq * qq / gauss2).exp();
-        let fac = c.f1 * qq * (-qq * qq / gauss2).exp() / rad;
+        let qq = rad / c.kern.h;
+        let Wab = c.kern.a2 * (-qq * qq / gauss2).exp();
+        let fac = c.kern.f1 * qq * (-qq * qq / gauss2).exp() / rad;
         (Wab, fac)
     }
 }
@@ -82,9 +82,9 @@ impl Kernel for Quadratic {
     #[inline(always)]
     fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let Wab = c.b1 * (0.25 * qq * qq - qq + 1.0);
-        let fac = c.e1 * (0.5 * qq - 1.0) / rad;
+        let qq = rad / c.kern.h;
+        let Wab = c.kern.b1 * (0.25 * qq * qq - qq + 1.0);
+        let fac = c.kern.e1 * (0.5 * qq - 1.0) / rad;
         (Wab, fac)
     }
 }
@@ -99,40 +99,40 @@ impl Kernel for Cubic {
     #[inline(always)]
     fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        if rr2 > c.h2 {
+        let qq = rad / c.kern.h;
+        if rr2 > c.kern.h2 {
             let tmq = 2.0 - qq;
             let tm2 = tmq * tmq;
             let tm3 = tm2 * tmq;
-            (c.a24 * tm3, c.c2 * tm2 / rad)
+            (c.kern.a24 * tm3, c.kern.c2 * tm2 / rad)
         } else {
             let q2 = qq * qq;
             let q3 = q2 * qq;
             (
-                c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3),
-                (c.c1 * qq + c.d1 * q2) / rad,
+                c.kern.a2 * (1.0 - 1.5 * q2 + 0.75 * q3),
+                (c.kern.c1 * qq + c.kern.d1 * q2) / rad,
             )
         }
     }
     #[inline(always)]
     fn w_fac_lanes<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
-        let qq = rad / c.h;
+        let qq = rad / c.kern.h;
         let tmq = 2.0 - qq;
         let tm2 = tmq * tmq;
         let tm3 = tm2 * tmq;
         let q2 = qq * qq;
         let q3 = q2 * qq;
-        let outer = rr2 > c.h2;
+        let outer = rr2 > c.kern.h2;
         let Wab = if outer {
-            c.a24 * tm3
+            c.kern.a24 * tm3
         } else {
-            c.a2 * (1.0 - 1.5 * q2 + 0.75 * q3)
+            c.kern.a2 * (1.0 - 1.5 * q2 + 0.75 * q3)
         };
         let fac = if outer {
-            c.c2 * tm2 / rad
+            c.kern.c2 * tm2 / rad
         } else {
-            (c.c1 * qq + c.d1 * q2) / rad
+            (c.kern.c1 * qq + c.kern.d1 * q2) / rad
         };
         (Wab, fac)
     }
@@ -148,14 +148,14 @@ impl Kernel for Wendland5 {
     #[inline(always)]
     fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         let rad = rr2.sqrt();
-        let qq = rad / c.h;
+        let qq = rad / c.kern.h;
         let wqq = 2.0 * qq + 1.0;
         let wqq1 = 1.0 - 0.5 * qq;
         let wqq2 = wqq1 * wqq1;
         let wqq3 = wqq2 * wqq1;
         let wqq4 = wqq3 * wqq1;
-        let Wab = c.Awen * wqq * wqq4;
-        let fac = c.Bwen * qq * wqq3 / rad;
+        let Wab = c.kern.Awen * wqq * wqq4;
+        let fac = c.kern.Bwen * qq * wqq3 / rad;
         (Wab, fac)
     }
 }
@@ -169,7 +169,7 @@ pub struct AnyKernel;
 impl Kernel for AnyKernel {
     #[inline(always)]
     fn tensile<X: Real>(c: &Common<X>) -> bool {
-        match c.i_kernel {
+        match c.phys.i_kernel {
             1 => Gaussian::tensile(c),
             2 => Quadratic::tensile(c),
             3 => Cubic::tensile(c),
@@ -179,7 +179,7 @@ impl Kernel for AnyKernel {
     #[inline(always)]
     fn w_fac<X: Real>(c: &Common<X>, rr2: f32) -> (f32, f32) {
         // i_kernel is one of 1, 2, 3, 5 (Options::new refuses the others).
-        match c.i_kernel {
+        match c.phys.i_kernel {
             1 => Gaussian::w_fac(c, rr2),
             2 => Quadratic::w_fac(c, rr2),
             3 => Cubic::w_fac(c, rr2),

@@ -13,23 +13,23 @@ use crate::fortran::listwrite::Item;
 /// outside 1..=nct (divide's error).
 #[inline(always)]
 pub fn cell_of<X: Real>(c: &super::common::Common<X>, k: usize) -> (i32, i32, i32) {
-    let dx = (c.xp[k] - X::w(c.xmin)).r4();
-    let dz = (c.zp[k] - X::w(c.zmin)).r4();
-    let mut icell = int32(dx * c.one_over_2h) + 1;
-    let kcell = int32(dz * c.one_over_2h) + 1;
-    if c.i_periodicOBs[0] == 1 && icell > c.ncx {
-        icell = c.ncx;
+    let dx = (c.part.xp[k] - X::w(c.cells.xmin)).r4();
+    let dz = (c.part.zp[k] - X::w(c.cells.zmin)).r4();
+    let mut icell = int32(dx * c.kern.one_over_2h) + 1;
+    let kcell = int32(dz * c.kern.one_over_2h) + 1;
+    if c.cells.i_periodicOBs[0] == 1 && icell > c.cells.ncx {
+        icell = c.cells.ncx;
     }
-    let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(c.ncx));
+    let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(c.cells.ncx));
     (ii, icell, kcell)
 }
 
 impl<X: Real> Sph<X> {
     /// Port of ini_divide: empty every cell list of one kind.
     pub fn ini_divide(&mut self, kind_p: i32) {
-        let nct = self.c.nct as usize;
+        let nct = self.c.cells.nct as usize;
         self.c.ensure_cells(nct);
-        for l in self.c.ibox[(kind_p - 1) as usize][1..=nct].iter_mut() {
+        for l in self.c.cells.ibox[(kind_p - 1) as usize][1..=nct].iter_mut() {
             l.clear();
         }
     }
@@ -37,18 +37,18 @@ impl<X: Real> Sph<X> {
     /// Port of divide: file particles n_start..=n_end (those still in the
     /// domain) into the cells of kind `kind_p`.
     pub fn divide(&mut self, n_start: i32, n_end: i32, kind_p: i32) -> Result<()> {
-        let nct = self.c.nct;
+        let nct = self.c.cells.nct;
         self.c.ensure_cells(nct as usize);
         let c = &mut self.c;
         let kp = (kind_p - 1) as usize;
         for k in n_start.max(1)..=n_end {
             let ku = k as usize;
-            if c.iflag[ku] != 0 {
+            if c.cells.iflag[ku] != 0 {
                 let (ii, icell, kcell) = cell_of(c, ku);
                 if ii < 1 || ii > nct {
                     return self.divide_error(ii, k, icell, kcell, kind_p, n_start, n_end);
                 }
-                c.ibox[kp][ii as usize].push(k as u32);
+                c.cells.ibox[kp][ii as usize].push(k as u32);
             }
         }
         Ok(())
@@ -66,7 +66,7 @@ impl<X: Real> Sph<X> {
     ) -> Result<()> {
         let c = &self.c;
         let ku = k as usize;
-        let ncii = if ii >= 1 && (ii as usize) < c.ibox[(kind_p - 1) as usize].len() {
+        let ncii = if ii >= 1 && (ii as usize) < c.cells.ibox[(kind_p - 1) as usize].len() {
             c.nc(ii, kind_p)
         } else {
             0
@@ -76,11 +76,15 @@ impl<X: Real> Sph<X> {
             vec![Item::S(" ")],
             vec![Item::S("ERROR in divide_2D.f")],
             vec![Item::S("ii.lt.1")],
-            vec![Item::S("itime"), Item::I(c.itime)],
+            vec![Item::S("itime"), Item::I(c.clock.itime)],
             vec![Item::S("kind_p       "), Item::I(kind_p)],
             vec![Item::S("n_start,n_end "), Item::I(n_start), Item::I(n_end)],
             vec![Item::S("k"), Item::I(k)],
-            vec![Item::S("xp(k), zp(k)"), c.xp[ku].item(), c.zp[ku].item()],
+            vec![
+                Item::S("xp(k), zp(k)"),
+                c.part.xp[ku].item(),
+                c.part.zp[ku].item(),
+            ],
             vec![Item::S("icell, kcell "), Item::I(icell), Item::I(kcell)],
             vec![Item::S("Box ii "), Item::I(ii)],
             vec![Item::S("nc(ii,kind_p)"), Item::I(ncii)],
@@ -97,7 +101,7 @@ impl<X: Real> Sph<X> {
             format!(
                 "particle {} at (x, z) = ({:?}, {:?}) is outside the cell grid (cell {} of 1..{}, \
                  icell {}, kcell {}) at step {}",
-                k, c.xp[ku], c.zp[ku], ii, c.nct, icell, kcell, c.itime
+                k, c.part.xp[ku], c.part.zp[ku], ii, c.cells.nct, icell, kcell, c.clock.itime
             ),
         ))
     }
@@ -105,23 +109,23 @@ impl<X: Real> Sph<X> {
     /// Port of keep_list: remember how many (fixed boundary) particles each
     /// kind-1 cell holds.
     pub fn keep_list(&mut self) {
-        let nct = self.c.nct as usize;
+        let nct = self.c.cells.nct as usize;
         self.c.ensure_cells(nct);
         for ii in 1..=nct {
-            self.c.keep_nc[ii] = self.c.ibox[0][ii].len() as i32;
+            self.c.cells.keep_nc[ii] = self.c.cells.ibox[0][ii].len() as i32;
         }
     }
 
     /// Port of recover_list: cut every kind-1 cell back to the fixed
     /// boundary particles, so the moving ones can be filed again.
     pub fn recover_list(&mut self) {
-        let nct = self.c.nct as usize;
+        let nct = self.c.cells.nct as usize;
         self.c.ensure_cells(nct);
         let c = &mut self.c;
         for ii in 1..=nct {
-            let n = c.keep_nc[ii] as usize;
-            debug_assert!(n <= c.ibox[0][ii].len());
-            c.ibox[0][ii].truncate(n);
+            let n = c.cells.keep_nc[ii] as usize;
+            debug_assert!(n <= c.cells.ibox[0][ii].len());
+            c.cells.ibox[0][ii].truncate(n);
         }
     }
 }

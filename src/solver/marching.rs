@@ -44,10 +44,10 @@ impl<X: Real> Sph<X> {
     /// boundary particles again where they move).
     pub(crate) fn file_lists(&mut self) -> Result<()> {
         self.ini_divide(2);
-        self.divide(self.c.nbp1, self.c.np, 2)?;
-        if self.c.iopt_movingObject == 1 {
+        self.divide(self.c.phys.nbp1, self.c.phys.np, 2)?;
+        if self.c.moving.iopt_movingObject == 1 {
             self.recover_list();
-            self.divide(self.c.nbfp1, self.c.nb, 1)?;
+            self.divide(self.c.moving.nbfp1, self.c.phys.nb, 1)?;
         }
         Ok(())
     }
@@ -65,12 +65,12 @@ impl<X: Real> Sph<X> {
     /// conservative): dt2, the banner, the rates, and the first time-step
     /// estimate ddt_p.
     pub fn predictor_rates(&mut self) -> Result<()> {
-        self.c.dt2 = 0.5 * self.c.dt;
+        self.c.clock.dt2 = 0.5 * self.c.clock.dt;
         self.step_banner()?;
         self.rates()?;
-        if self.c.ivar_dt == 1 {
+        if self.c.clock.ivar_dt == 1 {
             self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
+            self.ddt_p = self.c.clock.dt_new;
         }
         Ok(())
     }
@@ -78,19 +78,19 @@ impl<X: Real> Sph<X> {
     /// The second time-step estimate ddt_c and the dt of the next step,
     /// the smaller of the two.
     pub fn corrector_dt(&mut self) {
-        if self.c.ivar_dt == 1 {
+        if self.c.clock.ivar_dt == 1 {
             self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+            self.ddt_c = self.c.clock.dt_new;
+            self.c.clock.dt = fmin(self.ddt_p, self.ddt_c);
         }
     }
 
     /// The "In step" line printed when time/1000 is a whole number (in
     /// practice at time 0).
     pub fn step_banner(&mut self) -> Result<()> {
-        let t = self.c.time * 1.0 / 1000.0;
+        let t = self.c.clock.time * 1.0 / 1000.0;
         if t == int32(t) as f32 {
-            let (time, itime) = (self.c.time, self.c.itime);
+            let (time, itime) = (self.c.clock.time, self.c.clock.itime);
             self.io.both(&[
                 Item::S("In step:   time = "),
                 Item::R4(time),
@@ -111,7 +111,7 @@ impl<X: Real> Sph<X> {
         super::marching::save_old(c, false);
 
         let eos = Eos::of(c, self.opt.eos);
-        let fluid = c.nbp1 as usize..c.np as usize + 1;
+        let fluid = c.phys.nbp1 as usize..c.phys.np as usize + 1;
         half_density(c, fluid.clone(), false, &eos, &self.par);
 
         // iDBC is set only for the dynamic boundary. With any other
@@ -119,12 +119,12 @@ impl<X: Real> Sph<X> {
         // reference build that slot holds 0, so 0 reproduces its outputs.
         let mut iDBC = 0;
         if dbc {
-            c.nstep_DBC += 1;
+            c.clock.nstep_DBC += 1;
             iDBC = 0;
-            if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                half_density(c, 1..c.nb as usize + 1, true, &eos, &self.par);
+            if c.clock.nstep_DBC % c.clock.ndt_DBCPerform == 0 {
+                half_density(c, 1..c.phys.nb as usize + 1, true, &eos, &self.par);
                 iDBC = 1;
-                c.nstep_DBC = 0;
+                c.clock.nstep_DBC = 0;
             }
         }
 
@@ -138,7 +138,7 @@ impl<X: Real> Sph<X> {
         self.corrector_dt();
 
         let c = &mut self.c;
-        let walls = 1..c.nb as usize + 1;
+        let walls = 1..c.phys.nb as usize + 1;
         let par = &self.par;
         half_density_only(c, fluid.clone(), false, par);
         if iDBC == 1 {
@@ -209,16 +209,16 @@ pub struct Density<'a> {
 impl<'a> Density<'a> {
     pub fn of<X: Real>(c: &'a mut Common<X>) -> Self {
         Density {
-            rhop: &mut c.rhop,
-            pVol: &mut c.pVol,
-            TEp: &mut c.TEp,
-            p: &mut c.p,
-            cs: &mut c.cs,
-            rhoo: &c.rhoo,
-            rdot: &c.rdot,
-            pm: &c.pm,
-            TEo: &c.TEo,
-            TEdot: &c.TEdot,
+            rhop: &mut c.part.rhop,
+            pVol: &mut c.filter.pVol,
+            TEp: &mut c.part.TEp,
+            p: &mut c.part.p,
+            cs: &mut c.part.cs,
+            rhoo: &c.part.rhoo,
+            rdot: &c.part.rdot,
+            pm: &c.part.pm,
+            TEo: &c.part.TEo,
+            TEdot: &c.part.TEdot,
         }
     }
 }
@@ -234,7 +234,7 @@ pub fn half_density<X: Real>(
     eos: &Eos,
     par: &Par,
 ) {
-    let (dt2, rho0) = (c.dt2, c.rho0);
+    let (dt2, rho0) = (c.clock.dt2, c.phys.rho0);
     let Density {
         rhop,
         pVol,
@@ -259,9 +259,9 @@ pub fn half_density<X: Real>(
 /// [`half_density`] without pVol and the equation of state (the
 /// corrector's first pass).
 pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, par: &Par) {
-    let (dt2, rho0) = (c.dt2, c.rho0);
-    let (rhop, TEp) = (&mut *c.rhop, &mut *c.TEp);
-    let (rhoo, rdot, TEo, TEdot) = (&*c.rhoo, &*c.rdot, &*c.TEo, &*c.TEdot);
+    let (dt2, rho0) = (c.clock.dt2, c.phys.rho0);
+    let (rhop, TEp) = (&mut *c.part.rhop, &mut *c.part.TEp);
+    let (rhoo, rdot, TEo, TEdot) = (&*c.part.rhoo, &*c.part.rdot, &*c.part.TEo, &*c.part.TEdot);
     crate::par_slices!(par, r, mut [rhop, TEp], [rhoo, rdot, TEo, TEdot], {
         for i in 0..rhop.len() {
             rhop[i] = floor(rhoo[i] + dt2 * rdot[i], clamp, rho0);
@@ -272,10 +272,15 @@ pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: boo
 
 /// `xp = xo + dt2 xdot` (and z), `up = uo + dt2 udot` (and w).
 pub fn half_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
-    let dt2 = c.dt2;
-    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
-    let (xo, zo, xdot, zdot) = (&*c.xo, &*c.zo, &*c.xdot, &*c.zdot);
-    let (uo, wo, udot, wdot) = (&*c.uo, &*c.wo, &*c.udot, &*c.wdot);
+    let dt2 = c.clock.dt2;
+    let (xp, zp, up, wp) = (
+        &mut *c.part.xp,
+        &mut *c.part.zp,
+        &mut *c.part.up,
+        &mut *c.part.wp,
+    );
+    let (xo, zo, xdot, zdot) = (&*c.part.xo, &*c.part.zo, &*c.part.xdot, &*c.part.zdot);
+    let (uo, wo, udot, wdot) = (&*c.part.uo, &*c.part.wo, &*c.part.udot, &*c.part.wdot);
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, xdot, zdot, uo, wo, udot, wdot], {
         for i in 0..xp.len() {
             xp[i] = xo[i] + X::w(dt2 * xdot[i]);
@@ -295,7 +300,7 @@ fn extrapolate_density<X: Real>(
     eos: &Eos,
     par: &Par,
 ) {
-    let rho0 = c.rho0;
+    let rho0 = c.phys.rho0;
     let Density {
         rhop,
         pVol,
@@ -318,8 +323,13 @@ fn extrapolate_density<X: Real>(
 
 /// The corrector's end: `xp = 2 xp - xo` (and z, u, w).
 fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
-    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
-    let (xo, zo, uo, wo) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo);
+    let (xp, zp, up, wp) = (
+        &mut *c.part.xp,
+        &mut *c.part.zp,
+        &mut *c.part.up,
+        &mut *c.part.wp,
+    );
+    let (xo, zo, uo, wo) = (&*c.part.xo, &*c.part.zo, &*c.part.uo, &*c.part.wo);
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo], {
         for i in 0..xp.len() {
             xp[i] = X::w(2.0) * xp[i] - xo[i];
@@ -335,18 +345,18 @@ fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
 /// volume-weighted conserved variables too), array by array (a single loop
 /// over all the arrays at once was several times slower).
 pub fn save_old<X: Real>(c: &mut Common<X>, conservative: bool) {
-    let (lo, hi) = (c.nstart.max(1) as usize, c.np as usize);
+    let (lo, hi) = (c.bp.nstart.max(1) as usize, c.phys.np as usize);
     if hi < lo {
         return;
     }
     let r = lo..hi + 1;
     macro_rules! keep {
-        ($($now:ident => $old:ident),+) => {
-            $( (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]); )+
+        ($($gn:ident . $now:ident => $go:ident . $old:ident),+) => {
+            $( (*c.$go.$old)[r.clone()].copy_from_slice(&(*c.$gn.$now)[r.clone()]); )+
         };
     }
-    keep!(xp => xo, zp => zo, up => uo, wp => wo, p => po, rhop => rhoo, TEp => TEo);
+    keep!(part.xp => part.xo, part.zp => part.zo, part.up => part.uo, part.wp => part.wo, part.p => part.po, part.rhop => part.rhoo, part.TEp => part.TEo);
     if conservative {
-        keep!(pVol => Volo, Volrho => Volrhoo, Volrhou => Volrhouo, Volrhow => Volrhowo, VolTotalE => VolTotalEo);
+        keep!(filter.pVol => cons.Volo, cons.Volrho => cons.Volrhoo, cons.Volrhou => cons.Volrhouo, cons.Volrhow => cons.Volrhowo, cons.VolTotalE => cons.VolTotalEo);
     }
 }

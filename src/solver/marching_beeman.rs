@@ -27,124 +27,132 @@ impl<X: Real> Sph<X> {
     /// Port of step_beeman_2D (with the dt deviation of the module doc).
     pub fn step_beeman(&mut self) -> Result<()> {
         if self.ddt_p > 0.0 && self.ddt_c > 0.0 {
-            self.c.dt = fmin(self.ddt_p, self.ddt_c);
+            self.c.clock.dt = fmin(self.ddt_p, self.ddt_c);
         }
         let c = &mut self.c;
-        c.dt2 = 0.5 * c.dt;
-        let dt_sq = c.dt * c.dt;
+        c.clock.dt2 = 0.5 * c.clock.dt;
+        let dt_sq = c.clock.dt * c.clock.dt;
         self.step_banner()?;
 
         self.lists()?;
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.udotm1[i] = c.udoto[i];
-            c.wdotm1[i] = c.wdoto[i];
-            c.rdotm1[i] = c.rdoto[i];
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.po[i] = c.p[i];
-            c.rhoo[i] = c.rhop[i];
-            c.TEo[i] = c.TEp[i];
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.march.udotm1[i] = c.march.udoto[i];
+            c.march.wdotm1[i] = c.march.wdoto[i];
+            c.march.rdotm1[i] = c.march.rdoto[i];
+            c.part.xo[i] = c.part.xp[i];
+            c.part.zo[i] = c.part.zp[i];
+            c.part.uo[i] = c.part.up[i];
+            c.part.wo[i] = c.part.wp[i];
+            c.part.po[i] = c.part.p[i];
+            c.part.rhoo[i] = c.part.rhop[i];
+            c.part.TEo[i] = c.part.TEp[i];
         }
 
         // Predictor.
         self.interact()?;
         self.correct();
-        if self.c.ivar_dt == 1 {
+        if self.c.clock.ivar_dt == 1 {
             self.variable_time_step();
-            self.ddt_p = self.c.dt_new;
+            self.ddt_p = self.c.clock.dt_new;
         }
 
         let eos = self.opt.eos;
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
-        let dt = c.dt;
-        for i in c.nbp1 as usize..=c.np as usize {
+        let dt = c.clock.dt;
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
             // Left to right from the REAL(kind_XZ) xo: each f32 term is
             // widened and added on its own.
-            c.xp[i] = c.xo[i] + X::w(c.xdot[i] * dt) + X::w(2.0 * c.udot[i] * dt_sq / 3.0)
-                - X::w(c.udotm1[i] * dt_sq / 6.0);
-            c.zp[i] = c.zo[i] + X::w(c.zdot[i] * dt) + X::w(2.0 * c.wdot[i] * dt_sq / 3.0)
-                - X::w(c.wdotm1[i] * dt_sq / 6.0);
-            c.up[i] = c.uo[i] + 1.5 * c.udot[i] * dt - 0.5 * c.udotm1[i] * dt;
-            c.wp[i] = c.wo[i] + 1.5 * c.wdot[i] * dt - 0.5 * c.wdotm1[i] * dt;
-            c.udoto[i] = c.udot[i];
-            c.wdoto[i] = c.wdot[i];
+            c.part.xp[i] =
+                c.part.xo[i] + X::w(c.part.xdot[i] * dt) + X::w(2.0 * c.part.udot[i] * dt_sq / 3.0)
+                    - X::w(c.march.udotm1[i] * dt_sq / 6.0);
+            c.part.zp[i] =
+                c.part.zo[i] + X::w(c.part.zdot[i] * dt) + X::w(2.0 * c.part.wdot[i] * dt_sq / 3.0)
+                    - X::w(c.march.wdotm1[i] * dt_sq / 6.0);
+            c.part.up[i] = c.part.uo[i] + 1.5 * c.part.udot[i] * dt - 0.5 * c.march.udotm1[i] * dt;
+            c.part.wp[i] = c.part.wo[i] + 1.5 * c.part.wdot[i] * dt - 0.5 * c.march.wdotm1[i] * dt;
+            c.march.udoto[i] = c.part.udot[i];
+            c.march.wdoto[i] = c.part.wdot[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = c.rhoo[i] + 1.5 * c.rdot[i] * dt - 0.5 * c.rdotm1[i] * dt;
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-            c.rdoto[i] = c.rdot[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.rhop[i] =
+                c.part.rhoo[i] + 1.5 * c.part.rdot[i] * dt - 0.5 * c.march.rdotm1[i] * dt;
+            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
+            c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
+            c.march.rdoto[i] = c.part.rdot[i];
         }
 
         // iDBC: 0 unless the dynamic boundary updates this step.
         let mut iDBC = 0;
         if dbc {
-            c.nstep_DBC += 1;
-            if c.nstep_DBC % c.ndt_DBCPerform == 0 {
-                for i in 1..=c.nb as usize {
-                    c.rhop[i] = c.rhoo[i] + 1.5 * c.rdot[i] * dt - 0.5 * c.rdotm1[i] * dt;
-                    if c.rhop[i] < c.rho0 {
-                        c.rhop[i] = c.rho0;
+            c.clock.nstep_DBC += 1;
+            if c.clock.nstep_DBC % c.clock.ndt_DBCPerform == 0 {
+                for i in 1..=c.phys.nb as usize {
+                    c.part.rhop[i] =
+                        c.part.rhoo[i] + 1.5 * c.part.rdot[i] * dt - 0.5 * c.march.rdotm1[i] * dt;
+                    if c.part.rhop[i] < c.phys.rho0 {
+                        c.part.rhop[i] = c.phys.rho0;
                     }
-                    c.pVol[i] = c.pm[i] / c.rhop[i];
-                    let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                    c.p[i] = p;
-                    c.cs[i] = cs;
-                    c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
-                    c.rdoto[i] = c.rdot[i];
+                    c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+                    let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+                    c.part.p[i] = p;
+                    c.part.cs[i] = cs;
+                    c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
+                    c.march.rdoto[i] = c.part.rdot[i];
                 }
                 iDBC = 1;
-                c.nstep_DBC = 0;
+                c.clock.nstep_DBC = 0;
             }
         }
 
         // Corrector.
         self.rates()?;
-        if self.c.ivar_dt == 1 {
+        if self.c.clock.ivar_dt == 1 {
             self.variable_time_step();
-            self.ddt_c = self.c.dt_new;
+            self.ddt_c = self.c.clock.dt_new;
         }
 
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i]
-                + X::w(dt * c.xdot[i])
-                + X::w(c.udot[i] * dt_sq / 6.0)
-                + X::w(c.udoto[i] * dt_sq / 3.0);
-            c.zp[i] = c.zo[i]
-                + X::w(dt * c.zdot[i])
-                + X::w(c.wdot[i] * dt_sq / 6.0)
-                + X::w(c.wdoto[i] * dt_sq / 3.0);
-            c.up[i] = c.uo[i] + (5.0 * c.udot[i] + 8.0 * c.udoto[i] - c.udotm1[i]) * dt / 12.0;
-            c.wp[i] = c.wo[i] + (5.0 * c.wdot[i] + 8.0 * c.wdoto[i] - c.wdotm1[i]) * dt / 12.0;
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xp[i] = c.part.xo[i]
+                + X::w(dt * c.part.xdot[i])
+                + X::w(c.part.udot[i] * dt_sq / 6.0)
+                + X::w(c.march.udoto[i] * dt_sq / 3.0);
+            c.part.zp[i] = c.part.zo[i]
+                + X::w(dt * c.part.zdot[i])
+                + X::w(c.part.wdot[i] * dt_sq / 6.0)
+                + X::w(c.march.wdoto[i] * dt_sq / 3.0);
+            c.part.up[i] = c.part.uo[i]
+                + (5.0 * c.part.udot[i] + 8.0 * c.march.udoto[i] - c.march.udotm1[i]) * dt / 12.0;
+            c.part.wp[i] = c.part.wo[i]
+                + (5.0 * c.part.wdot[i] + 8.0 * c.march.wdoto[i] - c.march.wdotm1[i]) * dt / 12.0;
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.rhop[i] = c.rhoo[i] + (5.0 * c.rdot[i] + 8.0 * c.rdoto[i] - c.rdotm1[i]) * dt / 12.0;
-            c.pVol[i] = c.pm[i] / c.rhop[i];
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
-            c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.rhop[i] = c.part.rhoo[i]
+                + (5.0 * c.part.rdot[i] + 8.0 * c.march.rdoto[i] - c.march.rdotm1[i]) * dt / 12.0;
+            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
+            c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
         }
         if iDBC == 1 {
-            for i in 1..=c.nb as usize {
-                c.rhop[i] =
-                    c.rhoo[i] + (5.0 * c.rdot[i] + 8.0 * c.rdoto[i] - c.rdotm1[i]) * dt / 12.0;
-                if c.rhop[i] < c.rho0 {
-                    c.rhop[i] = c.rho0;
+            for i in 1..=c.phys.nb as usize {
+                c.part.rhop[i] = c.part.rhoo[i]
+                    + (5.0 * c.part.rdot[i] + 8.0 * c.march.rdoto[i] - c.march.rdotm1[i]) * dt
+                        / 12.0;
+                if c.part.rhop[i] < c.phys.rho0 {
+                    c.part.rhop[i] = c.phys.rho0;
                 }
-                c.pVol[i] = c.pm[i] / c.rhop[i];
-                let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-                c.p[i] = p;
-                c.cs[i] = cs;
-                c.TEp[i] = c.TEo[i] + c.dt2 * c.TEdot[i];
+                c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+                let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+                c.part.p[i] = p;
+                c.part.cs[i] = cs;
+                c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
             }
         }
 

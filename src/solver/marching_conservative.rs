@@ -21,16 +21,18 @@ impl<X: Real> Sph<X> {
     /// (Multiplication commutes bit for bit, so `*=` is the same product.)
     pub fn correct_Conservative(&mut self) {
         let c = &mut self.c;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.aVol[i] *= c.pVol[i];
-            c.ar[i] *= c.pVol[i];
-            c.ax[i] = c.pVol[i] * c.ax[i] + c.Volrho[i] * c.grx * (c.iflag[i] as f32);
-            c.az[i] = c.pVol[i] * c.az[i] + c.Volrho[i] * c.grz * (c.iflag[i] as f32);
-            c.aTE[i] *= c.pVol[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.aVol[i] *= c.filter.pVol[i];
+            c.part.ar[i] *= c.filter.pVol[i];
+            c.part.ax[i] = c.filter.pVol[i] * c.part.ax[i]
+                + c.cons.Volrho[i] * c.phys.grx * (c.cells.iflag[i] as f32);
+            c.part.az[i] = c.filter.pVol[i] * c.part.az[i]
+                + c.cons.Volrho[i] * c.phys.grz * (c.cells.iflag[i] as f32);
+            c.part.aTE[i] *= c.filter.pVol[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xdot[i] = c.up[i] + c.xcor[i];
-            c.zdot[i] = c.wp[i] + c.zcor[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xdot[i] = c.part.up[i] + c.phys.xcor[i];
+            c.part.zdot[i] = c.part.wp[i] + c.phys.zcor[i];
         }
     }
 
@@ -43,12 +45,15 @@ impl<X: Real> Sph<X> {
             &mut self.c,
             nstart_VTS,
             |c, i| {
-                (powc32(c.ax[i] - c.Volrho[i] * c.grx, 2)
-                    + powc32(c.az[i] - c.Volrho[i] * c.grz, 2))
+                (powc32(c.part.ax[i] - c.cons.Volrho[i] * c.phys.grx, 2)
+                    + powc32(c.part.az[i] - c.cons.Volrho[i] * c.phys.grz, 2))
                 .sqrt()
             },
-            |c, i| (powc32(c.ax[i], 2) + powc32(c.az[i], 2)).sqrt(),
-            |c, k| powr32(powc32(c.ax[k], 2) + powc32(c.az[k], 2), 0.25) / c.Volrho[k].sqrt(),
+            |c, i| (powc32(c.part.ax[i], 2) + powc32(c.part.az[i], 2)).sqrt(),
+            |c, k| {
+                powr32(powc32(c.part.ax[k], 2) + powc32(c.part.az[k], 2), 0.25)
+                    / c.cons.Volrho[k].sqrt()
+            },
         );
     }
 
@@ -63,26 +68,27 @@ impl<X: Real> Sph<X> {
     fn half_step_Conservative(&mut self) {
         let eos = self.opt.eos;
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.pVol[i] = c.Volo[i] + c.dt2 * c.aVol[i];
-            c.Volrho[i] = c.Volrhoo[i] + c.dt2 * c.ar[i];
-            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.filter.pVol[i] = c.cons.Volo[i] + c.clock.dt2 * c.part.aVol[i];
+            c.cons.Volrho[i] = c.cons.Volrhoo[i] + c.clock.dt2 * c.part.ar[i];
+            c.part.rhop[i] = c.cons.Volrho[i] / c.filter.pVol[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
-            c.Volrhou[i] = c.Volrhouo[i] + c.dt2 * c.ax[i];
-            c.Volrhow[i] = c.Volrhowo[i] + c.dt2 * c.az[i];
-            c.up[i] = c.Volrhou[i] / c.Volrho[i];
-            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xp[i] = c.part.xo[i] + X::w(c.clock.dt2 * c.part.xdot[i]);
+            c.part.zp[i] = c.part.zo[i] + X::w(c.clock.dt2 * c.part.zdot[i]);
+            c.cons.Volrhou[i] = c.cons.Volrhouo[i] + c.clock.dt2 * c.part.ax[i];
+            c.cons.Volrhow[i] = c.cons.Volrhowo[i] + c.clock.dt2 * c.part.az[i];
+            c.part.up[i] = c.cons.Volrhou[i] / c.cons.Volrho[i];
+            c.part.wp[i] = c.cons.Volrhow[i] / c.cons.Volrho[i];
         }
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.VolTotalE[i] = c.VolTotalEo[i] + c.dt2 * c.aTE[i];
-            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
-            c.TEp[i] = (c.TotalE[i] / c.rhop[i]) - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.cons.VolTotalE[i] = c.cons.VolTotalEo[i] + c.clock.dt2 * c.part.aTE[i];
+            c.cons.TotalE[i] = c.cons.VolTotalE[i] / c.filter.pVol[i];
+            c.part.TEp[i] = (c.cons.TotalE[i] / c.part.rhop[i])
+                - 0.5 * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
     }
 
@@ -101,31 +107,33 @@ impl<X: Real> Sph<X> {
         // form of the symplectic scheme, momentum explicitly.
         let eos = self.opt.eos;
         let c = &mut self.c;
-        let dt = c.dt;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            let epsilon_Voldot = c.aVol[i] / c.pVol[i];
-            c.pVol[i] = c.Volo[i] * (2.0 + epsilon_Voldot * dt) / (2.0 - epsilon_Voldot * dt);
-            c.Volrho[i] = c.Volrhoo[i] * (2.0 * c.Volrho[i] + c.ar[i] * dt)
-                / (2.0 * c.Volrho[i] - c.ar[i] * dt);
-            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        let dt = c.clock.dt;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            let epsilon_Voldot = c.part.aVol[i] / c.filter.pVol[i];
+            c.filter.pVol[i] =
+                c.cons.Volo[i] * (2.0 + epsilon_Voldot * dt) / (2.0 - epsilon_Voldot * dt);
+            c.cons.Volrho[i] = c.cons.Volrhoo[i] * (2.0 * c.cons.Volrho[i] + c.part.ar[i] * dt)
+                / (2.0 * c.cons.Volrho[i] - c.part.ar[i] * dt);
+            c.part.rhop[i] = c.cons.Volrho[i] / c.filter.pVol[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.Volrhou[i] = c.Volrhouo[i] + dt * c.ax[i];
-            c.Volrhow[i] = c.Volrhowo[i] + dt * c.az[i];
-            c.up[i] = c.Volrhou[i] / c.Volrho[i];
-            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.cons.Volrhou[i] = c.cons.Volrhouo[i] + dt * c.part.ax[i];
+            c.cons.Volrhow[i] = c.cons.Volrhowo[i] + dt * c.part.az[i];
+            c.part.up[i] = c.cons.Volrhou[i] / c.cons.Volrho[i];
+            c.part.wp[i] = c.cons.Volrhow[i] / c.cons.Volrho[i];
 
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * (c.uo[i] + c.up[i]));
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * (c.wo[i] + c.wp[i]));
+            c.part.xp[i] = c.part.xo[i] + X::w(c.clock.dt2 * (c.part.uo[i] + c.part.up[i]));
+            c.part.zp[i] = c.part.zo[i] + X::w(c.clock.dt2 * (c.part.wo[i] + c.part.wp[i]));
         }
-        for i in c.nstart.max(1) as usize..=c.np as usize {
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
             // From the mid-step energy, not the saved one (as the original).
-            c.VolTotalE[i] += c.dt2 * c.aTE[i];
-            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
-            c.TEp[i] = c.TotalE[i] / c.rhop[i] - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+            c.cons.VolTotalE[i] += c.clock.dt2 * c.part.aTE[i];
+            c.cons.TotalE[i] = c.cons.VolTotalE[i] / c.filter.pVol[i];
+            c.part.TEp[i] = c.cons.TotalE[i] / c.part.rhop[i]
+                - 0.5 * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
 
         self.movingObjects(1)?;
@@ -150,37 +158,38 @@ impl<X: Real> Sph<X> {
 
         let eos = self.opt.eos;
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.pVol[i] = c.Volo[i] + c.dt2 * c.aVol[i];
-            c.Volrho[i] = c.Volrhoo[i] + c.dt2 * c.ar[i];
-            c.VolTotalE[i] = c.VolTotalEo[i] + c.dt2 * c.aTE[i];
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.filter.pVol[i] = c.cons.Volo[i] + c.clock.dt2 * c.part.aVol[i];
+            c.cons.Volrho[i] = c.cons.Volrhoo[i] + c.clock.dt2 * c.part.ar[i];
+            c.cons.VolTotalE[i] = c.cons.VolTotalEo[i] + c.clock.dt2 * c.part.aTE[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.dt2 * c.xdot[i]);
-            c.zp[i] = c.zo[i] + X::w(c.dt2 * c.zdot[i]);
-            c.Volrhou[i] = c.Volrhouo[i] + c.dt2 * c.ax[i];
-            c.Volrhow[i] = c.Volrhowo[i] + c.dt2 * c.az[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xp[i] = c.part.xo[i] + X::w(c.clock.dt2 * c.part.xdot[i]);
+            c.part.zp[i] = c.part.zo[i] + X::w(c.clock.dt2 * c.part.zdot[i]);
+            c.cons.Volrhou[i] = c.cons.Volrhouo[i] + c.clock.dt2 * c.part.ax[i];
+            c.cons.Volrhow[i] = c.cons.Volrhowo[i] + c.clock.dt2 * c.part.az[i];
         }
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.pVol[i] = 2.0 * c.pVol[i] - c.Volo[i];
-            c.Volrho[i] = 2.0 * c.Volrho[i] - c.Volrhoo[i];
-            c.rhop[i] = c.Volrho[i] / c.pVol[i];
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.filter.pVol[i] = 2.0 * c.filter.pVol[i] - c.cons.Volo[i];
+            c.cons.Volrho[i] = 2.0 * c.cons.Volrho[i] - c.cons.Volrhoo[i];
+            c.part.rhop[i] = c.cons.Volrho[i] / c.filter.pVol[i];
         }
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = X::w(2.0) * c.xp[i] - c.xo[i];
-            c.zp[i] = X::w(2.0) * c.zp[i] - c.zo[i];
-            c.Volrhou[i] = 2.0 * c.Volrhou[i] - c.Volrhouo[i];
-            c.Volrhow[i] = 2.0 * c.Volrhow[i] - c.Volrhowo[i];
-            c.up[i] = c.Volrhou[i] / c.Volrho[i];
-            c.wp[i] = c.Volrhow[i] / c.Volrho[i];
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xp[i] = X::w(2.0) * c.part.xp[i] - c.part.xo[i];
+            c.part.zp[i] = X::w(2.0) * c.part.zp[i] - c.part.zo[i];
+            c.cons.Volrhou[i] = 2.0 * c.cons.Volrhou[i] - c.cons.Volrhouo[i];
+            c.cons.Volrhow[i] = 2.0 * c.cons.Volrhow[i] - c.cons.Volrhowo[i];
+            c.part.up[i] = c.cons.Volrhou[i] / c.cons.Volrho[i];
+            c.part.wp[i] = c.cons.Volrhow[i] / c.cons.Volrho[i];
         }
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.VolTotalE[i] = 2.0 * c.VolTotalE[i] - c.VolTotalEo[i];
-            c.TotalE[i] = c.VolTotalE[i] / c.pVol[i];
-            c.TEp[i] = c.TotalE[i] / c.rhop[i] - 0.5 * (c.up[i] * c.up[i] + c.wp[i] * c.wp[i]);
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.cons.VolTotalE[i] = 2.0 * c.cons.VolTotalE[i] - c.cons.VolTotalEo[i];
+            c.cons.TotalE[i] = c.cons.VolTotalE[i] / c.filter.pVol[i];
+            c.part.TEp[i] = c.cons.TotalE[i] / c.part.rhop[i]
+                - 0.5 * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
 
         self.movingObjects(1)?;

@@ -20,8 +20,8 @@ impl<X: Real> Sph<X> {
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
         let eos = Eos::of(c, self.opt.eos);
-        let fluid = c.nbp1 as usize..c.np as usize + 1;
-        let walls = 1..c.nb as usize + 1;
+        let fluid = c.phys.nbp1 as usize..c.phys.np as usize + 1;
+        let walls = 1..c.phys.nb as usize + 1;
         super::marching::save_old(c, false);
         half_density(c, fluid.clone(), false, &eos, &self.par);
 
@@ -30,11 +30,11 @@ impl<X: Real> Sph<X> {
         // reference build reads 0 there (as in step_predictor_corrector).
         let mut iDBC = 0;
         if dbc {
-            c.nstep_DBC += 1;
-            if c.nstep_DBC % c.ndt_DBCPerform == 0 {
+            c.clock.nstep_DBC += 1;
+            if c.clock.nstep_DBC % c.clock.ndt_DBCPerform == 0 {
                 half_density(c, walls.clone(), true, &eos, &self.par);
                 iDBC = 1;
-                c.nstep_DBC = 0;
+                c.clock.nstep_DBC = 0;
             }
         }
 
@@ -72,7 +72,7 @@ fn full_density<X: Real>(
     eos: &Eos,
     par: &Par,
 ) {
-    let (dt, dt2, rho0) = (c.dt, c.dt2, c.rho0);
+    let (dt, dt2, rho0) = (c.clock.dt, c.clock.dt2, c.phys.rho0);
     let Density {
         rhop,
         pVol,
@@ -97,9 +97,21 @@ fn full_density<X: Real>(
 
 /// `up = uo + dt udot` (and w), then the positions from the mean velocity.
 fn full_motion<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, par: &Par) {
-    let (dt, dt2) = (c.dt, c.dt2);
-    let (xp, zp, up, wp) = (&mut *c.xp, &mut *c.zp, &mut *c.up, &mut *c.wp);
-    let (xo, zo, uo, wo, udot, wdot) = (&*c.xo, &*c.zo, &*c.uo, &*c.wo, &*c.udot, &*c.wdot);
+    let (dt, dt2) = (c.clock.dt, c.clock.dt2);
+    let (xp, zp, up, wp) = (
+        &mut *c.part.xp,
+        &mut *c.part.zp,
+        &mut *c.part.up,
+        &mut *c.part.wp,
+    );
+    let (xo, zo, uo, wo, udot, wdot) = (
+        &*c.part.xo,
+        &*c.part.zo,
+        &*c.part.uo,
+        &*c.part.wo,
+        &*c.part.udot,
+        &*c.part.wdot,
+    );
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo, udot, wdot], {
         for i in 0..xp.len() {
             up[i] = uo[i] + dt * udot[i];

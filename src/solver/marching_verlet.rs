@@ -15,70 +15,72 @@ impl<X: Real> Sph<X> {
     /// (so floating bodies move with the dt2 left in COMMON, zero in a
     /// Verlet run, as in the original).
     pub fn step_verlet(&mut self) -> Result<()> {
-        let t = self.c.time * 1.0 / 1000.0;
+        let t = self.c.clock.time * 1.0 / 1000.0;
         if t == int32(t) as f32 {
-            let time = self.c.time;
+            let time = self.c.clock.time;
             self.io
                 .say(&[Item::S("In step:   time = "), Item::R4(time)]);
         }
 
         self.rates()?;
-        if self.c.ivar_dt == 1 {
+        if self.c.clock.ivar_dt == 1 {
             self.variable_time_step();
-            self.c.dt = self.c.dt_new;
+            self.c.clock.dt = self.c.clock.dt_new;
         }
 
         let eos = self.opt.eos;
         let c = &mut self.c;
-        let dtsq_05 = 0.5 * c.dt * c.dt;
-        let two_dt = 2.0 * c.dt;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
-            c.um1[i] = c.uo[i];
-            c.wm1[i] = c.wo[i];
-            c.xo[i] = c.xp[i];
-            c.zo[i] = c.zp[i];
-            c.uo[i] = c.up[i];
-            c.wo[i] = c.wp[i];
-            c.rhom1[i] = c.rhoo[i];
-            c.rhoo[i] = c.rhop[i];
-            c.TEm1[i] = c.TEo[i];
-            c.TEo[i] = c.TEp[i];
+        let dtsq_05 = 0.5 * c.clock.dt * c.clock.dt;
+        let two_dt = 2.0 * c.clock.dt;
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+            c.march.um1[i] = c.part.uo[i];
+            c.march.wm1[i] = c.part.wo[i];
+            c.part.xo[i] = c.part.xp[i];
+            c.part.zo[i] = c.part.zp[i];
+            c.part.uo[i] = c.part.up[i];
+            c.part.wo[i] = c.part.wp[i];
+            c.march.rhom1[i] = c.part.rhoo[i];
+            c.part.rhoo[i] = c.part.rhop[i];
+            c.march.TEm1[i] = c.part.TEo[i];
+            c.part.TEo[i] = c.part.TEp[i];
         }
 
-        c.nstep_verlet += 1;
+        c.march.nstep_verlet += 1;
         let mut imix = 0;
         // (ndt_VerletPerform = 0 is refused by getdata.)
-        if c.nstep_verlet % c.ndt_VerletPerform == 0 {
+        if c.march.nstep_verlet % c.march.ndt_VerletPerform == 0 {
             imix = 1;
-            c.nstep_verlet = 0;
+            c.march.nstep_verlet = 0;
         }
 
-        let dt = c.dt;
-        for i in c.nbp1 as usize..=c.np as usize {
-            c.xp[i] = c.xo[i] + X::w(c.xdot[i] * dt) + X::w(c.udot[i] * dtsq_05);
-            c.zp[i] = c.zo[i] + X::w(c.zdot[i] * dt) + X::w(c.wdot[i] * dtsq_05);
+        let dt = c.clock.dt;
+        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
+            c.part.xp[i] =
+                c.part.xo[i] + X::w(c.part.xdot[i] * dt) + X::w(c.part.udot[i] * dtsq_05);
+            c.part.zp[i] =
+                c.part.zo[i] + X::w(c.part.zdot[i] * dt) + X::w(c.part.wdot[i] * dtsq_05);
             if imix == 0 {
-                c.up[i] = c.um1[i] + two_dt * c.udot[i];
-                c.wp[i] = c.wm1[i] + two_dt * c.wdot[i];
+                c.part.up[i] = c.march.um1[i] + two_dt * c.part.udot[i];
+                c.part.wp[i] = c.march.wm1[i] + two_dt * c.part.wdot[i];
             } else {
-                c.up[i] = c.uo[i] + c.udot[i] * dt;
-                c.wp[i] = c.wo[i] + c.wdot[i] * dt;
+                c.part.up[i] = c.part.uo[i] + c.part.udot[i] * dt;
+                c.part.wp[i] = c.part.wo[i] + c.part.wdot[i] * dt;
             }
         }
 
-        for i in c.nstart.max(1) as usize..=c.np as usize {
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
             if imix == 0 {
-                c.rhop[i] = c.rhom1[i] + two_dt * c.rdot[i];
-                c.pVol[i] = c.pm[i] / c.rhop[i];
-                c.TEp[i] = c.TEm1[i] + two_dt * c.TEdot[i];
+                c.part.rhop[i] = c.march.rhom1[i] + two_dt * c.part.rdot[i];
+                c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+                c.part.TEp[i] = c.march.TEm1[i] + two_dt * c.part.TEdot[i];
             } else {
-                c.rhop[i] = c.rhoo[i] + dt * c.rdot[i];
-                c.pVol[i] = c.pm[i] / c.rhop[i];
-                c.TEp[i] = c.TEo[i] + dt * c.TEdot[i];
+                c.part.rhop[i] = c.part.rhoo[i] + dt * c.part.rdot[i];
+                c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+                c.part.TEp[i] = c.part.TEo[i] + dt * c.part.TEdot[i];
             }
-            let (p, cs) = equation_of_state(c, eos, c.rhop[i], c.TEp[i]);
-            c.p[i] = p;
-            c.cs[i] = cs;
+            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+            c.part.p[i] = p;
+            c.part.cs[i] = cs;
         }
 
         self.movingObjects(1)

@@ -142,22 +142,23 @@ impl<X: Real> Sph<X> {
         } else {
             (self.fresh_start(g, obs)?, checkpoint::LoopState::default())
         };
-        let frames_before = self.c.ngrab;
+        let frames_before = self.c.clock.ngrab;
         self.main_loop(g, &mut probes, &mut main_loop)?;
         if let Some(p) = probes.as_mut() {
             p.flush()?;
         }
         // A resumed run's frames before the interrupt count as its own.
-        let wrote = self.c.ngrab != frames_before || (self.switches.resume && self.c.ngrab > 0);
+        let wrote =
+            self.c.clock.ngrab != frames_before || (self.switches.resume && self.c.clock.ngrab > 0);
         if !wrote {
             let _ = writeln!(
                 std::io::stderr(),
                 "sphysics2d: warning: the run reached time {:e} (tmax = {:e}) without writing a \
                  frame (out = {:e}, {} steps): its state is only in EPART",
-                self.c.time,
-                self.c.tmax,
-                self.c.out,
-                self.c.itime
+                self.c.clock.time,
+                self.c.clock.tmax,
+                self.c.clock.out,
+                self.c.clock.itime
             );
         }
 
@@ -217,10 +218,12 @@ impl<X: Real> Sph<X> {
         // then fails on its input would have lost the records for nothing.
         self.io.open_unit_keep(54, "MovingBodyHistory.out")?;
 
-        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.c.kern.pi = 4.0f32 * 1.0f32.atan();
 
         self.getdata()?;
-        if (self.c.i_restartRun == 1 || self.c.i_restartRun == 3) && self.c.itime > 0 {
+        if (self.c.clock.i_restartRun == 1 || self.c.clock.i_restartRun == 3)
+            && self.c.clock.itime > 0
+        {
             self.keep_energy_before_restart()?;
         }
         self.io.open_energy()?;
@@ -231,21 +234,21 @@ impl<X: Real> Sph<X> {
         let probes = obs.open(&self.io.dir, &self.c)?;
 
         self.ini_divide(1);
-        self.divide(1, self.c.nbf, 1)?;
+        self.divide(1, self.c.moving.nbf, 1)?;
         self.keep_list();
 
-        if self.c.i_restartRun == 1 || self.c.i_restartRun == 3 {
+        if self.c.clock.i_restartRun == 1 || self.c.clock.i_restartRun == 3 {
             self.io.dt_unit()?;
         } else {
             let rec = crate::fortran::listwrite::record(&[Item::S("time dt1 dt2 dt_new")]);
             self.io.dt_new()?.rec(&rec)?;
         }
 
-        self.c.grab_P = 0.0;
-        self.c.grab_E = 0.0;
-        self.c.grx = 0.0;
+        self.c.clock.grab_P = 0.0;
+        self.c.clock.grab_E = 0.0;
+        self.c.phys.grx = 0.0;
         let _gry = 0.0f32;
-        self.c.grz = -g;
+        self.c.phys.grz = -g;
         Ok(probes)
     }
 
@@ -256,13 +259,14 @@ impl<X: Real> Sph<X> {
     /// fine for the run's length is caught before the disk fills.
     fn outputs_fit<O: observer::Observers>(&self, obs: &O) -> Result<()> {
         let c = &self.c;
-        let span = (c.tmax as f64 - c.time as f64).max(0.0);
-        let frames = if c.out > 0.0 {
-            (span / c.out as f64).floor()
+        let span = (c.clock.tmax as f64 - c.clock.time as f64).max(0.0);
+        let frames = if c.clock.out > 0.0 {
+            (span / c.clock.out as f64).floor()
         } else {
             0.0
         };
-        let frame_bytes = frames * c.np.max(0) as f64 * limits::BYTES_PER_FRAME_PARTICLE as f64;
+        let frame_bytes =
+            frames * c.phys.np.max(0) as f64 * limits::BYTES_PER_FRAME_PARTICLE as f64;
         let observed = obs.output_bytes(&self.io.dir, c, span)?;
         let probe_bytes = observed.as_ref().map_or(0.0, |o| o.0);
         let (file, what) = match observed {
@@ -271,7 +275,7 @@ impl<X: Real> Sph<X> {
                 "INDAT",
                 format!(
                     "{frames:e} frames of {} particles (out = {:e}, tmax = {:e})",
-                    c.np, c.out, c.tmax
+                    c.phys.np, c.clock.out, c.clock.tmax
                 ),
             ),
         };
@@ -323,8 +327,8 @@ impl<X: Real> Sph<X> {
             std::io::stderr(),
             "sphysics2d: resuming from {} at simulated time {:e} (step {})",
             checkpoint::FILE,
-            self.c.time,
-            self.c.itime
+            self.c.clock.time,
+            self.c.clock.itime
         );
         Ok((probes, main_loop))
     }
@@ -341,39 +345,42 @@ impl<X: Real> Sph<X> {
             mut tdetail,
             mut ngrabdet,
         } = *main_loop;
-        while self.c.time < self.c.tmax {
-            self.c.visc_dt = 0.0;
+        while self.c.clock.time < self.c.clock.tmax {
+            self.c.clock.visc_dt = 0.0;
             let c = &mut self.c;
-            c.ipoute = if (c.time - c.trec_ini) - c.out * (c.ngrab as f32) >= c.out {
+            c.clock.ipoute = if (c.clock.time - c.clock.trec_ini)
+                - c.clock.out * (c.clock.ngrab as f32)
+                >= c.clock.out
+            {
                 1
             } else {
                 0
             };
 
-            let time_before = self.c.time;
+            let time_before = self.c.clock.time;
             // A fixed step is known before it is taken; a variable one once
             // the step has computed it (before anything of it is written).
-            if self.c.ivar_dt == 0 {
-                self.check_first_step(self.c.time + self.c.dt)?;
+            if self.c.clock.ivar_dt == 0 {
+                self.check_first_step(self.c.clock.time + self.c.clock.dt)?;
             }
             self.step()?;
-            self.check_first_step(self.c.time + self.c.dt)?;
+            self.check_first_step(self.c.clock.time + self.c.clock.dt)?;
 
-            self.c.itime += 1;
-            self.c.time += self.c.dt;
+            self.c.clock.itime += 1;
+            self.c.clock.time += self.c.clock.dt;
             if let Some(p) = self.progress.as_mut() {
-                p(self.c.time, self.c.tmax, self.c.itime);
+                p(self.c.clock.time, self.c.clock.tmax, self.c.clock.itime);
             }
             self.check_health(time_before)?;
 
-            if self.c.ipoute == 1 {
-                self.c.ngrab += 1;
-                let supp = crate::fortran::edit::im(self.c.ngrab, 4, 4);
+            if self.c.clock.ipoute == 1 {
+                self.c.clock.ngrab += 1;
+                let supp = crate::fortran::edit::im(self.c.clock.ngrab, 4, 4);
                 let name = format!("PART_{}", supp);
                 let name40 = format!("{:<40}", name);
                 self.io.log(&[Item::S(&name40)])?;
                 self.io.say(&[Item::S(&name40)]);
-                if self.c.i_vort == 1 {
+                if self.c.visc.i_vort == 1 {
                     self.io.open_unit(24, &format!("VORT_{}", supp))?;
                 }
                 self.poute(23, &name)?;
@@ -381,35 +388,37 @@ impl<X: Real> Sph<X> {
 
                 let restart = format!(
                     "{}{}{}{}\n",
-                    crate::fortran::edit::i(self.c.itime, 8),
-                    crate::fortran::edit::e32(self.c.time, 16, 8),
-                    crate::fortran::edit::i(self.c.ngrab, 8),
-                    crate::fortran::edit::e32(self.c.dt, 16, 8)
+                    crate::fortran::edit::i(self.c.clock.itime, 8),
+                    crate::fortran::edit::e32(self.c.clock.time, 16, 8),
+                    crate::fortran::edit::i(self.c.clock.ngrab, 8),
+                    crate::fortran::edit::e32(self.c.clock.dt, 16, 8)
                 );
                 self.io.write_file("RESTART", restart.as_bytes())?;
-                self.c.grab_P = 0.0;
+                self.c.clock.grab_P = 0.0;
             } else {
-                self.c.grab_P += self.c.dt;
+                self.c.clock.grab_P += self.c.clock.dt;
             }
 
-            if self.c.i_DensityFilter > 0
-                && self.c.itime / self.c.ndt_FilterPerform * self.c.ndt_FilterPerform
-                    == self.c.itime
+            if self.c.phys.i_DensityFilter > 0
+                && self.c.clock.itime / self.c.filter.ndt_FilterPerform
+                    * self.c.filter.ndt_FilterPerform
+                    == self.c.clock.itime
             {
                 self.density_filter()?;
             }
 
-            if self.c.grab_E > self.c.out || self.c.time == self.c.trec_ini {
+            if self.c.clock.grab_E > self.c.clock.out || self.c.clock.time == self.c.clock.trec_ini
+            {
                 self.energy(g)?;
-                self.c.grab_E = 0.0;
+                self.c.clock.grab_E = 0.0;
             } else {
-                self.c.grab_E += self.c.dt;
+                self.c.clock.grab_E += self.c.clock.dt;
             }
 
-            tdetail += self.c.dt;
-            if self.c.time >= self.c.t_sta_det
-                && self.c.time <= self.c.t_end_det
-                && tdetail >= self.c.dtrec_det
+            tdetail += self.c.clock.dt;
+            if self.c.clock.time >= self.c.clock.t_sta_det
+                && self.c.clock.time <= self.c.clock.t_end_det
+                && tdetail >= self.c.clock.dtrec_det
             {
                 tdetail = 0.0;
                 ngrabdet += 1;
@@ -419,7 +428,7 @@ impl<X: Real> Sph<X> {
             }
 
             if let Some(p) = probes.as_mut() {
-                p.after_step(&self.c, self.c.ipoute == 1)?;
+                p.after_step(&self.c, self.c.clock.ipoute == 1)?;
             }
             if let Some(sig) = crate::signals::pending() {
                 if let Some(p) = probes.as_mut() {
@@ -435,7 +444,11 @@ impl<X: Real> Sph<X> {
                 }
                 return Err(self.interrupted(sig));
             }
-            if self.switches.stop_after.is_some_and(|n| self.c.itime >= n) {
+            if self
+                .switches
+                .stop_after
+                .is_some_and(|n| self.c.clock.itime >= n)
+            {
                 break;
             }
         }

@@ -35,17 +35,17 @@ impl<X: Real> Sph<X> {
     /// (i_midPoint > 0), the floating bodies at both half steps.
     pub fn movingObjects(&mut self, i_midPoint: i32) -> Result<()> {
         if i_midPoint > 0 {
-            if self.c.iopt_gate == 1 {
+            if self.c.moving.iopt_gate == 1 {
                 self.movingGate();
             }
-            if self.c.iopt_wavemaker == 1 {
+            if self.c.moving.iopt_wavemaker == 1 {
                 self.movingPaddle(0);
             }
-            if self.c.iopt_RaichlenWedge == 1 {
+            if self.c.moving.iopt_RaichlenWedge == 1 {
                 self.movingWedge();
             }
         }
-        if self.opt.floating_bodies && self.c.itime > 0 {
+        if self.opt.floating_bodies && self.c.clock.itime > 0 {
             self.rigid_body_motion(i_midPoint);
         }
         Ok(())
@@ -55,12 +55,15 @@ impl<X: Real> Sph<X> {
     /// from time tgate on, not above the initial top of the domain.
     pub fn movingGate(&mut self) {
         let c = &mut self.c;
-        for i in c.ngate_ini.max(1) as usize..=c.ngate_end.max(0) as usize {
-            if c.time >= c.tgate {
-                c.xp[i] += X::w(c.VXgate * c.dt);
-                c.zp[i] = fmin(c.zp[i] + X::w(c.VZgate * c.dt), X::w(c.zmax_ini));
-                c.up[i] = c.VXgate;
-                c.wp[i] = c.VZgate;
+        for i in c.moving.ngate_ini.max(1) as usize..=c.moving.ngate_end.max(0) as usize {
+            if c.clock.time >= c.clock.tgate {
+                c.part.xp[i] += X::w(c.moving.VXgate * c.clock.dt);
+                c.part.zp[i] = fmin(
+                    c.part.zp[i] + X::w(c.moving.VZgate * c.clock.dt),
+                    X::w(c.cells.zmax_ini),
+                );
+                c.part.up[i] = c.moving.VXgate;
+                c.part.wp[i] = c.moving.VZgate;
             }
         }
     }
@@ -70,70 +73,83 @@ impl<X: Real> Sph<X> {
     pub fn movingPaddle(&mut self, _i_half_dt: i32) {
         let c = &mut self.c;
         let (ini, end) = (
-            c.nwavemaker_ini.max(1) as usize,
-            c.nwavemaker_end.max(0) as usize,
+            c.moving.nwavemaker_ini.max(1) as usize,
+            c.moving.nwavemaker_end.max(0) as usize,
         );
-        if c.i_paddleType == 1 {
-            let iw = c.ind_wm as usize;
-            if c.time > (c.twinitial[iw] + c.twinitial[iw + 1]) * 0.5 {
-                c.ind_wm += 1;
-                c.ind1_wm = c.ind_wm + 1;
+        if c.moving.i_paddleType == 1 {
+            let iw = c.moving.ind_wm as usize;
+            if c.clock.time > (c.moving.twinitial[iw] + c.moving.twinitial[iw + 1]) * 0.5 {
+                c.moving.ind_wm += 1;
+                c.moving.ind1_wm = c.moving.ind_wm + 1;
             }
-            let iw = c.ind_wm as usize;
-            let iw1 = c.ind1_wm as usize;
-            let pi = c.pi;
-            let time = c.time;
-            if c.Nfreq > 1 {
+            let iw = c.moving.ind_wm as usize;
+            let iw1 = c.moving.ind1_wm as usize;
+            let pi = c.kern.pi;
+            let time = c.clock.time;
+            if c.moving.Nfreq > 1 {
                 for i in ini..=end {
-                    let t_w = time - c.twinitial[iw];
-                    let x = c.xp_ini[i]
+                    let t_w = time - c.moving.twinitial[iw];
+                    let x = c.moving.xp_ini[i]
                         + 0.5
-                            * (c.A_wavemaker[iw]
+                            * (c.moving.A_wavemaker[iw]
                                 * (1.0 - t_w.tanh())
-                                * (2.0 * pi * t_w / c.Period[iw]).sin()
-                                + c.A_wavemaker[iw1]
+                                * (2.0 * pi * t_w / c.moving.Period[iw]).sin()
+                                + c.moving.A_wavemaker[iw1]
                                     * (1.0 + t_w.tanh())
-                                    * (2.0 * pi * (time - c.twinitial[iw1]) / c.Period[iw1]).sin());
-                    c.xp[i] = X::w(x);
-                    c.up[i] = 0.5
+                                    * (2.0 * pi * (time - c.moving.twinitial[iw1])
+                                        / c.moving.Period[iw1])
+                                        .sin());
+                    c.part.xp[i] = X::w(x);
+                    c.part.up[i] = 0.5
                         * 2.0
                         * pi
-                        * ((c.A_wavemaker[iw] / c.Period[iw])
+                        * ((c.moving.A_wavemaker[iw] / c.moving.Period[iw])
                             * (1.0 - t_w.tanh())
-                            * (2.0 * pi * t_w / c.Period[iw]).cos()
-                            + (c.A_wavemaker[iw1] / c.Period[iw1])
+                            * (2.0 * pi * t_w / c.moving.Period[iw]).cos()
+                            + (c.moving.A_wavemaker[iw1] / c.moving.Period[iw1])
                                 * (1.0 + t_w.tanh())
-                                * (2.0 * pi * (time - c.twinitial[iw1]) / c.Period[iw1]).cos());
+                                * (2.0 * pi * (time - c.moving.twinitial[iw1])
+                                    / c.moving.Period[iw1])
+                                    .cos());
                 }
             } else {
-                let wave_freq = 2.0 * pi / c.Period[1];
+                let wave_freq = 2.0 * pi / c.moving.Period[1];
                 for i in ini..=end {
-                    c.xp[i] = X::w(c.xp_ini[i] + c.A_wavemaker[1] * (wave_freq * time).sin());
-                    c.up[i] = wave_freq * c.A_wavemaker[1] * (wave_freq * time).cos();
+                    c.part.xp[i] = X::w(
+                        c.moving.xp_ini[i] + c.moving.A_wavemaker[1] * (wave_freq * time).sin(),
+                    );
+                    c.part.up[i] = wave_freq * c.moving.A_wavemaker[1] * (wave_freq * time).cos();
                 }
             }
-        } else if c.i_paddleType == 2 {
-            let t = c.time;
+        } else if c.moving.i_paddleType == 2 {
+            let t = c.clock.time;
             let t_factor = 1.0f32;
-            let wave_freq = 2.0 * c.pi / c.Period[1];
+            let wave_freq = 2.0 * c.kern.pi / c.moving.Period[1];
             for i in ini..=end {
                 // zp is REAL(kind_XZ): the height factor is computed in X.
                 let z_factor = (X::w(1.0)
-                    + (c.zp[i] - X::w(c.paddle_SWL)) / X::w(c.paddle_SWL + c.flap_length))
+                    + (c.part.zp[i] - X::w(c.moving.paddle_SWL))
+                        / X::w(c.moving.paddle_SWL + c.moving.flap_length))
                 .r4();
-                c.xp[i] = X::w(
-                    c.X_PaddleCentre + z_factor * t_factor * 0.5 * c.stroke * (wave_freq * t).cos(),
+                c.part.xp[i] = X::w(
+                    c.moving.X_PaddleCentre
+                        + z_factor * t_factor * 0.5 * c.moving.stroke * (wave_freq * t).cos(),
                 );
-                c.up[i] = -wave_freq * z_factor * t_factor * 0.5 * c.stroke * (wave_freq * t).sin();
+                c.part.up[i] = -wave_freq
+                    * z_factor
+                    * t_factor
+                    * 0.5
+                    * c.moving.stroke
+                    * (wave_freq * t).sin();
             }
-        } else if c.i_paddleType == 3 && self.sampled_paddle.is_some() {
+        } else if c.moving.i_paddleType == 3 && self.sampled_paddle.is_some() {
             // the sampled series: linear between samples, held at the last
             // position (at rest) after the last sample
             if let Some(sp) = self.sampled_paddle.as_mut() {
-                let st = sp.series.at(c.time as f64);
+                let st = sp.series.at(c.clock.time as f64);
                 for ii in ini..=end {
-                    c.xp[ii] = X::of_f64(st.x);
-                    c.up[ii] = st.u as f32;
+                    c.part.xp[ii] = X::of_f64(st.x);
+                    c.part.up[ii] = st.u as f32;
                 }
                 if st.past_end && !sp.told_end {
                     sp.told_end = true;
@@ -145,29 +161,30 @@ impl<X: Real> Sph<X> {
                          from t = {} s the paddle holds its last position x = {} m",
                         sp.series.time[n - 1],
                         n,
-                        c.time,
+                        c.clock.time,
                         st.x
                     );
                 }
             }
-        } else if c.i_paddleType == 3 {
-            let t = c.time;
-            for i in 2..=c.n_paddleData.max(0) as usize {
-                if t > c.time_paddle[i - 1] && t <= c.time_paddle[i] {
-                    let t_factor =
-                        (t - c.time_paddle[i - 1]) / (c.time_paddle[i] - c.time_paddle[i - 1]);
+        } else if c.moving.i_paddleType == 3 {
+            let t = c.clock.time;
+            for i in 2..=c.moving.n_paddleData.max(0) as usize {
+                if t > c.moving.time_paddle[i - 1] && t <= c.moving.time_paddle[i] {
+                    let t_factor = (t - c.moving.time_paddle[i - 1])
+                        / (c.moving.time_paddle[i] - c.moving.time_paddle[i - 1]);
                     for ii in ini..=end {
-                        c.xp[ii] = X::w(
-                            c.x_paddle[i - 1] + t_factor * (c.x_paddle[i] - c.x_paddle[i - 1]),
+                        c.part.xp[ii] = X::w(
+                            c.moving.x_paddle[i - 1]
+                                + t_factor * (c.moving.x_paddle[i] - c.moving.x_paddle[i - 1]),
                         );
-                        c.up[ii] =
-                            c.u_paddle[i - 1] + t_factor * (c.u_paddle[i] - c.u_paddle[i - 1]);
+                        c.part.up[ii] = c.moving.u_paddle[i - 1]
+                            + t_factor * (c.moving.u_paddle[i] - c.moving.u_paddle[i - 1]);
                     }
                 }
             }
         }
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
-            self.updateNormals_2D(self.c.nbfp1, self.c.nb);
+            self.updateNormals_2D(self.c.moving.nbfp1, self.c.phys.nb);
         }
     }
 
@@ -175,23 +192,25 @@ impl<X: Real> Sph<X> {
     /// following the measured positions (linear in time between them).
     pub fn movingWedge(&mut self) {
         let c = &mut self.c;
-        let t = c.time;
-        let nbf = c.nbf as usize;
-        for i in 2..=c.i_RBend.max(0) as usize {
-            if t > c.RBtime[i - 1] && t <= c.RBtime[i] {
-                let t_factor = (t - c.RBtime[i - 1]) / (c.RBtime[i] - c.RBtime[i - 1]);
-                for iip in c.nbfp1.max(1) as usize..=c.nb.max(0) as usize {
-                    let xp_old = c.xp[iip].r4();
-                    let zp_old = c.zp[iip].r4();
-                    c.xp[iip] = X::w(
-                        c.xp_Wedge_initial[iip - nbf]
-                            - c.RBxpos[i - 1]
-                            - t_factor * (c.RBxpos[i] - c.RBxpos[i - 1]),
+        let t = c.clock.time;
+        let nbf = c.moving.nbf as usize;
+        for i in 2..=c.moving.i_RBend.max(0) as usize {
+            if t > c.moving.RBtime[i - 1] && t <= c.moving.RBtime[i] {
+                let t_factor =
+                    (t - c.moving.RBtime[i - 1]) / (c.moving.RBtime[i] - c.moving.RBtime[i - 1]);
+                for iip in c.moving.nbfp1.max(1) as usize..=c.phys.nb.max(0) as usize {
+                    let xp_old = c.part.xp[iip].r4();
+                    let zp_old = c.part.zp[iip].r4();
+                    c.part.xp[iip] = X::w(
+                        c.moving.xp_Wedge_initial[iip - nbf]
+                            - c.moving.RBxpos[i - 1]
+                            - t_factor * (c.moving.RBxpos[i] - c.moving.RBxpos[i - 1]),
                     );
-                    c.zp[iip] = X::w(c.zp_Wedge_initial[iip - nbf])
-                        - (X::w(c.xp_Wedge_initial[iip - nbf]) - c.xp[iip]) * X::w(c.bslope);
-                    c.up[iip] = ((c.xp[iip] - X::w(xp_old)) / X::w(c.dt)).r4();
-                    c.wp[iip] = ((c.zp[iip] - X::w(zp_old)) / X::w(c.dt)).r4();
+                    c.part.zp[iip] = X::w(c.moving.zp_Wedge_initial[iip - nbf])
+                        - (X::w(c.moving.xp_Wedge_initial[iip - nbf]) - c.part.xp[iip])
+                            * X::w(c.moving.bslope);
+                    c.part.up[iip] = ((c.part.xp[iip] - X::w(xp_old)) / X::w(c.clock.dt)).r4();
+                    c.part.wp[iip] = ((c.part.zp[iip] - X::w(zp_old)) / X::w(c.clock.dt)).r4();
                 }
             }
         }
@@ -202,14 +221,14 @@ impl<X: Real> Sph<X> {
     pub fn updateNormals_2D(&mut self, i_start: i32, i_stop: i32) {
         let c = &mut self.c;
         for i in i_start.max(1) as usize..=i_stop.max(0) as usize {
-            let xp_i = c.xp[i].r4();
-            let zp_i = c.zp[i].r4();
-            let iminus1_neighbour = c.iBP_Pointer_Info[i][2] as usize;
-            let iplus1_neighbour = c.iBP_Pointer_Info[i][3] as usize;
-            let xp_BP_iminus1 = c.xp[iminus1_neighbour].r4();
-            let zp_BP_iminus1 = c.zp[iminus1_neighbour].r4();
-            let xp_BP_iplus1 = c.xp[iplus1_neighbour].r4();
-            let zp_BP_iplus1 = c.zp[iplus1_neighbour].r4();
+            let xp_i = c.part.xp[i].r4();
+            let zp_i = c.part.zp[i].r4();
+            let iminus1_neighbour = c.bp.iBP_Pointer_Info[i][2] as usize;
+            let iplus1_neighbour = c.bp.iBP_Pointer_Info[i][3] as usize;
+            let xp_BP_iminus1 = c.part.xp[iminus1_neighbour].r4();
+            let zp_BP_iminus1 = c.part.zp[iminus1_neighbour].r4();
+            let xp_BP_iplus1 = c.part.xp[iplus1_neighbour].r4();
+            let zp_BP_iplus1 = c.part.zp[iplus1_neighbour].r4();
 
             let (xp_previous, zp_previous, xp_next, zp_next);
             if i == iminus1_neighbour {
@@ -234,16 +253,16 @@ impl<X: Real> Sph<X> {
             let mut dxn_back = xp_i - xp_previous;
             let dzn_back = zp_i - zp_previous;
 
-            if c.i_periodicOBs[0] == 1 && i as i32 > c.nbfm {
+            if c.cells.i_periodicOBs[0] == 1 && i as i32 > c.moving.nbfm {
                 let wrap = |mut drx_check: f32, xp_i_check: f32, xp_j_check: f32| -> f32 {
-                    if drx_check > c.four_h {
-                        let dxp_dble1 = (c.xmax_container_double - xp_i_check as f64) as f32;
-                        let dxp_dble2 = (xp_j_check as f64 - c.xmin_container_double) as f32;
+                    if drx_check > c.kern.four_h {
+                        let dxp_dble1 = (c.cells.xmax_container_double - xp_i_check as f64) as f32;
+                        let dxp_dble2 = (xp_j_check as f64 - c.cells.xmin_container_double) as f32;
                         drx_check = -(dxp_dble1 + dxp_dble2);
                     }
-                    if -drx_check > c.four_h {
-                        let dxp_dble1 = (xp_i_check as f64 - c.xmin_container_double) as f32;
-                        let dxp_dble2 = (c.xmax_container_double - xp_j_check as f64) as f32;
+                    if -drx_check > c.kern.four_h {
+                        let dxp_dble1 = (xp_i_check as f64 - c.cells.xmin_container_double) as f32;
+                        let dxp_dble2 = (c.cells.xmax_container_double - xp_j_check as f64) as f32;
                         drx_check = dxp_dble1 + dxp_dble2;
                     }
                     drx_check
@@ -257,19 +276,19 @@ impl<X: Real> Sph<X> {
             let dzn = dzn_forward + dzn_back;
             let dxn = dxn_forward + dxn_back;
             let rb = dxn * dxn + dzn * dzn;
-            c.xnb[i] = -dzn / rb.sqrt();
-            c.znb[i] = dxn / rb.sqrt();
-            c.xtb[i] = c.znb[i];
-            c.ztb[i] = -c.xnb[i];
-            c.deltaptb[i][0] = if rbn_back.abs() > 0.0 {
+            c.bp.xnb[i] = -dzn / rb.sqrt();
+            c.bp.znb[i] = dxn / rb.sqrt();
+            c.bp.xtb[i] = c.bp.znb[i];
+            c.bp.ztb[i] = -c.bp.xnb[i];
+            c.bp.deltaptb[i][0] = if rbn_back.abs() > 0.0 {
                 rbn_back
             } else {
-                c.h * 1.0e-3
+                c.kern.h * 1.0e-3
             };
-            c.deltaptb[i][1] = if rbn_forward.abs() > 0.0 {
+            c.bp.deltaptb[i][1] = if rbn_forward.abs() > 0.0 {
                 rbn_forward
             } else {
-                c.h * 1.0e-3
+                c.kern.h * 1.0e-3
             };
         }
     }
@@ -281,99 +300,106 @@ impl<X: Real> Sph<X> {
     pub fn rigid_body_motion(&mut self, _i_midPoint: i32) {
         let c = &mut self.c;
         let mut BodyForce_x_total = 0f32;
-        for k in 1..=c.num_FB as usize {
-            c.bigU_old[k] = c.bigU[k];
-            c.bigW_old[k] = c.bigW[k];
-            c.Box_XC_old[k] = c.Box_XC[k];
-            c.Box_ZC_old[k] = c.Box_ZC[k];
-            c.bigOmegaY_old[k] = c.bigOmegaY[k];
+        for k in 1..=c.rigid.num_FB as usize {
+            c.rigid.bigU_old[k] = c.rigid.bigU[k];
+            c.rigid.bigW_old[k] = c.rigid.bigW[k];
+            c.rigid.Box_XC_old[k] = c.rigid.Box_XC[k];
+            c.rigid.Box_ZC_old[k] = c.rigid.Box_ZC[k];
+            c.rigid.bigOmegaY_old[k] = c.rigid.bigOmegaY[k];
 
             let i_start = if k == 1 {
-                (c.nbfm + 1) as usize
+                (c.moving.nbfm + 1) as usize
             } else {
-                (c.nb_FB[k - 1] + 1) as usize
+                (c.rigid.nb_FB[k - 1] + 1) as usize
             };
-            let i_end = c.nb_FB[k].max(0) as usize;
+            let i_end = c.rigid.nb_FB[k].max(0) as usize;
 
-            c.OmegaYdot[k] = 0.0;
+            c.rigid.OmegaYdot[k] = 0.0;
             for i in i_start.max(1)..=i_end {
-                c.BigUdot[k] += c.ax[i];
-                c.BigWdot[k] += c.az[i];
-                c.OmegaYdot[k] = (X::w(c.OmegaYdot[k])
-                    + (c.zp_minus_R0[i] * X::w(c.ax[i]) - c.xp_minus_R0[i] * X::w(c.az[i])))
+                c.rigid.BigUdot[k] += c.part.ax[i];
+                c.rigid.BigWdot[k] += c.part.az[i];
+                c.rigid.OmegaYdot[k] = (X::w(c.rigid.OmegaYdot[k])
+                    + (c.rigid.zp_minus_R0[i] * X::w(c.part.ax[i])
+                        - c.rigid.xp_minus_R0[i] * X::w(c.part.az[i])))
                 .r4();
             }
 
-            c.BodyForce_x = 0.0;
-            c.BodyForce_z = 0.0;
+            c.rigid.BodyForce_x = 0.0;
+            c.rigid.BodyForce_z = 0.0;
             for i in i_start.max(1)..=i_end {
-                if c.xp[i] < c.Box_XC[k] {
-                    c.BodyForce_x += c.ax[i];
+                if c.part.xp[i] < c.rigid.Box_XC[k] {
+                    c.rigid.BodyForce_x += c.part.ax[i];
                 }
-                c.BodyForce_z += c.az[i];
-                BodyForce_x_total += c.ax[i];
+                c.rigid.BodyForce_z += c.part.az[i];
+                BodyForce_x_total += c.part.ax[i];
             }
-            c.BodyForce_x += c.bigMass[k] * c.grx;
-            c.BodyForce_z += c.bigMass[k] * c.grz;
+            c.rigid.BodyForce_x += c.rigid.bigMass[k] * c.phys.grx;
+            c.rigid.BodyForce_z += c.rigid.bigMass[k] * c.phys.grz;
 
-            c.BigUdot[k] += c.bigMass[k] * c.grx;
-            c.BigWdot[k] += c.bigMass[k] * c.grz;
+            c.rigid.BigUdot[k] += c.rigid.bigMass[k] * c.phys.grx;
+            c.rigid.BigWdot[k] += c.rigid.bigMass[k] * c.phys.grz;
 
-            if c.nb_inFriction[k] > 0 {
-                let n = c.nb_inFriction[k] as f32;
-                c.X_nonFriction[k] = (c.BigUdot[k] - c.X_Friction[k]) / n;
-                c.Z_nonFriction[k] = (c.BigWdot[k] - c.Z_Friction[k]) / n;
+            if c.rigid.nb_inFriction[k] > 0 {
+                let n = c.rigid.nb_inFriction[k] as f32;
+                c.rigid.X_nonFriction[k] = (c.rigid.BigUdot[k] - c.rigid.X_Friction[k]) / n;
+                c.rigid.Z_nonFriction[k] = (c.rigid.BigWdot[k] - c.rigid.Z_Friction[k]) / n;
             } else {
-                c.X_nonFriction[k] = c.BigUdot[k] + c.bigMass[k] * c.grx - c.X_Friction[k];
-                c.Z_nonFriction[k] = c.BigWdot[k] + c.bigMass[k] * c.grz - c.Z_Friction[k];
+                c.rigid.X_nonFriction[k] =
+                    c.rigid.BigUdot[k] + c.rigid.bigMass[k] * c.phys.grx - c.rigid.X_Friction[k];
+                c.rigid.Z_nonFriction[k] =
+                    c.rigid.BigWdot[k] + c.rigid.bigMass[k] * c.phys.grz - c.rigid.Z_Friction[k];
             }
 
-            c.BigUdot[k] /= c.bigMass[k];
-            c.BigWdot[k] /= c.bigMass[k];
-            c.OmegaYdot[k] /= c.bigInertiaYY[k];
+            c.rigid.BigUdot[k] /= c.rigid.bigMass[k];
+            c.rigid.BigWdot[k] /= c.rigid.bigMass[k];
+            c.rigid.OmegaYdot[k] /= c.rigid.bigInertiaYY[k];
 
-            c.Box_XC[k] = c.Box_XC_old[k] + X::w(c.dt2 * c.bigU[k]);
-            c.Box_ZC[k] = c.Box_ZC_old[k] + X::w(c.dt2 * c.bigW[k]);
-            c.bigU[k] = c.bigU_old[k] + c.dt2 * c.BigUdot[k];
-            c.bigW[k] = c.bigW_old[k] + c.dt2 * c.BigWdot[k];
-            c.bigOmegaY[k] = c.bigOmegaY_old[k] + c.dt2 * c.OmegaYdot[k];
+            c.rigid.Box_XC[k] = c.rigid.Box_XC_old[k] + X::w(c.clock.dt2 * c.rigid.bigU[k]);
+            c.rigid.Box_ZC[k] = c.rigid.Box_ZC_old[k] + X::w(c.clock.dt2 * c.rigid.bigW[k]);
+            c.rigid.bigU[k] = c.rigid.bigU_old[k] + c.clock.dt2 * c.rigid.BigUdot[k];
+            c.rigid.bigW[k] = c.rigid.bigW_old[k] + c.clock.dt2 * c.rigid.BigWdot[k];
+            c.rigid.bigOmegaY[k] = c.rigid.bigOmegaY_old[k] + c.clock.dt2 * c.rigid.OmegaYdot[k];
 
-            if c.i_periodicOBs[0] == 1 {
-                if c.Box_XC[k] > X::w(c.xmax_container) {
-                    let dxp_dble1 = c.Box_XC[k].dble() - c.xmax_container_double;
-                    c.Box_XC[k] = X::w((dxp_dble1 + c.xmin_container_double) as f32);
-                } else if c.Box_XC[k] < X::w(c.xmin_container) {
-                    let dxp_dble1 = c.xmin_container_double - c.Box_XC[k].dble();
-                    c.Box_XC[k] = X::w((c.xmax_container_double - dxp_dble1) as f32);
+            if c.cells.i_periodicOBs[0] == 1 {
+                if c.rigid.Box_XC[k] > X::w(c.cells.xmax_container) {
+                    let dxp_dble1 = c.rigid.Box_XC[k].dble() - c.cells.xmax_container_double;
+                    c.rigid.Box_XC[k] = X::w((dxp_dble1 + c.cells.xmin_container_double) as f32);
+                } else if c.rigid.Box_XC[k] < X::w(c.cells.xmin_container) {
+                    let dxp_dble1 = c.cells.xmin_container_double - c.rigid.Box_XC[k].dble();
+                    c.rigid.Box_XC[k] = X::w((c.cells.xmax_container_double - dxp_dble1) as f32);
                 }
             }
 
             for i in i_start.max(1)..=i_end {
-                c.xdot[i] = c.up[i];
-                c.zdot[i] = c.wp[i];
-                c.xp[i] += X::w(c.dt2 * c.xdot[i]);
-                c.zp[i] += X::w(c.dt2 * c.zdot[i]);
-                c.xp_minus_R0[i] = c.xp[i] - c.Box_XC[k];
-                c.zp_minus_R0[i] = c.zp[i] - c.Box_ZC[k];
-                if c.i_periodicOBs[0] == 1 {
-                    if c.xp_minus_R0[i] > X::w(0.5 * c.vlx) {
-                        let dxp_dble1 = c.xmax_container_double - c.xp[i].dble();
-                        let dxp_dble2 = c.Box_XC[k].dble() - c.xmin_container_double;
-                        c.xp_minus_R0[i] = X::w(-((dxp_dble1 + dxp_dble2) as f32));
+                c.part.xdot[i] = c.part.up[i];
+                c.part.zdot[i] = c.part.wp[i];
+                c.part.xp[i] += X::w(c.clock.dt2 * c.part.xdot[i]);
+                c.part.zp[i] += X::w(c.clock.dt2 * c.part.zdot[i]);
+                c.rigid.xp_minus_R0[i] = c.part.xp[i] - c.rigid.Box_XC[k];
+                c.rigid.zp_minus_R0[i] = c.part.zp[i] - c.rigid.Box_ZC[k];
+                if c.cells.i_periodicOBs[0] == 1 {
+                    if c.rigid.xp_minus_R0[i] > X::w(0.5 * c.cells.vlx) {
+                        let dxp_dble1 = c.cells.xmax_container_double - c.part.xp[i].dble();
+                        let dxp_dble2 = c.rigid.Box_XC[k].dble() - c.cells.xmin_container_double;
+                        c.rigid.xp_minus_R0[i] = X::w(-((dxp_dble1 + dxp_dble2) as f32));
                     }
-                    if -c.xp_minus_R0[i] > X::w(0.5 * c.vlx) {
-                        let dxp_dble1 = c.xp[i].dble() - c.xmin_container_double;
-                        let dxp_dble2 = c.xmax_container_double - c.Box_XC[k].dble();
-                        c.xp_minus_R0[i] = X::w((dxp_dble1 + dxp_dble2) as f32);
+                    if -c.rigid.xp_minus_R0[i] > X::w(0.5 * c.cells.vlx) {
+                        let dxp_dble1 = c.part.xp[i].dble() - c.cells.xmin_container_double;
+                        let dxp_dble2 = c.cells.xmax_container_double - c.rigid.Box_XC[k].dble();
+                        c.rigid.xp_minus_R0[i] = X::w((dxp_dble1 + dxp_dble2) as f32);
                     }
                 }
-                c.up[i] = (X::w(c.bigU[k]) + X::w(c.bigOmegaY[k]) * c.zp_minus_R0[i]).r4();
-                c.wp[i] = (X::w(c.bigW[k]) - X::w(c.bigOmegaY[k]) * c.xp_minus_R0[i]).r4();
+                c.part.up[i] = (X::w(c.rigid.bigU[k])
+                    + X::w(c.rigid.bigOmegaY[k]) * c.rigid.zp_minus_R0[i])
+                    .r4();
+                c.part.wp[i] = (X::w(c.rigid.bigW[k])
+                    - X::w(c.rigid.bigOmegaY[k]) * c.rigid.xp_minus_R0[i])
+                    .r4();
             }
         }
         let _ = BodyForce_x_total;
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
-            self.updateNormals_2D(self.c.nbfm + 1, self.c.nb);
+            self.updateNormals_2D(self.c.moving.nbfm + 1, self.c.phys.nb);
         }
     }
 }

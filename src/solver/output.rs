@@ -356,24 +356,30 @@ impl<X: Real> Sph<X> {
         // poute_Conservative_2D writes the mass of the conservative
         // variables (Volrho) in the last column, poute_2D pm.
         let m = if self.opt.conservative {
-            &c.Volrho
+            &c.cons.Volrho
         } else {
-            &c.pm
+            &c.part.pm
         };
         // Formatted and written a block of particles at a time: the whole
         // frame (113 bytes a particle) was the largest allocation of a run.
         const BLOCK: usize = 4096;
         self.io.write_file_with(name, |w| {
             let mut buf = String::with_capacity(BLOCK * 113);
-            let np = c.np.max(0) as usize;
+            let np = c.phys.np.max(0) as usize;
             for lo in (1..=np).step_by(BLOCK) {
                 buf.clear();
                 for i in lo..=(lo + BLOCK - 1).min(np) {
                     push_e168(
                         &mut buf,
-                        c.xp[i],
-                        c.zp[i],
-                        [c.up[i], c.wp[i], c.rhop[i], c.p[i], m[i]],
+                        c.part.xp[i],
+                        c.part.zp[i],
+                        [
+                            c.part.up[i],
+                            c.part.wp[i],
+                            c.part.rhop[i],
+                            c.part.p[i],
+                            m[i],
+                        ],
                     );
                 }
                 w.write_all(buf.as_bytes())?;
@@ -382,22 +388,22 @@ impl<X: Real> Sph<X> {
         })?;
 
         let rec = listwrite::record(&[
-            Item::R4(c.time),
-            Item::R4(c.dt_1),
-            Item::R4(c.dt_2),
-            Item::R4(c.dt_new),
+            Item::R4(c.clock.time),
+            Item::R4(c.clock.dt_1),
+            Item::R4(c.clock.dt_2),
+            Item::R4(c.clock.dt_new),
         ]);
         self.io.dt_unit()?.rec(&rec)?;
 
-        if self.c.i_vort == 1 {
+        if self.c.visc.i_vort == 1 {
             let mut v = String::new();
-            for _ in 1..=self.c.nb {
+            for _ in 1..=self.c.phys.nb {
                 let vorty_temp = 0.0f32;
                 v.push_str(&edit::e32(vorty_temp, 16, 8));
                 v.push('\n');
             }
-            for i in self.c.nbp1 as usize..=self.c.np as usize {
-                let vorty_temp = self.c.curl3y_a[i] - self.c.curl3y_b[i];
+            for i in self.c.phys.nbp1 as usize..=self.c.phys.np as usize {
+                let vorty_temp = self.c.visc.curl3y_a[i] - self.c.visc.curl3y_b[i];
                 v.push_str(&edit::e32(vorty_temp, 16, 8));
                 v.push('\n');
             }
@@ -413,31 +419,31 @@ impl<X: Real> Sph<X> {
             fb.push_str(&listwrite::record(items));
             fb.push('\n');
         };
-        put(&[Item::I(c.iopt_FloatingBodies)]);
-        put(&[Item::I(c.nbfm)]);
-        for k in 1..=c.num_FB as usize {
+        put(&[Item::I(c.rigid.iopt_FloatingBodies)]);
+        put(&[Item::I(c.moving.nbfm)]);
+        for k in 1..=c.rigid.num_FB as usize {
             put(&[Item::I(k as i32)]);
-            put(&[Item::R4(c.bigMass[k])]);
-            put(&[Item::R4(c.bigInertiaYY[k])]);
+            put(&[Item::R4(c.rigid.bigMass[k])]);
+            put(&[Item::R4(c.rigid.bigInertiaYY[k])]);
             put(&[
-                Item::R4(c.XcylinderDimension[k]),
-                Item::R4(c.ZcylinderDimension[k]),
+                Item::R4(c.rigid.XcylinderDimension[k]),
+                Item::R4(c.rigid.ZcylinderDimension[k]),
             ]);
-            put(&[Item::R4(c.cylinderDensity[k])]);
-            put(&[Item::R4(c.FB_SpecificWeight[k])]);
-            put(&[Item::R4(c.friction_coeff[k])]);
-            put(&[c.Box_XC[k].item(), c.Box_ZC[k].item()]);
+            put(&[Item::R4(c.rigid.cylinderDensity[k])]);
+            put(&[Item::R4(c.rigid.FB_SpecificWeight[k])]);
+            put(&[Item::R4(c.rigid.friction_coeff[k])]);
+            put(&[c.rigid.Box_XC[k].item(), c.rigid.Box_ZC[k].item()]);
             put(&[
-                Item::R4(c.bigU[k]),
-                Item::R4(c.bigW[k]),
-                Item::R4(c.bigOmegaY[k]),
+                Item::R4(c.rigid.bigU[k]),
+                Item::R4(c.rigid.bigW[k]),
+                Item::R4(c.rigid.bigOmegaY[k]),
             ]);
-            put(&[Item::I(c.nb_FB[k])]);
+            put(&[Item::I(c.rigid.nb_FB[k])]);
         }
         self.io
             .write_file("Floating_Bodies.RESTART", fb.as_bytes())?;
 
-        let (itime, time, dt) = (self.c.itime, self.c.time, self.c.dt);
+        let (itime, time, dt) = (self.c.clock.itime, self.c.clock.time, self.c.clock.dt);
         self.io
             .both(&[Item::S("In poute_2D, itime = "), Item::I(itime)])?;
         self.io.both(&[

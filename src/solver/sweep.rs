@@ -257,12 +257,12 @@ enum Seg {
 /// each (rows for celij, cells for self).
 fn segments<X: Real>(c: &Common<X>, chunks: i32) -> Vec<Seg> {
     let mut segs = Vec::new();
-    let rows_per = ((c.ncz + chunks - 1) / chunks).max(1);
-    let cells_per = ((c.nct + chunks - 1) / chunks).max(1);
+    let rows_per = ((c.cells.ncz + chunks - 1) / chunks).max(1);
+    let cells_per = ((c.cells.nct + chunks - 1) / chunks).max(1);
     for kind_p1 in 1..=2 {
         let mut lz = 1;
-        while lz <= c.ncz {
-            let lz1 = (lz + rows_per - 1).min(c.ncz);
+        while lz <= c.cells.ncz {
+            let lz1 = (lz + rows_per - 1).min(c.cells.ncz);
             segs.push(Seg::Rows {
                 kind_p1,
                 lz0: lz,
@@ -271,12 +271,12 @@ fn segments<X: Real>(c: &Common<X>, chunks: i32) -> Vec<Seg> {
             lz = lz1 + 1;
         }
         let mut j = 1;
-        while j <= c.nct {
-            let j1 = (j + cells_per - 1).min(c.nct);
+        while j <= c.cells.nct {
+            let j1 = (j + cells_per - 1).min(c.cells.nct);
             segs.push(Seg::Cells { kind_p1, j0: j, j1 });
             j = j1 + 1;
         }
-        if c.i_periodicOBs[0] == 1 {
+        if c.cells.i_periodicOBs[0] == 1 {
             segs.push(Seg::Periodic { kind_p1 });
         }
     }
@@ -302,9 +302,9 @@ struct CellPair {
 /// The cell pairs of segment `seg`, in the original's order.
 #[inline(always)]
 fn visit<X: Real>(c: &Common<X>, seg: Seg, f: &mut impl FnMut(CellPair)) {
-    let ibox = &c.ibox;
-    let ncx = c.ncx;
-    let ncz = c.ncz;
+    let ibox = &c.cells.ibox;
+    let ncx = c.cells.ncx;
+    let ncz = c.cells.ncz;
     let mut cp = |j1: i32, j2: i32, kind_p1: i32, lx2: i32, same: bool| {
         f(CellPair {
             j1,
@@ -351,18 +351,18 @@ fn visit<X: Real>(c: &Common<X>, seg: Seg, f: &mut impl FnMut(CellPair)) {
             let lx2 = lx + 1;
             for lz in 1..=ncz - 1 {
                 let j1 = lx + (lz - 1) * ncx;
-                cp(j1, j1 + c.ncall11, kind_p1, lx2, false);
-                cp(j1, j1 + c.ncall13, kind_p1, lx2, false);
+                cp(j1, j1 + c.clock.ncall11, kind_p1, lx2, false);
+                cp(j1, j1 + c.clock.ncall13, kind_p1, lx2, false);
             }
             // Top right corner: East only.
             let j1 = lx + (ncz - 1) * ncx;
-            cp(j1, j1 + c.ncall11, kind_p1, lx2, false);
+            cp(j1, j1 + c.clock.ncall11, kind_p1, lx2, false);
             // Left column: North-West through the boundary.
             let lx = 1;
             let lx2 = lx + 1;
             for lz in 1..=ncz - 1 {
                 let j1 = lx + (lz - 1) * ncx;
-                cp(j1, j1 + c.ncall12, kind_p1, lx2, false);
+                cp(j1, j1 + c.clock.ncall12, kind_p1, lx2, false);
             }
         }
     }
@@ -380,7 +380,7 @@ fn visit<X: Real>(c: &Common<X>, seg: Seg, f: &mut impl FnMut(CellPair)) {
 /// past nplink_max).
 #[inline(always)]
 fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnMut(u64, Pair<X>)) {
-    let ibox = &c.ibox;
+    let ibox = &c.cells.ibox;
     let kind_p1 = cp.kind_p1;
     for kind_p2 in kinds.kind_p2_start(kind_p1)..=2 {
         let l1 = &ibox[(kind_p1 - 1) as usize][cp.j1 as usize];
@@ -396,12 +396,12 @@ fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnM
                     jj_start += 1;
                 }
                 let i = iu as usize;
-                let (xi, zi) = (c.xp[i], c.zp[i]);
+                let (xi, zi) = (c.part.xp[i], c.part.zp[i]);
                 let jj0 = jj_start.min(l2.len());
                 for (b, &ju) in l2[jj0..].iter().enumerate() {
                     let j = ju as usize;
-                    let drx = xi - c.xp[j];
-                    let drz = zi - c.zp[j];
+                    let drx = xi - c.part.xp[j];
+                    let drz = zi - c.part.zp[j];
                     let w = wk | (a as u64) << 31 | (jj0 + b) as u64;
                     within(c, (w, iu, ju), drx, drz, false, f);
                 }
@@ -412,11 +412,11 @@ fn pairs_of<X: Real>(c: &Common<X>, kinds: Kinds, cp: CellPair, f: &mut impl FnM
             }
             for (a, &iu) in l1.iter().enumerate() {
                 let i = iu as usize;
-                let (xi, zi) = (c.xp[i], c.zp[i]);
+                let (xi, zi) = (c.part.xp[i], c.part.zp[i]);
                 for (b, &ju) in l2.iter().enumerate() {
                     let j = ju as usize;
-                    let mut drx = xi - c.xp[j];
-                    let drz = zi - c.zp[j];
+                    let mut drx = xi - c.part.xp[j];
+                    let drz = zi - c.part.zp[j];
                     periodicityCorrection(c, i, j, &mut drx, cp.lx2);
                     let w = wk | (a as u64) << 31 | b as u64;
                     within(c, (w, iu, ju), drx, drz, true, f);
@@ -460,7 +460,7 @@ fn within<X: Real>(
 #[inline(always)]
 pub fn support<X: Real>(c: &Common<X>, drx: X, drz: X) -> (f32, bool) {
     let rr2 = (drx * drx + drz * drz).r4();
-    (rr2, rr2 < c.fourh2 && rr2 > 1.0e-18)
+    (rr2, rr2 < c.kern.fourh2 && rr2 > 1.0e-18)
 }
 
 /// The pairs of one segment, appended to `out` in the original order.
@@ -555,11 +555,11 @@ pub fn pair_list<X: Real>(c: &Common<X>, kinds: Kinds, par: &Par) -> PairList<X>
 /// first. The owners decide only who computes what, never the order of
 /// any sum.
 fn col_owners<X: Real>(c: &Common<X>, kinds: Kinds, n: usize) -> Vec<u16> {
-    let ncx = c.ncx.max(0) as usize;
-    let ncz = c.ncz.max(0) as usize;
+    let ncx = c.cells.ncx.max(0) as usize;
+    let ncz = c.cells.ncz.max(0) as usize;
     let mut co = vec![0u16; ncx + 1];
     let count = |kind: usize, lx: usize, lz: usize| -> u64 {
-        c.ibox[kind]
+        c.cells.ibox[kind]
             .get(lx + (lz - 1) * ncx)
             .map_or(0, |v| v.len() as u64)
     };
@@ -686,7 +686,7 @@ pub type PairKey = u128;
 /// runs the pair routines other than its own kernel on this sweep).
 pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, par: &Par) {
     let co = if par.threads <= 1 {
-        vec![0u16; c.ncx.max(0) as usize + 1]
+        vec![0u16; c.cells.ncx.max(0) as usize + 1]
     } else {
         col_owners(c, kinds, par.threads)
     };
@@ -695,7 +695,7 @@ pub fn terms<X: Real, P: PairTerms<X>>(c: &mut Common<X>, kinds: Kinds, p: &P, p
     let gs = {
         let cr: &Common<X> = c;
         let (acc, co, segs) = (&acc, &co, &segs);
-        let ncx = cr.ncx.max(1);
+        let ncx = cr.cells.ncx.max(1);
         let own = move |j: i32| co[((j - 1).rem_euclid(ncx) + 1) as usize];
         let run = |me: u16| {
             let mut g = p.new_global();
@@ -821,17 +821,17 @@ macro_rules! par_slices {
 /// Take and put back a list of [`Common`] arrays as one accumulator set.
 #[macro_export]
 macro_rules! accumulators {
-    ($(#[$m:meta])* $name:ident { $($f:ident),+ $(,)? }) => {
+    ($(#[$m:meta])* $name:ident { $($g:ident . $f:ident),+ $(,)? }) => {
         $(#[$m])*
         pub struct $name {
             $(pub $f: $crate::solver::sweep::Col<f32>,)+
         }
         impl $name {
             pub fn take<X: $crate::solver::real::Real>(c: &mut $crate::solver::common::Common<X>) -> Self {
-                $name { $($f: $crate::solver::sweep::Col::take(&mut c.$f),)+ }
+                $name { $($f: $crate::solver::sweep::Col::take(&mut c.$g.$f),)+ }
             }
             pub fn restore<X: $crate::solver::real::Real>(self, c: &mut $crate::solver::common::Common<X>) {
-                $(c.$f = self.$f.into_inner();)+
+                $(c.$g.$f = self.$f.into_inner();)+
             }
         }
     };

@@ -51,7 +51,7 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, p: &mut Places<X>)
     p.sides.resize(n, Row::default());
     let gather = |lo: usize, xz: &mut [[X; 2]], sides: &mut [Row]| {
         let ks = &v.order[lo..lo + xz.len()];
-        let (xp, zp) = (&*c.xp, &*c.zp);
+        let (xp, zp) = (&*c.part.xp, &*c.part.zp);
         for (k, p) in ks.iter().zip(xz) {
             *p = [xp[*k as usize], zp[*k as usize]];
         }
@@ -84,7 +84,11 @@ impl Row {
     #[inline(always)]
     fn of<X: Real>(c: &Common<X>, k: usize) -> Row {
         let s = Side::of(c, k);
-        let fluid = if k > c.nb.max(0) as usize { 1.0 } else { 0.0 };
+        let fluid = if k > c.phys.nb.max(0) as usize {
+            1.0
+        } else {
+            0.0
+        };
         Row([s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, fluid])
     }
 }
@@ -412,9 +416,9 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
             let packed = if AVX2 {
                 // SAFETY: AVX2 is set only where the processor has it.
                 if let Some((xz, b)) = as_real::<X, f32>(xz, &mut bt) {
-                    unsafe { lanes::pack(b, xz, a, cs, c.fourh2, n) }
+                    unsafe { lanes::pack(b, xz, a, cs, c.kern.fourh2, n) }
                 } else if let Some((xz, b)) = as_real::<X, f64>(xz, &mut bt) {
-                    unsafe { lanes::pack64(b, xz, a, cs, c.fourh2, n) }
+                    unsafe { lanes::pack64(b, xz, a, cs, c.kern.fourh2, n) }
                 } else {
                     None
                 }

@@ -40,7 +40,7 @@ impl<X: Real> Sph<X> {
     /// Fast-mode `ac` for the cases [`supports`] accepts: the faithful
     /// `ac_main`'s inputs and outputs, the sums by gather.
     pub fn ac_fast_dalrymple(&mut self) -> Result<()> {
-        let np = self.c.np.max(0) as usize;
+        let np = self.c.phys.np.max(0) as usize;
         {
             let c = &mut self.c;
             // getdata sets nstart = 1 for the dynamic boundary, so ac_main's
@@ -50,8 +50,8 @@ impl<X: Real> Sph<X> {
             // interactions, kernel correction and the Shepard filter (which
             // zeroes its sums itself) read them, none of which runs with
             // this routine.
-            let pr = &mut *c.pr;
-            let (p, rhop) = (&*c.p, &*c.rhop);
+            let pr = &mut *c.part.pr;
+            let (p, rhop) = (&*c.part.p, &*c.part.rhop);
             crate::par_slices!(&self.par, 1..np + 1, mut [pr], [p, rhop], {
                 for i in 0..pr.len() {
                     pr[i] = p[i] / (rhop[i] * rhop[i]);
@@ -59,7 +59,7 @@ impl<X: Real> Sph<X> {
             });
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
-        let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        let curl = self.c.clock.ipoute == 1 && self.c.visc.i_vort == 1;
         let rd = Reads {
             grad,
             curl,
@@ -68,24 +68,24 @@ impl<X: Real> Sph<X> {
         };
         // getdata sets nstart = 1 for the dynamic boundary: ac_main's
         // ranges are every particle, 1..=np.
-        debug_assert!(self.c.nstart <= 1);
+        debug_assert!(self.c.bp.nstart <= 1);
         let r = 1..np + 1;
         if grad {
             // The gradients' previous values, before the sweep overwrites
             // them (it reads none of the arrays it writes).
             let c = &mut self.c;
             macro_rules! keep {
-                ($($now:ident => $old:ident),+) => {
-                    $( (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]); )+
+                ($($gn:ident . $now:ident => $go:ident . $old:ident),+) => {
+                    $( (*c.$go.$old)[r.clone()].copy_from_slice(&(*c.$gn.$now)[r.clone()]); )+
                 };
             }
-            keep!(dudx_CSPH => dudx_CSPHo, dudz_CSPH => dudz_CSPHo,
-                  dwdx_CSPH => dwdx_CSPHo, dwdz_CSPH => dwdz_CSPHo);
+            keep!(visc.dudx_CSPH => visc.dudx_CSPHo, visc.dudz_CSPH => visc.dudz_CSPHo,
+                  visc.dwdx_CSPH => visc.dwdx_CSPHo, visc.dwdz_CSPH => visc.dwdz_CSPHo);
         }
         // The sums are written straight into their arrays by the workers,
         // taken out of Common meanwhile.
         let acc = SphAcc::take(&mut self.c);
-        let visc_dt = if self.c.i_periodicOBs[0] == 1 {
+        let visc_dt = if self.c.cells.i_periodicOBs[0] == 1 {
             // Through the periodic boundary the faithful sweep corrects
             // the distance by cell column: the gather over the faithful
             // pair list keeps that.
@@ -115,7 +115,7 @@ impl<X: Real> Sph<X> {
         };
         acc.restore(&mut self.c);
         let c = &mut self.c;
-        if c.i_periodicOBs[0] != 1 {
+        if c.cells.i_periodicOBs[0] != 1 {
             // The particles in no cell list have no pair in the Verlet
             // list: zero sums (the gather wrote every particle's).
             let v = self.fast.list.as_ref().expect("built by current_list");
@@ -123,7 +123,7 @@ impl<X: Real> Sph<X> {
                 zero_sums(c, k, rd);
             }
         }
-        c.visc_dt = fmax(visc_dt, c.visc_dt);
+        c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
         ac_main_end(c);
         Ok(())
     }

@@ -58,8 +58,8 @@ fn walk<X: Real, K: Kernel, F: FilterPair, D: Offset>(
                 if j < ns {
                     continue;
                 }
-                let drx = c.xp[i] - c.xp[j];
-                let drz = c.zp[i] - c.zp[j];
+                let drx = c.part.xp[i] - c.part.xp[j];
+                let drz = c.part.zp[i] - c.part.zp[j];
                 let (rr2, within) = support(c, drx, drz);
                 if !within {
                     continue;

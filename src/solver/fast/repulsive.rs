@@ -108,15 +108,15 @@ impl Row {
         let s = Side::of(c, k);
         let (txx, txz, tzz, vol) = if sps {
             (
-                c.tau_xx_uno_rho2[k],
-                c.tau_xz_uno_rho2[k],
-                c.tau_zz_uno_rho2[k],
-                c.pVol[k],
+                c.visc.tau_xx_uno_rho2[k],
+                c.visc.tau_xz_uno_rho2[k],
+                c.visc.tau_zz_uno_rho2[k],
+                c.filter.pVol[k],
             )
         } else {
             (0.0, 0.0, 0.0, 0.0)
         };
-        let wall = if k <= c.nb as usize { 1.0 } else { 0.0 };
+        let wall = if k <= c.phys.nb as usize { 1.0 } else { 0.0 };
         Row([
             s.up, s.wp, s.rhop, s.cs, s.pr, s.p, s.pm, txx, txz, tzz, vol, wall,
         ])
@@ -140,7 +140,7 @@ fn by_place<X: Real>(c: &Common<X>, v: &Verlet<X>, par: &Par, sps: bool, p: &mut
         let ks = &v.order[lo..lo + xz.len()];
         for ((k, x), r) in ks.iter().zip(xz).zip(rows) {
             let k = *k as usize;
-            *x = [c.xp[k], c.zp[k]];
+            *x = [c.part.xp[k], c.part.zp[k]];
             *r = Row::of(c, k, sps);
         }
     };
@@ -564,7 +564,7 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
     st: &mut Open,
 ) {
     let (c, order, rd) = (w.c, &w.v.order, w.rd);
-    let nb = c.nb as usize;
+    let nb = c.phys.nb as usize;
     let o = &bt.out;
     let m = hi - lo;
     for &(a, k0, k1, done) in pieces {
@@ -633,7 +633,7 @@ pub fn supports_repulsive<X: Real>(opt: &Options, c: &Common<X>) -> bool {
         && opt.correction == KernelCorrection::None
         && opt.riemann == Riemann::None
         && !opt.conservative
-        && c.i_periodicOBs[0] != 1
+        && c.cells.i_periodicOBs[0] != 1
 }
 
 impl<X: Real> Sph<X> {
@@ -647,7 +647,7 @@ impl<X: Real> Sph<X> {
     pub fn ac_fast_repulsive(&mut self) -> Result<()> {
         ac_main_start(&mut self.c);
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
-        let curl = self.c.ipoute == 1 && self.c.i_vort == 1;
+        let curl = self.c.clock.ipoute == 1 && self.c.visc.i_vort == 1;
         let rd = Reads {
             grad,
             curl,
@@ -675,7 +675,7 @@ impl<X: Real> Sph<X> {
         };
         acc.restore(&mut self.c);
         let c = &mut self.c;
-        c.visc_dt = fmax(visc_dt, c.visc_dt);
+        c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
         ac_main_end(c);
         Ok(())
     }

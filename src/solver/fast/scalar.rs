@@ -182,13 +182,13 @@ impl Delta {
         c: &Common<X>,
     ) -> Option<Delta> {
         (d.delta > 0.0).then(|| Delta {
-            dhc: d.delta * c.h * c.cs0,
-            eta2: 0.01 * c.h * c.h,
+            dhc: d.delta * c.kern.h * c.phys.cs0,
+            eta2: 0.01 * c.kern.h * c.kern.h,
             hydro: if d.hydrostatic {
-                let g = c.grx.hypot(c.grz);
-                let a = 1.0 / c.gamma;
+                let g = c.phys.grx.hypot(c.phys.grz);
+                let a = 1.0 / c.phys.gamma;
                 let series = [a, 0.5 * a * (a - 1.0), a * (a - 1.0) * (a - 2.0) / 6.0];
-                (c.rho0, c.rho0 * g / c.B, series)
+                (c.phys.rho0, c.phys.rho0 * g / c.phys.B, series)
             } else {
                 (0.0, 0.0, [0.0; 3])
             },
@@ -206,7 +206,12 @@ impl Delta {
         e: &Near<X>,
         fr: (f32, f32),
     ) -> (f32, f32) {
-        self.terms_of(e, [c.rhop[i], c.rhop[j]], [c.pm[i], c.pm[j]], fr)
+        self.terms_of(
+            e,
+            [c.part.rhop[i], c.part.rhop[j]],
+            [c.part.pm[i], c.part.pm[j]],
+            fr,
+        )
     }
 
     /// [`Delta::terms_of`] of a batch's pair: its distance vector and r²,
@@ -268,7 +273,7 @@ pub(super) fn gather<X: Real, K: Kernel, V: Viscosity>(
     let mut s = Sums::default();
     let mut visc_dt = f32::NEG_INFINITY;
     let i = k;
-    let nb = c.nb as usize;
+    let nb = c.phys.nb as usize;
     for e in nbs {
         let j = e.m as usize;
         let (drx, drz, rr2) = (e.drx, e.drz, e.rr2);
@@ -279,7 +284,7 @@ pub(super) fn gather<X: Real, K: Kernel, V: Viscosity>(
         visc_dt = fmax(st.visc_dt, visc_dt);
 
         let p_v = pressure_term::<X, K>(c, i, j, Wab);
-        let pmj = c.pm[j];
+        let pmj = c.part.pm[j];
         s.six.ax -= pmj * p_v * frx;
         s.six.az -= pmj * p_v * frz;
         if rd.grad {
@@ -367,12 +372,12 @@ pub(super) fn inside<X: Real, D: Offset>(
     out: &mut [Near<X>],
     mut n: usize,
 ) -> usize {
-    let (xi, zi) = (c.xp[i], c.zp[i]);
+    let (xi, zi) = (c.part.xp[i], c.part.zp[i]);
     for &d in later {
         let b = a + d.get();
         let j = order[b];
-        let drx = xi - c.xp[j as usize];
-        let drz = zi - c.zp[j as usize];
+        let drx = xi - c.part.xp[j as usize];
+        let drz = zi - c.part.zp[j as usize];
         let (rr2, within) = support(c, drx, drz);
         out[n] = Near {
             b: b as u32,
@@ -551,7 +556,7 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
     rd: Reads,
 ) {
     let j = e.j as usize;
-    let nb = c.nb as usize;
+    let nb = c.phys.nb as usize;
     if let Some(amc) = rd.walls {
         if i <= nb || j <= nb {
             // The list holds no wall-wall pair. Oriented from the wall to
@@ -768,27 +773,32 @@ pub(super) unsafe fn put_sums(acc: &SphAcc, k: usize, s: &Sums, rd: Reads) {
 /// Particle k's sums set to +0 (those [`put_sums`] writes).
 pub(super) fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
     for a in [
-        &mut c.ax, &mut c.az, &mut c.ar, &mut c.ux, &mut c.wx, &mut c.aTE,
+        &mut c.part.ax,
+        &mut c.part.az,
+        &mut c.part.ar,
+        &mut c.part.ux,
+        &mut c.part.wx,
+        &mut c.part.aTE,
     ] {
         a[k] = 0.0;
     }
     if rd.grad {
         for a in [
-            &mut c.dudx_CSPH,
-            &mut c.dudz_CSPH,
-            &mut c.dwdx_CSPH,
-            &mut c.dwdz_CSPH,
-            &mut c.drhodx_CSPH,
-            &mut c.drhodz_CSPH,
-            &mut c.dTEdx_CSPH,
-            &mut c.dTEdz_CSPH,
+            &mut c.visc.dudx_CSPH,
+            &mut c.visc.dudz_CSPH,
+            &mut c.visc.dwdx_CSPH,
+            &mut c.visc.dwdz_CSPH,
+            &mut c.visc.drhodx_CSPH,
+            &mut c.visc.drhodz_CSPH,
+            &mut c.visc.dTEdx_CSPH,
+            &mut c.visc.dTEdz_CSPH,
         ] {
             a[k] = 0.0;
         }
     }
     if rd.curl {
-        c.curl3y_a[k] = 0.0;
-        c.curl3y_b[k] = 0.0;
+        c.visc.curl3y_a[k] = 0.0;
+        c.visc.curl3y_b[k] = 0.0;
     }
 }
 

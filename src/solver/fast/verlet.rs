@@ -140,10 +140,10 @@ impl<D: Offset> Later<'_, D> {
 /// Each particle's kind (1: boundary, 2: fluid) as filed in the cell lists
 /// 1..=nct now, 0 for the particles in none.
 pub fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
-    let np = c.np.max(0) as usize;
-    let nct = c.nct.max(0) as usize;
+    let np = c.phys.np.max(0) as usize;
+    let nct = c.cells.nct.max(0) as usize;
     let mut kind = vec![0u8; np + 1];
-    for (k, cells) in c.ibox.iter().enumerate() {
+    for (k, cells) in c.cells.ibox.iter().enumerate() {
         for cell in cells.iter().take(nct + 1).skip(1) {
             for &p in cell {
                 kind[p as usize] = k as u8 + 1;
@@ -161,10 +161,15 @@ pub fn filed_kinds<X: Real>(c: &Common<X>) -> Vec<u8> {
 /// when one of those lies outside the cell grid (divide's error, which the
 /// filing itself then reports).
 pub fn unfiled_kinds<X: Real>(c: &Common<X>, par: &Par) -> Option<Vec<u8>> {
-    let np = c.np.max(0) as usize;
-    let nct = c.nct.max(0) as usize;
+    let np = c.phys.np.max(0) as usize;
+    let nct = c.cells.nct.max(0) as usize;
     let mut kind = vec![0u8; np + 1];
-    for (cell, &kept) in c.ibox[0].iter().zip(&c.keep_nc).take(nct + 1).skip(1) {
+    for (cell, &kept) in c.cells.ibox[0]
+        .iter()
+        .zip(&c.cells.keep_nc)
+        .take(nct + 1)
+        .skip(1)
+    {
         for &p in &cell[..(kept.max(0) as usize).min(cell.len())] {
             kind[p as usize] = 1;
         }
@@ -178,9 +183,9 @@ pub fn unfiled_kinds<X: Real>(c: &Common<X>, par: &Par) -> Option<Vec<u8>> {
         crate::par_slices!(par, r, at k0, mut [kind], [], {
             for (n, kd) in kind.iter_mut().enumerate() {
                 let k = k0 + n;
-                if c.iflag[k] != 0 {
+                if c.cells.iflag[k] != 0 {
                     let (ii, _, _) = cell_of(c, k);
-                    if ii < 1 || ii > c.nct {
+                    if ii < 1 || ii > c.cells.nct {
                         off.store(true, std::sync::atomic::Ordering::Relaxed);
                     }
                     *kd = k_p;
@@ -188,9 +193,9 @@ pub fn unfiled_kinds<X: Real>(c: &Common<X>, par: &Par) -> Option<Vec<u8>> {
             }
         });
     };
-    file(c.nbp1, c.np, 2);
-    if c.iopt_movingObject == 1 {
-        file(c.nbfp1, c.nb, 1);
+    file(c.phys.nbp1, c.phys.np, 2);
+    if c.moving.iopt_movingObject == 1 {
+        file(c.moving.nbfp1, c.phys.nb, 1);
     }
     (!off.into_inner()).then_some(kind)
 }
@@ -238,8 +243,8 @@ impl<X: Real> Verlet<X> {
         let within = |places: std::ops::Range<usize>| {
             places.into_iter().all(|a| {
                 let k = self.order[a] as usize;
-                let dx = c.xp[k].dble() - self.x0[a].dble();
-                let dz = c.zp[k].dble() - self.z0[a].dble();
+                let dx = c.part.xp[k].dble() - self.x0[a].dble();
+                let dz = c.part.zp[k].dble() - self.z0[a].dble();
                 dx * dx + dz * dz < lim
             })
         };
@@ -262,7 +267,7 @@ impl<X: Real> Verlet<X> {
     /// [`Verlet::build`], with four-byte offsets whether they are needed
     /// or not when `wide` (so the tests can show the two kinds agree).
     fn build_with(c: &Common<X>, kind: Vec<u8>, par: &Par, wide: bool) -> Verlet<X> {
-        let support = (c.fourh2 as f64).sqrt();
+        let support = (c.kern.fourh2 as f64).sqrt();
         let side = support * (1.0 + SKIN);
         let side2 = side * side;
         let members: Vec<u32> = (1..kind.len() as u32)
@@ -271,7 +276,7 @@ impl<X: Real> Verlet<X> {
         let (mut xlo, mut zlo) = (f64::INFINITY, f64::INFINITY);
         let (mut xhi, mut zhi) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         for &k in &members {
-            let (x, z) = (c.xp[k as usize].dble(), c.zp[k as usize].dble());
+            let (x, z) = (c.part.xp[k as usize].dble(), c.part.zp[k as usize].dble());
             xlo = xlo.min(x);
             xhi = xhi.max(x);
             zlo = zlo.min(z);
@@ -286,7 +291,7 @@ impl<X: Real> Verlet<X> {
         };
         let (nx, nz) = (cells_along(xlo, xhi), cells_along(zlo, zhi));
         let cell_of = |k: u32| -> usize {
-            let (x, z) = (c.xp[k as usize].dble(), c.zp[k as usize].dble());
+            let (x, z) = (c.part.xp[k as usize].dble(), c.part.zp[k as usize].dble());
             let cx = (((x - xlo) / side) as usize).min(nx - 1);
             let cz = (((z - zlo) / side) as usize).min(nz - 1);
             cx + cz * nx
@@ -312,8 +317,8 @@ impl<X: Real> Verlet<X> {
                 *f += 1;
             }
         }
-        let x0: Vec<X> = order.iter().map(|&k| c.xp[k as usize]).collect();
-        let z0: Vec<X> = order.iter().map(|&k| c.zp[k as usize]).collect();
+        let x0: Vec<X> = order.iter().map(|&k| c.part.xp[k as usize]).collect();
+        let z0: Vec<X> = order.iter().map(|&k| c.part.zp[k as usize]).collect();
         let kp: Vec<u8> = order.iter().map(|&k| kind[k as usize]).collect();
 
         // Place a's candidates: the rest of its cell and the next cell in

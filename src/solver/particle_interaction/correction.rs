@@ -25,10 +25,10 @@ pub fn corrected_gradient<X: Real>(
 ) -> Grad {
     match corr {
         KernelCorrection::Kgc => Grad {
-            frxi: c.aL_a11[i] * frx + c.aL_a12[i] * frz,
-            frzi: c.aL_a21[i] * frx + c.aL_a22[i] * frz,
-            frxj: c.aL_a11[j] * frx + c.aL_a12[j] * frz,
-            frzj: c.aL_a21[j] * frx + c.aL_a22[j] * frz,
+            frxi: c.kern.aL_a11[i] * frx + c.kern.aL_a12[i] * frz,
+            frzi: c.kern.aL_a21[i] * frx + c.kern.aL_a22[i] * frz,
+            frxj: c.kern.aL_a11[j] * frx + c.kern.aL_a12[j] * frz,
+            frzj: c.kern.aL_a21[j] * frx + c.kern.aL_a22[j] * frz,
         },
         _ => Grad {
             frxi: frx,
@@ -44,14 +44,14 @@ pub fn corrected_gradient<X: Real>(
 /// and to j (when i is fluid); `None` where nothing is added.
 #[inline(always)]
 pub fn kc_terms<X: Real>(c: &Common<X>, i: usize, j: usize, Wab: f32) -> [Option<(f32, f32)>; 2] {
-    let nb = c.nb as usize;
+    let nb = c.phys.nb as usize;
     let ti = if j > nb {
-        Some((Wab * c.pVol[j], c.pm[j] * Wab))
+        Some((Wab * c.filter.pVol[j], c.part.pm[j] * Wab))
     } else {
         None
     };
     let tj = if i > nb {
-        Some((Wab * c.pVol[i], c.pm[i] * Wab))
+        Some((Wab * c.filter.pVol[i], c.part.pm[i] * Wab))
     } else {
         None
     };

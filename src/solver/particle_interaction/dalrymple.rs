@@ -72,23 +72,23 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
         let (one_over_rhobar, kc, visc_dt) = (st.one_over_rhobar, st.kc, st.visc_dt);
         let p_v = pressure_term::<X, K>(c, i, j, Wab);
 
-        let plain_i = (c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
-        let plain_j = (c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
+        let plain_i = (c.part.pm[j] * p_v * frxi, c.part.pm[j] * p_v * frzi);
+        let plain_j = (c.part.pm[i] * p_v * frxj, c.part.pm[i] * p_v * frzj);
         let (press_i, press_j) = if self.fb {
-            let nb = c.nb as usize;
-            let nbfm = c.nbfm as usize;
+            let nb = c.phys.nb as usize;
+            let nbfm = c.moving.nbfm as usize;
             let side = |k: usize, plain: (f32, f32), fx: f32, fz: f32, pmo: f32| {
                 if k > nb {
                     Some(plain)
                 } else if k > nbfm {
-                    Some((pmo * p_v * fx * c.pm[k], pmo * p_v * fz * c.pm[k]))
+                    Some((pmo * p_v * fx * c.part.pm[k], pmo * p_v * fz * c.part.pm[k]))
                 } else {
                     None
                 }
             };
             (
-                side(i, plain_i, frxi, frzi, c.pm[j]),
-                side(j, plain_j, frxj, frzj, c.pm[i]),
+                side(i, plain_i, frxi, frzi, c.part.pm[j]),
+                side(j, plain_j, frxj, frzj, c.part.pm[i]),
             )
         } else {
             (Some(plain_i), Some(plain_j))
@@ -100,17 +100,20 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
 
         let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
         let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
-        let aTE = [c.pm[j] * (term1i + term2i), c.pm[i] * (term1j + term2j)];
+        let aTE = [
+            c.part.pm[j] * (term1i + term2i),
+            c.part.pm[i] * (term1j + term2j),
+        ];
 
         let dot2i = dux * frxi + duz * frzi;
         let dot2j = dux * frxj + duz * frzj;
-        let ar = [c.pm[j] * dot2i, c.pm[i] * dot2j];
+        let ar = [c.part.pm[j] * dot2i, c.part.pm[i] * dot2j];
 
-        let pmj_Wab_over_rhobar = c.pm[j] * Wab * one_over_rhobar;
-        let pmi_Wab_over_rhobar = c.pm[i] * Wab * one_over_rhobar;
+        let pmj_Wab_over_rhobar = c.part.pm[j] * Wab * one_over_rhobar;
+        let pmi_Wab_over_rhobar = c.part.pm[i] * Wab * one_over_rhobar;
 
-        let nb = c.nb as usize;
-        let curl = if c.ipoute == 1 && c.i_vort == 1 && i > nb && j > nb {
+        let nb = c.phys.nb as usize;
+        let curl = if c.clock.ipoute == 1 && c.visc.i_vort == 1 && i > nb && j > nb {
             Some(vorticity_terms(c, i, j, dux, duz, &g))
         } else {
             None

@@ -108,13 +108,13 @@ impl Side {
     #[inline(always)]
     pub fn of<X: Real>(c: &Common<X>, k: usize) -> Side {
         Side {
-            up: c.up[k],
-            wp: c.wp[k],
-            rhop: c.rhop[k],
-            cs: c.cs[k],
-            pr: c.pr[k],
-            p: c.p[k],
-            pm: c.pm[k],
+            up: c.part.up[k],
+            wp: c.part.wp[k],
+            rhop: c.part.rhop[k],
+            cs: c.part.cs[k],
+            pr: c.part.pr[k],
+            p: c.part.p[k],
+            pm: c.part.pm[k],
         }
     }
 
@@ -123,11 +123,11 @@ impl Side {
     #[inline(always)]
     pub fn start<X: Real>(c: &Common<X>, k: usize) -> Side {
         Side {
-            up: c.up[k],
-            wp: c.wp[k],
-            rhop: c.rhop[k],
-            cs: c.cs[k],
-            pm: c.pm[k],
+            up: c.part.up[k],
+            wp: c.part.wp[k],
+            rhop: c.part.rhop[k],
+            cs: c.part.cs[k],
+            pm: c.part.pm[k],
             ..Side::default()
         }
     }
@@ -136,8 +136,8 @@ impl Side {
     #[inline(always)]
     pub fn pressure<X: Real>(c: &Common<X>, k: usize) -> Side {
         Side {
-            pr: c.pr[k],
-            p: c.p[k],
+            pr: c.part.pr[k],
+            p: c.part.p[k],
             ..Side::default()
         }
     }
@@ -234,7 +234,7 @@ pub fn pair_start_with<X: Real>(
             pmj: b.pm,
         },
         kc: [None, None],
-        visc_dt: dot / (rr2 + c.eta2),
+        visc_dt: dot / (rr2 + c.phys.eta2),
     }
 }
 
@@ -243,7 +243,7 @@ pub fn pair_start_with<X: Real>(
 /// routine of the original weighs it otherwise).
 #[inline(always)]
 pub fn xsph_terms<X: Real>(c: &Common<X>, j: usize, s: &PairStart<X>, pmi: f32) -> [f32; 4] {
-    let pmj_Wab_over_rhobar = c.pm[j] * s.Wab * s.one_over_rhobar;
+    let pmj_Wab_over_rhobar = c.part.pm[j] * s.Wab * s.one_over_rhobar;
     let pmi_Wab_over_rhobar = pmi * s.Wab * s.one_over_rhobar;
     [
         s.dux * pmj_Wab_over_rhobar,
@@ -257,10 +257,10 @@ accumulators!(
     /// The per-particle sums of the ac sweep's pair bodies (dynamic and
     /// repulsive-force boundaries).
     SphAcc {
-        ax, az, ar, aTE, ux, wx,
-        dudx_CSPH, dudz_CSPH, dwdx_CSPH, dwdz_CSPH,
-        drhodx_CSPH, drhodz_CSPH, dTEdx_CSPH, dTEdz_CSPH,
-        curl3y_a, curl3y_b, sum_wab, rhop_sum,
+        part.ax, part.az, part.ar, part.aTE, part.ux, part.wx,
+        visc.dudx_CSPH, visc.dudz_CSPH, visc.dwdx_CSPH, visc.dwdz_CSPH,
+        visc.drhodx_CSPH, visc.drhodz_CSPH, visc.dTEdx_CSPH, visc.dTEdz_CSPH,
+        visc.curl3y_a, visc.curl3y_b, kern.sum_wab, kern.rhop_sum,
     }
 );
 
@@ -339,7 +339,7 @@ impl AcGlobal {
         let mut problem: Option<(PairKey, usize, usize)> = None;
         let mut n146 = 0;
         for g in gs {
-            c.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.visc_dt);
+            c.clock.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.clock.visc_dt);
             bodies.extend(g.bodies);
             if let Some(p) = g.problem {
                 if problem.is_none_or(|q| p.0 < q.0) {
@@ -353,7 +353,7 @@ impl AcGlobal {
             b.apply(c);
         }
         if let Some((_, i, j)) = problem {
-            c.riemann_problem.get_or_insert((c.itime, i, j));
+            c.riemann_problem.get_or_insert((c.clock.itime, i, j));
         }
         // The debugging record holds the pair's densities, which no pair
         // term changes.
@@ -361,9 +361,9 @@ impl AcGlobal {
             let (i, j) = (8496, 8504);
             let rec = crate::fortran::listwrite::record(&[
                 crate::fortran::listwrite::Item::S("antes"),
-                crate::fortran::listwrite::Item::I(c.itime),
-                crate::fortran::listwrite::Item::R4(c.rhop[i]),
-                crate::fortran::listwrite::Item::R4(c.rhop[j]),
+                crate::fortran::listwrite::Item::I(c.clock.itime),
+                crate::fortran::listwrite::Item::R4(c.part.rhop[i]),
+                crate::fortran::listwrite::Item::R4(c.part.rhop[j]),
             ]);
             c.fort146.push(rec);
         }
@@ -374,14 +374,14 @@ impl AcGlobal {
 /// start of each ac sweep.
 fn clear_body_sums<X: Real>(c: &mut Common<X>) {
     for v in [
-        &mut c.BigUdot,
-        &mut c.BigWdot,
-        &mut c.X_Friction,
-        &mut c.Z_Friction,
+        &mut c.rigid.BigUdot,
+        &mut c.rigid.BigWdot,
+        &mut c.rigid.X_Friction,
+        &mut c.rigid.Z_Friction,
     ] {
         v.iter_mut().for_each(|x| *x = 0.0);
     }
-    c.nb_inFriction.iter_mut().for_each(|x| *x = 0);
+    c.rigid.nb_inFriction.iter_mut().for_each(|x| *x = 0);
 }
 
 /// The particles lo..=hi as a slice range (empty when hi < lo).
@@ -395,16 +395,16 @@ fn span(lo: usize, hi: usize) -> std::ops::Range<usize> {
 
 /// Zero the named arrays of `c` over the range.
 macro_rules! zero {
-    ($c:ident, $r:expr, $($a:ident),+ $(,)?) => {
-        $( (*$c.$a)[$r.clone()].fill(0.0); )+
+    ($c:ident, $r:expr, $($g:ident . $a:ident),+ $(,)?) => {
+        $( (*$c.$g.$a)[$r.clone()].fill(0.0); )+
     };
 }
 
 /// pr = p / rhop^2 and 1/rhop over the range (ac_2D's start).
 fn pressure_terms<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
     for i in r {
-        c.pr[i] = c.p[i] / (c.rhop[i] * c.rhop[i]);
-        c.one_over_rhop[i] = 1.0 / c.rhop[i];
+        c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
+        c.filter.one_over_rhop[i] = 1.0 / c.part.rhop[i];
     }
 }
 
@@ -417,31 +417,31 @@ fn save_and_clear_gradients<X: Real>(
     conservative: bool,
 ) {
     macro_rules! keep_clear {
-        ($($now:ident => $old:ident),* $(,)?) => {
+        ($($gn:ident . $now:ident => $go:ident . $old:ident),* $(,)?) => {
             $(
-                (*c.$old)[r.clone()].copy_from_slice(&(*c.$now)[r.clone()]);
-                (*c.$now)[r.clone()].fill(0.0);
+                (*c.$go.$old)[r.clone()].copy_from_slice(&(*c.$gn.$now)[r.clone()]);
+                (*c.$gn.$now)[r.clone()].fill(0.0);
             )*
         };
     }
     keep_clear!(
-        dudx_CSPH => dudx_CSPHo,
-        dudz_CSPH => dudz_CSPHo,
-        dwdx_CSPH => dwdx_CSPHo,
-        dwdz_CSPH => dwdz_CSPHo,
-        dTEdx_CSPH => dTEdx_CSPHo,
-        dTEdz_CSPH => dTEdz_CSPHo,
-        drhodx_CSPH => drhodx_CSPHo,
-        drhodz_CSPH => drhodz_CSPHo,
+        visc.dudx_CSPH => visc.dudx_CSPHo,
+        visc.dudz_CSPH => visc.dudz_CSPHo,
+        visc.dwdx_CSPH => visc.dwdx_CSPHo,
+        visc.dwdz_CSPH => visc.dwdz_CSPHo,
+        visc.dTEdx_CSPH => visc.dTEdx_CSPHo,
+        visc.dTEdz_CSPH => visc.dTEdz_CSPHo,
+        visc.drhodx_CSPH => visc.drhodx_CSPHo,
+        visc.drhodz_CSPH => visc.drhodz_CSPHo,
     );
     if conservative {
         keep_clear!(
-            drhoudx_CSPH => drhoudx_CSPHo,
-            drhoudz_CSPH => drhoudz_CSPHo,
-            drhowdx_CSPH => drhowdx_CSPHo,
-            drhowdz_CSPH => drhowdz_CSPHo,
-            dTotalEdx_CSPH => dTotalEdx_CSPHo,
-            dTotalEdz_CSPH => dTotalEdz_CSPHo,
+            visc.drhoudx_CSPH => visc.drhoudx_CSPHo,
+            visc.drhoudz_CSPH => visc.drhoudz_CSPHo,
+            visc.drhowdx_CSPH => visc.drhowdx_CSPHo,
+            visc.drhowdz_CSPH => visc.drhowdz_CSPHo,
+            visc.dTotalEdx_CSPH => visc.dTotalEdx_CSPHo,
+            visc.dTotalEdz_CSPH => visc.dTotalEdz_CSPHo,
         );
     }
 }
@@ -458,30 +458,44 @@ pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
     // operations as in the original's loop.
     let [walls, all] = ac_main_spans(c);
     pressure_terms(c, walls.clone());
-    zero!(c, walls, ax, az, ar, ux, wx, aTE);
-    let clear_vort = c.ipoute == 1 && c.i_vort == 1;
+    zero!(c, walls, part.ax, part.az, part.ar, part.ux, part.wx, part.aTE);
+    let clear_vort = c.clock.ipoute == 1 && c.visc.i_vort == 1;
     pressure_terms(c, all.clone());
-    zero!(c, all, ax, az, ar, ux, wx, aTE, sum_wab, rhop_sum);
+    zero!(
+        c,
+        all,
+        part.ax,
+        part.az,
+        part.ar,
+        part.ux,
+        part.wx,
+        part.aTE,
+        kern.sum_wab,
+        kern.rhop_sum
+    );
     save_and_clear_gradients(c, all.clone(), false);
     if clear_vort {
-        zero!(c, all, curl3y_a, curl3y_b);
+        zero!(c, all, visc.curl3y_a, visc.curl3y_b);
     }
 }
 
 /// What ac_2D does after its sweep: the rates the time stepping reads.
 pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
-    let r = span(c.nstart.max(1) as usize, c.np as usize);
+    let r = span(c.bp.nstart.max(1) as usize, c.phys.np as usize);
     // Array by array over slices: the same values as the original's one
     // loop, without reloading every array through Common per element.
-    (*c.udot)[r.clone()].copy_from_slice(&(*c.ax)[r.clone()]);
-    (*c.wdot)[r.clone()].copy_from_slice(&(*c.az)[r.clone()]);
-    (*c.rdot)[r.clone()].copy_from_slice(&(*c.ar)[r.clone()]);
-    (*c.TEdot)[r.clone()].copy_from_slice(&(*c.aTE)[r.clone()]);
-    let eps = c.eps;
-    for (d, u) in (*c.xcor)[r.clone()].iter_mut().zip(&(*c.ux)[r.clone()]) {
+    (*c.part.udot)[r.clone()].copy_from_slice(&(*c.part.ax)[r.clone()]);
+    (*c.part.wdot)[r.clone()].copy_from_slice(&(*c.part.az)[r.clone()]);
+    (*c.part.rdot)[r.clone()].copy_from_slice(&(*c.part.ar)[r.clone()]);
+    (*c.part.TEdot)[r.clone()].copy_from_slice(&(*c.part.aTE)[r.clone()]);
+    let eps = c.phys.eps;
+    for (d, u) in (*c.phys.xcor)[r.clone()]
+        .iter_mut()
+        .zip(&(*c.part.ux)[r.clone()])
+    {
         *d = eps * u;
     }
-    for (d, w) in (*c.zcor)[r.clone()].iter_mut().zip(&(*c.wx)[r]) {
+    for (d, w) in (*c.phys.zcor)[r.clone()].iter_mut().zip(&(*c.part.wx)[r]) {
         *d = eps * w;
     }
 }
@@ -490,8 +504,8 @@ pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
 /// nbfm+1..=nb, then nstart..=np (see [`ac_main_start`]).
 pub(crate) fn ac_main_spans<X: Real>(c: &Common<X>) -> [std::ops::Range<usize>; 2] {
     [
-        span((c.nbfm + 1).max(1) as usize, c.nb as usize),
-        span(c.nstart.max(1) as usize, c.np as usize),
+        span((c.moving.nbfm + 1).max(1) as usize, c.phys.nb as usize),
+        span(c.bp.nstart.max(1) as usize, c.phys.np as usize),
     ]
 }
 
@@ -580,14 +594,26 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         clear_body_sums(c);
 
-        let walls = span((c.nbfm + 1).max(1) as usize, c.nb as usize);
-        zero!(c, walls, ax, az, ar, aVol, aTE);
-        let clear_vort = c.ipoute == 1 && c.i_vort == 1;
-        let all = span(c.nstart.max(1) as usize, c.np as usize);
-        zero!(c, all, ax, az, ar, aVol, aTE, ux, wx, sum_wab, rhop_sum);
+        let walls = span((c.moving.nbfm + 1).max(1) as usize, c.phys.nb as usize);
+        zero!(c, walls, part.ax, part.az, part.ar, part.aVol, part.aTE);
+        let clear_vort = c.clock.ipoute == 1 && c.visc.i_vort == 1;
+        let all = span(c.bp.nstart.max(1) as usize, c.phys.np as usize);
+        zero!(
+            c,
+            all,
+            part.ax,
+            part.az,
+            part.ar,
+            part.aVol,
+            part.aTE,
+            part.ux,
+            part.wx,
+            kern.sum_wab,
+            kern.rhop_sum
+        );
         save_and_clear_gradients(c, all.clone(), true);
         if clear_vort {
-            zero!(c, all, curl3y_a, curl3y_b);
+            zero!(c, all, visc.curl3y_a, visc.curl3y_b);
         }
 
         // getdata refuses the dynamic boundary with this formulation, so
@@ -599,11 +625,11 @@ impl<X: Real> Sph<X> {
         self.after_riemann_sweep()?;
 
         let c = &mut self.c;
-        for i in c.nstart.max(1) as usize..=c.np as usize {
+        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
             // The original computes 1/sum_wab here but leaves the XSPH
             // term unnormalised.
-            c.xcor[i] = c.eps * c.ux[i];
-            c.zcor[i] = c.eps * c.wx[i];
+            c.phys.xcor[i] = c.phys.eps * c.part.ux[i];
+            c.phys.zcor[i] = c.phys.eps * c.part.wx[i];
         }
         Ok(())
     }

@@ -52,7 +52,7 @@ pub(crate) fn pressure_term_values<X: Real, K: Kernel>(
 ) -> f32 {
     let mut p_v = a.pr + b.pr;
     if K::tensile(c) {
-        let mut fab = Wab * c.od_Wdeltap;
+        let mut fab = Wab * c.kern.od_Wdeltap;
         fab = fab * fab;
         fab = fab * fab;
         let Ra = if a.p > 0.0 {
@@ -81,8 +81,9 @@ pub(super) fn wall_visc<X: Real>(
     frz: f32,
     rr2: f32,
 ) -> f32 {
-    (X::w(c.pVol[k] * c.visc_wall) * ((drx * X::w(frx) + drz * X::w(frz)) / X::w(rr2 + c.eta2)))
-        .r4()
+    (X::w(c.filter.pVol[k] * c.phys.visc_wall)
+        * ((drx * X::w(frx) + drz * X::w(frz)) / X::w(rr2 + c.phys.eta2)))
+    .r4()
 }
 
 /// `call MonaghanBC(...)`: the variant for the floating-body flag and the
@@ -210,11 +211,11 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
         let mut ops_j = AxOps::default();
         let mut fluid = None;
         let mut body = BodyOps::default();
-        let nb = c.nb as usize;
-        let nbfm = c.nbfm.max(0) as usize;
+        let nb = c.phys.nb as usize;
+        let nbfm = c.moving.nbfm.max(0) as usize;
         if i > nb && j > nb {
-            ops_i.sub(c.pm[j] * p_v * frxi, c.pm[j] * p_v * frzi);
-            ops_j.add(c.pm[i] * p_v * frxj, c.pm[i] * p_v * frzj);
+            ops_i.sub(c.part.pm[j] * p_v * frxi, c.part.pm[j] * p_v * frzi);
+            ops_j.add(c.part.pm[i] * p_v * frxj, c.part.pm[i] * p_v * frzj);
 
             let grad = gradients_terms(c, i, j, dux, duz, &g);
 
@@ -222,19 +223,26 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
 
             let dot2i = dux * frxi + duz * frzi;
             let dot2j = dux * frxj + duz * frzj;
-            let ar = [c.pm[j] * dot2i, c.pm[i] * dot2j];
+            let ar = [c.part.pm[j] * dot2i, c.part.pm[i] * dot2j];
 
             let term1i = 0.5 * p_v * (frxi * dux + frzi * duz);
             let term1j = 0.5 * p_v * (frxj * dux + frzj * duz);
             // The floating-body self routine adds term2j to particle i.
             let t2i = if self.fb && !p.celij { term2j } else { term2i };
-            let aTE = [c.pm[j] * (term1i + t2i), c.pm[i] * (term1j + term2j)];
+            let aTE = [
+                c.part.pm[j] * (term1i + t2i),
+                c.part.pm[i] * (term1j + term2j),
+            ];
 
             // The floating-body celij routine weighs j's term with pm(j).
-            let pmi = if self.fb && p.celij { c.pm[j] } else { c.pm[i] };
+            let pmi = if self.fb && p.celij {
+                c.part.pm[j]
+            } else {
+                c.part.pm[i]
+            };
             let xsph = xsph_terms(c, j, &st, pmi);
 
-            let curl = if c.ipoute == 1 && c.i_vort == 1 {
+            let curl = if c.clock.ipoute == 1 && c.visc.i_vort == 1 {
                 Some(vorticity_terms(c, i, j, dux, duz, &g))
             } else {
                 None
@@ -254,10 +262,10 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
             );
             if self.fb && j > nbfm {
                 // The opposite force on the floating body (not per unit mass).
-                ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                ops_j.sub(fxbMON * c.part.pm[i], fzbMON * c.part.pm[i]);
                 let k = if p.celij { i } else { j };
                 let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-                ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+                ops_j.sub(temp * dux * c.part.pm[i], temp * duz * c.part.pm[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
@@ -266,9 +274,9 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
             let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
             ops_j.sub(temp * dux, temp * duz);
             if self.fb && i > nbfm {
-                ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                ops_i.sub(fxbMON * c.part.pm[j], fzbMON * c.part.pm[j]);
                 let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
-                ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+                ops_i.add(temp * dux * c.part.pm[j], temp * duz * c.part.pm[j]);
             }
         } else if self.fb && i <= nb && j <= nb {
             // Wall particles of a floating body against other walls.
@@ -351,21 +359,21 @@ pub(super) fn wall_wall_terms<X: Real>(
     duz: f32,
 ) -> (AxOps, AxOps) {
     let (mut oi, mut oj) = (AxOps::default(), AxOps::default());
-    let nbfm = c.nbfm.max(0) as usize;
+    let nbfm = c.moving.nbfm.max(0) as usize;
     if i > nbfm {
         if j > nbfm {
-            if c.num_FB > 1 && c.i_FB_Pointer_Info[i] != c.i_FB_Pointer_Info[j] {
+            if c.rigid.num_FB > 1 && c.rigid.i_FB_Pointer_Info[i] != c.rigid.i_FB_Pointer_Info[j] {
                 let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, i, j, drx, drz, dux, duz);
-                oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
-                oj.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                oi.add(fxbMON * c.part.pm[j], fzbMON * c.part.pm[j]);
+                oj.sub(fxbMON * c.part.pm[j], fzbMON * c.part.pm[j]);
             }
         } else {
             let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, i, j, drx, drz, dux, duz);
-            oi.add(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+            oi.add(fxbMON * c.part.pm[j], fzbMON * c.part.pm[j]);
         }
     } else if j > nbfm {
         let (fxbMON, fzbMON) = wall_force(c, fr, true, amc, j, i, -drx, -drz, -dux, -duz);
-        oj.add(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+        oj.add(fxbMON * c.part.pm[i], fzbMON * c.part.pm[i]);
     }
     (oi, oj)
 }

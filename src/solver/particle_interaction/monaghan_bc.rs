@@ -88,11 +88,11 @@ impl BodyOps {
         for (sum, body, sub, v) in self.recorded() {
             let b = body as usize;
             let target = match sum {
-                BodySum::XFriction => &mut c.X_Friction[b],
-                BodySum::ZFriction => &mut c.Z_Friction[b],
-                BodySum::BigWdot => &mut c.BigWdot[b],
+                BodySum::XFriction => &mut c.rigid.X_Friction[b],
+                BodySum::ZFriction => &mut c.rigid.Z_Friction[b],
+                BodySum::BigWdot => &mut c.rigid.BigWdot[b],
                 BodySum::NbInFriction => {
-                    c.nb_inFriction[b] += 1;
+                    c.rigid.nb_inFriction[b] += 1;
                     continue;
                 }
             };
@@ -124,14 +124,14 @@ pub trait MonaghanBc {
 /// (xpp) and the wall spacing on that side (deltappt).
 #[inline(always)]
 fn wall_geometry<X: Real>(c: &Common<X>, jjp: usize, drx: X, drz: X) -> (f32, f32, f32) {
-    let pdot3 = (drx * X::w(c.xnb[jjp]) + drz * X::w(c.znb[jjp])).r4();
-    let drx_proj = (drx - X::w(pdot3 * c.xnb[jjp])).r4();
-    let drz_proj = (drz - X::w(pdot3 * c.znb[jjp])).r4();
-    let xpp = drx_proj * c.xtb[jjp] + drz_proj * c.ztb[jjp];
+    let pdot3 = (drx * X::w(c.bp.xnb[jjp]) + drz * X::w(c.bp.znb[jjp])).r4();
+    let drx_proj = (drx - X::w(pdot3 * c.bp.xnb[jjp])).r4();
+    let drz_proj = (drz - X::w(pdot3 * c.bp.znb[jjp])).r4();
+    let xpp = drx_proj * c.bp.xtb[jjp] + drz_proj * c.bp.ztb[jjp];
     let deltappt = if xpp > 0.0 {
-        c.deltaptb[jjp][1]
+        c.bp.deltaptb[jjp][1]
     } else {
-        c.deltaptb[jjp][0]
+        c.bp.deltaptb[jjp][0]
     };
     (pdot3, xpp, deltappt)
 }
@@ -141,11 +141,11 @@ fn wall_geometry<X: Real>(c: &Common<X>, jjp: usize, drx: X, drz: X) -> (f32, f3
 #[inline(always)]
 fn wall_q<X: Real>(c: &Common<X>, pdot3: f32) -> f32 {
     if pdot3 > 0.0 {
-        pdot3 * c.one_over_2h
+        pdot3 * c.kern.one_over_2h
     } else if pdot3 < 0.0 {
-        0.2 * pdot3.abs() * c.one_over_2h
+        0.2 * pdot3.abs() * c.kern.one_over_2h
     } else {
-        c.h * 1.0e-3 * c.one_over_2h
+        c.kern.h * 1.0e-3 * c.kern.one_over_2h
     }
 }
 
@@ -153,18 +153,20 @@ fn wall_q<X: Real>(c: &Common<X>, pdot3: f32) -> f32 {
 #[inline(always)]
 fn app_fluid<X: Real>(c: &Common<X>, cs_i: f32, u_normal: f32) -> f32 {
     if u_normal > 0.0 {
-        (0.01 * cs_i * cs_i * c.one_over_beta_coef2 - cs_i * u_normal * c.one_over_beta_coef)
-            * c.one_over_h
+        (0.01 * cs_i * cs_i * c.phys.one_over_beta_coef2
+            - cs_i * u_normal * c.phys.one_over_beta_coef)
+            * c.kern.one_over_h
     } else {
-        0.01 * (cs_i * cs_i * c.one_over_beta_coef2) * c.one_over_h
+        0.01 * (cs_i * cs_i * c.phys.one_over_beta_coef2) * c.kern.one_over_h
     }
 }
 
 /// epsilon_Z before its depth cases, and the dynamic head (eq. 2.17).
 #[inline(always)]
 fn depth_terms<X: Real>(c: &Common<X>, jjp: usize) -> (f32, f32) {
-    let epsilon_Z = (X::w(1.0) - c.zp[jjp] / X::w(c.h_SWL)).abs().r4();
-    let dyn_head = (c.up[jjp] * c.up[jjp] + c.wp[jjp] * c.wp[jjp]) / (2.0 * c.grz.abs() * c.h_SWL);
+    let epsilon_Z = (X::w(1.0) - c.part.zp[jjp] / X::w(c.phys.h_SWL)).abs().r4();
+    let dyn_head = (c.part.up[jjp] * c.part.up[jjp] + c.part.wp[jjp] * c.part.wp[jjp])
+        / (2.0 * c.phys.grz.abs() * c.phys.h_SWL);
     (epsilon_Z, dyn_head)
 }
 
@@ -175,7 +177,7 @@ fn depth_correction<X: Real>(c: &Common<X>, iip: usize, jjp: usize) -> f32 {
     let (epsilon_Z, dyn_head) = depth_terms(c, jjp);
     if epsilon_Z > 1.0 - eps_min {
         1.0
-    } else if c.zp[iip] > X::w(c.h_SWL) {
+    } else if c.part.zp[iip] > X::w(c.phys.h_SWL) {
         eps_min + dyn_head
     } else {
         eps_min + epsilon_Z + dyn_head
@@ -188,7 +190,7 @@ fn velocity_correction<X: Real>(c: &Common<X>, u_normal: f32) -> f32 {
     let epsilon_dyn = if u_normal > 0.0 {
         0.0
     } else {
-        40.0 * u_normal.abs() / c.cs0
+        40.0 * u_normal.abs() / c.phys.cs0
     };
     if epsilon_dyn > 1.0 {
         1.0
@@ -217,14 +219,15 @@ impl MonaghanBc for Plain {
         let (pdot3, xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
         let q = wall_q(c, pdot3);
         if q < 1.0 && pdot3 > 0.0 && xpp.abs() < deltappt {
-            let u_normal = duxp * c.xnb[jjp] + duzp * c.znb[jjp];
-            let App = app_fluid(c, c.cs[iip], u_normal);
+            let u_normal = duxp * c.bp.xnb[jjp] + duzp * c.bp.znb[jjp];
+            let App = app_fluid(c, c.part.cs[iip], u_normal);
             let epsilon_Z = depth_correction(c, iip, jjp);
             let epsilon_dyn = velocity_correction(c, u_normal);
             let Appc = App * (epsilon_Z + epsilon_dyn);
-            let facp =
-                0.5 * (1.0 + (c.pi * xpp.abs() / deltappt).cos()) * (Appc * (1.0 - q) / q.sqrt());
-            (c.xnb[jjp] * facp, c.znb[jjp] * facp)
+            let facp = 0.5
+                * (1.0 + (c.kern.pi * xpp.abs() / deltappt).cos())
+                * (Appc * (1.0 - q) / q.sqrt());
+            (c.bp.xnb[jjp] * facp, c.bp.znb[jjp] * facp)
         } else {
             (0.0, 0.0)
         }
@@ -243,17 +246,17 @@ fn ang_mom_f_tb<X: Real>(
     fmax: f32,
     deltappt: f32,
 ) -> f32 {
-    let g_dot_t_normalised = g_dot_t.abs() / c.grz.abs();
+    let g_dot_t_normalised = g_dot_t.abs() / c.phys.grz.abs();
     let mut f_tb = if xpp > 0.0 {
-        c.two_alpha_h * g_dot_t_normalised * fmax * (0.25 * deltappt * c.one_over_r_ij_dot_n)
+        c.bp.two_alpha_h * g_dot_t_normalised * fmax * (0.25 * deltappt * c.bp.one_over_r_ij_dot_n)
     } else {
-        -c.two_alpha_h * g_dot_t_normalised * fmax * (0.25 * deltappt * c.one_over_r_ij_dot_n)
+        -c.bp.two_alpha_h * g_dot_t_normalised * fmax * (0.25 * deltappt * c.bp.one_over_r_ij_dot_n)
     };
-    let h_SWL_minus_zp = (X::w(c.h_SWL) - c.zp[iip]).r4();
+    let h_SWL_minus_zp = (X::w(c.phys.h_SWL) - c.part.zp[iip]).r4();
     if h_SWL_minus_zp < 0.0 {
         f_tb = 0.0;
-    } else if h_SWL_minus_zp < c.rNum_h {
-        let mut epsilon_Z_AMC = h_SWL_minus_zp * c.one_over_rNum_h;
+    } else if h_SWL_minus_zp < c.bp.rNum_h {
+        let mut epsilon_Z_AMC = h_SWL_minus_zp * c.bp.one_over_rNum_h;
         if epsilon_Z_AMC < 0.90 {
             epsilon_Z_AMC += 0.10;
         }
@@ -283,7 +286,7 @@ impl MonaghanBc for AngMom {
         let (pdot3, mut xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
         // A particle exactly at deltappt (or exactly on the normal) is
         // nudged towards the downhill side.
-        let g_dot_t = c.grx * c.xtb[jjp] + c.grz * c.ztb[jjp];
+        let g_dot_t = c.phys.grx * c.bp.xtb[jjp] + c.phys.grz * c.bp.ztb[jjp];
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(xpp.abs() < deltappt) {
             if g_dot_t > 0.0 {
@@ -302,8 +305,8 @@ impl MonaghanBc for AngMom {
         }
         let q = wall_q(c, pdot3);
         if q < 1.0 && pdot3 > 0.0 && xpp.abs() < deltappt {
-            let u_normal = duxp * c.xnb[jjp] + duzp * c.znb[jjp];
-            let App = app_fluid(c, c.cs[iip], u_normal);
+            let u_normal = duxp * c.bp.xnb[jjp] + duzp * c.bp.znb[jjp];
+            let App = app_fluid(c, c.part.cs[iip], u_normal);
             let epsilon_Z = depth_correction(c, iip, jjp);
             let epsilon_dyn = velocity_correction(c, u_normal);
             let Appc = App * (epsilon_Z + epsilon_dyn);
@@ -312,11 +315,11 @@ impl MonaghanBc for AngMom {
             let Q_fn = (1.0 - q) / q.sqrt();
             let fmax = Appc * Q_fn;
             let facp = chi_X * fmax;
-            let mut fxbp = c.xnb[jjp] * facp;
-            let mut fzbp = c.znb[jjp] * facp;
+            let mut fxbp = c.bp.xnb[jjp] * facp;
+            let mut fzbp = c.bp.znb[jjp] * facp;
             let f_tb = ang_mom_f_tb(c, iip, g_dot_t, xpp, fmax, deltappt);
-            fxbp += c.xtb[jjp] * f_tb;
-            fzbp += c.ztb[jjp] * f_tb;
+            fxbp += c.bp.xtb[jjp] * f_tb;
+            fzbp += c.bp.ztb[jjp] * f_tb;
             (fxbp, fzbp)
         } else {
             (0.0, 0.0)
@@ -355,37 +358,38 @@ impl MonaghanBc for FloatingBodies {
         duxp: f32,
         duzp: f32,
     ) -> (f32, f32) {
-        let nb = c.nb as usize;
-        let nbp1 = c.nbp1 as usize;
-        let nbfm = c.nbfm.max(0) as usize;
+        let nb = c.phys.nb as usize;
+        let nbp1 = c.phys.nbp1 as usize;
+        let nbfm = c.moving.nbfm.max(0) as usize;
         let (pdot3, xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
         let Prx = xpp.abs() / deltappt;
         let mut q = wall_q(c, pdot3);
         if !(q < 1.0 && xpp.abs() < deltappt && ((iip > nb && pdot3 > 0.0) || iip < nbp1)) {
             return (0.0, 0.0);
         }
-        let u_normal = duxp * c.xnb[jjp] + duzp * c.znb[jjp];
-        let i_minus1 = c.iBP_Pointer_Info[jjp][2] as usize;
-        let i_plus1 = c.iBP_Pointer_Info[jjp][3] as usize;
+        let u_normal = duxp * c.bp.xnb[jjp] + duzp * c.bp.znb[jjp];
+        let i_minus1 = c.bp.iBP_Pointer_Info[jjp][2] as usize;
+        let i_plus1 = c.bp.iBP_Pointer_Info[jjp][3] as usize;
         let App = if iip > nb {
-            app_fluid(c, c.cs[iip], u_normal)
+            app_fluid(c, c.part.cs[iip], u_normal)
         } else {
-            let cs_i = c.cs0;
+            let cs_i = c.phys.cs0;
             let App = if u_normal > 0.0 {
                 let cs2_diff = 0.5 * (cs_i * cs_i).abs();
-                (0.01 * cs2_diff * c.one_over_beta_coef2 - cs_i * u_normal * c.one_over_beta_coef)
-                    * c.one_over_h
+                (0.01 * cs2_diff * c.phys.one_over_beta_coef2
+                    - cs_i * u_normal * c.phys.one_over_beta_coef)
+                    * c.kern.one_over_h
             } else {
                 let cs2_diff = 0.0f32;
                 let repulsion_factor = 10.0f32;
-                (0.01 * cs2_diff * c.one_over_beta_coef2
-                    - repulsion_factor * cs_i * u_normal * c.one_over_beta_coef)
-                    * c.one_over_h
+                (0.01 * cs2_diff * c.phys.one_over_beta_coef2
+                    - repulsion_factor * cs_i * u_normal * c.phys.one_over_beta_coef)
+                    * c.kern.one_over_h
             };
             // A wall particle that crossed the wall (not at a corner of
             // jjp) counts as at h/1000, squared.
             if q < 0.2 && jjp != i_minus1 && jjp != i_plus1 {
-                q = c.h * 1.0e-3 * c.one_over_2h;
+                q = c.kern.h * 1.0e-3 * c.kern.one_over_2h;
                 q *= q;
             }
             App
@@ -401,18 +405,21 @@ impl MonaghanBc for FloatingBodies {
         let epsilon_dyn = velocity_correction(c, u_normal);
         let Appc = App * (epsilon_Z + epsilon_dyn);
         let Q_fn = (1.0 - q) / q.sqrt();
-        let facp = 0.5 * (1.0 + (c.pi * xpp.abs() / deltappt).cos()) * (Appc * Q_fn) * c.vnorm_mass;
-        let mut fxbp = c.xnb[jjp] * facp;
-        let mut fzbp = c.znb[jjp] * facp;
+        let facp = 0.5
+            * (1.0 + (c.kern.pi * xpp.abs() / deltappt).cos())
+            * (Appc * Q_fn)
+            * c.cells.vnorm_mass;
+        let mut fxbp = c.bp.xnb[jjp] * facp;
+        let mut fzbp = c.bp.znb[jjp] * facp;
 
         if iip < nbp1 {
-            let fmax = Appc * Q_fn * c.vnorm_mass;
+            let fmax = Appc * Q_fn * c.cells.vnorm_mass;
             let chi_X = 1.0 - Prx;
-            let xtb_r = c.xtb[jjp];
-            let ztb_r = c.ztb[jjp];
-            let abs_t_dot_t = (c.xtb[iip] * xtb_r + c.ztb[iip] * ztb_r).abs();
-            let id_num_FB_i = c.i_FB_Pointer_Info[iip] as usize;
-            let mut pmu = c.friction_coeff[id_num_FB_i];
+            let xtb_r = c.bp.xtb[jjp];
+            let ztb_r = c.bp.ztb[jjp];
+            let abs_t_dot_t = (c.bp.xtb[iip] * xtb_r + c.bp.ztb[iip] * ztb_r).abs();
+            let id_num_FB_i = c.rigid.i_FB_Pointer_Info[iip] as usize;
+            let mut pmu = c.rigid.friction_coeff[id_num_FB_i];
             let facp_F;
             if abs_t_dot_t < 0.6 {
                 pmu = 0.0;
@@ -424,12 +431,12 @@ impl MonaghanBc for FloatingBodies {
             }
             let u_parallel = duxp * xtb_r + duzp * ztb_r;
             let sign_u_parallel = sign3(u_parallel);
-            let F_Static_i =
-                c.X_nonFriction[id_num_FB_i] * xtb_r + c.Z_nonFriction[id_num_FB_i] * ztb_r;
+            let F_Static_i = c.rigid.X_nonFriction[id_num_FB_i] * xtb_r
+                + c.rigid.Z_nonFriction[id_num_FB_i] * ztb_r;
             let F_Static_i_abs = F_Static_i.abs();
             if iip > nbfm {
-                let F_Dynamic = pmu * facp_F * c.pm[iip];
-                let u_parallel_ratio = u_parallel.abs() * c.one_over_u_parallel_max;
+                let F_Dynamic = pmu * facp_F * c.part.pm[iip];
+                let u_parallel_ratio = u_parallel.abs() * c.rigid.one_over_u_parallel_max;
                 let f_temp = if u_parallel_ratio < 1.0 {
                     -sign_u_parallel * chi_X * fmin(F_Dynamic, F_Static_i_abs)
                 } else if u_parallel_ratio < 2.0 {
@@ -443,13 +450,13 @@ impl MonaghanBc for FloatingBodies {
                 let F_fb_z_i = f_temp * ztb_r;
                 fr.push(BodySum::XFriction, id_num_FB_i, false, F_fb_x_i);
                 fr.push(BodySum::ZFriction, id_num_FB_i, false, F_fb_z_i);
-                fxbp += F_fb_x_i / c.pm[iip];
-                fzbp += F_fb_z_i / c.pm[iip];
+                fxbp += F_fb_x_i / c.part.pm[iip];
+                fzbp += F_fb_z_i / c.part.pm[iip];
                 if chi_X > 0.5 && abs_t_dot_t > 0.6 {
                     fr.push(BodySum::NbInFriction, id_num_FB_i, false, 0.0);
                 }
                 if jjp > nbfm {
-                    let id_num_FB_j = c.i_FB_Pointer_Info[jjp] as usize;
+                    let id_num_FB_j = c.rigid.i_FB_Pointer_Info[jjp] as usize;
                     fr.push(BodySum::XFriction, id_num_FB_j, true, F_fb_x_i);
                     fr.push(BodySum::ZFriction, id_num_FB_j, true, F_fb_z_i);
                     if chi_X > 0.5 && abs_t_dot_t > 0.6 {
@@ -470,18 +477,18 @@ impl MonaghanBc for FloatingBodies {
 #[inline(always)]
 fn corner_partner<X: Real>(c: &Common<X>, jjp: usize, step: isize, j_side: usize) -> usize {
     let near = |a: usize, b: usize| -> bool {
-        (c.xp[a] - c.xp[b]).abs() < X::w(c.h_over_100)
-            && (c.zp[a] - c.zp[b]).abs() < X::w(c.h_over_100)
+        (c.part.xp[a] - c.part.xp[b]).abs() < X::w(c.kern.h_over_100)
+            && (c.part.zp[a] - c.part.zp[b]).abs() < X::w(c.kern.h_over_100)
     };
     let nb_adj = (jjp as isize + step) as usize;
     if near(nb_adj, jjp) {
         nb_adj
-    } else if jjp as i32 > c.nbfm {
-        let id_num_FB_j = c.i_FB_Pointer_Info[jjp] as usize;
+    } else if jjp as i32 > c.moving.nbfm {
+        let id_num_FB_j = c.rigid.i_FB_Pointer_Info[jjp] as usize;
         let i_FB_start = if id_num_FB_j == 1 {
-            (c.nbfm + 1) as usize
+            (c.moving.nbfm + 1) as usize
         } else {
-            (c.nb_FB[id_num_FB_j - 1] + 1) as usize
+            (c.rigid.nb_FB[id_num_FB_j - 1] + 1) as usize
         };
         if near(i_FB_start, jjp) {
             i_FB_start + 1
@@ -513,11 +520,11 @@ impl MonaghanBc for FloatingBodiesAngMom {
         duxp: f32,
         duzp: f32,
     ) -> (f32, f32) {
-        let nb = c.nb as usize;
-        let nbp1 = c.nbp1 as usize;
-        let nbfm = c.nbfm.max(0) as usize;
+        let nb = c.phys.nb as usize;
+        let nbp1 = c.phys.nbp1 as usize;
+        let nbfm = c.moving.nbfm.max(0) as usize;
         let (pdot3, mut xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
-        let g_dot_t = c.grx * c.xtb[jjp] + c.grz * c.ztb[jjp];
+        let g_dot_t = c.phys.grx * c.bp.xtb[jjp] + c.phys.grz * c.bp.ztb[jjp];
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(xpp.abs() < deltappt) {
             if g_dot_t > 0.0 {
@@ -541,10 +548,10 @@ impl MonaghanBc for FloatingBodiesAngMom {
         if !(q < 1.0 && ((iip > nb && pdot3 > 0.0) || iip < nbp1)) {
             return (0.0, 0.0);
         }
-        let i_minus1 = c.iBP_Pointer_Info[iip][2] as usize;
-        let i_plus1 = c.iBP_Pointer_Info[iip][3] as usize;
-        let j_minus1 = c.iBP_Pointer_Info[jjp][2] as usize;
-        let j_plus1 = c.iBP_Pointer_Info[jjp][3] as usize;
+        let i_minus1 = c.bp.iBP_Pointer_Info[iip][2] as usize;
+        let i_plus1 = c.bp.iBP_Pointer_Info[iip][3] as usize;
+        let j_minus1 = c.bp.iBP_Pointer_Info[jjp][2] as usize;
+        let j_plus1 = c.bp.iBP_Pointer_Info[jjp][3] as usize;
         // (Left unset by the original when neither case applies; then
         // chi_X = Q_fn = 0 and they are not used.)
         let mut u_normal = 0.0f32;
@@ -566,19 +573,19 @@ impl MonaghanBc for FloatingBodiesAngMom {
                             xtb_r: &mut f32,
                             ztb_r: &mut f32| {
             *Q_fn = (1.0 - q) / q.sqrt();
-            *u_normal = duxp * c.xnb[jjp] + duzp * c.znb[jjp];
+            *u_normal = duxp * c.bp.xnb[jjp] + duzp * c.bp.znb[jjp];
             *chi_X = 1.0 - Prx;
             *q_r = q;
-            *xtb_r = c.xtb[jjp];
-            *ztb_r = c.ztb[jjp];
+            *xtb_r = c.bp.xtb[jjp];
+            *ztb_r = c.bp.ztb[jjp];
         };
         match corner_side {
             Some((step, j_side)) => {
                 let partner = corner_partner(c, jjp, step, j_side);
                 if partner != j_side {
                     let drp = (drx * drx + drz * drz).sqrt().r4();
-                    let one_over_drp = 1.0 / (drp + c.h_over_1000);
-                    q_r = drp * c.one_over_2h;
+                    let one_over_drp = 1.0 / (drp + c.kern.h_over_1000);
+                    q_r = drp * c.kern.one_over_2h;
                     Q_fn = if q_r < 1.0 {
                         (1.0 - q_r) / q_r.sqrt()
                     } else {
@@ -586,8 +593,9 @@ impl MonaghanBc for FloatingBodiesAngMom {
                     };
                     u_normal = ((X::w(duxp) * drx + X::w(duzp) * drz) * X::w(one_over_drp)).r4();
                     chi_X = pdot3 * one_over_drp;
-                    let vn1_dot_n2 = c.xnb[jjp] * c.xnb[partner] + c.znb[jjp] * c.znb[partner];
-                    let vn1_dot_rij = ((X::w(c.xnb[jjp]) * drx + X::w(c.znb[jjp]) * drz)
+                    let vn1_dot_n2 =
+                        c.bp.xnb[jjp] * c.bp.xnb[partner] + c.bp.znb[jjp] * c.bp.znb[partner];
+                    let vn1_dot_rij = ((X::w(c.bp.xnb[jjp]) * drx + X::w(c.bp.znb[jjp]) * drz)
                         * X::w(one_over_drp))
                     .r4();
                     if vn1_dot_rij < vn1_dot_n2 {
@@ -624,7 +632,7 @@ impl MonaghanBc for FloatingBodiesAngMom {
         if !(chi_X > 0.0 && Q_fn > 0.0) {
             return (0.0, 0.0);
         }
-        let cs_i = c.cs0;
+        let cs_i = c.phys.cs0;
         let App = if iip > nb {
             app_fluid(c, cs_i, u_normal)
         } else {
@@ -637,17 +645,17 @@ impl MonaghanBc for FloatingBodiesAngMom {
                 let (hi, lo) = (10.0f32, 10.0f32);
                 let repulsion_factor =
                     lo + std::hint::black_box(hi - lo) * (1.0 - f_of_q) / f_of_q.sqrt();
-                (0.01 * cs2_diff * c.one_over_beta_coef2
-                    + repulsion_factor * cs_i * u_normal * c.one_over_beta_coef)
-                    * c.one_over_h
+                (0.01 * cs2_diff * c.phys.one_over_beta_coef2
+                    + repulsion_factor * cs_i * u_normal * c.phys.one_over_beta_coef)
+                    * c.kern.one_over_h
             } else {
                 let cs2_diff = (cs_i * cs_i).abs();
                 let q2 = q_r * q_r;
                 let f_of_q = -2.0 * (q_r * q2) + 3.0 * q2;
                 let repulsion_factor = 10.0 + (1000.0f32 - 10.0) * (1.0 - f_of_q) / f_of_q.sqrt();
-                (0.01 * cs2_diff * c.one_over_beta_coef2
-                    - repulsion_factor * cs_i * u_normal * c.one_over_beta_coef)
-                    * c.one_over_h
+                (0.01 * cs2_diff * c.phys.one_over_beta_coef2
+                    - repulsion_factor * cs_i * u_normal * c.phys.one_over_beta_coef)
+                    * c.kern.one_over_h
             };
             // (The original also sets q = q_r**2 here; q is not used
             // after this point.)
@@ -662,26 +670,26 @@ impl MonaghanBc for FloatingBodiesAngMom {
         let epsilon_dyn = if u_normal > 0.0 {
             0.0
         } else {
-            fmin(1.0, 40.0 * u_normal.abs() / c.cs0)
+            fmin(1.0, 40.0 * u_normal.abs() / c.phys.cs0)
         };
         if iip < nbp1 {
             epsilon_Z = 1.0;
         }
         let Appc = App * (epsilon_Z + epsilon_dyn);
-        let fmax = Appc * Q_fn * c.vnorm_mass;
+        let fmax = Appc * Q_fn * c.cells.vnorm_mass;
         let facp = chi_X * fmax;
-        let mut fxbp = c.xnb[jjp] * facp;
-        let mut fzbp = c.znb[jjp] * facp;
+        let mut fxbp = c.bp.xnb[jjp] * facp;
+        let mut fzbp = c.bp.znb[jjp] * facp;
         if iip > nb && jjp < nbp1 {
-            let g_dot_t = c.grx * xtb_r + c.grz * ztb_r;
+            let g_dot_t = c.phys.grx * xtb_r + c.phys.grz * ztb_r;
             let f_tb = ang_mom_f_tb(c, iip, g_dot_t, xpp, fmax, deltappt);
             fxbp += xtb_r * f_tb;
             fzbp += ztb_r * f_tb;
         }
-        let abs_t_dot_t = (c.xtb[iip] * xtb_r + c.ztb[iip] * ztb_r).abs();
+        let abs_t_dot_t = (c.bp.xtb[iip] * xtb_r + c.bp.ztb[iip] * ztb_r).abs();
         if iip < nbp1 {
-            let id_num_FB_i = c.i_FB_Pointer_Info[iip] as usize;
-            let mut pmu = c.friction_coeff[id_num_FB_i];
+            let id_num_FB_i = c.rigid.i_FB_Pointer_Info[iip] as usize;
+            let mut pmu = c.rigid.friction_coeff[id_num_FB_i];
             let facp_F;
             if abs_t_dot_t < 0.6 {
                 pmu = 0.0;
@@ -698,11 +706,11 @@ impl MonaghanBc for FloatingBodiesAngMom {
             let u_parallel = duxp * xtb_r + duzp * ztb_r;
             let sign_u_parallel = sign3(u_parallel);
             // Both branches of the original use body 1's forces.
-            let F_Static = c.X_nonFriction[1] * xtb_r + c.Z_nonFriction[1] * ztb_r;
+            let F_Static = c.rigid.X_nonFriction[1] * xtb_r + c.rigid.Z_nonFriction[1] * ztb_r;
             let F_Static_abs = F_Static.abs();
             if iip > nbfm {
-                let F_Dynamic = pmu * facp_F * c.pm[iip];
-                let u_parallel_ratio = u_parallel.abs() * c.one_over_u_parallel_max;
+                let F_Dynamic = pmu * facp_F * c.part.pm[iip];
+                let u_parallel_ratio = u_parallel.abs() * c.rigid.one_over_u_parallel_max;
                 let f_temp = if u_parallel_ratio < 1.0 {
                     -sign_u_parallel * chi_X * fmin(F_Dynamic, F_Static_abs)
                 } else if u_parallel_ratio < 2.0 {
@@ -715,15 +723,15 @@ impl MonaghanBc for FloatingBodiesAngMom {
                 let F_fb_z = f_temp * ztb_r;
                 fr.push(BodySum::XFriction, id_num_FB_i, false, F_fb_x);
                 fr.push(BodySum::ZFriction, id_num_FB_i, false, F_fb_z);
-                fxbp += F_fb_x / c.pm[iip];
-                fzbp += F_fb_z / c.pm[iip];
+                fxbp += F_fb_x / c.part.pm[iip];
+                fzbp += F_fb_z / c.part.pm[iip];
                 if chi_X > 0.5 && abs_t_dot_t > 0.6 {
                     fr.push(BodySum::NbInFriction, id_num_FB_i, false, 0.0);
                 }
             }
             if jjp > nbfm {
-                let id_num_FB_j = c.i_FB_Pointer_Info[jjp] as usize;
-                let F_Dynamic = pmu * facp_F * c.pm[iip];
+                let id_num_FB_j = c.rigid.i_FB_Pointer_Info[jjp] as usize;
+                let F_Dynamic = pmu * facp_F * c.part.pm[iip];
                 let F_fb_x = -sign_u_parallel * chi_X * xtb_r * fmin(F_Dynamic, F_Static_abs);
                 let F_fb_z = -sign_u_parallel * chi_X * ztb_r * fmin(F_Dynamic, F_Static_abs);
                 fr.push(BodySum::XFriction, id_num_FB_j, true, F_fb_x);

@@ -89,12 +89,12 @@ fn slope<X: Real>(ddx: f32, ddz: f32, dx: X, dz: X) -> f32 {
 /// The interface offsets of the MUSCL reconstruction: (dx_i, dz_i, dx_j, dz_j).
 #[inline(always)]
 fn muscl_offsets<X: Real>(c: &Common<X>, i: usize, j: usize) -> (X, X, X, X) {
-    let x_ij_av = X::w(0.5) * (c.xp[i] + c.xp[j]);
-    let z_ij_av = X::w(0.5) * (c.zp[i] + c.zp[j]);
-    let dx_i = x_ij_av - c.xp[i];
-    let dz_i = z_ij_av - c.zp[i];
-    let dx_j = -(x_ij_av - c.xp[j]);
-    let dz_j = -(z_ij_av - c.zp[j]);
+    let x_ij_av = X::w(0.5) * (c.part.xp[i] + c.part.xp[j]);
+    let z_ij_av = X::w(0.5) * (c.part.zp[i] + c.part.zp[j]);
+    let dx_i = x_ij_av - c.part.xp[i];
+    let dz_i = z_ij_av - c.part.zp[i];
+    let dx_j = -(x_ij_av - c.part.xp[j]);
+    let dz_j = -(z_ij_av - c.part.zp[j]);
     (dx_i, dz_i, dx_j, dz_j)
 }
 
@@ -133,11 +133,11 @@ fn hllc<X: Real>(
     let mut rho_star = 0.0f32;
     let (u_star, p_star) = match eos {
         EquationOfState::Tait => {
-            let u_star = 0.5 * (u_L + u_R) + (cs_L - cs_R) / (c.gamma - 1.0);
-            let cs_star = 0.5 * (cs_L + cs_R) + 0.25 * (c.gamma - 1.0) * (u_L - u_R);
-            let rho_star_over_rho0 = powr32(cs_star / c.cs0, 1.0f32 / 3.0f32);
-            rho_star = rho_star_over_rho0 * c.rho0;
-            let p_star = c.B * (powi_rt32(rho_star_over_rho0, c.i_gamma) - 1.0);
+            let u_star = 0.5 * (u_L + u_R) + (cs_L - cs_R) / (c.phys.gamma - 1.0);
+            let cs_star = 0.5 * (cs_L + cs_R) + 0.25 * (c.phys.gamma - 1.0) * (u_L - u_R);
+            let rho_star_over_rho0 = powr32(cs_star / c.phys.cs0, 1.0f32 / 3.0f32);
+            rho_star = rho_star_over_rho0 * c.phys.rho0;
+            let p_star = c.phys.B * (powi_rt32(rho_star_over_rho0, c.phys.i_gamma) - 1.0);
             (u_star, p_star)
         }
         EquationOfState::Morris => {
@@ -146,7 +146,7 @@ fn hllc<X: Real>(
             let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
                 - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
                 / (rho_L * cs_L + rho_R * cs_R);
-            rho_star = ((p_star - 0.0) / (c.cs0 * c.cs0)) + c.rho0;
+            rho_star = ((p_star - 0.0) / (c.phys.cs0 * c.phys.cs0)) + c.phys.rho0;
             (u_star, p_star)
         }
         EquationOfState::IdealGas => {
@@ -165,8 +165,8 @@ fn hllc<X: Real>(
             1.0
         } else if p_star > 1.0 * p_K {
             if eos == EquationOfState::IdealGas {
-                let rho_starK = rho_K * powr32(p_star / p_K, 1.0 / c.gamma);
-                (((p_K - p_star) / ((rho_K / rho_starK) - 1.0)) / (c.gamma * p_K)).sqrt()
+                let rho_starK = rho_K * powr32(p_star / p_K, 1.0 / c.phys.gamma);
+                (((p_K - p_star) / ((rho_K / rho_starK) - 1.0)) / (c.phys.gamma * p_K)).sqrt()
             } else {
                 let d_rho_starK = rho_K - rho_star;
                 if d_rho_starK > 0.0 {
@@ -246,38 +246,48 @@ pub fn approx_RiemannSolver_Conservative<X: Real>(
 ) -> Option<[f32; 7]> {
     let (cos_theta, sin_theta) = axis(drx, drz, rr2);
     let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, E_ij, E_ji);
-    if c.iTVD != 1 {
-        u_ij = c.up[i];
-        w_ij = c.wp[i];
-        u_ji = c.up[j];
-        w_ji = c.wp[j];
-        rho_ij = c.rhop[i];
-        rho_ji = c.rhop[j];
-        E_ij = c.TotalE[i];
-        E_ji = c.TotalE[j];
+    if c.cons.iTVD != 1 {
+        u_ij = c.part.up[i];
+        w_ij = c.part.wp[i];
+        u_ji = c.part.up[j];
+        w_ji = c.part.wp[j];
+        rho_ij = c.part.rhop[i];
+        rho_ji = c.part.rhop[j];
+        E_ij = c.cons.TotalE[i];
+        E_ji = c.cons.TotalE[j];
     } else {
         let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
-        let delrhou_i = slope(c.drhoudx_CSPHo[i], c.drhoudz_CSPHo[i], dx_i, dz_i);
-        let delrhow_i = slope(c.drhowdx_CSPHo[i], c.drhowdz_CSPHo[i], dx_i, dz_i);
-        let delrho_i = slope(c.drhodx_CSPHo[i], c.drhodz_CSPHo[i], dx_i, dz_i);
-        let delrhou_j = slope(c.drhoudx_CSPHo[j], c.drhoudz_CSPHo[j], dx_j, dz_j);
-        let delrhow_j = slope(c.drhowdx_CSPHo[j], c.drhowdz_CSPHo[j], dx_j, dz_j);
-        let delrho_j = slope(c.drhodx_CSPHo[j], c.drhodz_CSPHo[j], dx_j, dz_j);
-        let delE_i = slope(c.dTotalEdx_CSPHo[i], c.dTotalEdz_CSPHo[i], dx_i, dz_i);
-        let delE_j = slope(c.dTotalEdx_CSPHo[j], c.dTotalEdz_CSPHo[j], dx_j, dz_j);
-        let b = c.beta_lim;
+        let delrhou_i = slope(c.visc.drhoudx_CSPHo[i], c.visc.drhoudz_CSPHo[i], dx_i, dz_i);
+        let delrhow_i = slope(c.visc.drhowdx_CSPHo[i], c.visc.drhowdz_CSPHo[i], dx_i, dz_i);
+        let delrho_i = slope(c.visc.drhodx_CSPHo[i], c.visc.drhodz_CSPHo[i], dx_i, dz_i);
+        let delrhou_j = slope(c.visc.drhoudx_CSPHo[j], c.visc.drhoudz_CSPHo[j], dx_j, dz_j);
+        let delrhow_j = slope(c.visc.drhowdx_CSPHo[j], c.visc.drhowdz_CSPHo[j], dx_j, dz_j);
+        let delrho_j = slope(c.visc.drhodx_CSPHo[j], c.visc.drhodz_CSPHo[j], dx_j, dz_j);
+        let delE_i = slope(
+            c.visc.dTotalEdx_CSPHo[i],
+            c.visc.dTotalEdz_CSPHo[i],
+            dx_i,
+            dz_i,
+        );
+        let delE_j = slope(
+            c.visc.dTotalEdx_CSPHo[j],
+            c.visc.dTotalEdz_CSPHo[j],
+            dx_j,
+            dz_j,
+        );
+        let b = c.cons.beta_lim;
         let (rhou_i, rhou_j) = limiter(b, delrhou_i, delrhou_j, -drhou);
         let (rhow_i, rhow_j) = limiter(b, delrhow_i, delrhow_j, -drhow);
         let (e_i, e_j) = limiter(b, delE_i, delE_j, -dTotalE);
         let (r_i, r_j) = limiter(b, delrho_i, delrho_j, -drho);
-        rho_ij = c.rhop[i] + r_i;
-        rho_ji = c.rhop[j] - r_j;
-        u_ij = c.up[i] + rhou_i / rho_ij;
-        w_ij = c.wp[i] + rhow_i / rho_ij;
-        u_ji = c.up[j] - rhou_j / rho_ji;
-        w_ji = c.wp[j] - rhow_j / rho_ji;
-        E_ij = c.TotalE[i] + e_i;
-        E_ji = c.TotalE[j] - e_j;
+        rho_ij = c.part.rhop[i] + r_i;
+        rho_ji = c.part.rhop[j] - r_j;
+        u_ij = c.part.up[i] + rhou_i / rho_ij;
+        w_ij = c.part.wp[i] + rhow_i / rho_ij;
+        u_ji = c.part.up[j] - rhou_j / rho_ji;
+        w_ji = c.part.wp[j] - rhow_j / rho_ji;
+        E_ij = c.cons.TotalE[i] + e_i;
+        E_ji = c.cons.TotalE[j] - e_j;
     }
     let u_L = u_ij * cos_theta + w_ij * sin_theta;
     let w_L = -u_ij * sin_theta + w_ij * cos_theta;
@@ -329,42 +339,42 @@ pub fn approx_RiemannSolver_NonConservative<X: Real>(
 ) -> Option<[f32; 5]> {
     let (cos_theta, sin_theta) = axis(drx, drz, rr2);
     let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, TE_ij, TE_ji);
-    if c.iTVD != 1 {
-        u_ij = c.up[i];
-        w_ij = c.wp[i];
-        u_ji = c.up[j];
-        w_ji = c.wp[j];
-        rho_ij = c.rhop[i];
-        rho_ji = c.rhop[j];
-        TE_ij = c.TEp[i];
-        TE_ji = c.TEp[j];
+    if c.cons.iTVD != 1 {
+        u_ij = c.part.up[i];
+        w_ij = c.part.wp[i];
+        u_ji = c.part.up[j];
+        w_ji = c.part.wp[j];
+        rho_ij = c.part.rhop[i];
+        rho_ji = c.part.rhop[j];
+        TE_ij = c.part.TEp[i];
+        TE_ji = c.part.TEp[j];
     } else {
         let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
-        let delu_i = slope(c.dudx_CSPHo[i], c.dudz_CSPHo[i], dx_i, dz_i);
-        let delw_i = slope(c.dwdx_CSPHo[i], c.dwdz_CSPHo[i], dx_i, dz_i);
-        let delrho_i = slope(c.drhodx_CSPHo[i], c.drhodz_CSPHo[i], dx_i, dz_i);
-        let delu_j = slope(c.dudx_CSPHo[j], c.dudz_CSPHo[j], dx_j, dz_j);
-        let delw_j = slope(c.dwdx_CSPHo[j], c.dwdz_CSPHo[j], dx_j, dz_j);
-        let delrho_j = slope(c.drhodx_CSPHo[j], c.drhodz_CSPHo[j], dx_j, dz_j);
-        let delTE_i = slope(c.dTEdx_CSPHo[i], c.dTEdz_CSPHo[i], dx_i, dz_i);
-        let delTE_j = slope(c.dTEdx_CSPHo[j], c.dTEdz_CSPHo[j], dx_j, dz_j);
-        let d_rho_ij = c.rhop[j] - c.rhop[i];
-        let d_u_ij = c.up[j] - c.up[i];
-        let d_w_ij = c.wp[j] - c.wp[i];
-        let d_TE_ij = c.TEp[j] - c.TEp[i];
-        let b = c.beta_lim;
+        let delu_i = slope(c.visc.dudx_CSPHo[i], c.visc.dudz_CSPHo[i], dx_i, dz_i);
+        let delw_i = slope(c.visc.dwdx_CSPHo[i], c.visc.dwdz_CSPHo[i], dx_i, dz_i);
+        let delrho_i = slope(c.visc.drhodx_CSPHo[i], c.visc.drhodz_CSPHo[i], dx_i, dz_i);
+        let delu_j = slope(c.visc.dudx_CSPHo[j], c.visc.dudz_CSPHo[j], dx_j, dz_j);
+        let delw_j = slope(c.visc.dwdx_CSPHo[j], c.visc.dwdz_CSPHo[j], dx_j, dz_j);
+        let delrho_j = slope(c.visc.drhodx_CSPHo[j], c.visc.drhodz_CSPHo[j], dx_j, dz_j);
+        let delTE_i = slope(c.visc.dTEdx_CSPHo[i], c.visc.dTEdz_CSPHo[i], dx_i, dz_i);
+        let delTE_j = slope(c.visc.dTEdx_CSPHo[j], c.visc.dTEdz_CSPHo[j], dx_j, dz_j);
+        let d_rho_ij = c.part.rhop[j] - c.part.rhop[i];
+        let d_u_ij = c.part.up[j] - c.part.up[i];
+        let d_w_ij = c.part.wp[j] - c.part.wp[i];
+        let d_TE_ij = c.part.TEp[j] - c.part.TEp[i];
+        let b = c.cons.beta_lim;
         let (u_i, u_j) = limiter(b, delu_i, delu_j, d_u_ij);
         let (w_i, w_j) = limiter(b, delw_i, delw_j, d_w_ij);
         let (te_i, te_j) = limiter(b, delTE_i, delTE_j, d_TE_ij);
         let (r_i, r_j) = limiter(b, delrho_i, delrho_j, d_rho_ij);
-        rho_ij = c.rhop[i] + r_i;
-        rho_ji = c.rhop[j] - r_j;
-        u_ij = c.up[i] + u_i;
-        w_ij = c.wp[i] + w_i;
-        u_ji = c.up[j] - u_j;
-        w_ji = c.wp[j] - w_j;
-        TE_ij = c.TEp[i] + te_i;
-        TE_ji = c.TEp[j] - te_j;
+        rho_ij = c.part.rhop[i] + r_i;
+        rho_ji = c.part.rhop[j] - r_j;
+        u_ij = c.part.up[i] + u_i;
+        w_ij = c.part.wp[i] + w_i;
+        u_ji = c.part.up[j] - u_j;
+        w_ji = c.part.wp[j] - w_j;
+        TE_ij = c.part.TEp[i] + te_i;
+        TE_ji = c.part.TEp[j] - te_j;
     }
     let u_L = u_ij * cos_theta + w_ij * sin_theta;
     let w_L = -u_ij * sin_theta + w_ij * cos_theta;
@@ -513,9 +523,9 @@ pub struct RiemannT {
 accumulators!(
     /// The sums only the Riemann pair bodies add to.
     RiemannExtraAcc {
-        aVol,
-        drhoudx_CSPH, drhoudz_CSPH, drhowdx_CSPH, drhowdz_CSPH,
-        dTotalEdx_CSPH, dTotalEdz_CSPH,
+        part.aVol,
+        visc.drhoudx_CSPH, visc.drhoudz_CSPH, visc.drhowdx_CSPH, visc.drhowdz_CSPH,
+        visc.dTotalEdx_CSPH, visc.dTotalEdz_CSPH,
     }
 );
 
@@ -549,13 +559,13 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
         let mut fluid = None;
         let mut body = BodyOps::default();
 
-        let nb = c.nb as usize;
-        let nbfm = c.nbfm.max(0) as usize;
+        let nb = c.phys.nb as usize;
+        let nbfm = c.moving.nbfm.max(0) as usize;
         if i > nb && j > nb {
-            let drho = c.rhop[i] - c.rhop[j];
-            let drhou = c.Volrhou[i] / c.pVol[i] - c.Volrhou[j] / c.pVol[j];
-            let drhow = c.Volrhow[i] / c.pVol[i] - c.Volrhow[j] / c.pVol[j];
-            let dTotalE = c.TotalE[i] - c.TotalE[j];
+            let drho = c.part.rhop[i] - c.part.rhop[j];
+            let drhou = c.cons.Volrhou[i] / c.filter.pVol[i] - c.cons.Volrhou[j] / c.filter.pVol[j];
+            let drhow = c.cons.Volrhow[i] / c.filter.pVol[i] - c.cons.Volrhow[j] / c.filter.pVol[j];
+            let dTotalE = c.cons.TotalE[i] - c.cons.TotalE[j];
             let Some([u_a, w_a, rho_a, p_a, TotalE_a, u_0, w_0]) =
                 approx_RiemannSolver_Conservative(
                     c, ch.eos, i, j, drx, drz, rr2, drho, drhou, drhow, dTotalE,
@@ -567,10 +577,10 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let p_v_x3 = rho_a * w_a * (u_a - u_0);
             let p_v_z1 = rho_a * u_a * (w_a - w_0);
             let p_v_z3 = rho_a * w_a * (w_a - w_0) + p_a;
-            let frx_tmpj = c.pVol[j] * 2.0 * frxi;
-            let frz_tmpj = c.pVol[j] * 2.0 * frzi;
-            let frx_tmpi = c.pVol[i] * 2.0 * frxj;
-            let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+            let frx_tmpj = c.filter.pVol[j] * 2.0 * frxi;
+            let frz_tmpj = c.filter.pVol[j] * 2.0 * frzi;
+            let frx_tmpi = c.filter.pVol[i] * 2.0 * frxj;
+            let frz_tmpi = c.filter.pVol[i] * 2.0 * frzj;
             ops_i.sub(
                 p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj,
                 p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj,
@@ -601,9 +611,9 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
                         TotalE_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi),
                     ),
                 ],
-                aVol: Some([dot2i * c.pVol[j], dot2j * c.pVol[i]]),
-                xsph: xsph_terms(c, j, &st, c.pm[i]),
-                curl: if c.ipoute == 1 && c.i_vort == 1 {
+                aVol: Some([dot2i * c.filter.pVol[j], dot2j * c.filter.pVol[i]]),
+                xsph: xsph_terms(c, j, &st, c.part.pm[i]),
+                curl: if c.clock.ipoute == 1 && c.visc.i_vort == 1 {
                     Some(vorticity_terms(c, i, j, dux, duz, &g))
                 } else {
                     None
@@ -612,16 +622,16 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
         } else if i > nb && j <= nb {
             let (fxbMON, fzbMON) =
                 wall_force(c, &mut body, ch.fb, ch.amc, i, j, drx, drz, dux, duz);
-            ops_i.add(fxbMON * c.rhop[i], fzbMON * c.rhop[i]);
+            ops_i.add(fxbMON * c.part.rhop[i], fzbMON * c.part.rhop[i]);
             if ch.fb && j > nbfm {
-                ops_j.sub(fxbMON * c.Volrho[i], fzbMON * c.Volrho[i]);
+                ops_j.sub(fxbMON * c.cons.Volrho[i], fzbMON * c.cons.Volrho[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
                 wall_force(c, &mut body, ch.fb, ch.amc, j, i, -drx, -drz, -dux, -duz);
-            ops_j.add(fxbMON * c.rhop[j], fzbMON * c.rhop[j]);
+            ops_j.add(fxbMON * c.part.rhop[j], fzbMON * c.part.rhop[j]);
             if ch.fb && i > nbfm {
-                ops_i.sub(fxbMON * c.Volrho[j], fzbMON * c.Volrho[j]);
+                ops_i.sub(fxbMON * c.cons.Volrho[j], fzbMON * c.cons.Volrho[j]);
             }
         } else if ch.fb {
             (ops_i, ops_j) = wall_wall_terms(c, &mut body, ch.amc, i, j, drx, drz, dux, duz);
@@ -645,56 +655,56 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
         let mut fluid = None;
         let mut body = BodyOps::default();
 
-        let fort146 = !celij && !ch.fb && c.itime >= 29 && i == 8496 && j == 8504;
+        let fort146 = !celij && !ch.fb && c.clock.itime >= 29 && i == 8496 && j == 8504;
 
-        let nb = c.nb as usize;
-        let nbfm = c.nbfm.max(0) as usize;
+        let nb = c.phys.nb as usize;
+        let nbfm = c.moving.nbfm.max(0) as usize;
         if i > nb && j > nb {
             let Some([u_a, w_a, _rho_a, p_a, _TE_a]) =
                 approx_RiemannSolver_NonConservative(c, ch.eos, i, j, drx, drz, rr2)
             else {
                 return RiemannT::new(&st, Default::default(), None, body, (true, fort146));
             };
-            let frx_tmpj = c.pVol[j] * 2.0 * frxi;
-            let frz_tmpj = c.pVol[j] * 2.0 * frzi;
-            let frx_tmpi = c.pVol[i] * 2.0 * frxj;
-            let frz_tmpi = c.pVol[i] * 2.0 * frzj;
+            let frx_tmpj = c.filter.pVol[j] * 2.0 * frxi;
+            let frz_tmpj = c.filter.pVol[j] * 2.0 * frzi;
+            let frx_tmpi = c.filter.pVol[i] * 2.0 * frxj;
+            let frz_tmpi = c.filter.pVol[i] * 2.0 * frzj;
             let p_v_x1 = p_a;
             let p_v_z1 = p_a;
             ops_i.sub(
-                p_v_x1 * frx_tmpj * c.one_over_rhop[i],
-                p_v_z1 * frz_tmpj * c.one_over_rhop[i],
+                p_v_x1 * frx_tmpj * c.filter.one_over_rhop[i],
+                p_v_z1 * frz_tmpj * c.filter.one_over_rhop[i],
             );
             ops_j.add(
-                p_v_x1 * frx_tmpi * c.one_over_rhop[j],
-                p_v_z1 * frz_tmpi * c.one_over_rhop[j],
+                p_v_x1 * frx_tmpi * c.filter.one_over_rhop[j],
+                p_v_z1 * frz_tmpi * c.filter.one_over_rhop[j],
             );
 
             let grad = gradients_terms(c, i, j, dux, duz, &g);
             let visc = ViscT::terms(ch.visc, c, &st.visc, i, j, &g);
 
-            let dot2ai = (u_a - c.up[j]) * frx_tmpi + (w_a - c.wp[j]) * frz_tmpi;
-            let dot2aj = (u_a - c.up[i]) * frx_tmpj + (w_a - c.wp[i]) * frz_tmpj;
+            let dot2ai = (u_a - c.part.up[j]) * frx_tmpi + (w_a - c.part.wp[j]) * frz_tmpi;
+            let dot2aj = (u_a - c.part.up[i]) * frx_tmpj + (w_a - c.part.wp[i]) * frz_tmpj;
 
             // The floating-body self routine skips the i_vort test.
             let vort = if ch.fb && !celij {
-                c.ipoute == 1
+                c.clock.ipoute == 1
             } else {
-                c.ipoute == 1 && c.i_vort == 1
+                c.clock.ipoute == 1 && c.visc.i_vort == 1
             };
             fluid = Some(RiemannFluid {
                 grad,
                 visc,
                 ar: [
-                    SOp(true, c.rhop[i] * dot2aj),
-                    SOp(false, c.rhop[j] * dot2ai),
+                    SOp(true, c.part.rhop[i] * dot2aj),
+                    SOp(false, c.part.rhop[j] * dot2ai),
                 ],
                 aTE: [
-                    SOp(true, p_a * dot2aj * c.one_over_rhop[i]),
-                    SOp(false, p_a * dot2ai * c.one_over_rhop[j]),
+                    SOp(true, p_a * dot2aj * c.filter.one_over_rhop[i]),
+                    SOp(false, p_a * dot2ai * c.filter.one_over_rhop[j]),
                 ],
                 aVol: None,
-                xsph: xsph_terms(c, j, &st, c.pm[i]),
+                xsph: xsph_terms(c, j, &st, c.part.pm[i]),
                 curl: if vort {
                     Some(vorticity_terms(c, i, j, dux, duz, &g))
                 } else {
@@ -708,10 +718,10 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let temp = wall_visc(c, i, drx, drz, frxi, frzi, rr2);
             ops_i.add(temp * dux, temp * duz);
             if ch.fb && j > nbfm {
-                ops_j.sub(fxbMON * c.pm[i], fzbMON * c.pm[i]);
+                ops_j.sub(fxbMON * c.part.pm[i], fzbMON * c.part.pm[i]);
                 let k = if celij { i } else { j };
                 let temp = wall_visc(c, k, drx, drz, frxj, frzj, rr2);
-                ops_j.sub(temp * dux * c.pm[i], temp * duz * c.pm[i]);
+                ops_j.sub(temp * dux * c.part.pm[i], temp * duz * c.part.pm[i]);
             }
         } else if j > nb && i <= nb {
             let (fxbMON, fzbMON) =
@@ -720,10 +730,10 @@ impl<K: Kernel, const CONSERVATIVE: bool> RiemannTerms<K, CONSERVATIVE> {
             let temp = wall_visc(c, j, drx, drz, frxj, frzj, rr2);
             ops_j.sub(temp * dux, temp * duz);
             if ch.fb && i > nbfm {
-                ops_i.sub(fxbMON * c.pm[j], fzbMON * c.pm[j]);
+                ops_i.sub(fxbMON * c.part.pm[j], fzbMON * c.part.pm[j]);
                 let k = if celij { j } else { i };
                 let temp = wall_visc(c, k, drx, drz, frxi, frzi, rr2);
-                ops_i.add(temp * dux * c.pm[j], temp * duz * c.pm[j]);
+                ops_i.add(temp * dux * c.part.pm[j], temp * duz * c.part.pm[j]);
             }
         } else if ch.fb {
             (ops_i, ops_j) = wall_wall_terms(c, &mut body, ch.amc, i, j, drx, drz, dux, duz);
@@ -903,8 +913,8 @@ pub fn gradients_terms_Conservative<X: Real>(
         ]
     };
     [
-        side(c.pVol[j], g.frxi, g.frzi),
-        side(c.pVol[i], g.frxj, g.frzj),
+        side(c.filter.pVol[j], g.frxi, g.frzi),
+        side(c.filter.pVol[i], g.frxj, g.frzj),
     ]
 }
 

@@ -62,7 +62,7 @@ fn pack_gives_the_portable_pairs() {
         return;
     }
     let mut c = Common::<f32>::new();
-    c.fourh2 = 0.04;
+    c.kern.fourh2 = 0.04;
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let n = 400;
     let mut xz: Vec<[f32; 2]> = (0..n).map(|_| [rng.next(), rng.next()]).collect();
@@ -81,7 +81,7 @@ fn pack_gives_the_portable_pairs() {
     ] {
         let cs: Vec<u16> = (1..=len as u16).collect();
         // SAFETY: AVX2 checked above.
-        let got = unsafe { pack(&mut a_bt, &xz, a, &cs, c.fourh2, n0) }.expect("in range");
+        let got = unsafe { pack(&mut a_bt, &xz, a, &cs, c.kern.fourh2, n0) }.expect("in range");
         let want = pack_portable(&c, &xz, a, &cs, &mut p_bt, n0);
         assert_eq!(got, want, "place {} ({} candidates): pairs", a, len);
         assert_eq!(a_bt.b[n0..got], p_bt.b[n0..want], "place {}: j places", a);
@@ -94,9 +94,12 @@ fn pack_gives_the_portable_pairs() {
     // A candidate past the positions, or no room: nothing packed.
     // SAFETY: AVX2 checked above.
     unsafe {
-        assert_eq!(pack(&mut a_bt, &xz, n - 2, &[1u16, 2], c.fourh2, 0), None);
         assert_eq!(
-            pack(&mut a_bt, &xz, 0, &[1u16, 2], c.fourh2, BATCH - 1),
+            pack(&mut a_bt, &xz, n - 2, &[1u16, 2], c.kern.fourh2, 0),
+            None
+        );
+        assert_eq!(
+            pack(&mut a_bt, &xz, 0, &[1u16, 2], c.kern.fourh2, BATCH - 1),
             None
         );
     }
@@ -111,7 +114,7 @@ fn pack64_gives_the_portable_pairs() {
         return;
     }
     let mut c = Common::<f64>::new();
-    c.fourh2 = 0.04;
+    c.kern.fourh2 = 0.04;
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     let n = 400;
     let mut xz: Vec<[f64; 2]> = (0..n)
@@ -137,7 +140,7 @@ fn pack64_gives_the_portable_pairs() {
     ] {
         let cs: Vec<u16> = (1..=len as u16).collect();
         // SAFETY: AVX2 checked above.
-        let got = unsafe { pack64(&mut a_bt, &xz, a, &cs, c.fourh2, n0) }.expect("in range");
+        let got = unsafe { pack64(&mut a_bt, &xz, a, &cs, c.kern.fourh2, n0) }.expect("in range");
         let want = pack_portable(&c, &xz, a, &cs, &mut p_bt, n0);
         tested += want - n0;
         assert_eq!(got, want, "place {} ({} candidates): pairs", a, len);
@@ -153,9 +156,12 @@ fn pack64_gives_the_portable_pairs() {
     assert!(tested > 40, "only {} pairs compared", tested);
     // SAFETY: AVX2 checked above.
     unsafe {
-        assert_eq!(pack64(&mut a_bt, &xz, n - 2, &[1u16, 2], c.fourh2, 0), None);
         assert_eq!(
-            pack64(&mut a_bt, &xz, 0, &[1u16, 2], c.fourh2, BATCH - 1),
+            pack64(&mut a_bt, &xz, n - 2, &[1u16, 2], c.kern.fourh2, 0),
+            None
+        );
+        assert_eq!(
+            pack64(&mut a_bt, &xz, 0, &[1u16, 2], c.kern.fourh2, BATCH - 1),
             None
         );
     }
