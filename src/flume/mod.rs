@@ -1253,11 +1253,11 @@ fn build_in(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
     )?;
     let c = &g.c;
     Ok(Counts {
-        np: c.np,
-        nb: c.nb,
-        nbf: c.nbf,
-        paddle: c.nb - c.nbf,
-        water: c.np - c.nb,
+        np: c.domain.np,
+        nb: c.domain.nb,
+        nbf: c.moving.nbf,
+        paddle: c.domain.nb - c.moving.nbf,
+        water: c.domain.np - c.domain.nb,
         samples: s.len(),
     })
 }

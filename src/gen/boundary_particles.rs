@@ -23,8 +23,8 @@ impl Gen {
     fn bp_neighbours(&mut self, nn: i32, i_minus1: i32, i_plus1: i32) {
         let n = nn as usize;
         self.c.ensure_boundary(n);
-        self.c.iBP_Pointer_Info[n][3] = i_minus1;
-        self.c.iBP_Pointer_Info[n][4] = i_plus1;
+        self.c.normals.iBP_Pointer_Info[n][3] = i_minus1;
+        self.c.normals.iBP_Pointer_Info[n][4] = i_plus1;
     }
 
     /// Port of boundaries_left: the wall x = x1 (column `N0`).
@@ -44,7 +44,7 @@ impl Gen {
         let _ = N;
         self.say(&[Item::S("Left  wall (x = x1) starts at "), Item::I(*nn + 1)]);
         let L_finish = L;
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             // inner layer
             let i = N0;
             for j in 0..=M {
@@ -81,7 +81,7 @@ impl Gen {
                     );
                 }
             }
-        } else if self.c.iBC == 1 {
+        } else if self.c.normals.iBC == 1 {
             let (M_start, M_finish) = (0, M);
             let N_start = 0;
             let i = N_start;
@@ -131,7 +131,7 @@ impl Gen {
         self.say(&[Item::S("Right wall (x = x2) starts at "), Item::I(*nn + 1)]);
         let L_finish = L;
         let (M_start, M_finish) = (0, M);
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             for j in M_start..=M_finish {
                 let i = N;
                 let hk = height(i, N0, dx, beta, j, dy, theta) as f32;
@@ -166,7 +166,7 @@ impl Gen {
                     );
                 }
             }
-        } else if self.c.iBC == 1 {
+        } else if self.c.normals.iBC == 1 {
             let N_start = N0;
             let N_finish = N;
             let i = N_finish;
@@ -225,10 +225,10 @@ impl Gen {
             ]);
         }
         let (M_start, M_finish) = (0, M);
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             let N_start = N0;
             let mut N_finish = N - 1;
-            if self.c.i_periodicOBs[1] == 1 {
+            if self.c.domain.i_periodicOBs[1] == 1 {
                 N_finish += 1;
             }
             // inner layer; the corner columns belong to the walls
@@ -239,7 +239,7 @@ impl Gen {
                     self.pos_veloc(*nn, i as f64 * dx, j as f32 * dy, hk, 0.0, 0.0, 0.0);
                 }
             }
-            if self.c.i_periodicOBs[1] == 1 {
+            if self.c.domain.i_periodicOBs[1] == 1 {
                 N_finish -= 1;
             }
             // outer layer
@@ -258,12 +258,12 @@ impl Gen {
                     );
                 }
             }
-        } else if self.c.iBC == 1 {
-            let (N_start, N_finish) = if self.c.i_geometry == 2 {
+        } else if self.c.normals.iBC == 1 {
+            let (N_start, N_finish) = if self.c.domain.i_geometry == 2 {
                 if beta > 0.0 {
-                    (int64(self.c.vlx1 as f64 / dx) + 1, N)
+                    (int64(self.c.domain.vlx1 as f64 / dx) + 1, N)
                 } else {
-                    (0, int64(self.c.vlx1 as f64 / dx))
+                    (0, int64(self.c.domain.vlx1 as f64 / dx))
                 }
             } else {
                 (0, N)

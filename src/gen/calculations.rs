@@ -26,10 +26,10 @@ impl Gen {
         let n = nn as usize;
         let c = &mut self.c;
         c.ensure_particle(n);
-        c.xp[n] = xpos;
-        c.zp[n] = zpos;
-        c.up[n] = uveloc;
-        c.wp[n] = wveloc;
+        c.part.xp[n] = xpos;
+        c.part.zp[n] = zpos;
+        c.part.up[n] = uveloc;
+        c.part.wp[n] = wveloc;
     }
 
     /// Port of pressure: hydrostatic density, pressure and mass of particle
@@ -48,9 +48,9 @@ impl Gen {
         let n = nn as usize;
         let c = &mut self.c;
         c.ensure_particle(n);
-        c.rhop[n] = hydrostatic_rho(c.rho0, g, ZZmax, c.zp[n], c.B, expont);
-        c.p[n] = c.B * (powr32(c.rhop[n] / c.rho0, c.gamma) - 1.0);
-        c.pm[n] = ((c.vnorm_mass * c.rhop[n]) as f64 * dx * dz) as f32;
+        c.part.rhop[n] = hydrostatic_rho(c.phys.rho0, g, ZZmax, c.part.zp[n], c.phys.B, expont);
+        c.part.p[n] = c.phys.B * (powr32(c.part.rhop[n] / c.phys.rho0, c.phys.gamma) - 1.0);
+        c.part.pm[n] = ((c.phys.vnorm_mass * c.part.rhop[n]) as f64 * dx * dz) as f32;
     }
 
     /// Port of correct_p_boundaries: hydrostatic density for the boundary
@@ -72,15 +72,20 @@ impl Gen {
         let _ = (YYmin, YYmax, dy);
         let dr = (dx * dz) as f32;
         let c = &mut self.c;
-        c.ensure_particle(c.nb.max(0) as usize);
-        for nn in 1..=c.nb {
+        c.ensure_particle(c.domain.nb.max(0) as usize);
+        for nn in 1..=c.domain.nb {
             let n = nn as usize;
-            if c.xp[n] <= XXmax && c.xp[n] >= XXmin && c.zp[n] <= ZZmax && c.zp[n] >= ZZmin {
-                c.rhop[n] = hydrostatic_rho(c.rho0, g, ZZmax, c.zp[n], c.B, expont);
+            if c.part.xp[n] <= XXmax
+                && c.part.xp[n] >= XXmin
+                && c.part.zp[n] <= ZZmax
+                && c.part.zp[n] >= ZZmin
+            {
+                c.part.rhop[n] =
+                    hydrostatic_rho(c.phys.rho0, g, ZZmax, c.part.zp[n], c.phys.B, expont);
             } else {
-                c.rhop[n] = c.rho0;
+                c.part.rhop[n] = c.phys.rho0;
             }
-            c.p[n] = c.B * (powr32(c.rhop[n] / c.rho0, c.gamma) - 1.0);
+            c.part.p[n] = c.phys.B * (powr32(c.part.rhop[n] / c.phys.rho0, c.phys.gamma) - 1.0);
             boundary_mass(c, nn, dr);
         }
     }
@@ -91,11 +96,11 @@ impl Gen {
         let _ = dy;
         let dr = (dx * dz) as f32;
         let c = &mut self.c;
-        c.ensure_particle(c.nb.max(0) as usize);
-        for nn in 1..=c.nb {
+        c.ensure_particle(c.domain.nb.max(0) as usize);
+        for nn in 1..=c.domain.nb {
             let n = nn as usize;
-            c.rhop[n] = c.rho0;
-            c.p[n] = 0.0;
+            c.part.rhop[n] = c.phys.rho0;
+            c.part.p[n] = 0.0;
             boundary_mass(c, nn, dr);
         }
     }
@@ -113,13 +118,13 @@ fn hydrostatic_rho(rho0: f32, g: f32, ZZmax: f64, z: f64, B: f32, expont: f32) -
 /// layer of Dalrymple boundaries. Other boundary types keep their mass.
 fn boundary_mass(c: &mut super::common::Common, nn: i32, dr: f32) {
     let n = nn as usize;
-    if c.iBC == 1 {
-        c.pm[n] = c.rhop[n] * dr;
-    } else if c.iBC == 2 {
-        if nn > c.nbfm {
-            c.pm[n] = c.rhop[n] * dr;
+    if c.normals.iBC == 1 {
+        c.part.pm[n] = c.part.rhop[n] * dr;
+    } else if c.normals.iBC == 2 {
+        if nn > c.moving.nbfm {
+            c.part.pm[n] = c.part.rhop[n] * dr;
         } else {
-            c.pm[n] = 0.5 * c.rhop[n] * dr;
+            c.part.pm[n] = 0.5 * c.part.rhop[n] * dr;
         }
     }
 }

@@ -20,47 +20,47 @@ impl Gen {
         let dx_thresh = ((0.10f32 as f64) * dx) as f32;
         let dz_thresh = ((0.10f32 as f64) * dz) as f32;
 
-        let h = self.c.h;
-        self.c.one_over_2h = 1.0f32 / (2.0f32 * h);
+        let h = self.c.phys.h;
+        self.c.check.one_over_2h = 1.0f32 / (2.0f32 * h);
 
-        self.c.xGC_min = 0.0f32 - 4.0f32 * h;
-        let xGC_max = self.c.vlx;
-        self.c.zGC_min = 0.0f32 - 4.0f32 * h;
-        let zGC_max = self.c.vlz;
+        self.c.check.xGC_min = 0.0f32 - 4.0f32 * h;
+        let xGC_max = self.c.domain.vlx;
+        self.c.check.zGC_min = 0.0f32 - 4.0f32 * h;
+        let zGC_max = self.c.domain.vlz;
 
-        self.c.ncx = int32((xGC_max - self.c.xGC_min) * self.c.one_over_2h) + 1;
-        self.c.ncz = int32((zGC_max - self.c.zGC_min) * self.c.one_over_2h) + 1;
+        self.c.check.ncx = int32((xGC_max - self.c.check.xGC_min) * self.c.check.one_over_2h) + 1;
+        self.c.check.ncz = int32((zGC_max - self.c.check.zGC_min) * self.c.check.one_over_2h) + 1;
 
-        self.c.nsheet = self.c.ncx.wrapping_mul(self.c.ncz);
-        let nct = self.c.nsheet;
+        self.c.check.nsheet = self.c.check.ncx.wrapping_mul(self.c.check.ncz);
+        let nct = self.c.check.nsheet;
         if nct < 1 {
             return Err(Error::file(
                 self.inp.name(),
                 format!(
                     "the tank leaves the particle check no cells (ncx = {}, ncz = {}; vlx = {}, vlz = {}, h = {})",
-                    self.c.ncx, self.c.ncz, self.c.vlx, self.c.vlz, h
+                    self.c.check.ncx, self.c.check.ncz, self.c.domain.vlx, self.c.domain.vlz, h
                 ),
             ));
         }
         // `nc = 0` clears the whole table; it grows later if a particle
         // falls outside the grid.
         let ncells = nct as usize + 1;
-        self.c.nc.clear();
-        self.c.nc.resize(ncells, 0);
-        self.c.ibox.clear();
-        self.c.ibox.resize(ncells, Vec::new());
+        self.c.check.nc.clear();
+        self.c.check.nc.resize(ncells, 0);
+        self.c.check.ibox.clear();
+        self.c.check.ibox.resize(ncells, Vec::new());
 
-        let (ncx, nsheet) = (self.c.ncx, self.c.nsheet);
-        self.c.ncall1 = -ncx + 1;
-        self.c.ncall2 = ncx + 1;
-        self.c.ncall3 = -nsheet + 1;
-        self.c.ncall4 = nsheet + 1;
-        self.c.ncall5 = nsheet + ncx;
-        self.c.ncall6 = -nsheet + ncx + 1;
-        self.c.ncall7 = self.c.ncall5 + 1;
-        self.c.ncall8 = nsheet - ncx;
-        self.c.ncall9 = -nsheet - ncx + 1;
-        self.c.ncall10 = self.c.ncall8 + 1;
+        let (ncx, nsheet) = (self.c.check.ncx, self.c.check.nsheet);
+        self.c.check.ncall1 = -ncx + 1;
+        self.c.check.ncall2 = ncx + 1;
+        self.c.check.ncall3 = -nsheet + 1;
+        self.c.check.ncall4 = nsheet + 1;
+        self.c.check.ncall5 = nsheet + ncx;
+        self.c.check.ncall6 = -nsheet + ncx + 1;
+        self.c.check.ncall7 = self.c.check.ncall5 + 1;
+        self.c.check.ncall8 = nsheet - ncx;
+        self.c.check.ncall9 = -nsheet - ncx + 1;
+        self.c.check.ncall10 = self.c.check.ncall8 + 1;
 
         self.say(&[]);
         self.say_str("-- Checking particles initial Positions --");
@@ -69,11 +69,11 @@ impl Gen {
         self.say(&[Item::S("dz_thresh "), Item::R4(dz_thresh)]);
         self.say(&[
             Item::S("ncx, ncz "),
-            Item::I(self.c.ncx),
-            Item::I(self.c.ncz),
+            Item::I(self.c.check.ncx),
+            Item::I(self.c.check.ncz),
         ]);
 
-        let np = self.c.np;
+        let np = self.c.domain.np;
         self.divide_dr_check(1, np)?;
         self.ac_dr_check(dx_thresh, dz_thresh);
 
@@ -87,13 +87,13 @@ impl Gen {
         for k in n_start..=n_end {
             let ku = k as usize;
             // Offsets from the grid origin are REAL(4) variables.
-            let dxp = (self.c.xp[ku] - self.c.xGC_min as f64) as f32;
-            let dzp = (self.c.zp[ku] - self.c.zGC_min as f64) as f32;
+            let dxp = (self.c.part.xp[ku] - self.c.check.xGC_min as f64) as f32;
+            let dzp = (self.c.part.zp[ku] - self.c.check.zGC_min as f64) as f32;
 
-            let icell = int32(dxp * self.c.one_over_2h) + 1;
-            let kcell = int32(dzp * self.c.one_over_2h) + 1;
+            let icell = int32(dxp * self.c.check.one_over_2h) + 1;
+            let kcell = int32(dzp * self.c.check.one_over_2h) + 1;
 
-            let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(self.c.ncx));
+            let ii = icell.wrapping_add((kcell.wrapping_sub(1)).wrapping_mul(self.c.check.ncx));
 
             if ii < 1 {
                 self.say(&[]);
@@ -101,12 +101,12 @@ impl Gen {
                 self.say_str("ii.lt.1");
                 self.say(&[Item::S("n_start,n_end "), Item::I(n_start), Item::I(n_end)]);
                 self.say(&[Item::S("k"), Item::I(k)]);
-                let (x, z) = (self.c.xp[ku], self.c.zp[ku]);
+                let (x, z) = (self.c.part.xp[ku], self.c.part.zp[ku]);
                 self.say(&[Item::S("xp(k) , zp(k)  "), Item::R8(x), Item::R8(z)]);
-                let (a, b) = (self.c.xb_min, self.c.zb_min);
+                let (a, b) = (self.c.domain.xb_min, self.c.domain.zb_min);
                 self.say(&[Item::S("xb_min, zb_min "), Item::R4(a), Item::R4(b)]);
                 self.say(&[Item::S("dxp, dzp "), Item::R4(dxp), Item::R4(dzp)]);
-                let o = self.c.one_over_2h;
+                let o = self.c.check.one_over_2h;
                 self.say(&[Item::S("one_over_2h  "), Item::R4(o)]);
                 self.say(&[Item::S("icell, kcell "), Item::I(icell), Item::I(kcell)]);
                 self.say(&[Item::S("Box ii "), Item::I(ii)]);
@@ -121,7 +121,7 @@ impl Gen {
                              (x, z) = ({}, {}), under the lowest level the particle check covers \
                              (z = {}); a slope that descends from x = 0 does not fit the tank \
                              (the original stops here too)",
-                            what, deg, k, x as f32, z as f32, self.c.zGC_min
+                            what, deg, k, x as f32, z as f32, self.c.check.zGC_min
                         ),
                     ));
                 }
@@ -130,21 +130,21 @@ impl Gen {
                     format!(
                         "the generated particle {} at (x, z) = ({}, {}) lies below or left of the \
                          tank (the particle check covers x >= {}, z >= {}); the original stops here too",
-                        k, x as f32, z as f32, self.c.xGC_min, self.c.zGC_min
+                        k, x as f32, z as f32, self.c.check.xGC_min, self.c.check.zGC_min
                     ),
                 ));
             }
 
             let iiu = ii as usize;
-            if iiu >= self.c.nc.len() {
+            if iiu >= self.c.check.nc.len() {
                 // A particle beyond vlx/vlz: the original stored it past
                 // the grid, where no check ever looks.
-                self.c.nc.resize(iiu + 1, 0);
-                self.c.ibox.resize(iiu + 1, Vec::new());
+                self.c.check.nc.resize(iiu + 1, 0);
+                self.c.check.ibox.resize(iiu + 1, Vec::new());
             }
-            self.c.nc[iiu] += 1;
-            let n = self.c.nc[iiu] as usize;
-            let cell = &mut self.c.ibox[iiu];
+            self.c.check.nc[iiu] += 1;
+            let n = self.c.check.nc[iiu] as usize;
+            let cell = &mut self.c.check.ibox[iiu];
             if cell.len() <= n {
                 cell.resize(n + 1, 0);
             }
@@ -155,13 +155,13 @@ impl Gen {
 
     /// Port of ac_dr_check.
     pub fn ac_dr_check(&mut self, dx_thresh: f32, dz_thresh: f32) {
-        let ncx = self.c.ncx;
-        let ncz = self.c.ncz;
-        let nsheet = self.c.nsheet;
-        let ncall1 = self.c.ncall1;
-        let ncall2 = self.c.ncall2;
-        let perx = self.c.i_periodicOBs[1] == 1;
-        let perz = self.c.i_periodicOBs[3] == 1;
+        let ncx = self.c.check.ncx;
+        let ncz = self.c.check.ncz;
+        let nsheet = self.c.check.nsheet;
+        let ncall1 = self.c.check.ncall1;
+        let ncall2 = self.c.check.ncall2;
+        let perx = self.c.domain.i_periodicOBs[1] == 1;
+        let perz = self.c.domain.i_periodicOBs[3] == 1;
 
         let ncx_start = 1;
         let ncx_finish = ncx;
@@ -171,7 +171,7 @@ impl Gen {
         for lz in ncz_start..=ncz_finish {
             for lx in ncx_start..=ncx_finish {
                 let j1 = lx + (lz - 1) * ncx;
-                if self.c.nc[j1 as usize] > 0 {
+                if self.c.check.nc[j1 as usize] > 0 {
                     let lx2 = lx + 1;
                     let lz2 = lz + 1;
 
@@ -228,7 +228,7 @@ impl Gen {
         for j1x in ncx_start..=ncx_finish {
             for j1z in ncz_start..=ncz_finish {
                 let j1 = j1x + (j1z - 1) * ncx;
-                if self.c.nc[j1 as usize] > 0 {
+                if self.c.check.nc[j1 as usize] > 0 {
                     self.self_(j1, dx_thresh, dz_thresh);
                 }
             }
@@ -237,12 +237,12 @@ impl Gen {
 
     /// Port of celij.
     pub fn celij(&mut self, j1: i32, j2: i32, dx_thresh: f32, dz_thresh: f32) {
-        let n1 = self.c.nc[j1 as usize] as usize;
-        let n2 = self.c.nc[j2 as usize] as usize;
+        let n1 = self.c.check.nc[j1 as usize] as usize;
+        let n2 = self.c.check.nc[j2 as usize] as usize;
         for ii in 1..=n1 {
-            let i = self.c.ibox[j1 as usize][ii];
+            let i = self.c.check.ibox[j1 as usize][ii];
             for jj in 1..=n2 {
-                let j = self.c.ibox[j2 as usize][jj];
+                let j = self.c.check.ibox[j2 as usize][jj];
                 self.dr_check_pair(i, j, dx_thresh, dz_thresh);
             }
         }
@@ -250,13 +250,13 @@ impl Gen {
 
     /// Port of self (named `self_` because `self` is a Rust keyword).
     pub fn self_(&mut self, j1: i32, dx_thresh: f32, dz_thresh: f32) {
-        let n1 = self.c.nc[j1 as usize] as usize;
+        let n1 = self.c.check.nc[j1 as usize] as usize;
         let mut jj_start = 1;
         for ii in 1..=n1 {
-            let i = self.c.ibox[j1 as usize][ii];
+            let i = self.c.check.ibox[j1 as usize][ii];
             jj_start += 1;
             for jj in jj_start..=n1 {
-                let j = self.c.ibox[j1 as usize][jj];
+                let j = self.c.check.ibox[j1 as usize][jj];
                 self.dr_check_pair(i, j, dx_thresh, dz_thresh);
             }
         }
@@ -267,12 +267,12 @@ impl Gen {
     fn dr_check_pair(&mut self, i: i32, j: i32, dx_thresh: f32, dz_thresh: f32) {
         let (iu, ju) = (i as usize, j as usize);
         // drx, drz are REAL(4) variables.
-        let drx = (self.c.xp[iu] - self.c.xp[ju]) as f32;
-        let drz = (self.c.zp[iu] - self.c.zp[ju]) as f32;
+        let drx = (self.c.part.xp[iu] - self.c.part.xp[ju]) as f32;
+        let drz = (self.c.part.zp[iu] - self.c.part.zp[ju]) as f32;
         let delta_x = drx.abs();
         let delta_z = drz.abs();
         if delta_x < dx_thresh && delta_z < dz_thresh {
-            let (xi, zi, zj) = (self.c.xp[iu], self.c.zp[iu], self.c.zp[ju]);
+            let (xi, zi, zj) = (self.c.part.xp[iu], self.c.part.zp[iu], self.c.part.zp[ju]);
             self.say(&[]);
             self.say_str("WARNING: The following Particles are closer");
             self.say(&[
@@ -284,8 +284,8 @@ impl Gen {
             // The original labels this line xp(j) but prints xp(i).
             self.say(&[Item::S("xp(j), zp(j) "), Item::R8(xi), Item::R8(zj)]);
             if delta_x < 0.1f32 * dx_thresh && delta_z < 0.1f32 * dz_thresh {
-                let nb = self.c.nb;
-                let iBC = self.c.iBC;
+                let nb = self.c.domain.nb;
+                let iBC = self.c.normals.iBC;
                 if (iBC == 1 && (i > nb || j > nb)) || iBC == 2 {
                     self.say_str("Particles are too close and will cause code");
                     self.say_str("code to crash");
@@ -311,38 +311,38 @@ impl Gen {
         zp_i: f32,
         zp_other: f32,
     ) {
-        let h = self.c.h;
+        let h = self.c.phys.h;
         let c = &self.c;
-        if c.i_periodicOBs[1] == 1 {
+        if c.domain.i_periodicOBs[1] == 1 {
             if *drxp > 6.0f32 * h {
-                let dxpb1 = ((c.xb_max + c.dpx) as f64) - (xp_other as f64);
-                let dxpb2 = (xp_i as f64) - (c.xb_min as f64);
+                let dxpb1 = ((c.domain.xb_max + c.domain.dpx) as f64) - (xp_other as f64);
+                let dxpb2 = (xp_i as f64) - (c.domain.xb_min as f64);
                 *drxp = -((dxpb1 + dxpb2) as f32);
             } else if *drxp < -6.0f32 * h {
-                let dxpb1 = ((c.xb_max + c.dpx) as f64) - (xp_i as f64);
-                let dxpb2 = (xp_other as f64) - (c.xb_min as f64);
+                let dxpb1 = ((c.domain.xb_max + c.domain.dpx) as f64) - (xp_i as f64);
+                let dxpb2 = (xp_other as f64) - (c.domain.xb_min as f64);
                 *drxp = (dxpb1 + dxpb2) as f32;
             }
         }
-        if c.i_periodicOBs[2] == 1 {
+        if c.domain.i_periodicOBs[2] == 1 {
             if *dryp > 6.0f32 * h {
-                let dypb1 = ((c.yb_max + c.dpy) as f64) - (yp_other as f64);
-                let dypb2 = (yp_i as f64) - (c.yb_min as f64);
+                let dypb1 = ((c.domain.yb_max + c.domain.dpy) as f64) - (yp_other as f64);
+                let dypb2 = (yp_i as f64) - (c.domain.yb_min as f64);
                 *dryp = -((dypb1 + dypb2) as f32);
             } else if *dryp < -6.0f32 * h {
-                let dypb1 = ((c.yb_max + c.dpy) as f64) - (yp_i as f64);
-                let dypb2 = (yp_other as f64) - (c.yb_min as f64);
+                let dypb1 = ((c.domain.yb_max + c.domain.dpy) as f64) - (yp_i as f64);
+                let dypb2 = (yp_other as f64) - (c.domain.yb_min as f64);
                 *dryp = (dypb1 + dypb2) as f32;
             }
         }
-        if c.i_periodicOBs[3] == 1 {
+        if c.domain.i_periodicOBs[3] == 1 {
             if *drzp > 6.0f32 * h {
-                let dzpb1 = ((c.zb_max + c.dpz) as f64) - (zp_other as f64);
-                let dzpb2 = (zp_i as f64) - (c.zb_min as f64);
+                let dzpb1 = ((c.domain.zb_max + c.domain.dpz) as f64) - (zp_other as f64);
+                let dzpb2 = (zp_i as f64) - (c.domain.zb_min as f64);
                 *drzp = -((dzpb1 + dzpb2) as f32);
             } else if *drzp < -6.0f32 * h {
-                let dzpb1 = ((c.zb_max + c.dpz) as f64) - (zp_i as f64);
-                let dzpb2 = (zp_other as f64) - (c.zb_min as f64);
+                let dzpb1 = ((c.domain.zb_max + c.domain.dpz) as f64) - (zp_i as f64);
+                let dzpb2 = (zp_other as f64) - (c.domain.zb_min as f64);
                 *drzp = (dzpb1 + dzpb2) as f32;
             }
         }
@@ -371,16 +371,16 @@ mod tests {
     fn gen_with(points: &[(f64, f64)], nb: i32, iBC: i32) -> (Gen, Buf) {
         let buf = Buf::default();
         let mut g = Gen::new("case", "", Box::new(buf.clone()), ".");
-        g.c.h = 0.92 * (2.0f32 * 0.03 * 0.03).sqrt();
-        g.c.vlx = 1.0;
-        g.c.vlz = 1.0;
-        g.c.np = points.len() as i32;
-        g.c.nb = nb;
-        g.c.iBC = iBC;
+        g.c.phys.h = 0.92 * (2.0f32 * 0.03 * 0.03).sqrt();
+        g.c.domain.vlx = 1.0;
+        g.c.domain.vlz = 1.0;
+        g.c.domain.np = points.len() as i32;
+        g.c.domain.nb = nb;
+        g.c.normals.iBC = iBC;
         g.c.ensure_particle(points.len());
         for (k, &(x, z)) in points.iter().enumerate() {
-            g.c.xp[k + 1] = x;
-            g.c.zp[k + 1] = z;
+            g.c.part.xp[k + 1] = x;
+            g.c.part.zp[k + 1] = z;
         }
         (g, buf)
     }

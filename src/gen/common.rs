@@ -1,5 +1,5 @@
-//! The generator's shared state: one struct for the COMMON blocks of
-//! `common.gen2D` (SPHYSICSgen_2D), zero-initialised as COMMON storage is.
+//! The generator's shared state: the COMMON blocks of `common.gen2D`
+//! (SPHYSICSgen_2D) in eight parts, zero-initialised as COMMON storage is.
 //!
 //! Names are the Fortran names so the port reads side by side with the
 //! original. Implicit typing applies (i..n INTEGER(4), else REAL(4)); the
@@ -11,9 +11,9 @@
 /// Limits of the original, kept only where behaviour depends on them.
 pub const NUM_FB_MAX: usize = 40;
 
-/// COMMON blocks of `common.gen2D`.
+/// The particle arrays: `/ccloc/` (9 variables).
 #[derive(Debug, Default, Clone)]
-pub struct Common {
+pub struct Particles {
     // /ccloc/, /ccloc2/ : particle arrays, 1-based
     pub xp: Vec<f64>,
     pub zp: Vec<f64>,
@@ -24,6 +24,12 @@ pub struct Common {
     pub pm: Vec<f32>,
     pub cs: Vec<f32>,
     pub TEp: Vec<f32>,
+}
+
+/// The times of the run the case file asks for, and the restart choice:
+/// `/cctime/`, `/restartruns/` (8 variables).
+#[derive(Debug, Default, Clone)]
+pub struct Clock {
     // /cctime/
     pub time: f32,
     pub dt: f32,
@@ -32,6 +38,15 @@ pub struct Common {
     pub out: f32,
     pub trec_ini: f32,
     pub CFL_number: f32,
+    // /restartruns/
+    pub i_restartRun: i32,
+}
+
+/// The particle counts, the repulsive force, the box and its geometry, the
+/// periodic walls and the obstacles: `/bcs/`, `/geometry/`, `/periodicBCs/`,
+/// `/obstacles/` (28 variables).
+#[derive(Debug, Default, Clone)]
+pub struct Domain {
     // /bcs/
     pub D: f32,
     pub r0: f32,
@@ -57,6 +72,21 @@ pub struct Common {
     pub zb_min: f32,
     pub zb_max: f32,
     pub h_SWL: f32,
+    // /periodicBCs/ : 1-based, index 0 unused
+    pub i_periodicOBs: [i32; 4],
+    // /obstacles/ : x_trapezoid(k, 1..=4), k 1-based
+    pub i_obstacleShape: i32,
+    pub n_trapezoid: i32,
+    pub x_trapezoid: Vec<[f32; 5]>,
+    pub z_trapezoid: Vec<[f32; 5]>,
+}
+
+/// The kernel, viscosity, equation of state, damping and fluid-lattice
+/// constants, and the compiled options: `/kern/`, `/cvis/`, `/state/`,
+/// `/damp/`, `/fluidgrid/`, `/compiling_options/`, `/density_filter/`,
+/// `/Riemann/` (22 variables).
+#[derive(Debug, Default, Clone)]
+pub struct Physics {
     // /kern/
     pub pi: f32,
     pub cs0: f32,
@@ -73,6 +103,26 @@ pub struct Common {
     // /damp/
     pub gg: f32,
     pub damp: f32,
+    // /fluidgrid/
+    pub lattice: i32,
+    pub vnorm_mass: f32,
+    // /compiling_options/
+    pub i_viscos: i32,
+    pub i_kernel: i32,
+    pub i_algorithm: i32,
+    pub i_kernelcorrection: i32,
+    // /density_filter/
+    pub i_DensityFilter: i32,
+    // /Riemann/
+    pub i_ConservativeFormulation: i32,
+    pub iRiemannSolver: i32,
+    pub iTVD: i32,
+}
+
+/// The repulsive-force walls' normals and the particles' pointers to their wall
+/// pieces: `/Normals/`, `/BP_normalInfo/` (6 variables).
+#[derive(Debug, Default, Clone)]
+pub struct Normals {
     // /Normals/ (1-based over boundary particles)
     pub iBC: i32,
     pub nNormal: i32,
@@ -81,8 +131,13 @@ pub struct Common {
     // /BP_normalInfo/ : iBP_Pointer_Info(i, 1..=4), BP_xz_Data(i, 1..=2), 1-based in i
     pub iBP_Pointer_Info: Vec<[i32; 5]>,
     pub BP_xz_Data: Vec<[f32; 3]>,
-    // /periodicBCs/ : 1-based, index 0 unused
-    pub i_periodicOBs: [i32; 4],
+}
+
+/// The moving walls: moving-object counts, gate, wavemaker and wedge:
+/// `/mobilparticles/`, `/mobilgate/`, `/Wavemaker_var/`, `/RaichlenWedge_Vars/`
+/// (35 variables).
+#[derive(Debug, Default, Clone)]
+pub struct Moving {
     // /mobilparticles/
     pub nbf: i32,
     pub nbfp1: i32,
@@ -95,11 +150,6 @@ pub struct Common {
     pub VYgate: f32,
     pub VZgate: f32,
     pub tgate: f32,
-    // /obstacles/ : x_trapezoid(k, 1..=4), k 1-based
-    pub i_obstacleShape: i32,
-    pub n_trapezoid: i32,
-    pub x_trapezoid: Vec<[f32; 5]>,
-    pub z_trapezoid: Vec<[f32; 5]>,
     // /Wavemaker_var/ : frequency arrays 1-based (1..=100 in the original)
     pub iopt_wavemaker: i32,
     pub i_paddleType: i32,
@@ -115,22 +165,6 @@ pub struct Common {
     pub paddle_SWL: f32,
     pub stroke: f32,
     pub X_PaddleStart_3: f32,
-    // /compiling_options/
-    pub i_viscos: i32,
-    pub i_kernel: i32,
-    pub i_algorithm: i32,
-    pub i_kernelcorrection: i32,
-    // /fluidgrid/
-    pub lattice: i32,
-    pub vnorm_mass: f32,
-    // /restartruns/
-    pub i_restartRun: i32,
-    // /density_filter/
-    pub i_DensityFilter: i32,
-    // /Riemann/
-    pub i_ConservativeFormulation: i32,
-    pub iRiemannSolver: i32,
-    pub iTVD: i32,
     // /RaichlenWedge_Vars/
     pub iopt_RaichlenWedge: i32,
     pub block_length: f32,
@@ -143,6 +177,11 @@ pub struct Common {
     pub block_yfinish_point: f32,
     pub bslope: f32,
     pub x_beach_start: f32,
+}
+
+/// The floating bodies: `/rigidbody/` (27 variables).
+#[derive(Debug, Default, Clone)]
+pub struct RigidBodies {
     // /rigidbody/ : per-body arrays 1-based (1..=NUM_FB_MAX)
     pub iopt_FloatingBodies: i32,
     pub num_FB: i32,
@@ -171,6 +210,11 @@ pub struct Common {
     pub antiferHeight: Vec<f32>,
     pub Antifer_HeightRatio: Vec<f32>,
     pub Antifer_CoG_Z_ratio: Vec<f32>,
+}
+
+/// The cell grid of the particles' position check: `/posCheck/` (20 variables).
+#[derive(Debug, Default, Clone)]
+pub struct PosCheck {
     // /posCheck/ : nc(cell) and ibox(cell, k) are 1-based; grown as needed
     pub ncall1: i32,
     pub ncall2: i32,
@@ -194,15 +238,72 @@ pub struct Common {
     pub zGC_min: f32,
 }
 
+/// COMMON blocks of `common.gen2D`, in eight parts (each part's doc names its
+/// blocks; inside a part every variable keeps its Fortran name).
+#[derive(Debug, Default, Clone)]
+pub struct Common {
+    pub part: Particles,
+    pub clock: Clock,
+    pub domain: Domain,
+    pub phys: Physics,
+    pub normals: Normals,
+    pub moving: Moving,
+    pub rigid: RigidBodies,
+    pub check: PosCheck,
+}
+
 impl Common {
     /// Zero-initialised state with the fixed-size tables allocated.
     pub fn new() -> Self {
-        let fb = NUM_FB_MAX + 1;
         Common {
+            domain: Domain::new(),
+            moving: Moving::new(),
+            rigid: RigidBodies::new(),
+            ..Default::default()
+        }
+    }
+
+    /// Make particle index `n` (1-based) valid in every particle array.
+    pub fn ensure_particle(&mut self, n: usize) {
+        self.part.ensure(n);
+    }
+
+    /// Make boundary index `n` (1-based) valid in the normals arrays.
+    pub fn ensure_boundary(&mut self, n: usize) {
+        self.normals.ensure(n);
+    }
+}
+
+impl Domain {
+    /// The trapezoids' corner tables (1-based, up to two trapezoids).
+    fn new() -> Self {
+        Domain {
+            x_trapezoid: vec![[0.0; 5]; 3],
+            z_trapezoid: vec![[0.0; 5]; 3],
+            ..Default::default()
+        }
+    }
+}
+
+impl Moving {
+    /// The wavemaker's frequency tables (1-based, 100 frequencies as in the
+    /// original).
+    fn new() -> Self {
+        Moving {
             Period: vec![0.0; 101],
             A_wavemaker: vec![0.0; 101],
             Phase: vec![0.0; 101],
             twinitial: vec![0.0; 101],
+            ..Default::default()
+        }
+    }
+}
+
+impl RigidBodies {
+    /// The per-body arrays, 1-based up to the original's fixed count.
+    fn new() -> Self {
+        let fb = NUM_FB_MAX + 1;
+        RigidBodies {
             nb_FB: vec![0; fb],
             x_cyl_min: vec![0.0; fb],
             x_cyl_max: vec![0.0; fb],
@@ -228,14 +329,14 @@ impl Common {
             antiferHeight: vec![0.0; fb],
             Antifer_HeightRatio: vec![0.0; fb],
             Antifer_CoG_Z_ratio: vec![0.0; fb],
-            x_trapezoid: vec![[0.0; 5]; 3],
-            z_trapezoid: vec![[0.0; 5]; 3],
             ..Default::default()
         }
     }
+}
 
+impl Particles {
     /// Make particle index `n` (1-based) valid in every particle array.
-    pub fn ensure_particle(&mut self, n: usize) {
+    fn ensure(&mut self, n: usize) {
         if self.xp.len() <= n {
             let len = (n + 1).max(self.xp.len() * 2);
             self.xp.resize(len, 0.0);
@@ -249,9 +350,11 @@ impl Common {
             self.TEp.resize(len, 0.0);
         }
     }
+}
 
+impl Normals {
     /// Make boundary index `n` (1-based) valid in the normals arrays.
-    pub fn ensure_boundary(&mut self, n: usize) {
+    fn ensure(&mut self, n: usize) {
         if self.xnb.len() <= n {
             let len = (n + 1).max(self.xnb.len() * 2);
             self.xnb.resize(len, 0.0);

@@ -111,18 +111,18 @@ impl Gen {
             let n = *nn as usize;
             self.c.ensure_particle(n);
             self.say_str("Position X,Z");
-            let (mut x, mut z) = (self.c.xp[n], self.c.zp[n]);
+            let (mut x, mut z) = (self.c.part.xp[n], self.c.part.zp[n]);
             self.read(&mut [Slot::R8(&mut x), Slot::R8(&mut z)], "Position X,Z")?;
-            self.c.xp[n] = x;
-            self.c.zp[n] = z;
+            self.c.part.xp[n] = x;
+            self.c.part.zp[n] = z;
             self.say(&[Item::R8(x), Item::R8(z)]);
             self.say_str("Velocity X,Z");
-            let (mut u, mut w) = (self.c.up[n], self.c.wp[n]);
+            let (mut u, mut w) = (self.c.part.up[n], self.c.part.wp[n]);
             self.read(&mut [Slot::R4(&mut u), Slot::R4(&mut w)], "Velocity X,Z")?;
-            self.c.up[n] = u;
-            self.c.wp[n] = w;
+            self.c.part.up[n] = u;
+            self.c.part.wp[n] = w;
             self.say(&[Item::R4(u), Item::R4(w)]);
-            let zz = self.c.zp[n];
+            let zz = self.c.part.zp[n];
             self.pressure(*nn, zz, dx, dy, dz, expont, g);
         }
         Ok(())
@@ -134,7 +134,7 @@ impl Gen {
     /// beyond the walls, which the original only reports as close pairs on
     /// the screen.
     fn check_block_in_tank(&self, e: &Extent, dx: f64, dz: f64) -> Result<()> {
-        let (vlx, vlz) = (self.c.vlx as f64, self.c.vlz as f64);
+        let (vlx, vlz) = (self.c.domain.vlx as f64, self.c.domain.vlz as f64);
         let out = [
             ("XMin", e.XXmin, e.XXmin < -0.5 * dx),
             ("XMax", e.XXmax, e.XXmax > vlx + 0.5 * dx),
@@ -184,7 +184,7 @@ impl Gen {
         self.say(&[Item::R8(e.ZZmin), Item::R8(e.ZZmax)]);
         self.check_block_in_tank(e, dx, dz)?;
 
-        let per_point = if self.c.lattice == 2 { 2.0 } else { 1.0 };
+        let per_point = if self.c.phys.lattice == 2 { 2.0 } else { 1.0 };
         let count = ((e.XXmax - e.XXmin) / dx + 1.0).max(0.0)
             * ((e.ZZmax - e.ZZmin) / dz + 1.0).max(0.0)
             * per_point;
@@ -215,15 +215,15 @@ impl Gen {
         self.say(&[]);
 
         let c = &self.c;
-        if c.num_FB > 0 {
-            let k = c.num_FB as usize;
+        if c.rigid.num_FB > 0 {
+            let k = c.rigid.num_FB as usize;
             let lines = [
-                ("x_cyl_min(num_FB) ", c.x_cyl_min[k]),
-                ("z_cyl_min(num_FB) ", c.z_cyl_min[k]),
-                ("x_cyl_max(num_FB) ", c.x_cyl_max[k]),
-                ("z_cyl_max(num_FB) ", c.z_cyl_max[k]),
+                ("x_cyl_min(num_FB) ", c.rigid.x_cyl_min[k]),
+                ("z_cyl_min(num_FB) ", c.rigid.z_cyl_min[k]),
+                ("x_cyl_max(num_FB) ", c.rigid.x_cyl_max[k]),
+                ("z_cyl_max(num_FB) ", c.rigid.z_cyl_max[k]),
             ];
-            let num_FB = c.num_FB;
+            let num_FB = c.rigid.num_FB;
             self.say(&[Item::S("num_FB "), Item::I(num_FB)]);
             for (s, v) in lines {
                 self.say(&[Item::S(s), Item::R4(v)]);
@@ -233,7 +233,7 @@ impl Gen {
         e.XXmin = N_ini as f64 * dx;
         e.XXmax = N_end as f64 * dx;
         // undo the rounding of nint above for boxes off the lattice
-        let vnorm_mass = self.c.vnorm_mass;
+        let vnorm_mass = self.c.phys.vnorm_mass;
         if e.XXmin > XXmin_initial + (vnorm_mass * 0.5) as f64 * dx
             || e.XXmin < XXmin_initial + ((0.99 * vnorm_mass) * 0.5) as f64 * dx
         {
@@ -247,10 +247,10 @@ impl Gen {
         e.ZZmax = L_end as f64 * dz;
         let mut L_ini = nint64(e.ZZmin / dz);
         e.ZZmin = L_ini as f64 * dz;
-        if e.ZZmax > self.c.h_SWL as f64 {
-            e.ZZmax = self.c.h_SWL as f64;
+        if e.ZZmax > self.c.domain.h_SWL as f64 {
+            e.ZZmax = self.c.domain.h_SWL as f64;
         }
-        if self.c.iBC == 1 {
+        if self.c.normals.iBC == 1 {
             L_ini -= 1;
             e.ZZmin = (L_ini as f32 + 0.5) as f64 * dz;
         }
@@ -271,12 +271,12 @@ impl Gen {
             Item::R8(e.ZZmin),
         ]);
         self.say(&[]);
-        let (shape, ntrap) = (self.c.i_obstacleShape, self.c.n_trapezoid);
+        let (shape, ntrap) = (self.c.domain.i_obstacleShape, self.c.domain.n_trapezoid);
         self.say(&[Item::S("i_obstacleShape "), Item::I(shape)]);
         if shape > 1 {
             self.say(&[Item::S("n_trapezoid "), Item::I(ntrap)]);
         }
-        let (iw, ipt) = (self.c.iopt_wavemaker, self.c.i_paddleType);
+        let (iw, ipt) = (self.c.moving.iopt_wavemaker, self.c.moving.i_paddleType);
         self.say(&[Item::S("iopt_wavemaker  "), Item::I(iw)]);
         self.say(&[Item::S("i_paddleType    "), Item::I(ipt)]);
         self.say(&[Item::S("beta"), Item::R4(beta)]);
@@ -330,10 +330,10 @@ impl Gen {
                     let mut z1: f64 = ZZinf as f64 + (k - L_ini) as f64 * dz;
 
                     let mut i_createParticle = self.outside_moving_objects(x1, z1, dx, dz);
-                    if self.c.i_obstacleShape > 1 && i_createParticle == 1 {
+                    if self.c.domain.i_obstacleShape > 1 && i_createParticle == 1 {
                         i_createParticle = self.outside_trapezoids(x1, z1, dz);
                     }
-                    if self.c.num_FB > 0 && i_createParticle == 1 {
+                    if self.c.rigid.num_FB > 0 && i_createParticle == 1 {
                         i_createParticle = self.outside_floating_bodies(x1, z1, dx, dz)?;
                     }
 
@@ -347,7 +347,7 @@ impl Gen {
                             self.pressure(*nn, e.ZZmax, dx, dy, dz, expont, g);
                         }
 
-                        if self.c.lattice == 2 {
+                        if self.c.phys.lattice == 2 {
                             // BCC: the second particle at the cell centre
                             x1 = e.XXmin + ((i - N_ini) as f32 + 0.5) as f64 * dx;
                             y1 = 0.0;
@@ -358,7 +358,9 @@ impl Gen {
                             if x1 <= 1.001f32 as f64 * e.XXmax && z1 <= 1.001f32 as f64 * e.ZZmax {
                                 // Dalrymple boundaries take every BCC point,
                                 // repulsive ones only those clear of the bed
-                                if self.c.iBC == 2 || (self.c.iBC == 1 && clear(x1, z1, hk2)) {
+                                if self.c.normals.iBC == 2
+                                    || (self.c.normals.iBC == 1 && clear(x1, z1, hk2))
+                                {
                                     *nn += 1;
                                     self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
                                     self.pressure(*nn, e.ZZmax, dx, dy, dz, expont, g);
@@ -376,27 +378,28 @@ impl Gen {
     /// wavemaker paddle or the Raichlen wedge, else 0.
     fn outside_moving_objects(&self, x1: f64, z1: f64, dx: f64, dz: f64) -> i32 {
         let c = &self.c;
-        if c.iopt_wavemaker == 1 {
-            let XX_extra: f32 = if c.i_paddleType == 2 {
-                (c.X_PaddleCentre as f64
+        if c.moving.iopt_wavemaker == 1 {
+            let XX_extra: f32 = if c.moving.i_paddleType == 2 {
+                (c.moving.X_PaddleCentre as f64
                     + (0.5f32 as f64
                         * (1.0f32 as f64
-                            + (z1 - c.paddle_SWL as f64) / (c.flap_length + c.paddle_SWL) as f64))
-                        * c.stroke as f64) as f32
-            } else if c.i_paddleType == 3 {
-                c.X_PaddleStart_3
+                            + (z1 - c.moving.paddle_SWL as f64)
+                                / (c.moving.flap_length + c.moving.paddle_SWL) as f64))
+                        * c.moving.stroke as f64) as f32
+            } else if c.moving.i_paddleType == 3 {
+                c.moving.X_PaddleStart_3
             } else {
-                c.X_PaddleCentre
+                c.moving.X_PaddleCentre
             };
             if x1 > XX_extra as f64 + 0.5f32 as f64 * dx {
                 1
             } else {
                 0
             }
-        } else if c.iopt_RaichlenWedge == 1 {
-            if x1 >= c.block_xstart_point as f64 - 0.25f32 as f64 * dx
-                && x1 <= c.block_xfinish_point as f64 + 0.25f32 as f64 * dx
-                && z1 <= c.block_top as f64 + 0.5f32 as f64 * dz
+        } else if c.moving.iopt_RaichlenWedge == 1 {
+            if x1 >= c.moving.block_xstart_point as f64 - 0.25f32 as f64 * dx
+                && x1 <= c.moving.block_xfinish_point as f64 + 0.25f32 as f64 * dx
+                && z1 <= c.moving.block_top as f64 + 0.5f32 as f64 * dz
             {
                 0
             } else {
@@ -414,10 +417,10 @@ impl Gen {
         let z_clearanceFactor: f32 = 0.75;
         let mut i_createParticle = 1;
         let mut i_trapezoid = 0;
-        while i_trapezoid < c.n_trapezoid {
+        while i_trapezoid < c.domain.n_trapezoid {
             i_trapezoid += 1;
-            let xt = &c.x_trapezoid[i_trapezoid as usize];
-            let zt = &c.z_trapezoid[i_trapezoid as usize];
+            let xt = &c.domain.x_trapezoid[i_trapezoid as usize];
+            let zt = &c.domain.z_trapezoid[i_trapezoid as usize];
             if x1 >= xt[4] as f64 {
                 i_createParticle = 1;
             } else if x1 >= xt[3] as f64 {
@@ -426,7 +429,7 @@ impl Gen {
                     (zt[3] as f64 + (x1 - xt[3] as f64) * trapezoid_slope1 as f64) as f32;
                 if z1 < z_trap_temp as f64 + (z_clearanceFactor + 0.5) as f64 * dz {
                     i_createParticle = 0;
-                    i_trapezoid = c.n_trapezoid + 1;
+                    i_trapezoid = c.domain.n_trapezoid + 1;
                 } else {
                     i_createParticle = 1;
                 }
@@ -434,7 +437,7 @@ impl Gen {
                 let z_trap_temp = ((int64(zt[2] as f64 / dz) + 1) as f64 * dz) as f32;
                 if z1 < z_trap_temp as f64 + z_clearanceFactor as f64 * dz {
                     i_createParticle = 0;
-                    i_trapezoid = c.n_trapezoid + 1;
+                    i_trapezoid = c.domain.n_trapezoid + 1;
                 } else {
                     i_createParticle = 1;
                 }
@@ -444,7 +447,7 @@ impl Gen {
                     (zt[1] as f64 + (x1 - xt[1] as f64) * trapezoid_slope1 as f64) as f32;
                 if z1 < z_trap_temp as f64 + z_clearanceFactor as f64 * dz {
                     i_createParticle = 0;
-                    i_trapezoid = c.n_trapezoid + 1;
+                    i_trapezoid = c.domain.n_trapezoid + 1;
                 } else {
                     i_createParticle = 1;
                 }
@@ -461,48 +464,48 @@ impl Gen {
         let c = &self.c;
         let mut i_num_FB = 0;
         let mut i_outsideObject = 1;
-        while i_num_FB < c.num_FB && i_outsideObject == 1 {
+        while i_num_FB < c.rigid.num_FB && i_outsideObject == 1 {
             i_num_FB += 1;
             let b = i_num_FB as usize;
             let clearance_factor: f32 = 0.99;
-            let ang = c.body_Angle[b];
-            if c.iopt_FloatingObject_type[b] == 1 {
+            let ang = c.rigid.body_Angle[b];
+            if c.rigid.iopt_FloatingObject_type[b] == 1 {
                 // square cylinder, rotated about its centre of gravity
-                let dx_newParticle = (x1 - c.Box_XC[b] as f64) as f32;
-                let dz_newParticle = (z1 - c.Box_ZC[b] as f64) as f32;
+                let dx_newParticle = (x1 - c.rigid.Box_XC[b] as f64) as f32;
+                let dz_newParticle = (z1 - c.rigid.Box_ZC[b] as f64) as f32;
                 let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
                 let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
-                let xtmin =
-                    (-(0.5 * c.XcylinderDimension[b]) as f64 - clearance_factor as f64 * dx) as f32;
-                let xtmax =
-                    ((0.5 * c.XcylinderDimension[b]) as f64 + clearance_factor as f64 * dx) as f32;
-                let ztmin =
-                    (-(0.5 * c.ZcylinderDimension[b]) as f64 - clearance_factor as f64 * dz) as f32;
-                let ztmax =
-                    ((0.5 * c.ZcylinderDimension[b]) as f64 + clearance_factor as f64 * dz) as f32;
+                let xtmin = (-(0.5 * c.rigid.XcylinderDimension[b]) as f64
+                    - clearance_factor as f64 * dx) as f32;
+                let xtmax = ((0.5 * c.rigid.XcylinderDimension[b]) as f64
+                    + clearance_factor as f64 * dx) as f32;
+                let ztmin = (-(0.5 * c.rigid.ZcylinderDimension[b]) as f64
+                    - clearance_factor as f64 * dz) as f32;
+                let ztmax = ((0.5 * c.rigid.ZcylinderDimension[b]) as f64
+                    + clearance_factor as f64 * dz) as f32;
                 i_outsideObject =
                     if x1_Tr > xtmin && x1_Tr < xtmax && z1_Tr > ztmin && z1_Tr < ztmax {
                         0
                     } else {
                         1
                     };
-            } else if c.iopt_FloatingObject_type[b] == 2 {
+            } else if c.rigid.iopt_FloatingObject_type[b] == 2 {
                 // Antifer block, rotated about its bottom left-hand corner
-                let dx_newParticle = (x1 - c.x_cyl_min[b] as f64) as f32;
-                let dz_newParticle = (z1 - c.z_cyl_min[b] as f64) as f32;
+                let dx_newParticle = (x1 - c.rigid.x_cyl_min[b] as f64) as f32;
+                let dz_newParticle = (z1 - c.rigid.z_cyl_min[b] as f64) as f32;
                 let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
                 let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
                 let xtmin = (-(clearance_factor as f64 * dx)) as f32;
-                let xtmax = (c.antiferBottom[b] as f64 + clearance_factor as f64 * dx) as f32;
-                let ratio_temp = c.Antifer_HeightRatio[b] / c.Antifer_XRatio[b];
-                let b_temp = c.antiferBottom[b];
+                let xtmax = (c.rigid.antiferBottom[b] as f64 + clearance_factor as f64 * dx) as f32;
+                let ratio_temp = c.rigid.Antifer_HeightRatio[b] / c.rigid.Antifer_XRatio[b];
+                let b_temp = c.rigid.antiferBottom[b];
                 let (ztmaxo, xtmin2, xtmax2);
                 if x1_Tr < 0.5 * b_temp {
-                    ztmaxo = fmin(ratio_temp * x1_Tr, c.antiferHeight[b]);
+                    ztmaxo = fmin(ratio_temp * x1_Tr, c.rigid.antiferHeight[b]);
                     xtmin2 = x1_Tr - (z1_Tr - ztmaxo) / ratio_temp;
                     xtmax2 = xtmax;
                 } else {
-                    let z = fmin(-(ratio_temp * (x1_Tr - b_temp)), c.antiferHeight[b]);
+                    let z = fmin(-(ratio_temp * (x1_Tr - b_temp)), c.rigid.antiferHeight[b]);
                     xtmin2 = xtmin;
                     xtmax2 = x1_Tr + (z1_Tr - z) / ratio_temp;
                     ztmaxo = if z < 0.0 { 0.0 } else { z };
@@ -512,7 +515,8 @@ impl Gen {
                 i_outsideObject = if x1_Tr > xtmin && x1_Tr < xtmax {
                     if z1_Tr > ztmin && z1_Tr < ztmax {
                         0
-                    } else if (z1_Tr as f64) < c.antiferHeight[b] as f64 + 0.5f32 as f64 * dz {
+                    } else if (z1_Tr as f64) < c.rigid.antiferHeight[b] as f64 + 0.5f32 as f64 * dz
+                    {
                         if x1_Tr > xtmin2 && x1_Tr < xtmax2 {
                             0
                         } else {
@@ -529,7 +533,7 @@ impl Gen {
                     self.inp.name(),
                     format!(
                         "invalid floating object type {} of body {} (fill_part handles 1 = square, 2 = Antifer)",
-                        c.iopt_FloatingObject_type[b], i_num_FB
+                        c.rigid.iopt_FloatingObject_type[b], i_num_FB
                     ),
                 ));
             }
@@ -603,7 +607,7 @@ impl Gen {
                             wveloc,
                         );
                         self.pressure(*nn, ZZmax, dx, dy, dz, expont, g);
-                        if self.c.lattice == 2 {
+                        if self.c.phys.lattice == 2 {
                             *nn += 1;
                             self.pos_veloc(
                                 *nn,
@@ -654,9 +658,9 @@ impl Gen {
         self.read(&mut [Slot::R8(&mut e.ZZmin)], "solitary wave: ZZMin")?;
         self.say(&[Item::R8(e.ZZmin)]);
         self.say_str(" depth ??");
-        let mut D = self.c.D;
+        let mut D = self.c.domain.D;
         self.read(&mut [Slot::R4(&mut D)], "solitary wave: depth")?;
-        self.c.D = D;
+        self.c.domain.D = D;
         self.say(&[Item::R4(D)]);
         self.say_str(" amplitude ??");
         let mut A = 0f32;
@@ -681,7 +685,7 @@ impl Gen {
                 let hh = (D + alt) as f64;
                 let L_ini = nint64(e.ZZmin / dz);
                 // h is still 0 here (set after the geometry): one layer
-                let L_end = nint64(self.c.h as f64 / dz);
+                let L_end = nint64(self.c.phys.h as f64 / dz);
                 for k in L_ini..=L_end {
                     let x1 = e.XXmin + (i - N_ini) as f64 * dx;
                     // y1 = YYmin+(j-1)*dy is overwritten with 0 at once

@@ -30,21 +30,21 @@ impl Gen {
         dy: &mut f32,
         dz: &mut f64,
     ) -> Result<()> {
-        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
         self.say(&[]);
         self.say_str("--- Generating 2-D Box ---");
         self.say(&[]);
 
         self.say_str(" Box dimension LX,LZ?");
-        let (mut vlx, mut vlz) = (self.c.vlx, self.c.vlz);
+        let (mut vlx, mut vlz) = (self.c.domain.vlx, self.c.domain.vlz);
         self.read(
             &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
             "Box dimension LX,LZ?",
         )?;
-        self.c.vlx = vlx;
-        self.c.vlz = vlz;
+        self.c.domain.vlx = vlx;
+        self.c.domain.vlz = vlz;
         self.say(&[Item::R4(vlx), Item::R4(vlz)]);
-        self.c.vly = 0.0;
+        self.c.domain.vly = 0.0;
 
         self.say_str(" Spacing dx,dz?");
         self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
@@ -60,7 +60,7 @@ impl Gen {
         )?;
         self.say(&[Item::R4(beta_deg)]);
         check_slope(self, "the floor inclination beta", beta_deg)?;
-        let beta = beta_deg * self.c.pi / 180.0;
+        let beta = beta_deg * self.c.phys.pi / 180.0;
         let theta: f32 = 0.0;
 
         let N = nint64(vlx as f64 / *dx);
@@ -77,7 +77,7 @@ impl Gen {
             Item::I(L),
         ]);
         self.read_periodicity()?;
-        let per = self.c.i_periodicOBs;
+        let per = self.c.domain.i_periodicOBs;
         if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
             self.say(&[]);
             self.say_str("Not a valid Periodic Boundaries Option");
@@ -115,8 +115,8 @@ impl Gen {
         }
 
         self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the box")?;
-        self.c.nbf = nn;
-        let nbf = self.c.nbf;
+        self.c.moving.nbf = nn;
+        let nbf = self.c.moving.nbf;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nbf)]);
 
         self.open(66, "wavemaker");
@@ -126,19 +126,19 @@ impl Gen {
             &mut [Slot::I(&mut iw)],
             "Add wavemaker inside the box (1=y)",
         )?;
-        self.c.iopt_wavemaker = iw;
+        self.c.moving.iopt_wavemaker = iw;
         self.say(&[Item::I(iw)]);
         self.wr(66, &[Item::I(iw)]);
-        while self.c.iopt_wavemaker == 1 {
+        while self.c.moving.iopt_wavemaker == 1 {
             self.say_str(" Just in Y direction");
             self.wavemaker(&mut nn, *dx, *dy, *dz, beta, theta)?;
             self.say_str(" Add another wavemaker inside the box (1=y)");
-            let mut iw = self.c.iopt_wavemaker;
+            let mut iw = self.c.moving.iopt_wavemaker;
             self.read(
                 &mut [Slot::I(&mut iw)],
                 "Add another wavemaker inside the box (1=y)",
             )?;
-            self.c.iopt_wavemaker = iw;
+            self.c.moving.iopt_wavemaker = iw;
             self.say(&[Item::I(iw)]);
         }
         self.close(66);
@@ -146,12 +146,12 @@ impl Gen {
         self.gates(&mut nn, *dx, *dy, *dz, beta, theta, "inside the box")?;
 
         self.open(88, "Tsunami_Landslide.txt");
-        self.c.iopt_RaichlenWedge = 0;
+        self.c.moving.iopt_RaichlenWedge = 0;
         self.wr(88, &[Item::I(0)]);
         self.close(88);
 
         self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
-        self.c.nb = nn;
+        self.c.domain.nb = nn;
         let nb = nn;
         self.say(&[Item::S("No of B. Particles"), Item::I(nb)]);
 
@@ -172,7 +172,7 @@ impl Gen {
             beta,
             theta,
         )?;
-        self.c.np = nn;
+        self.c.domain.np = nn;
         self.say(&[Item::S("No of Particles"), Item::I(nn)]);
         if i_correct_pb == 1 {
             self.correct_p_boundaries(
@@ -196,18 +196,18 @@ impl Gen {
         dy: &mut f32,
         dz: &mut f64,
     ) -> Result<()> {
-        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
         self.say(&[]);
         self.say_str("--- Generating 2-D Beach ---");
         self.say(&[]);
         self.say_str(" Box dimension LX,LZ?");
-        let (mut vlx, mut vlz) = (self.c.vlx, self.c.vlz);
+        let (mut vlx, mut vlz) = (self.c.domain.vlx, self.c.domain.vlz);
         self.read(
             &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
             "Box dimension LX,LZ?",
         )?;
-        self.c.vlx = vlx;
-        self.c.vlz = vlz;
+        self.c.domain.vlx = vlx;
+        self.c.domain.vlz = vlz;
         self.say(&[Item::R4(vlx), Item::R4(vlz)]);
 
         self.say_str(" Spacing dx,dz?");
@@ -217,15 +217,15 @@ impl Gen {
         self.check_spacing(*dx, *dz)?;
 
         self.say_str(" Length of the flat bed before beach ?? ");
-        let mut vlx1 = self.c.vlx1;
+        let mut vlx1 = self.c.domain.vlx1;
         self.read(
             &mut [Slot::R4(&mut vlx1)],
             "Length of the flat bed before beach ??",
         )?;
-        self.c.vlx1 = vlx1;
+        self.c.domain.vlx1 = vlx1;
         self.say(&[Item::R4(vlx1)]);
-        self.c.vlx2 = self.c.vlx - self.c.vlx1;
-        let (v1, v2, v) = (self.c.vlx1, self.c.vlx2, self.c.vlx);
+        self.c.domain.vlx2 = self.c.domain.vlx - self.c.domain.vlx1;
+        let (v1, v2, v) = (self.c.domain.vlx1, self.c.domain.vlx2, self.c.domain.vlx);
         self.say(&[Item::S("vlx1 "), Item::R4(v1)]);
         self.say(&[Item::S("vlx2 "), Item::R4(v2)]);
         self.say(&[Item::S("vlx  "), Item::R4(v)]);
@@ -238,7 +238,7 @@ impl Gen {
         )?;
         self.say(&[Item::S("beta_deg "), Item::R4(beta_deg)]);
         check_slope(self, "the beach slope beta", beta_deg)?;
-        let beta = beta_deg * self.c.pi / 180.0f32;
+        let beta = beta_deg * self.c.phys.pi / 180.0f32;
 
         let N = nint64(vlx as f64 / *dx);
         let N1 = nint64(vlx1 as f64 / *dx);
@@ -247,7 +247,7 @@ impl Gen {
         let L = nint64(vlz as f64 / *dz);
 
         self.read_periodicity()?;
-        let per = self.c.i_periodicOBs;
+        let per = self.c.domain.i_periodicOBs;
         if per[1] == 1 || per[3] == 1 {
             self.say(&[]);
             self.say_str("Periodic Boundaries in X & Z-Directions");
@@ -281,7 +281,7 @@ impl Gen {
             &mut [Slot::I(&mut iw)],
             "If wavemaker will be added, left wall is not needed",
         )?;
-        self.c.iopt_wavemaker = iw;
+        self.c.moving.iopt_wavemaker = iw;
         self.say(&[Item::I(iw)]);
 
         if per[1] != 1 && iw != 1 {
@@ -298,7 +298,7 @@ impl Gen {
         }
 
         self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the beach")?;
-        self.c.nbf = nn;
+        self.c.moving.nbf = nn;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
 
         self.open(66, "wavemaker");
@@ -323,10 +323,10 @@ impl Gen {
         self.say_str(" Add slidingWedge ?");
         let mut irw = 0;
         self.read(&mut [Slot::I(&mut irw)], "Add slidingWedge ?")?;
-        self.c.iopt_RaichlenWedge = irw;
+        self.c.moving.iopt_RaichlenWedge = irw;
         self.say(&[Item::I(irw)]);
         self.wr(88, &[Item::I(irw)]);
-        if irw == 1 && self.c.iopt_wavemaker == 1 {
+        if irw == 1 && self.c.moving.iopt_wavemaker == 1 {
             self.say_str("Cannot have Raichlen Wedge and wavemaker");
             self.say_str(" at the same time");
             return Err(self.bad_line(
@@ -339,7 +339,7 @@ impl Gen {
         self.close(88);
 
         self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
-        self.c.nb = nn;
+        self.c.domain.nb = nn;
         self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
 
         let i_correct_pb = 1;
@@ -377,7 +377,7 @@ impl Gen {
             self.wave(&mut nn, &mut e, g, *dx, *dy, *dz, expont)?;
         }
 
-        self.c.np = nn;
+        self.c.domain.np = nn;
         self.say(&[Item::S("No of Particles"), Item::I(nn)]);
         if i_correct_pb == 1 {
             self.correct_p_boundaries(
@@ -441,18 +441,18 @@ impl Gen {
                 ),
             ));
         }
-        self.c.np = np;
-        self.c.nb = nb;
-        self.c.nbf = nbf;
-        self.c.lattice = lattice;
-        self.c.vnorm_mass = if lattice == 1 { 1.0 } else { 0.5 };
+        self.c.domain.np = np;
+        self.c.domain.nb = nb;
+        self.c.moving.nbf = nbf;
+        self.c.phys.lattice = lattice;
+        self.c.phys.vnorm_mass = if lattice == 1 { 1.0 } else { 0.5 };
         for n in 1..=np {
             let k = n as usize;
             // grown as the records come, so a wrong count ends in a clear
             // end-of-file error rather than a huge allocation
             self.c.ensure_particle(k);
-            let (mut x, mut z) = (self.c.xp[k], self.c.zp[k]);
-            let (mut u, mut w) = (self.c.up[k], self.c.wp[k]);
+            let (mut x, mut z) = (self.c.part.xp[k], self.c.part.zp[k]);
+            let (mut u, mut w) = (self.c.part.up[k], self.c.part.wp[k]);
             f.read(
                 &mut [
                     Slot::R8(&mut x),
@@ -462,10 +462,10 @@ impl Gen {
                 ],
                 &format!("x z u w of particle {}", n),
             )?;
-            self.c.xp[k] = x;
-            self.c.zp[k] = z;
-            self.c.up[k] = u;
-            self.c.wp[k] = w;
+            self.c.part.xp[k] = x;
+            self.c.part.zp[k] = z;
+            self.c.part.up[k] = u;
+            self.c.part.wp[k] = w;
             self.pressure(n, z, *dx, 0.0, *dz, expont, g);
         }
 
@@ -475,10 +475,10 @@ impl Gen {
         let mut XXmin: f64 = 1.0e10f32 as f64;
         let mut ZZmin: f64 = 1.0e10f32 as f64;
         for im in 1..=nb as usize {
-            XXmax = fmax(XXmax, self.c.xp[im]);
-            XXmin = fmin(XXmin, self.c.xp[im]);
-            ZZmax = fmax(ZZmax, self.c.zp[im]);
-            ZZmin = fmin(ZZmin, self.c.zp[im]);
+            XXmax = fmax(XXmax, self.c.part.xp[im]);
+            XXmin = fmin(XXmin, self.c.part.xp[im]);
+            ZZmax = fmax(ZZmax, self.c.part.zp[im]);
+            ZZmin = fmin(ZZmin, self.c.part.zp[im]);
         }
         if i_correct_pb == 1 {
             self.correct_p_boundaries(
@@ -496,7 +496,7 @@ impl Gen {
         self.say_str(" Enter Periodicity Information:");
         self.say_str(" Add Periodic Lateral boundaries");
         self.say_str(" in X, Y, & Z-Directions ? (1=yes)");
-        let mut p = self.c.i_periodicOBs;
+        let mut p = self.c.domain.i_periodicOBs;
         {
             let [_, a, b, c] = &mut p;
             self.read(
@@ -504,7 +504,7 @@ impl Gen {
                 "Periodic Lateral boundaries in X, Y, & Z-Directions ? (1=yes)",
             )?;
         }
-        self.c.i_periodicOBs = p;
+        self.c.domain.i_periodicOBs = p;
         self.say(&[]);
         self.say_str("i_periodicOBs");
         self.say(&[Item::S("X-Direction: "), Item::I(p[1])]);
@@ -523,7 +523,7 @@ impl Gen {
         }
         // The walls: two layers along the bottom and both sides, at most
         // (a generous count; the fluid blocks are checked as they are read).
-        let (vlx, vlz) = (self.c.vlx as f64, self.c.vlz as f64);
+        let (vlx, vlz) = (self.c.domain.vlx as f64, self.c.domain.vlz as f64);
         let walls = 4.0 * (vlx.abs() / dx + 2.0 * vlz.abs() / dz) + 16.0;
         self.check_count(
             &format!(
@@ -551,16 +551,16 @@ impl Gen {
         self.read(&mut [Slot::I(&mut iopt_obst)], prompt.trim())?;
         self.say(&[Item::I(iopt_obst)]);
         self.wr(55, &[Item::I(iopt_obst)]);
-        self.c.n_trapezoid = 0;
+        self.c.domain.n_trapezoid = 0;
         while iopt_obst == 1 {
-            self.c.i_obstacleShape = 0;
+            self.c.domain.i_obstacleShape = 0;
             self.say_str("Choose rectangular (1) or trapezoid (2) ");
             let mut shape = 0;
             self.read(
                 &mut [Slot::I(&mut shape)],
                 "Choose rectangular (1) or trapezoid (2)",
             )?;
-            self.c.i_obstacleShape = shape;
+            self.c.domain.i_obstacleShape = shape;
             self.say(&[Item::S("i_obstacleShape "), Item::I(shape)]);
             if shape == 1 {
                 self.obstacle(nn, dx, dy, dz, beta, 0.0, iopt_obst)?;
@@ -602,17 +602,17 @@ impl Gen {
         self.say_str(&prompt);
         let mut ig = 0;
         self.read(&mut [Slot::I(&mut ig)], prompt.trim())?;
-        self.c.iopt_gate = ig;
+        self.c.moving.iopt_gate = ig;
         self.say(&[Item::I(ig)]);
         self.wr(77, &[Item::I(ig)]);
-        while self.c.iopt_gate == 1 {
+        while self.c.moving.iopt_gate == 1 {
             self.say_str(" Just in Y direction");
             self.gate(nn, dx, dy, dz, beta, theta)?;
             let prompt = format!(" Add another gate {} (1=y)", inside);
             self.say_str(&prompt);
-            let mut ig = self.c.iopt_gate;
+            let mut ig = self.c.moving.iopt_gate;
             self.read(&mut [Slot::I(&mut ig)], prompt.trim())?;
-            self.c.iopt_gate = ig;
+            self.c.moving.iopt_gate = ig;
             self.say(&[Item::I(ig)]);
         }
         self.close(77);
@@ -633,26 +633,26 @@ impl Gen {
         beta: f32,
     ) -> Result<()> {
         self.say(&[]);
-        self.c.num_FB = 0;
+        self.c.rigid.num_FB = 0;
         self.open(88, "Floating_Bodies.txt");
         self.say_str(" Add Floating Bodies (1=yes) ?");
         let mut ifb = 0;
         self.read(&mut [Slot::I(&mut ifb)], "Add Floating Bodies (1=yes) ?")?;
-        self.c.iopt_FloatingBodies = ifb;
+        self.c.rigid.iopt_FloatingBodies = ifb;
         self.say(&[Item::I(ifb)]);
         self.wr(88, &[Item::I(ifb)]);
-        self.c.nbfm = *nn;
+        self.c.moving.nbfm = *nn;
         self.say(&[Item::S("nbfm "), Item::I(*nn)]);
         self.wr(88, &[Item::I(*nn)]);
-        while self.c.iopt_FloatingBodies == 1 {
+        while self.c.rigid.iopt_FloatingBodies == 1 {
             self.FloatingBodies_Particles(nn, N1, N, M, dx, dy, dz, beta)?;
             self.say_str(" Add another Floating Body (1=yes)");
-            let mut ifb = self.c.iopt_FloatingBodies;
+            let mut ifb = self.c.rigid.iopt_FloatingBodies;
             self.read(
                 &mut [Slot::I(&mut ifb)],
                 "Add another Floating Body (1=yes)",
             )?;
-            self.c.iopt_FloatingBodies = ifb;
+            self.c.rigid.iopt_FloatingBodies = ifb;
             self.say(&[Item::I(ifb)]);
         }
         self.close(88);

@@ -191,13 +191,13 @@ impl Gen {
         self.say_str("                       : Restart old RUN = 1 ");
         self.say_str("     with CheckPointing:   Start new RUN = 2 ");
         self.say_str("                       : Restart old RUN = 3 ");
-        self.c.i_restartRun = self.read_option(
+        self.c.clock.i_restartRun = self.read_option(
             "Choose Starting options",
             "starting option",
             &[0, 1, 2, 3],
             "0 new run, 1 restart, 2 new run with checkpointing, 3 restart with checkpointing",
         )?;
-        self.say(&[Item::I(self.c.i_restartRun)]);
+        self.say(&[Item::I(self.c.clock.i_restartRun)]);
         Ok(())
     }
 
@@ -208,29 +208,29 @@ impl Gen {
         self.say_str("Quadratic       = 2");
         self.say_str("Cubic- Spline   = 3");
         self.say_str("Quintic Wendland= 5");
-        self.c.i_kernel = self.read_option(
+        self.c.phys.i_kernel = self.read_option(
             "Choose KERNEL",
             "kernel",
             &[1, 2, 3, 5],
             "1 Gaussian, 2 quadratic, 3 cubic spline or 5 quintic Wendland",
         )?;
-        self.say(&[Item::I(self.c.i_kernel)]);
+        self.say(&[Item::I(self.c.phys.i_kernel)]);
 
         self.say_str("Choose ALGORITHM");
         self.say_str("Predictor- Corrector = 1");
         self.say_str("Verlet               = 2");
         self.say_str("Symplectic           = 3");
         self.say_str("Beeman               = 4");
-        self.c.i_algorithm = self.read_option(
+        self.c.phys.i_algorithm = self.read_option(
             "Choose ALGORITHM",
             "time-stepping algorithm",
             &[1, 2, 3, 4],
             "1 predictor-corrector, 2 Verlet, 3 symplectic or 4 Beeman",
         )?;
-        self.say(&[Item::I(self.c.i_algorithm)]);
+        self.say(&[Item::I(self.c.phys.i_algorithm)]);
 
         let mut ndt_VerletPerform = 0;
-        if self.c.i_algorithm == 2 {
+        if self.c.phys.i_algorithm == 2 {
             self.say_str(" ndt_VerletPerform ? ");
             self.read(
                 &mut [Slot::I(&mut ndt_VerletPerform)],
@@ -252,15 +252,15 @@ impl Gen {
     /// SPHYSICSgen_2D, density filter: none, Shepard or MLS, and how often it runs.
     fn read_density_filter(&mut self, m: &mut MainLocals) -> Result<()> {
         self.say_str(" Use Density filter (0=no, 1=Shepard, 2=MLS) ??");
-        self.c.i_DensityFilter = self.read_option(
+        self.c.phys.i_DensityFilter = self.read_option(
             "Use Density filter (0=no, 1=Shepard, 2=MLS) ??",
             "density filter",
             &[0, 1, 2],
             "0 none, 1 Shepard or 2 MLS",
         )?;
-        self.say(&[Item::I(self.c.i_DensityFilter)]);
+        self.say(&[Item::I(self.c.phys.i_DensityFilter)]);
         let mut ndt_FilterPerform = 0;
-        if self.c.i_DensityFilter > 0 {
+        if self.c.phys.i_DensityFilter > 0 {
             self.say_str(" ndt_FilterPerform ? ");
             self.read(
                 &mut [Slot::I(&mut ndt_FilterPerform)],
@@ -285,43 +285,43 @@ impl Gen {
         self.say_str(
             " 0=no, 1= Kernel correction,                           2= Gradient kernel correction",
         );
-        self.c.i_kernelcorrection = self.read_option(
+        self.c.phys.i_kernelcorrection = self.read_option(
             "Use kernel & gradient correction ??",
             "kernel correction",
             &[0, 1, 2],
             "0 none, 1 kernel correction or 2 gradient kernel correction",
         )?;
-        self.say(&[Item::I(self.c.i_kernelcorrection)]);
+        self.say(&[Item::I(self.c.phys.i_kernelcorrection)]);
         Ok(())
     }
 
     /// SPHYSICSgen_2D, constants: gravity, pi and no periodic boundaries.
     fn set_constants(&mut self, m: &mut MainLocals) {
         m.g = 9.81;
-        self.c.pi = 4.0f32 * 1.0f32.atan();
-        self.c.i_periodicOBs = [0; 4];
+        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
+        self.c.domain.i_periodicOBs = [0; 4];
     }
 
     /// SPHYSICSgen_2D, viscosity: its kind and its value (alpha or the laminar nu).
     fn read_viscosity(&mut self) -> Result<()> {
         self.say_str("Kind of viscosity  ??");
         self.say_str(" (1) Artificial (2) Laminar (3) Laminar +SPS");
-        self.c.i_viscos = self.read_option(
+        self.c.phys.i_viscos = self.read_option(
             "Kind of viscosity  ??",
             "viscosity treatment",
             &[1, 2, 3],
             "1 artificial, 2 laminar or 3 laminar + SPS",
         )?;
-        self.say(&[Item::I(self.c.i_viscos)]);
-        let mut viscos_val = self.c.viscos_val;
-        if self.c.i_viscos == 1 {
+        self.say(&[Item::I(self.c.phys.i_viscos)]);
+        let mut viscos_val = self.c.phys.viscos_val;
+        if self.c.phys.i_viscos == 1 {
             self.say_str("Alpha  ??");
             self.read(&mut [Slot::R4(&mut viscos_val)], "Alpha  ??")?;
         } else {
             self.say_str("Laminar Viscosity Nu  ??");
             self.read(&mut [Slot::R4(&mut viscos_val)], "Laminar Viscosity Nu  ??")?;
         }
-        self.c.viscos_val = viscos_val;
+        self.c.phys.viscos_val = viscos_val;
         self.say(&[Item::R4(viscos_val)]);
         Ok(())
     }
@@ -346,7 +346,7 @@ impl Gen {
         self.say_str(" 4: Incompressible Fluid (Poissons equation)");
         let mut i_EoS = 0;
         self.read(&mut [Slot::I(&mut i_EoS)], "Choose Equation of State (EoS)")?;
-        self.c.i_EoS = i_EoS;
+        self.c.phys.i_EoS = i_EoS;
         self.say(&[Item::S("i_EoS"), Item::I(i_EoS)]);
         if i_EoS > 3 {
             self.say_str("It is not avaliable yet");
@@ -360,20 +360,20 @@ impl Gen {
         }
 
         self.say_str(" Maximum Depth in the simulation, h_SWL");
-        let mut h_SWL = self.c.h_SWL;
+        let mut h_SWL = self.c.domain.h_SWL;
         self.read(
             &mut [Slot::R4(&mut h_SWL)],
             "Maximum Depth in the simulation, h_SWL",
         )?;
-        self.c.h_SWL = h_SWL;
+        self.c.domain.h_SWL = h_SWL;
         self.say(&[Item::R4(h_SWL)]);
         Ok(())
     }
 
     /// SPHYSICSgen_2D, sound speed: B and the sound speed, or the ideal gas's initial TE.
     fn read_sound_speed(&mut self, m: &mut MainLocals) -> Result<()> {
-        let h_SWL = self.c.h_SWL;
-        if self.c.i_EoS == 1 || self.c.i_EoS == 3 {
+        let h_SWL = self.c.domain.h_SWL;
+        if self.c.phys.i_EoS == 1 || self.c.phys.i_EoS == 3 {
             self.say_str(" Coefficient of Speed of sound ( 10 , 40 ) ??");
             let mut coef = 0f32;
             self.read(
@@ -383,14 +383,14 @@ impl Gen {
             self.say(&[Item::R4(coef)]);
             m.coef = coef;
             let coef2 = coef * coef;
-            self.c.rho0 = 1000.0;
-            self.c.gamma = 7.0;
-            m.expont = 1.0 / self.c.gamma;
+            self.c.phys.rho0 = 1000.0;
+            self.c.phys.gamma = 7.0;
+            m.expont = 1.0 / self.c.phys.gamma;
             m.TE0 = 0.0;
             // B from the depth and the sound-speed coefficient
-            self.c.B = coef2 * self.c.rho0 * m.g * self.c.h_SWL / 7.0;
-            let Co = powr32((self.c.B * 7.0) / self.c.rho0, 0.5);
-            let B = self.c.B;
+            self.c.phys.B = coef2 * self.c.phys.rho0 * m.g * self.c.domain.h_SWL / 7.0;
+            let Co = powr32((self.c.phys.B * 7.0) / self.c.phys.rho0, 0.5);
+            let B = self.c.phys.B;
             // Each value finite on its own can still overflow B in single
             // precision (coef = 1e30, or h_SWL = 1e35 with coef 10): every
             // pressure would then be Infinity.
@@ -412,9 +412,9 @@ impl Gen {
         } else {
             self.say_str(" B and coefficient of speed of sound are not used ");
             m.coef = 0.0;
-            self.c.rho0 = 1.0;
-            self.c.gamma = 1.4;
-            m.expont = 1.0 / self.c.gamma;
+            self.c.phys.rho0 = 1.0;
+            self.c.phys.gamma = 1.4;
+            m.expont = 1.0 / self.c.phys.gamma;
             self.say_str(" Set an intial value for TE ");
             let mut TE0 = 0f32;
             self.read(&mut [Slot::R4(&mut TE0)], "Set an intial value for TE")?;
@@ -429,14 +429,14 @@ impl Gen {
         self.say_str("Choose Boundary Type");
         self.say_str("Monaghan & Kos (1999) = 1");
         self.say_str("Dalrymple & Knio (2001) = 2");
-        self.c.iBC = self.read_option(
+        self.c.normals.iBC = self.read_option(
             "Choose Boundary Type",
             "boundary type",
             &[1, 2],
             "1 repulsive force (Monaghan & Kos) or 2 dynamic (Dalrymple & Knio)",
         )?;
-        self.say(&[Item::I(self.c.iBC)]);
-        if self.c.iBC == 1 {
+        self.say(&[Item::I(self.c.normals.iBC)]);
+        if self.c.normals.iBC == 1 {
             self.say_str(" Enter wall viscosity value for Monaghan & Kos (1999) ");
             let mut v = 0f32;
             self.read(
@@ -460,7 +460,7 @@ impl Gen {
         }
         m.ndt_DBCPerform = ndt_DBCPerform;
         self.say(&[Item::I(ndt_DBCPerform)]);
-        if self.c.i_algorithm == 2 && ndt_DBCPerform != 1 {
+        if self.c.phys.i_algorithm == 2 && ndt_DBCPerform != 1 {
             self.say_str(
                 "Hughes & Graham (2009) correction is not          going to work for Verlet algorithm",
             );
@@ -468,7 +468,7 @@ impl Gen {
                 "ndt_DBCPerform = {}: the Hughes & Graham correction does not work with the Verlet algorithm (use 1)",
                 ndt_DBCPerform
             )));
-        } else if self.c.i_algorithm == 2 {
+        } else if self.c.phys.i_algorithm == 2 {
             self.say_str(
                 "Hughes & Graham (2009) correction is not          avaliable for Verlet algorithm",
             );
@@ -484,7 +484,7 @@ impl Gen {
         self.say_str(" (3) EXTERNALLY FIXED GEOMETRY ");
         let mut i_geometry = 0;
         self.read(&mut [Slot::I(&mut i_geometry)], "Geometry of the zone")?;
-        self.c.i_geometry = i_geometry;
+        self.c.domain.i_geometry = i_geometry;
         self.say(&[Item::I(i_geometry)]);
         if !(1..=3).contains(&i_geometry) {
             self.say(&[Item::I(i_geometry), Item::S(" is not a valid Geometry")]);
@@ -497,14 +497,14 @@ impl Gen {
         if i_geometry != 3 {
             self.say_str("Fluid Particle Lattice Structure ??");
             self.say_str(" (1) SC; (2) BCC");
-            self.c.lattice = self.read_option(
+            self.c.phys.lattice = self.read_option(
                 "Fluid Particle Lattice Structure ??",
                 "lattice",
                 &[1, 2],
                 "1 SC or 2 BCC",
             )?;
-            self.say(&[Item::S("Lattice Type = "), Item::I(self.c.lattice)]);
-            self.c.vnorm_mass = if self.c.lattice == 1 { 1.0 } else { 0.5 };
+            self.say(&[Item::S("Lattice Type = "), Item::I(self.c.phys.lattice)]);
+            self.c.phys.vnorm_mass = if self.c.phys.lattice == 1 { 1.0 } else { 0.5 };
         }
 
         let (g, expont) = (m.g, m.expont);
@@ -531,13 +531,13 @@ impl Gen {
             &mut [Slot::R4(&mut tmax), Slot::R4(&mut out)],
             "please input the tmax and out:",
         )?;
-        self.c.tmax = tmax;
-        self.c.out = out;
+        self.c.clock.tmax = tmax;
+        self.c.clock.out = out;
         self.say(&[Item::R4(tmax), Item::R4(out)]);
         self.say_str(" initial recording time");
         let mut trec_ini = 0f32;
         self.read(&mut [Slot::R4(&mut trec_ini)], "initial recording time")?;
-        self.c.trec_ini = trec_ini;
+        self.c.clock.trec_ini = trec_ini;
         self.say(&[Item::R4(trec_ini)]);
         self.say_str(" For detailed recording during RUN");
         self.say_str(" step, start, end");
@@ -559,7 +559,7 @@ impl Gen {
 
     /// SPHYSICSgen_2D, time step: dt (fixed or variable), CFL number, smoothing-length coefficient.
     fn read_time_step(&mut self, m: &mut MainLocals) -> Result<()> {
-        self.c.time = 0.0;
+        self.c.clock.time = 0.0;
         self.say_str("input dt:, Variable time step (1=y)");
         let mut dt = 0f32;
         let mut ivar_dt = 0;
@@ -567,14 +567,14 @@ impl Gen {
             &mut [Slot::R4(&mut dt), Slot::I(&mut ivar_dt)],
             "input dt:, Variable time step (1=y)",
         )?;
-        self.c.dt = dt;
+        self.c.clock.dt = dt;
         m.ivar_dt = ivar_dt;
         self.say(&[Item::R4(dt), Item::I(ivar_dt)]);
 
         self.say_str("CFL number (0.1 - 0.5)");
         let mut CFL_number = 0f32;
         self.read(&mut [Slot::R4(&mut CFL_number)], "CFL number (0.1 - 0.5)")?;
-        self.c.CFL_number = CFL_number;
+        self.c.clock.CFL_number = CFL_number;
         self.say(&[Item::R4(CFL_number)]);
 
         self.say_str(" h=coefficient*sqrt(dx*dx+dy*dy+dz*dz)");
@@ -591,13 +591,13 @@ impl Gen {
 
     /// SPHYSICSgen_2D, stability checks: the Courant and viscous limits on dt (advice only).
     fn print_stability_checks(&mut self, m: &MainLocals) {
-        let (dx, dz, dt) = (m.dx, m.dz, self.c.dt);
-        let Cr = self.c.CFL_number;
+        let (dx, dz, dt) = (m.dx, m.dz, self.c.clock.dt);
+        let Cr = self.c.clock.CFL_number;
         let (Cmax, dtmax) = self.courant_dtmax(m);
         self.say(&[]);
         self.say_str("--- Courant Stability Check ---");
         self.say(&[Item::S("Courant No. Cr = "), Item::R4(Cr)]);
-        self.say(&[Item::S("B    =           "), Item::R4(self.c.B)]);
+        self.say(&[Item::S("B    =           "), Item::R4(self.c.phys.B)]);
         self.say(&[Item::S("Cmax =           "), Item::R4(Cmax)]);
         self.say(&[Item::S("dtmax: "), Item::R4(dtmax)]);
         if dtmax < dt {
@@ -623,8 +623,8 @@ impl Gen {
     /// number, B and the spacing (the original computes them twice, before
     /// and after the Riemann solver is read, the same way).
     fn courant_dtmax(&self, m: &MainLocals) -> (f32, f32) {
-        let (B, gamma, rho0) = (self.c.B, self.c.gamma, self.c.rho0);
-        let Cr = self.c.CFL_number;
+        let (B, gamma, rho0) = (self.c.phys.B, self.c.phys.gamma, self.c.phys.rho0);
+        let Cr = self.c.clock.CFL_number;
         let Cmax = (B * gamma / rho0).sqrt();
         let Vmax = fmax(1.1f32 * Cmax, Cmax);
         let dtmax = ((Cr as f64 * fmin(m.dx, m.dz)) / Vmax as f64) as f32;
@@ -637,33 +637,33 @@ impl Gen {
         self.say_str(" 0: None ");
         self.say_str(" 1: Conservative (Vila 1999)");
         self.say_str(" 2: Non-Conservative (Parshikov et al. 2000)");
-        self.c.iRiemannSolver = self.read_option(
+        self.c.phys.iRiemannSolver = self.read_option(
             "Choose Riemann Solver",
             "Riemann solver",
             &[0, 1, 2],
             "0 none, 1 conservative (Vila) or 2 non-conservative (Parshikov)",
         )?;
-        let iR = self.c.iRiemannSolver;
+        let iR = self.c.phys.iRiemannSolver;
         self.say(&[Item::S("iRiemannSolver "), Item::I(iR)]);
-        self.c.i_ConservativeFormulation = if iR == 1 { 1 } else { 0 };
+        self.c.phys.i_ConservativeFormulation = if iR == 1 { 1 } else { 0 };
         if iR == 0 {
-            self.c.iTVD = 0;
+            self.c.phys.iTVD = 0;
             m.beta_lim = 0.0;
             return Ok(());
         }
-        if self.c.i_viscos == 1 {
+        if self.c.phys.i_viscos == 1 {
             self.say_str("Cannot have Riemann Solver and Artificial Viscosity");
             return Err(self.bad_line(format!(
                 "Riemann solver {} cannot be used with artificial viscosity (viscosity treatment 1)",
                 iR
             )));
         }
-        if self.c.i_DensityFilter > 0 {
+        if self.c.phys.i_DensityFilter > 0 {
             self.say(&[]);
             self.say_str("It is not advised to have a density filter");
             self.say_str("AND a Riemann Solver simultaneously");
             self.say_str("DISABLING density filter ");
-            self.c.i_DensityFilter = 0;
+            self.c.phys.i_DensityFilter = 0;
             self.say(&[Item::S("i_densityFilter ="), Item::I(0)]);
         }
         self.say_str(" Use TVD, slope limiter (beta_lim)?");
@@ -672,7 +672,7 @@ impl Gen {
             &mut [Slot::I(&mut iTVD), Slot::R4(&mut m.beta_lim)],
             "Use TVD, slope limiter (beta_lim)?",
         )?;
-        self.c.iTVD = iTVD;
+        self.c.phys.iTVD = iTVD;
         self.say(&[
             Item::S("iTVD, beta_lim "),
             Item::I(iTVD),
@@ -681,11 +681,14 @@ impl Gen {
         let (Cmax, dtmax_Riemann) = self.courant_dtmax(m);
         self.say(&[]);
         self.say_str("--- Riemann Courant Stability Check ---");
-        self.say(&[Item::S("Courant No. Cr = "), Item::R4(self.c.CFL_number)]);
-        self.say(&[Item::S("B    =           "), Item::R4(self.c.B)]);
+        self.say(&[
+            Item::S("Courant No. Cr = "),
+            Item::R4(self.c.clock.CFL_number),
+        ]);
+        self.say(&[Item::S("B    =           "), Item::R4(self.c.phys.B)]);
         self.say(&[Item::S("Cmax =           "), Item::R4(Cmax)]);
         self.say(&[Item::S("dtmax_Riemann:   "), Item::R4(dtmax_Riemann)]);
-        if dtmax_Riemann < self.c.dt {
+        if dtmax_Riemann < self.c.clock.dt {
             self.say_str("dt is TOO big!!!!");
             self.say(&[Item::S("suggest: "), Item::R4(dtmax_Riemann)]);
         }
@@ -695,34 +698,34 @@ impl Gen {
     /// SPHYSICSgen_2D, INDAT: spacings, h and 47 values, one a record, in getdata's order.
     fn write_indat(&mut self, m: &mut MainLocals) {
         m.dy = 0.0;
-        self.c.dpx = m.dx as f32;
-        self.c.dpy = m.dy;
-        self.c.dpz = m.dz as f32;
+        self.c.domain.dpx = m.dx as f32;
+        self.c.domain.dpy = m.dy;
+        self.c.domain.dpz = m.dz as f32;
 
         self.open(11, "INDAT");
         let c = &self.c;
         let head = [
-            Item::I(c.i_kernel),
-            Item::I(c.i_algorithm),
-            Item::I(c.i_DensityFilter),
-            Item::I(c.i_viscos),
-            Item::I(c.iBC),
-            Item::I(c.i_periodicOBs[1]),
-            Item::I(c.i_periodicOBs[2]),
-            Item::I(c.i_periodicOBs[3]),
-            Item::I(c.lattice),
-            Item::I(c.i_EoS),
-            Item::R4(c.h_SWL),
-            Item::R4(c.B),
-            Item::R4(c.gamma),
+            Item::I(c.phys.i_kernel),
+            Item::I(c.phys.i_algorithm),
+            Item::I(c.phys.i_DensityFilter),
+            Item::I(c.phys.i_viscos),
+            Item::I(c.normals.iBC),
+            Item::I(c.domain.i_periodicOBs[1]),
+            Item::I(c.domain.i_periodicOBs[2]),
+            Item::I(c.domain.i_periodicOBs[3]),
+            Item::I(c.phys.lattice),
+            Item::I(c.phys.i_EoS),
+            Item::R4(c.domain.h_SWL),
+            Item::R4(c.phys.B),
+            Item::R4(c.phys.gamma),
             Item::R4(m.coef),
             Item::R4(m.eps),
-            Item::R4(c.rho0),
-            Item::R4(c.viscos_val),
+            Item::R4(c.phys.rho0),
+            Item::R4(c.phys.viscos_val),
             Item::R4(m.visc_wall),
-            Item::R4(c.vlx),
-            Item::R4(c.vly),
-            Item::R4(c.vlz),
+            Item::R4(c.domain.vlx),
+            Item::R4(c.domain.vly),
+            Item::R4(c.domain.vlz),
         ];
         for it in head {
             self.wr(11, &[it]);
@@ -731,27 +734,27 @@ impl Gen {
         self.wr_raw(11, &es64(dx, 13, 7));
         self.wr_raw(11, &es32(m.dy, 13, 7));
         self.wr_raw(11, &es64(dz, 13, 7));
-        self.c.h = (m.coefficient as f64 * (dx * dx + dz * dz).sqrt()) as f32;
+        self.c.phys.h = (m.coefficient as f64 * (dx * dx + dz * dz).sqrt()) as f32;
         let c = &self.c;
         let tail = [
-            Item::R4(c.h),
-            Item::I(c.np),
-            Item::I(c.nb),
-            Item::I(c.nbf),
+            Item::R4(c.phys.h),
+            Item::I(c.domain.np),
+            Item::I(c.domain.nb),
+            Item::I(c.moving.nbf),
             Item::I(m.ivar_dt),
-            Item::R4(c.dt),
-            Item::R4(c.tmax),
-            Item::R4(c.out),
-            Item::R4(c.trec_ini),
+            Item::R4(c.clock.dt),
+            Item::R4(c.clock.tmax),
+            Item::R4(c.clock.out),
+            Item::R4(c.clock.trec_ini),
             Item::R4(m.dtrec_det),
             Item::R4(m.t_sta_det),
             Item::R4(m.t_end_det),
-            Item::I(c.i_restartRun),
-            Item::R4(c.CFL_number),
+            Item::I(c.clock.i_restartRun),
+            Item::R4(c.clock.CFL_number),
             Item::R4(m.TE0),
-            Item::I(c.i_kernelcorrection),
-            Item::I(c.iRiemannSolver),
-            Item::I(c.iTVD),
+            Item::I(c.phys.i_kernelcorrection),
+            Item::I(c.phys.iRiemannSolver),
+            Item::I(c.phys.iTVD),
             Item::R4(m.beta_lim),
             Item::I(m.i_vort),
             Item::I(m.ndt_VerletPerform),
@@ -766,17 +769,17 @@ impl Gen {
 
     /// SPHYSICSgen_2D, after INDAT: domain bounds, position check, normals (repulsive force).
     fn check_particles(&mut self, m: &MainLocals) -> Result<()> {
-        self.c.xb_min = 0.0;
-        self.c.xb_max = self.c.vlx;
-        self.c.yb_min = 0.0;
-        self.c.yb_max = self.c.vly;
-        self.c.zb_min = 0.0;
-        self.c.zb_max = self.c.vlz;
+        self.c.domain.xb_min = 0.0;
+        self.c.domain.xb_max = self.c.domain.vlx;
+        self.c.domain.yb_min = 0.0;
+        self.c.domain.yb_max = self.c.domain.vly;
+        self.c.domain.zb_min = 0.0;
+        self.c.domain.zb_max = self.c.domain.vlz;
 
         // A case without fluid writes files the solver runs to the end with
         // nothing moving (a fluid block outside the tank, a spacing larger
         // than the block, a negative depth).
-        if self.c.np <= self.c.nb {
+        if self.c.domain.np <= self.c.domain.nb {
             let show = |v: f64| {
                 if v != 0.0 && (v.abs() >= 1e6 || v.abs() < 1e-4) {
                     format!("{:e}", v)
@@ -789,7 +792,7 @@ impl Gen {
                 format!(
                     "the case makes no fluid particle (np = nb = {}): check the fluid blocks' \
                      corners against the tank and the spacing dx = {}, dz = {}",
-                    self.c.nb,
+                    self.c.domain.nb,
                     show(m.dx),
                     show(m.dz)
                 ),
@@ -798,7 +801,7 @@ impl Gen {
 
         self.position_check(m.dx, m.dz)?;
 
-        if self.c.iBC == 1 {
+        if self.c.normals.iBC == 1 {
             self.normals_Calc_2D();
             self.normals_FileWrite_2D();
         }
@@ -812,14 +815,20 @@ impl Gen {
         self.say(&[]);
 
         self.open(13, "IPART");
-        let np = self.c.np.max(0) as usize;
+        let np = self.c.domain.np.max(0) as usize;
         self.c.ensure_particle(np);
         let mut ipart = String::with_capacity(np * 113);
         for i in 1..=np {
             let c = &self.c;
-            ipart.push_str(&e64(c.xp[i], 16, 8));
-            ipart.push_str(&e64(c.zp[i], 16, 8));
-            for v in [c.up[i], c.wp[i], c.rhop[i], c.p[i], c.pm[i]] {
+            ipart.push_str(&e64(c.part.xp[i], 16, 8));
+            ipart.push_str(&e64(c.part.zp[i], 16, 8));
+            for v in [
+                c.part.up[i],
+                c.part.wp[i],
+                c.part.rhop[i],
+                c.part.p[i],
+                c.part.pm[i],
+            ] {
                 ipart.push_str(&e32(v, 16, 8));
             }
             ipart.push('\n');
@@ -835,13 +844,13 @@ impl Gen {
         self.open(18, "matlabin");
         let c = &self.c;
         let m = [
-            Item::I(c.np),
-            Item::R4(c.vlx),
-            Item::R4(c.vly),
-            Item::R4(c.vlz),
-            Item::R4(c.out),
-            Item::I(c.nb),
-            Item::I(c.nbf),
+            Item::I(c.domain.np),
+            Item::R4(c.domain.vlx),
+            Item::R4(c.domain.vly),
+            Item::R4(c.domain.vlz),
+            Item::R4(c.clock.out),
+            Item::I(c.domain.nb),
+            Item::I(c.moving.nbf),
         ];
         for it in m {
             self.wr(18, &[it]);
@@ -849,14 +858,14 @@ impl Gen {
         self.close(18);
 
         // a new run with checkpointing starts from step 0
-        if self.c.i_restartRun == 2 {
+        if self.c.clock.i_restartRun == 2 {
             self.open(44, "RESTART");
             let rec = format!(
                 "{}{}{}{}",
                 ifmt(0, 8),
                 e32(0.0, 16, 8),
                 ifmt(0, 8),
-                e32(self.c.dt, 16, 8)
+                e32(self.c.clock.dt, 16, 8)
             );
             self.wr_raw(44, &rec);
             self.close(44);
@@ -882,7 +891,7 @@ impl Gen {
     /// SPHYSICSgen_2D, closing: the particle counts and the generation-time line.
     fn print_summary(&mut self) {
         let c = &self.c;
-        let (nbf, nbfm, nb, np) = (c.nbf, c.nbfm, c.nb, c.np);
+        let (nbf, nbfm, nb, np) = (c.moving.nbf, c.moving.nbfm, c.domain.nb, c.domain.np);
         self.say(&[Item::S("nbf  "), Item::I(nbf)]);
         self.say(&[Item::S("nbfm "), Item::I(nbfm)]);
         self.say(&[Item::S("nb   "), Item::I(nb)]);
@@ -903,14 +912,14 @@ impl Gen {
     /// (tocompile_*) stops: the conservative (Vila) formulation has no SPS,
     /// Verlet or Beeman variant.
     fn check_routine_choice(&mut self) -> Result<()> {
-        if self.c.i_ConservativeFormulation != 1 {
+        if self.c.phys.i_ConservativeFormulation != 1 {
             return Ok(());
         }
-        let what = if self.c.i_viscos == 3 {
+        let what = if self.c.phys.i_viscos == 3 {
             "the laminar + SPS viscosity"
-        } else if self.c.i_algorithm == 2 {
+        } else if self.c.phys.i_algorithm == 2 {
             "the Verlet algorithm"
-        } else if self.c.i_algorithm == 4 {
+        } else if self.c.phys.i_algorithm == 4 {
             "the Beeman algorithm"
         } else {
             return Ok(());

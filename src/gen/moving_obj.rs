@@ -77,20 +77,20 @@ impl Gen {
 
         self.say_str(" GATE Velocity  ?? ");
         self.say_str(" Vx,Vz??");
-        let (mut vx, mut vz) = (self.c.VXgate, self.c.VZgate);
+        let (mut vx, mut vz) = (self.c.moving.VXgate, self.c.moving.VZgate);
         self.read(
             &mut [Slot::R4(&mut vx), Slot::R4(&mut vz)],
             "GATE Velocity Vx,Vz",
         )?;
-        self.c.VXgate = vx;
-        self.c.VZgate = vz;
+        self.c.moving.VXgate = vx;
+        self.c.moving.VZgate = vz;
         self.say(&[Item::R4(vx), Item::R4(vz)]);
 
         self.say_str(" Initial time to start gate movement??");
         self.say_str(" tgate ??");
-        let mut tgate = self.c.tgate;
+        let mut tgate = self.c.moving.tgate;
         self.read(&mut [Slot::R4(&mut tgate)], "tgate")?;
-        self.c.tgate = tgate;
+        self.c.moving.tgate = tgate;
         self.say(&[Item::R4(tgate)]);
 
         let M_end = 0i32;
@@ -107,7 +107,7 @@ impl Gen {
         ]);
         self.say(&[Item::S("Begining of gate at "), Item::I(*nn + 1)]);
 
-        self.c.ngate_ini = *nn + 1;
+        self.c.moving.ngate_ini = *nn + 1;
 
         for j in M_ini..=M_end {
             for k in L_ini..=L_end {
@@ -125,12 +125,18 @@ impl Gen {
 
         self.say(&[Item::S("End of gate at "), Item::I(*nn)]);
 
-        self.c.ngate_end = *nn;
+        self.c.moving.ngate_end = *nn;
 
-        self.wr(77, &[Item::I(self.c.ngate_ini)]);
-        self.wr(77, &[Item::I(self.c.ngate_end)]);
-        self.wr(77, &[Item::R4(self.c.VXgate), Item::R4(self.c.VZgate)]);
-        self.wr(77, &[Item::R4(self.c.tgate)]);
+        self.wr(77, &[Item::I(self.c.moving.ngate_ini)]);
+        self.wr(77, &[Item::I(self.c.moving.ngate_end)]);
+        self.wr(
+            77,
+            &[
+                Item::R4(self.c.moving.VXgate),
+                Item::R4(self.c.moving.VZgate),
+            ],
+        );
+        self.wr(77, &[Item::R4(self.c.moving.tgate)]);
         Ok(())
     }
 
@@ -167,9 +173,9 @@ impl Gen {
         self.say_str(" 1: Piston ");
         self.say_str(" 2: Piston-Flap (see Schafer et al. 1996)");
         self.say_str(" 3: Piston with prescribed motion");
-        let mut i_paddleType = self.c.i_paddleType;
+        let mut i_paddleType = self.c.moving.i_paddleType;
         self.read(&mut [Slot::I(&mut i_paddleType)], "Paddle Type")?;
-        self.c.i_paddleType = i_paddleType;
+        self.c.moving.i_paddleType = i_paddleType;
         self.say(&[Item::I(i_paddleType)]);
         if i_paddleType != 1 && i_paddleType != 2 && i_paddleType != 3 {
             self.say_str("Incorrect Paddle Type");
@@ -184,9 +190,9 @@ impl Gen {
 
         self.say_str(" Wavemaker Centre position in X coordinates ??");
         self.say_str(" (Generally X_PaddleCentre = 0.5*stroke)");
-        let mut X_PaddleCentre = self.c.X_PaddleCentre;
+        let mut X_PaddleCentre = self.c.moving.X_PaddleCentre;
         self.read(&mut [Slot::R4(&mut X_PaddleCentre)], "X_PaddleCentre")?;
-        self.c.X_PaddleCentre = X_PaddleCentre;
+        self.c.moving.X_PaddleCentre = X_PaddleCentre;
         self.say(&[Item::R4(X_PaddleCentre)]);
         Ok(i_paddleType)
     }
@@ -196,21 +202,21 @@ impl Gen {
         if i_paddleType == 2 {
             self.say_str(" Info Needed for piston-flap paddle ");
             self.say_str(" Enter paddle Still Water Level (SWL)");
-            let mut v = self.c.paddle_SWL;
+            let mut v = self.c.moving.paddle_SWL;
             self.read(&mut [Slot::R4(&mut v)], "paddle Still Water Level (SWL)")?;
-            self.c.paddle_SWL = v;
+            self.c.moving.paddle_SWL = v;
             self.say(&[Item::R4(v)]);
             self.say_str(" Enter piston-flap flap_length");
             self.say_str(" (distance under the bed of the pivot point");
-            let mut v = self.c.flap_length;
+            let mut v = self.c.moving.flap_length;
             self.read(&mut [Slot::R4(&mut v)], "piston-flap flap_length")?;
-            self.c.flap_length = v;
+            self.c.moving.flap_length = v;
             self.say(&[Item::R4(v)]);
             return Ok(padded_name("noPaddleFileName"));
         }
         if i_paddleType != 3 {
-            self.c.paddle_SWL = 0.0;
-            self.c.flap_length = 0.0;
+            self.c.moving.paddle_SWL = 0.0;
+            self.c.moving.flap_length = 0.0;
             return Ok(padded_name("noPaddleFileName"));
         }
         self.say(&[]);
@@ -233,19 +239,19 @@ impl Gen {
         self.say(&[Item::S(" paddle_fileName = "), Item::S(&paddle_fileName)]);
         // The paddle particles start where the prescribed motion starts.
         let motion = self.read_paddle_motion(&name)?;
-        self.c.X_PaddleStart_3 = motion.x[0];
+        self.c.moving.X_PaddleStart_3 = motion.x[0];
         self.say(&[]);
         self.say(&[
             Item::S("X_PaddleStart_3 = "),
-            Item::R4(self.c.X_PaddleStart_3),
+            Item::R4(self.c.moving.X_PaddleStart_3),
         ]);
         self.say(&[]);
         self.say_str(" Enter paddle Still Water Level (SWL)");
-        let mut v = self.c.paddle_SWL;
+        let mut v = self.c.moving.paddle_SWL;
         self.read(&mut [Slot::R4(&mut v)], "paddle Still Water Level (SWL)")?;
-        self.c.paddle_SWL = v;
+        self.c.moving.paddle_SWL = v;
         self.say(&[Item::R4(v)]);
-        self.c.flap_length = 0.0;
+        self.c.moving.flap_length = 0.0;
         Ok(paddle_fileName)
     }
 
@@ -268,19 +274,19 @@ impl Gen {
         self.say(&[Item::R4(twavemaker)]);
 
         self.say_str(" Number of frequencies  ?? ");
-        let mut Nfreq = self.c.Nfreq;
+        let mut Nfreq = self.c.moving.Nfreq;
         self.read(&mut [Slot::I(&mut Nfreq)], "Number of frequencies")?;
-        self.c.Nfreq = Nfreq;
+        self.c.moving.Nfreq = Nfreq;
         self.say(&[Item::I(Nfreq)]);
 
         // The original's tables hold 100 frequencies (and the solver uses one
         // more slot); these grow instead.
         let need = Nfreq.max(0) as usize + 2;
         for v in [
-            &mut self.c.Period,
-            &mut self.c.A_wavemaker,
-            &mut self.c.Phase,
-            &mut self.c.twinitial,
+            &mut self.c.moving.Period,
+            &mut self.c.moving.A_wavemaker,
+            &mut self.c.moving.Phase,
+            &mut self.c.moving.twinitial,
         ] {
             if v.len() < need {
                 v.resize(need, 0.0);
@@ -291,42 +297,42 @@ impl Gen {
 
     /// wavemaker, frequencies: for each, the stroke or amplitude, period, phase and twinitial.
     fn read_wave_components(&mut self, i_paddleType: i32) -> Result<()> {
-        for n in 1..=self.c.Nfreq.max(0) as usize {
+        for n in 1..=self.c.moving.Nfreq.max(0) as usize {
             if i_paddleType == 2 || i_paddleType == 3 {
                 if i_paddleType == 2 {
                     self.say_str(" Wavemaker Stroke = 2*Amplitude   ?? ");
                 } else {
                     self.say_str(" Enter ZERO Wavemaker Stroke = 2*Amplitude   ?? ");
                 }
-                let mut v = self.c.stroke;
+                let mut v = self.c.moving.stroke;
                 self.read(&mut [Slot::R4(&mut v)], "Wavemaker Stroke")?;
-                self.c.stroke = v;
+                self.c.moving.stroke = v;
                 self.say(&[Item::R4(v)]);
             } else {
                 self.say_str(" Amplitude   ?? ");
-                let mut v = self.c.A_wavemaker[n];
+                let mut v = self.c.moving.A_wavemaker[n];
                 self.read(&mut [Slot::R4(&mut v)], "wavemaker Amplitude")?;
-                self.c.A_wavemaker[n] = v;
+                self.c.moving.A_wavemaker[n] = v;
                 self.say(&[Item::R4(v)]);
-                self.c.stroke = 2.0 * v;
+                self.c.moving.stroke = 2.0 * v;
             }
 
             self.say_str(" Period  ?? ");
-            let mut v = self.c.Period[n];
+            let mut v = self.c.moving.Period[n];
             self.read(&mut [Slot::R4(&mut v)], "wavemaker Period")?;
-            self.c.Period[n] = v;
+            self.c.moving.Period[n] = v;
             self.say(&[Item::R4(v)]);
 
             self.say_str(" Phase  ?? ");
-            let mut v = self.c.Phase[n];
+            let mut v = self.c.moving.Phase[n];
             self.read(&mut [Slot::R4(&mut v)], "wavemaker Phase")?;
-            self.c.Phase[n] = v;
+            self.c.moving.Phase[n] = v;
             self.say(&[Item::R4(v)]);
 
             self.say_str(" twinitial  ?? ");
-            let mut v = self.c.twinitial[n];
+            let mut v = self.c.moving.twinitial[n];
             self.read(&mut [Slot::R4(&mut v)], "wavemaker twinitial")?;
-            self.c.twinitial[n] = v;
+            self.c.moving.twinitial[n] = v;
             self.say(&[Item::R4(v)]);
         }
         Ok(())
@@ -362,35 +368,35 @@ impl Gen {
         ]);
         self.say(&[Item::S("Start of wavemaker at "), Item::I(*nn + 1)]);
 
-        self.c.nwavemaker_ini = *nn + 1;
+        self.c.moving.nwavemaker_ini = *nn + 1;
 
         let (m_rows, l_rows) = ((M_start, M_finish), (L_start, L_finish));
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             self.paddle_two_layers(nn, dx, dy, dz, ZZmin, ZZmax, m_rows, l_rows);
-        } else if self.c.iBC == 1 {
+        } else if self.c.normals.iBC == 1 {
             self.paddle_one_layer(nn, dy, dz, m_rows, l_rows);
         }
 
         self.say(&[Item::S("  End of wavemaker at "), Item::I(*nn)]);
 
-        self.c.nwavemaker_end = *nn;
+        self.c.moving.nwavemaker_end = *nn;
     }
 
     /// wavemaker, initial x of the paddle particle at height k*dz: the flap
     /// leans about its pivot below the bed, the pistons stand upright.
     fn paddle_x(&self, k: i32, dz: f64) -> f64 {
         let c = &self.c;
-        if c.i_paddleType == 2 {
-            c.X_PaddleCentre as f64
+        if c.moving.i_paddleType == 2 {
+            c.moving.X_PaddleCentre as f64
                 + 0.5f32 as f64
                     * (1.0f32 as f64
-                        + (k as f64 * dz - c.paddle_SWL as f64)
-                            / (c.flap_length + c.paddle_SWL) as f64)
-                    * c.stroke as f64
-        } else if c.i_paddleType == 3 {
-            c.X_PaddleStart_3 as f64
+                        + (k as f64 * dz - c.moving.paddle_SWL as f64)
+                            / (c.moving.flap_length + c.moving.paddle_SWL) as f64)
+                    * c.moving.stroke as f64
+        } else if c.moving.i_paddleType == 3 {
+            c.moving.X_PaddleStart_3 as f64
         } else {
-            c.X_PaddleCentre as f64
+            c.moving.X_PaddleCentre as f64
         }
     }
 
@@ -456,27 +462,27 @@ impl Gen {
 
     /// wavemaker, the wavemaker file: paddle type, particle range, geometry, start and waves.
     fn write_wavemaker_file(&mut self, twavemaker: f32, paddle_fileName: &str) {
-        let X_PaddleStart = 0.5 * self.c.stroke;
+        let X_PaddleStart = 0.5 * self.c.moving.stroke;
         if !self.is_open(66) {
             self.open(66, "fort.66");
         }
-        self.wr(66, &[Item::I(self.c.i_paddleType)]);
-        self.wr(66, &[Item::I(self.c.nwavemaker_ini)]);
-        self.wr(66, &[Item::I(self.c.nwavemaker_end)]);
-        self.wr(66, &[Item::R4(self.c.X_PaddleCentre)]);
+        self.wr(66, &[Item::I(self.c.moving.i_paddleType)]);
+        self.wr(66, &[Item::I(self.c.moving.nwavemaker_ini)]);
+        self.wr(66, &[Item::I(self.c.moving.nwavemaker_end)]);
+        self.wr(66, &[Item::R4(self.c.moving.X_PaddleCentre)]);
         self.wr(66, &[Item::R4(X_PaddleStart)]);
-        self.wr(66, &[Item::R4(self.c.paddle_SWL)]);
-        self.wr(66, &[Item::R4(self.c.flap_length)]);
-        self.wr(66, &[Item::R4(self.c.stroke)]);
+        self.wr(66, &[Item::R4(self.c.moving.paddle_SWL)]);
+        self.wr(66, &[Item::R4(self.c.moving.flap_length)]);
+        self.wr(66, &[Item::R4(self.c.moving.stroke)]);
         self.wr(66, &[Item::R4(twavemaker)]);
         self.wr(66, &[Item::S(paddle_fileName)]);
-        self.wr(66, &[Item::I(self.c.Nfreq)]);
+        self.wr(66, &[Item::I(self.c.moving.Nfreq)]);
 
-        for n in 1..=self.c.Nfreq.max(0) as usize {
-            self.wr(66, &[Item::R4(self.c.A_wavemaker[n])]);
-            self.wr(66, &[Item::R4(self.c.Period[n])]);
-            self.wr(66, &[Item::R4(self.c.Phase[n])]);
-            self.wr(66, &[Item::R4(self.c.twinitial[n])]);
+        for n in 1..=self.c.moving.Nfreq.max(0) as usize {
+            self.wr(66, &[Item::R4(self.c.moving.A_wavemaker[n])]);
+            self.wr(66, &[Item::R4(self.c.moving.Period[n])]);
+            self.wr(66, &[Item::R4(self.c.moving.Phase[n])]);
+            self.wr(66, &[Item::R4(self.c.moving.twinitial[n])]);
         }
 
         self.close(66);
@@ -513,20 +519,23 @@ impl Gen {
         )?;
         self.say(&[Item::R4(specificWeight)]);
         self.say_str("Enter block_length, block_height, block_width");
-        let (mut bl, mut bh, mut bw) =
-            (self.c.block_length, self.c.block_height, self.c.block_width);
+        let (mut bl, mut bh, mut bw) = (
+            self.c.moving.block_length,
+            self.c.moving.block_height,
+            self.c.moving.block_width,
+        );
         self.read(
             &mut [Slot::R4(&mut bl), Slot::R4(&mut bh), Slot::R4(&mut bw)],
             "block_length, block_height, block_width",
         )?;
-        self.c.block_length = bl;
-        self.c.block_height = bh;
-        self.c.block_width = bw;
+        self.c.moving.block_length = bl;
+        self.c.moving.block_height = bh;
+        self.c.moving.block_width = bw;
         self.say(&[Item::R4(bl), Item::R4(bh), Item::R4(bw)]);
 
-        let h_SWL = self.c.h_SWL;
+        let h_SWL = self.c.domain.h_SWL;
         let bslope = beta.tan();
-        let x_beach_start = ((int64(self.c.vlx1 as f64 / dx) + 1) as f64 * dx) as f32;
+        let x_beach_start = ((int64(self.c.domain.vlx1 as f64 / dx) + 1) as f64 * dx) as f32;
         let shoreline_position = x_beach_start + h_SWL / bslope;
         let block_top = h_SWL + bigDelta;
         let block_xstart_point = shoreline_position - ((bh - bigDelta) / bslope);
@@ -534,15 +543,15 @@ impl Gen {
         let block_ystart_point = (0.5 * M as f32) * dy - 0.5 * bw;
         let block_yfinish_point = (0.5 * M as f32) * dy + 0.5 * bw;
         let block_zstart_point = (block_xstart_point - x_beach_start) * bslope;
-        self.c.bslope = bslope;
-        self.c.x_beach_start = x_beach_start;
-        self.c.block_top = block_top;
-        self.c.block_xstart_point = block_xstart_point;
-        self.c.block_xfinish_point = block_xfinish_point;
-        self.c.block_ystart_point = block_ystart_point;
-        self.c.block_yfinish_point = block_yfinish_point;
+        self.c.moving.bslope = bslope;
+        self.c.moving.x_beach_start = x_beach_start;
+        self.c.moving.block_top = block_top;
+        self.c.moving.block_xstart_point = block_xstart_point;
+        self.c.moving.block_xfinish_point = block_xfinish_point;
+        self.c.moving.block_ystart_point = block_ystart_point;
+        self.c.moving.block_yfinish_point = block_yfinish_point;
 
-        let iBC = self.c.iBC;
+        let iBC = self.c.normals.iBC;
         let mut dxW = 0f64;
         let mut dzW = 0f64;
         // With the repulsive boundary dyW is never set; it only multiplies
@@ -661,7 +670,11 @@ impl Gen {
         self.open(87, "Benchmark_4_initialPositions.dat");
         for i in (nn_initial + 1)..=*nn {
             let i = i as usize;
-            let rec = format!("{}{}", e64(self.c.xp[i], 18, 10), e64(self.c.zp[i], 18, 10));
+            let rec = format!(
+                "{}{}",
+                e64(self.c.part.xp[i], 18, 10),
+                e64(self.c.part.zp[i], 18, 10)
+            );
             self.wr_raw(87, &rec);
         }
         self.close(87);
@@ -724,8 +737,8 @@ impl Gen {
 
     /// Start a new floating body: count it and check the table size.
     fn new_floating_body(&mut self, kind: i32) -> Result<usize> {
-        self.c.num_FB += 1;
-        if self.c.num_FB as usize > NUM_FB_MAX {
+        self.c.rigid.num_FB += 1;
+        if self.c.rigid.num_FB as usize > NUM_FB_MAX {
             self.say_str("Number of floating Bodies exceeds max value");
             self.say_str("num_FB.gt.num_FB_max");
             return Err(bad_input(
@@ -736,8 +749,8 @@ impl Gen {
                 ),
             ));
         }
-        let nb = self.c.num_FB as usize;
-        self.c.iopt_FloatingObject_type[nb] = kind;
+        let nb = self.c.rigid.num_FB as usize;
+        self.c.rigid.iopt_FloatingObject_type[nb] = kind;
         Ok(nb)
     }
 
@@ -748,9 +761,9 @@ impl Gen {
     fn floating_body_inputs(&mut self, nb: usize) -> Result<(f32, f32, f32, f32)> {
         self.say(&[]);
         self.say_str("Enter specific Weight");
-        let mut v = self.c.FB_SpecificWeight[nb];
+        let mut v = self.c.rigid.FB_SpecificWeight[nb];
         self.read(&mut [Slot::R4(&mut v)], "floating body specific Weight")?;
-        self.c.FB_SpecificWeight[nb] = v;
+        self.c.rigid.FB_SpecificWeight[nb] = v;
         self.say(&[Item::R4(v)]);
         self.say(&[]);
         self.say_str("Enter x,z of Bottom Left Corner");
@@ -771,33 +784,33 @@ impl Gen {
         self.say(&[Item::R4(xdiff_CofG), Item::R4(zdiff_CofG)]);
         self.say(&[]);
         self.say_str("Enter initial U,W velocity of Object");
-        let (mut u, mut w) = (self.c.bigU[nb], self.c.bigW[nb]);
+        let (mut u, mut w) = (self.c.rigid.bigU[nb], self.c.rigid.bigW[nb]);
         self.read(
             &mut [Slot::R4(&mut u), Slot::R4(&mut w)],
             "initial U,W velocity of Object",
         )?;
-        self.c.bigU[nb] = u;
-        self.c.bigW[nb] = w;
+        self.c.rigid.bigU[nb] = u;
+        self.c.rigid.bigW[nb] = w;
         self.say(&[Item::R4(u), Item::R4(w)]);
         self.say(&[]);
         self.say_str("Enter initial Body Angle (deg) and Rotation Rate (Omega)");
-        let (mut a, mut om) = (self.c.body_Angle[nb], self.c.bigOmega[nb]);
+        let (mut a, mut om) = (self.c.rigid.body_Angle[nb], self.c.rigid.bigOmega[nb]);
         self.read(
             &mut [Slot::R4(&mut a), Slot::R4(&mut om)],
             "initial Body Angle (deg) and Rotation Rate (Omega)",
         )?;
-        self.c.bigOmega[nb] = om;
+        self.c.rigid.bigOmega[nb] = om;
         self.say(&[Item::R4(a), Item::R4(om)]);
         if a > 180.0 {
             a -= 360.0;
         }
-        self.c.body_Angle[nb] = a * self.c.pi / 180.0;
+        self.c.rigid.body_Angle[nb] = a * self.c.phys.pi / 180.0;
 
         self.say(&[]);
         self.say_str("Enter coefficient of Friction");
-        let mut v = self.c.friction_coeff[nb];
+        let mut v = self.c.rigid.friction_coeff[nb];
         self.read(&mut [Slot::R4(&mut v)], "coefficient of Friction")?;
-        self.c.friction_coeff[nb] = v;
+        self.c.rigid.friction_coeff[nb] = v;
         self.say(&[Item::R4(v)]);
 
         self.say(&[]);
@@ -819,9 +832,13 @@ impl Gen {
         dy: f32,
         dz: f64,
     ) {
-        let angle = self.c.body_Angle[nb];
-        let (Box_XC, Box_ZC) = (self.c.Box_XC[nb], self.c.Box_ZC[nb]);
-        let (bigU, bigW, bigOmega) = (self.c.bigU[nb], self.c.bigW[nb], self.c.bigOmega[nb]);
+        let angle = self.c.rigid.body_Angle[nb];
+        let (Box_XC, Box_ZC) = (self.c.rigid.Box_XC[nb], self.c.rigid.Box_ZC[nb]);
+        let (bigU, bigW, bigOmega) = (
+            self.c.rigid.bigU[nb],
+            self.c.rigid.bigW[nb],
+            self.c.rigid.bigOmega[nb],
+        );
         *nn += 1;
         let dx_Box = x - xc;
         let dz_Box = z - zc;
@@ -843,7 +860,7 @@ impl Gen {
     /// Neighbour links of the particle just placed on a side running from
     /// index `first` to `last` (repulsive boundary only).
     fn side_links(&mut self, nn: i32, idx: i32, first: i32, last: i32) {
-        if self.c.iBC == 1 {
+        if self.c.normals.iBC == 1 {
             let (m, p) = if idx == first {
                 (nn, nn + 1)
             } else if idx == last {
@@ -857,7 +874,7 @@ impl Gen {
 
     /// The corner particles of a side point at themselves on the open side.
     fn close_side(&mut self, ntemp: i32, nn: i32) {
-        if self.c.iBC == 1 {
+        if self.c.normals.iBC == 1 {
             self.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
             self.set_bp_neighbours(nn, nn - 1, nn);
         }
@@ -865,32 +882,35 @@ impl Gen {
 
     /// The record of one body in `Floating_Bodies.txt`.
     fn write_floating_body(&mut self, nb: usize) {
-        self.wr(88, &[Item::I(self.c.num_FB)]);
-        self.wr(88, &[Item::R4(self.c.bigMass[nb])]);
-        self.wr(88, &[Item::R4(self.c.bigInertiaYY[nb])]);
+        self.wr(88, &[Item::I(self.c.rigid.num_FB)]);
+        self.wr(88, &[Item::R4(self.c.rigid.bigMass[nb])]);
+        self.wr(88, &[Item::R4(self.c.rigid.bigInertiaYY[nb])]);
         self.wr(
             88,
             &[
-                Item::R4(self.c.XcylinderDimension[nb]),
-                Item::R4(self.c.ZcylinderDimension[nb]),
+                Item::R4(self.c.rigid.XcylinderDimension[nb]),
+                Item::R4(self.c.rigid.ZcylinderDimension[nb]),
             ],
         );
-        self.wr(88, &[Item::R4(self.c.cylinderDensity[nb])]);
-        self.wr(88, &[Item::R4(self.c.FB_SpecificWeight[nb])]);
-        self.wr(88, &[Item::R4(self.c.friction_coeff[nb])]);
+        self.wr(88, &[Item::R4(self.c.rigid.cylinderDensity[nb])]);
+        self.wr(88, &[Item::R4(self.c.rigid.FB_SpecificWeight[nb])]);
+        self.wr(88, &[Item::R4(self.c.rigid.friction_coeff[nb])]);
         self.wr(
             88,
-            &[Item::R4(self.c.Box_XC[nb]), Item::R4(self.c.Box_ZC[nb])],
+            &[
+                Item::R4(self.c.rigid.Box_XC[nb]),
+                Item::R4(self.c.rigid.Box_ZC[nb]),
+            ],
         );
         self.wr(
             88,
             &[
-                Item::R4(self.c.bigU[nb]),
-                Item::R4(self.c.bigW[nb]),
-                Item::R4(self.c.bigOmega[nb]),
+                Item::R4(self.c.rigid.bigU[nb]),
+                Item::R4(self.c.rigid.bigW[nb]),
+                Item::R4(self.c.rigid.bigOmega[nb]),
             ],
         );
-        self.wr(88, &[Item::I(self.c.nb_FB[nb])]);
+        self.wr(88, &[Item::I(self.c.rigid.nb_FB[nb])]);
     }
 
     /// Port of FloatingSquare_Particles: a rectangular floating body, one
@@ -910,30 +930,37 @@ impl Gen {
         let dz_v = *dz;
         let nb = self.new_floating_body(1)?;
         self.say_str("Enter square cylinder X & Z Dimensions");
-        let (mut X, mut Z) = (self.c.XcylinderDimension[nb], self.c.ZcylinderDimension[nb]);
+        let (mut X, mut Z) = (
+            self.c.rigid.XcylinderDimension[nb],
+            self.c.rigid.ZcylinderDimension[nb],
+        );
         self.read(
             &mut [Slot::R4(&mut X), Slot::R4(&mut Z)],
             "square cylinder X & Z Dimensions",
         )?;
-        self.c.XcylinderDimension[nb] = X;
-        self.c.ZcylinderDimension[nb] = Z;
+        self.c.rigid.XcylinderDimension[nb] = X;
+        self.c.rigid.ZcylinderDimension[nb] = Z;
         self.say(&[Item::R4(X), Item::R4(Z)]);
         let (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG) = self.floating_body_inputs(nb)?;
 
         let c = &mut self.c;
-        c.cylinderDensity[nb] = c.rho0 * c.FB_SpecificWeight[nb];
-        c.bigMass[nb] = c.cylinderDensity[nb] * (X * Z);
-        c.bigInertiaYY[nb] = c.bigMass[nb] * (powc32(X, 2) + powc32(Z, 2)) / 12.0;
-        c.Box_XC[nb] = x_BottomLeft + 0.5 * X;
-        c.Box_ZC[nb] = z_BottomLeft + 0.5 * Z;
-        c.Box_XC[nb] += xdiff_CofG;
-        c.Box_ZC[nb] += zdiff_CofG;
+        c.rigid.cylinderDensity[nb] = c.phys.rho0 * c.rigid.FB_SpecificWeight[nb];
+        c.rigid.bigMass[nb] = c.rigid.cylinderDensity[nb] * (X * Z);
+        c.rigid.bigInertiaYY[nb] = c.rigid.bigMass[nb] * (powc32(X, 2) + powc32(Z, 2)) / 12.0;
+        c.rigid.Box_XC[nb] = x_BottomLeft + 0.5 * X;
+        c.rigid.Box_ZC[nb] = z_BottomLeft + 0.5 * Z;
+        c.rigid.Box_XC[nb] += xdiff_CofG;
+        c.rigid.Box_ZC[nb] += zdiff_CofG;
         // Parallel axis theorem for the shifted centre of gravity.
-        c.bigInertiaYY[nb] += c.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
+        c.rigid.bigInertiaYY[nb] +=
+            c.rigid.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
 
         self.say(&[]);
         self.say_str("-- Generating Floating Body --");
-        self.say(&[Item::S("Floating Body Number : "), Item::I(self.c.num_FB)]);
+        self.say(&[
+            Item::S("Floating Body Number : "),
+            Item::I(self.c.rigid.num_FB),
+        ]);
         self.say_str("Initial Conditions:");
         let c = self.c.body_report(nb);
         self.say(&[Item::S("XcylinderDimension   "), Item::R4(X)]);
@@ -959,20 +986,20 @@ impl Gen {
             Item::R4(c.omega),
         ]);
 
-        self.c.x_cyl_min[nb] = x_BottomLeft;
-        self.c.x_cyl_max[nb] = x_BottomLeft + X;
-        self.c.z_cyl_min[nb] = z_BottomLeft;
-        self.c.z_cyl_max[nb] = z_BottomLeft + Z;
-        let (x_cyl_min, z_cyl_min) = (self.c.x_cyl_min[nb], self.c.z_cyl_min[nb]);
+        self.c.rigid.x_cyl_min[nb] = x_BottomLeft;
+        self.c.rigid.x_cyl_max[nb] = x_BottomLeft + X;
+        self.c.rigid.z_cyl_min[nb] = z_BottomLeft;
+        self.c.rigid.z_cyl_max[nb] = z_BottomLeft + Z;
+        let (x_cyl_min, z_cyl_min) = (self.c.rigid.x_cyl_min[nb], self.c.rigid.z_cyl_min[nb]);
         self.say(&[
             Item::S("x_cyl_min, x_cyl_max    "),
             Item::R4(x_cyl_min),
-            Item::R4(self.c.x_cyl_max[nb]),
+            Item::R4(self.c.rigid.x_cyl_max[nb]),
         ]);
         self.say(&[
             Item::S("z_cyl_min, z_cyl_max    "),
             Item::R4(z_cyl_min),
-            Item::R4(self.c.z_cyl_max[nb]),
+            Item::R4(self.c.rigid.z_cyl_max[nb]),
         ]);
 
         let N_start = nint64(x_cyl_min as f64 / dx) + 1;
@@ -1004,7 +1031,7 @@ impl Gen {
 
         self.say(&[Item::S("Initial x,z "), Item::R4(x), Item::R4(z)]);
 
-        let (xc, zc) = (self.c.Box_XC[nb], self.c.Box_ZC[nb]);
+        let (xc, zc) = (self.c.rigid.Box_XC[nb], self.c.rigid.Box_ZC[nb]);
 
         // Side 1: the left side, upwards.
         let ntemp = *nn;
@@ -1045,11 +1072,11 @@ impl Gen {
         }
         self.close_side(ntemp, *nn);
 
-        self.c.nb_FB[nb] = *nn;
-        self.say(&[Item::S("Object number: "), Item::I(self.c.num_FB)]);
+        self.c.rigid.nb_FB[nb] = *nn;
+        self.say(&[Item::S("Object number: "), Item::I(self.c.rigid.num_FB)]);
         self.say(&[
             Item::S("no. of Object particles: nb_FB"),
-            Item::I(self.c.nb_FB[nb]),
+            Item::I(self.c.rigid.nb_FB[nb]),
         ]);
 
         self.write_floating_body(nb);
@@ -1078,11 +1105,11 @@ impl Gen {
         self.report_antifer(nb, (xdiff_CofG, zdiff_CofG), CoG_temp);
         self.antifer_outline(nn, nb, &grid, dx, dy, dz_v);
 
-        self.c.nb_FB[nb] = *nn;
-        self.say(&[Item::S("Object number: "), Item::I(self.c.num_FB)]);
+        self.c.rigid.nb_FB[nb] = *nn;
+        self.say(&[Item::S("Object number: "), Item::I(self.c.rigid.num_FB)]);
         self.say(&[
             Item::S("no. of Object particles: nb_FB"),
-            Item::I(self.c.nb_FB[nb]),
+            Item::I(self.c.rigid.nb_FB[nb]),
         ]);
 
         self.write_floating_body(nb);
@@ -1094,9 +1121,9 @@ impl Gen {
         self.say_str("Enter square Antifer Dimensions");
         self.say_str("Lengths: Bottom, Top, Height");
         let (mut bot, mut top, mut hei) = (
-            self.c.antiferBottom[nb],
-            self.c.antiferTop[nb],
-            self.c.antiferHeight[nb],
+            self.c.rigid.antiferBottom[nb],
+            self.c.rigid.antiferTop[nb],
+            self.c.rigid.antiferHeight[nb],
         );
         self.read(
             &mut [Slot::R4(&mut bot), Slot::R4(&mut top), Slot::R4(&mut hei)],
@@ -1105,21 +1132,21 @@ impl Gen {
         self.say(&[Item::R4(bot), Item::R4(top), Item::R4(hei)]);
         {
             let c = &mut self.c;
-            c.antiferBottom[nb] = bot;
-            c.antiferTop[nb] = top;
-            c.antiferHeight[nb] = hei;
-            c.Antifer_HeightRatio[nb] = hei / bot;
-            c.Antifer_XRatio[nb] = 0.5 * (1.0 - top / bot);
-            c.XcylinderDimension[nb] = bot;
-            c.ZcylinderDimension[nb] = hei;
+            c.rigid.antiferBottom[nb] = bot;
+            c.rigid.antiferTop[nb] = top;
+            c.rigid.antiferHeight[nb] = hei;
+            c.rigid.Antifer_HeightRatio[nb] = hei / bot;
+            c.rigid.Antifer_XRatio[nb] = 0.5 * (1.0 - top / bot);
+            c.rigid.XcylinderDimension[nb] = bot;
+            c.rigid.ZcylinderDimension[nb] = hei;
         }
         self.say(&[Item::R4(bot), Item::R4(hei)]);
         let (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG) = self.floating_body_inputs(nb)?;
 
-        self.c.x_cyl_min[nb] = x_BottomLeft;
-        self.c.x_cyl_max[nb] = x_BottomLeft + bot;
-        self.c.z_cyl_min[nb] = z_BottomLeft;
-        self.c.z_cyl_max[nb] = z_BottomLeft + hei;
+        self.c.rigid.x_cyl_min[nb] = x_BottomLeft;
+        self.c.rigid.x_cyl_max[nb] = x_BottomLeft + bot;
+        self.c.rigid.z_cyl_min[nb] = z_BottomLeft;
+        self.c.rigid.z_cyl_max[nb] = z_BottomLeft + hei;
         self.say_cyl_box(nb);
         Ok((xdiff_CofG, zdiff_CofG))
     }
@@ -1128,24 +1155,24 @@ impl Gen {
     fn say_cyl_box(&mut self, nb: usize) {
         self.say(&[
             Item::S("x_cyl_min, x_cyl_max    "),
-            Item::R4(self.c.x_cyl_min[nb]),
-            Item::R4(self.c.x_cyl_max[nb]),
+            Item::R4(self.c.rigid.x_cyl_min[nb]),
+            Item::R4(self.c.rigid.x_cyl_max[nb]),
         ]);
         self.say(&[
             Item::S("z_cyl_min, z_cyl_max    "),
-            Item::R4(self.c.z_cyl_min[nb]),
-            Item::R4(self.c.z_cyl_max[nb]),
+            Item::R4(self.c.rigid.z_cyl_min[nb]),
+            Item::R4(self.c.rigid.z_cyl_max[nb]),
         ]);
     }
 
     /// Antifer_Particles, grid: the columns and layers of the outline, and the sizes snapped to them.
     fn snap_antifer_to_grid(&mut self, nb: usize, dx: f64, dz_v: f64) -> Result<AntiferGrid> {
-        let bot = self.c.antiferBottom[nb];
-        let hei = self.c.antiferHeight[nb];
-        let x_cyl_min = self.c.x_cyl_min[nb];
-        let z_cyl_min = self.c.z_cyl_min[nb];
-        let XRatio = self.c.Antifer_XRatio[nb];
-        let Xdim = self.c.XcylinderDimension[nb];
+        let bot = self.c.rigid.antiferBottom[nb];
+        let hei = self.c.rigid.antiferHeight[nb];
+        let x_cyl_min = self.c.rigid.x_cyl_min[nb];
+        let z_cyl_min = self.c.rigid.z_cyl_min[nb];
+        let XRatio = self.c.rigid.Antifer_XRatio[nb];
+        let Xdim = self.c.rigid.XcylinderDimension[nb];
         let g = AntiferGrid {
             N_start_top: nint64((x_cyl_min + XRatio * bot) as f64 / dx),
             N_finish_top: nint64(((x_cyl_min + Xdim) - XRatio * bot) as f64 / dx),
@@ -1186,13 +1213,13 @@ impl Gen {
         self.say_str("Correcting antifer sizes to be integer dx & dz");
         {
             let c = &mut self.c;
-            c.antiferBottom[nb] = ((g.N_finish_bottom - g.N_start_bottom) as f64 * dx) as f32;
-            c.antiferTop[nb] = ((g.N_finish_top - g.N_start_top) as f64 * dx) as f32;
-            c.antiferHeight[nb] = ((g.L_finish - g.L_start) as f64 * dz_v) as f32;
-            c.x_cyl_min[nb] = (g.N_start_bottom as f64 * dx) as f32;
-            c.x_cyl_max[nb] = (g.N_finish_bottom as f64 * dx) as f32;
-            c.z_cyl_min[nb] = (g.L_start as f64 * dz_v) as f32;
-            c.z_cyl_max[nb] = (g.L_finish as f64 * dz_v) as f32;
+            c.rigid.antiferBottom[nb] = ((g.N_finish_bottom - g.N_start_bottom) as f64 * dx) as f32;
+            c.rigid.antiferTop[nb] = ((g.N_finish_top - g.N_start_top) as f64 * dx) as f32;
+            c.rigid.antiferHeight[nb] = ((g.L_finish - g.L_start) as f64 * dz_v) as f32;
+            c.rigid.x_cyl_min[nb] = (g.N_start_bottom as f64 * dx) as f32;
+            c.rigid.x_cyl_max[nb] = (g.N_finish_bottom as f64 * dx) as f32;
+            c.rigid.z_cyl_min[nb] = (g.L_start as f64 * dz_v) as f32;
+            c.rigid.z_cyl_max[nb] = (g.L_finish as f64 * dz_v) as f32;
         }
         self.say_cyl_box(nb);
         self.say(&[]);
@@ -1207,12 +1234,12 @@ impl Gen {
         zdiff_CofG: f32,
     ) -> (f32, f32) {
         let c = &mut self.c;
-        c.cylinderDensity[nb] = c.rho0 * c.FB_SpecificWeight[nb];
-        c.bigMass[nb] = ((c.cylinderDensity[nb] * 0.5) * c.antiferHeight[nb])
-            * (c.antiferBottom[nb] + c.antiferTop[nb]);
-        let a_temp = c.antiferTop[nb];
-        let b_temp = c.antiferBottom[nb];
-        let h_temp = c.antiferHeight[nb];
+        c.rigid.cylinderDensity[nb] = c.phys.rho0 * c.rigid.FB_SpecificWeight[nb];
+        c.rigid.bigMass[nb] = ((c.rigid.cylinderDensity[nb] * 0.5) * c.rigid.antiferHeight[nb])
+            * (c.rigid.antiferBottom[nb] + c.rigid.antiferTop[nb]);
+        let a_temp = c.rigid.antiferTop[nb];
+        let b_temp = c.rigid.antiferBottom[nb];
+        let h_temp = c.rigid.antiferHeight[nb];
         let a2_temp = powc32(a_temp, 2);
         let b2_temp = powc32(b_temp, 2);
         let h2_temp = powc32(h_temp, 2);
@@ -1226,18 +1253,22 @@ impl Gen {
             + 6.0 * ab_temp * a_temp
             + 6.0 * ab_temp * b_temp
             + 3.0 * b2_temp * b2_temp;
-        c.bigInertiaYY[nb] = c.cylinderDensity[nb] * sum / (144.0 * (a_temp + b_temp));
-        c.Antifer_CoG_Z_ratio[nb] = (2.0 * c.antiferTop[nb] + c.antiferBottom[nb])
-            / (3.0 * (c.antiferBottom[nb] + c.antiferTop[nb]));
-        let x_CoG_temp = 0.5 * c.antiferBottom[nb];
-        let z_CoG_temp = c.antiferHeight[nb] * c.Antifer_CoG_Z_ratio[nb];
-        let ang = c.body_Angle[nb];
-        c.Box_XC[nb] = c.x_cyl_min[nb] + x_CoG_temp * ang.cos() - z_CoG_temp * ang.sin();
-        c.Box_ZC[nb] = c.z_cyl_min[nb] + x_CoG_temp * ang.sin() + z_CoG_temp * ang.cos();
-        c.Box_XC[nb] += xdiff_CofG;
-        c.Box_ZC[nb] += zdiff_CofG;
+        c.rigid.bigInertiaYY[nb] = c.rigid.cylinderDensity[nb] * sum / (144.0 * (a_temp + b_temp));
+        c.rigid.Antifer_CoG_Z_ratio[nb] = (2.0 * c.rigid.antiferTop[nb]
+            + c.rigid.antiferBottom[nb])
+            / (3.0 * (c.rigid.antiferBottom[nb] + c.rigid.antiferTop[nb]));
+        let x_CoG_temp = 0.5 * c.rigid.antiferBottom[nb];
+        let z_CoG_temp = c.rigid.antiferHeight[nb] * c.rigid.Antifer_CoG_Z_ratio[nb];
+        let ang = c.rigid.body_Angle[nb];
+        c.rigid.Box_XC[nb] =
+            c.rigid.x_cyl_min[nb] + x_CoG_temp * ang.cos() - z_CoG_temp * ang.sin();
+        c.rigid.Box_ZC[nb] =
+            c.rigid.z_cyl_min[nb] + x_CoG_temp * ang.sin() + z_CoG_temp * ang.cos();
+        c.rigid.Box_XC[nb] += xdiff_CofG;
+        c.rigid.Box_ZC[nb] += zdiff_CofG;
         // Parallel axis theorem for the shifted centre of gravity.
-        c.bigInertiaYY[nb] += c.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
+        c.rigid.bigInertiaYY[nb] +=
+            c.rigid.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
         (x_CoG_temp, z_CoG_temp)
     }
 
@@ -1250,16 +1281,22 @@ impl Gen {
     ) {
         self.say(&[]);
         self.say_str("-- Generating Antifer --");
-        self.say(&[Item::S("Floating Body Number : "), Item::I(self.c.num_FB)]);
+        self.say(&[
+            Item::S("Floating Body Number : "),
+            Item::I(self.c.rigid.num_FB),
+        ]);
         self.say_str("Initial Conditions:");
         self.say(&[
             Item::S("antiferBottom  "),
-            Item::R4(self.c.antiferBottom[nb]),
+            Item::R4(self.c.rigid.antiferBottom[nb]),
         ]);
-        self.say(&[Item::S("antiferTop     "), Item::R4(self.c.antiferTop[nb])]);
+        self.say(&[
+            Item::S("antiferTop     "),
+            Item::R4(self.c.rigid.antiferTop[nb]),
+        ]);
         self.say(&[
             Item::S("antiferHeight  "),
-            Item::R4(self.c.antiferHeight[nb]),
+            Item::R4(self.c.rigid.antiferHeight[nb]),
         ]);
         let c = self.c.body_report(nb);
         self.say(&[Item::S("cylinderDensity         "), Item::R4(c.density)]);
@@ -1300,9 +1337,9 @@ impl Gen {
         dz_v: f64,
     ) {
         let (L_start, L_finish) = (g.L_start, g.L_finish);
-        let x_cyl_min = self.c.x_cyl_min[nb];
-        let z_cyl_min = self.c.z_cyl_min[nb];
-        let bot = self.c.antiferBottom[nb];
+        let x_cyl_min = self.c.rigid.x_cyl_min[nb];
+        let z_cyl_min = self.c.rigid.z_cyl_min[nb];
+        let bot = self.c.rigid.antiferBottom[nb];
         // Horizontal step of a sloping side per layer.
         let step = || g.XRatio * bot / (L_finish - L_start) as f32;
 
@@ -1398,15 +1435,15 @@ struct BodyReport {
 impl super::common::Common {
     fn body_report(&self, nb: usize) -> BodyReport {
         BodyReport {
-            density: self.cylinderDensity[nb],
-            mass: self.bigMass[nb],
-            inertia: self.bigInertiaYY[nb],
-            xc: self.Box_XC[nb],
-            zc: self.Box_ZC[nb],
-            u: self.bigU[nb],
-            w: self.bigW[nb],
-            angle: self.body_Angle[nb],
-            omega: self.bigOmega[nb],
+            density: self.rigid.cylinderDensity[nb],
+            mass: self.rigid.bigMass[nb],
+            inertia: self.rigid.bigInertiaYY[nb],
+            xc: self.rigid.Box_XC[nb],
+            zc: self.rigid.Box_ZC[nb],
+            u: self.rigid.bigU[nb],
+            w: self.rigid.bigW[nb],
+            angle: self.rigid.body_Angle[nb],
+            omega: self.rigid.bigOmega[nb],
         }
     }
 }
@@ -1431,9 +1468,9 @@ mod tests {
     /// A generator reading `input` with the state box/beach leave behind.
     fn gen(input: &str, dir: &std::path::Path, iBC: i32) -> Gen {
         let mut g = Gen::new("case.txt", input, Box::new(std::io::sink()), dir);
-        g.c.pi = 4.0 * 1f32.atan();
-        g.c.iBC = iBC;
-        g.c.rho0 = 1000.0;
+        g.c.phys.pi = 4.0 * 1f32.atan();
+        g.c.normals.iBC = iBC;
+        g.c.phys.rho0 = 1000.0;
         g
     }
 
@@ -1459,13 +1496,13 @@ mod tests {
         g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
         // L = 0..=5: one repulsive layer of six particles at x = 0.125.
         assert_eq!(nn, 16);
-        assert_eq!(g.c.X_PaddleStart_3, 0.125);
+        assert_eq!(g.c.moving.X_PaddleStart_3, 0.125);
         for k in 11..=16 {
-            assert_eq!(g.c.xp[k], 0.125f32 as f64);
-            assert_eq!(g.c.zp[k], (k - 11) as f64 * 0.02);
+            assert_eq!(g.c.part.xp[k], 0.125f32 as f64);
+            assert_eq!(g.c.part.zp[k], (k - 11) as f64 * 0.02);
         }
-        assert_eq!(g.c.iBP_Pointer_Info[11][3..], [12, 11]);
-        assert_eq!(g.c.iBP_Pointer_Info[16][3..], [16, 15]);
+        assert_eq!(g.c.normals.iBP_Pointer_Info[11][3..], [12, 11]);
+        assert_eq!(g.c.normals.iBP_Pointer_Info[16][3..], [16, 15]);
         let w = file(&g, "wavemaker");
         let lines: Vec<&str> = w.lines().collect();
         assert_eq!(lines[0], "           3");
@@ -1537,7 +1574,7 @@ mod tests {
         g.open(66, "wavemaker");
         let mut nn = 0;
         g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
-        assert_eq!(g.c.A_wavemaker[150], 149.0f32 * 0.001);
+        assert_eq!(g.c.moving.A_wavemaker[150], 149.0f32 * 0.001);
         assert_eq!(file(&g, "wavemaker").lines().count(), 11 + 4 * 150);
     }
 
@@ -1551,9 +1588,9 @@ mod tests {
         let mut nn = 0;
         g.wavemaker(&mut nn, 0.02, 0.0, 0.02, 0.0, 0.0).unwrap();
         assert_eq!(nn, 4);
-        assert_eq!(g.c.xp[1], 0.5f32 as f64 * 0.02);
-        assert_eq!(g.c.xp[2], 0.1f32 as f64);
-        assert_eq!(g.c.xp[3], 0.1f32 as f64 + 0.5f32 as f64 * 0.02);
+        assert_eq!(g.c.part.xp[1], 0.5f32 as f64 * 0.02);
+        assert_eq!(g.c.part.xp[2], 0.1f32 as f64);
+        assert_eq!(g.c.part.xp[3], 0.1f32 as f64 + 0.5f32 as f64 * 0.02);
     }
 
     #[test]

@@ -13,8 +13,8 @@ use crate::fortran::edit::{e32, i as iw};
 impl Gen {
     /// Port of normals_Calc_2D.
     pub fn normals_Calc_2D(&mut self) {
-        let nb = self.c.nb;
-        let nbf = self.c.nbf;
+        let nb = self.c.domain.nb;
+        let nbf = self.c.moving.nbf;
         if nb > 0 {
             self.c.ensure_boundary(nb as usize);
         }
@@ -22,10 +22,10 @@ impl Gen {
         for i in 1..=nb {
             let iu = i as usize;
             // The working copies are REAL(4) locals.
-            let xp_i = c.xp[iu] as f32;
-            let zp_i = c.zp[iu] as f32;
+            let xp_i = c.part.xp[iu] as f32;
+            let zp_i = c.part.zp[iu] as f32;
             let (i_minus1, i_plus1);
-            if c.iBP_Pointer_Info[iu][3] == 0 && c.iBP_Pointer_Info[iu][4] == 0 {
+            if c.normals.iBP_Pointer_Info[iu][3] == 0 && c.normals.iBP_Pointer_Info[iu][4] == 0 {
                 if i == 1 {
                     i_plus1 = i + 1;
                     i_minus1 = i;
@@ -43,14 +43,14 @@ impl Gen {
                     i_minus1 = i - 1;
                 }
             } else {
-                i_minus1 = c.iBP_Pointer_Info[iu][3];
-                i_plus1 = c.iBP_Pointer_Info[iu][4];
+                i_minus1 = c.normals.iBP_Pointer_Info[iu][3];
+                i_plus1 = c.normals.iBP_Pointer_Info[iu][4];
             }
 
             // Neighbour indices come from the generator itself; an index
             // past the particles reads as 0 like the unused slot 0.
-            let xpk = |k: i32| c.xp.get(k.max(0) as usize).copied().unwrap_or(0.0);
-            let zpk = |k: i32| c.zp.get(k.max(0) as usize).copied().unwrap_or(0.0);
+            let xpk = |k: i32| c.part.xp.get(k.max(0) as usize).copied().unwrap_or(0.0);
+            let zpk = |k: i32| c.part.zp.get(k.max(0) as usize).copied().unwrap_or(0.0);
             let (xp_previous, zp_previous, xp_next, zp_next): (f32, f32, f32, f32);
             if i == i_minus1 {
                 xp_previous = (xpk(i) - (xpk(i_plus1) - xpk(i))) as f32;
@@ -69,10 +69,10 @@ impl Gen {
                 zp_next = zpk(i_plus1) as f32;
             }
 
-            c.iBP_Pointer_Info[iu][3] = i_minus1;
-            c.iBP_Pointer_Info[iu][4] = i_plus1;
-            c.BP_xz_Data[iu][1] = c.xp[iu] as f32;
-            c.BP_xz_Data[iu][2] = c.zp[iu] as f32;
+            c.normals.iBP_Pointer_Info[iu][3] = i_minus1;
+            c.normals.iBP_Pointer_Info[iu][4] = i_plus1;
+            c.normals.BP_xz_Data[iu][1] = c.part.xp[iu] as f32;
+            c.normals.BP_xz_Data[iu][2] = c.part.zp[iu] as f32;
 
             let dxn_forward = xp_next - xp_i;
             let dzn_forward = zp_next - zp_i;
@@ -83,8 +83,8 @@ impl Gen {
             let dzn = dzn_forward + dzn_back;
             let dxn = dxn_forward + dxn_back;
             let rb = dxn * dxn + dzn * dzn;
-            c.xnb[iu] = -(dzn / rb.sqrt());
-            c.znb[iu] = dxn / rb.sqrt();
+            c.normals.xnb[iu] = -(dzn / rb.sqrt());
+            c.normals.znb[iu] = dxn / rb.sqrt();
         }
 
         self.say(&[]);
@@ -94,7 +94,7 @@ impl Gen {
 
     /// Port of normals_FileWrite_2D (writes NORMALS.init).
     pub fn normals_FileWrite_2D(&mut self) {
-        let nb = self.c.nb;
+        let nb = self.c.domain.nb;
         if nb > 0 {
             self.c.ensure_boundary(nb as usize);
         }
@@ -102,13 +102,13 @@ impl Gen {
         for i in 1..=nb {
             let iu = i as usize;
             // Rank fields of the parallel version: the particle itself and rank 0.
-            self.c.iBP_Pointer_Info[iu][1] = i;
-            self.c.iBP_Pointer_Info[iu][2] = 0;
+            self.c.normals.iBP_Pointer_Info[iu][1] = i;
+            self.c.normals.iBP_Pointer_Info[iu][2] = 0;
             let line = normals_record(
-                self.c.xnb[iu],
-                self.c.znb[iu],
-                &self.c.iBP_Pointer_Info[iu],
-                &self.c.BP_xz_Data[iu],
+                self.c.normals.xnb[iu],
+                self.c.normals.znb[iu],
+                &self.c.normals.iBP_Pointer_Info[iu],
+                &self.c.normals.BP_xz_Data[iu],
             );
             self.wr_raw(21, &line);
         }

@@ -98,8 +98,8 @@ impl Gen {
     pub(crate) fn set_bp_neighbours(&mut self, nn: i32, i_minus1: i32, i_plus1: i32) {
         let n = nn.max(0) as usize;
         self.c.ensure_boundary(n);
-        self.c.iBP_Pointer_Info[n][3] = i_minus1;
-        self.c.iBP_Pointer_Info[n][4] = i_plus1;
+        self.c.normals.iBP_Pointer_Info[n][3] = i_minus1;
+        self.c.normals.iBP_Pointer_Info[n][4] = i_plus1;
     }
 
     /// Port of wall.
@@ -183,9 +183,9 @@ impl Gen {
         // ZZinf is written to the obstacle file after the particles; it keeps
         // the last bottom computed (0 if no column was generated).
         let mut ZZinf = 0f32;
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             ZZinf = self.obstacle_two_layers(nn, &ob, iopt_kind, beta, theta)?;
-        } else if self.c.iBC == 1 {
+        } else if self.c.normals.iBC == 1 {
             let L_ini;
             (ZZinf, L_ini) = self.obstacle_sides(nn, &ob, beta, theta);
             self.obstacle_bottom_top(nn, &ob, L_ini);
@@ -213,7 +213,7 @@ impl Gen {
         self.read(&mut [Slot::I(&mut iopt_kind)], "Which kind of obstacle")?;
         self.say(&[Item::I(iopt_kind)]);
 
-        if self.c.iBC == 1 && iopt_kind == 1 {
+        if self.c.normals.iBC == 1 && iopt_kind == 1 {
             self.say(&[]);
             self.say_str("Invalid Option with Monaghan BC");
             return Err(bad_input(
@@ -286,7 +286,7 @@ impl Gen {
         let mut slope = 0f32;
         self.read(&mut [Slot::R4(&mut slope)], "obstacle slope in X direction")?;
         self.say(&[Item::R4(slope)]);
-        let pi = self.c.pi;
+        let pi = self.c.phys.pi;
         slope = slope * pi / 180.0;
 
         let valtan_inv: f32;
@@ -318,7 +318,7 @@ impl Gen {
             Nstepsz: nint64((ZZmax - ZZmin) / dz1 as f64) + 1,
             N_ini: nint64(XXmin / dx1 as f64),
             N_end: nint64(XXmax / dx1 as f64),
-            i0: nint32(self.c.vlx1 / dx1),
+            i0: nint32(self.c.domain.vlx1 / dx1),
         })
     }
 
@@ -491,15 +491,18 @@ impl Gen {
         iopt_obst: i32,
     ) -> Result<()> {
         let _ = (beta, theta, iopt_obst);
-        self.c.n_trapezoid += 1;
-        let nt = self.c.n_trapezoid.max(1) as usize;
-        while self.c.x_trapezoid.len() <= nt {
-            self.c.x_trapezoid.push([0.0; 5]);
+        self.c.domain.n_trapezoid += 1;
+        let nt = self.c.domain.n_trapezoid.max(1) as usize;
+        while self.c.domain.x_trapezoid.len() <= nt {
+            self.c.domain.x_trapezoid.push([0.0; 5]);
         }
-        while self.c.z_trapezoid.len() <= nt {
-            self.c.z_trapezoid.push([0.0; 5]);
+        while self.c.domain.z_trapezoid.len() <= nt {
+            self.c.domain.z_trapezoid.push([0.0; 5]);
         }
-        self.say(&[Item::S("Trapezoid Number = "), Item::I(self.c.n_trapezoid)]);
+        self.say(&[
+            Item::S("Trapezoid Number = "),
+            Item::I(self.c.domain.n_trapezoid),
+        ]);
 
         let prompts = [
             " Enter (x,z)-start  of trapezoid",
@@ -510,16 +513,16 @@ impl Gen {
         for (c, prompt) in prompts.iter().enumerate() {
             let c = c + 1;
             self.say_str(prompt);
-            let mut xt = self.c.x_trapezoid[nt][c];
-            let mut zt = self.c.z_trapezoid[nt][c];
+            let mut xt = self.c.domain.x_trapezoid[nt][c];
+            let mut zt = self.c.domain.z_trapezoid[nt][c];
             self.read(&mut [Slot::R4(&mut xt), Slot::R4(&mut zt)], prompt)?;
-            self.c.x_trapezoid[nt][c] = xt;
-            self.c.z_trapezoid[nt][c] = zt;
+            self.c.domain.x_trapezoid[nt][c] = xt;
+            self.c.domain.z_trapezoid[nt][c] = zt;
             self.say(&[Item::R4(xt), Item::R4(zt)]);
         }
-        let xt = self.c.x_trapezoid[nt];
-        let zt = self.c.z_trapezoid[nt];
-        let iBC = self.c.iBC;
+        let xt = self.c.domain.x_trapezoid[nt];
+        let zt = self.c.domain.z_trapezoid[nt];
+        let iBC = self.c.normals.iBC;
 
         // Positions of the last particle placed; the faces chain on from them.
         let mut x1 = 0f64;
@@ -609,7 +612,7 @@ impl Gen {
 
         self.say(&[
             Item::S("End of trapezoid, n_trapezoid= "),
-            Item::I(self.c.n_trapezoid),
+            Item::I(self.c.domain.n_trapezoid),
             Item::S(" at nn="),
             Item::I(*nn),
         ]);
@@ -623,8 +626,8 @@ mod tests {
 
     fn gen(input: &str, iBC: i32) -> Gen {
         let mut g = Gen::new("case.txt", input, Box::new(std::io::sink()), ".");
-        g.c.pi = 4.0 * 1f32.atan();
-        g.c.iBC = iBC;
+        g.c.phys.pi = 4.0 * 1f32.atan();
+        g.c.normals.iBC = iBC;
         g
     }
 
@@ -635,8 +638,8 @@ mod tests {
         g.wall(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0).unwrap();
         // k = 0..=2 and the two staggered particles below the top.
         assert_eq!(nn, 5);
-        assert_eq!(g.c.xp[2], 0.5 + 0.5f32 as f64 * 0.01);
-        assert_eq!(g.c.zp[2], 0.5f32 as f64 * 0.01);
+        assert_eq!(g.c.part.xp[2], 0.5 + 0.5f32 as f64 * 0.01);
+        assert_eq!(g.c.part.zp[2], 0.5f32 as f64 * 0.01);
     }
 
     #[test]
@@ -670,9 +673,9 @@ mod tests {
         g.obstacle(&mut nn, 0.01, 0.0, 0.01, 0.0, 0.0, 1).unwrap();
         // Two sides of three, bottom and top of four.
         assert_eq!(nn, 14);
-        assert_eq!(g.c.iBP_Pointer_Info[1][3..], [1, 2]);
-        assert_eq!(g.c.iBP_Pointer_Info[4][3..], [5, 4]);
-        assert_eq!(g.c.iBP_Pointer_Info[14][3..], [13, 14]);
+        assert_eq!(g.c.normals.iBP_Pointer_Info[1][3..], [1, 2]);
+        assert_eq!(g.c.normals.iBP_Pointer_Info[4][3..], [5, 4]);
+        assert_eq!(g.c.normals.iBP_Pointer_Info[14][3..], [13, 14]);
     }
 
     #[test]
@@ -683,9 +686,9 @@ mod tests {
         for _ in 0..3 {
             g.trapezoid(&mut nn, 0.05, 0.0, 0.05, 0.0, 0.0, 1).unwrap();
         }
-        assert_eq!(g.c.n_trapezoid, 3);
-        assert_eq!(g.c.x_trapezoid[3][4], 1.3);
-        assert_eq!(g.c.x_trapezoid[1][1], 1.0);
+        assert_eq!(g.c.domain.n_trapezoid, 3);
+        assert_eq!(g.c.domain.x_trapezoid[3][4], 1.3);
+        assert_eq!(g.c.domain.x_trapezoid[1][1], 1.0);
         // Each face: 3 grid points, each with its staggered twin.
         assert_eq!(nn, 3 * 3 * 3 * 2);
     }

@@ -284,8 +284,8 @@ impl Gen {
         rows_behind: u32,
     ) {
         let (lx, lz) = (b.0 - a.0, b.1 - a.1);
-        let n = ((lx.abs() / self.c.dpx as f64).round() as i64)
-            .max((lz.abs() / self.c.dpz as f64).round() as i64);
+        let n = ((lx.abs() / self.c.domain.dpx as f64).round() as i64)
+            .max((lz.abs() / self.c.domain.dpz as f64).round() as i64);
         self.say(&[
             Item::S(&format!("Flume piece {:<4} starts at ", name)),
             Item::I(*nn + 1),
@@ -299,7 +299,7 @@ impl Gen {
             *nn += 1;
             self.pos_veloc(*nn, a.0 + f * lx, 0.0, a.1 + f * lz, 0.0, 0.0, 0.0);
         }
-        if self.c.iBC == 2 {
+        if self.c.normals.iBC == 2 {
             // The dynamic boundary's rows behind the piece, on the side
             // away from the water (the water is on the chain's left, so
             // behind is its right), half a spacing apart and staggered as
@@ -307,8 +307,8 @@ impl Gen {
             // along), as many as [`FlumeGeometry::rows_behind`] says.
             let len = lx.hypot(lz);
             let (ox, oz) = (
-                0.5 * self.c.dpx as f64 * lz / len,
-                -0.5 * self.c.dpz as f64 * lx / len,
+                0.5 * self.c.domain.dpx as f64 * lz / len,
+                -0.5 * self.c.domain.dpz as f64 * lx / len,
             );
             for l in 1..=rows_behind {
                 // odd rows staggered, even rows over the piece's own
@@ -398,7 +398,7 @@ impl Gen {
         // water they hold. The box reaches half a spacing past the last
         // row (a spacing past the paddle). The repulsive-force walls'
         // densities play no part, and the seed's box stays as it was.
-        let reach = if self.c.iBC == 2 {
+        let reach = if self.c.normals.iBC == 2 {
             0.5 * (geo.rows_behind.max(1) + 1) as f64
         } else {
             0.0
@@ -427,7 +427,7 @@ impl Gen {
         dy: &mut f32,
         dz: &mut f64,
     ) -> Result<()> {
-        self.c.pi = 4.0f32 * 1.0f32.atan();
+        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
         self.say(&[]);
         self.say_str("--- Generating the AAU wave flume ---");
         self.say(&[]);
@@ -440,12 +440,12 @@ impl Gen {
         *dx = geo.dx;
         *dy = 0.0;
         *dz = geo.dz;
-        self.c.dpx = geo.dx as f32;
-        self.c.dpz = geo.dz as f32;
-        self.c.vlx = geo.x_end() as f32;
-        self.c.vly = 0.0;
-        self.c.vlz = geo.paddle_top as f32;
-        self.c.i_periodicOBs = [0; 4];
+        self.c.domain.dpx = geo.dx as f32;
+        self.c.domain.dpz = geo.dz as f32;
+        self.c.domain.vlx = geo.x_end() as f32;
+        self.c.domain.vly = 0.0;
+        self.c.domain.vlz = geo.paddle_top as f32;
+        self.c.domain.i_periodicOBs = [0; 4];
         let N = (geo.x_end() / geo.dx).round() as i32;
 
         let mut nn = 0;
@@ -459,7 +459,7 @@ impl Gen {
             self.set_bp_neighbours(k, m, p);
         }
         self.obstacles(&mut nn, *dx, *dy, *dz, 0.0, "inside the flume")?;
-        self.c.nbf = nn;
+        self.c.moving.nbf = nn;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
 
         self.open(66, "wavemaker");
@@ -469,29 +469,29 @@ impl Gen {
             &mut [Slot::I(&mut iw)],
             "Add wavemaker inside the flume (1=y)",
         )?;
-        self.c.iopt_wavemaker = iw;
+        self.c.moving.iopt_wavemaker = iw;
         self.wr(66, &[Item::I(iw)]);
-        while self.c.iopt_wavemaker == 1 {
+        while self.c.moving.iopt_wavemaker == 1 {
             self.wavemaker(&mut nn, *dx, *dy, *dz, 0.0, 0.0)?;
             let mut iw = 0;
             self.read(
                 &mut [Slot::I(&mut iw)],
                 "Add another wavemaker inside the flume (1=y)",
             )?;
-            self.c.iopt_wavemaker = iw;
+            self.c.moving.iopt_wavemaker = iw;
         }
         self.close(66);
         self.gates(&mut nn, *dx, *dy, *dz, 0.0, 0.0, "inside the flume")?;
         self.open(88, "Tsunami_Landslide.txt");
-        self.c.iopt_RaichlenWedge = 0;
+        self.c.moving.iopt_RaichlenWedge = 0;
         self.wr(88, &[Item::I(0)]);
         self.close(88);
         self.floating_bodies(&mut nn, 0, N, 0, *dx, *dy, dz, 0.0)?;
-        self.c.nb = nn;
+        self.c.domain.nb = nn;
         self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
 
         let e = self.Fill_part_flume(&mut nn, geo, g, expont);
-        self.c.np = nn;
+        self.c.domain.np = nn;
         self.say(&[Item::S("No of Particles"), Item::I(nn)]);
         self.correct_p_boundaries(
             expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
