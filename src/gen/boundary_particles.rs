@@ -19,14 +19,6 @@ fn height(i: i32, N0: i32, dx: f64, beta: f32, j: i32, dy: f32, theta: f32) -> f
 }
 
 impl Gen {
-    /// Record the along-wall neighbours of repulsive boundary particle `nn`.
-    fn bp_neighbours(&mut self, nn: i32, i_minus1: i32, i_plus1: i32) {
-        let n = nn as usize;
-        self.c.ensure_boundary(n);
-        self.c.normals.iBP_Pointer_Info[n][3] = i_minus1;
-        self.c.normals.iBP_Pointer_Info[n][4] = i_plus1;
-    }
-
     /// Port of boundaries_left: the wall x = x1 (column `N0`).
     pub fn boundaries_left(
         &mut self,
@@ -51,16 +43,7 @@ impl Gen {
                 let hk = height(i, N0, dx, beta, j, dy, theta) as f32;
                 let Lini = nint64(hk as f64 / dz);
                 for k in Lini..=L {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
-                        i as f64 * dx,
-                        j as f32 * dy,
-                        k as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
-                    );
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, k as f64 * dz);
                 }
             }
             // outer layer, half a cell outside and below
@@ -69,15 +52,11 @@ impl Gen {
                 let hk = height(i, N0, dx, beta, j, dy, theta) as f32;
                 let Lini = nint64(hk as f64 / dz);
                 for k in Lini..=L {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
+                    self.place_at_rest(
+                        nn,
                         (i as f32 - 0.5) as f64 * dx,
                         j as f32 * dy,
                         (k as f32 - 0.5) as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
                     );
                 }
             }
@@ -89,16 +68,7 @@ impl Gen {
                 let hk = height(i, N_start, dx, beta, j, dy, theta) as f32;
                 let L_start = nint64(hk as f64 / dz);
                 for k in L_start..=L_finish {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
-                        i as f64 * dx,
-                        j as f32 * dy,
-                        k as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
-                    );
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, k as f64 * dz);
                     // the left wall runs downwards: its i-1 neighbour is above
                     let (i_minus1, i_plus1) = if k == L_start {
                         (*nn + 1, *nn)
@@ -107,7 +77,7 @@ impl Gen {
                     } else {
                         (*nn + 1, *nn - 1)
                     };
-                    self.bp_neighbours(*nn, i_minus1, i_plus1);
+                    self.set_bp_neighbours(*nn, i_minus1, i_plus1);
                 }
             }
         }
@@ -137,16 +107,7 @@ impl Gen {
                 let hk = height(i, N0, dx, beta, j, dy, theta) as f32;
                 let Lini = nint64(hk as f64 / dz);
                 for k in Lini..=L {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
-                        i as f64 * dx,
-                        j as f32 * dy,
-                        k as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
-                    );
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, k as f64 * dz);
                 }
             }
             for j in M_start..=M_finish {
@@ -154,15 +115,11 @@ impl Gen {
                 let hk = height(i, N0, dx, beta, j, dy, theta) as f32;
                 let Lini = nint64(hk as f64 / dz);
                 for k in Lini..=L {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
+                    self.place_at_rest(
+                        nn,
                         (i as f32 + 0.5) as f64 * dx,
                         j as f32 * dy,
                         (k as f32 - 0.5) as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
                     );
                 }
             }
@@ -174,16 +131,7 @@ impl Gen {
                 let hk = height(i, N_start, dx, beta, j, dy, theta) as f32;
                 let L_start = nint64(hk as f64 / dz);
                 for k in L_start..=L_finish {
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
-                        i as f64 * dx,
-                        j as f32 * dy,
-                        k as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
-                    );
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, k as f64 * dz);
                     let (i_minus1, i_plus1) = if k == L_start {
                         (*nn, *nn + 1)
                     } else if k == L_finish {
@@ -191,7 +139,7 @@ impl Gen {
                     } else {
                         (*nn - 1, *nn + 1)
                     };
-                    self.bp_neighbours(*nn, i_minus1, i_plus1);
+                    self.set_bp_neighbours(*nn, i_minus1, i_plus1);
                 }
             }
         }
@@ -235,8 +183,7 @@ impl Gen {
             for i in N_start + 1..=N_finish {
                 for j in M_start..=M_finish {
                     let hk = height(i, N0, dx, beta, j, dy, theta);
-                    *nn += 1;
-                    self.pos_veloc(*nn, i as f64 * dx, j as f32 * dy, hk, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, hk);
                 }
             }
             if self.c.domain.i_periodicOBs[1] == 1 {
@@ -246,15 +193,11 @@ impl Gen {
             for i in N_start..=N_finish {
                 for j in 0..=M {
                     let hk = height(i, N0, dx, beta, j, dy, theta);
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
+                    self.place_at_rest(
+                        nn,
                         (i as f32 + 0.5) as f64 * dx,
                         j as f32 * dy,
                         hk - 0.5f32 as f64 * dz,
-                        0.0,
-                        0.0,
-                        0.0,
                     );
                 }
             }
@@ -271,8 +214,7 @@ impl Gen {
             for i in N_start..=N_finish {
                 for j in M_start..=M_finish {
                     let hk = height(i, N_start, dx, beta, j, dy, theta);
-                    *nn += 1;
-                    self.pos_veloc(*nn, i as f64 * dx, j as f32 * dy, hk, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, i as f64 * dx, j as f32 * dy, hk);
                     let (i_minus1, i_plus1) = if i == N_start {
                         (*nn, *nn + 1)
                     } else if i == N_finish {
@@ -280,7 +222,7 @@ impl Gen {
                     } else {
                         (*nn - 1, *nn + 1)
                     };
-                    self.bp_neighbours(*nn, i_minus1, i_plus1);
+                    self.set_bp_neighbours(*nn, i_minus1, i_plus1);
                 }
             }
         }

@@ -24,6 +24,29 @@ pub struct Extent {
     pub ZZmax: f64,
 }
 
+/// fill_part's lattice: the first and last columns, the rows across, and
+/// the block's corners as given, before they were snapped to the lattice.
+#[derive(Debug, Clone, Copy)]
+struct Lattice {
+    N_ini: i32,
+    N_end: i32,
+    Nstepsy: i32,
+    XXmin_initial: f64,
+    XXmax_initial: f32,
+    ZZmax_initial: f32,
+}
+
+/// fill_part: one column of the lattice (its index, the bed's height at
+/// its foot) and the spacing and pressure constants every particle uses.
+#[derive(Debug, Clone, Copy)]
+struct Column {
+    i: i32,
+    ZZinf: f32,
+    d: (f64, f32, f64),
+    expont: f32,
+    g: f32,
+}
+
 impl Gen {
     /// Port of fluid_particles: choose how the fluid is placed. Sets
     /// `i_correct_pb` (1 when the boundary pressures are to be made
@@ -167,6 +190,57 @@ impl Gen {
         beta: f32,
         theta: f32,
     ) -> Result<()> {
+        self.read_fill_box(e, dx, dz)?;
+
+        let N_end = nint64(e.XXmax / dx);
+        let N_ini = nint64(e.XXmin / dx);
+        let Nstepsx = nint64((e.XXmax - e.XXmin) / dx) + 1;
+        let Nstepsy = 1;
+        let Nstepsz = nint64((e.ZZmax - e.ZZmin) / dz) + 1;
+
+        // the box as given, before it is snapped to the lattice
+        let XXmin_initial: f64 = e.XXmin;
+        let XXmax_initial = e.XXmax as f32;
+        let ZZmin_initial = e.ZZmin as f32;
+        let ZZmax_initial = e.ZZmax as f32;
+        self.say(&[]);
+        self.say(&[Item::S("XXmin_initial "), Item::R8(XXmin_initial)]);
+        self.say(&[Item::S("XXmax_initial "), Item::R4(XXmax_initial)]);
+        self.say(&[Item::S("ZZmin_initial "), Item::R4(ZZmin_initial)]);
+        self.say(&[Item::S("ZZmax_initial "), Item::R4(ZZmax_initial)]);
+        self.say(&[]);
+
+        self.say_last_body_box();
+
+        self.snap_fill_box(e, [N_ini, N_end], XXmin_initial, dx, dz);
+
+        // (The original then sets the last row ten above the first on a
+        // slope; the lattice below works out its own rows.)
+        self.say_snapped_box(e, beta, [Nstepsx, Nstepsy, Nstepsz]);
+
+        let lattice = Lattice {
+            N_ini,
+            N_end,
+            Nstepsy,
+            XXmin_initial,
+            XXmax_initial,
+            ZZmax_initial,
+        };
+        self.fill_lattice(
+            nn,
+            e,
+            &lattice,
+            [dx, dy as f64, dz],
+            expont,
+            g,
+            [beta, theta],
+        )
+    }
+
+    /// fill_part's first section: the block's corners read from the case
+    /// file, checked to lie in the tank and to give a particle count the
+    /// run can hold.
+    fn read_fill_box(&mut self, e: &mut Extent, dx: f64, dz: f64) -> Result<()> {
         self.say_str(" Cube containing particles");
         self.say_str(" XMin, Xmax ??");
         self.read(
@@ -195,25 +269,44 @@ impl Gen {
             ),
             count,
         )?;
+        Ok(())
+    }
 
-        let N_end = nint64(e.XXmax / dx);
-        let N_ini = nint64(e.XXmin / dx);
-        let Nstepsx = nint64((e.XXmax - e.XXmin) / dx) + 1;
-        let Nstepsy = 1;
-        let Nstepsz = nint64((e.ZZmax - e.ZZmin) / dz) + 1;
+    /// fill_part: the block snapped to the lattice (its left side kept
+    /// where the box is off the lattice), the top no higher than the still
+    /// water, and with the repulsive-force boundary the bottom half a step
+    /// lower.
+    fn snap_fill_box(&mut self, e: &mut Extent, n: [i32; 2], XXmin_initial: f64, dx: f64, dz: f64) {
+        let [N_ini, N_end] = n;
+        e.XXmin = N_ini as f64 * dx;
+        e.XXmax = N_end as f64 * dx;
+        // undo the rounding of nint above for boxes off the lattice
+        let vnorm_mass = self.c.phys.vnorm_mass;
+        if e.XXmin > XXmin_initial + (vnorm_mass * 0.5) as f64 * dx
+            || e.XXmin < XXmin_initial + ((0.99 * vnorm_mass) * 0.5) as f64 * dx
+        {
+            e.XXmin = XXmin_initial;
+        }
 
-        // the box as given, before it is snapped to the lattice
-        let XXmin_initial: f64 = e.XXmin;
-        let XXmax_initial = e.XXmax as f32;
-        let ZZmin_initial = e.ZZmin as f32;
-        let ZZmax_initial = e.ZZmax as f32;
-        self.say(&[]);
-        self.say(&[Item::S("XXmin_initial "), Item::R8(XXmin_initial)]);
-        self.say(&[Item::S("XXmax_initial "), Item::R4(XXmax_initial)]);
-        self.say(&[Item::S("ZZmin_initial "), Item::R4(ZZmin_initial)]);
-        self.say(&[Item::S("ZZmax_initial "), Item::R4(ZZmax_initial)]);
-        self.say(&[]);
+        e.YYmin = 0.0;
+        e.YYmax = 0.0;
 
+        let L_end = nint64(e.ZZmax / dz);
+        e.ZZmax = L_end as f64 * dz;
+        let mut L_ini = nint64(e.ZZmin / dz);
+        e.ZZmin = L_ini as f64 * dz;
+        if e.ZZmax > self.c.domain.h_SWL as f64 {
+            e.ZZmax = self.c.domain.h_SWL as f64;
+        }
+        if self.c.normals.iBC == 1 {
+            L_ini -= 1;
+            e.ZZmin = (L_ini as f32 + 0.5) as f64 * dz;
+        }
+    }
+
+    /// fill_part: the corners of the last floating body, printed when there
+    /// are floating bodies.
+    fn say_last_body_box(&mut self) {
         let c = &self.c;
         if c.rigid.num_FB > 0 {
             let k = c.rigid.num_FB as usize;
@@ -229,32 +322,12 @@ impl Gen {
                 self.say(&[Item::S(s), Item::R4(v)]);
             }
         }
+    }
 
-        e.XXmin = N_ini as f64 * dx;
-        e.XXmax = N_end as f64 * dx;
-        // undo the rounding of nint above for boxes off the lattice
-        let vnorm_mass = self.c.phys.vnorm_mass;
-        if e.XXmin > XXmin_initial + (vnorm_mass * 0.5) as f64 * dx
-            || e.XXmin < XXmin_initial + ((0.99 * vnorm_mass) * 0.5) as f64 * dx
-        {
-            e.XXmin = XXmin_initial;
-        }
-
-        e.YYmin = 0.0;
-        e.YYmax = 0.0;
-
-        let mut L_end = nint64(e.ZZmax / dz);
-        e.ZZmax = L_end as f64 * dz;
-        let mut L_ini = nint64(e.ZZmin / dz);
-        e.ZZmin = L_ini as f64 * dz;
-        if e.ZZmax > self.c.domain.h_SWL as f64 {
-            e.ZZmax = self.c.domain.h_SWL as f64;
-        }
-        if self.c.normals.iBC == 1 {
-            L_ini -= 1;
-            e.ZZmin = (L_ini as f32 + 0.5) as f64 * dz;
-        }
-
+    /// fill_part: the block snapped to the lattice, the obstacle and
+    /// wavemaker choices and the lattice's point counts, printed.
+    fn say_snapped_box(&mut self, e: &Extent, beta: f32, n: [i32; 3]) {
+        let [Nstepsx, Nstepsy, Nstepsz] = n;
         self.say(&[
             Item::S("Recalculated max and min X "),
             Item::R8(e.XXmax),
@@ -287,30 +360,36 @@ impl Gen {
             Item::I(Nstepsy),
             Item::I(Nstepsz),
         ]);
-        if beta > 0.0 {
-            L_end = L_ini + 10;
-        }
-        let _ = L_end;
+    }
 
+    /// fill_part's lattice: the water particles of every column i and row
+    /// k of the snapped block that lie clear of the bed, the moving
+    /// objects, the trapezoids and the floating bodies (two per cell on the
+    /// BCC lattice), each with its hydrostatic pressure.
+    #[allow(clippy::too_many_arguments)]
+    fn fill_lattice(
+        &mut self,
+        nn: &mut i32,
+        e: &Extent,
+        lat: &Lattice,
+        d: [f64; 3],
+        expont: f32,
+        g: f32,
+        angles: [f32; 2],
+    ) -> Result<()> {
+        let [dx, dy, dz] = d;
+        let dy = dy as f32;
+        let [beta, theta] = angles;
+        let (tb, tt) = (beta.tan(), theta.tan());
+        let N_ini = lat.N_ini;
         // ZZmin_BC1 is only assigned hk at i = N_ini, where hk is 0, and only
         // when 0 < ZZmin. For ZZmin <= 0 the original reads a stack slot it
         // never wrote: in the reference build that slot holds 0 in most runs,
         // but not all (a few runs of the same case gave a tiny negative
         // value, or crashed), so 0 is the only defined reading of it.
         let mut ZZmin_BC1: f32 = 0.0;
-        // above the bed by a quarter cell, below the surface, inside the box
-        // as given (the 1.001 and 0.999 absorb round-off)
-        let ZZmax = e.ZZmax;
-        let clear = |x1: f64, z1: f64, hk2: f32| {
-            z1 > (1.001f32 * hk2) as f64 + 0.25f32 as f64 * dz
-                && z1 < 1.001f32 as f64 * ZZmax
-                && x1 > 0.999f32 as f64 * XXmin_initial
-                && x1 < (0.999f32 * XXmax_initial) as f64 + 0.5f32 as f64 * dx
-        };
-        let tb = beta.tan();
-        let tt = theta.tan();
-        for i in N_ini..=N_end {
-            for j in 1..=Nstepsy {
+        for i in N_ini..=lat.N_end {
+            for j in 1..=lat.Nstepsy {
                 let hk =
                     (((i - N_ini) as f64 * dx) * tb as f64 + ((j as f32 * dy) * tt) as f64) as f32;
                 if i == N_ini && (hk as f64) < e.ZZmin {
@@ -319,59 +398,100 @@ impl Gen {
                 // MIN keeps the lattice continuous from the first column
                 // min(ZZmin_BC1, hk) compiles to minss with hk first
                 let ZZinf = fmin(hk, ZZmin_BC1);
-                let L_ini = int64(ZZinf as f64 / dz);
-                let mut L_end = int64(e.ZZmax / dz);
-                if (L_end as f64 * dz) < ZZmax_initial as f64 {
-                    L_end += 1;
-                }
-                for k in L_ini..=L_end {
-                    let mut x1: f64 = e.XXmin + (i - N_ini) as f64 * dx;
-                    let mut y1: f32 = 0.0;
-                    let mut z1: f64 = ZZinf as f64 + (k - L_ini) as f64 * dz;
+                // the bed's height under x1 in this column
+                let bed = |x1: f64| {
+                    ((x1 - N_ini as f64 * dx) * tb as f64 + ((j as f32 * dy) * tt) as f64) as f32
+                };
+                let column = Column {
+                    i,
+                    ZZinf,
+                    d: (dx, dy, dz),
+                    expont,
+                    g,
+                };
+                self.fill_column(nn, e, lat, &column, bed)?;
+            }
+        }
+        Ok(())
+    }
 
-                    let mut i_createParticle = self.outside_moving_objects(x1, z1, dx, dz);
-                    if self.c.domain.i_obstacleShape > 1 && i_createParticle == 1 {
-                        i_createParticle = self.outside_trapezoids(x1, z1, dz);
-                    }
-                    if self.c.rigid.num_FB > 0 && i_createParticle == 1 {
-                        i_createParticle = self.outside_floating_bodies(x1, z1, dx, dz)?;
-                    }
-
-                    if i_createParticle == 1 {
-                        let hk2 = ((x1 - N_ini as f64 * dx) * tb as f64
-                            + ((j as f32 * dy) * tt) as f64)
-                            as f32;
-                        if clear(x1, z1, hk2) {
-                            *nn += 1;
-                            self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
-                            self.pressure(*nn, e.ZZmax, dx, dy, dz, expont, g);
-                        }
-
-                        if self.c.phys.lattice == 2 {
-                            // BCC: the second particle at the cell centre
-                            x1 = e.XXmin + ((i - N_ini) as f32 + 0.5) as f64 * dx;
-                            y1 = 0.0;
-                            let hk2 = ((x1 - N_ini as f64 * dx) * tb as f64
-                                + ((j as f32 * dy) * tt) as f64)
-                                as f32;
-                            z1 = ZZinf as f64 + ((k - L_ini) as f32 + 0.5) as f64 * dz;
-                            if x1 <= 1.001f32 as f64 * e.XXmax && z1 <= 1.001f32 as f64 * e.ZZmax {
-                                // Dalrymple boundaries take every BCC point,
-                                // repulsive ones only those clear of the bed
-                                if self.c.normals.iBC == 2
-                                    || (self.c.normals.iBC == 1 && clear(x1, z1, hk2))
-                                {
-                                    *nn += 1;
-                                    self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
-                                    self.pressure(*nn, e.ZZmax, dx, dy, dz, expont, g);
-                                }
-                            }
-                        }
+    /// fill_part: the rows of one lattice column, from the bed (ZZinf) to
+    /// the top of the block; `bed` gives the bed's height under a point.
+    fn fill_column(
+        &mut self,
+        nn: &mut i32,
+        e: &Extent,
+        lat: &Lattice,
+        col: &Column,
+        bed: impl Fn(f64) -> f32,
+    ) -> Result<()> {
+        let Column {
+            i,
+            ZZinf,
+            d: (dx, _, dz),
+            ..
+        } = *col;
+        let N_ini = lat.N_ini;
+        // above the bed by a quarter cell, below the surface, inside the box
+        // as given (the 1.001 and 0.999 absorb round-off)
+        let ZZmax = e.ZZmax;
+        let clear = |x1: f64, z1: f64, hk2: f32| {
+            z1 > (1.001f32 * hk2) as f64 + 0.25f32 as f64 * dz
+                && z1 < 1.001f32 as f64 * ZZmax
+                && x1 > 0.999f32 as f64 * lat.XXmin_initial
+                && x1 < (0.999f32 * lat.XXmax_initial) as f64 + 0.5f32 as f64 * dx
+        };
+        let L_ini = int64(ZZinf as f64 / dz);
+        let mut L_end = int64(e.ZZmax / dz);
+        if (L_end as f64 * dz) < lat.ZZmax_initial as f64 {
+            L_end += 1;
+        }
+        for k in L_ini..=L_end {
+            let x1: f64 = e.XXmin + (i - N_ini) as f64 * dx;
+            let z1: f64 = ZZinf as f64 + (k - L_ini) as f64 * dz;
+            if self.outside_every_object(x1, z1, dx, dz)? != 1 {
+                continue;
+            }
+            if clear(x1, z1, bed(x1)) {
+                self.water_particle(nn, x1, z1, e.ZZmax, col);
+            }
+            if self.c.phys.lattice == 2 {
+                // BCC: the second particle at the cell centre
+                let x1 = e.XXmin + ((i - N_ini) as f32 + 0.5) as f64 * dx;
+                let hk2 = bed(x1);
+                let z1 = ZZinf as f64 + ((k - L_ini) as f32 + 0.5) as f64 * dz;
+                if x1 <= 1.001f32 as f64 * e.XXmax && z1 <= 1.001f32 as f64 * e.ZZmax {
+                    // Dalrymple boundaries take every BCC point,
+                    // repulsive ones only those clear of the bed
+                    if self.c.normals.iBC == 2 || (self.c.normals.iBC == 1 && clear(x1, z1, hk2)) {
+                        self.water_particle(nn, x1, z1, e.ZZmax, col);
                     }
                 }
             }
         }
         Ok(())
+    }
+
+    /// fill_part: one water particle at rest at (x1, z1), with the
+    /// hydrostatic pressure under a surface at ZZmax.
+    fn water_particle(&mut self, nn: &mut i32, x1: f64, z1: f64, ZZmax: f64, col: &Column) {
+        let (dx, dy, dz) = col.d;
+        self.place_at_rest(nn, x1, 0.0, z1);
+        self.pressure(*nn, ZZmax, dx, dy, dz, col.expont, col.g);
+    }
+
+    /// fill_part: 1 where a water particle at (x1, z1) is clear of the
+    /// moving objects, the trapezoids and the floating bodies, each checked
+    /// only while the ones before leave it clear.
+    fn outside_every_object(&mut self, x1: f64, z1: f64, dx: f64, dz: f64) -> Result<i32> {
+        let mut i_createParticle = self.outside_moving_objects(x1, z1, dx, dz);
+        if self.c.domain.i_obstacleShape > 1 && i_createParticle == 1 {
+            i_createParticle = self.outside_trapezoids(x1, z1, dz);
+        }
+        if self.c.rigid.num_FB > 0 && i_createParticle == 1 {
+            i_createParticle = self.outside_floating_bodies(x1, z1, dx, dz)?;
+        }
+        Ok(i_createParticle)
     }
 
     /// fill_part: 1 where a water particle at (x1, z1) is clear of the
@@ -551,23 +671,8 @@ impl Gen {
         dz: f64,
         expont: f32,
     ) -> Result<()> {
-        let (mut Xcen, mut Zcen, mut Radius) = (0f64, 0f64, 0f64);
-        self.say_str(" Center of the drop: Xcen, Zcen ??");
-        self.read(
-            &mut [Slot::R8(&mut Xcen), Slot::R8(&mut Zcen)],
-            "Center of the drop: Xcen, Zcen",
-        )?;
-        self.say(&[Item::R8(Xcen), Item::R8(Zcen)]);
-        self.say_str(" Radius");
-        self.read(&mut [Slot::R8(&mut Radius)], "Radius")?;
-        self.say(&[Item::R8(Radius)]);
-        self.say_str(" Velocity in X, Z");
-        let (mut uveloc, mut wveloc) = (0f32, 0f32);
-        self.read(
-            &mut [Slot::R4(&mut uveloc), Slot::R4(&mut wveloc)],
-            "Velocity in X, Z",
-        )?;
-        self.say(&[Item::R4(uveloc), Item::R4(wveloc)]);
+        let [Xcen, Zcen, Radius, u, w] = self.read_drop()?;
+        let (uveloc, wveloc) = (u as f32, w as f32);
         let vveloc: f32 = 0.0;
 
         let XXmin = Xcen - Radius;
@@ -625,6 +730,29 @@ impl Gen {
             }
         }
         Ok(())
+    }
+
+    /// drop: its centre, radius and velocity, read and echoed (the velocity
+    /// is single precision, held exactly here).
+    fn read_drop(&mut self) -> Result<[f64; 5]> {
+        let (mut Xcen, mut Zcen, mut Radius) = (0f64, 0f64, 0f64);
+        self.say_str(" Center of the drop: Xcen, Zcen ??");
+        self.read(
+            &mut [Slot::R8(&mut Xcen), Slot::R8(&mut Zcen)],
+            "Center of the drop: Xcen, Zcen",
+        )?;
+        self.say(&[Item::R8(Xcen), Item::R8(Zcen)]);
+        self.say_str(" Radius");
+        self.read(&mut [Slot::R8(&mut Radius)], "Radius")?;
+        self.say(&[Item::R8(Radius)]);
+        self.say_str(" Velocity in X, Z");
+        let (mut uveloc, mut wveloc) = (0f32, 0f32);
+        self.read(
+            &mut [Slot::R4(&mut uveloc), Slot::R4(&mut wveloc)],
+            "Velocity in X, Z",
+        )?;
+        self.say(&[Item::R4(uveloc), Item::R4(wveloc)]);
+        Ok([Xcen, Zcen, Radius, uveloc as f64, wveloc as f64])
     }
 
     /// Port of wave: a solitary wave of amplitude A on depth D, centred at

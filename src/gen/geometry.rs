@@ -30,40 +30,14 @@ impl Gen {
         dy: &mut f32,
         dz: &mut f64,
     ) -> Result<()> {
-        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
-        self.say(&[]);
-        self.say_str("--- Generating 2-D Box ---");
-        self.say(&[]);
-
-        self.say_str(" Box dimension LX,LZ?");
-        let (mut vlx, mut vlz) = (self.c.domain.vlx, self.c.domain.vlz);
-        self.read(
-            &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
-            "Box dimension LX,LZ?",
-        )?;
-        self.c.domain.vlx = vlx;
-        self.c.domain.vlz = vlz;
-        self.say(&[Item::R4(vlx), Item::R4(vlz)]);
+        let (vlx, vlz) = self.tank_and_spacing("--- Generating 2-D Box ---", dx, dy, dz)?;
         self.c.domain.vly = 0.0;
+        let (dx, dy, dz) = (*dx, *dy, dz);
 
-        self.say_str(" Spacing dx,dz?");
-        self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
-        self.say(&[Item::R8(*dx), Item::R8(*dz)]);
-        *dy = 0.0;
-        self.check_spacing(*dx, *dz)?;
-
-        self.say_str(" Inclination of floor in X ( beta ) ?? ");
-        let mut beta_deg = 0f32;
-        self.read(
-            &mut [Slot::R4(&mut beta_deg)],
-            "Inclination of floor in X ( beta ) ??",
-        )?;
-        self.say(&[Item::R4(beta_deg)]);
-        check_slope(self, "the floor inclination beta", beta_deg)?;
-        let beta = beta_deg * self.c.phys.pi / 180.0;
+        let beta = self.read_floor_inclination()?;
         let theta: f32 = 0.0;
 
-        let N = nint64(vlx as f64 / *dx);
+        let N = nint64(vlx as f64 / dx);
         let M = 0;
         let L = nint64(vlz as f64 / *dz);
         // N1 is never set in box; only the Raichlen wedge (never built in a
@@ -78,93 +52,43 @@ impl Gen {
         ]);
         self.read_periodicity()?;
         let per = self.c.domain.i_periodicOBs;
-        if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
-            self.say(&[]);
-            self.say_str("Not a valid Periodic Boundaries Option");
-            self.say(&[]);
-            return Err(self.bad_line(format!(
-                "not a valid periodic boundaries option: {} {} {} (each must be 0 or 1)",
-                per[1], per[2], per[3]
-            )));
-        }
+        self.check_periodic_values(per)?;
 
         let mut nn = 0;
         if per[1] != 1 {
-            self.boundaries_left(&mut nn, 0, N1, M, L, *dx, *dy, *dz, beta, theta);
-            self.boundaries_right(&mut nn, 0, N, M, L, *dx, *dy, *dz, beta, theta);
+            self.boundaries_left(&mut nn, 0, N1, M, L, dx, dy, *dz, beta, theta);
+            self.boundaries_right(&mut nn, 0, N, M, L, dx, dy, *dz, beta, theta);
         }
         if per[3] != 1 {
-            self.boundaries_bottom(&mut nn, 0, N, M, L, *dx, *dy, *dz, beta, theta);
+            self.boundaries_bottom(&mut nn, 0, N, M, L, dx, dy, *dz, beta, theta);
         }
-
-        self.say_str(" Add wall inside the box (1=y)");
-        let mut iopt_addwall = 0;
-        self.read(
-            &mut [Slot::I(&mut iopt_addwall)],
-            "Add wall inside the box (1=y)",
-        )?;
-        self.say(&[Item::I(iopt_addwall)]);
-        while iopt_addwall == 1 {
-            self.wall(&mut nn, *dx, *dy, *dz, beta, theta)?;
-            self.say_str(" Add another wall inside the box (1=y)");
-            self.read(
-                &mut [Slot::I(&mut iopt_addwall)],
-                "Add another wall inside the box (1=y)",
-            )?;
-            self.say(&[Item::I(iopt_addwall)]);
-        }
-
-        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the box")?;
+        self.box_walls(&mut nn, dx, dy, *dz, beta, theta)?;
+        self.obstacles(&mut nn, dx, dy, *dz, beta, "inside the box")?;
         self.c.moving.nbf = nn;
-        let nbf = self.c.moving.nbf;
-        self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nbf)]);
-
-        self.open(66, "wavemaker");
-        self.say_str(" Add wavemaker inside the box (1=y)");
-        let mut iw = 0;
-        self.read(
-            &mut [Slot::I(&mut iw)],
-            "Add wavemaker inside the box (1=y)",
-        )?;
-        self.c.moving.iopt_wavemaker = iw;
-        self.say(&[Item::I(iw)]);
-        self.wr(66, &[Item::I(iw)]);
-        while self.c.moving.iopt_wavemaker == 1 {
-            self.say_str(" Just in Y direction");
-            self.wavemaker(&mut nn, *dx, *dy, *dz, beta, theta)?;
-            self.say_str(" Add another wavemaker inside the box (1=y)");
-            let mut iw = self.c.moving.iopt_wavemaker;
-            self.read(
-                &mut [Slot::I(&mut iw)],
-                "Add another wavemaker inside the box (1=y)",
-            )?;
-            self.c.moving.iopt_wavemaker = iw;
-            self.say(&[Item::I(iw)]);
-        }
-        self.close(66);
-
-        self.gates(&mut nn, *dx, *dy, *dz, beta, theta, "inside the box")?;
+        self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
+        self.box_wavemakers(&mut nn, dx, dy, *dz, beta, theta)?;
+        self.gates(&mut nn, dx, dy, *dz, beta, theta, "inside the box")?;
 
         self.open(88, "Tsunami_Landslide.txt");
         self.c.moving.iopt_RaichlenWedge = 0;
         self.wr(88, &[Item::I(0)]);
         self.close(88);
 
-        self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
+        self.floating_bodies(&mut nn, N1, N, M, dx, dy, dz, beta)?;
         self.c.domain.nb = nn;
-        let nb = nn;
-        self.say(&[Item::S("No of B. Particles"), Item::I(nb)]);
+        self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
 
         let mut i_correct_pb = 0;
         let mut e = Extent::default();
+        let dz = *dz;
         self.fluid_particles(
             &mut nn,
             N,
             M,
             L,
-            *dx,
-            *dy,
-            *dz,
+            dx,
+            dy,
+            dz,
             expont,
             g,
             &mut i_correct_pb,
@@ -172,50 +96,30 @@ impl Gen {
             beta,
             theta,
         )?;
-        self.c.domain.np = nn;
-        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
-        if i_correct_pb == 1 {
-            self.correct_p_boundaries(
-                expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
-            );
-        } else {
-            self.p_boundaries(*dx, *dy, *dz);
-        }
+        self.finish_pressures(nn, i_correct_pb, &e, expont, g, (dx, dy, dz));
         self.say_str("End");
         Ok(())
     }
 
-    /// Port of beach: a flat bed of length vlx1 followed by a slope of
-    /// `beta` degrees, with optional wavemaker, obstacles, gate, Raichlen
-    /// wedge, floating bodies, water on both parts and a solitary wave.
-    pub fn beach(
-        &mut self,
-        g: f32,
-        expont: f32,
-        dx: &mut f64,
-        dy: &mut f32,
-        dz: &mut f64,
-    ) -> Result<()> {
-        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
-        self.say(&[]);
-        self.say_str("--- Generating 2-D Beach ---");
-        self.say(&[]);
-        self.say_str(" Box dimension LX,LZ?");
-        let (mut vlx, mut vlz) = (self.c.domain.vlx, self.c.domain.vlz);
+    /// box: the floor's inclination, read in degrees, checked, and
+    /// returned in radians.
+    fn read_floor_inclination(&mut self) -> Result<f32> {
+        self.say_str(" Inclination of floor in X ( beta ) ?? ");
+        let mut beta_deg = 0f32;
         self.read(
-            &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
-            "Box dimension LX,LZ?",
+            &mut [Slot::R4(&mut beta_deg)],
+            "Inclination of floor in X ( beta ) ??",
         )?;
-        self.c.domain.vlx = vlx;
-        self.c.domain.vlz = vlz;
-        self.say(&[Item::R4(vlx), Item::R4(vlz)]);
+        self.say(&[Item::R4(beta_deg)]);
+        check_slope(self, "the floor inclination beta", beta_deg)?;
+        let beta = beta_deg * self.c.phys.pi / 180.0;
+        Ok(beta)
+    }
 
-        self.say_str(" Spacing dx,dz?");
-        self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
-        self.say(&[Item::R8(*dx), Item::R8(*dz)]);
-        *dy = 0.0;
-        self.check_spacing(*dx, *dz)?;
-
+    /// beach: the flat bed's length (the slope takes the rest of the tank,
+    /// vlx2) and the slope, read in degrees, checked; vlx1, vlx2 and the
+    /// slope in radians.
+    fn read_flat_bed_and_slope(&mut self) -> Result<(f32, f32, f32)> {
         self.say_str(" Length of the flat bed before beach ?? ");
         let mut vlx1 = self.c.domain.vlx1;
         self.read(
@@ -239,10 +143,145 @@ impl Gen {
         self.say(&[Item::S("beta_deg "), Item::R4(beta_deg)]);
         check_slope(self, "the beach slope beta", beta_deg)?;
         let beta = beta_deg * self.c.phys.pi / 180.0f32;
+        Ok((vlx1, v2, beta))
+    }
 
-        let N = nint64(vlx as f64 / *dx);
-        let N1 = nint64(vlx1 as f64 / *dx);
-        let _N2 = nint64(v2 as f64 / *dx);
+    /// box: the tank's size and the particle spacing, read and echoed after
+    /// the routine's title (box and beach start alike).
+    fn tank_and_spacing(
+        &mut self,
+        title: &str,
+        dx: &mut f64,
+        dy: &mut f32,
+        dz: &mut f64,
+    ) -> Result<(f32, f32)> {
+        self.c.phys.pi = 4.0f32 * 1.0f32.atan();
+        self.say(&[]);
+        self.say_str(title);
+        self.say(&[]);
+
+        self.say_str(" Box dimension LX,LZ?");
+        let (mut vlx, mut vlz) = (self.c.domain.vlx, self.c.domain.vlz);
+        self.read(
+            &mut [Slot::R4(&mut vlx), Slot::R4(&mut vlz)],
+            "Box dimension LX,LZ?",
+        )?;
+        self.c.domain.vlx = vlx;
+        self.c.domain.vlz = vlz;
+        self.say(&[Item::R4(vlx), Item::R4(vlz)]);
+
+        self.say_str(" Spacing dx,dz?");
+        self.read(&mut [Slot::R8(dx), Slot::R8(dz)], "Spacing dx,dz?")?;
+        self.say(&[Item::R8(*dx), Item::R8(*dz)]);
+        *dy = 0.0;
+        self.check_spacing(*dx, *dz)?;
+        Ok((vlx, vlz))
+    }
+
+    /// Each periodicity answer is 0 or 1 (box and beach).
+    fn check_periodic_values(&mut self, per: [i32; 4]) -> Result<()> {
+        if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
+            self.say(&[]);
+            self.say_str("Not a valid Periodic Boundaries Option");
+            self.say(&[]);
+            return Err(self.bad_line(format!(
+                "not a valid periodic boundaries option: {} {} {} (each must be 0 or 1)",
+                per[1], per[2], per[3]
+            )));
+        }
+        Ok(())
+    }
+
+    /// box: the walls inside the tank, one after another while the case
+    /// file asks for another.
+    #[allow(clippy::too_many_arguments)]
+    fn box_walls(
+        &mut self,
+        nn: &mut i32,
+        dx: f64,
+        dy: f32,
+        dz: f64,
+        beta: f32,
+        theta: f32,
+    ) -> Result<()> {
+        let mut iopt_addwall = self.ask_i(" Add wall inside the box (1=y)", 0)?;
+        while iopt_addwall == 1 {
+            self.wall(nn, dx, dy, dz, beta, theta)?;
+            iopt_addwall = self.ask_i(" Add another wall inside the box (1=y)", iopt_addwall)?;
+        }
+        Ok(())
+    }
+
+    /// box: the wavemakers, one after another while the case file asks for
+    /// another; the first answer goes to the `wavemaker` file.
+    #[allow(clippy::too_many_arguments)]
+    fn box_wavemakers(
+        &mut self,
+        nn: &mut i32,
+        dx: f64,
+        dy: f32,
+        dz: f64,
+        beta: f32,
+        theta: f32,
+    ) -> Result<()> {
+        self.open(66, "wavemaker");
+        let iw = self.ask_i(" Add wavemaker inside the box (1=y)", 0)?;
+        self.c.moving.iopt_wavemaker = iw;
+        self.wr(66, &[Item::I(iw)]);
+        while self.c.moving.iopt_wavemaker == 1 {
+            self.say_str(" Just in Y direction");
+            self.wavemaker(nn, dx, dy, dz, beta, theta)?;
+            let iw = self.c.moving.iopt_wavemaker;
+            self.c.moving.iopt_wavemaker =
+                self.ask_i(" Add another wavemaker inside the box (1=y)", iw)?;
+        }
+        self.close(66);
+        Ok(())
+    }
+
+    /// box and beach end alike: the particle count, then the boundary
+    /// particles' pressures (from the water's depth where `i_correct_pb`
+    /// is 1).
+    fn finish_pressures(
+        &mut self,
+        nn: i32,
+        i_correct_pb: i32,
+        e: &Extent,
+        expont: f32,
+        g: f32,
+        d: (f64, f32, f64),
+    ) {
+        let (dx, dy, dz) = d;
+        self.c.domain.np = nn;
+        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
+        if i_correct_pb == 1 {
+            self.correct_p_boundaries(
+                expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, dx, dy, dz,
+            );
+        } else {
+            self.p_boundaries(dx, dy, dz);
+        }
+    }
+
+    /// Port of beach: a flat bed of length vlx1 followed by a slope of
+    /// `beta` degrees, with optional wavemaker, obstacles, gate, Raichlen
+    /// wedge, floating bodies, water on both parts and a solitary wave.
+    pub fn beach(
+        &mut self,
+        g: f32,
+        expont: f32,
+        dx: &mut f64,
+        dy: &mut f32,
+        dz: &mut f64,
+    ) -> Result<()> {
+        let (vlx, vlz) = self.tank_and_spacing("--- Generating 2-D Beach ---", dx, dy, dz)?;
+        let (dx, dy) = (*dx, *dy);
+
+        let (vlx1, v2, beta) = self.read_flat_bed_and_slope()?;
+
+        let N = nint64(vlx as f64 / dx);
+        let N1 = nint64(vlx1 as f64 / dx);
+        let _N2 = nint64(v2 as f64 / dx);
         let M = 0;
         let L = nint64(vlz as f64 / *dz);
 
@@ -257,15 +296,8 @@ impl Gen {
                 "periodic boundaries in X or Z ({} {} {}) are not available for a beach",
                 per[1], per[2], per[3]
             )));
-        } else if [per[1], per[2], per[3]].iter().any(|&v| v != 0 && v != 1) {
-            self.say(&[]);
-            self.say_str("Not a valid Periodic Boundaries Option");
-            self.say(&[]);
-            return Err(self.bad_line(format!(
-                "not a valid periodic boundaries option: {} {} {} (each must be 0 or 1)",
-                per[1], per[2], per[3]
-            )));
         }
+        self.check_periodic_values(per)?;
 
         self.say(&[
             Item::S(" Dimension (pixels)"),
@@ -274,30 +306,11 @@ impl Gen {
             Item::I(L),
         ]);
         let mut nn = 0;
-
-        self.say_str(" If wavemaker will be added, left wall is not needed");
-        let mut iw = 0;
-        self.read(
-            &mut [Slot::I(&mut iw)],
-            "If wavemaker will be added, left wall is not needed",
-        )?;
+        let iw = self.ask_i(" If wavemaker will be added, left wall is not needed", 0)?;
         self.c.moving.iopt_wavemaker = iw;
-        self.say(&[Item::I(iw)]);
+        self.beach_walls(&mut nn, iw, [N1, N, M, L], (dx, dy, *dz), beta);
 
-        if per[1] != 1 && iw != 1 {
-            self.boundaries_left(&mut nn, 0, N1, M, L, *dx, *dy, *dz, 0.0, 0.0);
-        }
-        if per[1] != 1 {
-            self.boundaries_right(&mut nn, N1, N, M, L, *dx, *dy, *dz, beta, 0.0);
-        }
-        if per[3] != 1 {
-            self.boundaries_bottom(&mut nn, 0, N1, M, L, *dx, *dy, *dz, 0.0, 0.0);
-            if beta > 0.0 {
-                self.boundaries_bottom(&mut nn, N1, N, M, L, *dx, *dy, *dz, beta, 0.0);
-            }
-        }
-
-        self.obstacles(&mut nn, *dx, *dy, *dz, beta, "inside the beach")?;
+        self.obstacles(&mut nn, dx, dy, *dz, beta, "inside the beach")?;
         self.c.moving.nbf = nn;
         self.say(&[Item::S("No of B. Fixed Particles"), Item::I(nn)]);
 
@@ -307,24 +320,61 @@ impl Gen {
         let mut iopt_wavemaker_temp = iw;
         while iopt_wavemaker_temp == 1 {
             self.say_str(" Just in Y direction");
-            self.wavemaker(&mut nn, *dx, *dy, *dz, beta, 0.0)?;
-            self.say_str(" Add another wavemaker For beach (1=y)");
-            self.read(
-                &mut [Slot::I(&mut iopt_wavemaker_temp)],
-                "Add another wavemaker For beach (1=y)",
+            self.wavemaker(&mut nn, dx, dy, *dz, beta, 0.0)?;
+            iopt_wavemaker_temp = self.ask_i(
+                " Add another wavemaker For beach (1=y)",
+                iopt_wavemaker_temp,
             )?;
-            self.say(&[Item::I(iopt_wavemaker_temp)]);
         }
         self.close(66);
 
-        self.gates(&mut nn, *dx, *dy, *dz, beta, 0.0, "inside the beach")?;
+        self.gates(&mut nn, dx, dy, *dz, beta, 0.0, "inside the beach")?;
+        self.beach_wedge(&mut nn, [N1, N, M], (dx, dy, *dz), beta)?;
 
+        self.floating_bodies(&mut nn, N1, N, M, dx, dy, dz, beta)?;
+        self.c.domain.nb = nn;
+        self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
+
+        let e = self.beach_water(&mut nn, g, expont, (dx, dy, *dz), beta)?;
+        self.finish_pressures(nn, 1, &e, expont, g, (dx, dy, *dz));
+        Ok(())
+    }
+
+    /// beach: the left wall (not with a wavemaker), the right wall from the
+    /// slope's foot, the flat bed and the slope.
+    fn beach_walls(&mut self, nn: &mut i32, iw: i32, n: [i32; 4], d: (f64, f32, f64), beta: f32) {
+        let [N1, N, M, L] = n;
+        let (dx, dy, dz) = d;
+        let per = self.c.domain.i_periodicOBs;
+        if per[1] != 1 && iw != 1 {
+            self.boundaries_left(nn, 0, N1, M, L, dx, dy, dz, 0.0, 0.0);
+        }
+        if per[1] != 1 {
+            self.boundaries_right(nn, N1, N, M, L, dx, dy, dz, beta, 0.0);
+        }
+        if per[3] != 1 {
+            self.boundaries_bottom(nn, 0, N1, M, L, dx, dy, dz, 0.0, 0.0);
+            if beta > 0.0 {
+                self.boundaries_bottom(nn, N1, N, M, L, dx, dy, dz, beta, 0.0);
+            }
+        }
+    }
+
+    /// beach: the Raichlen wedge sliding down the slope, if the case file
+    /// asks for one (never with a wavemaker); the answer goes to
+    /// Tsunami_Landslide.txt.
+    fn beach_wedge(
+        &mut self,
+        nn: &mut i32,
+        n: [i32; 3],
+        d: (f64, f32, f64),
+        beta: f32,
+    ) -> Result<()> {
+        let [N1, N, M] = n;
+        let (dx, dy, dz) = d;
         self.open(88, "Tsunami_Landslide.txt");
-        self.say_str(" Add slidingWedge ?");
-        let mut irw = 0;
-        self.read(&mut [Slot::I(&mut irw)], "Add slidingWedge ?")?;
+        let irw = self.ask_i(" Add slidingWedge ?", 0)?;
         self.c.moving.iopt_RaichlenWedge = irw;
-        self.say(&[Item::I(irw)]);
         self.wr(88, &[Item::I(irw)]);
         if irw == 1 && self.c.moving.iopt_wavemaker == 1 {
             self.say_str("Cannot have Raichlen Wedge and wavemaker");
@@ -334,59 +384,35 @@ impl Gen {
             ));
         }
         if irw == 1 {
-            self.RaichlenWedge_Particles(&mut nn, N1, N, M, *dx, *dy, *dz, beta)?;
+            self.RaichlenWedge_Particles(nn, N1, N, M, dx, dy, dz, beta)?;
         }
         self.close(88);
-
-        self.floating_bodies(&mut nn, N1, N, M, *dx, *dy, dz, beta)?;
-        self.c.domain.nb = nn;
-        self.say(&[Item::S("No of B. Particles"), Item::I(nn)]);
-
-        let i_correct_pb = 1;
-        // The water box of the last region filled; with no region filled the
-        // original hands uninitialised locals to correct_p_boundaries.
-        let mut e = Extent::default();
-
-        self.say_str(" Add water in the flat region ?? (1=y)");
-        let mut i_water = 0;
-        self.read(
-            &mut [Slot::I(&mut i_water)],
-            "Add water in the flat region ?? (1=y)",
-        )?;
-        self.say(&[Item::I(i_water)]);
-        if i_water == 1 {
-            self.fill_part(&mut nn, &mut e, g, *dx, *dy, *dz, expont, 0.0, 0.0)?;
-        }
-
-        self.say_str(" Add water in the inclined region ?? (1=y)");
-        let mut i_water2 = 0;
-        self.read(
-            &mut [Slot::I(&mut i_water2)],
-            "Add water in the inclined region ?? (1=y)",
-        )?;
-        self.say(&[Item::I(i_water2)]);
-        if i_water2 == 1 {
-            self.fill_part(&mut nn, &mut e, g, *dx, *dy, *dz, expont, beta, 0.0)?;
-        }
-
-        self.say_str(" Add a solitary wave ?? (1=y)");
-        let mut i_wave = 0;
-        self.read(&mut [Slot::I(&mut i_wave)], "Add a solitary wave ?? (1=y)")?;
-        self.say(&[Item::I(i_wave)]);
-        if i_wave == 1 {
-            self.wave(&mut nn, &mut e, g, *dx, *dy, *dz, expont)?;
-        }
-
-        self.c.domain.np = nn;
-        self.say(&[Item::S("No of Particles"), Item::I(nn)]);
-        if i_correct_pb == 1 {
-            self.correct_p_boundaries(
-                expont, g, e.XXmin, e.XXmax, e.YYmin, e.YYmax, e.ZZmin, e.ZZmax, *dx, *dy, *dz,
-            );
-        } else {
-            self.p_boundaries(*dx, *dy, *dz);
-        }
         Ok(())
+    }
+
+    /// beach: water on the flat part, on the slope and a solitary wave, each
+    /// if the case file asks for it; the water box of the last one filled
+    /// (with none filled the original hands uninitialised locals on).
+    fn beach_water(
+        &mut self,
+        nn: &mut i32,
+        g: f32,
+        expont: f32,
+        d: (f64, f32, f64),
+        beta: f32,
+    ) -> Result<Extent> {
+        let (dx, dy, dz) = d;
+        let mut e = Extent::default();
+        if self.ask_i(" Add water in the flat region ?? (1=y)", 0)? == 1 {
+            self.fill_part(nn, &mut e, g, dx, dy, dz, expont, 0.0, 0.0)?;
+        }
+        if self.ask_i(" Add water in the inclined region ?? (1=y)", 0)? == 1 {
+            self.fill_part(nn, &mut e, g, dx, dy, dz, expont, beta, 0.0)?;
+        }
+        if self.ask_i(" Add a solitary wave ?? (1=y)", 0)? == 1 {
+            self.wave(nn, &mut e, g, dx, dy, dz, expont)?;
+        }
+        Ok(e)
     }
 
     /// Port of external_geometry: particles read from INI_POS_VEL in the
@@ -402,6 +428,39 @@ impl Gen {
         let expont: f32 = 0.0;
         let g: f32 = 0.0;
         let name = "INI_POS_VEL";
+        let (mut f, np, nb) = self.read_external_header(name, dx, dz)?;
+        self.read_external_particles(&mut f, np, (*dx, *dz), (expont, g))?;
+
+        // extent of the boundary
+        let mut XXmax: f64 = -1.0e10f32 as f64;
+        let mut ZZmax: f64 = -1.0e10f32 as f64;
+        let mut XXmin: f64 = 1.0e10f32 as f64;
+        let mut ZZmin: f64 = 1.0e10f32 as f64;
+        for im in 1..=nb as usize {
+            XXmax = fmax(XXmax, self.c.part.xp[im]);
+            XXmin = fmin(XXmin, self.c.part.xp[im]);
+            ZZmax = fmax(ZZmax, self.c.part.zp[im]);
+            ZZmin = fmin(ZZmin, self.c.part.zp[im]);
+        }
+        if i_correct_pb == 1 {
+            self.correct_p_boundaries(
+                expont, g, XXmin, XXmax, 0.0, 0.0, ZZmin, ZZmax, *dx, 0.0, *dz,
+            );
+        } else {
+            self.p_boundaries(*dx, *dy, *dz);
+        }
+        Ok(())
+    }
+
+    /// external_geometry: INI_POS_VEL's first records (the counts np, nb,
+    /// nbf, the spacing and the lattice), checked and kept; the file open
+    /// at the first particle, np and nb.
+    fn read_external_header(
+        &mut self,
+        name: &str,
+        dx: &mut f64,
+        dz: &mut f64,
+    ) -> Result<(crate::fortran::ListReader, i32, i32)> {
         if !self.path(name).exists() {
             return Err(Error::file(
                 name,
@@ -446,6 +505,20 @@ impl Gen {
         self.c.moving.nbf = nbf;
         self.c.phys.lattice = lattice;
         self.c.phys.vnorm_mass = if lattice == 1 { 1.0 } else { 0.5 };
+        Ok((f, np, nb))
+    }
+
+    /// external_geometry: each particle's x z u w from INI_POS_VEL, and its
+    /// hydrostatic pressure.
+    fn read_external_particles(
+        &mut self,
+        f: &mut crate::fortran::ListReader,
+        np: i32,
+        d: (f64, f64),
+        eg: (f32, f32),
+    ) -> Result<()> {
+        let (dx, dz) = d;
+        let (expont, g) = eg;
         for n in 1..=np {
             let k = n as usize;
             // grown as the records come, so a wrong count ends in a clear
@@ -466,26 +539,7 @@ impl Gen {
             self.c.part.zp[k] = z;
             self.c.part.up[k] = u;
             self.c.part.wp[k] = w;
-            self.pressure(n, z, *dx, 0.0, *dz, expont, g);
-        }
-
-        // extent of the boundary
-        let mut XXmax: f64 = -1.0e10f32 as f64;
-        let mut ZZmax: f64 = -1.0e10f32 as f64;
-        let mut XXmin: f64 = 1.0e10f32 as f64;
-        let mut ZZmin: f64 = 1.0e10f32 as f64;
-        for im in 1..=nb as usize {
-            XXmax = fmax(XXmax, self.c.part.xp[im]);
-            XXmin = fmin(XXmin, self.c.part.xp[im]);
-            ZZmax = fmax(ZZmax, self.c.part.zp[im]);
-            ZZmin = fmin(ZZmin, self.c.part.zp[im]);
-        }
-        if i_correct_pb == 1 {
-            self.correct_p_boundaries(
-                expont, g, XXmin, XXmax, 0.0, 0.0, ZZmin, ZZmax, *dx, 0.0, *dz,
-            );
-        } else {
-            self.p_boundaries(*dx, *dy, *dz);
+            self.pressure(n, z, dx, 0.0, dz, expont, g);
         }
         Ok(())
     }

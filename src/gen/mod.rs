@@ -103,6 +103,16 @@ impl Gen {
             .map_err(|m| self.bad_line(m))
     }
 
+    /// The generator's usual exchange for a whole number: the prompt on the
+    /// screen, the answer read from the case file (`v` stays where the
+    /// record leaves it null, as in a list-directed read) and echoed.
+    pub fn ask_i(&mut self, prompt: &str, mut v: i32) -> Result<i32> {
+        self.say_str(prompt);
+        self.read(&mut [Slot::I(&mut v)], prompt.trim())?;
+        self.say(&[Item::I(v)]);
+        Ok(v)
+    }
+
     /// `open(unit, file=name)`: a new, empty file.
     pub fn open(&mut self, unit: i32, name: &str) {
         if let Some((n, buf)) = self.open_units.remove(&unit) {

@@ -42,6 +42,21 @@ struct AntiferGrid {
     XRatio: f32,
 }
 
+/// RaichlenWedge_Particles: the wedge's place on the slope.
+#[derive(Debug, Clone, Copy)]
+struct WedgePlace {
+    h_SWL: f32,
+    bslope: f32,
+    x_beach_start: f32,
+    shoreline_position: f32,
+    block_top: f32,
+    block_xstart_point: f32,
+    block_xfinish_point: f32,
+    block_ystart_point: f32,
+    block_yfinish_point: f32,
+    block_zstart_point: f32,
+}
+
 impl Gen {
     /// Port of gate (unit 77 'gate' is open).
     pub fn gate(
@@ -54,6 +69,47 @@ impl Gen {
         theta: f32,
     ) -> Result<()> {
         let _ = (beta, theta);
+        let (Xwall, ZZmin, ZZmax) = self.read_gate()?;
+        let YYmax = 0f32;
+        let M_end = 0i32;
+        let M_ini = 0i32;
+
+        let L_end = nint64(ZZmax / dz);
+        let L_ini = nint64(ZZmin / dz);
+
+        self.say(&[
+            Item::I(M_end),
+            Item::I(M_ini),
+            Item::I(L_end),
+            Item::I(L_ini),
+        ]);
+        self.say(&[Item::S("Begining of gate at "), Item::I(*nn + 1)]);
+
+        self.c.moving.ngate_ini = *nn + 1;
+
+        for j in M_ini..=M_end {
+            for k in L_ini..=L_end {
+                self.place_at_rest(nn, Xwall, j as f32 * dy, k as f64 * dz);
+
+                let yj = (j as f32 + 0.5) * dy;
+                let zk = (k as f32 + 0.5) as f64 * dz;
+                if yj <= YYmax && zk <= ZZmax {
+                    self.place_at_rest(nn, Xwall + 0.5f32 as f64 * dx, yj, zk);
+                }
+            }
+        }
+
+        self.say(&[Item::S("End of gate at "), Item::I(*nn)]);
+
+        self.c.moving.ngate_end = *nn;
+
+        self.write_gate_file();
+        Ok(())
+    }
+
+    /// gate: its x, its extent in z (Xwall, ZZmin, ZZmax), read; its
+    /// velocity and start time, read into the state.
+    fn read_gate(&mut self) -> Result<(f64, f64, f64)> {
         let mut Xwall = 0f64;
         self.say_str(" Gate position in X coordinates ??");
         self.say_str(" X Wall ??");
@@ -62,8 +118,6 @@ impl Gen {
             "Gate position in X coordinates",
         )?;
         self.say(&[Item::R8(Xwall)]);
-
-        let YYmax = 0f32;
 
         let mut ZZmin = 0f64;
         let mut ZZmax = 0f64;
@@ -93,40 +147,11 @@ impl Gen {
         self.c.moving.tgate = tgate;
         self.say(&[Item::R4(tgate)]);
 
-        let M_end = 0i32;
-        let M_ini = 0i32;
+        Ok((Xwall, ZZmin, ZZmax))
+    }
 
-        let L_end = nint64(ZZmax / dz);
-        let L_ini = nint64(ZZmin / dz);
-
-        self.say(&[
-            Item::I(M_end),
-            Item::I(M_ini),
-            Item::I(L_end),
-            Item::I(L_ini),
-        ]);
-        self.say(&[Item::S("Begining of gate at "), Item::I(*nn + 1)]);
-
-        self.c.moving.ngate_ini = *nn + 1;
-
-        for j in M_ini..=M_end {
-            for k in L_ini..=L_end {
-                *nn += 1;
-                self.pos_veloc(*nn, Xwall, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
-
-                let yj = (j as f32 + 0.5) * dy;
-                let zk = (k as f32 + 0.5) as f64 * dz;
-                if yj <= YYmax && zk <= ZZmax {
-                    *nn += 1;
-                    self.pos_veloc(*nn, Xwall + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
-                }
-            }
-        }
-
-        self.say(&[Item::S("End of gate at "), Item::I(*nn)]);
-
-        self.c.moving.ngate_end = *nn;
-
+    /// gate: the `gate` file (its particles, velocity and start time).
+    fn write_gate_file(&mut self) {
         self.wr(77, &[Item::I(self.c.moving.ngate_ini)]);
         self.wr(77, &[Item::I(self.c.moving.ngate_end)]);
         self.wr(
@@ -137,7 +162,6 @@ impl Gen {
             ],
         );
         self.wr(77, &[Item::R4(self.c.moving.tgate)]);
-        Ok(())
     }
 
     /// Port of wavemaker (unit 66 'wavemaker' is open).
@@ -421,14 +445,12 @@ impl Gen {
             for k in L_start..=L_finish {
                 if k as f64 * dz > ZZmin {
                     XX_extra = self.paddle_x(k, dz);
-                    *nn += 1;
-                    self.pos_veloc(*nn, XX_extra, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, XX_extra, j as f32 * dy, k as f64 * dz);
                 }
                 let yj = (j as f32 + 0.5) * dy;
                 let zk = (k as f32 + 0.5) as f64 * dz;
                 if yj <= YYmax && zk <= ZZmax {
-                    *nn += 1;
-                    self.pos_veloc(*nn, XX_extra + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, XX_extra + 0.5f32 as f64 * dx, yj, zk);
                 }
             }
         }
@@ -446,8 +468,7 @@ impl Gen {
         for k in L_start..=L_finish {
             for j in M_start..=M_finish {
                 let XX_extra = self.paddle_x(k, dz);
-                *nn += 1;
-                self.pos_veloc(*nn, XX_extra, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+                self.place_at_rest(nn, XX_extra, j as f32 * dy, k as f64 * dz);
                 let (m, p) = if k == L_start {
                     (*nn + 1, *nn)
                 } else if k == L_finish {
@@ -504,6 +525,32 @@ impl Gen {
         beta: f32,
     ) -> Result<()> {
         let _ = N;
+        let bigDelta = self.read_wedge_block()?;
+        let w = self.place_wedge(bigDelta, beta, dx, dy, M);
+        let spacing = self.wedge_spacing(dx, dy, dz)?;
+        self.say_wedge(&w, N1, dx, spacing);
+        let nn_initial = *nn;
+        self.wedge_faces(nn, &w, spacing);
+        self.say(&[Item::S("no. of Wedge particles: "), Item::I(*nn)]);
+
+        self.wr(88, &[Item::R4(w.bslope)]);
+        self.open(87, "Benchmark_4_initialPositions.dat");
+        for i in (nn_initial + 1)..=*nn {
+            let i = i as usize;
+            let rec = format!(
+                "{}{}",
+                e64(self.c.part.xp[i], 18, 10),
+                e64(self.c.part.zp[i], 18, 10)
+            );
+            self.wr_raw(87, &rec);
+        }
+        self.close(87);
+        Ok(())
+    }
+
+    /// RaichlenWedge_Particles: the block's height above the still water,
+    /// its specific weight (read, not used) and its size.
+    fn read_wedge_block(&mut self) -> Result<f32> {
         let mut bigDelta = 0f32;
         let mut specificWeight = 0f32;
         self.say_str("Enter block-top elevation above SWL");
@@ -533,6 +580,18 @@ impl Gen {
         self.c.moving.block_width = bw;
         self.say(&[Item::R4(bl), Item::R4(bh), Item::R4(bw)]);
 
+        Ok(bigDelta)
+    }
+
+    /// RaichlenWedge_Particles: where the block sits on the slope (its
+    /// top, start and end, sideways extent), kept in the state for the
+    /// solver.
+    fn place_wedge(&mut self, bigDelta: f32, beta: f32, dx: f64, dy: f32, M: i32) -> WedgePlace {
+        let (bl, bh, bw) = (
+            self.c.moving.block_length,
+            self.c.moving.block_height,
+            self.c.moving.block_width,
+        );
         let h_SWL = self.c.domain.h_SWL;
         let bslope = beta.tan();
         let x_beach_start = ((int64(self.c.domain.vlx1 as f64 / dx) + 1) as f64 * dx) as f32;
@@ -551,6 +610,23 @@ impl Gen {
         self.c.moving.block_ystart_point = block_ystart_point;
         self.c.moving.block_yfinish_point = block_yfinish_point;
 
+        WedgePlace {
+            h_SWL,
+            bslope,
+            x_beach_start,
+            shoreline_position,
+            block_top,
+            block_xstart_point,
+            block_xfinish_point,
+            block_ystart_point,
+            block_yfinish_point,
+            block_zstart_point,
+        }
+    }
+
+    /// RaichlenWedge_Particles: the block's particle spacing (dxW, dyW,
+    /// dzW): read for a repulsive-force boundary, the fluid's otherwise.
+    fn wedge_spacing(&mut self, dx: f64, dy: f32, dz: f64) -> Result<(f64, f64, f64)> {
         let iBC = self.c.normals.iBC;
         let mut dxW = 0f64;
         let mut dzW = 0f64;
@@ -570,6 +646,24 @@ impl Gen {
             dyW = dy as f64;
             dzW = dz;
         }
+        Ok((dxW, dyW, dzW))
+    }
+
+    /// RaichlenWedge_Particles: the wedge's place and spacing, printed.
+    fn say_wedge(&mut self, w: &WedgePlace, N1: i32, dx: f64, spacing: (f64, f64, f64)) {
+        let WedgePlace {
+            h_SWL,
+            bslope,
+            x_beach_start,
+            shoreline_position,
+            block_top,
+            block_xstart_point,
+            block_xfinish_point,
+            block_ystart_point,
+            block_yfinish_point,
+            block_zstart_point,
+        } = *w;
+        let (dxW, _, dzW) = spacing;
         self.say(&[]);
         self.say_str("-- Generating Sliding Wedge --");
         self.say(&[Item::S("N1 "), Item::I(N1)]);
@@ -593,9 +687,22 @@ impl Gen {
         self.say(&[Item::S("dxW"), Item::R8(dxW)]);
         self.say(&[Item::S("dzW"), Item::R8(dzW)]);
         self.say(&[]);
+    }
 
-        let nn_initial = *nn;
-
+    /// RaichlenWedge_Particles: the particles of the block's seaward face
+    /// (face 3) and top (face 4); with the repulsive-force boundary each
+    /// linked to its neighbours, with the dynamic one each with a second,
+    /// staggered particle.
+    fn wedge_faces(&mut self, nn: &mut i32, w: &WedgePlace, spacing: (f64, f64, f64)) {
+        let (dxW, dyW, dzW) = spacing;
+        let iBC = self.c.normals.iBC;
+        let WedgePlace {
+            block_top,
+            block_xstart_point,
+            block_xfinish_point,
+            block_zstart_point,
+            ..
+        } = *w;
         // Face 3: the seaward face, a column at the first grid x past the
         // block's start, from the slope up to the block top.
         let x1 = (int64(block_xstart_point as f64 / dxW) + 1) as f32 as f64 * dxW;
@@ -613,22 +720,12 @@ impl Gen {
                 let y1 = (j as f64 * dyW) as f32;
                 let z1 = k as f64 * dzW;
                 self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
-                if iBC == 1 {
-                    let (m, p) = if k == L_start {
-                        (*nn, *nn + 1)
-                    } else if k == L_finish {
-                        (*nn - 1, *nn)
-                    } else {
-                        (*nn - 1, *nn + 1)
-                    };
-                    self.set_bp_neighbours(*nn, m, p);
-                }
+                self.side_links(*nn, k, L_start, L_finish);
                 if iBC != 1 {
                     let x2 = x1 + 0.5f32 as f64 * dxW;
                     let y2 = (y1 as f64 + 0.5f32 as f64 * dyW) as f32;
                     let z2 = z1 + 0.5f32 as f64 * dzW;
-                    *nn += 1;
-                    self.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, x2, y2, z2);
                 }
                 k += 1;
             }
@@ -644,41 +741,15 @@ impl Gen {
                 let x1 = i as f64 * dxW;
                 let y1 = (j as f64 * dyW) as f32;
                 self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
-                if iBC == 1 {
-                    let (m, p) = if k == N_start {
-                        (*nn, *nn + 1)
-                    } else if k == N_finish {
-                        (*nn - 1, *nn)
-                    } else {
-                        (*nn - 1, *nn + 1)
-                    };
-                    self.set_bp_neighbours(*nn, m, p);
-                }
+                self.side_links(*nn, k, N_start, N_finish);
                 if iBC != 1 {
                     let x2 = x1 + 0.5f32 as f64 * dxW;
                     let y2 = (y1 as f64 + 0.5f32 as f64 * dyW) as f32;
                     let z2 = z1 + 0.5f32 as f64 * dzW;
-                    *nn += 1;
-                    self.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, x2, y2, z2);
                 }
             }
         }
-
-        self.say(&[Item::S("no. of Wedge particles: "), Item::I(*nn)]);
-
-        self.wr(88, &[Item::R4(bslope)]);
-        self.open(87, "Benchmark_4_initialPositions.dat");
-        for i in (nn_initial + 1)..=*nn {
-            let i = i as usize;
-            let rec = format!(
-                "{}{}",
-                e64(self.c.part.xp[i], 18, 10),
-                e64(self.c.part.zp[i], 18, 10)
-            );
-            self.wr_raw(87, &rec);
-        }
-        self.close(87);
-        Ok(())
     }
 
     /// Port of FloatingBodies_Particles (unit 88 'Floating_Bodies.txt' is open).
@@ -857,29 +928,6 @@ impl Gen {
         self.pressure(*nn, 0.0, dx, dy, dz, 0.0, 0.0);
     }
 
-    /// Neighbour links of the particle just placed on a side running from
-    /// index `first` to `last` (repulsive boundary only).
-    fn side_links(&mut self, nn: i32, idx: i32, first: i32, last: i32) {
-        if self.c.normals.iBC == 1 {
-            let (m, p) = if idx == first {
-                (nn, nn + 1)
-            } else if idx == last {
-                (nn - 1, nn)
-            } else {
-                (nn - 1, nn + 1)
-            };
-            self.set_bp_neighbours(nn, m, p);
-        }
-    }
-
-    /// The corner particles of a side point at themselves on the open side.
-    fn close_side(&mut self, ntemp: i32, nn: i32) {
-        if self.c.normals.iBC == 1 {
-            self.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
-            self.set_bp_neighbours(nn, nn - 1, nn);
-        }
-    }
-
     /// The record of one body in `Floating_Bodies.txt`.
     fn write_floating_body(&mut self, nb: usize) {
         self.wr(88, &[Item::I(self.c.rigid.num_FB)]);
@@ -943,6 +991,38 @@ impl Gen {
         self.say(&[Item::R4(X), Item::R4(Z)]);
         let (x_BottomLeft, z_BottomLeft, xdiff_CofG, zdiff_CofG) = self.floating_body_inputs(nb)?;
 
+        self.square_mass_and_centre(
+            nb,
+            (X, Z),
+            (x_BottomLeft, z_BottomLeft),
+            (xdiff_CofG, zdiff_CofG),
+        );
+        self.say_square_body(nb, (X, Z), (xdiff_CofG, zdiff_CofG));
+        let (n, start) = self.square_extent(nb, (X, Z), (x_BottomLeft, z_BottomLeft), dx, dz_v);
+        self.square_outline(nn, nb, n, start, (dx, dy, dz_v));
+        self.c.rigid.nb_FB[nb] = *nn;
+        self.say(&[Item::S("Object number: "), Item::I(self.c.rigid.num_FB)]);
+        self.say(&[
+            Item::S("no. of Object particles: nb_FB"),
+            Item::I(self.c.rigid.nb_FB[nb]),
+        ]);
+
+        self.write_floating_body(nb);
+        Ok(())
+    }
+
+    /// FloatingSquare_Particles: the body's density, mass, moment of
+    /// inertia (about its shifted centre of gravity) and centre.
+    fn square_mass_and_centre(
+        &mut self,
+        nb: usize,
+        size: (f32, f32),
+        corner: (f32, f32),
+        shift: (f32, f32),
+    ) {
+        let (X, Z) = size;
+        let (x_BottomLeft, z_BottomLeft) = corner;
+        let (xdiff_CofG, zdiff_CofG) = shift;
         let c = &mut self.c;
         c.rigid.cylinderDensity[nb] = c.phys.rho0 * c.rigid.FB_SpecificWeight[nb];
         c.rigid.bigMass[nb] = c.rigid.cylinderDensity[nb] * (X * Z);
@@ -954,7 +1034,12 @@ impl Gen {
         // Parallel axis theorem for the shifted centre of gravity.
         c.rigid.bigInertiaYY[nb] +=
             c.rigid.bigMass[nb] * (powc32(xdiff_CofG, 2) + powc32(zdiff_CofG, 2));
+    }
 
+    /// FloatingSquare_Particles: the body's initial conditions, printed.
+    fn say_square_body(&mut self, nb: usize, size: (f32, f32), shift: (f32, f32)) {
+        let (X, Z) = size;
+        let (xdiff_CofG, zdiff_CofG) = shift;
         self.say(&[]);
         self.say_str("-- Generating Floating Body --");
         self.say(&[
@@ -985,7 +1070,21 @@ impl Gen {
             Item::R4(c.angle),
             Item::R4(c.omega),
         ]);
+    }
 
+    /// FloatingSquare_Particles: the body's box and the grid steps it
+    /// spans, printed; the steps (N_start, N_finish, L_start, L_finish) and
+    /// the first particle's place, one step below the box's corner.
+    fn square_extent(
+        &mut self,
+        nb: usize,
+        size: (f32, f32),
+        corner: (f32, f32),
+        dx: f64,
+        dz_v: f64,
+    ) -> ([i32; 4], (f32, f32)) {
+        let (X, Z) = size;
+        let (x_BottomLeft, z_BottomLeft) = corner;
         self.c.rigid.x_cyl_min[nb] = x_BottomLeft;
         self.c.rigid.x_cyl_max[nb] = x_BottomLeft + X;
         self.c.rigid.z_cyl_min[nb] = z_BottomLeft;
@@ -1017,7 +1116,7 @@ impl Gen {
             Item::I(L_finish),
         ]);
 
-        let mut x = ((N_start - 1) as f64 * dx) as f32;
+        let x = ((N_start - 1) as f64 * dx) as f32;
         let mut z = ((L_start - 1) as f64 * dz_v) as f32;
 
         if z < z_cyl_min {
@@ -1031,6 +1130,23 @@ impl Gen {
 
         self.say(&[Item::S("Initial x,z "), Item::R4(x), Item::R4(z)]);
 
+        ([N_start, N_finish, L_start, L_finish], (x, z))
+    }
+
+    /// FloatingSquare_Particles: one layer of particles round the outline,
+    /// side by side (left upwards, top rightwards, right downwards, bottom
+    /// leftwards), each side linked to its neighbours.
+    fn square_outline(
+        &mut self,
+        nn: &mut i32,
+        nb: usize,
+        n: [i32; 4],
+        start: (f32, f32),
+        d: (f64, f32, f64),
+    ) {
+        let [N_start, N_finish, L_start, L_finish] = n;
+        let (mut x, mut z) = start;
+        let (dx, dy, dz_v) = d;
         let (xc, zc) = (self.c.rigid.Box_XC[nb], self.c.rigid.Box_ZC[nb]);
 
         // Side 1: the left side, upwards.
@@ -1071,16 +1187,6 @@ impl Gen {
             self.side_links(*nn, i, N_start, N_finish);
         }
         self.close_side(ntemp, *nn);
-
-        self.c.rigid.nb_FB[nb] = *nn;
-        self.say(&[Item::S("Object number: "), Item::I(self.c.rigid.num_FB)]);
-        self.say(&[
-            Item::S("no. of Object particles: nb_FB"),
-            Item::I(self.c.rigid.nb_FB[nb]),
-        ]);
-
-        self.write_floating_body(nb);
-        Ok(())
     }
 
     /// Port of Antifer_Particles: a symmetric trapezoidal (antifer) floating

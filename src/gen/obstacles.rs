@@ -92,6 +92,12 @@ impl ObstacleBox {
 }
 
 impl Gen {
+    /// The next particle (`nn` counts it), at rest at (x1, y1, z1).
+    pub(crate) fn place_at_rest(&mut self, nn: &mut i32, x1: f64, y1: f32, z1: f64) {
+        *nn += 1;
+        self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+    }
+
     /// Store the two neighbours (i-1, i+1) of boundary particle `nn` that the
     /// repulsive-force boundary uses to build its normals
     /// (`iBP_Pointer_Info(nn,3)` and `(nn,4)`).
@@ -100,6 +106,88 @@ impl Gen {
         self.c.ensure_boundary(n);
         self.c.normals.iBP_Pointer_Info[n][3] = i_minus1;
         self.c.normals.iBP_Pointer_Info[n][4] = i_plus1;
+    }
+
+    /// Neighbour links of the particle just placed on a side running from
+    /// index `first` to `last` (repulsive boundary only).
+    pub(crate) fn side_links(&mut self, nn: i32, idx: i32, first: i32, last: i32) {
+        if self.c.normals.iBC == 1 {
+            let (m, p) = if idx == first {
+                (nn, nn + 1)
+            } else if idx == last {
+                (nn - 1, nn)
+            } else {
+                (nn - 1, nn + 1)
+            };
+            self.set_bp_neighbours(nn, m, p);
+        }
+    }
+
+    /// The corner particles of a side point at themselves on the open side.
+    pub(crate) fn close_side(&mut self, ntemp: i32, nn: i32) {
+        if self.c.normals.iBC == 1 {
+            self.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
+            self.set_bp_neighbours(nn, nn - 1, nn);
+        }
+    }
+
+    /// trapezoid: the next trapezoid's four corners (start, top start,
+    /// top finish, finish), read and echoed; its number.
+    fn read_trapezoid_corners(&mut self) -> Result<usize> {
+        self.c.domain.n_trapezoid += 1;
+        let nt = self.c.domain.n_trapezoid.max(1) as usize;
+        while self.c.domain.x_trapezoid.len() <= nt {
+            self.c.domain.x_trapezoid.push([0.0; 5]);
+        }
+        while self.c.domain.z_trapezoid.len() <= nt {
+            self.c.domain.z_trapezoid.push([0.0; 5]);
+        }
+        self.say(&[
+            Item::S("Trapezoid Number = "),
+            Item::I(self.c.domain.n_trapezoid),
+        ]);
+
+        let prompts = [
+            " Enter (x,z)-start  of trapezoid",
+            " Enter (x,z)-start  of trapezoid top",
+            " Enter (x,z)-finish of trapezoid top",
+            " Enter (x,z)-finish of trapezoid",
+        ];
+        for (c, prompt) in prompts.iter().enumerate() {
+            let c = c + 1;
+            self.say_str(prompt);
+            let mut xt = self.c.domain.x_trapezoid[nt][c];
+            let mut zt = self.c.domain.z_trapezoid[nt][c];
+            self.read(&mut [Slot::R4(&mut xt), Slot::R4(&mut zt)], prompt)?;
+            self.c.domain.x_trapezoid[nt][c] = xt;
+            self.c.domain.z_trapezoid[nt][c] = zt;
+            self.say(&[Item::R4(xt), Item::R4(zt)]);
+        }
+        Ok(nt)
+    }
+
+    /// trapezoid: one particle of a face, with its neighbour links
+    /// (repulsive-force boundary) or its staggered twin (dynamic boundary);
+    /// `ends` is the particle's index along the face and the face's first
+    /// and last.
+    fn face_particle(
+        &mut self,
+        nn: &mut i32,
+        ends: [i32; 3],
+        at: (f64, f32, f64),
+        d: (f64, f32, f64),
+    ) {
+        let [i, N_start, N_finish] = ends;
+        let (x1, y1, z1) = at;
+        let (dx, dy, dz) = d;
+        self.place_at_rest(nn, x1, y1, z1);
+        self.side_links(*nn, i, N_start, N_finish);
+        if self.c.normals.iBC != 1 {
+            let x2 = x1 + 0.5f32 as f64 * dx;
+            let y2 = y1 + 0.5 * dy;
+            let z2 = z1 + 0.5f32 as f64 * dz;
+            self.place_at_rest(nn, x2, y2, z2);
+        }
     }
 
     /// Port of wall.
@@ -142,14 +230,12 @@ impl Gen {
             let hk = (Xwall * beta.tan() as f64 + (((j as f32) * dy) * theta.tan()) as f64) as f32;
             L_ini = nint64(hk as f64 / dz);
             for k in L_ini..=L_end {
-                *nn += 1;
-                self.pos_veloc(*nn, Xwall, j as f32 * dy, k as f64 * dz, 0.0, 0.0, 0.0);
+                self.place_at_rest(nn, Xwall, j as f32 * dy, k as f64 * dz);
 
                 let yj = (j as f32 + 0.5) * dy;
                 let zk = (k as f32 + 0.5) as f64 * dz;
                 if yj <= YYmax && zk <= Zwall {
-                    *nn += 1;
-                    self.pos_veloc(*nn, Xwall + 0.5f32 as f64 * dx, yj, zk, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, Xwall + 0.5f32 as f64 * dx, yj, zk);
                 }
             }
         }
@@ -346,8 +432,7 @@ impl Gen {
                         let x1 = ob.x_at(i, k, L_ini, false);
                         let y1 = YYmin + (j - 1) as f32 * dy1;
                         let z1 = (ZZinf + (k - L_ini) as f32 * dz1) as f64;
-                        *nn += 1;
-                        self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                        self.place_at_rest(nn, x1, y1, z1);
 
                         let x1 = ob.x_at(i, k, L_ini, true);
                         let y1 = YYmin + (j as f32 - 0.5) * dy1;
@@ -357,22 +442,19 @@ impl Gen {
                             && y1 <= 1.01 * YYmax
                             && z1 <= 1.01f32 as f64 * ZZmax
                         {
-                            *nn += 1;
-                            self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                            self.place_at_rest(nn, x1, y1, z1);
                         }
                     } else if iopt_kind == 2 {
                         if i == N_ini || i == N_end || k == L_ini || k == L_end {
                             let x1 = ob.x_at(i, k, L_ini, false);
                             let y1 = YYmin + (j - 1) as f32 * dy1;
                             let z1 = (ZZinf + (k - L_ini) as f32 * dz1) as f64;
-                            *nn += 1;
-                            self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                            self.place_at_rest(nn, x1, y1, z1);
 
                             let x1 = ob.x_at(i, k, L_ini, true);
                             let y1 = YYmin + (j as f32 - 0.5) * dy1;
                             let z1 = (ZZinf + ((k - L_ini) as f32 - 0.5) * dz1) as f64;
-                            *nn += 1;
-                            self.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
+                            self.place_at_rest(nn, x1, y1, z1);
                         }
                     } else {
                         self.say_str(" Not a valid option");
@@ -491,80 +573,12 @@ impl Gen {
         iopt_obst: i32,
     ) -> Result<()> {
         let _ = (beta, theta, iopt_obst);
-        self.c.domain.n_trapezoid += 1;
-        let nt = self.c.domain.n_trapezoid.max(1) as usize;
-        while self.c.domain.x_trapezoid.len() <= nt {
-            self.c.domain.x_trapezoid.push([0.0; 5]);
-        }
-        while self.c.domain.z_trapezoid.len() <= nt {
-            self.c.domain.z_trapezoid.push([0.0; 5]);
-        }
-        self.say(&[
-            Item::S("Trapezoid Number = "),
-            Item::I(self.c.domain.n_trapezoid),
-        ]);
-
-        let prompts = [
-            " Enter (x,z)-start  of trapezoid",
-            " Enter (x,z)-start  of trapezoid top",
-            " Enter (x,z)-finish of trapezoid top",
-            " Enter (x,z)-finish of trapezoid",
-        ];
-        for (c, prompt) in prompts.iter().enumerate() {
-            let c = c + 1;
-            self.say_str(prompt);
-            let mut xt = self.c.domain.x_trapezoid[nt][c];
-            let mut zt = self.c.domain.z_trapezoid[nt][c];
-            self.read(&mut [Slot::R4(&mut xt), Slot::R4(&mut zt)], prompt)?;
-            self.c.domain.x_trapezoid[nt][c] = xt;
-            self.c.domain.z_trapezoid[nt][c] = zt;
-            self.say(&[Item::R4(xt), Item::R4(zt)]);
-        }
+        let nt = self.read_trapezoid_corners()?;
         let xt = self.c.domain.x_trapezoid[nt];
         let zt = self.c.domain.z_trapezoid[nt];
-        let iBC = self.c.normals.iBC;
-
         // Positions of the last particle placed; the faces chain on from them.
         let mut x1 = 0f64;
         let mut z1 = 0f64;
-
-        // One particle of a face, its neighbour links (repulsive boundary) or
-        // its staggered twin (Dalrymple boundary).
-        let face_particle = |g: &mut Gen,
-                             nn: &mut i32,
-                             i: i32,
-                             N_start: i32,
-                             N_finish: i32,
-                             x1: f64,
-                             y1: f32,
-                             z1: f64| {
-            *nn += 1;
-            g.pos_veloc(*nn, x1, y1, z1, 0.0, 0.0, 0.0);
-            if iBC == 1 {
-                let (m, p) = if i == N_start {
-                    (*nn, *nn + 1)
-                } else if i == N_finish {
-                    (*nn - 1, *nn)
-                } else {
-                    (*nn - 1, *nn + 1)
-                };
-                g.set_bp_neighbours(*nn, m, p);
-            }
-            if iBC != 1 {
-                let x2 = x1 + 0.5f32 as f64 * dx;
-                let y2 = y1 + 0.5 * dy;
-                let z2 = z1 + 0.5f32 as f64 * dz;
-                *nn += 1;
-                g.pos_veloc(*nn, x2, y2, z2, 0.0, 0.0, 0.0);
-            }
-        };
-        // The corner particles of a face point at themselves on the open side.
-        let close_face = |g: &mut Gen, ntemp: i32, nn: i32| {
-            if iBC == 1 {
-                g.set_bp_neighbours(ntemp + 1, ntemp + 1, ntemp + 2);
-                g.set_bp_neighbours(nn, nn - 1, nn);
-            }
-        };
 
         // Face 1: the up-slope.
         let y1 = 0f32;
@@ -575,13 +589,13 @@ impl Gen {
         for i in N_start..=N_finish {
             x1 = i as f64 * dx;
             z1 = zt[1] as f64 + (x1 - xt[1] as f64) * trapezoid_slope1 as f64;
-            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+            self.face_particle(nn, [i, N_start, N_finish], (x1, y1, z1), (dx, dy, dz));
             if i == N_start {
                 self.say(&[Item::S("Start of Trap, x1,z1 "), Item::R8(x1), Item::R8(z1)]);
             }
         }
         let z_lastPoint = z1 as f32;
-        close_face(self, ntemp, *nn);
+        self.close_side(ntemp, *nn);
 
         // Face 2: the flat top, at the height the up-slope ended.
         let N_start = nint64(xt[2] as f64 / dx);
@@ -590,10 +604,10 @@ impl Gen {
         let ntemp = *nn;
         for i in N_start..=N_finish {
             x1 = i as f64 * dx;
-            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+            self.face_particle(nn, [i, N_start, N_finish], (x1, y1, z1), (dx, dy, dz));
         }
         let x_TopFinish = x1 as f32;
-        close_face(self, ntemp, *nn);
+        self.close_side(ntemp, *nn);
 
         // Face 3: the down-slope, starting from the end of the top.
         let N_start = nint64(xt[3] as f64 / dx);
@@ -605,9 +619,9 @@ impl Gen {
         for i in N_start..=N_finish {
             x1 = i as f64 * dx;
             z1 = z_lastPoint as f64 + (x1 - x_TopFinish as f64) * trapezoid_slope1 as f64;
-            face_particle(self, nn, i, N_start, N_finish, x1, y1, z1);
+            self.face_particle(nn, [i, N_start, N_finish], (x1, y1, z1), (dx, dy, dz));
         }
-        close_face(self, ntemp, *nn);
+        self.close_side(ntemp, *nn);
         self.say(&[Item::S("End of Trap, x1,z1 "), Item::R8(x1), Item::R8(z1)]);
 
         self.say(&[

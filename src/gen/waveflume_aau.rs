@@ -296,8 +296,7 @@ impl Gen {
         let stop = if last { n } else { n - 1 };
         for k in 0..=stop {
             let f = k as f64 / n as f64;
-            *nn += 1;
-            self.pos_veloc(*nn, a.0 + f * lx, 0.0, a.1 + f * lz, 0.0, 0.0, 0.0);
+            self.place_at_rest(nn, a.0 + f * lx, 0.0, a.1 + f * lz);
         }
         if self.c.normals.iBC == 2 {
             // The dynamic boundary's rows behind the piece, on the side
@@ -319,15 +318,11 @@ impl Gen {
                 };
                 for k in 0..count {
                     let f = (k as f64 + half) / n as f64;
-                    *nn += 1;
-                    self.pos_veloc(
-                        *nn,
+                    self.place_at_rest(
+                        nn,
                         a.0 + f * lx + ox * l as f64,
                         0.0,
                         a.1 + f * lz + oz * l as f64,
-                        0.0,
-                        0.0,
-                        0.0,
                     );
                 }
             }
@@ -380,8 +375,7 @@ impl Gen {
             for k in 0..nk {
                 let z = geo.dz + k as f64 * dzw;
                 if geo.Cutaway(x, z) {
-                    *nn += 1;
-                    self.pos_veloc(*nn, x, 0.0, z, 0.0, 0.0, 0.0);
+                    self.place_at_rest(nn, x, 0.0, z);
                     // mass rho dx dzw: the particle's volume is its cell
                     self.pressure(*nn, geo.depth, dx, 0.0, dzw, expont, g);
                 }

@@ -2,6 +2,8 @@
 //! frame), NORMALS.init, the moving-object files, the kernel constants and
 //! the cell grid.
 
+use super::common::{Cells, Kern, Moving, Particles, Physics};
+use super::output::Io;
 use super::parameters::Options;
 use super::real::Real;
 use super::Sph;
@@ -11,6 +13,179 @@ use crate::fortran::listread::{fixed_fields, parse_int, parse_real};
 use crate::fortran::listwrite::Item;
 use crate::fortran::{ListReader, Slot};
 use crate::inputs::File;
+
+/// domain_and_cell_grid's stop for a grid too large for the memory limit
+/// or for the solver's indices, naming the particle that stretches it (the
+/// extreme, farther from 0, of the axis with more cells).
+fn grid_too_large<X: Real>(
+    part: &Particles<X>,
+    cells: &Cells,
+    phys: &Physics,
+    kern: &Kern,
+    cells_bytes: u64,
+) -> Result<()> {
+    let ext = |f: &dyn Fn(usize) -> f64, max: bool| {
+        (1..=phys.np as usize)
+            .max_by(|&a, &b| {
+                let o = f(a).total_cmp(&f(b));
+                if max {
+                    o
+                } else {
+                    o.reverse()
+                }
+            })
+            .unwrap_or(1)
+    };
+    let ix = ext(&|i| part.xp[i].dble(), true);
+    let jx = ext(&|i| part.xp[i].dble(), false);
+    let iz = ext(&|i| part.zp[i].dble(), true);
+    let jz = ext(&|i| part.zp[i].dble(), false);
+    // The axis with more cells, and its extreme farther from 0.
+    let (ext_i, axis, v) = if cells.ncx >= cells.ncz {
+        let i = if part.xp[ix].dble().abs() >= part.xp[jx].dble().abs() {
+            ix
+        } else {
+            jx
+        };
+        (i, "x", part.xp[i].dble())
+    } else {
+        let i = if part.zp[iz].dble().abs() >= part.zp[jz].dble().abs() {
+            iz
+        } else {
+            jz
+        };
+        (i, "z", part.zp[i].dble())
+    };
+    let what = format!(
+        "{} = {:e} (particle {}) makes the cell grid {} x {} cells of 2h = {:e}, which",
+        axis,
+        v,
+        ext_i,
+        cells.ncx,
+        cells.ncz,
+        2.0 * kern.h
+    );
+    if cells.ncx.max(0) as u64 * cells.ncz.max(0) as u64 > i32::MAX as u64 {
+        return Err(Error::at(
+            "IPART",
+            ext_i,
+            format!(
+                "{} would need about {} and is more cells than the solver can index",
+                what,
+                super::limits::human(cells_bytes)
+            ),
+        ));
+    }
+    super::limits::check("IPART", Some(ext_i), cells_bytes, &what)
+}
+
+/// getdata's constants of the Gaussian kernel (kernel_gaussian_2D), the
+/// filter's kernel value at 0 (`adh`) and, where the original logs it, 1/W(dx).
+fn gaussian_constants(kern: &mut Kern, adh: &mut f32, pi: f32, io: &mut Io) -> Result<()> {
+    let gauss = 1.0f32;
+    let gauss2 = gauss * gauss;
+    kern.a1 = 1.0 / pi;
+    kern.a2 = kern.a1 / (kern.h * kern.h);
+    kern.aa = kern.a1 / (kern.h * kern.h * kern.h);
+    *adh = kern.a2;
+    kern.f1 = -2.0 * kern.aa / gauss2;
+    io.log(&[Item::S("Gaussian kernel")])?;
+    io.log(&[Item::R4(kern.a2), Item::R4(kern.f1)])?;
+    let deltap2 = 0.5f32;
+    let Wdeltap = kern.a2 * (-deltap2 / gauss2).exp();
+    kern.od_Wdeltap = 1.0 / Wdeltap;
+    io.log(&[Item::R4(kern.od_Wdeltap)])?;
+    Ok(())
+}
+
+/// getdata's constants of the quadratic kernel, the filter's kernel value at 0
+/// (`adh`) and, where the original logs it, 1/W(dx).
+fn quadratic_constants(kern: &mut Kern, adh: &mut f32, pi: f32, io: &mut Io) -> Result<()> {
+    kern.a1 = 10.0 / (pi * 7.0);
+    kern.a2 = kern.a1 / kern.h2;
+    kern.aa = kern.a1 / (kern.h2 * kern.h);
+    kern.b1 = 21.0 * kern.a2 / 20.0;
+    kern.e1 = 21.0 * kern.aa / 20.0;
+    *adh = kern.b1;
+    io.log(&[Item::S("Quadratic Kernel"), Item::R4(kern.aa)])?;
+    io.log(&[Item::S("b1,e1 "), Item::R4(kern.b1), Item::R4(kern.e1)])?;
+    Ok(())
+}
+
+/// getdata's constants of the cubic spline, the filter's kernel value at 0
+/// (`adh`) and, where the original logs it, 1/W(dx).
+fn cubic_constants(kern: &mut Kern, adh: &mut f32, pi: f32, io: &mut Io) -> Result<()> {
+    kern.a1 = 10.0 / (pi * 7.0);
+    kern.a2 = kern.a1 / kern.h2;
+    kern.aa = kern.a1 / (kern.h2 * kern.h);
+    *adh = kern.a2;
+    kern.a24 = 0.25 * kern.a2;
+    kern.c1 = -3.0 * kern.aa;
+    kern.d1 = 9.0 * kern.aa / 4.0;
+    kern.c2 = -3.0 * kern.aa / 4.0;
+    io.log(&[
+        Item::S("cubic spline"),
+        Item::R4(kern.aa),
+        Item::R4(kern.a24),
+    ])?;
+    io.log(&[Item::R4(kern.c1), Item::R4(kern.a2), Item::R4(kern.d1)])?;
+    let deltap = 1.0f32 / 1.5;
+    let Wdeltap = kern.a2 * (1.0 - 1.5 * deltap * deltap + 0.75 * deltap * deltap * deltap);
+    kern.od_Wdeltap = 1.0 / Wdeltap;
+    io.log(&[Item::R4(kern.od_Wdeltap)])?;
+    Ok(())
+}
+
+/// getdata's constants of the Wendland kernel, the filter's kernel value at 0
+/// (`adh`) and, where the original logs it, 1/W(dx).
+fn wendland_constants(kern: &mut Kern, adh: &mut f32, io: &mut Io) -> Result<()> {
+    kern.Awen = 0.557 / kern.h2;
+    kern.Bwen = -2.7852 / (kern.h2 * kern.h);
+    *adh = kern.Awen;
+    io.log(&[Item::S("Wendland kernel")])?;
+    io.log(&[Item::R4(kern.Awen), Item::R4(kern.Bwen)])?;
+    let deltap = 0.5f32;
+    // (1-deltap*0.5)**4.0 is a real exponent: powf.
+    let Wdeltap = kern.Awen
+        * crate::fortran::intrinsics::powr32(1.0 - deltap * 0.5, 4.0)
+        * (2.0 * deltap + 1.0);
+    kern.od_Wdeltap = 1.0 / Wdeltap;
+    io.log(&[Item::R4(kern.od_Wdeltap)])?;
+    Ok(())
+}
+
+/// The wavemaker file's Nfreq wave components (amplitude, period, phase,
+/// start time), read into 1-based tables.
+fn read_wave_components(
+    r: &mut crate::inputs::Reader,
+    moving: &mut Moving,
+    nf: usize,
+) -> Result<()> {
+    // Index 0 is unused (the Fortran arrays start at 1); the tables
+    // grow as the records are read, so a wrong, huge Nfreq ends as a
+    // short-file error, not as an attempt to reserve the memory.
+    for v in [
+        &mut moving.A_wavemaker,
+        &mut moving.Period,
+        &mut moving.phase,
+        &mut moving.twinitial,
+    ] {
+        v.clear();
+        v.push(0.0);
+    }
+    for _ in 1..=nf {
+        let (mut a, mut per, mut ph, mut tw) = (0f32, 0f32, 0f32, 0f32);
+        r.read(&mut [Slot::R4(&mut a)], "A_wavemaker")?;
+        r.read(&mut [Slot::R4(&mut per)], "Period")?;
+        r.read(&mut [Slot::R4(&mut ph)], "phase")?;
+        r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
+        moving.A_wavemaker.push(a);
+        moving.Period.push(per);
+        moving.phase.push(ph);
+        moving.twinitial.push(tw);
+    }
+    Ok(())
+}
 
 impl<X: Real> Sph<X> {
     fn open_input(&self, name: &str) -> Result<ListReader> {
@@ -408,72 +583,12 @@ impl<X: Real> Sph<X> {
         c.kern.h2 = c.kern.h * c.kern.h;
         c.kern.fourh2 = 4.0 * c.kern.h2;
 
-        let pi = c.kern.pi;
+        let (pi, adh) = (c.kern.pi, &mut c.filter.adh);
         match c.phys.i_kernel {
-            1 => {
-                let gauss = 1.0f32;
-                let gauss2 = gauss * gauss;
-                c.kern.a1 = 1.0 / pi;
-                c.kern.a2 = c.kern.a1 / (c.kern.h * c.kern.h);
-                c.kern.aa = c.kern.a1 / (c.kern.h * c.kern.h * c.kern.h);
-                c.filter.adh = c.kern.a2;
-                c.kern.f1 = -2.0 * c.kern.aa / gauss2;
-                io.log(&[Item::S("Gaussian kernel")])?;
-                io.log(&[Item::R4(c.kern.a2), Item::R4(c.kern.f1)])?;
-                let deltap2 = 0.5f32;
-                let Wdeltap = c.kern.a2 * (-deltap2 / gauss2).exp();
-                c.kern.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
-            }
-            2 => {
-                c.kern.a1 = 10.0 / (pi * 7.0);
-                c.kern.a2 = c.kern.a1 / c.kern.h2;
-                c.kern.aa = c.kern.a1 / (c.kern.h2 * c.kern.h);
-                c.kern.b1 = 21.0 * c.kern.a2 / 20.0;
-                c.kern.e1 = 21.0 * c.kern.aa / 20.0;
-                c.filter.adh = c.kern.b1;
-                io.log(&[Item::S("Quadratic Kernel"), Item::R4(c.kern.aa)])?;
-                io.log(&[Item::S("b1,e1 "), Item::R4(c.kern.b1), Item::R4(c.kern.e1)])?;
-            }
-            3 => {
-                c.kern.a1 = 10.0 / (pi * 7.0);
-                c.kern.a2 = c.kern.a1 / c.kern.h2;
-                c.kern.aa = c.kern.a1 / (c.kern.h2 * c.kern.h);
-                c.filter.adh = c.kern.a2;
-                c.kern.a24 = 0.25 * c.kern.a2;
-                c.kern.c1 = -3.0 * c.kern.aa;
-                c.kern.d1 = 9.0 * c.kern.aa / 4.0;
-                c.kern.c2 = -3.0 * c.kern.aa / 4.0;
-                io.log(&[
-                    Item::S("cubic spline"),
-                    Item::R4(c.kern.aa),
-                    Item::R4(c.kern.a24),
-                ])?;
-                io.log(&[
-                    Item::R4(c.kern.c1),
-                    Item::R4(c.kern.a2),
-                    Item::R4(c.kern.d1),
-                ])?;
-                let deltap = 1.0f32 / 1.5;
-                let Wdeltap =
-                    c.kern.a2 * (1.0 - 1.5 * deltap * deltap + 0.75 * deltap * deltap * deltap);
-                c.kern.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
-            }
-            5 => {
-                c.kern.Awen = 0.557 / c.kern.h2;
-                c.kern.Bwen = -2.7852 / (c.kern.h2 * c.kern.h);
-                c.filter.adh = c.kern.Awen;
-                io.log(&[Item::S("Wendland kernel")])?;
-                io.log(&[Item::R4(c.kern.Awen), Item::R4(c.kern.Bwen)])?;
-                let deltap = 0.5f32;
-                // (1-deltap*0.5)**4.0 is a real exponent: powf.
-                let Wdeltap = c.kern.Awen
-                    * crate::fortran::intrinsics::powr32(1.0 - deltap * 0.5, 4.0)
-                    * (2.0 * deltap + 1.0);
-                c.kern.od_Wdeltap = 1.0 / Wdeltap;
-                io.log(&[Item::R4(c.kern.od_Wdeltap)])?;
-            }
+            1 => gaussian_constants(&mut c.kern, adh, pi, io)?,
+            2 => quadratic_constants(&mut c.kern, adh, pi, io)?,
+            3 => cubic_constants(&mut c.kern, adh, pi, io)?,
+            5 => wendland_constants(&mut c.kern, adh, io)?,
             _ => unreachable!("kernel validated by Options::select"),
         }
 
@@ -668,59 +783,7 @@ impl<X: Real> Sph<X> {
         let cells_bytes = cells.saturating_mul(super::limits::BYTES_PER_CELL);
         let too_many = cells > i32::MAX as u64;
         if too_many || super::limits::check("", None, cells_bytes, "").is_err() {
-            let ext = |f: &dyn Fn(usize) -> f64, max: bool| {
-                (1..=c.phys.np as usize)
-                    .max_by(|&a, &b| {
-                        let o = f(a).total_cmp(&f(b));
-                        if max {
-                            o
-                        } else {
-                            o.reverse()
-                        }
-                    })
-                    .unwrap_or(1)
-            };
-            let ix = ext(&|i| c.part.xp[i].dble(), true);
-            let jx = ext(&|i| c.part.xp[i].dble(), false);
-            let iz = ext(&|i| c.part.zp[i].dble(), true);
-            let jz = ext(&|i| c.part.zp[i].dble(), false);
-            // The axis with more cells, and its extreme farther from 0.
-            let (ext_i, axis, v) = if c.cells.ncx >= c.cells.ncz {
-                let i = if c.part.xp[ix].dble().abs() >= c.part.xp[jx].dble().abs() {
-                    ix
-                } else {
-                    jx
-                };
-                (i, "x", c.part.xp[i].dble())
-            } else {
-                let i = if c.part.zp[iz].dble().abs() >= c.part.zp[jz].dble().abs() {
-                    iz
-                } else {
-                    jz
-                };
-                (i, "z", c.part.zp[i].dble())
-            };
-            let what = format!(
-                "{} = {:e} (particle {}) makes the cell grid {} x {} cells of 2h = {:e}, which",
-                axis,
-                v,
-                ext_i,
-                c.cells.ncx,
-                c.cells.ncz,
-                2.0 * c.kern.h
-            );
-            if too_many {
-                return Err(Error::at(
-                    "IPART",
-                    ext_i,
-                    format!(
-                        "{} would need about {} and is more cells than the solver can index",
-                        what,
-                        super::limits::human(cells_bytes)
-                    ),
-                ));
-            }
-            return super::limits::check("IPART", Some(ext_i), cells_bytes, &what);
+            return grid_too_large(&c.part, &c.cells, &c.phys, &c.kern, cells_bytes);
         }
         c.cells.nct = c.cells.ncx * c.cells.ncz;
         if c.cells.ncx < 1 || c.cells.ncz < 1 {
@@ -1100,29 +1163,7 @@ impl<X: Real> Sph<X> {
                 c.phys.np,
             )?;
             let nf = c.moving.Nfreq.max(0) as usize;
-            // Index 0 is unused (the Fortran arrays start at 1); the tables
-            // grow as the records are read, so a wrong, huge Nfreq ends as a
-            // short-file error, not as an attempt to reserve the memory.
-            for v in [
-                &mut c.moving.A_wavemaker,
-                &mut c.moving.Period,
-                &mut c.moving.phase,
-                &mut c.moving.twinitial,
-            ] {
-                v.clear();
-                v.push(0.0);
-            }
-            for _ in 1..=nf {
-                let (mut a, mut per, mut ph, mut tw) = (0f32, 0f32, 0f32, 0f32);
-                r.read(&mut [Slot::R4(&mut a)], "A_wavemaker")?;
-                r.read(&mut [Slot::R4(&mut per)], "Period")?;
-                r.read(&mut [Slot::R4(&mut ph)], "phase")?;
-                r.read(&mut [Slot::R4(&mut tw)], "twinitial")?;
-                c.moving.A_wavemaker.push(a);
-                c.moving.Period.push(per);
-                c.moving.phase.push(ph);
-                c.moving.twinitial.push(tw);
-            }
+            read_wave_components(&mut r, &mut c.moving, nf)?;
             for v in [
                 &mut c.moving.A_wavemaker,
                 &mut c.moving.Period,

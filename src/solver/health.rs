@@ -22,6 +22,7 @@
 //!   skipped), and so is a run that ends without a frame (see the main
 //!   program).
 
+use super::common::{Common, Particles};
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -49,6 +50,110 @@ pub struct Health {
     pub checkpoint_failed: bool,
 }
 
+/// check_health: every particle's position, velocity, density, pressure
+/// and mass finite, or an error naming the first that is not.
+fn check_finite<X: Real>(
+    part: &Particles<X>,
+    np: usize,
+    where_: &dyn Fn() -> String,
+) -> Result<()> {
+    let fields: [(&str, &dyn Fn(usize) -> f64); 7] = [
+        ("x", &|i| part.xp[i].dble()),
+        ("z", &|i| part.zp[i].dble()),
+        ("u", &|i| part.up[i] as f64),
+        ("w", &|i| part.wp[i] as f64),
+        ("rho", &|i| part.rhop[i] as f64),
+        ("p", &|i| part.p[i] as f64),
+        ("mass", &|i| part.pm[i] as f64),
+    ];
+    // Every value first, in loops without an early exit (they run on
+    // vector lanes; this check follows every step), then the field by
+    // field search only when one is not finite.
+    let finite = |v: &[f32]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+    let r = 1..np + 1;
+    let all_finite = (1..=np).fold(true, |ok, i| {
+        ok & part.xp[i].dble().is_finite() & part.zp[i].dble().is_finite()
+    }) && finite(&(*part.up)[r.clone()])
+        && finite(&(*part.wp)[r.clone()])
+        && finite(&(*part.rhop)[r.clone()])
+        && finite(&(*part.p)[r.clone()])
+        && finite(&(*part.pm)[r]);
+    for (name, get) in fields.iter() {
+        if all_finite {
+            break;
+        }
+        for i in 1..=np {
+            let v = get(i);
+            if !v.is_finite() {
+                return Err(Error::file(
+                    "sph.out",
+                    format!(
+                        "the run went numerically wrong at {}: particle {} has {} = {} \
+                         (no frame with it was written; check B, CFL_number, dt, h and the \
+                         wavemaker settings in the case file)",
+                        where_(),
+                        i,
+                        name,
+                        v
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+impl Health {
+    /// check_health's notes, each given once: a run that will take very
+    /// many more steps, a step longer than the output interval, and fluid
+    /// particles newly lost from the box.
+    fn note<X: Real>(&mut self, c: &Common<X>, where_: &dyn Fn() -> String) {
+        let (itime, time, dt) = (c.clock.itime, c.clock.time, c.clock.dt);
+        let np = c.phys.np as usize;
+        // After a few steps, when a variable dt has left its start value.
+        let remaining = (c.clock.tmax as f64 - time as f64) / dt as f64;
+        if !self.crawl_noted && itime >= 10 && dt > 0.0 && remaining > CRAWL_STEPS {
+            self.crawl_noted = true;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: note: at dt = {:e} the run needs about {:.1e} more steps to reach \
+                 tmax = {:e} (at {}); check dt, CFL_number and tmax in the case file",
+                dt,
+                remaining,
+                c.clock.tmax,
+                where_()
+            );
+        }
+        // At most one frame is written per step: a step longer than the
+        // output interval skips frames, which the original does silently.
+        if !self.long_step_noted && c.clock.out > 0.0 && dt > c.clock.out {
+            self.long_step_noted = true;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: warning: the time step dt = {:e} at {} is longer than the output \
+                 interval out = {:e}: at most one frame is written per step, so frames are \
+                 skipped (check dt, CFL_number and out in the case file)",
+                dt,
+                where_(),
+                c.clock.out
+            );
+        }
+        let lost = (c.phys.nbp1.max(1) as usize..=np)
+            .filter(|&i| c.cells.iflag[i] == 0)
+            .count();
+        if lost > self.lost_reported {
+            self.lost_reported = lost;
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: note: {} of {} fluid particles have left the box by {}",
+                lost,
+                np.saturating_sub(c.phys.nb as usize),
+                where_()
+            );
+        }
+    }
+}
+
 impl<X: Real> Sph<X> {
     /// The checks after a step (`time_before`: the time before it). Called
     /// by the main loop after `time += dt`, before any frame is written.
@@ -71,50 +176,7 @@ impl<X: Real> Sph<X> {
                 ),
             ));
         }
-        let np = c.phys.np as usize;
-        let fields: [(&str, &dyn Fn(usize) -> f64); 7] = [
-            ("x", &|i| c.part.xp[i].dble()),
-            ("z", &|i| c.part.zp[i].dble()),
-            ("u", &|i| c.part.up[i] as f64),
-            ("w", &|i| c.part.wp[i] as f64),
-            ("rho", &|i| c.part.rhop[i] as f64),
-            ("p", &|i| c.part.p[i] as f64),
-            ("mass", &|i| c.part.pm[i] as f64),
-        ];
-        // Every value first, in loops without an early exit (they run on
-        // vector lanes; this check follows every step), then the field by
-        // field search only when one is not finite.
-        let finite = |v: &[f32]| v.iter().fold(true, |ok, x| ok & x.is_finite());
-        let r = 1..np + 1;
-        let all_finite = (1..=np).fold(true, |ok, i| {
-            ok & c.part.xp[i].dble().is_finite() & c.part.zp[i].dble().is_finite()
-        }) && finite(&(*c.part.up)[r.clone()])
-            && finite(&(*c.part.wp)[r.clone()])
-            && finite(&(*c.part.rhop)[r.clone()])
-            && finite(&(*c.part.p)[r.clone()])
-            && finite(&(*c.part.pm)[r]);
-        for (name, get) in fields.iter() {
-            if all_finite {
-                break;
-            }
-            for i in 1..=np {
-                let v = get(i);
-                if !v.is_finite() {
-                    return Err(Error::file(
-                        "sph.out",
-                        format!(
-                            "the run went numerically wrong at {}: particle {} has {} = {} \
-                             (no frame with it was written; check B, CFL_number, dt, h and the \
-                             wavemaker settings in the case file)",
-                            where_(),
-                            i,
-                            name,
-                            v
-                        ),
-                    ));
-                }
-            }
-        }
+        check_finite(&c.part, c.phys.np as usize, &where_)?;
         if time == time_before {
             self.health.stalled += 1;
             if self.health.stalled >= STALL_STEPS {
@@ -130,48 +192,7 @@ impl<X: Real> Sph<X> {
         } else {
             self.health.stalled = 0;
         }
-        let c = &self.c;
-        // After a few steps, when a variable dt has left its start value.
-        let remaining = (c.clock.tmax as f64 - time as f64) / dt as f64;
-        if !self.health.crawl_noted && itime >= 10 && dt > 0.0 && remaining > CRAWL_STEPS {
-            self.health.crawl_noted = true;
-            let _ = writeln!(
-                std::io::stderr(),
-                "sphysics2d: note: at dt = {:e} the run needs about {:.1e} more steps to reach \
-                 tmax = {:e} (at {}); check dt, CFL_number and tmax in the case file",
-                dt,
-                remaining,
-                c.clock.tmax,
-                where_()
-            );
-        }
-        // At most one frame is written per step: a step longer than the
-        // output interval skips frames, which the original does silently.
-        if !self.health.long_step_noted && c.clock.out > 0.0 && dt > c.clock.out {
-            self.health.long_step_noted = true;
-            let _ = writeln!(
-                std::io::stderr(),
-                "sphysics2d: warning: the time step dt = {:e} at {} is longer than the output \
-                 interval out = {:e}: at most one frame is written per step, so frames are \
-                 skipped (check dt, CFL_number and out in the case file)",
-                dt,
-                where_(),
-                c.clock.out
-            );
-        }
-        let lost = (c.phys.nbp1.max(1) as usize..=np)
-            .filter(|&i| c.cells.iflag[i] == 0)
-            .count();
-        if lost > self.health.lost_reported {
-            self.health.lost_reported = lost;
-            let _ = writeln!(
-                std::io::stderr(),
-                "sphysics2d: note: {} of {} fluid particles have left the box by {}",
-                lost,
-                np.saturating_sub(c.phys.nb as usize),
-                where_()
-            );
-        }
+        self.health.note(&self.c, &where_);
         Ok(())
     }
 

@@ -373,31 +373,7 @@ impl<X: Real> Sph<X> {
             }
             self.check_health(time_before)?;
 
-            if self.c.clock.ipoute == 1 {
-                self.c.clock.ngrab += 1;
-                let supp = crate::fortran::edit::im(self.c.clock.ngrab, 4, 4);
-                let name = format!("PART_{}", supp);
-                let name40 = format!("{:<40}", name);
-                self.io.log(&[Item::S(&name40)])?;
-                self.io.say(&[Item::S(&name40)]);
-                if self.c.visc.i_vort == 1 {
-                    self.io.open_unit(24, &format!("VORT_{}", supp))?;
-                }
-                self.poute(23, &name)?;
-                self.io.close_unit(24)?;
-
-                let restart = format!(
-                    "{}{}{}{}\n",
-                    crate::fortran::edit::i(self.c.clock.itime, 8),
-                    crate::fortran::edit::e32(self.c.clock.time, 16, 8),
-                    crate::fortran::edit::i(self.c.clock.ngrab, 8),
-                    crate::fortran::edit::e32(self.c.clock.dt, 16, 8)
-                );
-                self.io.write_file("RESTART", restart.as_bytes())?;
-                self.c.clock.grab_P = 0.0;
-            } else {
-                self.c.clock.grab_P += self.c.clock.dt;
-            }
+            self.write_frame_or_count()?;
 
             if self.c.phys.i_DensityFilter > 0
                 && self.c.clock.itime / self.c.filter.ndt_FilterPerform
@@ -415,34 +391,14 @@ impl<X: Real> Sph<X> {
                 self.c.clock.grab_E += self.c.clock.dt;
             }
 
-            tdetail += self.c.clock.dt;
-            if self.c.clock.time >= self.c.clock.t_sta_det
-                && self.c.clock.time <= self.c.clock.t_end_det
-                && tdetail >= self.c.clock.dtrec_det
-            {
-                tdetail = 0.0;
-                ngrabdet += 1;
-                let name = format!("DETPART_{}", crate::fortran::edit::im(ngrabdet, 4, 4));
-                self.io.say(&[Item::S(&format!("{:<40}", name))]);
-                self.poute(53, &name)?;
-            }
+            self.detailed_frame(&mut tdetail, &mut ngrabdet)?;
 
             if let Some(p) = probes.as_mut() {
                 p.after_step(&self.c, self.c.clock.ipoute == 1)?;
             }
             if let Some(sig) = crate::signals::pending() {
-                if let Some(p) = probes.as_mut() {
-                    p.flush()?;
-                }
                 *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
-                let st = probes.as_ref().map(|p| p.state());
-                // Without its checkpoint the run can still restart from its
-                // last frame: say so, and still stop as interrupted.
-                if let Err(e) = self.write_checkpoint(*main_loop, st) {
-                    let _ = writeln!(std::io::stderr(), "sphysics2d: error: {}", e);
-                    self.health.checkpoint_failed = true;
-                }
-                return Err(self.interrupted(sig));
+                return self.stop_interrupted(sig, probes, *main_loop);
             }
             if self
                 .switches
@@ -454,6 +410,76 @@ impl<X: Real> Sph<X> {
         }
         *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
         Ok(())
+    }
+
+    /// The main loop after a step: a frame (PART_nnnn, and VORT_nnnn with
+    /// the vorticity) with its RESTART record when one is due, else the
+    /// time since the last frame counted on.
+    fn write_frame_or_count(&mut self) -> Result<()> {
+        if self.c.clock.ipoute == 1 {
+            self.c.clock.ngrab += 1;
+            let supp = crate::fortran::edit::im(self.c.clock.ngrab, 4, 4);
+            let name = format!("PART_{}", supp);
+            let name40 = format!("{:<40}", name);
+            self.io.log(&[Item::S(&name40)])?;
+            self.io.say(&[Item::S(&name40)]);
+            if self.c.visc.i_vort == 1 {
+                self.io.open_unit(24, &format!("VORT_{}", supp))?;
+            }
+            self.poute(23, &name)?;
+            self.io.close_unit(24)?;
+
+            let restart = format!(
+                "{}{}{}{}\n",
+                crate::fortran::edit::i(self.c.clock.itime, 8),
+                crate::fortran::edit::e32(self.c.clock.time, 16, 8),
+                crate::fortran::edit::i(self.c.clock.ngrab, 8),
+                crate::fortran::edit::e32(self.c.clock.dt, 16, 8)
+            );
+            self.io.write_file("RESTART", restart.as_bytes())?;
+            self.c.clock.grab_P = 0.0;
+        } else {
+            self.c.clock.grab_P += self.c.clock.dt;
+        }
+        Ok(())
+    }
+
+    /// The main loop after a step: a detailed frame (DETPART_nnnn) when the
+    /// detailed interval is due within its window.
+    fn detailed_frame(&mut self, tdetail: &mut f32, ngrabdet: &mut i32) -> Result<()> {
+        *tdetail += self.c.clock.dt;
+        if self.c.clock.time >= self.c.clock.t_sta_det
+            && self.c.clock.time <= self.c.clock.t_end_det
+            && *tdetail >= self.c.clock.dtrec_det
+        {
+            *tdetail = 0.0;
+            *ngrabdet += 1;
+            let name = format!("DETPART_{}", crate::fortran::edit::im(*ngrabdet, 4, 4));
+            self.io.say(&[Item::S(&format!("{:<40}", name))]);
+            self.poute(53, &name)?;
+        }
+        Ok(())
+    }
+
+    /// The main loop on an interrupt: the probes flushed, the checkpoint
+    /// written, and the interrupt's error (always an `Err`).
+    fn stop_interrupted(
+        &mut self,
+        sig: i32,
+        probes: &mut observer::Observed<X>,
+        main_loop: checkpoint::LoopState,
+    ) -> Result<()> {
+        if let Some(p) = probes.as_mut() {
+            p.flush()?;
+        }
+        let st = probes.as_ref().map(|p| p.state());
+        // Without its checkpoint the run can still restart from its
+        // last frame: say so, and still stop as interrupted.
+        if let Err(e) = self.write_checkpoint(main_loop, st) {
+            let _ = writeln!(std::io::stderr(), "sphysics2d: error: {}", e);
+            self.health.checkpoint_failed = true;
+        }
+        Err(self.interrupted(sig))
     }
 
     /// The closing CPU-time lines (`time_begin`, `time_end`, `Time of

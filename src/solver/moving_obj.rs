@@ -3,6 +3,7 @@
 //! plus updateNormals_2D for the repulsive-force boundary, and the sampled
 //! piston of the AAU flume ([`SampledPaddle`]).
 
+use super::common::{Cells, Moving, Particles, Physics, RigidBodies};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
@@ -27,6 +28,213 @@ impl SampledPaddle {
             series,
             told_end: false,
         }
+    }
+}
+
+/// movingPaddle, a piston (i_paddleType 1): one frequency, or with several
+/// the two of the current interval blended by tanh around their change.
+fn piston<X: Real>(
+    part: &mut Particles<X>,
+    moving: &mut Moving,
+    time: f32,
+    pi: f32,
+    (ini, end): (usize, usize),
+) {
+    let iw = moving.ind_wm as usize;
+    if time > (moving.twinitial[iw] + moving.twinitial[iw + 1]) * 0.5 {
+        moving.ind_wm += 1;
+        moving.ind1_wm = moving.ind_wm + 1;
+    }
+    let iw = moving.ind_wm as usize;
+    let iw1 = moving.ind1_wm as usize;
+    if moving.Nfreq > 1 {
+        for i in ini..=end {
+            let t_w = time - moving.twinitial[iw];
+            let x = moving.xp_ini[i]
+                + 0.5
+                    * (moving.A_wavemaker[iw]
+                        * (1.0 - t_w.tanh())
+                        * (2.0 * pi * t_w / moving.Period[iw]).sin()
+                        + moving.A_wavemaker[iw1]
+                            * (1.0 + t_w.tanh())
+                            * (2.0 * pi * (time - moving.twinitial[iw1]) / moving.Period[iw1])
+                                .sin());
+            part.xp[i] = X::w(x);
+            part.up[i] = 0.5
+                * 2.0
+                * pi
+                * ((moving.A_wavemaker[iw] / moving.Period[iw])
+                    * (1.0 - t_w.tanh())
+                    * (2.0 * pi * t_w / moving.Period[iw]).cos()
+                    + (moving.A_wavemaker[iw1] / moving.Period[iw1])
+                        * (1.0 + t_w.tanh())
+                        * (2.0 * pi * (time - moving.twinitial[iw1]) / moving.Period[iw1]).cos());
+        }
+    } else {
+        let wave_freq = 2.0 * pi / moving.Period[1];
+        for i in ini..=end {
+            part.xp[i] = X::w(moving.xp_ini[i] + moving.A_wavemaker[1] * (wave_freq * time).sin());
+            part.up[i] = wave_freq * moving.A_wavemaker[1] * (wave_freq * time).cos();
+        }
+    }
+}
+
+/// movingPaddle, a piston-flap (i_paddleType 2): hinged below the still
+/// water, its stroke growing with height.
+fn piston_flap<X: Real>(
+    part: &mut Particles<X>,
+    moving: &Moving,
+    time: f32,
+    pi: f32,
+    (ini, end): (usize, usize),
+) {
+    let t = time;
+    let t_factor = 1.0f32;
+    let wave_freq = 2.0 * pi / moving.Period[1];
+    for i in ini..=end {
+        // zp is REAL(kind_XZ): the height factor is computed in X.
+        let z_factor = (X::w(1.0)
+            + (part.zp[i] - X::w(moving.paddle_SWL))
+                / X::w(moving.paddle_SWL + moving.flap_length))
+        .r4();
+        part.xp[i] = X::w(
+            moving.X_PaddleCentre
+                + z_factor * t_factor * 0.5 * moving.stroke * (wave_freq * t).cos(),
+        );
+        part.up[i] = -wave_freq * z_factor * t_factor * 0.5 * moving.stroke * (wave_freq * t).sin();
+    }
+}
+
+/// movingPaddle, a prescribed piston (i_paddleType 3) from the paddle
+/// table: linear between its records.
+fn paddle_table<X: Real>(
+    part: &mut Particles<X>,
+    moving: &Moving,
+    time: f32,
+    (ini, end): (usize, usize),
+) {
+    let t = time;
+    for i in 2..=moving.n_paddleData.max(0) as usize {
+        if t > moving.time_paddle[i - 1] && t <= moving.time_paddle[i] {
+            let t_factor = (t - moving.time_paddle[i - 1])
+                / (moving.time_paddle[i] - moving.time_paddle[i - 1]);
+            for ii in ini..=end {
+                part.xp[ii] = X::w(
+                    moving.x_paddle[i - 1]
+                        + t_factor * (moving.x_paddle[i] - moving.x_paddle[i - 1]),
+                );
+                part.up[ii] = moving.u_paddle[i - 1]
+                    + t_factor * (moving.u_paddle[i] - moving.u_paddle[i - 1]);
+            }
+        }
+    }
+}
+
+/// rigid_body_motion_2D for body k: the sums of its particles'
+/// accelerations (linear and about its centre), its body forces and the
+/// parts not taken by friction, then the accelerations per unit mass and
+/// inertia. The x force of its particles, for the unused total.
+fn body_forces<X: Real>(
+    rigid: &mut RigidBodies<X>,
+    part: &Particles<X>,
+    phys: &Physics,
+    k: usize,
+    (first, i_end): (usize, usize),
+) -> f32 {
+    let mut BodyForce_x_total = 0f32;
+    rigid.OmegaYdot[k] = 0.0;
+    for i in first..=i_end {
+        rigid.BigUdot[k] += part.ax[i];
+        rigid.BigWdot[k] += part.az[i];
+        rigid.OmegaYdot[k] = (X::w(rigid.OmegaYdot[k])
+            + (rigid.zp_minus_R0[i] * X::w(part.ax[i]) - rigid.xp_minus_R0[i] * X::w(part.az[i])))
+        .r4();
+    }
+
+    rigid.BodyForce_x = 0.0;
+    rigid.BodyForce_z = 0.0;
+    for i in first..=i_end {
+        if part.xp[i] < rigid.Box_XC[k] {
+            rigid.BodyForce_x += part.ax[i];
+        }
+        rigid.BodyForce_z += part.az[i];
+        BodyForce_x_total += part.ax[i];
+    }
+    rigid.BodyForce_x += rigid.bigMass[k] * phys.grx;
+    rigid.BodyForce_z += rigid.bigMass[k] * phys.grz;
+
+    rigid.BigUdot[k] += rigid.bigMass[k] * phys.grx;
+    rigid.BigWdot[k] += rigid.bigMass[k] * phys.grz;
+
+    if rigid.nb_inFriction[k] > 0 {
+        let n = rigid.nb_inFriction[k] as f32;
+        rigid.X_nonFriction[k] = (rigid.BigUdot[k] - rigid.X_Friction[k]) / n;
+        rigid.Z_nonFriction[k] = (rigid.BigWdot[k] - rigid.Z_Friction[k]) / n;
+    } else {
+        rigid.X_nonFriction[k] =
+            rigid.BigUdot[k] + rigid.bigMass[k] * phys.grx - rigid.X_Friction[k];
+        rigid.Z_nonFriction[k] =
+            rigid.BigWdot[k] + rigid.bigMass[k] * phys.grz - rigid.Z_Friction[k];
+    }
+
+    rigid.BigUdot[k] /= rigid.bigMass[k];
+    rigid.BigWdot[k] /= rigid.bigMass[k];
+    rigid.OmegaYdot[k] /= rigid.bigInertiaYY[k];
+
+    BodyForce_x_total
+}
+
+/// rigid_body_motion_2D for body k: its centre, velocity and rotation one
+/// half step on (the centre wrapped round when periodic in X).
+fn advance_body<X: Real>(rigid: &mut RigidBodies<X>, cells: &Cells, dt2: f32, k: usize) {
+    rigid.Box_XC[k] = rigid.Box_XC_old[k] + X::w(dt2 * rigid.bigU[k]);
+    rigid.Box_ZC[k] = rigid.Box_ZC_old[k] + X::w(dt2 * rigid.bigW[k]);
+    rigid.bigU[k] = rigid.bigU_old[k] + dt2 * rigid.BigUdot[k];
+    rigid.bigW[k] = rigid.bigW_old[k] + dt2 * rigid.BigWdot[k];
+    rigid.bigOmegaY[k] = rigid.bigOmegaY_old[k] + dt2 * rigid.OmegaYdot[k];
+
+    if cells.i_periodicOBs[0] == 1 {
+        if rigid.Box_XC[k] > X::w(cells.xmax_container) {
+            let dxp_dble1 = rigid.Box_XC[k].dble() - cells.xmax_container_double;
+            rigid.Box_XC[k] = X::w((dxp_dble1 + cells.xmin_container_double) as f32);
+        } else if rigid.Box_XC[k] < X::w(cells.xmin_container) {
+            let dxp_dble1 = cells.xmin_container_double - rigid.Box_XC[k].dble();
+            rigid.Box_XC[k] = X::w((cells.xmax_container_double - dxp_dble1) as f32);
+        }
+    }
+}
+
+/// rigid_body_motion_2D for body k: its particles moved one half step and
+/// given the body's rigid motion about its new centre.
+fn move_body_particles<X: Real>(
+    part: &mut Particles<X>,
+    rigid: &mut RigidBodies<X>,
+    cells: &Cells,
+    dt2: f32,
+    k: usize,
+    (first, i_end): (usize, usize),
+) {
+    for i in first..=i_end {
+        part.xdot[i] = part.up[i];
+        part.zdot[i] = part.wp[i];
+        part.xp[i] += X::w(dt2 * part.xdot[i]);
+        part.zp[i] += X::w(dt2 * part.zdot[i]);
+        rigid.xp_minus_R0[i] = part.xp[i] - rigid.Box_XC[k];
+        rigid.zp_minus_R0[i] = part.zp[i] - rigid.Box_ZC[k];
+        if cells.i_periodicOBs[0] == 1 {
+            if rigid.xp_minus_R0[i] > X::w(0.5 * cells.vlx) {
+                let dxp_dble1 = cells.xmax_container_double - part.xp[i].dble();
+                let dxp_dble2 = rigid.Box_XC[k].dble() - cells.xmin_container_double;
+                rigid.xp_minus_R0[i] = X::w(-((dxp_dble1 + dxp_dble2) as f32));
+            }
+            if -rigid.xp_minus_R0[i] > X::w(0.5 * cells.vlx) {
+                let dxp_dble1 = part.xp[i].dble() - cells.xmin_container_double;
+                let dxp_dble2 = cells.xmax_container_double - rigid.Box_XC[k].dble();
+                rigid.xp_minus_R0[i] = X::w((dxp_dble1 + dxp_dble2) as f32);
+            }
+        }
+        part.up[i] = (X::w(rigid.bigU[k]) + X::w(rigid.bigOmegaY[k]) * rigid.zp_minus_R0[i]).r4();
+        part.wp[i] = (X::w(rigid.bigW[k]) - X::w(rigid.bigOmegaY[k]) * rigid.xp_minus_R0[i]).r4();
     }
 }
 
@@ -72,119 +280,48 @@ impl<X: Real> Sph<X> {
     /// piston motion (3) of the wavemaker particles.
     pub fn movingPaddle(&mut self, _i_half_dt: i32) {
         let c = &mut self.c;
-        let (ini, end) = (
+        let range = (
             c.moving.nwavemaker_ini.max(1) as usize,
             c.moving.nwavemaker_end.max(0) as usize,
         );
-        if c.moving.i_paddleType == 1 {
-            let iw = c.moving.ind_wm as usize;
-            if c.clock.time > (c.moving.twinitial[iw] + c.moving.twinitial[iw + 1]) * 0.5 {
-                c.moving.ind_wm += 1;
-                c.moving.ind1_wm = c.moving.ind_wm + 1;
-            }
-            let iw = c.moving.ind_wm as usize;
-            let iw1 = c.moving.ind1_wm as usize;
-            let pi = c.kern.pi;
-            let time = c.clock.time;
-            if c.moving.Nfreq > 1 {
-                for i in ini..=end {
-                    let t_w = time - c.moving.twinitial[iw];
-                    let x = c.moving.xp_ini[i]
-                        + 0.5
-                            * (c.moving.A_wavemaker[iw]
-                                * (1.0 - t_w.tanh())
-                                * (2.0 * pi * t_w / c.moving.Period[iw]).sin()
-                                + c.moving.A_wavemaker[iw1]
-                                    * (1.0 + t_w.tanh())
-                                    * (2.0 * pi * (time - c.moving.twinitial[iw1])
-                                        / c.moving.Period[iw1])
-                                        .sin());
-                    c.part.xp[i] = X::w(x);
-                    c.part.up[i] = 0.5
-                        * 2.0
-                        * pi
-                        * ((c.moving.A_wavemaker[iw] / c.moving.Period[iw])
-                            * (1.0 - t_w.tanh())
-                            * (2.0 * pi * t_w / c.moving.Period[iw]).cos()
-                            + (c.moving.A_wavemaker[iw1] / c.moving.Period[iw1])
-                                * (1.0 + t_w.tanh())
-                                * (2.0 * pi * (time - c.moving.twinitial[iw1])
-                                    / c.moving.Period[iw1])
-                                    .cos());
-                }
-            } else {
-                let wave_freq = 2.0 * pi / c.moving.Period[1];
-                for i in ini..=end {
-                    c.part.xp[i] = X::w(
-                        c.moving.xp_ini[i] + c.moving.A_wavemaker[1] * (wave_freq * time).sin(),
-                    );
-                    c.part.up[i] = wave_freq * c.moving.A_wavemaker[1] * (wave_freq * time).cos();
-                }
-            }
-        } else if c.moving.i_paddleType == 2 {
-            let t = c.clock.time;
-            let t_factor = 1.0f32;
-            let wave_freq = 2.0 * c.kern.pi / c.moving.Period[1];
-            for i in ini..=end {
-                // zp is REAL(kind_XZ): the height factor is computed in X.
-                let z_factor = (X::w(1.0)
-                    + (c.part.zp[i] - X::w(c.moving.paddle_SWL))
-                        / X::w(c.moving.paddle_SWL + c.moving.flap_length))
-                .r4();
-                c.part.xp[i] = X::w(
-                    c.moving.X_PaddleCentre
-                        + z_factor * t_factor * 0.5 * c.moving.stroke * (wave_freq * t).cos(),
-                );
-                c.part.up[i] = -wave_freq
-                    * z_factor
-                    * t_factor
-                    * 0.5
-                    * c.moving.stroke
-                    * (wave_freq * t).sin();
-            }
-        } else if c.moving.i_paddleType == 3 && self.sampled_paddle.is_some() {
-            // the sampled series: linear between samples, held at the last
-            // position (at rest) after the last sample
-            if let Some(sp) = self.sampled_paddle.as_mut() {
-                let st = sp.series.at(c.clock.time as f64);
-                for ii in ini..=end {
-                    c.part.xp[ii] = X::of_f64(st.x);
-                    c.part.up[ii] = st.u as f32;
-                }
-                if st.past_end && !sp.told_end {
-                    sp.told_end = true;
-                    let n = sp.series.len();
-                    // A closed or full stderr must not stop the run.
-                    let _ = writeln!(
-                        std::io::stderr(),
-                        "sphysics2d: the paddle series ended at t = {} s ({} samples); \
-                         from t = {} s the paddle holds its last position x = {} m",
-                        sp.series.time[n - 1],
-                        n,
-                        c.clock.time,
-                        st.x
-                    );
-                }
-            }
-        } else if c.moving.i_paddleType == 3 {
-            let t = c.clock.time;
-            for i in 2..=c.moving.n_paddleData.max(0) as usize {
-                if t > c.moving.time_paddle[i - 1] && t <= c.moving.time_paddle[i] {
-                    let t_factor = (t - c.moving.time_paddle[i - 1])
-                        / (c.moving.time_paddle[i] - c.moving.time_paddle[i - 1]);
-                    for ii in ini..=end {
-                        c.part.xp[ii] = X::w(
-                            c.moving.x_paddle[i - 1]
-                                + t_factor * (c.moving.x_paddle[i] - c.moving.x_paddle[i - 1]),
-                        );
-                        c.part.up[ii] = c.moving.u_paddle[i - 1]
-                            + t_factor * (c.moving.u_paddle[i] - c.moving.u_paddle[i - 1]);
-                    }
-                }
-            }
+        let (time, pi) = (c.clock.time, c.kern.pi);
+        match c.moving.i_paddleType {
+            1 => piston(&mut c.part, &mut c.moving, time, pi, range),
+            2 => piston_flap(&mut c.part, &c.moving, time, pi, range),
+            3 if self.sampled_paddle.is_some() => self.sampled_paddle_moves(range),
+            3 => paddle_table(&mut c.part, &c.moving, time, range),
+            _ => {}
         }
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
             self.updateNormals_2D(self.c.moving.nbfp1, self.c.phys.nb);
+        }
+    }
+
+    /// movingPaddle, a sampled paddle series: linear between samples, held
+    /// at the last position (at rest) after the last sample, which is said
+    /// once on stderr.
+    fn sampled_paddle_moves(&mut self, (ini, end): (usize, usize)) {
+        let c = &mut self.c;
+        if let Some(sp) = self.sampled_paddle.as_mut() {
+            let st = sp.series.at(c.clock.time as f64);
+            for ii in ini..=end {
+                c.part.xp[ii] = X::of_f64(st.x);
+                c.part.up[ii] = st.u as f32;
+            }
+            if st.past_end && !sp.told_end {
+                sp.told_end = true;
+                let n = sp.series.len();
+                // A closed or full stderr must not stop the run.
+                let _ = writeln!(
+                    std::io::stderr(),
+                    "sphysics2d: the paddle series ended at t = {} s ({} samples); \
+                     from t = {} s the paddle holds its last position x = {} m",
+                    sp.series.time[n - 1],
+                    n,
+                    c.clock.time,
+                    st.x
+                );
+            }
         }
     }
 
@@ -300,6 +437,7 @@ impl<X: Real> Sph<X> {
     pub fn rigid_body_motion(&mut self, _i_midPoint: i32) {
         let c = &mut self.c;
         let mut BodyForce_x_total = 0f32;
+        let dt2 = c.clock.dt2;
         for k in 1..=c.rigid.num_FB as usize {
             c.rigid.bigU_old[k] = c.rigid.bigU[k];
             c.rigid.bigW_old[k] = c.rigid.bigW[k];
@@ -313,89 +451,10 @@ impl<X: Real> Sph<X> {
                 (c.rigid.nb_FB[k - 1] + 1) as usize
             };
             let i_end = c.rigid.nb_FB[k].max(0) as usize;
-
-            c.rigid.OmegaYdot[k] = 0.0;
-            for i in i_start.max(1)..=i_end {
-                c.rigid.BigUdot[k] += c.part.ax[i];
-                c.rigid.BigWdot[k] += c.part.az[i];
-                c.rigid.OmegaYdot[k] = (X::w(c.rigid.OmegaYdot[k])
-                    + (c.rigid.zp_minus_R0[i] * X::w(c.part.ax[i])
-                        - c.rigid.xp_minus_R0[i] * X::w(c.part.az[i])))
-                .r4();
-            }
-
-            c.rigid.BodyForce_x = 0.0;
-            c.rigid.BodyForce_z = 0.0;
-            for i in i_start.max(1)..=i_end {
-                if c.part.xp[i] < c.rigid.Box_XC[k] {
-                    c.rigid.BodyForce_x += c.part.ax[i];
-                }
-                c.rigid.BodyForce_z += c.part.az[i];
-                BodyForce_x_total += c.part.ax[i];
-            }
-            c.rigid.BodyForce_x += c.rigid.bigMass[k] * c.phys.grx;
-            c.rigid.BodyForce_z += c.rigid.bigMass[k] * c.phys.grz;
-
-            c.rigid.BigUdot[k] += c.rigid.bigMass[k] * c.phys.grx;
-            c.rigid.BigWdot[k] += c.rigid.bigMass[k] * c.phys.grz;
-
-            if c.rigid.nb_inFriction[k] > 0 {
-                let n = c.rigid.nb_inFriction[k] as f32;
-                c.rigid.X_nonFriction[k] = (c.rigid.BigUdot[k] - c.rigid.X_Friction[k]) / n;
-                c.rigid.Z_nonFriction[k] = (c.rigid.BigWdot[k] - c.rigid.Z_Friction[k]) / n;
-            } else {
-                c.rigid.X_nonFriction[k] =
-                    c.rigid.BigUdot[k] + c.rigid.bigMass[k] * c.phys.grx - c.rigid.X_Friction[k];
-                c.rigid.Z_nonFriction[k] =
-                    c.rigid.BigWdot[k] + c.rigid.bigMass[k] * c.phys.grz - c.rigid.Z_Friction[k];
-            }
-
-            c.rigid.BigUdot[k] /= c.rigid.bigMass[k];
-            c.rigid.BigWdot[k] /= c.rigid.bigMass[k];
-            c.rigid.OmegaYdot[k] /= c.rigid.bigInertiaYY[k];
-
-            c.rigid.Box_XC[k] = c.rigid.Box_XC_old[k] + X::w(c.clock.dt2 * c.rigid.bigU[k]);
-            c.rigid.Box_ZC[k] = c.rigid.Box_ZC_old[k] + X::w(c.clock.dt2 * c.rigid.bigW[k]);
-            c.rigid.bigU[k] = c.rigid.bigU_old[k] + c.clock.dt2 * c.rigid.BigUdot[k];
-            c.rigid.bigW[k] = c.rigid.bigW_old[k] + c.clock.dt2 * c.rigid.BigWdot[k];
-            c.rigid.bigOmegaY[k] = c.rigid.bigOmegaY_old[k] + c.clock.dt2 * c.rigid.OmegaYdot[k];
-
-            if c.cells.i_periodicOBs[0] == 1 {
-                if c.rigid.Box_XC[k] > X::w(c.cells.xmax_container) {
-                    let dxp_dble1 = c.rigid.Box_XC[k].dble() - c.cells.xmax_container_double;
-                    c.rigid.Box_XC[k] = X::w((dxp_dble1 + c.cells.xmin_container_double) as f32);
-                } else if c.rigid.Box_XC[k] < X::w(c.cells.xmin_container) {
-                    let dxp_dble1 = c.cells.xmin_container_double - c.rigid.Box_XC[k].dble();
-                    c.rigid.Box_XC[k] = X::w((c.cells.xmax_container_double - dxp_dble1) as f32);
-                }
-            }
-
-            for i in i_start.max(1)..=i_end {
-                c.part.xdot[i] = c.part.up[i];
-                c.part.zdot[i] = c.part.wp[i];
-                c.part.xp[i] += X::w(c.clock.dt2 * c.part.xdot[i]);
-                c.part.zp[i] += X::w(c.clock.dt2 * c.part.zdot[i]);
-                c.rigid.xp_minus_R0[i] = c.part.xp[i] - c.rigid.Box_XC[k];
-                c.rigid.zp_minus_R0[i] = c.part.zp[i] - c.rigid.Box_ZC[k];
-                if c.cells.i_periodicOBs[0] == 1 {
-                    if c.rigid.xp_minus_R0[i] > X::w(0.5 * c.cells.vlx) {
-                        let dxp_dble1 = c.cells.xmax_container_double - c.part.xp[i].dble();
-                        let dxp_dble2 = c.rigid.Box_XC[k].dble() - c.cells.xmin_container_double;
-                        c.rigid.xp_minus_R0[i] = X::w(-((dxp_dble1 + dxp_dble2) as f32));
-                    }
-                    if -c.rigid.xp_minus_R0[i] > X::w(0.5 * c.cells.vlx) {
-                        let dxp_dble1 = c.part.xp[i].dble() - c.cells.xmin_container_double;
-                        let dxp_dble2 = c.cells.xmax_container_double - c.rigid.Box_XC[k].dble();
-                        c.rigid.xp_minus_R0[i] = X::w((dxp_dble1 + dxp_dble2) as f32);
-                    }
-                }
-                c.part.up[i] = (X::w(c.rigid.bigU[k])
-                    + X::w(c.rigid.bigOmegaY[k]) * c.rigid.zp_minus_R0[i])
-                    .r4();
-                c.part.wp[i] = (X::w(c.rigid.bigW[k])
-                    - X::w(c.rigid.bigOmegaY[k]) * c.rigid.xp_minus_R0[i])
-                    .r4();
-            }
+            let range = (i_start.max(1), i_end);
+            BodyForce_x_total += body_forces(&mut c.rigid, &c.part, &c.phys, k, range);
+            advance_body(&mut c.rigid, &c.cells, dt2, k);
+            move_body_particles(&mut c.part, &mut c.rigid, &c.cells, dt2, k, range);
         }
         let _ = BodyForce_x_total;
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {

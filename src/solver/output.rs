@@ -5,6 +5,7 @@
 //! except by the i_vort quirk below), 23/33/53 = PART_nnnn / EPART /
 //! DETPART_nnnn, 24 = VORT_nnnn, nf+2 = Floating_Bodies.RESTART.
 
+use super::common::{Moving, Physics, RigidBodies, Viscous};
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -347,6 +348,55 @@ fn push_e168<X: Real>(buf: &mut String, x: X, z: X, rest: [f32; 5]) {
     buf.push('\n');
 }
 
+/// poute: the vorticity frame's lines (0 for each boundary particle, then
+/// each fluid particle's curl), without the last newline.
+fn vorticity_lines(phys: &Physics, visc: &Viscous) -> String {
+    let mut v = String::new();
+    for _ in 1..=phys.nb {
+        let vorty_temp = 0.0f32;
+        v.push_str(&edit::e32(vorty_temp, 16, 8));
+        v.push('\n');
+    }
+    for i in phys.nbp1 as usize..=phys.np as usize {
+        let vorty_temp = visc.curl3y_a[i] - visc.curl3y_b[i];
+        v.push_str(&edit::e32(vorty_temp, 16, 8));
+        v.push('\n');
+    }
+    v.trim_end_matches('\n').to_string()
+}
+
+/// poute: Floating_Bodies.RESTART, each body's mass, size, density,
+/// friction, centre, velocities and last particle.
+fn floating_bodies_restart<X: Real>(rigid: &RigidBodies<X>, moving: &Moving) -> String {
+    let mut fb = String::new();
+    let mut put = |items: &[Item]| {
+        fb.push_str(&listwrite::record(items));
+        fb.push('\n');
+    };
+    put(&[Item::I(rigid.iopt_FloatingBodies)]);
+    put(&[Item::I(moving.nbfm)]);
+    for k in 1..=rigid.num_FB as usize {
+        put(&[Item::I(k as i32)]);
+        put(&[Item::R4(rigid.bigMass[k])]);
+        put(&[Item::R4(rigid.bigInertiaYY[k])]);
+        put(&[
+            Item::R4(rigid.XcylinderDimension[k]),
+            Item::R4(rigid.ZcylinderDimension[k]),
+        ]);
+        put(&[Item::R4(rigid.cylinderDensity[k])]);
+        put(&[Item::R4(rigid.FB_SpecificWeight[k])]);
+        put(&[Item::R4(rigid.friction_coeff[k])]);
+        put(&[rigid.Box_XC[k].item(), rigid.Box_ZC[k].item()]);
+        put(&[
+            Item::R4(rigid.bigU[k]),
+            Item::R4(rigid.bigW[k]),
+            Item::R4(rigid.bigOmegaY[k]),
+        ]);
+        put(&[Item::I(rigid.nb_FB[k])]);
+    }
+    fb
+}
+
 impl<X: Real> Sph<X> {
     /// Port of poute_2D and poute_Conservative_2D: the frame on unit `nf` (file `name`), a DT line,
     /// the vorticity (i_vort = 1) on unit nf+1, Floating_Bodies.RESTART and
@@ -396,50 +446,13 @@ impl<X: Real> Sph<X> {
         self.io.dt_unit()?.rec(&rec)?;
 
         if self.c.visc.i_vort == 1 {
-            let mut v = String::new();
-            for _ in 1..=self.c.phys.nb {
-                let vorty_temp = 0.0f32;
-                v.push_str(&edit::e32(vorty_temp, 16, 8));
-                v.push('\n');
-            }
-            for i in self.c.phys.nbp1 as usize..=self.c.phys.np as usize {
-                let vorty_temp = self.c.visc.curl3y_a[i] - self.c.visc.curl3y_b[i];
-                v.push_str(&edit::e32(vorty_temp, 16, 8));
-                v.push('\n');
-            }
-            let v = v.trim_end_matches('\n').to_string();
+            let v = vorticity_lines(&self.c.phys, &self.c.visc);
             for line in v.split('\n') {
                 self.io.unit_rec(nf + 1, line)?;
             }
         }
 
-        let c = &self.c;
-        let mut fb = String::new();
-        let mut put = |items: &[Item]| {
-            fb.push_str(&listwrite::record(items));
-            fb.push('\n');
-        };
-        put(&[Item::I(c.rigid.iopt_FloatingBodies)]);
-        put(&[Item::I(c.moving.nbfm)]);
-        for k in 1..=c.rigid.num_FB as usize {
-            put(&[Item::I(k as i32)]);
-            put(&[Item::R4(c.rigid.bigMass[k])]);
-            put(&[Item::R4(c.rigid.bigInertiaYY[k])]);
-            put(&[
-                Item::R4(c.rigid.XcylinderDimension[k]),
-                Item::R4(c.rigid.ZcylinderDimension[k]),
-            ]);
-            put(&[Item::R4(c.rigid.cylinderDensity[k])]);
-            put(&[Item::R4(c.rigid.FB_SpecificWeight[k])]);
-            put(&[Item::R4(c.rigid.friction_coeff[k])]);
-            put(&[c.rigid.Box_XC[k].item(), c.rigid.Box_ZC[k].item()]);
-            put(&[
-                Item::R4(c.rigid.bigU[k]),
-                Item::R4(c.rigid.bigW[k]),
-                Item::R4(c.rigid.bigOmegaY[k]),
-            ]);
-            put(&[Item::I(c.rigid.nb_FB[k])]);
-        }
+        let fb = floating_bodies_restart(&self.c.rigid, &self.c.moving);
         self.io
             .write_file("Floating_Bodies.RESTART", fb.as_bytes())?;
 

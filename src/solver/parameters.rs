@@ -145,31 +145,8 @@ impl Options {
         i_kernelcorrection: i32,
         iRiemannSolver: i32,
     ) -> Result<Options> {
-        let kernel = match i_kernel {
-            1 => KernelKind::Gaussian,
-            2 => KernelKind::Quadratic,
-            3 => KernelKind::Cubic,
-            5 => KernelKind::Wendland5,
-            v => {
-                return Err(bad(
-                    "i_kernel",
-                    v,
-                    "1 Gaussian, 2 quadratic, 3 cubic, 5 Wendland",
-                ))
-            }
-        };
-        let riemann = match iRiemannSolver {
-            v if v < 1 => Riemann::None,
-            1 => Riemann::Conservative,
-            2 => Riemann::NonConservative,
-            v => {
-                return Err(bad(
-                    "iRiemannSolver",
-                    v,
-                    "0 none, 1 conservative, 2 non-conservative",
-                ))
-            }
-        };
+        let kernel = kernel_of(i_kernel)?;
+        let riemann = riemann_of(iRiemannSolver)?;
         let conservative = riemann == Riemann::Conservative;
         let stepping = match i_algorithm {
             1 => TimeStepping::PredictorCorrector,
@@ -177,36 +154,7 @@ impl Options {
             3 => TimeStepping::Symplectic,
             _ => TimeStepping::Beeman,
         };
-        if conservative && matches!(stepping, TimeStepping::Verlet | TimeStepping::Beeman) {
-            return Err(bad(
-                "i_algorithm",
-                i_algorithm,
-                "1 predictor-corrector or 3 symplectic with the conservative Riemann solver",
-            ));
-        }
-        let bc = match iBC {
-            1 => Boundary::Monaghan,
-            2 => Boundary::Dalrymple,
-            v => {
-                return Err(bad(
-                    "iBC",
-                    v,
-                    "1 (repulsive-force walls) or 2 (dynamic boundary particles)",
-                ))
-            }
-        };
-        // The generator links the conservative routines with the dynamic
-        // boundary's pair routines here, whose gradient call does not match
-        // the conservative gradient routine's arguments: the original run is
-        // undefined, so there is nothing to reproduce.
-        if conservative && bc == Boundary::Dalrymple {
-            return Err(bad(
-                "iBC",
-                iBC,
-                "1 (repulsive-force walls) with the conservative Riemann solver \
-                 (iRiemannSolver = 1)",
-            ));
-        }
+        let bc = boundary_of(iBC)?;
         let filter = match i_densityFilter {
             1 => DensityFilter::Shepard,
             2 => DensityFilter::Mls,
@@ -217,12 +165,8 @@ impl Options {
             2 => ViscosityKind::Laminar,
             _ => ViscosityKind::LaminarSps,
         };
-        if conservative && viscosity == ViscosityKind::LaminarSps {
-            return Err(bad(
-                "i_viscos",
-                i_viscos,
-                "1 or 2 with the conservative Riemann solver",
-            ));
+        if conservative {
+            conservative_fits(stepping, bc, viscosity, [i_algorithm, iBC, i_viscos])?;
         }
         let eos = match i_EoS {
             1 => EquationOfState::Tait,
@@ -250,4 +194,91 @@ impl Options {
             monaghan_ang_mom: false,
         })
     }
+}
+
+/// The kernel an `i_kernel` names.
+fn kernel_of(i_kernel: i32) -> Result<KernelKind> {
+    Ok(match i_kernel {
+        1 => KernelKind::Gaussian,
+        2 => KernelKind::Quadratic,
+        3 => KernelKind::Cubic,
+        5 => KernelKind::Wendland5,
+        v => {
+            return Err(bad(
+                "i_kernel",
+                v,
+                "1 Gaussian, 2 quadratic, 3 cubic, 5 Wendland",
+            ))
+        }
+    })
+}
+
+/// The Riemann solver an `iRiemannSolver` names.
+fn riemann_of(iRiemannSolver: i32) -> Result<Riemann> {
+    Ok(match iRiemannSolver {
+        v if v < 1 => Riemann::None,
+        1 => Riemann::Conservative,
+        2 => Riemann::NonConservative,
+        v => {
+            return Err(bad(
+                "iRiemannSolver",
+                v,
+                "0 none, 1 conservative, 2 non-conservative",
+            ))
+        }
+    })
+}
+
+/// The walls an `iBC` names.
+fn boundary_of(iBC: i32) -> Result<Boundary> {
+    Ok(match iBC {
+        1 => Boundary::Monaghan,
+        2 => Boundary::Dalrymple,
+        v => {
+            return Err(bad(
+                "iBC",
+                v,
+                "1 (repulsive-force walls) or 2 (dynamic boundary particles)",
+            ))
+        }
+    })
+}
+
+/// The conservative Riemann solver's routines link only with
+/// predictor-corrector or symplectic stepping, repulsive-force walls and
+/// no SPS viscosity; `given` is (i_algorithm, iBC, i_viscos) as read.
+fn conservative_fits(
+    stepping: TimeStepping,
+    bc: Boundary,
+    viscosity: ViscosityKind,
+    given: [i32; 3],
+) -> Result<()> {
+    let [i_algorithm, iBC, i_viscos] = given;
+    if matches!(stepping, TimeStepping::Verlet | TimeStepping::Beeman) {
+        return Err(bad(
+            "i_algorithm",
+            i_algorithm,
+            "1 predictor-corrector or 3 symplectic with the conservative Riemann solver",
+        ));
+    }
+    // The generator links the conservative routines with the dynamic
+    // boundary's pair routines here, whose gradient call does not match
+    // the conservative gradient routine's arguments: the original run is
+    // undefined, so there is nothing to reproduce.
+    if bc == Boundary::Dalrymple {
+        return Err(bad(
+            "iBC",
+            iBC,
+            "1 (repulsive-force walls) with the conservative Riemann solver \
+             (iRiemannSolver = 1)",
+        ));
+    }
+    if viscosity == ViscosityKind::LaminarSps {
+        return Err(bad(
+            "i_viscos",
+            i_viscos,
+            "1 or 2 with the conservative Riemann solver",
+        ));
+    }
+    Ok(())
 }
