@@ -181,54 +181,7 @@ impl<X: Real> Sph<X> {
                 ),
             )
         })?;
-        let damaged = |why: String| {
-            Error::file(
-                FILE,
-                format!(
-                    "{}: it cannot be resumed from (restart from the last frame instead: \
-                     i_restartRun = 1 in INDAT)",
-                    why
-                ),
-            )
-        };
-        let Some(rest) = data.strip_prefix(MAGIC) else {
-            let first = data.split(|&b| b == b'\n').next().unwrap_or(&[]);
-            let first = String::from_utf8_lossy(&first[..first.len().min(80)]).into_owned();
-            let expected = String::from_utf8_lossy(MAGIC).trim_end().to_string();
-            return Err(damaged(match header_format(&first) {
-                Some(f) if f != FORMAT => format!(
-                    "written in checkpoint format {} ({:?}), and this sphysics2d reads only \
-                     format {} ({:?})",
-                    f, first, FORMAT, expected
-                ),
-                Some(_) => format!(
-                    "not a checkpoint of this version of sphysics2d (it starts {:?}, expected \
-                     {:?})",
-                    first, expected
-                ),
-                None => format!(
-                    "not a checkpoint of sphysics2d (it starts {:?}, expected {:?})",
-                    first, expected
-                ),
-            }));
-        };
-        if rest.len() < 4 {
-            return Err(damaged("the file is cut short".into()));
-        }
-        let (sum, body) = rest.split_at(4);
-        if crc32fast::hash(body).to_le_bytes() != sum {
-            return Err(damaged(
-                "its checksum does not match: the file is damaged".into(),
-            ));
-        }
-        let (ck, left): (Checkpoint<X>, &[u8]) = postcard::take_from_bytes(body)
-            .map_err(|e| damaged(format!("its state does not read back ({})", e)))?;
-        if !left.is_empty() {
-            return Err(damaged(format!(
-                "its state does not read back ({} bytes left over after it)",
-                left.len()
-            )));
-        }
+        let ck: Checkpoint<X> = decode(&data)?;
         if ck.kind_xz != X::KIND {
             return Err(Error::file(
                 FILE,
@@ -277,6 +230,61 @@ impl<X: Real> Sph<X> {
             _ => Ok(()),
         }
     }
+}
+
+/// A checkpoint file's bytes decoded: its header (format and version),
+/// its checksum and its state, each refused with the reason it cannot be
+/// resumed from.
+fn decode<X: Real>(data: &[u8]) -> Result<Checkpoint<X>> {
+    let damaged = |why: String| {
+        Error::file(
+            FILE,
+            format!(
+                "{}: it cannot be resumed from (restart from the last frame instead: \
+                 i_restartRun = 1 in INDAT)",
+                why
+            ),
+        )
+    };
+    let Some(rest) = data.strip_prefix(MAGIC) else {
+        let first = data.split(|&b| b == b'\n').next().unwrap_or(&[]);
+        let first = String::from_utf8_lossy(&first[..first.len().min(80)]).into_owned();
+        let expected = String::from_utf8_lossy(MAGIC).trim_end().to_string();
+        return Err(damaged(match header_format(&first) {
+            Some(f) if f != FORMAT => format!(
+                "written in checkpoint format {} ({:?}), and this sphysics2d reads only \
+                 format {} ({:?})",
+                f, first, FORMAT, expected
+            ),
+            Some(_) => format!(
+                "not a checkpoint of this version of sphysics2d (it starts {:?}, expected \
+                 {:?})",
+                first, expected
+            ),
+            None => format!(
+                "not a checkpoint of sphysics2d (it starts {:?}, expected {:?})",
+                first, expected
+            ),
+        }));
+    };
+    if rest.len() < 4 {
+        return Err(damaged("the file is cut short".into()));
+    }
+    let (sum, body) = rest.split_at(4);
+    if crc32fast::hash(body).to_le_bytes() != sum {
+        return Err(damaged(
+            "its checksum does not match: the file is damaged".into(),
+        ));
+    }
+    let (ck, left): (Checkpoint<X>, &[u8]) = postcard::take_from_bytes(body)
+        .map_err(|e| damaged(format!("its state does not read back ({})", e)))?;
+    if !left.is_empty() {
+        return Err(damaged(format!(
+            "its state does not read back ({} bytes left over after it)",
+            left.len()
+        )));
+    }
+    Ok(ck)
 }
 
 #[cfg(test)]

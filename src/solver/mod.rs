@@ -58,6 +58,22 @@ pub use common::Common;
 pub use parameters::Options;
 pub use real::Real;
 
+/// The original's licence banner, as sph.out and the screen show it.
+const BANNER: [&str; 12] = [
+    "<SPHYSICS>  Copyright (C) <2009>",
+    "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
+    "Dr Benedict Rogers, Dr Alejandro Crespo, ",
+    "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
+    "This program comes with ABSOLUTELY NO WARRANTY;    ",
+    "This is free software, and you are welcome to      ",
+    "redistribute it under conditions stated in         ",
+    "the GPL License;                                   ",
+    " ",
+    " ---     SPHYSICS_2D.F       ---",
+    " ---   Distributed under     ---",
+    " ---    the GPL License      ---",
+];
+
 /// The solver: COMMON state, the routine selection and the output units.
 pub struct Sph<X: Real> {
     /// All COMMON blocks.
@@ -167,6 +183,21 @@ impl<X: Real> Sph<X> {
         self.remove_checkpoint()
     }
 
+    /// The licence banner: to sph.out after a blank line, then to the screen
+    /// after an empty record and followed by a blank line.
+    fn banner(&mut self) -> Result<()> {
+        self.io.log(&[Item::S(" ")])?;
+        for s in BANNER {
+            self.io.log(&[Item::S(s)])?;
+        }
+        self.io.log(&[])?;
+        self.io.say(&[]);
+        for s in BANNER.iter().chain(&[" "]) {
+            self.io.say(&[Item::S(s)]);
+        }
+        Ok(())
+    }
+
     /// The start of a run from INDAT and IPART (or from RESTART, as the
     /// original restarts): up to the main loop.
     fn fresh_start<O: observer::Observers>(
@@ -176,42 +207,7 @@ impl<X: Real> Sph<X> {
     ) -> Result<observer::Observed<X>> {
         self.io.open_sph()?;
         self.remove_checkpoint()?;
-        for s in [
-            " ",
-            "<SPHYSICS>  Copyright (C) <2009>",
-            "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
-            "Dr Benedict Rogers, Dr Alejandro Crespo, ",
-            "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
-            "This program comes with ABSOLUTELY NO WARRANTY;    ",
-            "This is free software, and you are welcome to      ",
-            "redistribute it under conditions stated in         ",
-            "the GPL License;                                   ",
-            " ",
-            " ---     SPHYSICS_2D.F       ---",
-            " ---   Distributed under     ---",
-            " ---    the GPL License      ---",
-        ] {
-            self.io.log(&[Item::S(s)])?;
-        }
-        self.io.log(&[])?;
-        self.io.say(&[]);
-        for s in [
-            "<SPHYSICS>  Copyright (C) <2009>",
-            "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
-            "Dr Benedict Rogers, Dr Alejandro Crespo, ",
-            "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
-            "This program comes with ABSOLUTELY NO WARRANTY;    ",
-            "This is free software, and you are welcome to      ",
-            "redistribute it under conditions stated in         ",
-            "the GPL License;                                   ",
-            " ",
-            " ---     SPHYSICS_2D.F       ---",
-            " ---   Distributed under     ---",
-            " ---    the GPL License      ---",
-            " ",
-        ] {
-            self.io.say(&[Item::S(s)]);
-        }
+        self.banner()?;
 
         // DT is (re)opened below, MovingBodyHistory.out now, ENERGY once
         // the input is read: opening it truncates it, and a restart that

@@ -182,63 +182,8 @@ fn draw_once(rng: &mut Rng) -> Drawn {
     let mut o: Vec<(&'static str, String)> = Vec::new();
     let mut l: Vec<String> = Vec::new();
     let put = |l: &mut Vec<String>, v: String, what: &str| l.push(format!("{v:<18} {what}"));
-    let start = if rng.chance(20) { 2 } else { 0 };
-    put(
-        &mut l,
-        start.to_string(),
-        "run type (0 new, 2 new with checkpoints)",
-    );
-    let kernel = rng.pick(&[1, 2, 3, 5]);
-    put(&mut l, kernel.to_string(), "kernel");
-    let alg = if rng.chance(5) {
-        4
-    } else {
-        rng.pick(&[1, 1, 2, 3, 3])
-    };
-    put(&mut l, alg.to_string(), "time stepping");
-    if alg == 2 {
-        put(
-            &mut l,
-            rng.pick(&[10, 40, 50]).to_string(),
-            "Verlet: Euler step interval",
-        );
-    }
-    let filter = rng.pick(&[0, 1, 2]);
-    put(&mut l, filter.to_string(), "density filter");
-    if filter > 0 {
-        put(
-            &mut l,
-            rng.pick(&[5, 10, 30]).to_string(),
-            "filter interval",
-        );
-    }
-    let kc = rng.pick(&[0, 1, 2]);
-    put(&mut l, kc.to_string(), "kernel correction");
-    let visc = rng.pick(&[1, 2, 3]);
-    put(&mut l, visc.to_string(), "viscosity model");
-    let vval = if visc == 1 {
-        rng.pick(&["0.01", "0.08", "0.3"])
-    } else {
-        "1.0e-6"
-    };
-    put(&mut l, vval.into(), "viscosity value");
-    let vort = u8::from(rng.chance(20));
-    put(&mut l, vort.to_string(), "vorticity output");
-    let eos = if rng.chance(20) { 3 } else { 1 };
-    put(&mut l, eos.to_string(), "equation of state");
-    l.push(sp.h_swl.to_string());
-    let coef = rng.pick(&[10, 16, 20, 30]);
-    put(&mut l, coef.to_string(), "sound-speed coefficient");
-    let bc = rng.pick(&[1, 2]);
-    put(&mut l, bc.to_string(), "wall treatment");
-    let bcv = if bc == 1 {
-        rng.pick(&["0.0", "1.0e-5", "2.0e-4"]).to_string()
-    } else if alg == 2 {
-        "1".into()
-    } else {
-        rng.pick(&[1, 5, 15]).to_string()
-    };
-    put(&mut l, bcv.clone(), "wall viscosity or correction interval");
+    let ph = draw_physics(rng, &mut l);
+    l.insert(ph.h_swl_at, sp.h_swl.to_string());
     let lattice = rng.pick(&[1, 2]);
     let scale = rng.pick(&[1.0, 1.0, 1.25, 1.5]);
     for (k, b) in sp.body.iter().enumerate() {
@@ -261,38 +206,27 @@ fn draw_once(rng: &mut Rng) -> Drawn {
     );
     put(&mut l, "0.".into(), "first output time");
     put(&mut l, "0.,1.0,-1.0".into(), "detailed output (none)");
-    let var = !rng.chance(20);
-    let dt = if var {
-        sp.dt
-    } else {
-        rng.pick(&[2.0e-5, 5.0e-5])
-    };
-    put(
-        &mut l,
-        format!("{dt:e},{}", u8::from(var)),
-        "first dt, variable dt",
-    );
-    let cfl = rng.pick(&["0.1", "0.2", "0.3"]);
-    put(&mut l, cfl.into(), "CFL number");
-    let hc = rng.pick(&["0.92", "1.0", "1.2", "1.3"]);
-    put(&mut l, hc.into(), "smoothing length coefficient");
-    let riemann = if visc == 1 {
-        0
-    } else if bc == 1 {
-        rng.pick(&[0, 0, 1, 2])
-    } else {
-        rng.pick(&[0, 0, 2])
-    };
-    put(&mut l, riemann.to_string(), "Riemann solver");
-    if riemann > 0 {
-        let tvd = rng.pick(&[0, 1]);
-        let beta = rng.pick(&["1.0", "1.3", "1.5"]);
-        put(&mut l, format!("{tvd},{beta}"), "TVD, beta_lim");
-        o.push(("TVD", tvd.to_string()));
-    }
-    put(&mut l, "1".into(), "compiler: gfortran");
-    let prec = rng.pick(&[1, 2]);
-    put(&mut l, prec.to_string(), "precision");
+    let tm = draw_time_and_riemann(rng, &mut l, &mut o, sp.dt, ph.visc, ph.bc);
+    let Physics {
+        start,
+        kernel,
+        alg,
+        filter,
+        kc,
+        visc,
+        vort,
+        eos,
+        coef,
+        bc,
+        ..
+    } = ph;
+    let TimeDraws {
+        var,
+        cfl,
+        hc,
+        riemann,
+        prec,
+    } = tm;
     o.extend([
         ("start", start.to_string()),
         ("kernel", kernel.to_string()),
@@ -317,6 +251,156 @@ fn draw_once(rng: &mut Rng) -> Drawn {
         base: base.name,
         extra: base.extra.to_vec(),
         options: o,
+    }
+}
+
+/// draw_once's numerical options, in the case file's order (their lines
+/// pushed to `l`), and where the still-water depth's line goes among them.
+struct Physics {
+    start: i32,
+    kernel: i32,
+    alg: i32,
+    filter: i32,
+    kc: i32,
+    visc: i32,
+    vort: u8,
+    eos: i32,
+    coef: i32,
+    bc: i32,
+    h_swl_at: usize,
+}
+
+/// draw_once's time options and Riemann solver.
+struct TimeDraws {
+    var: bool,
+    cfl: &'static str,
+    hc: &'static str,
+    riemann: i32,
+    prec: i32,
+}
+
+/// draw_once: run type, kernel, stepping, filter, kernel correction,
+/// viscosity, vorticity, equation of state, sound speed and walls.
+fn draw_physics(rng: &mut Rng, l: &mut Vec<String>) -> Physics {
+    let put = |l: &mut Vec<String>, v: String, what: &str| l.push(format!("{v:<18} {what}"));
+    let start = if rng.chance(20) { 2 } else { 0 };
+    put(
+        l,
+        start.to_string(),
+        "run type (0 new, 2 new with checkpoints)",
+    );
+    let kernel = rng.pick(&[1, 2, 3, 5]);
+    put(l, kernel.to_string(), "kernel");
+    let alg = if rng.chance(5) {
+        4
+    } else {
+        rng.pick(&[1, 1, 2, 3, 3])
+    };
+    put(l, alg.to_string(), "time stepping");
+    if alg == 2 {
+        put(
+            l,
+            rng.pick(&[10, 40, 50]).to_string(),
+            "Verlet: Euler step interval",
+        );
+    }
+    let filter = rng.pick(&[0, 1, 2]);
+    put(l, filter.to_string(), "density filter");
+    if filter > 0 {
+        put(l, rng.pick(&[5, 10, 30]).to_string(), "filter interval");
+    }
+    let kc = rng.pick(&[0, 1, 2]);
+    put(l, kc.to_string(), "kernel correction");
+    let visc = rng.pick(&[1, 2, 3]);
+    put(l, visc.to_string(), "viscosity model");
+    let vval = if visc == 1 {
+        rng.pick(&["0.01", "0.08", "0.3"])
+    } else {
+        "1.0e-6"
+    };
+    put(l, vval.into(), "viscosity value");
+    let vort = u8::from(rng.chance(20));
+    put(l, vort.to_string(), "vorticity output");
+    let eos = if rng.chance(20) { 3 } else { 1 };
+    put(l, eos.to_string(), "equation of state");
+    let h_swl_at = l.len();
+    let coef = rng.pick(&[10, 16, 20, 30]);
+    put(l, coef.to_string(), "sound-speed coefficient");
+    let bc = rng.pick(&[1, 2]);
+    put(l, bc.to_string(), "wall treatment");
+    let bcv = if bc == 1 {
+        rng.pick(&["0.0", "1.0e-5", "2.0e-4"]).to_string()
+    } else if alg == 2 {
+        "1".into()
+    } else {
+        rng.pick(&[1, 5, 15]).to_string()
+    };
+    put(l, bcv.clone(), "wall viscosity or correction interval");
+    Physics {
+        start,
+        kernel,
+        alg,
+        filter,
+        kc,
+        visc,
+        vort,
+        eos,
+        coef,
+        bc,
+        h_swl_at,
+    }
+}
+
+/// draw_once: the first time step and whether it varies, CFL, h
+/// coefficient, Riemann solver (with its TVD choice noted in `o`),
+/// compiler and precision.
+fn draw_time_and_riemann(
+    rng: &mut Rng,
+    l: &mut Vec<String>,
+    o: &mut Vec<(&'static str, String)>,
+    first_dt: f64,
+    visc: i32,
+    bc: i32,
+) -> TimeDraws {
+    let put = |l: &mut Vec<String>, v: String, what: &str| l.push(format!("{v:<18} {what}"));
+    let var = !rng.chance(20);
+    let dt = if var {
+        first_dt
+    } else {
+        rng.pick(&[2.0e-5, 5.0e-5])
+    };
+    put(
+        l,
+        format!("{dt:e},{}", u8::from(var)),
+        "first dt, variable dt",
+    );
+    let cfl = rng.pick(&["0.1", "0.2", "0.3"]);
+    put(l, cfl.into(), "CFL number");
+    let hc = rng.pick(&["0.92", "1.0", "1.2", "1.3"]);
+    put(l, hc.into(), "smoothing length coefficient");
+    let riemann = if visc == 1 {
+        0
+    } else if bc == 1 {
+        rng.pick(&[0, 0, 1, 2])
+    } else {
+        rng.pick(&[0, 0, 2])
+    };
+    put(l, riemann.to_string(), "Riemann solver");
+    if riemann > 0 {
+        let tvd = rng.pick(&[0, 1]);
+        let beta = rng.pick(&["1.0", "1.3", "1.5"]);
+        put(l, format!("{tvd},{beta}"), "TVD, beta_lim");
+        o.push(("TVD", tvd.to_string()));
+    }
+    put(l, "1".into(), "compiler: gfortran");
+    let prec = rng.pick(&[1, 2]);
+    put(l, prec.to_string(), "precision");
+    TimeDraws {
+        var,
+        cfl,
+        hc,
+        riemann,
+        prec,
     }
 }
 
@@ -402,31 +486,7 @@ pub fn campaign(
         c.keep = None;
         let mut report = Vec::new();
         let r = xcheck(&c, &mut report);
-        let (word, keep) = match &r {
-            Ok(sum) => match &sum.verdict {
-                Verdict::Identical => {
-                    t.identical += 1;
-                    ("IDENTICAL".to_string(), false)
-                }
-                Verdict::Different => {
-                    t.different += 1;
-                    t.different_seeds.push(s);
-                    (
-                        format!("DIFFERENT ({})", sum.first.as_deref().unwrap_or("")),
-                        true,
-                    )
-                }
-                Verdict::OriginalFailed(why) => {
-                    t.original_failed += 1;
-                    (format!("ORIGINAL FAILED ({why})"), true)
-                }
-            },
-            Err(e) => {
-                t.different += 1;
-                t.different_seeds.push(s);
-                (format!("ERROR ({e})"), true)
-            }
-        };
+        let (word, keep) = t.count(&r, s);
         for (k, v) in &d.options {
             *t.mix.entry((k, v.clone())).or_default() += 1;
         }
@@ -438,34 +498,12 @@ pub fn campaign(
             d.base
         );
         if keep {
-            let f = fails.join(format!("seed-{s}"));
-            std::fs::create_dir_all(&f).map_err(|e| Error::io(&f, e))?;
-            std::fs::write(f.join("case.txt"), &d.text).map_err(|e| Error::io(&f, e))?;
-            for (name, bytes) in &d.extra {
-                std::fs::write(f.join(name), bytes).map_err(|e| Error::io(&f, e))?;
-            }
-            std::fs::write(f.join("xcheck.txt"), &report).map_err(|e| Error::io(&f, e))?;
-            let _ = writeln!(out, "  kept: {}", f.display());
+            keep_failed(fails, s, &d, &report, out)?;
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
     let _ = std::fs::remove_dir_all(&scratch);
-    let _ = writeln!(out, "option mix (option: value x cases):");
-    let mut last = "";
-    let mut row = String::new();
-    for ((k, v), c) in &t.mix {
-        if *k != last {
-            if !row.is_empty() {
-                let _ = writeln!(out, "{row}");
-            }
-            row = format!("  {k}:");
-            last = k;
-        }
-        row.push_str(&format!(" {v} x{c}"));
-    }
-    if !row.is_empty() {
-        let _ = writeln!(out, "{row}");
-    }
+    t.write_mix(out);
     let _ = writeln!(
         out,
         "RESULT: {n} random cases (seeds {seed}..{}): {} identical, {} different, {} the original failed or hung ({:.0} s){}",
@@ -481,6 +519,72 @@ pub fn campaign(
         }
     );
     Ok(t)
+}
+
+impl Tally {
+    /// A random case's verdict counted; its word for the campaign's line,
+    /// and whether the case is kept (it differs, or the original failed).
+    fn count(&mut self, r: &Result<super::Summary>, s: u64) -> (String, bool) {
+        match r {
+            Ok(sum) => match &sum.verdict {
+                Verdict::Identical => {
+                    self.identical += 1;
+                    ("IDENTICAL".to_string(), false)
+                }
+                Verdict::Different => {
+                    self.different += 1;
+                    self.different_seeds.push(s);
+                    (
+                        format!("DIFFERENT ({})", sum.first.as_deref().unwrap_or("")),
+                        true,
+                    )
+                }
+                Verdict::OriginalFailed(why) => {
+                    self.original_failed += 1;
+                    (format!("ORIGINAL FAILED ({why})"), true)
+                }
+            },
+            Err(e) => {
+                self.different += 1;
+                self.different_seeds.push(s);
+                (format!("ERROR ({e})"), true)
+            }
+        }
+    }
+
+    /// The campaign's option mix: each option's values with their counts.
+    fn write_mix(&self, out: &mut dyn Write) {
+        let _ = writeln!(out, "option mix (option: value x cases):");
+        let mut last = "";
+        let mut row = String::new();
+        for ((k, v), c) in &self.mix {
+            if *k != last {
+                if !row.is_empty() {
+                    let _ = writeln!(out, "{row}");
+                }
+                row = format!("  {k}:");
+                last = k;
+            }
+            row.push_str(&format!(" {v} x{c}"));
+        }
+        if !row.is_empty() {
+            let _ = writeln!(out, "{row}");
+        }
+    }
+}
+
+/// A kept random case: its case file, extra files and cross-check report in
+/// `fails/seed-S/`.
+fn keep_failed(fails: &Path, s: u64, d: &Drawn, report: &[u8], out: &mut dyn Write) -> Result<()> {
+    let f = fails.join(format!("seed-{s}"));
+    std::fs::create_dir_all(&f).map_err(|e| Error::io(&f, e))?;
+    std::fs::write(f.join("case.txt"), &d.text).map_err(|e| Error::io(&f, e))?;
+    for (name, bytes) in &d.extra {
+        std::fs::write(f.join(name), bytes).map_err(|e| Error::io(&f, e))?;
+    }
+    std::fs::write(f.join("xcheck.txt"), report).map_err(|e| Error::io(&f, e))?;
+    let _ = writeln!(out, "  kept: {}", f.display());
+    Ok(())
 }
 
 #[cfg(test)]

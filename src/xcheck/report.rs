@@ -175,6 +175,68 @@ fn step_line(k: usize, f: &FileReport) -> String {
     }
 }
 
+/// compare_steps in fast mode: the fluid's total energy (ENERGY column 4)
+/// on every row both runs have, within its tolerance.
+fn energy_within_tolerance(fortran: &Path, ours: &Path, rep: &mut StepReport, out: &mut dyn Write) {
+    let (ea, eb) = (fortran.join("ENERGY"), ours.join("ENERGY"));
+    let rows = std::fs::read_to_string(&ea)
+        .map(|t| t.lines().count())
+        .unwrap_or(0);
+    let mut worst = 0f64;
+    for l in 1..=rows {
+        if let (Some(x), Some(y)) = (value_at(&ea, l, 3), value_at(&eb, l, 3)) {
+            worst = worst.max((x - y).abs() / x.abs().max(1e-30));
+        } else {
+            worst = f64::INFINITY;
+        }
+    }
+    let ok = worst <= FAST_ENERGY_TOL;
+    let _ = writeln!(
+        out,
+        "ENERGY: fluid total energy max. relative deviation {worst:.3e} (tolerance {FAST_ENERGY_TOL})"
+    );
+    if !ok {
+        rep.identical = false;
+        rep.first
+            .get_or_insert(format!("ENERGY: total energy deviation {worst:.3e}"));
+    }
+}
+
+/// compare_steps: the first differing step's DT and ENERGY rows of both
+/// runs, side by side.
+fn first_difference_rows(
+    fortran: &Path,
+    ours: &Path,
+    k: usize,
+    rep: &StepReport,
+    out: &mut dyn Write,
+) {
+    let _ = writeln!(
+        out,
+        "first difference: step {k}: {}",
+        rep.first.as_deref().unwrap_or("")
+    );
+    let _ = writeln!(out, "  DT row of step {k} (time dt_1 dt_2 dt_new):");
+    let _ = writeln!(
+        out,
+        "    original |{}|",
+        line_of(&fortran.join("DT"), k + 1)
+    );
+    let _ = writeln!(out, "    ours     |{}|", line_of(&ours.join("DT"), k + 1));
+    // with out = 0, ENERGY has a row at time 0 and then after every second step
+    let row = 1 + k / 2;
+    let _ = writeln!(
+        out,
+        "  ENERGY row {row} (time Ek Ep Et of the fluid, then of the boundary):"
+    );
+    let _ = writeln!(
+        out,
+        "    original |{}|",
+        line_of(&fortran.join("ENERGY"), row)
+    );
+    let _ = writeln!(out, "    ours     |{}|", line_of(&ours.join("ENERGY"), row));
+}
+
 /// Compares the two solver runs of `n` steps: every frame, then the other
 /// files; prints a line per step and the first difference's DT/ENERGY rows.
 pub fn compare_steps(
@@ -223,29 +285,7 @@ pub fn compare_steps(
         }
     }
     if fast {
-        // the fluid's total energy (ENERGY column 4) on every row both have
-        let (ea, eb) = (fortran.join("ENERGY"), ours.join("ENERGY"));
-        let rows = std::fs::read_to_string(&ea)
-            .map(|t| t.lines().count())
-            .unwrap_or(0);
-        let mut worst = 0f64;
-        for l in 1..=rows {
-            if let (Some(x), Some(y)) = (value_at(&ea, l, 3), value_at(&eb, l, 3)) {
-                worst = worst.max((x - y).abs() / x.abs().max(1e-30));
-            } else {
-                worst = f64::INFINITY;
-            }
-        }
-        let ok = worst <= FAST_ENERGY_TOL;
-        let _ = writeln!(
-            out,
-            "ENERGY: fluid total energy max. relative deviation {worst:.3e} (tolerance {FAST_ENERGY_TOL})"
-        );
-        if !ok {
-            rep.identical = false;
-            rep.first
-                .get_or_insert(format!("ENERGY: total energy deviation {worst:.3e}"));
-        }
+        energy_within_tolerance(fortran, ours, &mut rep, out);
     } else {
         let r = diff::compare_dirs(fortran, ours, &opts(&["PART_*"]))
             .map_err(|e| Error::io(fortran, e))?;
@@ -263,31 +303,7 @@ pub fn compare_steps(
         }
     }
     if let Some(k) = rep.first_step {
-        let k = k as usize;
-        let _ = writeln!(
-            out,
-            "first difference: step {k}: {}",
-            rep.first.as_deref().unwrap_or("")
-        );
-        let _ = writeln!(out, "  DT row of step {k} (time dt_1 dt_2 dt_new):");
-        let _ = writeln!(
-            out,
-            "    original |{}|",
-            line_of(&fortran.join("DT"), k + 1)
-        );
-        let _ = writeln!(out, "    ours     |{}|", line_of(&ours.join("DT"), k + 1));
-        // with out = 0, ENERGY has a row at time 0 and then after every second step
-        let row = 1 + k / 2;
-        let _ = writeln!(
-            out,
-            "  ENERGY row {row} (time Ek Ep Et of the fluid, then of the boundary):"
-        );
-        let _ = writeln!(
-            out,
-            "    original |{}|",
-            line_of(&fortran.join("ENERGY"), row)
-        );
-        let _ = writeln!(out, "    ours     |{}|", line_of(&ours.join("ENERGY"), row));
+        first_difference_rows(fortran, ours, k as usize, &rep, out);
     }
     Ok(rep)
 }

@@ -343,6 +343,77 @@ fn ramp(s: f64) -> RGBColor {
     RGBColor(200, 30, 30)
 }
 
+/// The colour scale of a frame: the 1st to 99th percentile of the fluid's
+/// values, so a few extreme particles at the walls do not wash out the rest.
+fn colour_scale(fluid: &[usize], val: &[f64]) -> (f64, f64) {
+    let mut v: Vec<f64> = fluid
+        .iter()
+        .map(|&i| val[i])
+        .filter(|x| x.is_finite())
+        .collect();
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        (0.0, 1.0)
+    } else {
+        let q = |f: f64| v[((v.len() - 1) as f64 * f).round() as usize];
+        let (a, b) = (q(0.01), q(0.99));
+        if b > a {
+            (a, b)
+        } else {
+            (a - 0.5, a + 0.5)
+        }
+    }
+}
+
+/// A frame's caption: its name, time, what the colours show, the vertical
+/// exaggeration, and how many particles left the tank.
+fn frame_caption(stem: &str, time: f64, what: &str, exaggerate: f64, outside: usize) -> String {
+    let stretched = if exaggerate == 1.0 {
+        String::new()
+    } else {
+        format!(", z x{exaggerate}")
+    };
+    if outside > 0 {
+        format!("{stem}  t = {time:.3} s  ({what}{stretched}; {outside} out of the tank)")
+    } else {
+        format!("{stem}  t = {time:.3} s  ({what}{stretched})")
+    }
+}
+
+/// The colour bar beside a frame, from v0 to v1.
+fn colour_bar(
+    bar: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
+    (v0, v1): (f64, f64),
+    what: &str,
+    unit: &str,
+) -> Result<(), String> {
+    let bar = bar.margin(50, 40, 10, 30);
+    let mut cb = ChartBuilder::on(&bar)
+        .y_label_area_size(0)
+        .right_y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, v0..v1)
+        .map_err(draw_err)?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(format!("{what} ({unit})"))
+        .label_style((FONT_NAME, 13))
+        .axis_desc_style((FONT_NAME, 15))
+        .draw()
+        .map_err(draw_err)?;
+    let n = 100;
+    cb.draw_series((0..n).map(|k| {
+        let a = v0 + (v1 - v0) * k as f64 / n as f64;
+        let b = v0 + (v1 - v0) * (k + 1) as f64 / n as f64;
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            ramp((k as f64 + 0.5) / n as f64).filled(),
+        )
+    }))
+    .map_err(draw_err)?;
+    Ok(())
+}
+
 /// particles_NNNN.png: the particles of one frame, the fluid coloured by
 /// pressure or speed with a colour bar, the boundary in grey.
 pub fn particles_png(
@@ -370,36 +441,11 @@ pub fn particles_png(
         .collect();
     let fluid: Vec<usize> = (nb..ps.len()).filter(|&i| inside(i)).collect();
     let outside = ps.len() - nb - fluid.len();
-    // Colour scale: the 1st to 99th percentile of the fluid's values, so a
-    // few extreme particles at the walls do not wash out the rest.
-    let (v0, v1) = {
-        let mut v: Vec<f64> = fluid
-            .iter()
-            .map(|&i| val[i])
-            .filter(|x| x.is_finite())
-            .collect();
-        v.sort_by(f64::total_cmp);
-        if v.is_empty() {
-            (0.0, 1.0)
-        } else {
-            let q = |f: f64| v[((v.len() - 1) as f64 * f).round() as usize];
-            let (a, b) = (q(0.01), q(0.99));
-            if b > a {
-                (a, b)
-            } else {
-                (a - 0.5, a + 0.5)
-            }
-        }
-    };
+    let (v0, v1) = colour_scale(&fluid, &val);
     // Equal scales in x and z (z stretched `exaggerate` times): the plot
     // area follows the domain's shape.
     let plot_w = 820.0;
     let plot_h = (plot_w * exaggerate * (z1 - z0) / (x1 - x0)).clamp(200.0, 900.0);
-    let stretched = if exaggerate == 1.0 {
-        String::new()
-    } else {
-        format!(", z x{exaggerate}")
-    };
     let (w, h) = (plot_w as u32 + 200, plot_h as u32 + 110);
     let (what, unit) = match by {
         ColorBy::Pressure => ("pressure", "Pa"),
@@ -416,13 +462,7 @@ pub fn particles_png(
         let (main, bar) = root.split_horizontally(w - 120);
         let mut chart = ChartBuilder::on(&main)
             .caption(
-                if outside > 0 {
-                    format!(
-                        "{stem}  t = {time:.3} s  ({what}{stretched}; {outside} out of the tank)"
-                    )
-                } else {
-                    format!("{stem}  t = {time:.3} s  ({what}{stretched})")
-                },
+                frame_caption(stem, time, what, exaggerate, outside),
                 (FONT_NAME, 22),
             )
             .margin(10)
@@ -452,32 +492,7 @@ pub fn particles_png(
                 Circle::new((ps.x[i], ps.z[i]), dot, ramp(s).filled())
             }))
             .map_err(draw_err)?;
-        // Colour bar.
-        let bar = bar.margin(50, 40, 10, 30);
-        let mut cb = ChartBuilder::on(&bar)
-            .y_label_area_size(0)
-            .right_y_label_area_size(70)
-            .build_cartesian_2d(0.0..1.0, v0..v1)
-            .map_err(draw_err)?;
-        cb.configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .y_desc(format!("{what} ({unit})"))
-            .label_style((FONT_NAME, 13))
-            .axis_desc_style((FONT_NAME, 15))
-            .draw()
-            .map_err(draw_err)?;
-        let n = 100;
-        cb.draw_series((0..n).map(|k| {
-            let a = v0 + (v1 - v0) * k as f64 / n as f64;
-            let b = v0 + (v1 - v0) * (k + 1) as f64 / n as f64;
-            Rectangle::new(
-                [(0.0, a), (1.0, b)],
-                ramp((k as f64 + 0.5) / n as f64).filled(),
-            )
-        }))
-        .map_err(draw_err)?;
-        Ok(())
+        colour_bar(&bar, (v0, v1), what, unit)
     })?;
     Ok(p)
 }

@@ -1,6 +1,37 @@
 //! getdata's floating bodies: each body's record of the floating-body file, checked and printed.
 
 use super::*;
+use crate::solver::common::RigidBodies;
+
+/// read_floating_bodies_file: body i_num_FB's particles (from i_ini to its
+/// last) pointed at it with their offsets from its centre, its force sums
+/// cleared and its friction's speed scale set; the next body's first
+/// particle.
+fn attach_body<X: Real>(
+    rigid: &mut RigidBodies<X>,
+    part: &Particles<X>,
+    phys: &Physics,
+    i_num_FB: i32,
+    i_ini: i32,
+) -> i32 {
+    let k = i_num_FB as usize;
+    for i in i_ini.max(1) as usize..=rigid.nb_FB[k].max(0) as usize {
+        rigid.i_FB_Pointer_Info[i] = i_num_FB;
+        rigid.xp_minus_R0[i] = part.xp[i] - rigid.Box_XC[k];
+        rigid.zp_minus_R0[i] = part.zp[i] - rigid.Box_ZC[k];
+    }
+    rigid.BodyForce_x = 0.0;
+    rigid.BodyForce_z = 0.0;
+    for v in rigid.X_nonFriction.iter_mut() {
+        *v = 0.0;
+    }
+    for v in rigid.Z_nonFriction.iter_mut() {
+        *v = 0.0;
+    }
+    rigid.u_parallel_max = phys.cs0 * 1.0e-4;
+    rigid.one_over_u_parallel_max = 1.0 / rigid.u_parallel_max;
+    rigid.nb_FB[k] + 1
+}
 
 impl<X: Real> Sph<X> {
     /// read_moving_objects, the floating-body file: each body's mass, inertia, size, motion and particles; then the moving-objects summary.
@@ -48,23 +79,8 @@ impl<X: Real> Sph<X> {
                 self.read_floating_body(&mut r, k, MovingObjectsFile)?;
                 self.say_floating_body(i_num_FB, k);
                 let c = &mut self.c;
-                for i in i_ini.max(1) as usize..=c.rigid.nb_FB[k].max(0) as usize {
-                    c.rigid.i_FB_Pointer_Info[i] = i_num_FB;
-                    c.rigid.xp_minus_R0[i] = c.part.xp[i] - c.rigid.Box_XC[k];
-                    c.rigid.zp_minus_R0[i] = c.part.zp[i] - c.rigid.Box_ZC[k];
-                }
-                c.rigid.BodyForce_x = 0.0;
-                c.rigid.BodyForce_z = 0.0;
-                for v in c.rigid.X_nonFriction.iter_mut() {
-                    *v = 0.0;
-                }
-                for v in c.rigid.Z_nonFriction.iter_mut() {
-                    *v = 0.0;
-                }
-                i_ini = c.rigid.nb_FB[k] + 1;
+                i_ini = attach_body(&mut c.rigid, &c.part, &c.phys, i_num_FB, i_ini);
                 num_FB_counter += 1;
-                c.rigid.u_parallel_max = c.phys.cs0 * 1.0e-4;
-                c.rigid.one_over_u_parallel_max = 1.0 / c.rigid.u_parallel_max;
                 self.io.say(&[]);
             }
             let c = &mut self.c;

@@ -35,6 +35,55 @@ pub(super) fn read_wave_components(
     Ok(())
 }
 
+/// read_paddle_file's table: (time, x, u) rows to the end of the file, each
+/// value checked (times that go back are warned of once), into 1-based
+/// tables whose last slot is what the end of file left, as in the original.
+fn read_paddle_rows(r: &mut ListReader, name: &str, moving: &mut Moving) -> Result<()> {
+    let mut seen = crate::inputs::Seen::default();
+    // Index 0 is unused: the Fortran arrays start at 1.
+    moving.time_paddle = vec![0.0];
+    moving.x_paddle = vec![0.0];
+    moving.u_paddle = vec![0.0];
+    loop {
+        let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
+        const ROW: &str = "time_paddle,x_paddle,u_paddle (prescribed paddle motion)";
+        let more = read_or_end(
+            r,
+            &mut [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)],
+            ROW,
+        )?;
+        if more {
+            let line = r.line();
+            let slots = [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)];
+            seen.record_slots(File::PaddleTable, ROW, &slots, line)
+                .map_err(|m| Error::at(name, line, m))?;
+        }
+        // At the end of file this is the partly read (or untouched, 0)
+        // slot after the data, as in the original's arrays.
+        moving.time_paddle.push(t);
+        moving.x_paddle.push(x);
+        moving.u_paddle.push(u);
+        if !more {
+            break;
+        }
+    }
+    if let Some((line, m)) = seen.warnings.first() {
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "sphysics2d: warning: {}:{}: {}{}",
+            name,
+            line,
+            m,
+            match seen.warnings.len() {
+                1 => String::new(),
+                n => format!(" ({} rows like it)", n),
+            }
+        );
+    }
+    Ok(())
+}
+
 impl<X: Real> Sph<X> {
     /// gate, wavemaker, Tsunami_Landslide.txt and the floating-body file,
     /// in the original's order, each value checked against the table of
@@ -222,48 +271,7 @@ impl<X: Real> Sph<X> {
             )
         })?;
         let c = &mut self.c;
-        let mut seen = crate::inputs::Seen::default();
-        // Index 0 is unused: the Fortran arrays start at 1.
-        c.moving.time_paddle = vec![0.0];
-        c.moving.x_paddle = vec![0.0];
-        c.moving.u_paddle = vec![0.0];
-        loop {
-            let (mut t, mut x, mut u) = (0f32, 0f32, 0f32);
-            const ROW: &str = "time_paddle,x_paddle,u_paddle (prescribed paddle motion)";
-            let more = read_or_end(
-                &mut r,
-                &mut [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)],
-                ROW,
-            )?;
-            if more {
-                let line = r.line();
-                let slots = [Slot::R4(&mut t), Slot::R4(&mut x), Slot::R4(&mut u)];
-                seen.record_slots(File::PaddleTable, ROW, &slots, line)
-                    .map_err(|m| Error::at(name, line, m))?;
-            }
-            // At the end of file this is the partly read (or untouched, 0)
-            // slot after the data, as in the original's arrays.
-            c.moving.time_paddle.push(t);
-            c.moving.x_paddle.push(x);
-            c.moving.u_paddle.push(u);
-            if !more {
-                break;
-            }
-        }
-        if let Some((line, m)) = seen.warnings.first() {
-            use std::io::Write;
-            let _ = writeln!(
-                std::io::stderr(),
-                "sphysics2d: warning: {}:{}: {}{}",
-                name,
-                line,
-                m,
-                match seen.warnings.len() {
-                    1 => String::new(),
-                    n => format!(" ({} rows like it)", n),
-                }
-            );
-        }
+        read_paddle_rows(&mut r, name, &mut c.moving)?;
         let records = c.moving.time_paddle.len() - 2;
         if records == 0 {
             // The original runs on with a paddle that never moves.
