@@ -15,6 +15,7 @@
 //! Each comparison also prints the largest deviation it measured, so the
 //! tolerances can be judged against what fast mode actually does.
 
+use approx::abs_diff_eq;
 mod common;
 
 use std::path::{Path, PathBuf};
@@ -124,7 +125,7 @@ fn energy_deviation(want: &Path, got: &Path) -> f64 {
     let mut worst: f64 = 0.0;
     for (ra, rb) in a.iter().zip(&b) {
         assert!(
-            (ra[0] - rb[0]).abs() <= 1e-3 * ra[0].abs().max(1e-9),
+            abs_diff_eq!(ra[0], rb[0], epsilon = 1e-3 * ra[0].abs().max(1e-9)),
             "ENERGY times {} {}",
             ra[0],
             rb[0]
@@ -329,7 +330,7 @@ fn energies_first_tenth(n: u32) {
     let (mut total, mut kinetic): (f64, f64) = (0.0, 0.0);
     for (ra, rb) in want.iter().zip(&got) {
         assert!(
-            (ra[0] - rb[0]).abs() <= 1e-2 * out,
+            abs_diff_eq!(ra[0], rb[0], epsilon = 1e-2 * out),
             "case{}: ENERGY times {} {}",
             n,
             ra[0],

@@ -11,6 +11,7 @@
 //! sqrt(g h) = 1.98 m/s, i.e. 0.0198 m/s. Measured at 3 s: fastest 0.0167
 //! m/s, mean 0.0050 m/s (at 1 s the fastest was still 0.035 m/s).
 
+use approx::abs_diff_eq;
 mod common;
 
 use std::process::Command;
@@ -68,7 +69,7 @@ fn still_water_stays_at_rest_in_fast_mode() {
     let top = |r: &[Vec<f64>]| fluid.iter().map(|&i| r[i][1]).fold(f64::MIN, f64::max);
     let (t0, t1) = (top(&start), top(&end));
     assert!(
-        (t1 - t0).abs() < 0.02,
+        abs_diff_eq!(t1, t0, epsilon = 0.02),
         "top fluid particle from z = {} to {}",
         t0,
         t1

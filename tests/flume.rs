@@ -3,6 +3,7 @@
 //! built case, and the sampled piston paddle (position series, central
 //! difference velocity, interpolation, hold after the last sample, bad files).
 
+use approx::abs_diff_eq;
 mod common;
 
 use sphysics::flume::series::{parse_series, Layout, PaddleSeries, HEADER};
@@ -119,7 +120,7 @@ fn geometry_cutaway_keeps_water_between_paddle_and_wall_only() {
     assert!(geo.Cutaway(10.0, 0.43));
     assert!(!geo.Cutaway(10.0, 0.44));
     assert_eq!(geo.bed(17.2), 0.0);
-    assert!((geo.bed(17.3) - 0.05).abs() < 1e-12);
+    assert!(abs_diff_eq!(geo.bed(17.3), 0.05, epsilon = 1e-12));
     assert_eq!(geo.bed(17.45), 0.1);
 }
 
@@ -211,7 +212,10 @@ fn build_from_a_one_column_series_file() {
     let text = std::fs::read_to_string(d.join("case").join(flume::SERIES_FILE)).unwrap();
     let back = parse_series("x", &text, None).unwrap();
     assert_eq!(back.layout, Layout::Rate(1000.0));
-    assert!((back.x[0] - 0.5).abs() < 1e-12 && (back.x[100] - 0.6).abs() < 1e-12);
+    assert!(
+        abs_diff_eq!(back.x[0], 0.5, epsilon = 1e-12)
+            && abs_diff_eq!(back.x[100], 0.6, epsilon = 1e-12)
+    );
     // the series lasts 0.1 s, the run 0.04 s
     let r = common::run_solver(&d.join("case"));
     assert!(!r.stderr.contains("holds"), "{}", r.stderr);
@@ -256,12 +260,12 @@ fn sampled_velocity_is_the_central_difference() {
         (0.009 - 0.004) / 0.001,
     ];
     for (u, w) in s.u.iter().zip(want) {
-        assert!((u - w).abs() < 1e-9, "{} {}", u, w);
+        assert!(abs_diff_eq!(*u, w, epsilon = 1e-9), "{} {}", u, w);
     }
     // two columns with uneven times: the difference over the two neighbours
     let s = parse_series("p", "0, 0\n0.5, 1\n2, 4\n", None).unwrap();
     assert_eq!(s.layout, Layout::Time);
-    assert!((s.u[1] - 4.0 / 2.0).abs() < 1e-12);
+    assert!(abs_diff_eq!(s.u[1], 4.0 / 2.0, epsilon = 1e-12));
     // one sample: at rest
     let s = parse_series("p", "position-series rate=1000\n0.3\n", None).unwrap();
     assert_eq!(s.u, vec![0.0]);
@@ -272,13 +276,17 @@ fn sampled_paddle_is_linear_between_samples() {
     let s = PaddleSeries::new(Layout::Time, vec![0.0, 1.0, 2.0], vec![0.0, 1.0, 4.0]);
     // u = [1, 2, 3]
     let a = s.at(0.25);
-    assert!((a.x - 0.25).abs() < 1e-12 && (a.u - 1.25).abs() < 1e-12);
+    assert!(abs_diff_eq!(a.x, 0.25, epsilon = 1e-12) && abs_diff_eq!(a.u, 1.25, epsilon = 1e-12));
     let b = s.at(1.5);
-    assert!((b.x - 2.5).abs() < 1e-12 && (b.u - 2.5).abs() < 1e-12);
+    assert!(abs_diff_eq!(b.x, 2.5, epsilon = 1e-12) && abs_diff_eq!(b.u, 2.5, epsilon = 1e-12));
     let c = s.at(1.0);
-    assert!((c.x - 1.0).abs() < 1e-12 && (c.u - 2.0).abs() < 1e-12 && !c.past_end);
+    assert!(
+        abs_diff_eq!(c.x, 1.0, epsilon = 1e-12)
+            && abs_diff_eq!(c.u, 2.0, epsilon = 1e-12)
+            && !c.past_end
+    );
     let e = s.at(2.0);
-    assert!(!e.past_end && (e.x - 4.0).abs() < 1e-12);
+    assert!(!e.past_end && abs_diff_eq!(e.x, 4.0, epsilon = 1e-12));
 }
 
 #[test]
@@ -300,7 +308,7 @@ fn a_long_series_is_read() {
     let s = parse_series("long", &t, None).unwrap();
     assert_eq!(s.len(), 60000);
     let m = s.at(59.9985);
-    assert!(!m.past_end && (m.x - (59.9985f64).sin() * 0.1).abs() < 1e-6);
+    assert!(!m.past_end && abs_diff_eq!(m.x, (59.9985f64).sin() * 0.1, epsilon = 1e-6));
     assert!(s.at(59.9995).past_end);
 }
 
@@ -398,7 +406,7 @@ fn the_solver_moves_the_paddle_along_the_series() {
         .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
         .collect();
     for r in &rows[c.nbf as usize..c.nb as usize] {
-        assert!((r[2] - 0.1).abs() < 1e-6, "u = {}", r[2]);
+        assert!(abs_diff_eq!(r[2], 0.1, epsilon = 1e-6), "u = {}", r[2]);
         // the first frame is written at the first step past t = 0.01
         assert!(r[0] > 0.501 - 1e-7 && r[0] < 0.501 + 1e-4, "x = {}", r[0]);
     }
@@ -741,7 +749,7 @@ fn the_dynamic_boundary_flume_builds_and_runs() {
     assert!(bed > 1.0, "bed rho - rho0 = {bed}");
     let ratio = deepest / bed / (0.55 / 0.43);
     assert!(
-        (ratio - 1.0).abs() < 0.01,
+        abs_diff_eq!(ratio, 1.0, epsilon = 0.01),
         "deepest/bed excess {deepest}/{bed}"
     );
     for &(x, z, r) in &rho {

@@ -3,6 +3,7 @@
 //! output byte-identical, the gauges reading the still-water level and the
 //! transducers the hydrostatic pressure once the tank has settled.
 
+use approx::abs_diff_eq;
 mod common;
 
 use sphysics::probes::ProbeList;
@@ -120,7 +121,11 @@ fn still_tank_gauges_and_transducers() {
         .filter(|&(x, z)| x > 0.01 && x < 0.59 && z > 0.01 && z < 0.59)
         .map(|(_, z)| z)
         .fold(f64::MIN, f64::max);
-    assert!((top - 0.40).abs() < 1e-6, "top fluid row at {}", top);
+    assert!(
+        abs_diff_eq!(top, 0.40, epsilon = 1e-6),
+        "top fluid row at {}",
+        top
+    );
     let level = top + DX / 2.0;
     let with = tank("probes-with");
     let probes = format!(
@@ -316,7 +321,7 @@ fn collapsing_column_volume_from_gauges() {
         linear,
         period / linear - 1.0
     );
-    assert!((period / linear - 1.0).abs() < 0.05);
+    assert!(abs_diff_eq!(period / linear, 1.0, epsilon = 0.05));
     common::cleanup(&d);
 }
 
@@ -343,7 +348,7 @@ fn restart_continues_the_probe_files() {
     let (_, g1) = read_csv(&d.join("gauges.csv"));
     // no still_water given: the default is the case's h_SWL (0.4 m here),
     // so the gauge starts at the 0.41 m level minus 0.4
-    assert!((g1[0][1] - 0.01).abs() < 1e-3, "{}", g1[0][1]);
+    assert!(abs_diff_eq!(g1[0][1], 0.01, epsilon = 1e-3), "{}", g1[0][1]);
     let again = first
         .replace(
             "2                  run type: 2 checkpoints",

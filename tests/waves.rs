@@ -8,6 +8,7 @@
 //! these signals are far below that (printed by each test, see the report in
 //! the commit), so 1 % is kept as the bound and not tuned.
 
+use approx::abs_diff_eq;
 use sphysics::waves::reflect::{analyse, Setup};
 use sphysics::waves::{biesel_h_over_s, paddle_regular, wavelength, wavenumber, RegularPaddle, G};
 use std::f64::consts::PI;
@@ -20,7 +21,7 @@ fn dispersion_deep_and_shallow_limits() {
         let l = wavelength(t, 200.0);
         let want = G * t * t / (2.0 * PI);
         assert!(
-            (l / want - 1.0).abs() < 1e-12,
+            abs_diff_eq!(l / want, 1.0, epsilon = 1e-12),
             "T = {}: {} vs {}",
             t,
             l,
@@ -31,7 +32,12 @@ fn dispersion_deep_and_shallow_limits() {
     let (t, h) = (100.0, 0.1);
     let l = wavelength(t, h);
     let want = t * (G * h).sqrt();
-    assert!((l / want - 1.0).abs() < 1e-4, "{} vs {}", l, want);
+    assert!(
+        abs_diff_eq!(l / want, 1.0, epsilon = 1e-4),
+        "{} vs {}",
+        l,
+        want
+    );
     // the root satisfies the relation to rounding everywhere in between
     for (t, h) in [(1.5, 0.5), (0.8, 0.55), (3.0, 0.3), (10.0, 5.0), (0.3, 1.0)] {
         let w = 2.0 * PI / t;
@@ -47,12 +53,17 @@ fn biesel_limits() {
     // shallow: H/S → kh
     for kh in [1e-4, 1e-3, 1e-2] {
         let r = biesel_h_over_s(kh);
-        assert!((r / kh - 1.0).abs() < 1e-6, "kh = {}: {}", kh, r);
+        assert!(
+            abs_diff_eq!(r / kh, 1.0, epsilon = 1e-6),
+            "kh = {}: {}",
+            kh,
+            r
+        );
     }
     // deep: H/S → 2
     for kh in [15.0, 30.0, 1000.0] {
         let r = biesel_h_over_s(kh);
-        assert!((r - 2.0).abs() < 1e-7, "kh = {}: {}", kh, r);
+        assert!(abs_diff_eq!(r, 2.0, epsilon = 1e-7), "kh = {}: {}", kh, r);
     }
     // in between (kh up to 5, where it is still below 2 in f64) it rises
     // monotonically
@@ -77,12 +88,16 @@ fn paddle_series_regular() {
     let s = paddle_regular(&p).unwrap();
     assert_eq!(s.positions.len(), 12001);
     let kh = s.k * p.depth;
-    assert!((s.stroke - 0.1 / biesel_h_over_s(kh)).abs() < 1e-15);
+    assert!(abs_diff_eq!(
+        s.stroke,
+        0.1 / biesel_h_over_s(kh),
+        epsilon = 1e-15
+    ));
     assert_eq!(s.positions[0], 0.0);
     // after the ramp the amplitude is S/2
     let max = s.positions[3000..].iter().cloned().fold(0.0f64, f64::max);
     assert!(
-        (max - 0.5 * s.stroke).abs() < 1e-6 * s.stroke,
+        abs_diff_eq!(max, 0.5 * s.stroke, epsilon = 1e-6 * s.stroke),
         "{} vs {}",
         max,
         s.stroke
@@ -484,7 +499,7 @@ fn paddle_command() {
     };
     let s = paddle_regular(&p).unwrap();
     for (a, b) in v.iter().zip(&s.positions) {
-        assert!((a - b).abs() <= 5e-10);
+        assert!(abs_diff_eq!(a, b, epsilon = 5e-10));
     }
     let _ = std::fs::remove_dir_all(&d);
 }
