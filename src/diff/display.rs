@@ -58,27 +58,58 @@ pub(super) fn disk_name(p: &Option<PathBuf>, logical: &str) -> Option<String> {
     (n != logical).then_some(n)
 }
 
+/// A difference's first differing record, both sides shown.
+fn write_first(f: &mut fmt::Formatter<'_>, rec: &str, first: &FirstDiff) -> fmt::Result {
+    write!(f, "  first difference: ")?;
+    if rec == "line" {
+        write!(f, "line {}", first.line)?;
+    } else {
+        write!(f, "{rec} {} (line {})", first.line, first.line)?;
+    }
+    match &first.field {
+        Some(field) => writeln!(f, ", field {field}")?,
+        None => writeln!(f)?,
+    }
+    let side = |s: &Option<String>| match s {
+        Some(l) => format!("|{l}|"),
+        None => "<end of file>".to_string(),
+    };
+    writeln!(f, "    A {}", side(&first.a))?;
+    writeln!(f, "    B {}", side(&first.b))?;
+    Ok(())
+}
+
+/// A difference's table of numeric fields: how many differ, and the
+/// largest absolute, relative and ULP differences with their records.
+fn write_field_table(f: &mut fmt::Formatter<'_>, fields: &[FieldStats]) -> fmt::Result {
+    writeln!(
+        f,
+        "  {:<10} {:>8} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9}",
+        "field", "differ", "max abs", "at", "max rel", "at", "max ULPs", "at"
+    )?;
+    for s in fields {
+        writeln!(
+            f,
+            "  {:<10} {:>8} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9}",
+            s.name,
+            s.differ,
+            num(s.max_abs),
+            s.max_abs_at,
+            num(s.max_rel),
+            s.max_rel_at,
+            ulps(s.max_ulps),
+            s.max_ulps_at
+        )?;
+    }
+    Ok(())
+}
+
 impl fmt::Display for Difference {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let rec = self.record;
         let plural = format!("{rec}s");
         if let Some(first) = &self.first {
-            write!(f, "  first difference: ")?;
-            if rec == "line" {
-                write!(f, "line {}", first.line)?;
-            } else {
-                write!(f, "{rec} {} (line {})", first.line, first.line)?;
-            }
-            match &first.field {
-                Some(field) => writeln!(f, ", field {field}")?,
-                None => writeln!(f)?,
-            }
-            let side = |s: &Option<String>| match s {
-                Some(l) => format!("|{l}|"),
-                None => "<end of file>".to_string(),
-            };
-            writeln!(f, "    A {}", side(&first.a))?;
-            writeln!(f, "    B {}", side(&first.b))?;
+            write_first(f, rec, first)?;
         }
         if self.lines_a == self.lines_b {
             writeln!(
@@ -97,25 +128,7 @@ impl fmt::Display for Difference {
             )?;
         }
         if !self.fields.is_empty() {
-            writeln!(
-                f,
-                "  {:<10} {:>8} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9}",
-                "field", "differ", "max abs", "at", "max rel", "at", "max ULPs", "at"
-            )?;
-            for s in &self.fields {
-                writeln!(
-                    f,
-                    "  {:<10} {:>8} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9}",
-                    s.name,
-                    s.differ,
-                    num(s.max_abs),
-                    s.max_abs_at,
-                    num(s.max_rel),
-                    s.max_rel_at,
-                    ulps(s.max_ulps),
-                    s.max_ulps_at
-                )?;
-            }
+            write_field_table(f, &self.fields)?;
         }
         if self.text_fields > 0 {
             writeln!(f, "  {} non-numeric fields differ", self.text_fields)?;

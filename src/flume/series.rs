@@ -109,6 +109,45 @@ fn check_rate(name: &str, line: Option<usize>, r: f64) -> Result<()> {
     })
 }
 
+/// parse_series without a header: the layout the first row's number of
+/// values gives (one needs `rate`, two are time and x).
+fn layout_of_first_row(
+    name: &str,
+    line: usize,
+    l: &str,
+    n_values: usize,
+    rate: Option<f64>,
+) -> Result<Layout> {
+    Ok(match n_values {
+        1 => match rate {
+            Some(r) => {
+                check_rate(name, None, r)?;
+                Layout::Rate(r)
+            }
+            None => {
+                return Err(Error::at(
+                    name,
+                    line,
+                    "a one-column position series needs a sample rate \
+                     (samples per second)",
+                ))
+            }
+        },
+        2 => Layout::Time,
+        n => {
+            return Err(Error::at(
+                name,
+                line,
+                format!(
+                    "a paddle position series has one column (x) or two \
+                     (time, x), found {} values in '{}'",
+                    n, l
+                ),
+            ))
+        }
+    })
+}
+
 /// Read a paddle series from `text` (named `name` in errors).
 ///
 /// With the header line the layout comes from it; without, a one-column
@@ -137,34 +176,7 @@ pub fn parse_series(name: &str, text: &str, rate: Option<f64>) -> Result<PaddleS
         let lay = match layout {
             Some(lay) => lay,
             None => {
-                let lay = match toks.len() {
-                    1 => match rate {
-                        Some(r) => {
-                            check_rate(name, None, r)?;
-                            Layout::Rate(r)
-                        }
-                        None => {
-                            return Err(Error::at(
-                                name,
-                                line,
-                                "a one-column position series needs a sample rate \
-                                 (samples per second)",
-                            ))
-                        }
-                    },
-                    2 => Layout::Time,
-                    n => {
-                        return Err(Error::at(
-                            name,
-                            line,
-                            format!(
-                                "a paddle position series has one column (x) or two \
-                                 (time, x), found {} values in '{}'",
-                                n, l
-                            ),
-                        ))
-                    }
-                };
+                let lay = layout_of_first_row(name, line, l, toks.len(), rate)?;
                 layout = Some(lay);
                 lay
             }

@@ -39,6 +39,54 @@ pub(super) fn line_of(text: &str, offset: usize) -> usize {
         + 1
 }
 
+/// A probe's name is usable: not empty, no commas, quotes or surrounding
+/// blanks, not `time`, and not one an earlier probe has (`names`, with
+/// their lines).
+fn probe_name_free(s: &str, names: &[(String, usize)], file: &str, line: usize) -> Result<()> {
+    if s.is_empty() || s.contains([',', '"', '\n', '\r']) || s != s.trim() {
+        return Err(Error::at(
+            file,
+            line,
+            format!(
+                "probe name {:?} must be non-empty, without commas, quotes or surrounding blanks",
+                s
+            ),
+        ));
+    }
+    if s == "time" {
+        return Err(Error::at(
+            file,
+            line,
+            "probe name \"time\" is taken by the time column",
+        ));
+    }
+    if let Some((_, l)) = names.iter().find(|(m, _)| *m == s) {
+        return Err(Error::at(
+            file,
+            line,
+            format!("probe name {:?} is already used on line {}", s, l),
+        ));
+    }
+    Ok(())
+}
+
+/// A transducer's normal, which must be a unit vector (to 1e-3), made
+/// exactly one.
+fn unit_normal(n: [f64; 2], file: &str, line: usize) -> Result<[f64; 2]> {
+    let len = n[0].hypot(n[1]);
+    if !(len.is_finite() && (len - 1.0).abs() <= 1e-3) {
+        return Err(Error::at(
+            file,
+            line,
+            format!(
+                "normal = [{}, {}] is not a unit vector (length {})",
+                n[0], n[1], len
+            ),
+        ));
+    }
+    Ok([n[0] / len, n[1] / len])
+}
+
 impl ProbeList {
     /// The `PROBES` file of the case in `dir`, checked against the state
     /// `c`; None when the case has none.
@@ -87,30 +135,7 @@ impl ProbeList {
         let mut check_name = |n: &Spanned<String>| -> Result<String> {
             let s = n.get_ref().clone();
             let line = at(n.span());
-            if s.is_empty() || s.contains([',', '"', '\n', '\r']) || s != s.trim() {
-                return Err(Error::at(
-                    file,
-                    line,
-                    format!(
-                        "probe name {:?} must be non-empty, without commas, quotes or surrounding blanks",
-                        s
-                    ),
-                ));
-            }
-            if s == "time" {
-                return Err(Error::at(
-                    file,
-                    line,
-                    "probe name \"time\" is taken by the time column",
-                ));
-            }
-            if let Some((_, l)) = names.iter().find(|(m, _)| *m == s) {
-                return Err(Error::at(
-                    file,
-                    line,
-                    format!("probe name {:?} is already used on line {}", s, l),
-                ));
-            }
+            probe_name_free(&s, &names, file, line)?;
             names.push((s.clone(), line));
             Ok(s)
         };
@@ -129,25 +154,14 @@ impl ProbeList {
             let x = value(&t.x, "x")?;
             let z = value(&t.z, "z")?;
             let diameter = value(&t.diameter, "diameter")?;
-            let n = *t.normal.get_ref();
-            let len = n[0].hypot(n[1]);
-            if !(len.is_finite() && (len - 1.0).abs() <= 1e-3) {
-                return Err(Error::at(
-                    file,
-                    at(t.normal.span()),
-                    format!(
-                        "normal = [{}, {}] is not a unit vector (length {})",
-                        n[0], n[1], len
-                    ),
-                ));
-            }
+            let normal = unit_normal(*t.normal.get_ref(), file, at(t.normal.span()))?;
             transducer_lines.push(at(t.x.span()));
             transducers.push(Transducer {
                 name,
                 x,
                 z,
                 diameter,
-                normal: [n[0] / len, n[1] / len],
+                normal,
             });
         }
         Ok(ProbeList {

@@ -3,6 +3,7 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use super::*;
+use crate::gen::common::RigidBodies;
 
 /// fill_part's lattice: the first and last columns, the rows across, and
 /// the block's corners as given, before they were snapped to the lattice.
@@ -467,67 +468,10 @@ impl Gen {
         while i_num_FB < c.rigid.num_FB && i_outsideObject == 1 {
             i_num_FB += 1;
             let b = i_num_FB as usize;
-            let clearance_factor: f32 = 0.99;
-            let ang = c.rigid.body_Angle[b];
             if c.rigid.iopt_FloatingObject_type[b] == 1 {
-                // square cylinder, rotated about its centre of gravity
-                let dx_newParticle = (x1 - c.rigid.Box_XC[b] as f64) as f32;
-                let dz_newParticle = (z1 - c.rigid.Box_ZC[b] as f64) as f32;
-                let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
-                let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
-                let xtmin = (-(0.5 * c.rigid.XcylinderDimension[b]) as f64
-                    - clearance_factor as f64 * dx) as f32;
-                let xtmax = ((0.5 * c.rigid.XcylinderDimension[b]) as f64
-                    + clearance_factor as f64 * dx) as f32;
-                let ztmin = (-(0.5 * c.rigid.ZcylinderDimension[b]) as f64
-                    - clearance_factor as f64 * dz) as f32;
-                let ztmax = ((0.5 * c.rigid.ZcylinderDimension[b]) as f64
-                    + clearance_factor as f64 * dz) as f32;
-                i_outsideObject =
-                    if x1_Tr > xtmin && x1_Tr < xtmax && z1_Tr > ztmin && z1_Tr < ztmax {
-                        0
-                    } else {
-                        1
-                    };
+                i_outsideObject = outside_square(&c.rigid, b, (x1, z1), (dx, dz));
             } else if c.rigid.iopt_FloatingObject_type[b] == 2 {
-                // Antifer block, rotated about its bottom left-hand corner
-                let dx_newParticle = (x1 - c.rigid.x_cyl_min[b] as f64) as f32;
-                let dz_newParticle = (z1 - c.rigid.z_cyl_min[b] as f64) as f32;
-                let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
-                let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
-                let xtmin = (-(clearance_factor as f64 * dx)) as f32;
-                let xtmax = (c.rigid.antiferBottom[b] as f64 + clearance_factor as f64 * dx) as f32;
-                let ratio_temp = c.rigid.Antifer_HeightRatio[b] / c.rigid.Antifer_XRatio[b];
-                let b_temp = c.rigid.antiferBottom[b];
-                let (ztmaxo, xtmin2, xtmax2);
-                if x1_Tr < 0.5 * b_temp {
-                    ztmaxo = fmin(ratio_temp * x1_Tr, c.rigid.antiferHeight[b]);
-                    xtmin2 = x1_Tr - (z1_Tr - ztmaxo) / ratio_temp;
-                    xtmax2 = xtmax;
-                } else {
-                    let z = fmin(-(ratio_temp * (x1_Tr - b_temp)), c.rigid.antiferHeight[b]);
-                    xtmin2 = xtmin;
-                    xtmax2 = x1_Tr + (z1_Tr - z) / ratio_temp;
-                    ztmaxo = if z < 0.0 { 0.0 } else { z };
-                }
-                let ztmin = (-(clearance_factor as f64 * dz)) as f32;
-                let ztmax = (ztmaxo as f64 + clearance_factor as f64 * dz) as f32;
-                i_outsideObject = if x1_Tr > xtmin && x1_Tr < xtmax {
-                    if z1_Tr > ztmin && z1_Tr < ztmax {
-                        0
-                    } else if (z1_Tr as f64) < c.rigid.antiferHeight[b] as f64 + 0.5f32 as f64 * dz
-                    {
-                        if x1_Tr > xtmin2 && x1_Tr < xtmax2 {
-                            0
-                        } else {
-                            1
-                        }
-                    } else {
-                        1
-                    }
-                } else {
-                    1
-                };
+                i_outsideObject = outside_antifer(&c.rigid, b, (x1, z1), (dx, dz));
             } else {
                 return Err(Error::file(
                     self.inp.name(),
@@ -539,5 +483,78 @@ impl Gen {
             }
         }
         Ok(if i_outsideObject == 1 { 1 } else { 0 })
+    }
+}
+
+/// fill_part: 1 where (x1, z1) is clear of square body b (in its frame,
+/// rotated about its centre of gravity), else 0.
+fn outside_square(
+    rigid: &RigidBodies,
+    b: usize,
+    (x1, z1): (f64, f64),
+    (dx, dz): (f64, f64),
+) -> i32 {
+    let clearance_factor: f32 = 0.99;
+    let ang = rigid.body_Angle[b];
+    let dx_newParticle = (x1 - rigid.Box_XC[b] as f64) as f32;
+    let dz_newParticle = (z1 - rigid.Box_ZC[b] as f64) as f32;
+    let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
+    let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
+    let xtmin = (-(0.5 * rigid.XcylinderDimension[b]) as f64 - clearance_factor as f64 * dx) as f32;
+    let xtmax = ((0.5 * rigid.XcylinderDimension[b]) as f64 + clearance_factor as f64 * dx) as f32;
+    let ztmin = (-(0.5 * rigid.ZcylinderDimension[b]) as f64 - clearance_factor as f64 * dz) as f32;
+    let ztmax = ((0.5 * rigid.ZcylinderDimension[b]) as f64 + clearance_factor as f64 * dz) as f32;
+    if x1_Tr > xtmin && x1_Tr < xtmax && z1_Tr > ztmin && z1_Tr < ztmax {
+        0
+    } else {
+        1
+    }
+}
+
+/// fill_part: 1 where (x1, z1) is clear of Antifer block b (in its frame,
+/// rotated about its bottom left-hand corner), else 0.
+fn outside_antifer(
+    rigid: &RigidBodies,
+    b: usize,
+    (x1, z1): (f64, f64),
+    (dx, dz): (f64, f64),
+) -> i32 {
+    let clearance_factor: f32 = 0.99;
+    let ang = rigid.body_Angle[b];
+    let dx_newParticle = (x1 - rigid.x_cyl_min[b] as f64) as f32;
+    let dz_newParticle = (z1 - rigid.z_cyl_min[b] as f64) as f32;
+    let x1_Tr = dx_newParticle * ang.cos() + dz_newParticle * ang.sin();
+    let z1_Tr = -dx_newParticle * ang.sin() + dz_newParticle * ang.cos();
+    let xtmin = (-(clearance_factor as f64 * dx)) as f32;
+    let xtmax = (rigid.antiferBottom[b] as f64 + clearance_factor as f64 * dx) as f32;
+    let ratio_temp = rigid.Antifer_HeightRatio[b] / rigid.Antifer_XRatio[b];
+    let b_temp = rigid.antiferBottom[b];
+    let (ztmaxo, xtmin2, xtmax2);
+    if x1_Tr < 0.5 * b_temp {
+        ztmaxo = fmin(ratio_temp * x1_Tr, rigid.antiferHeight[b]);
+        xtmin2 = x1_Tr - (z1_Tr - ztmaxo) / ratio_temp;
+        xtmax2 = xtmax;
+    } else {
+        let z = fmin(-(ratio_temp * (x1_Tr - b_temp)), rigid.antiferHeight[b]);
+        xtmin2 = xtmin;
+        xtmax2 = x1_Tr + (z1_Tr - z) / ratio_temp;
+        ztmaxo = if z < 0.0 { 0.0 } else { z };
+    }
+    let ztmin = (-(clearance_factor as f64 * dz)) as f32;
+    let ztmax = (ztmaxo as f64 + clearance_factor as f64 * dz) as f32;
+    if x1_Tr > xtmin && x1_Tr < xtmax {
+        if z1_Tr > ztmin && z1_Tr < ztmax {
+            0
+        } else if (z1_Tr as f64) < rigid.antiferHeight[b] as f64 + 0.5f32 as f64 * dz {
+            if x1_Tr > xtmin2 && x1_Tr < xtmax2 {
+                0
+            } else {
+                1
+            }
+        } else {
+            1
+        }
+    } else {
+        1
     }
 }
