@@ -341,6 +341,41 @@ fn list(dir: &Path, side: &str, notes: &mut Vec<String>) -> io::Result<Listing> 
     Ok(Listing { files })
 }
 
+/// compare_dirs with `--only`: the files each pattern names on either side
+/// (unless ignored) added to `chosen`; an error report for each pattern
+/// that names none.
+fn chosen_by_name(
+    la: &Listing,
+    lb: &Listing,
+    opts: &Options,
+    ignored: &dyn Fn(&str, &str) -> bool,
+    chosen: &mut BTreeSet<String>,
+) -> Vec<FileReport> {
+    let mut errors = Vec::new();
+    for pat in &opts.only {
+        let mut found = false;
+        for l in [la, lb] {
+            for (logical, (on_disk, _)) in &l.files {
+                if names(pat, logical, on_disk) {
+                    found = true;
+                    if !ignored(logical, on_disk) {
+                        chosen.insert(logical.clone());
+                    }
+                }
+            }
+        }
+        if !found {
+            errors.push(FileReport {
+                name: pat.clone(),
+                path_a: None,
+                path_b: None,
+                outcome: Outcome::Error(format!("{pat}: no such file on either side")),
+            });
+        }
+    }
+    errors
+}
+
 /// Compares two run folders: every file of A (the reference) not skipped,
 /// paired with B's file of the same name, `.gz` or not. `Err` only when a
 /// folder cannot be listed; unreadable files are reported per file.
@@ -372,27 +407,7 @@ pub fn compare_dirs(a: &Path, b: &Path, opts: &Options) -> io::Result<Report> {
             }
         }
     } else {
-        for pat in &opts.only {
-            let mut found = false;
-            for l in [&la, &lb] {
-                for (logical, (on_disk, _)) in &l.files {
-                    if names(pat, logical, on_disk) {
-                        found = true;
-                        if !ignored(logical, on_disk) {
-                            chosen.insert(logical.clone());
-                        }
-                    }
-                }
-            }
-            if !found {
-                errors.push(FileReport {
-                    name: pat.clone(),
-                    path_a: None,
-                    path_b: None,
-                    outcome: Outcome::Error(format!("{pat}: no such file on either side")),
-                });
-            }
-        }
+        errors = chosen_by_name(&la, &lb, opts, &ignored, &mut chosen);
     }
 
     let mut files: Vec<FileReport> = chosen
