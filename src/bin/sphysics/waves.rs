@@ -188,9 +188,10 @@ pub fn reflect(a: ReflectArgs) -> ExitCode {
     }
 }
 
-fn reflect_run(a: ReflectArgs) -> Result<(), String> {
+/// reflect's arguments: one position per gauge, positions the analysis can
+/// use, no gauge named twice.
+fn check_reflect_gauges(a: &ReflectArgs) -> Result<(), String> {
     use sphysics::waves::reflect;
-    let file = a.file.display().to_string();
     if a.gauges.len() != a.x.len() {
         return Err(format!(
             "{} gauges but {} positions in --x",
@@ -209,6 +210,42 @@ fn reflect_run(a: ReflectArgs) -> Result<(), String> {
             ));
         }
     }
+    Ok(())
+}
+
+/// reflect's result: the incident and reflected heights and Kr at the
+/// dominant frequency, and with `--table` every frequency bin.
+fn print_reflection(r: &sphysics::waves::reflect::Analysis, table: bool) {
+    use sphysics::waves::reflect;
+    println!("Hi = {:.6} m", r.peak.hi());
+    println!("Hr = {:.6} m", r.peak.hr());
+    println!("Kr = {:.6}", r.peak.kr());
+    if table {
+        println!("f_Hz,L_m,Hi_m,Hr_m,Kr,conditioning");
+        for b in &r.bins {
+            println!(
+                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.4}",
+                b.f,
+                b.wavelength(),
+                b.hi(),
+                b.hr(),
+                b.kr(),
+                b.cond
+            );
+            if b.cond < reflect::NEAR_SINGULAR {
+                eprintln!(
+                    "sphysics reflect: warning: near-singular gauge spacing at {:.6} Hz (conditioning {:.3})",
+                    b.f, b.cond
+                );
+            }
+        }
+    }
+}
+
+fn reflect_run(a: ReflectArgs) -> Result<(), String> {
+    use sphysics::waves::reflect;
+    let file = a.file.display().to_string();
+    check_reflect_gauges(&a)?;
     let rec = reflect::read_csv(&a.file).map_err(|e| e.to_string())?;
     // rows inside --start .. --end (row i of the table is line i + 2)
     let lo = a.start.unwrap_or(f64::NEG_INFINITY);
@@ -260,29 +297,7 @@ fn reflect_run(a: ReflectArgs) -> Result<(), String> {
         r.peak.wavelength(),
         r.peak.cond
     );
-    println!("Hi = {:.6} m", r.peak.hi());
-    println!("Hr = {:.6} m", r.peak.hr());
-    println!("Kr = {:.6}", r.peak.kr());
-    if a.table {
-        println!("f_Hz,L_m,Hi_m,Hr_m,Kr,conditioning");
-        for b in &r.bins {
-            println!(
-                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.4}",
-                b.f,
-                b.wavelength(),
-                b.hi(),
-                b.hr(),
-                b.kr(),
-                b.cond
-            );
-            if b.cond < reflect::NEAR_SINGULAR {
-                eprintln!(
-                    "sphysics reflect: warning: near-singular gauge spacing at {:.6} Hz (conditioning {:.3})",
-                    b.f, b.cond
-                );
-            }
-        }
-    }
+    print_reflection(&r, a.table);
     Ok(())
 }
 
