@@ -18,10 +18,13 @@
 //! uses the INDAT dt and that time advances every step.
 
 use super::calculations::equation_of_state;
+use super::common::{Common, Marching, Particles};
+use super::parameters::EquationOfState;
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
 use crate::fortran::intrinsics::fmin;
+use std::ops::RangeInclusive;
 
 impl<X: Real> Sph<X> {
     /// Port of step_beeman_2D (with the dt deviation of the module doc).
@@ -35,19 +38,7 @@ impl<X: Real> Sph<X> {
         self.step_banner()?;
 
         self.lists()?;
-        let c = &mut self.c;
-        for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
-            c.march.udotm1[i] = c.march.udoto[i];
-            c.march.wdotm1[i] = c.march.wdoto[i];
-            c.march.rdotm1[i] = c.march.rdoto[i];
-            c.part.xo[i] = c.part.xp[i];
-            c.part.zo[i] = c.part.zp[i];
-            c.part.uo[i] = c.part.up[i];
-            c.part.wo[i] = c.part.wp[i];
-            c.part.po[i] = c.part.p[i];
-            c.part.rhoo[i] = c.part.rhop[i];
-            c.part.TEo[i] = c.part.TEp[i];
-        }
+        keep_old(&mut self.c);
 
         // Predictor.
         self.interact()?;
@@ -61,49 +52,16 @@ impl<X: Real> Sph<X> {
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
         let dt = c.clock.dt;
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            // Left to right from the REAL(kind_XZ) xo: each f32 term is
-            // widened and added on its own.
-            c.part.xp[i] =
-                c.part.xo[i] + X::w(c.part.xdot[i] * dt) + X::w(2.0 * c.part.udot[i] * dt_sq / 3.0)
-                    - X::w(c.march.udotm1[i] * dt_sq / 6.0);
-            c.part.zp[i] =
-                c.part.zo[i] + X::w(c.part.zdot[i] * dt) + X::w(2.0 * c.part.wdot[i] * dt_sq / 3.0)
-                    - X::w(c.march.wdotm1[i] * dt_sq / 6.0);
-            c.part.up[i] = c.part.uo[i] + 1.5 * c.part.udot[i] * dt - 0.5 * c.march.udotm1[i] * dt;
-            c.part.wp[i] = c.part.wo[i] + 1.5 * c.part.wdot[i] * dt - 0.5 * c.march.wdotm1[i] * dt;
-            c.march.udoto[i] = c.part.udot[i];
-            c.march.wdoto[i] = c.part.wdot[i];
-        }
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            c.part.rhop[i] =
-                c.part.rhoo[i] + 1.5 * c.part.rdot[i] * dt - 0.5 * c.march.rdotm1[i] * dt;
-            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
-            c.part.p[i] = p;
-            c.part.cs[i] = cs;
-            c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
-            c.march.rdoto[i] = c.part.rdot[i];
-        }
+        let fluid = c.phys.nbp1 as usize..=c.phys.np as usize;
+        predict_motion(&mut c.part, &mut c.march, fluid.clone(), dt_sq, dt);
+        predict_density(c, eos, fluid.clone(), dt, false);
 
         // iDBC: 0 unless the dynamic boundary updates this step.
         let mut iDBC = 0;
         if dbc {
             c.clock.nstep_DBC += 1;
             if c.clock.nstep_DBC % c.clock.ndt_DBCPerform == 0 {
-                for i in 1..=c.phys.nb as usize {
-                    c.part.rhop[i] =
-                        c.part.rhoo[i] + 1.5 * c.part.rdot[i] * dt - 0.5 * c.march.rdotm1[i] * dt;
-                    if c.part.rhop[i] < c.phys.rho0 {
-                        c.part.rhop[i] = c.phys.rho0;
-                    }
-                    c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-                    let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
-                    c.part.p[i] = p;
-                    c.part.cs[i] = cs;
-                    c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
-                    c.march.rdoto[i] = c.part.rdot[i];
-                }
+                predict_density(c, eos, 1..=c.phys.nb as usize, dt, true);
                 iDBC = 1;
                 c.clock.nstep_DBC = 0;
             }
@@ -117,45 +75,122 @@ impl<X: Real> Sph<X> {
         }
 
         let c = &mut self.c;
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            c.part.xp[i] = c.part.xo[i]
-                + X::w(dt * c.part.xdot[i])
-                + X::w(c.part.udot[i] * dt_sq / 6.0)
-                + X::w(c.march.udoto[i] * dt_sq / 3.0);
-            c.part.zp[i] = c.part.zo[i]
-                + X::w(dt * c.part.zdot[i])
-                + X::w(c.part.wdot[i] * dt_sq / 6.0)
-                + X::w(c.march.wdoto[i] * dt_sq / 3.0);
-            c.part.up[i] = c.part.uo[i]
-                + (5.0 * c.part.udot[i] + 8.0 * c.march.udoto[i] - c.march.udotm1[i]) * dt / 12.0;
-            c.part.wp[i] = c.part.wo[i]
-                + (5.0 * c.part.wdot[i] + 8.0 * c.march.wdoto[i] - c.march.wdotm1[i]) * dt / 12.0;
-        }
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            c.part.rhop[i] = c.part.rhoo[i]
-                + (5.0 * c.part.rdot[i] + 8.0 * c.march.rdoto[i] - c.march.rdotm1[i]) * dt / 12.0;
-            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-            let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
-            c.part.p[i] = p;
-            c.part.cs[i] = cs;
-            c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
-        }
+        correct_motion(&mut c.part, &c.march, fluid.clone(), dt_sq, dt);
+        correct_density(c, eos, fluid, dt, false);
         if iDBC == 1 {
-            for i in 1..=c.phys.nb as usize {
-                c.part.rhop[i] = c.part.rhoo[i]
-                    + (5.0 * c.part.rdot[i] + 8.0 * c.march.rdoto[i] - c.march.rdotm1[i]) * dt
-                        / 12.0;
-                if c.part.rhop[i] < c.phys.rho0 {
-                    c.part.rhop[i] = c.phys.rho0;
-                }
-                c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-                let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
-                c.part.p[i] = p;
-                c.part.cs[i] = cs;
-                c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
-            }
+            correct_density(c, eos, 1..=c.phys.nb as usize, dt, true);
         }
 
         self.movingObjects(1)
+    }
+}
+
+/// step_beeman_2D: the values of the step before (the rates of the one
+/// before that) kept.
+fn keep_old<X: Real>(c: &mut Common<X>) {
+    for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
+        c.march.udotm1[i] = c.march.udoto[i];
+        c.march.wdotm1[i] = c.march.wdoto[i];
+        c.march.rdotm1[i] = c.march.rdoto[i];
+        c.part.xo[i] = c.part.xp[i];
+        c.part.zo[i] = c.part.zp[i];
+        c.part.uo[i] = c.part.up[i];
+        c.part.wo[i] = c.part.wp[i];
+        c.part.po[i] = c.part.p[i];
+        c.part.rhoo[i] = c.part.rhop[i];
+        c.part.TEo[i] = c.part.TEp[i];
+    }
+}
+
+/// step_beeman_2D's predictor for positions and velocities of the fluid.
+fn predict_motion<X: Real>(
+    part: &mut Particles<X>,
+    march: &mut Marching,
+    fluid: RangeInclusive<usize>,
+    dt_sq: f32,
+    dt: f32,
+) {
+    for i in fluid {
+        // Left to right from the REAL(kind_XZ) xo: each f32 term is
+        // widened and added on its own.
+        part.xp[i] = part.xo[i] + X::w(part.xdot[i] * dt) + X::w(2.0 * part.udot[i] * dt_sq / 3.0)
+            - X::w(march.udotm1[i] * dt_sq / 6.0);
+        part.zp[i] = part.zo[i] + X::w(part.zdot[i] * dt) + X::w(2.0 * part.wdot[i] * dt_sq / 3.0)
+            - X::w(march.wdotm1[i] * dt_sq / 6.0);
+        part.up[i] = part.uo[i] + 1.5 * part.udot[i] * dt - 0.5 * march.udotm1[i] * dt;
+        part.wp[i] = part.wo[i] + 1.5 * part.wdot[i] * dt - 0.5 * march.wdotm1[i] * dt;
+        march.udoto[i] = part.udot[i];
+        march.wdoto[i] = part.wdot[i];
+    }
+}
+
+/// step_beeman_2D's predictor for density, pressure and energy over `r`
+/// (the fluid, or with `wall` the dynamic boundary, whose density stays at
+/// least rho0).
+fn predict_density<X: Real>(
+    c: &mut Common<X>,
+    eos: EquationOfState,
+    r: RangeInclusive<usize>,
+    dt: f32,
+    wall: bool,
+) {
+    for i in r {
+        c.part.rhop[i] = c.part.rhoo[i] + 1.5 * c.part.rdot[i] * dt - 0.5 * c.march.rdotm1[i] * dt;
+        if wall && c.part.rhop[i] < c.phys.rho0 {
+            c.part.rhop[i] = c.phys.rho0;
+        }
+        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+        let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+        c.part.p[i] = p;
+        c.part.cs[i] = cs;
+        c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
+        c.march.rdoto[i] = c.part.rdot[i];
+    }
+}
+
+/// step_beeman_2D's corrector for positions and velocities of the fluid.
+fn correct_motion<X: Real>(
+    part: &mut Particles<X>,
+    march: &Marching,
+    fluid: RangeInclusive<usize>,
+    dt_sq: f32,
+    dt: f32,
+) {
+    for i in fluid {
+        part.xp[i] = part.xo[i]
+            + X::w(dt * part.xdot[i])
+            + X::w(part.udot[i] * dt_sq / 6.0)
+            + X::w(march.udoto[i] * dt_sq / 3.0);
+        part.zp[i] = part.zo[i]
+            + X::w(dt * part.zdot[i])
+            + X::w(part.wdot[i] * dt_sq / 6.0)
+            + X::w(march.wdoto[i] * dt_sq / 3.0);
+        part.up[i] =
+            part.uo[i] + (5.0 * part.udot[i] + 8.0 * march.udoto[i] - march.udotm1[i]) * dt / 12.0;
+        part.wp[i] =
+            part.wo[i] + (5.0 * part.wdot[i] + 8.0 * march.wdoto[i] - march.wdotm1[i]) * dt / 12.0;
+    }
+}
+
+/// step_beeman_2D's corrector for density, pressure and energy over `r`
+/// (with `wall` the dynamic boundary, whose density stays at least rho0).
+fn correct_density<X: Real>(
+    c: &mut Common<X>,
+    eos: EquationOfState,
+    r: RangeInclusive<usize>,
+    dt: f32,
+    wall: bool,
+) {
+    for i in r {
+        c.part.rhop[i] = c.part.rhoo[i]
+            + (5.0 * c.part.rdot[i] + 8.0 * c.march.rdoto[i] - c.march.rdotm1[i]) * dt / 12.0;
+        if wall && c.part.rhop[i] < c.phys.rho0 {
+            c.part.rhop[i] = c.phys.rho0;
+        }
+        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+        let (p, cs) = equation_of_state(c, eos, c.part.rhop[i], c.part.TEp[i]);
+        c.part.p[i] = p;
+        c.part.cs[i] = cs;
+        c.part.TEp[i] = c.part.TEo[i] + c.clock.dt2 * c.part.TEdot[i];
     }
 }
