@@ -399,57 +399,10 @@ pub fn LU_decomposition(
     i_Singular: &mut i32,
     x_solution: &mut [f32; 3],
 ) {
-    let TOL_REAL = 1.0e-8f32;
-    let TOL_DBLE = 1.0e-16f32;
     if i_MLS_step == 1 {
-        let mut amax_Aij = 0f32;
-        let mut row_sum_min = 10.0e8f32;
-        *i_Singular = 0;
-        for iii in 0..length {
-            let mut row_sum = 0f32;
-            for jjj in 0..length {
-                let A_temp_ij_abs = A_input_matrix[iii][jjj].abs();
-                row_sum += A_temp_ij_abs;
-                if A_temp_ij_abs > amax_Aij {
-                    amax_Aij = A_temp_ij_abs;
-                }
-            }
-            if row_sum < row_sum_min {
-                row_sum_min = row_sum;
-            }
-        }
-        if amax_Aij < TOL_REAL {
-            *i_Singular = 1;
-        }
-        if row_sum_min < TOL_DBLE {
-            *i_Singular = 1;
-        }
+        *i_Singular = i32::from(badly_scaled(A_input_matrix, length));
         if *i_Singular < 1 {
-            let mut L_matrix = [[0f32; 3]; 3];
-            let mut U_matrix = [[0f32; 3]; 3];
-            for iii in 0..length {
-                L_matrix[iii][0] = A_input_matrix[iii][0];
-            }
-            for jjj in 0..length {
-                U_matrix[0][jjj] = A_input_matrix[0][jjj] / L_matrix[0][0];
-            }
-            for jjj in 1..length {
-                for iii in jjj..length {
-                    let mut sum_temp = 0f32;
-                    for kkk in 0..jjj {
-                        sum_temp += L_matrix[iii][kkk] * U_matrix[kkk][jjj];
-                    }
-                    L_matrix[iii][jjj] = A_input_matrix[iii][jjj] - sum_temp;
-                }
-                U_matrix[jjj][jjj] = 1.0;
-                for iii in jjj + 1..length {
-                    let mut sum_temp = 0f32;
-                    for kkk in 0..jjj {
-                        sum_temp += L_matrix[jjj][kkk] * U_matrix[kkk][iii];
-                    }
-                    U_matrix[jjj][iii] = (A_input_matrix[jjj][iii] - sum_temp) / L_matrix[jjj][jjj];
-                }
-            }
+            let (L_matrix, U_matrix) = crout(A_input_matrix, length);
             let mut al_min = 1.0e8f32;
             let mut al_max = -1.0e8f32;
             for iii in 0..length {
@@ -473,23 +426,91 @@ pub fn LU_decomposition(
             }
         }
     } else {
-        *x_solution = [0.0; 3];
-        let mut y_solution = [0f32; 3];
-        y_solution[0] = b_input_vector[0] / A_LU_equivalent_matrix[0][0];
-        for iii in 1..length {
-            let mut sum_Lijyj = 0f32;
-            for jjj in 0..iii {
-                sum_Lijyj += A_LU_equivalent_matrix[iii][jjj] * y_solution[jjj];
+        lu_solve(A_LU_equivalent_matrix, b_input_vector, length, x_solution);
+    }
+}
+
+/// LU_decomposition_2D's first test: A is singular when its largest
+/// element or its smallest row sum (of magnitudes) is below the tolerance.
+#[inline]
+fn badly_scaled(A_input_matrix: &[[f32; 3]; 3], length: usize) -> bool {
+    let TOL_REAL = 1.0e-8f32;
+    let TOL_DBLE = 1.0e-16f32;
+    let mut amax_Aij = 0f32;
+    let mut row_sum_min = 10.0e8f32;
+    for iii in 0..length {
+        let mut row_sum = 0f32;
+        for jjj in 0..length {
+            let A_temp_ij_abs = A_input_matrix[iii][jjj].abs();
+            row_sum += A_temp_ij_abs;
+            if A_temp_ij_abs > amax_Aij {
+                amax_Aij = A_temp_ij_abs;
             }
-            y_solution[iii] = (b_input_vector[iii] - sum_Lijyj) / A_LU_equivalent_matrix[iii][iii];
         }
-        x_solution[length - 1] = y_solution[length - 1];
-        for iii in (0..length - 1).rev() {
-            let mut sum_Uijxj = 0f32;
-            for jjj in iii + 1..length {
-                sum_Uijxj += A_LU_equivalent_matrix[iii][jjj] * x_solution[jjj];
+        if row_sum < row_sum_min {
+            row_sum_min = row_sum;
+        }
+    }
+    amax_Aij < TOL_REAL || row_sum_min < TOL_DBLE
+}
+
+/// LU_decomposition_2D's factors by Crout's method: L lower triangular, U
+/// upper with a unit diagonal.
+#[inline]
+fn crout(A_input_matrix: &[[f32; 3]; 3], length: usize) -> ([[f32; 3]; 3], [[f32; 3]; 3]) {
+    let mut L_matrix = [[0f32; 3]; 3];
+    let mut U_matrix = [[0f32; 3]; 3];
+    for iii in 0..length {
+        L_matrix[iii][0] = A_input_matrix[iii][0];
+    }
+    for jjj in 0..length {
+        U_matrix[0][jjj] = A_input_matrix[0][jjj] / L_matrix[0][0];
+    }
+    for jjj in 1..length {
+        for iii in jjj..length {
+            let mut sum_temp = 0f32;
+            for kkk in 0..jjj {
+                sum_temp += L_matrix[iii][kkk] * U_matrix[kkk][jjj];
             }
-            x_solution[iii] = y_solution[iii] - sum_Uijxj;
+            L_matrix[iii][jjj] = A_input_matrix[iii][jjj] - sum_temp;
         }
+        U_matrix[jjj][jjj] = 1.0;
+        for iii in jjj + 1..length {
+            let mut sum_temp = 0f32;
+            for kkk in 0..jjj {
+                sum_temp += L_matrix[jjj][kkk] * U_matrix[kkk][iii];
+            }
+            U_matrix[jjj][iii] = (A_input_matrix[jjj][iii] - sum_temp) / L_matrix[jjj][jjj];
+        }
+    }
+    (L_matrix, U_matrix)
+}
+
+/// LU_decomposition_2D's second step: A x = b solved with the stored
+/// factors, forwards through L, then backwards through U.
+#[inline]
+fn lu_solve(
+    A_LU_equivalent_matrix: &[[f32; 3]; 3],
+    b_input_vector: &[f32; 3],
+    length: usize,
+    x_solution: &mut [f32; 3],
+) {
+    *x_solution = [0.0; 3];
+    let mut y_solution = [0f32; 3];
+    y_solution[0] = b_input_vector[0] / A_LU_equivalent_matrix[0][0];
+    for iii in 1..length {
+        let mut sum_Lijyj = 0f32;
+        for jjj in 0..iii {
+            sum_Lijyj += A_LU_equivalent_matrix[iii][jjj] * y_solution[jjj];
+        }
+        y_solution[iii] = (b_input_vector[iii] - sum_Lijyj) / A_LU_equivalent_matrix[iii][iii];
+    }
+    x_solution[length - 1] = y_solution[length - 1];
+    for iii in (0..length - 1).rev() {
+        let mut sum_Uijxj = 0f32;
+        for jjj in iii + 1..length {
+            sum_Uijxj += A_LU_equivalent_matrix[iii][jjj] * x_solution[jjj];
+        }
+        x_solution[iii] = y_solution[iii] - sum_Uijxj;
     }
 }
