@@ -345,22 +345,13 @@ impl<X: Real> Sph<X> {
                 c.filter.beta1x_MLS[i] = 0.0;
                 c.filter.beta1z_MLS[i] = 0.0;
             } else {
-                for jj in 0..3 {
-                    b_input_vector = [0.0; 3];
-                    b_input_vector[jj] = 1.0;
-                    LU_decomposition(
-                        &A_input_matrix,
-                        &b_input_vector,
-                        length,
-                        &mut A_LU_equivalent_matrix,
-                        2,
-                        &mut i_Singular,
-                        &mut x_solution,
-                    );
-                    for ii in 0..3 {
-                        A_MLS_inverse[ii][jj] = x_solution[ii];
-                    }
-                }
+                invert_by_columns(
+                    &A_input_matrix,
+                    &mut A_LU_equivalent_matrix,
+                    &mut b_input_vector,
+                    &mut x_solution,
+                    &mut A_MLS_inverse,
+                );
                 let c = &mut self.c;
                 c.filter.beta0_MLS[i] = A_MLS_inverse[0][0];
                 c.filter.beta1x_MLS[i] = A_MLS_inverse[1][0];
@@ -385,6 +376,36 @@ impl<X: Real> Sph<X> {
             c.part.cs[i] = cs;
         }
         Ok(())
+    }
+}
+
+/// densityFilter_MLS_2D: the inverse of a particle's moment matrix, column
+/// by column from its LU factors (LU_decomposition's second step with each
+/// unit vector); the factors, the right-hand side and the solution are the
+/// routine's locals, kept from particle to particle as in the original.
+fn invert_by_columns(
+    A_input_matrix: &[[f32; 3]; 3],
+    A_LU_equivalent_matrix: &mut [[f32; 3]; 3],
+    b_input_vector: &mut [f32; 3],
+    x_solution: &mut [f32; 3],
+    A_MLS_inverse: &mut [[f32; 3]; 3],
+) {
+    let mut i_Singular = 0;
+    for jj in 0..3 {
+        *b_input_vector = [0.0; 3];
+        b_input_vector[jj] = 1.0;
+        LU_decomposition(
+            A_input_matrix,
+            b_input_vector,
+            3,
+            A_LU_equivalent_matrix,
+            2,
+            &mut i_Singular,
+            x_solution,
+        );
+        for ii in 0..3 {
+            A_MLS_inverse[ii][jj] = x_solution[ii];
+        }
     }
 }
 
