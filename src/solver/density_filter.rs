@@ -289,16 +289,7 @@ impl<X: Real> Sph<X> {
     /// Port of densityFilter_MLS_2D: first-order moving-least-squares
     /// density re-initialisation of the fluid (Colagrossi & Landrini 2003).
     pub fn densityFilter_MLS(&mut self) -> Result<()> {
-        let c = &mut self.c;
-        c.filter.nstart_MLS = c.phys.nbp1;
-        for i in c.filter.nstart_MLS.max(1) as usize..=c.phys.np as usize {
-            c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-            c.kern.sum_wab[i] = 0.0;
-            c.kern.rhop_sum[i] = 0.0;
-            c.filter.rhop_sum_MLS[i] = 0.0;
-            c.filter.A_MLS[i] = [[0.0; 3]; 3];
-        }
-        c.filter.i_MLS_part = 1;
+        mls_clear(&mut self.c);
         self.ac_MLS();
 
         let mut i_singularMatrix_count = 0;
@@ -377,6 +368,20 @@ impl<X: Real> Sph<X> {
         }
         Ok(())
     }
+}
+
+/// densityFilter_MLS_2D's start: the fluid's volumes, its sums and moment
+/// matrices cleared, and the MLS sweep set to its first part.
+fn mls_clear<X: Real>(c: &mut Common<X>) {
+    c.filter.nstart_MLS = c.phys.nbp1;
+    for i in c.filter.nstart_MLS.max(1) as usize..=c.phys.np as usize {
+        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
+        c.kern.sum_wab[i] = 0.0;
+        c.kern.rhop_sum[i] = 0.0;
+        c.filter.rhop_sum_MLS[i] = 0.0;
+        c.filter.A_MLS[i] = [[0.0; 3]; 3];
+    }
+    c.filter.i_MLS_part = 1;
 }
 
 /// densityFilter_MLS_2D: the inverse of a particle's moment matrix, column
