@@ -175,6 +175,46 @@ impl FieldStats {
     }
 }
 
+/// compare_bytes for one differing record: its fields token by token (the
+/// numbers into their field's statistics, other tokens counted), or its
+/// shape when the counts differ; the first differing field.
+fn compare_fields(
+    d: &mut Difference,
+    stats: &mut Vec<Option<FieldStats>>,
+    (tx, ty): (&[&str], &[&str]),
+    rec: usize,
+    layout: &Layout,
+) -> Option<usize> {
+    let mut first_field = None;
+    if tx.len() != ty.len() {
+        d.shape += 1;
+        return None;
+    }
+    let mut any = false;
+    for (j, (p, q)) in tx.iter().zip(ty).enumerate() {
+        if p == q {
+            continue;
+        }
+        any = true;
+        first_field.get_or_insert(j);
+        match (number::parse(p), number::parse(q)) {
+            (Some(na), Some(nb)) => {
+                if stats.len() <= j {
+                    stats.resize_with(j + 1, || None);
+                }
+                stats[j]
+                    .get_or_insert_with(|| FieldStats::new(field_name(layout, j)))
+                    .add(rec, na, nb);
+            }
+            _ => d.text_fields += 1,
+        }
+    }
+    if !any {
+        d.layout_only += 1;
+    }
+    first_field
+}
+
 /// Compares two contents (already decompressed) laid out as `layout` says;
 /// `mask` turns on the CPU-time masking for logs.
 pub(crate) fn compare_bytes(a: &[u8], b: &[u8], layout: &Layout, mask: bool) -> Outcome {
@@ -226,33 +266,7 @@ pub(crate) fn compare_bytes(a: &[u8], b: &[u8], layout: &Layout, mask: bool) -> 
         d.lines_differ += 1;
         let (sx, sy) = (String::from_utf8_lossy(x), String::from_utf8_lossy(y));
         let (tx, ty) = (tokens(&sx, layout.fixed16), tokens(&sy, layout.fixed16));
-        let mut first_field = None;
-        if tx.len() != ty.len() {
-            d.shape += 1;
-        } else {
-            let mut any = false;
-            for (j, (p, q)) in tx.iter().zip(&ty).enumerate() {
-                if p == q {
-                    continue;
-                }
-                any = true;
-                first_field.get_or_insert(j);
-                match (number::parse(p), number::parse(q)) {
-                    (Some(na), Some(nb)) => {
-                        if stats.len() <= j {
-                            stats.resize_with(j + 1, || None);
-                        }
-                        stats[j]
-                            .get_or_insert_with(|| FieldStats::new(field_name(layout, j)))
-                            .add(rec, na, nb);
-                    }
-                    _ => d.text_fields += 1,
-                }
-            }
-            if !any {
-                d.layout_only += 1;
-            }
-        }
+        let first_field = compare_fields(&mut d, &mut stats, (&tx, &ty), rec, layout);
         if d.first.is_none() {
             d.first = Some(FirstDiff {
                 line: rec,
