@@ -279,9 +279,9 @@ pub fn check_positions(x: &[f64]) -> std::result::Result<(), String> {
     Ok(())
 }
 
-/// Separates incident and reflected waves in `series` (one per gauge,
-/// equal lengths, sampled at `rate`).
-pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result<Analysis, String> {
+/// analyse's inputs: at least three gauges, one position each, usable
+/// positions and a positive depth.
+fn check_setup(series: &[Vec<f64>], s: &Setup) -> std::result::Result<(), String> {
     if series.len() < 3 {
         return Err(format!(
             "{} gauges given: at least 3 are needed",
@@ -299,6 +299,41 @@ pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result
         return Err(format!("depth {} must be a positive number", s.depth));
     }
     check_positions(&s.x)?;
+    Ok(())
+}
+
+/// analyse's frequency: 1/period when one is given, else the spectrum's
+/// peak (bin `f_bin`) refined; below the Nyquist frequency.
+fn analysis_frequency(
+    period: Option<f64>,
+    demeaned: &[Vec<f64>],
+    rate: f64,
+    f_bin: f64,
+    df: f64,
+) -> std::result::Result<f64, String> {
+    let f0 = match period {
+        Some(t) => {
+            if !(t > 0.0 && t.is_finite()) {
+                return Err(format!("period {} must be a positive number", t));
+            }
+            1.0 / t
+        }
+        None => refine_peak(demeaned, rate, f_bin, df),
+    };
+    if f0 >= 0.5 * rate {
+        return Err(format!(
+            "frequency {} Hz is at or above the Nyquist frequency {} Hz",
+            f0,
+            0.5 * rate
+        ));
+    }
+    Ok(f0)
+}
+
+/// Separates incident and reflected waves in `series` (one per gauge,
+/// equal lengths, sampled at `rate`).
+pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result<Analysis, String> {
+    check_setup(series, s)?;
     let n = series[0].len();
     let demeaned: Vec<Vec<f64>> = series
         .iter()
@@ -333,22 +368,7 @@ pub fn analyse(series: &[Vec<f64>], rate: f64, s: &Setup) -> std::result::Result
         })
         .collect();
 
-    let f0 = match s.period {
-        Some(t) => {
-            if !(t > 0.0 && t.is_finite()) {
-                return Err(format!("period {} must be a positive number", t));
-            }
-            1.0 / t
-        }
-        None => refine_peak(&demeaned, rate, m_peak as f64 * df, df),
-    };
-    if f0 >= 0.5 * rate {
-        return Err(format!(
-            "frequency {} Hz is at or above the Nyquist frequency {} Hz",
-            f0,
-            0.5 * rate
-        ));
-    }
+    let f0 = analysis_frequency(s.period, &demeaned, rate, m_peak as f64 * df, df)?;
     let a: Vec<C> = demeaned.iter().map(|x| amplitude_at(x, rate, f0)).collect();
     let peak = separate_at(f0, &a, s);
     let mut warnings = Vec::new();
