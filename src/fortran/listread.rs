@@ -30,6 +30,40 @@ pub struct ListReader {
     next: usize,
 }
 
+/// The value token starting at `line[i]`: a quoted string for a character
+/// slot (doubled quotes stand for one), else the characters up to a blank,
+/// comma or slash; whether it was quoted, and where it ends.
+fn value_token(line: &[char], i: usize, character: bool) -> (String, bool, usize) {
+    let c = line[i];
+    if (c == '\'' || c == '"') && character {
+        let mut s = String::new();
+        let mut j = i + 1;
+        loop {
+            if j >= line.len() {
+                break;
+            }
+            if line[j] == c {
+                if j + 1 < line.len() && line[j + 1] == c {
+                    s.push(c);
+                    j += 2;
+                    continue;
+                }
+                j += 1;
+                break;
+            }
+            s.push(line[j]);
+            j += 1;
+        }
+        (s, true, j)
+    } else {
+        let mut j = i;
+        while j < line.len() && !matches!(line[j], ' ' | '\t' | '\r' | ',' | '/') {
+            j += 1;
+        }
+        (line[i..j].iter().collect::<String>(), false, j)
+    }
+}
+
 impl ListReader {
     /// Reader over `text`; `name` is used in error messages.
     pub fn new(name: impl Into<String>, text: &str) -> Self {
@@ -126,54 +160,11 @@ impl ListReader {
                     return Ok(());
                 }
                 // a value token
-                let (tok, quoted, end) =
-                    if (c == '\'' || c == '"') && matches!(slots[k], Slot::S(_)) {
-                        let mut s = String::new();
-                        let mut j = i + 1;
-                        loop {
-                            if j >= line.len() {
-                                break;
-                            }
-                            if line[j] == c {
-                                if j + 1 < line.len() && line[j + 1] == c {
-                                    s.push(c);
-                                    j += 2;
-                                    continue;
-                                }
-                                j += 1;
-                                break;
-                            }
-                            s.push(line[j]);
-                            j += 1;
-                        }
-                        (s, true, j)
-                    } else {
-                        let mut j = i;
-                        while j < line.len() && !matches!(line[j], ' ' | '\t' | '\r' | ',' | '/') {
-                            j += 1;
-                        }
-                        (line[i..j].iter().collect::<String>(), false, j)
-                    };
+                let (tok, quoted, end) = value_token(&line, i, matches!(slots[k], Slot::S(_)));
                 i = end;
                 after_sep = false;
                 // repeat count r*c
-                let (count, val) = match (quoted, tok.find('*')) {
-                    (false, Some(p)) if p > 0 && tok[..p].chars().all(|d| d.is_ascii_digit()) => {
-                        let r: usize = tok[..p]
-                            .parse()
-                            .map_err(|_| self.bad(lineno, &tok, what, "a repeat count"))?;
-                        if r == 0 {
-                            return Err(self.bad(
-                                lineno,
-                                &tok,
-                                what,
-                                "a repeat count of at least 1",
-                            ));
-                        }
-                        (r, tok[p + 1..].to_string())
-                    }
-                    _ => (1, tok.clone()),
-                };
+                let (count, val) = self.repeat(&tok, quoted, lineno, what)?;
                 for _ in 0..count {
                     if k >= n {
                         break;
@@ -186,6 +177,28 @@ impl ListReader {
             }
         }
         Ok(())
+    }
+
+    /// A value token's repeat count `r*` (none: 1) and the value after it.
+    fn repeat(
+        &self,
+        tok: &str,
+        quoted: bool,
+        lineno: usize,
+        what: &str,
+    ) -> Result<(usize, String)> {
+        Ok(match (quoted, tok.find('*')) {
+            (false, Some(p)) if p > 0 && tok[..p].chars().all(|d| d.is_ascii_digit()) => {
+                let r: usize = tok[..p]
+                    .parse()
+                    .map_err(|_| self.bad(lineno, tok, what, "a repeat count"))?;
+                if r == 0 {
+                    return Err(self.bad(lineno, tok, what, "a repeat count of at least 1"));
+                }
+                (r, tok[p + 1..].to_string())
+            }
+            _ => (1, tok.to_string()),
+        })
     }
 
     fn store(&self, slot: &mut Slot, tok: &str, line: usize, what: &str) -> Result<()> {
