@@ -398,46 +398,38 @@ impl Gen {
         d: (f64, f32, f64),
     ) {
         let [N_start, N_finish, L_start, L_finish] = n;
-        let (mut x, mut z) = start;
-        let (dx, dy, dz_v) = d;
+        let (dx, _, dz_v) = d;
+        let mut at = start;
+        // Left side upwards, top rightwards, right side downwards, bottom
+        // leftwards; between sides the corner is stepped back over.
+        self.outline_side(nn, nb, (L_start, L_finish), false, dz_v, &mut at, d);
+        at.0 = (at.0 as f64 - dx) as f32;
+        self.outline_side(nn, nb, (N_start, N_finish), true, dx, &mut at, d);
+        at.1 = (at.1 as f64 + dz_v) as f32;
+        self.outline_side(nn, nb, (L_start, L_finish), false, -dz_v, &mut at, d);
+        at.0 = (at.0 as f64 + dx) as f32;
+        self.outline_side(nn, nb, (N_start, N_finish), true, -dx, &mut at, d);
+    }
+
+    /// square_outline: one side, `step` added to x (`along_x`) or to z
+    /// before each particle, the side's particles linked along it.
+    fn outline_side(
+        &mut self,
+        nn: &mut i32,
+        nb: usize,
+        (first, last): (i32, i32),
+        along_x: bool,
+        step: f64,
+        at: &mut (f32, f32),
+        (dx, dy, dz_v): (f64, f32, f64),
+    ) {
         let (xc, zc) = (self.c.rigid.Box_XC[nb], self.c.rigid.Box_ZC[nb]);
-
-        // Side 1: the left side, upwards.
         let ntemp = *nn;
-        for k in L_start..=L_finish {
-            z = (z as f64 + dz_v) as f32;
-            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
-            self.side_links(*nn, k, L_start, L_finish);
-        }
-        self.close_side(ntemp, *nn);
-
-        // Side 2: the top, rightwards.
-        x = (x as f64 - dx) as f32;
-        let ntemp = *nn;
-        for i in N_start..=N_finish {
-            x = (x as f64 + dx) as f32;
-            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
-            self.side_links(*nn, i, N_start, N_finish);
-        }
-        self.close_side(ntemp, *nn);
-
-        // Side 3: the right side, downwards.
-        z = (z as f64 + dz_v) as f32;
-        let ntemp = *nn;
-        for k in L_start..=L_finish {
-            z = (z as f64 - dz_v) as f32;
-            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
-            self.side_links(*nn, k, L_start, L_finish);
-        }
-        self.close_side(ntemp, *nn);
-
-        // Side 4: the bottom, leftwards.
-        x = (x as f64 + dx) as f32;
-        let ntemp = *nn;
-        for i in N_start..=N_finish {
-            x = (x as f64 - dx) as f32;
-            self.floating_body_particle(nn, nb, x, z, xc, zc, dx, dy, dz_v);
-            self.side_links(*nn, i, N_start, N_finish);
+        for idx in first..=last {
+            let v = if along_x { &mut at.0 } else { &mut at.1 };
+            *v = (*v as f64 + step) as f32;
+            self.floating_body_particle(nn, nb, at.0, at.1, xc, zc, dx, dy, dz_v);
+            self.side_links(*nn, idx, first, last);
         }
         self.close_side(ntemp, *nn);
     }
