@@ -91,36 +91,7 @@ pub(super) fn hllc<X: Real>(
     let (rho_L, rho_R, E_L, E_R) = (s.rho_L, s.rho_R, s.E_L, s.E_R);
     let (p_L, cs_L) = equation_of_state(c, eos, rho_L, s.TE_L);
     let (p_R, cs_R) = equation_of_state(c, eos, rho_R, s.TE_R);
-    let mut rho_star = 0.0f32;
-    let (u_star, p_star) = match eos {
-        EquationOfState::Tait => {
-            let u_star = 0.5 * (u_L + u_R) + (cs_L - cs_R) / (c.phys.gamma - 1.0);
-            let cs_star = 0.5 * (cs_L + cs_R) + 0.25 * (c.phys.gamma - 1.0) * (u_L - u_R);
-            let rho_star_over_rho0 = powr32(cs_star / c.phys.cs0, 1.0f32 / 3.0f32);
-            rho_star = rho_star_over_rho0 * c.phys.rho0;
-            let p_star = c.phys.B * (powi_rt32(rho_star_over_rho0, c.phys.i_gamma) - 1.0);
-            (u_star, p_star)
-        }
-        EquationOfState::Morris => {
-            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
-                / (rho_L * cs_L + rho_R * cs_R);
-            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
-                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
-                / (rho_L * cs_L + rho_R * cs_R);
-            rho_star = ((p_star - 0.0) / (c.phys.cs0 * c.phys.cs0)) + c.phys.rho0;
-            (u_star, p_star)
-        }
-        EquationOfState::IdealGas => {
-            // The original first takes the mean-value estimate and then
-            // overwrites it with the acoustic one; only the latter counts.
-            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
-                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
-                / (rho_L * cs_L + rho_R * cs_R);
-            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
-                / (rho_L * cs_L + rho_R * cs_R);
-            (u_star, p_star)
-        }
-    };
+    let (u_star, p_star, rho_star) = star_estimate(c, eos, s, (p_L, cs_L), (p_R, cs_R));
     let wave = |p_K: f32, rho_K: f32, cs_K: f32| -> f32 {
         if p_star < p_K {
             1.0
@@ -180,6 +151,62 @@ pub(super) fn hllc<X: Real>(
     Some((rho_a, u_a, w_a, E_a, p_a, TE_a))
 }
 
+/// The star region's velocity, pressure and density (u_star, p_star,
+/// rho_star) of the chosen equation of state: Tait from the characteristic
+/// (two-rarefaction) estimate, Morris and the ideal gas from the acoustic
+/// one (the ideal gas leaves rho_star at 0; it uses p_star instead).
+#[inline(always)]
+fn star_estimate<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    s: &Sides,
+    (p_L, cs_L): (f32, f32),
+    (p_R, cs_R): (f32, f32),
+) -> (f32, f32, f32) {
+    let (u_L, u_R, rho_L, rho_R) = (s.u_L, s.u_R, s.rho_L, s.rho_R);
+    let mut rho_star = 0.0f32;
+    let (u_star, p_star) = match eos {
+        EquationOfState::Tait => {
+            let u_star = 0.5 * (u_L + u_R) + (cs_L - cs_R) / (c.phys.gamma - 1.0);
+            let cs_star = 0.5 * (cs_L + cs_R) + 0.25 * (c.phys.gamma - 1.0) * (u_L - u_R);
+            let rho_star_over_rho0 = powr32(cs_star / c.phys.cs0, 1.0f32 / 3.0f32);
+            rho_star = rho_star_over_rho0 * c.phys.rho0;
+            let p_star = c.phys.B * (powi_rt32(rho_star_over_rho0, c.phys.i_gamma) - 1.0);
+            (u_star, p_star)
+        }
+        EquationOfState::Morris => {
+            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
+                / (rho_L * cs_L + rho_R * cs_R);
+            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
+                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
+                / (rho_L * cs_L + rho_R * cs_R);
+            rho_star = ((p_star - 0.0) / (c.phys.cs0 * c.phys.cs0)) + c.phys.rho0;
+            (u_star, p_star)
+        }
+        EquationOfState::IdealGas => {
+            // The original first takes the mean-value estimate and then
+            // overwrites it with the acoustic one; only the latter counts.
+            let p_star = (p_R * rho_L * cs_L + p_L * rho_R * cs_R
+                - rho_L * cs_L * rho_R * cs_R * (u_R - u_L))
+                / (rho_L * cs_L + rho_R * cs_R);
+            let u_star = (u_R * rho_R * cs_R + u_L * rho_L * cs_L - p_R + p_L)
+                / (rho_L * cs_L + rho_R * cs_R);
+            (u_star, p_star)
+        }
+    };
+    (u_star, p_star, rho_star)
+}
+
+/// A velocity in the pair frame: (normal, tangential) components along the
+/// axis (cos_theta, sin_theta).
+#[inline(always)]
+fn to_pair_frame(u: f32, w: f32, cos_theta: f32, sin_theta: f32) -> (f32, f32) {
+    (
+        u * cos_theta + w * sin_theta,
+        -u * sin_theta + w * cos_theta,
+    )
+}
+
 /// The pair axis: (cos_theta, sin_theta) of the direction from i to j.
 #[inline(always)]
 pub(super) fn axis<X: Real>(drx: X, drz: X, rr2: f32) -> (f32, f32) {
@@ -189,23 +216,27 @@ pub(super) fn axis<X: Real>(drx: X, drz: X, rr2: f32) -> (f32, f32) {
     (cos_theta, sin_theta)
 }
 
-/// Port of approx_RiemannSolver (approx_RiemannSolver_Conservative_2D):
-/// (u_a, w_a, rho_a, p_a, E_a, u_0, w_0) at the interface of i and j.
+/// The two sides' states at the interface of i and j: velocity, density
+/// and the energy variable (the total energy per volume in the conservative
+/// form, the thermal energy in the non-conservative one); the particles'
+/// own values, or with iTVD = 1 the limited MUSCL reconstruction.
+struct Interface {
+    u_ij: f32,
+    w_ij: f32,
+    u_ji: f32,
+    w_ji: f32,
+    rho_ij: f32,
+    rho_ji: f32,
+    e_ij: f32,
+    e_ji: f32,
+}
+
+/// approx_RiemannSolver_Conservative_2D's interface states, from the
+/// conserved variables' gradients (the differences `d` = drho, drhou,
+/// drhow, dTotalE of j minus i).
 #[inline(always)]
-pub fn approx_RiemannSolver_Conservative<X: Real>(
-    c: &Common<X>,
-    eos: EquationOfState,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-    drho: f32,
-    drhou: f32,
-    drhow: f32,
-    dTotalE: f32,
-) -> Option<[f32; 7]> {
-    let (cos_theta, sin_theta) = axis(drx, drz, rr2);
+fn conservative_interface<X: Real>(c: &Common<X>, i: usize, j: usize, d: [f32; 4]) -> Interface {
+    let [drho, drhou, drhow, dTotalE] = d;
     let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, E_ij, E_ji);
     if c.cons.iTVD != 1 {
         u_ij = c.part.up[i];
@@ -250,14 +281,105 @@ pub fn approx_RiemannSolver_Conservative<X: Real>(
         E_ij = c.cons.TotalE[i] + e_i;
         E_ji = c.cons.TotalE[j] - e_j;
     }
-    let u_L = u_ij * cos_theta + w_ij * sin_theta;
-    let w_L = -u_ij * sin_theta + w_ij * cos_theta;
-    let u_R = u_ji * cos_theta + w_ji * sin_theta;
-    let w_R = -u_ji * sin_theta + w_ji * cos_theta;
+    Interface {
+        u_ij,
+        w_ij,
+        u_ji,
+        w_ji,
+        rho_ij,
+        rho_ji,
+        e_ij: E_ij,
+        e_ji: E_ji,
+    }
+}
+
+/// approx_RiemannSolver_NonConservative_2D's interface states, from the
+/// primitive variables' gradients.
+#[inline(always)]
+fn nonconservative_interface<X: Real>(c: &Common<X>, i: usize, j: usize) -> Interface {
+    let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, TE_ij, TE_ji);
+    if c.cons.iTVD != 1 {
+        u_ij = c.part.up[i];
+        w_ij = c.part.wp[i];
+        u_ji = c.part.up[j];
+        w_ji = c.part.wp[j];
+        rho_ij = c.part.rhop[i];
+        rho_ji = c.part.rhop[j];
+        TE_ij = c.part.TEp[i];
+        TE_ji = c.part.TEp[j];
+    } else {
+        let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
+        let delu_i = slope(c.visc.dudx_CSPHo[i], c.visc.dudz_CSPHo[i], dx_i, dz_i);
+        let delw_i = slope(c.visc.dwdx_CSPHo[i], c.visc.dwdz_CSPHo[i], dx_i, dz_i);
+        let delrho_i = slope(c.visc.drhodx_CSPHo[i], c.visc.drhodz_CSPHo[i], dx_i, dz_i);
+        let delu_j = slope(c.visc.dudx_CSPHo[j], c.visc.dudz_CSPHo[j], dx_j, dz_j);
+        let delw_j = slope(c.visc.dwdx_CSPHo[j], c.visc.dwdz_CSPHo[j], dx_j, dz_j);
+        let delrho_j = slope(c.visc.drhodx_CSPHo[j], c.visc.drhodz_CSPHo[j], dx_j, dz_j);
+        let delTE_i = slope(c.visc.dTEdx_CSPHo[i], c.visc.dTEdz_CSPHo[i], dx_i, dz_i);
+        let delTE_j = slope(c.visc.dTEdx_CSPHo[j], c.visc.dTEdz_CSPHo[j], dx_j, dz_j);
+        let d_rho_ij = c.part.rhop[j] - c.part.rhop[i];
+        let d_u_ij = c.part.up[j] - c.part.up[i];
+        let d_w_ij = c.part.wp[j] - c.part.wp[i];
+        let d_TE_ij = c.part.TEp[j] - c.part.TEp[i];
+        let b = c.cons.beta_lim;
+        let (u_i, u_j) = limiter(b, delu_i, delu_j, d_u_ij);
+        let (w_i, w_j) = limiter(b, delw_i, delw_j, d_w_ij);
+        let (te_i, te_j) = limiter(b, delTE_i, delTE_j, d_TE_ij);
+        let (r_i, r_j) = limiter(b, delrho_i, delrho_j, d_rho_ij);
+        rho_ij = c.part.rhop[i] + r_i;
+        rho_ji = c.part.rhop[j] - r_j;
+        u_ij = c.part.up[i] + u_i;
+        w_ij = c.part.wp[i] + w_i;
+        u_ji = c.part.up[j] - u_j;
+        w_ji = c.part.wp[j] - w_j;
+        TE_ij = c.part.TEp[i] + te_i;
+        TE_ji = c.part.TEp[j] - te_j;
+    }
+    Interface {
+        u_ij,
+        w_ij,
+        u_ji,
+        w_ji,
+        rho_ij,
+        rho_ji,
+        e_ij: TE_ij,
+        e_ji: TE_ji,
+    }
+}
+
+/// Port of approx_RiemannSolver (approx_RiemannSolver_Conservative_2D):
+/// (u_a, w_a, rho_a, p_a, E_a, u_0, w_0) at the interface of i and j.
+#[inline(always)]
+pub fn approx_RiemannSolver_Conservative<X: Real>(
+    c: &Common<X>,
+    eos: EquationOfState,
+    i: usize,
+    j: usize,
+    drx: X,
+    drz: X,
+    rr2: f32,
+    drho: f32,
+    drhou: f32,
+    drhow: f32,
+    dTotalE: f32,
+) -> Option<[f32; 7]> {
+    let (cos_theta, sin_theta) = axis(drx, drz, rr2);
+    let Interface {
+        u_ij,
+        w_ij,
+        u_ji,
+        w_ji,
+        rho_ij,
+        rho_ji,
+        e_ij: E_ij,
+        e_ji: E_ji,
+    } = conservative_interface(c, i, j, [drho, drhou, drhow, dTotalE]);
+    let (u_L, w_L) = to_pair_frame(u_ij, w_ij, cos_theta, sin_theta);
+    let (u_R, w_R) = to_pair_frame(u_ji, w_ji, cos_theta, sin_theta);
     let (rho_L, rho_R, E_L, E_R) = (rho_ij, rho_ji, E_ij, E_ji);
     let u_0 = 0.5 * (u_ij + u_ji);
     let w_0 = 0.5 * (w_ij + w_ji);
-    let u_0_R = u_0 * cos_theta + w_0 * sin_theta;
+    let (u_0_R, _) = to_pair_frame(u_0, w_0, cos_theta, sin_theta);
     // Water: the equation of state is called with the total energy in the
     // thermal-energy slot (the Tait and Morris forms ignore it); the ideal
     // gas gets the thermal energy of each side.
@@ -299,54 +421,24 @@ pub fn approx_RiemannSolver_NonConservative<X: Real>(
     rr2: f32,
 ) -> Option<[f32; 5]> {
     let (cos_theta, sin_theta) = axis(drx, drz, rr2);
-    let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, TE_ij, TE_ji);
-    if c.cons.iTVD != 1 {
-        u_ij = c.part.up[i];
-        w_ij = c.part.wp[i];
-        u_ji = c.part.up[j];
-        w_ji = c.part.wp[j];
-        rho_ij = c.part.rhop[i];
-        rho_ji = c.part.rhop[j];
-        TE_ij = c.part.TEp[i];
-        TE_ji = c.part.TEp[j];
-    } else {
-        let (dx_i, dz_i, dx_j, dz_j) = muscl_offsets(c, i, j);
-        let delu_i = slope(c.visc.dudx_CSPHo[i], c.visc.dudz_CSPHo[i], dx_i, dz_i);
-        let delw_i = slope(c.visc.dwdx_CSPHo[i], c.visc.dwdz_CSPHo[i], dx_i, dz_i);
-        let delrho_i = slope(c.visc.drhodx_CSPHo[i], c.visc.drhodz_CSPHo[i], dx_i, dz_i);
-        let delu_j = slope(c.visc.dudx_CSPHo[j], c.visc.dudz_CSPHo[j], dx_j, dz_j);
-        let delw_j = slope(c.visc.dwdx_CSPHo[j], c.visc.dwdz_CSPHo[j], dx_j, dz_j);
-        let delrho_j = slope(c.visc.drhodx_CSPHo[j], c.visc.drhodz_CSPHo[j], dx_j, dz_j);
-        let delTE_i = slope(c.visc.dTEdx_CSPHo[i], c.visc.dTEdz_CSPHo[i], dx_i, dz_i);
-        let delTE_j = slope(c.visc.dTEdx_CSPHo[j], c.visc.dTEdz_CSPHo[j], dx_j, dz_j);
-        let d_rho_ij = c.part.rhop[j] - c.part.rhop[i];
-        let d_u_ij = c.part.up[j] - c.part.up[i];
-        let d_w_ij = c.part.wp[j] - c.part.wp[i];
-        let d_TE_ij = c.part.TEp[j] - c.part.TEp[i];
-        let b = c.cons.beta_lim;
-        let (u_i, u_j) = limiter(b, delu_i, delu_j, d_u_ij);
-        let (w_i, w_j) = limiter(b, delw_i, delw_j, d_w_ij);
-        let (te_i, te_j) = limiter(b, delTE_i, delTE_j, d_TE_ij);
-        let (r_i, r_j) = limiter(b, delrho_i, delrho_j, d_rho_ij);
-        rho_ij = c.part.rhop[i] + r_i;
-        rho_ji = c.part.rhop[j] - r_j;
-        u_ij = c.part.up[i] + u_i;
-        w_ij = c.part.wp[i] + w_i;
-        u_ji = c.part.up[j] - u_j;
-        w_ji = c.part.wp[j] - w_j;
-        TE_ij = c.part.TEp[i] + te_i;
-        TE_ji = c.part.TEp[j] - te_j;
-    }
-    let u_L = u_ij * cos_theta + w_ij * sin_theta;
-    let w_L = -u_ij * sin_theta + w_ij * cos_theta;
-    let u_R = u_ji * cos_theta + w_ji * sin_theta;
-    let w_R = -u_ji * sin_theta + w_ji * cos_theta;
+    let Interface {
+        u_ij,
+        w_ij,
+        u_ji,
+        w_ji,
+        rho_ij,
+        rho_ji,
+        e_ij: TE_ij,
+        e_ji: TE_ji,
+    } = nonconservative_interface(c, i, j);
+    let (u_L, w_L) = to_pair_frame(u_ij, w_ij, cos_theta, sin_theta);
+    let (u_R, w_R) = to_pair_frame(u_ji, w_ji, cos_theta, sin_theta);
     let (rho_L, rho_R, TE_L, TE_R) = (rho_ij, rho_ji, TE_ij, TE_ji);
     let TotalE_L = rho_L * (TE_L + 0.5 * (u_L * u_L + w_L * w_L));
     let TotalE_R = rho_R * (TE_R + 0.5 * (u_R * u_R + w_R * w_R));
     let u_0 = 0.5 * (u_ij + u_ji);
     let w_0 = 0.5 * (w_ij + w_ji);
-    let u_0_R = u_0 * cos_theta + w_0 * sin_theta;
+    let (u_0_R, _) = to_pair_frame(u_0, w_0, cos_theta, sin_theta);
     let s = Sides {
         u_L,
         w_L,
