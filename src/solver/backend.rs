@@ -9,6 +9,7 @@
 //! routine of `linklist`, `particle_interaction` and `density_filter` or the
 //! walk of [`super::fast`]; no faithful module names fast mode.
 
+use super::calculations;
 use super::density_filter::FilterPair;
 use super::fast;
 use super::real::Real;
@@ -44,7 +45,7 @@ impl<X: Real> Sph<X> {
         if !self.fast_walks() {
             return self.rebuild_lists();
         }
-        self.check_limits_2D()?;
+        calculations::check_limits_2D(&mut self.c, &mut self.io)?;
         if let Some(kind) = fast::verlet::unfiled_kinds(&self.c, &self.par) {
             self.fast.kind = Some(kind);
             return Ok(());

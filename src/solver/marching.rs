@@ -2,8 +2,9 @@
 //! (step_predictor_corrector_2D here; the other schemes are selected here
 //! too).
 
-use super::calculations::Eos;
+use super::calculations::{self, Eos};
 use super::common::Common;
+use super::linklist;
 use super::parameters::TimeStepping;
 use super::real::Real;
 use super::sweep::Par;
@@ -36,18 +37,21 @@ impl<X: Real> Sph<X> {
     /// every step routine starts its half steps with, through
     /// [`Sph::lists`], which fast mode may answer without filing).
     pub fn rebuild_lists(&mut self) -> Result<()> {
-        self.check_limits_2D()?;
+        calculations::check_limits_2D(&mut self.c, &mut self.io)?;
         self.file_lists()
     }
 
     /// The cell lists filed (ini_divide and divide; the moving objects'
     /// boundary particles again where they move).
     pub(crate) fn file_lists(&mut self) -> Result<()> {
-        self.ini_divide(2);
-        self.divide(self.c.phys.nbp1, self.c.phys.np, 2)?;
-        if self.c.moving.iopt_movingObject == 1 {
-            self.recover_list();
-            self.divide(self.c.moving.nbfp1, self.c.phys.nb, 1)?;
+        let (c, io) = (&mut self.c, &mut self.io);
+        linklist::ini_divide(&mut c.cells, 2);
+        let (nbp1, np) = (c.phys.nbp1, c.phys.np);
+        linklist::divide(&mut c.cells, &c.part, &c.kern, &c.clock, io, nbp1, np, 2)?;
+        if c.moving.iopt_movingObject == 1 {
+            linklist::recover_list(&mut c.cells);
+            let (nbfp1, nb) = (c.moving.nbfp1, c.phys.nb);
+            linklist::divide(&mut c.cells, &c.part, &c.kern, &c.clock, io, nbfp1, nb, 1)?;
         }
         Ok(())
     }

@@ -221,7 +221,8 @@ impl<X: Real> Sph<X> {
 
             if self.c.clock.grab_E > self.c.clock.out || self.c.clock.time == self.c.clock.trec_ini
             {
-                self.energy(g)?;
+                let c = &self.c;
+                calculations::energy(&c.part, &c.phys, &c.bp, &c.clock, &mut self.io, g)?;
                 self.c.clock.grab_E = 0.0;
             } else {
                 self.c.clock.grab_E += self.c.clock.dt;

@@ -3,7 +3,7 @@
 //! plus updateNormals_2D for the repulsive-force boundary, and the sampled
 //! piston of the AAU flume ([`SampledPaddle`]).
 
-use super::common::{Cells, Moving, Particles, Physics, RigidBodies};
+use super::common::{BoundaryNormals, Cells, Clock, Kern, Moving, Particles, Physics, RigidBodies};
 use super::real::Real;
 use super::Sph;
 use crate::error::Result;
@@ -238,42 +238,190 @@ fn move_body_particles<X: Real>(
     }
 }
 
+/// Port of movingGate: the gate particles move with (VXgate, VZgate)
+/// from time tgate on, not above the initial top of the domain.
+pub fn movingGate<X: Real>(part: &mut Particles<X>, moving: &Moving, clock: &Clock, cells: &Cells) {
+    for i in moving.ngate_ini.max(1) as usize..=moving.ngate_end.max(0) as usize {
+        if clock.time >= clock.tgate {
+            part.xp[i] += X::w(moving.VXgate * clock.dt);
+            part.zp[i] = fmin(
+                part.zp[i] + X::w(moving.VZgate * clock.dt),
+                X::w(cells.zmax_ini),
+            );
+            part.up[i] = moving.VXgate;
+            part.wp[i] = moving.VZgate;
+        }
+    }
+}
+
+/// movingPaddle, a sampled paddle series: linear between samples, held
+/// at the last position (at rest) after the last sample, which is said
+/// once on stderr.
+fn sampled_paddle_moves<X: Real>(
+    sampled_paddle: &mut Option<SampledPaddle>,
+    part: &mut Particles<X>,
+    clock: &Clock,
+    (ini, end): (usize, usize),
+) {
+    if let Some(sp) = sampled_paddle.as_mut() {
+        let st = sp.series.at(clock.time as f64);
+        for ii in ini..=end {
+            part.xp[ii] = X::of_f64(st.x);
+            part.up[ii] = st.u as f32;
+        }
+        if st.past_end && !sp.told_end {
+            sp.told_end = true;
+            let n = sp.series.len();
+            // A closed or full stderr must not stop the run.
+            let _ = writeln!(
+                std::io::stderr(),
+                "sphysics2d: the paddle series ended at t = {} s ({} samples); \
+                 from t = {} s the paddle holds its last position x = {} m",
+                sp.series.time[n - 1],
+                n,
+                clock.time,
+                st.x
+            );
+        }
+    }
+}
+
+/// Port of movingWedge: the Raichlen wedge slides down the slope
+/// following the measured positions (linear in time between them).
+pub fn movingWedge<X: Real>(
+    part: &mut Particles<X>,
+    moving: &Moving,
+    clock: &Clock,
+    phys: &Physics,
+) {
+    let t = clock.time;
+    let nbf = moving.nbf as usize;
+    for i in 2..=moving.i_RBend.max(0) as usize {
+        if t > moving.RBtime[i - 1] && t <= moving.RBtime[i] {
+            let t_factor = (t - moving.RBtime[i - 1]) / (moving.RBtime[i] - moving.RBtime[i - 1]);
+            for iip in moving.nbfp1.max(1) as usize..=phys.nb.max(0) as usize {
+                let xp_old = part.xp[iip].r4();
+                let zp_old = part.zp[iip].r4();
+                part.xp[iip] = X::w(
+                    moving.xp_Wedge_initial[iip - nbf]
+                        - moving.RBxpos[i - 1]
+                        - t_factor * (moving.RBxpos[i] - moving.RBxpos[i - 1]),
+                );
+                part.zp[iip] = X::w(moving.zp_Wedge_initial[iip - nbf])
+                    - (X::w(moving.xp_Wedge_initial[iip - nbf]) - part.xp[iip])
+                        * X::w(moving.bslope);
+                part.up[iip] = ((part.xp[iip] - X::w(xp_old)) / X::w(clock.dt)).r4();
+                part.wp[iip] = ((part.zp[iip] - X::w(zp_old)) / X::w(clock.dt)).r4();
+            }
+        }
+    }
+}
+
+/// Port of updateNormals_2D: normals, tangents and spacings of boundary
+/// particles i_start..=i_stop from their neighbours.
+pub fn updateNormals_2D<X: Real>(
+    bp: &mut BoundaryNormals,
+    part: &Particles<X>,
+    cells: &Cells,
+    moving: &Moving,
+    kern: &Kern,
+    i_start: i32,
+    i_stop: i32,
+) {
+    for i in i_start.max(1) as usize..=i_stop.max(0) as usize {
+        let xp_i = part.xp[i].r4();
+        let zp_i = part.zp[i].r4();
+        let iminus1_neighbour = bp.iBP_Pointer_Info[i][2] as usize;
+        let iplus1_neighbour = bp.iBP_Pointer_Info[i][3] as usize;
+        let xp_BP_iminus1 = part.xp[iminus1_neighbour].r4();
+        let zp_BP_iminus1 = part.zp[iminus1_neighbour].r4();
+        let xp_BP_iplus1 = part.xp[iplus1_neighbour].r4();
+        let zp_BP_iplus1 = part.zp[iplus1_neighbour].r4();
+
+        let (xp_previous, zp_previous, xp_next, zp_next);
+        if i == iminus1_neighbour {
+            xp_previous = xp_i - (xp_BP_iplus1 - xp_i);
+            zp_previous = zp_i - (zp_BP_iplus1 - zp_i);
+            xp_next = xp_BP_iplus1;
+            zp_next = zp_BP_iplus1;
+        } else if i == iplus1_neighbour {
+            xp_previous = xp_BP_iminus1;
+            zp_previous = zp_BP_iminus1;
+            xp_next = xp_i + (xp_i - xp_BP_iminus1);
+            zp_next = zp_i + (zp_i - zp_BP_iminus1);
+        } else {
+            xp_previous = xp_BP_iminus1;
+            zp_previous = zp_BP_iminus1;
+            xp_next = xp_BP_iplus1;
+            zp_next = zp_BP_iplus1;
+        }
+
+        let mut dxn_forward = xp_next - xp_i;
+        let dzn_forward = zp_next - zp_i;
+        let mut dxn_back = xp_i - xp_previous;
+        let dzn_back = zp_i - zp_previous;
+
+        if cells.i_periodicOBs[0] == 1 && i as i32 > moving.nbfm {
+            let wrap = |mut drx_check: f32, xp_i_check: f32, xp_j_check: f32| -> f32 {
+                if drx_check > kern.four_h {
+                    let dxp_dble1 = (cells.xmax_container_double - xp_i_check as f64) as f32;
+                    let dxp_dble2 = (xp_j_check as f64 - cells.xmin_container_double) as f32;
+                    drx_check = -(dxp_dble1 + dxp_dble2);
+                }
+                if -drx_check > kern.four_h {
+                    let dxp_dble1 = (xp_i_check as f64 - cells.xmin_container_double) as f32;
+                    let dxp_dble2 = (cells.xmax_container_double - xp_j_check as f64) as f32;
+                    drx_check = dxp_dble1 + dxp_dble2;
+                }
+                drx_check
+            };
+            dxn_forward = wrap(dxn_forward, xp_next, xp_i);
+            dxn_back = wrap(dxn_back, xp_i, xp_previous);
+        }
+
+        let rbn_back = (dxn_back * dxn_back + dzn_back * dzn_back).sqrt();
+        let rbn_forward = (dxn_forward * dxn_forward + dzn_forward * dzn_forward).sqrt();
+        let dzn = dzn_forward + dzn_back;
+        let dxn = dxn_forward + dxn_back;
+        let rb = dxn * dxn + dzn * dzn;
+        bp.xnb[i] = -dzn / rb.sqrt();
+        bp.znb[i] = dxn / rb.sqrt();
+        bp.xtb[i] = bp.znb[i];
+        bp.ztb[i] = -bp.xnb[i];
+        bp.deltaptb[i][0] = if rbn_back.abs() > 0.0 {
+            rbn_back
+        } else {
+            kern.h * 1.0e-3
+        };
+        bp.deltaptb[i][1] = if rbn_forward.abs() > 0.0 {
+            rbn_forward
+        } else {
+            kern.h * 1.0e-3
+        };
+    }
+}
+
 impl<X: Real> Sph<X> {
     /// Port of movingObjects: the prescribed motions at the end of a step
     /// (i_midPoint > 0), the floating bodies at both half steps.
     pub fn movingObjects(&mut self, i_midPoint: i32) -> Result<()> {
         if i_midPoint > 0 {
             if self.c.moving.iopt_gate == 1 {
-                self.movingGate();
+                let c = &mut self.c;
+                movingGate(&mut c.part, &c.moving, &c.clock, &c.cells);
             }
             if self.c.moving.iopt_wavemaker == 1 {
                 self.movingPaddle(0);
             }
             if self.c.moving.iopt_RaichlenWedge == 1 {
-                self.movingWedge();
+                let c = &mut self.c;
+                movingWedge(&mut c.part, &c.moving, &c.clock, &c.phys);
             }
         }
         if self.opt.floating_bodies && self.c.clock.itime > 0 {
             self.rigid_body_motion(i_midPoint);
         }
         Ok(())
-    }
-
-    /// Port of movingGate: the gate particles move with (VXgate, VZgate)
-    /// from time tgate on, not above the initial top of the domain.
-    pub fn movingGate(&mut self) {
-        let c = &mut self.c;
-        for i in c.moving.ngate_ini.max(1) as usize..=c.moving.ngate_end.max(0) as usize {
-            if c.clock.time >= c.clock.tgate {
-                c.part.xp[i] += X::w(c.moving.VXgate * c.clock.dt);
-                c.part.zp[i] = fmin(
-                    c.part.zp[i] + X::w(c.moving.VZgate * c.clock.dt),
-                    X::w(c.cells.zmax_ini),
-                );
-                c.part.up[i] = c.moving.VXgate;
-                c.part.wp[i] = c.moving.VZgate;
-            }
-        }
     }
 
     /// Port of movingPaddle: piston (1), piston-flap (2) or prescribed
@@ -288,145 +436,16 @@ impl<X: Real> Sph<X> {
         match c.moving.i_paddleType {
             1 => piston(&mut c.part, &mut c.moving, time, pi, range),
             2 => piston_flap(&mut c.part, &c.moving, time, pi, range),
-            3 if self.sampled_paddle.is_some() => self.sampled_paddle_moves(range),
+            3 if self.sampled_paddle.is_some() => {
+                sampled_paddle_moves(&mut self.sampled_paddle, &mut c.part, &c.clock, range)
+            }
             3 => paddle_table(&mut c.part, &c.moving, time, range),
             _ => {}
         }
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
-            self.updateNormals_2D(self.c.moving.nbfp1, self.c.phys.nb);
-        }
-    }
-
-    /// movingPaddle, a sampled paddle series: linear between samples, held
-    /// at the last position (at rest) after the last sample, which is said
-    /// once on stderr.
-    fn sampled_paddle_moves(&mut self, (ini, end): (usize, usize)) {
-        let c = &mut self.c;
-        if let Some(sp) = self.sampled_paddle.as_mut() {
-            let st = sp.series.at(c.clock.time as f64);
-            for ii in ini..=end {
-                c.part.xp[ii] = X::of_f64(st.x);
-                c.part.up[ii] = st.u as f32;
-            }
-            if st.past_end && !sp.told_end {
-                sp.told_end = true;
-                let n = sp.series.len();
-                // A closed or full stderr must not stop the run.
-                let _ = writeln!(
-                    std::io::stderr(),
-                    "sphysics2d: the paddle series ended at t = {} s ({} samples); \
-                     from t = {} s the paddle holds its last position x = {} m",
-                    sp.series.time[n - 1],
-                    n,
-                    c.clock.time,
-                    st.x
-                );
-            }
-        }
-    }
-
-    /// Port of movingWedge: the Raichlen wedge slides down the slope
-    /// following the measured positions (linear in time between them).
-    pub fn movingWedge(&mut self) {
-        let c = &mut self.c;
-        let t = c.clock.time;
-        let nbf = c.moving.nbf as usize;
-        for i in 2..=c.moving.i_RBend.max(0) as usize {
-            if t > c.moving.RBtime[i - 1] && t <= c.moving.RBtime[i] {
-                let t_factor =
-                    (t - c.moving.RBtime[i - 1]) / (c.moving.RBtime[i] - c.moving.RBtime[i - 1]);
-                for iip in c.moving.nbfp1.max(1) as usize..=c.phys.nb.max(0) as usize {
-                    let xp_old = c.part.xp[iip].r4();
-                    let zp_old = c.part.zp[iip].r4();
-                    c.part.xp[iip] = X::w(
-                        c.moving.xp_Wedge_initial[iip - nbf]
-                            - c.moving.RBxpos[i - 1]
-                            - t_factor * (c.moving.RBxpos[i] - c.moving.RBxpos[i - 1]),
-                    );
-                    c.part.zp[iip] = X::w(c.moving.zp_Wedge_initial[iip - nbf])
-                        - (X::w(c.moving.xp_Wedge_initial[iip - nbf]) - c.part.xp[iip])
-                            * X::w(c.moving.bslope);
-                    c.part.up[iip] = ((c.part.xp[iip] - X::w(xp_old)) / X::w(c.clock.dt)).r4();
-                    c.part.wp[iip] = ((c.part.zp[iip] - X::w(zp_old)) / X::w(c.clock.dt)).r4();
-                }
-            }
-        }
-    }
-
-    /// Port of updateNormals_2D: normals, tangents and spacings of boundary
-    /// particles i_start..=i_stop from their neighbours.
-    pub fn updateNormals_2D(&mut self, i_start: i32, i_stop: i32) {
-        let c = &mut self.c;
-        for i in i_start.max(1) as usize..=i_stop.max(0) as usize {
-            let xp_i = c.part.xp[i].r4();
-            let zp_i = c.part.zp[i].r4();
-            let iminus1_neighbour = c.bp.iBP_Pointer_Info[i][2] as usize;
-            let iplus1_neighbour = c.bp.iBP_Pointer_Info[i][3] as usize;
-            let xp_BP_iminus1 = c.part.xp[iminus1_neighbour].r4();
-            let zp_BP_iminus1 = c.part.zp[iminus1_neighbour].r4();
-            let xp_BP_iplus1 = c.part.xp[iplus1_neighbour].r4();
-            let zp_BP_iplus1 = c.part.zp[iplus1_neighbour].r4();
-
-            let (xp_previous, zp_previous, xp_next, zp_next);
-            if i == iminus1_neighbour {
-                xp_previous = xp_i - (xp_BP_iplus1 - xp_i);
-                zp_previous = zp_i - (zp_BP_iplus1 - zp_i);
-                xp_next = xp_BP_iplus1;
-                zp_next = zp_BP_iplus1;
-            } else if i == iplus1_neighbour {
-                xp_previous = xp_BP_iminus1;
-                zp_previous = zp_BP_iminus1;
-                xp_next = xp_i + (xp_i - xp_BP_iminus1);
-                zp_next = zp_i + (zp_i - zp_BP_iminus1);
-            } else {
-                xp_previous = xp_BP_iminus1;
-                zp_previous = zp_BP_iminus1;
-                xp_next = xp_BP_iplus1;
-                zp_next = zp_BP_iplus1;
-            }
-
-            let mut dxn_forward = xp_next - xp_i;
-            let dzn_forward = zp_next - zp_i;
-            let mut dxn_back = xp_i - xp_previous;
-            let dzn_back = zp_i - zp_previous;
-
-            if c.cells.i_periodicOBs[0] == 1 && i as i32 > c.moving.nbfm {
-                let wrap = |mut drx_check: f32, xp_i_check: f32, xp_j_check: f32| -> f32 {
-                    if drx_check > c.kern.four_h {
-                        let dxp_dble1 = (c.cells.xmax_container_double - xp_i_check as f64) as f32;
-                        let dxp_dble2 = (xp_j_check as f64 - c.cells.xmin_container_double) as f32;
-                        drx_check = -(dxp_dble1 + dxp_dble2);
-                    }
-                    if -drx_check > c.kern.four_h {
-                        let dxp_dble1 = (xp_i_check as f64 - c.cells.xmin_container_double) as f32;
-                        let dxp_dble2 = (c.cells.xmax_container_double - xp_j_check as f64) as f32;
-                        drx_check = dxp_dble1 + dxp_dble2;
-                    }
-                    drx_check
-                };
-                dxn_forward = wrap(dxn_forward, xp_next, xp_i);
-                dxn_back = wrap(dxn_back, xp_i, xp_previous);
-            }
-
-            let rbn_back = (dxn_back * dxn_back + dzn_back * dzn_back).sqrt();
-            let rbn_forward = (dxn_forward * dxn_forward + dzn_forward * dzn_forward).sqrt();
-            let dzn = dzn_forward + dzn_back;
-            let dxn = dxn_forward + dxn_back;
-            let rb = dxn * dxn + dzn * dzn;
-            c.bp.xnb[i] = -dzn / rb.sqrt();
-            c.bp.znb[i] = dxn / rb.sqrt();
-            c.bp.xtb[i] = c.bp.znb[i];
-            c.bp.ztb[i] = -c.bp.xnb[i];
-            c.bp.deltaptb[i][0] = if rbn_back.abs() > 0.0 {
-                rbn_back
-            } else {
-                c.kern.h * 1.0e-3
-            };
-            c.bp.deltaptb[i][1] = if rbn_forward.abs() > 0.0 {
-                rbn_forward
-            } else {
-                c.kern.h * 1.0e-3
-            };
+            let c = &mut self.c;
+            let (nbfp1, nb) = (c.moving.nbfp1, c.phys.nb);
+            updateNormals_2D(&mut c.bp, &c.part, &c.cells, &c.moving, &c.kern, nbfp1, nb);
         }
     }
 
@@ -458,7 +477,17 @@ impl<X: Real> Sph<X> {
         }
         let _ = BodyForce_x_total;
         if self.opt.bc == crate::solver::parameters::Boundary::Monaghan {
-            self.updateNormals_2D(self.c.moving.nbfm + 1, self.c.phys.nb);
+            let c = &mut self.c;
+            let (nbfm, nb) = (c.moving.nbfm, c.phys.nb);
+            updateNormals_2D(
+                &mut c.bp,
+                &c.part,
+                &c.cells,
+                &c.moving,
+                &c.kern,
+                nbfm + 1,
+                nb,
+            );
         }
     }
 }

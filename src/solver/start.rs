@@ -61,15 +61,27 @@ impl<X: Real> Sph<X> {
             self.keep_energy_before_restart()?;
         }
         self.io.open_energy()?;
-        self.energy(g)?;
+        let c = &self.c;
+        calculations::energy(&c.part, &c.phys, &c.bp, &c.clock, &mut self.io, g)?;
         self.outputs_fit(obs)?;
         // The observer (the wave gauges and pressure transducers of a case
         // with a PROBES file): it only reads the state.
         let probes = obs.open(&self.io.dir, &self.c)?;
 
-        self.ini_divide(1);
-        self.divide(1, self.c.moving.nbf, 1)?;
-        self.keep_list();
+        let c = &mut self.c;
+        linklist::ini_divide(&mut c.cells, 1);
+        let nbf = c.moving.nbf;
+        linklist::divide(
+            &mut c.cells,
+            &c.part,
+            &c.kern,
+            &c.clock,
+            &mut self.io,
+            1,
+            nbf,
+            1,
+        )?;
+        linklist::keep_list(&mut self.c.cells);
 
         if self.c.clock.i_restartRun == 1 || self.c.clock.i_restartRun == 3 {
             self.io.dt_unit()?;

@@ -2,6 +2,7 @@
 //! periodic in X), and the cell grid grown upwards with the highest particle.
 
 use super::*;
+use crate::solver::common::Marching;
 
 /// check_limits_2D: particle i, out of the box in X, brought in through
 /// the other side (periodic in X), the distance out taken in double
@@ -18,16 +19,21 @@ pub(super) fn wrap_x<X: Real>(part: &mut Particles<X>, cells: &Cells, i: usize) 
 
 /// check_limits_2D: fluid particle i, lost from the box, flagged off and
 /// parked at the trash point at rest.
-pub(super) fn freeze_at_trash<X: Real>(c: &mut Common<X>, i: usize) {
-    c.cells.iflag[i] = 0;
-    c.part.xp[i] = X::w(c.cells.xtrash);
-    c.part.zp[i] = X::w(c.cells.ztrash);
-    c.part.up[i] = 0.0;
-    c.part.wp[i] = 0.0;
-    c.march.um1[i] = 0.0;
-    c.part.uo[i] = 0.0;
-    c.march.wm1[i] = 0.0;
-    c.part.wo[i] = 0.0;
+pub(super) fn freeze_at_trash<X: Real>(
+    part: &mut Particles<X>,
+    cells: &mut Cells,
+    march: &mut Marching,
+    i: usize,
+) {
+    cells.iflag[i] = 0;
+    part.xp[i] = X::w(cells.xtrash);
+    part.zp[i] = X::w(cells.ztrash);
+    part.up[i] = 0.0;
+    part.wp[i] = 0.0;
+    march.um1[i] = 0.0;
+    part.uo[i] = 0.0;
+    march.wm1[i] = 0.0;
+    part.wo[i] = 0.0;
 }
 
 /// check_limits_2D, periodic in X: the moving boundary particles raise zmax
@@ -103,109 +109,109 @@ pub(super) fn grid_fits<X: Real>(c: &Common<X>, nct: usize) -> Result<()> {
     })
 }
 
-impl<X: Real> Sph<X> {
-    /// Port of check_limits_2D: fluid particles that left the box are
-    /// frozen at (xtrash, ztrash) (or wrapped round in X when periodic), and
-    /// the cell grid grows upwards with the highest particle.
-    pub fn check_limits_2D(&mut self) -> Result<()> {
-        self.c.cells.zmax = 0.0;
-        let ncases = self.fluid_out_of_limits()?;
-        let c = &mut self.c;
-        if c.cells.i_periodicOBs[0] == 1 {
-            periodic_boundary_wrap(&mut c.part, &mut c.cells, &c.moving, &c.phys);
-        }
-        grow_grid_upwards(c)?;
-        if ncases != 0 {
-            let t = self.c.clock.time;
-            self.io.both(&[
-                Item::S("Number "),
-                Item::I(ncases),
-                Item::S(" time"),
-                Item::R4(t),
-            ])?;
-        }
-        if ncases >= 100 {
-            return Err(Error::file(
-                "sph.out",
-                format!(
-                    "{} particles left the domain in one step at time {} (the original stops here)",
-                    ncases, self.c.clock.time
-                ),
-            ));
-        }
-        if self.c.cells.ncz < 1 {
-            return self.grid_collapsed();
-        }
-        Ok(())
+/// Port of check_limits_2D: fluid particles that left the box are
+/// frozen at (xtrash, ztrash) (or wrapped round in X when periodic), and
+/// the cell grid grows upwards with the highest particle.
+pub fn check_limits_2D<X: Real>(c: &mut Common<X>, io: &mut Io) -> Result<()> {
+    c.cells.zmax = 0.0;
+    let ncases = fluid_out_of_limits(&mut c.part, &mut c.cells, &mut c.march, &c.phys, io)?;
+    if c.cells.i_periodicOBs[0] == 1 {
+        periodic_boundary_wrap(&mut c.part, &mut c.cells, &c.moving, &c.phys);
     }
-
-    /// check_limits_2D over the fluid particles: the highest one sets zmax;
-    /// one out of the box wraps round in X (periodic in X, above the
-    /// bottom) or is reported and frozen at the trash point. The number
-    /// frozen.
-    pub(super) fn fluid_out_of_limits(&mut self) -> Result<i32> {
-        let mut ncases = 0i32;
-        for i in self.c.phys.nbp1 as usize..=self.c.phys.np as usize {
-            let c = &mut self.c;
-            if c.part.zp[i] > X::w(c.cells.zmax) {
-                c.cells.zmax = c.part.zp[i].r4();
-            }
-            let (part, cells) = (&mut c.part, &c.cells);
-            if cells.iflag[i] == 1
-                && (part.xp[i] > X::w(cells.xmax_container)
-                    || part.xp[i] < X::w(cells.xmin_container)
-                    || part.zp[i] < X::w(cells.zmin_container))
-            {
-                if cells.i_periodicOBs[0] == 1
-                    && i as i32 > c.phys.nb
-                    && part.zp[i] > X::w(cells.zmin_container)
-                {
-                    wrap_x(part, cells, i);
-                } else {
-                    let l = [
-                        Item::S("Particle out of limits: "),
-                        Item::I(i as i32),
-                        Item::S("  last X position: "),
-                        part.xp[i].item(),
-                        Item::S("  last Z-position: "),
-                        part.zp[i].item(),
-                    ];
-                    self.io.both(&l)?;
-                    ncases += 1;
-                    freeze_at_trash(&mut self.c, i);
-                }
-            }
-        }
-        Ok(ncases)
+    grow_grid_upwards(c)?;
+    if ncases != 0 {
+        let t = c.clock.time;
+        io.both(&[
+            Item::S("Number "),
+            Item::I(ncases),
+            Item::S(" time"),
+            Item::R4(t),
+        ])?;
     }
-
-    /// check_limits_2D's stop when the cell grid has no row left.
-    pub(super) fn grid_collapsed(&mut self) -> Result<()> {
-        let c = &self.c;
-        let lines: Vec<Vec<Item>> = vec![
-            vec![Item::S(" ")],
-            vec![Item::S("ERROR in check_limits_2D.f")],
-            vec![Item::S("nct.gt.nct_max.or.ncz.lt.1")],
-            vec![
-                Item::S("ncx/z    = "),
-                Item::I(c.cells.ncx),
-                Item::I(c.cells.ncz),
-            ],
-            vec![Item::S("nct= "), Item::I(c.cells.nct)],
-            vec![Item::S("itime  "), Item::I(c.clock.itime)],
-        ];
-        for l in &lines {
-            self.io.log(l)?;
-        }
-        for l in &lines {
-            self.io.say(l);
-        }
-        Err(Error::file(
+    if ncases >= 100 {
+        return Err(Error::file(
             "sph.out",
             format!(
-                "the cell grid collapsed (ncz = {}) at step {}",
-                self.c.cells.ncz, self.c.clock.itime
+                "{} particles left the domain in one step at time {} (the original stops here)",
+                ncases, c.clock.time
             ),
-        ))
+        ));
     }
+    if c.cells.ncz < 1 {
+        return grid_collapsed(&c.cells, &c.clock, io);
+    }
+    Ok(())
+}
+
+/// check_limits_2D over the fluid particles: the highest one sets zmax;
+/// one out of the box wraps round in X (periodic in X, above the
+/// bottom) or is reported and frozen at the trash point. The number
+/// frozen.
+pub(super) fn fluid_out_of_limits<X: Real>(
+    part: &mut Particles<X>,
+    cells: &mut Cells,
+    march: &mut Marching,
+    phys: &Physics,
+    io: &mut Io,
+) -> Result<i32> {
+    let mut ncases = 0i32;
+    for i in phys.nbp1 as usize..=phys.np as usize {
+        if part.zp[i] > X::w(cells.zmax) {
+            cells.zmax = part.zp[i].r4();
+        }
+        if cells.iflag[i] == 1
+            && (part.xp[i] > X::w(cells.xmax_container)
+                || part.xp[i] < X::w(cells.xmin_container)
+                || part.zp[i] < X::w(cells.zmin_container))
+        {
+            if cells.i_periodicOBs[0] == 1
+                && i as i32 > phys.nb
+                && part.zp[i] > X::w(cells.zmin_container)
+            {
+                wrap_x(part, cells, i);
+            } else {
+                let l = [
+                    Item::S("Particle out of limits: "),
+                    Item::I(i as i32),
+                    Item::S("  last X position: "),
+                    part.xp[i].item(),
+                    Item::S("  last Z-position: "),
+                    part.zp[i].item(),
+                ];
+                io.both(&l)?;
+                ncases += 1;
+                freeze_at_trash(part, cells, march, i);
+            }
+        }
+    }
+    Ok(ncases)
+}
+
+/// check_limits_2D's stop when the cell grid has no row left.
+pub(super) fn grid_collapsed(cells: &Cells, clock: &Clock, io: &mut Io) -> Result<()> {
+    let lines: Vec<Vec<Item>> = vec![
+        vec![Item::S(" ")],
+        vec![Item::S("ERROR in check_limits_2D.f")],
+        vec![Item::S("nct.gt.nct_max.or.ncz.lt.1")],
+        vec![
+            Item::S("ncx/z    = "),
+            Item::I(cells.ncx),
+            Item::I(cells.ncz),
+        ],
+        vec![Item::S("nct= "), Item::I(cells.nct)],
+        vec![Item::S("itime  "), Item::I(clock.itime)],
+    ];
+    for l in &lines {
+        io.log(l)?;
+    }
+    for l in &lines {
+        io.say(l);
+    }
+    Err(Error::file(
+        "sph.out",
+        format!(
+            "the cell grid collapsed (ncz = {}) at step {}",
+            cells.ncz, clock.itime
+        ),
+    ))
 }

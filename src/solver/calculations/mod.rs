@@ -5,9 +5,11 @@
 //! periodicityCorrection_2D.
 
 use super::calc_viscosity::Grad;
-use super::common::{Cells, Common, Moving, Particles, Physics};
+use super::common::{BoundaryNormals, Cells, Clock, Common, Moving, Particles, Physics, Viscous};
+use super::output::Io;
 use super::parameters::{Boundary, EquationOfState};
 use super::real::Real;
+use super::sweep::Par;
 use super::Sph;
 use crate::error::{Error, Result};
 use crate::fortran::edit;
@@ -16,121 +18,133 @@ use crate::fortran::listwrite::Item;
 
 mod limits;
 
+pub use limits::check_limits_2D;
+
+/// Port of energy_2D: one ENERGY record (kinetic, potential and thermal
+/// energy of the fluid, then of the boundary).
+pub fn energy<X: Real>(
+    part: &Particles<X>,
+    phys: &Physics,
+    bp: &BoundaryNormals,
+    clock: &Clock,
+    io: &mut Io,
+    g: f32,
+) -> Result<()> {
+    let mut Eki_b = 0f32;
+    let mut Epo_b = 0f32;
+    let mut TE_b = 0f32;
+    for i in bp.nstart.max(1) as usize..=phys.nb as usize {
+        Eki_b += 0.5 * part.pm[i] * (part.up[i] * part.up[i] + part.wp[i] * part.wp[i]);
+        Epo_b = (X::w(Epo_b) + X::w(g * part.pm[i]) * part.zp[i]).r4();
+        TE_b += part.TEp[i] * part.pm[i];
+    }
+    let mut Eki_p = 0f32;
+    let mut Epo_p = 0f32;
+    let mut TE_p = 0f32;
+    for i in phys.nbp1 as usize..=phys.np as usize {
+        Eki_p += 0.5 * part.pm[i] * (part.up[i] * part.up[i] + part.wp[i] * part.wp[i]);
+        Epo_p = (X::w(Epo_p) + X::w(g * part.pm[i]) * part.zp[i]).r4();
+        TE_p += part.TEp[i] * part.pm[i];
+    }
+    let rec: String = [clock.time, Eki_p, Epo_p, TE_p, Eki_b, Epo_b, TE_b]
+        .iter()
+        .map(|v| edit::e32(*v, 16, 8))
+        .collect();
+    match io.energy.as_mut() {
+        Some(u) => u.rec(&rec),
+        None => Ok(()),
+    }
+}
+
+/// Port of correct_SPS_2D: correct_2D plus the sub-particle-scale
+/// stresses (Smagorinsky eddy viscosity, Blin et al. isotropic part).
+pub fn correct_SPS<X: Real>(
+    part: &mut Particles<X>,
+    visc: &mut Viscous,
+    phys: &Physics,
+    cells: &Cells,
+    par: &Par,
+) {
+    correct_2D(part, phys, cells, par);
+    for i in phys.nbp1 as usize..=phys.np as usize {
+        let Prr = 2.0 * (powc32(visc.dudx_CSPH[i], 2) + powc32(visc.dwdz_CSPH[i], 2))
+            + powc32(visc.dudz_CSPH[i] + visc.dwdx_CSPH[i], 2);
+        let visc_SPS = visc.Smag * Prr.sqrt();
+        let div_u = visc.dudx_CSPH[i] + visc.dwdz_CSPH[i];
+        let sps_k = visc.twoThirds * visc_SPS * div_u;
+        let sps_Blin_etal = visc.blin_const * Prr;
+        let tau_xx = 2.0 * visc_SPS * visc.dudx_CSPH[i] - sps_k - sps_Blin_etal;
+        let tau_xz = visc_SPS * (visc.dudz_CSPH[i] + visc.dwdx_CSPH[i]);
+        let tau_zz = 2.0 * visc_SPS * visc.dwdz_CSPH[i] - sps_k - sps_Blin_etal;
+        let uno_rho2 = 1.0 / part.rhop[i];
+        visc.tau_xx_uno_rho2[i] = tau_xx * uno_rho2;
+        visc.tau_xz_uno_rho2[i] = tau_xz * uno_rho2;
+        visc.tau_zz_uno_rho2[i] = tau_zz * uno_rho2;
+        if visc_SPS > visc.visc_SPS_max {
+            visc.visc_SPS_max = visc_SPS;
+        }
+    }
+}
+
+/// Port of correct_2D: gravity and the XSPH velocity.
+pub fn correct_2D<X: Real>(part: &mut Particles<X>, phys: &Physics, cells: &Cells, par: &Par) {
+    let r = phys.nbp1.max(1) as usize..(phys.np.max(0) as usize + 1).max(phys.nbp1.max(1) as usize);
+    let (grx, grz) = (phys.grx, phys.grz);
+    // Over slices, a piece per worker (see par_slices!).
+    let (udot, wdot, xdot, zdot) = (
+        &mut *part.udot,
+        &mut *part.wdot,
+        &mut *part.xdot,
+        &mut *part.zdot,
+    );
+    let (iflag, up, wp, xcor, zcor) = (
+        &*cells.iflag,
+        &*part.up,
+        &*part.wp,
+        &*phys.xcor,
+        &*phys.zcor,
+    );
+    crate::par_slices!(par, r, mut [udot, wdot, xdot, zdot], [iflag, up, wp, xcor, zcor], {
+        for i in 0..udot.len() {
+            udot[i] += grx * (iflag[i] as f32);
+            wdot[i] += grz * (iflag[i] as f32);
+        }
+        for i in 0..xdot.len() {
+            xdot[i] = up[i] + xcor[i];
+            zdot[i] = wp[i] + zcor[i];
+        }
+    });
+}
+
+/// The first particle the time-step limits look at: with repulsive-force
+/// walls the wall particles count too (their forces are fluid-like),
+/// with dynamic boundaries only the fluid.
+pub fn nstart_VTS(bc: Boundary, bp: &BoundaryNormals, phys: &Physics) -> i32 {
+    match bc {
+        Boundary::Monaghan => bp.nstart,
+        Boundary::Dalrymple => phys.nbp1,
+    }
+}
+
 impl<X: Real> Sph<X> {
-    /// `call equation_of_state(rho, TE, p, cs)`: returns (p, cs).
-    #[inline]
-    pub fn equation_of_state(&self, rho_EoS: f32, TE_EoS: f32) -> (f32, f32) {
-        equation_of_state(&self.c, self.opt.eos, rho_EoS, TE_EoS)
-    }
-
-    /// Port of energy_2D: one ENERGY record (kinetic, potential and thermal
-    /// energy of the fluid, then of the boundary).
-    pub fn energy(&mut self, g: f32) -> Result<()> {
-        let c = &self.c;
-        let mut Eki_b = 0f32;
-        let mut Epo_b = 0f32;
-        let mut TE_b = 0f32;
-        for i in c.bp.nstart.max(1) as usize..=c.phys.nb as usize {
-            Eki_b +=
-                0.5 * c.part.pm[i] * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
-            Epo_b = (X::w(Epo_b) + X::w(g * c.part.pm[i]) * c.part.zp[i]).r4();
-            TE_b += c.part.TEp[i] * c.part.pm[i];
-        }
-        let mut Eki_p = 0f32;
-        let mut Epo_p = 0f32;
-        let mut TE_p = 0f32;
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            Eki_p +=
-                0.5 * c.part.pm[i] * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]);
-            Epo_p = (X::w(Epo_p) + X::w(g * c.part.pm[i]) * c.part.zp[i]).r4();
-            TE_p += c.part.TEp[i] * c.part.pm[i];
-        }
-        let rec: String = [c.clock.time, Eki_p, Epo_p, TE_p, Eki_b, Epo_b, TE_b]
-            .iter()
-            .map(|v| edit::e32(*v, 16, 8))
-            .collect();
-        match self.io.energy.as_mut() {
-            Some(u) => u.rec(&rec),
-            None => Ok(()),
-        }
-    }
-
     /// `call correct`: correct_Conservative_2D in the conservative formulation,
     /// else correct_SPS_2D with the SPS viscosity, else correct_2D.
     pub fn correct(&mut self) {
         if self.opt.conservative {
-            self.correct_Conservative();
+            let c = &mut self.c;
+            super::marching_conservative::correct_Conservative(
+                &mut c.part,
+                &c.filter,
+                &c.cons,
+                &c.phys,
+                &c.cells,
+            );
         } else if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
-            self.correct_SPS();
+            let c = &mut self.c;
+            correct_SPS(&mut c.part, &mut c.visc, &c.phys, &c.cells, &self.par);
         } else {
-            self.correct_2D();
-        }
-    }
-
-    /// Port of correct_SPS_2D: correct_2D plus the sub-particle-scale
-    /// stresses (Smagorinsky eddy viscosity, Blin et al. isotropic part).
-    pub fn correct_SPS(&mut self) {
-        self.correct_2D();
-        let c = &mut self.c;
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            let Prr = 2.0 * (powc32(c.visc.dudx_CSPH[i], 2) + powc32(c.visc.dwdz_CSPH[i], 2))
-                + powc32(c.visc.dudz_CSPH[i] + c.visc.dwdx_CSPH[i], 2);
-            let visc_SPS = c.visc.Smag * Prr.sqrt();
-            let div_u = c.visc.dudx_CSPH[i] + c.visc.dwdz_CSPH[i];
-            let sps_k = c.visc.twoThirds * visc_SPS * div_u;
-            let sps_Blin_etal = c.visc.blin_const * Prr;
-            let tau_xx = 2.0 * visc_SPS * c.visc.dudx_CSPH[i] - sps_k - sps_Blin_etal;
-            let tau_xz = visc_SPS * (c.visc.dudz_CSPH[i] + c.visc.dwdx_CSPH[i]);
-            let tau_zz = 2.0 * visc_SPS * c.visc.dwdz_CSPH[i] - sps_k - sps_Blin_etal;
-            let uno_rho2 = 1.0 / c.part.rhop[i];
-            c.visc.tau_xx_uno_rho2[i] = tau_xx * uno_rho2;
-            c.visc.tau_xz_uno_rho2[i] = tau_xz * uno_rho2;
-            c.visc.tau_zz_uno_rho2[i] = tau_zz * uno_rho2;
-            if visc_SPS > c.visc.visc_SPS_max {
-                c.visc.visc_SPS_max = visc_SPS;
-            }
-        }
-    }
-
-    /// Port of correct_2D: gravity and the XSPH velocity.
-    pub fn correct_2D(&mut self) {
-        let c = &mut self.c;
-        let r = c.phys.nbp1.max(1) as usize
-            ..(c.phys.np.max(0) as usize + 1).max(c.phys.nbp1.max(1) as usize);
-        let (grx, grz) = (c.phys.grx, c.phys.grz);
-        // Over slices, a piece per worker (see par_slices!).
-        let (udot, wdot, xdot, zdot) = (
-            &mut *c.part.udot,
-            &mut *c.part.wdot,
-            &mut *c.part.xdot,
-            &mut *c.part.zdot,
-        );
-        let (iflag, up, wp, xcor, zcor) = (
-            &*c.cells.iflag,
-            &*c.part.up,
-            &*c.part.wp,
-            &*c.phys.xcor,
-            &*c.phys.zcor,
-        );
-        crate::par_slices!(&self.par, r, mut [udot, wdot, xdot, zdot], [iflag, up, wp, xcor, zcor], {
-            for i in 0..udot.len() {
-                udot[i] += grx * (iflag[i] as f32);
-                wdot[i] += grz * (iflag[i] as f32);
-            }
-            for i in 0..xdot.len() {
-                xdot[i] = up[i] + xcor[i];
-                zdot[i] = wp[i] + zcor[i];
-            }
-        });
-    }
-
-    /// The first particle the time-step limits look at: with repulsive-force
-    /// walls the wall particles count too (their forces are fluid-like),
-    /// with dynamic boundaries only the fluid.
-    pub fn nstart_VTS(&self) -> i32 {
-        match self.opt.bc {
-            Boundary::Monaghan => self.c.bp.nstart,
-            Boundary::Dalrymple => self.c.phys.nbp1,
+            let c = &mut self.c;
+            correct_2D(&mut c.part, &c.phys, &c.cells, &self.par);
         }
     }
 
@@ -138,9 +152,12 @@ impl<X: Real> Sph<X> {
     /// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
     pub fn variable_time_step(&mut self) {
         if self.opt.conservative {
-            return self.variable_time_step_Conservative();
+            return super::marching_conservative::variable_time_step_Conservative(
+                &mut self.c,
+                self.opt.bc,
+            );
         }
-        let nstart_VTS = self.nstart_VTS();
+        let nstart_VTS = nstart_VTS(self.opt.bc, &self.c.bp, &self.c.phys);
         variable_time_step_with(
             &mut self.c,
             nstart_VTS,
@@ -245,13 +262,19 @@ pub struct Eos {
 impl Eos {
     #[inline(always)]
     pub fn of<X: Real>(c: &Common<X>, eos: EquationOfState) -> Eos {
+        Eos::from_phys(&c.phys, eos)
+    }
+
+    /// [`Eos::of`] from the one part it reads.
+    #[inline(always)]
+    pub fn from_phys(phys: &Physics, eos: EquationOfState) -> Eos {
         Eos {
             eos,
-            rho0: c.phys.rho0,
-            B: c.phys.B,
-            i_gamma: c.phys.i_gamma,
-            cs0: c.phys.cs0,
-            gamma: c.phys.gamma,
+            rho0: phys.rho0,
+            B: phys.B,
+            i_gamma: phys.i_gamma,
+            cs0: phys.cs0,
+            gamma: phys.gamma,
         }
     }
 

@@ -105,21 +105,15 @@ impl<X: Real> Common<X> {
         self.rigid.alloc(n);
     }
 
-    /// Make the cell lists cover cells 1..=n (new cells empty).
+    /// Make the cell lists cover cells 1..=n (new cells empty):
+    /// [`Cells::ensure_cells`].
     pub fn ensure_cells(&mut self, n: usize) {
-        for k in 0..2 {
-            if self.cells.ibox[k].len() < n + 1 {
-                self.cells.ibox[k].resize_with(n + 1, Vec::new);
-            }
-        }
-        if self.cells.keep_nc.len() < n + 1 {
-            self.cells.keep_nc.resize(n + 1, 0);
-        }
+        self.cells.ensure_cells(n);
     }
 
-    /// `nc(ii,kind)`.
+    /// `nc(ii,kind)`: [`Cells::nc`].
     #[inline(always)]
     pub fn nc(&self, ii: i32, kind: i32) -> i32 {
-        self.cells.ibox[(kind - 1) as usize][ii as usize].len() as i32
+        self.cells.nc(ii, kind)
     }
 }

@@ -327,6 +327,24 @@ impl Cells {
     pub(super) fn alloc(&mut self, n: usize) {
         zeroed_p!(self, n, iflag);
     }
+
+    /// Make the cell lists cover cells 1..=n (new cells empty).
+    pub fn ensure_cells(&mut self, n: usize) {
+        for k in 0..2 {
+            if self.ibox[k].len() < n + 1 {
+                self.ibox[k].resize_with(n + 1, Vec::new);
+            }
+        }
+        if self.keep_nc.len() < n + 1 {
+            self.keep_nc.resize(n + 1, 0);
+        }
+    }
+
+    /// `nc(ii,kind)`.
+    #[inline(always)]
+    pub fn nc(&self, ii: i32, kind: i32) -> i32 {
+        self.ibox[(kind - 1) as usize][ii as usize].len() as i32
+    }
 }
 
 impl Kern {

@@ -262,7 +262,12 @@ impl<X: Real> Sph<X> {
         c.part.rhop[i] = rest[2];
         c.part.p[i] = rest[3];
         c.part.pm[i] = rest[4];
-        let (pp, cs) = self.equation_of_state(self.c.part.rhop[i], self.c.part.TEp[i]);
+        let (pp, cs) = crate::solver::calculations::equation_of_state(
+            &self.c,
+            self.opt.eos,
+            self.c.part.rhop[i],
+            self.c.part.TEp[i],
+        );
         let c = &mut self.c;
         c.part.p[i] = pp;
         c.part.cs[i] = cs;
@@ -337,8 +342,10 @@ impl<X: Real> Sph<X> {
         }
         let c = &mut self.c;
         c.bp.nstart = c.phys.nbp1;
-        self.updateNormals_2D(1, self.c.phys.nb);
-        let c = &mut self.c;
+        let nb = c.phys.nb;
+        crate::solver::moving_obj::updateNormals_2D(
+            &mut c.bp, &c.part, &c.cells, &c.moving, &c.kern, 1, nb,
+        );
         c.bp.two_alpha_h = 2.0 * 1.3;
         c.bp.rNum_h = 3.0 * c.kern.h;
         c.bp.one_over_rNum_h = 1.0 / c.bp.rNum_h;
