@@ -22,9 +22,8 @@
 //!   skipped), and so is a run that ends without a frame (see the main
 //!   program).
 
-use super::common::{Common, Particles};
+use super::common::{Cells, Clock, Particles, Physics};
 use super::real::Real;
-use super::Sph;
 use crate::error::{Error, Result};
 use std::io::Write;
 
@@ -107,11 +106,11 @@ impl Health {
     /// check_health's notes, each given once: a run that will take very
     /// many more steps, a step longer than the output interval, and fluid
     /// particles newly lost from the box.
-    fn note<X: Real>(&mut self, c: &Common<X>, where_: &dyn Fn() -> String) {
-        let (itime, time, dt) = (c.clock.itime, c.clock.time, c.clock.dt);
-        let np = c.phys.np as usize;
+    fn note(&mut self, clock: &Clock, phys: &Physics, cells: &Cells, where_: &dyn Fn() -> String) {
+        let (itime, time, dt) = (clock.itime, clock.time, clock.dt);
+        let np = phys.np as usize;
         // After a few steps, when a variable dt has left its start value.
-        let remaining = (c.clock.tmax as f64 - time as f64) / dt as f64;
+        let remaining = (clock.tmax as f64 - time as f64) / dt as f64;
         if !self.crawl_noted && itime >= 10 && dt > 0.0 && remaining > CRAWL_STEPS {
             self.crawl_noted = true;
             let _ = writeln!(
@@ -120,13 +119,13 @@ impl Health {
                  tmax = {:e} (at {}); check dt, CFL_number and tmax in the case file",
                 dt,
                 remaining,
-                c.clock.tmax,
+                clock.tmax,
                 where_()
             );
         }
         // At most one frame is written per step: a step longer than the
         // output interval skips frames, which the original does silently.
-        if !self.long_step_noted && c.clock.out > 0.0 && dt > c.clock.out {
+        if !self.long_step_noted && clock.out > 0.0 && dt > clock.out {
             self.long_step_noted = true;
             let _ = writeln!(
                 std::io::stderr(),
@@ -135,11 +134,11 @@ impl Health {
                  skipped (check dt, CFL_number and out in the case file)",
                 dt,
                 where_(),
-                c.clock.out
+                clock.out
             );
         }
-        let lost = (c.phys.nbp1.max(1) as usize..=np)
-            .filter(|&i| c.cells.iflag[i] == 0)
+        let lost = (phys.nbp1.max(1) as usize..=np)
+            .filter(|&i| cells.iflag[i] == 0)
             .count();
         if lost > self.lost_reported {
             self.lost_reported = lost;
@@ -147,24 +146,28 @@ impl Health {
                 std::io::stderr(),
                 "sphysics2d: note: {} of {} fluid particles have left the box by {}",
                 lost,
-                np.saturating_sub(c.phys.nb as usize),
+                np.saturating_sub(phys.nb as usize),
                 where_()
             );
         }
     }
-}
 
-impl<X: Real> Sph<X> {
     /// The checks after a step (`time_before`: the time before it). Called
     /// by the main loop after `time += dt`, before any frame is written.
-    pub fn check_health(&mut self, time_before: f32) -> Result<()> {
-        let c = &self.c;
-        let (itime, time, dt) = (c.clock.itime, c.clock.time, c.clock.dt);
+    pub fn check_health<X: Real>(
+        &mut self,
+        clock: &Clock,
+        part: &Particles<X>,
+        phys: &Physics,
+        cells: &Cells,
+        time_before: f32,
+    ) -> Result<()> {
+        let (itime, time, dt) = (clock.itime, clock.time, clock.dt);
         let where_ = || format!("step {} (time {:e})", itime, time);
         // A variable step recomputes dt every step, so only a NaN or a
         // fixed step that is not positive is hopeless at once; a zero dt
         // otherwise is caught as a stall below.
-        if !dt.is_finite() || (c.clock.ivar_dt == 0 && dt <= 0.0) {
+        if !dt.is_finite() || (clock.ivar_dt == 0 && dt <= 0.0) {
             return Err(Error::file(
                 "sph.out",
                 format!(
@@ -172,69 +175,70 @@ impl<X: Real> Sph<X> {
                      (check CFL_number, dt and the sound speed coefficient in the case file)",
                     dt,
                     where_(),
-                    c.clock.tmax
+                    clock.tmax
                 ),
             ));
         }
-        check_finite(&c.part, c.phys.np as usize, &where_)?;
+        check_finite(part, phys.np as usize, &where_)?;
         if time == time_before {
-            self.health.stalled += 1;
-            if self.health.stalled >= STALL_STEPS {
+            self.stalled += 1;
+            if self.stalled >= STALL_STEPS {
                 return Err(Error::file(
                     "sph.out",
                     format!(
                         "the simulated time has stayed at {:e} for {} steps (dt = {:e} is below \
                          the resolution of the time there): the run would never reach tmax = {:e}",
-                        time, STALL_STEPS, dt, self.c.clock.tmax
+                        time, STALL_STEPS, dt, clock.tmax
                     ),
                 ));
             }
         } else {
-            self.health.stalled = 0;
+            self.stalled = 0;
         }
-        self.health.note(&self.c, &where_);
+        self.note(clock, phys, cells, &where_);
         Ok(())
     }
+}
 
-    /// Whether the first step of a run from IPART (time `after` once it is
-    /// done) passes tmax without writing a frame: the whole run would be
-    /// that one step, with nothing but EPART to show for it. An error
-    /// naming the INDAT value that made the step so long.
-    pub fn check_first_step(&self, after: f32) -> Result<()> {
-        let c = &self.c;
-        let frame =
-            (c.clock.time - c.clock.trec_ini) - c.clock.out * (c.clock.ngrab as f32) >= c.clock.out;
-        if c.clock.itime != 0 || frame || after <= c.clock.tmax || c.clock.time >= c.clock.tmax {
-            return Ok(());
-        }
-        let (what, why) = if c.clock.ivar_dt == 1 {
-            (
-                "CFL_number",
-                "the variable time step CFL_number * min(sqrt(h/|a|), h/c)",
-            )
-        } else {
-            ("dt", "the fixed time step (ivar_dt = 0)")
-        };
-        let (line, v) = self
-            .indat_reals
-            .iter()
-            .find(|(w, _, _)| *w == what)
-            .map(|&(_, l, v)| (l, v))
-            .unwrap_or((0, f32::NAN));
-        Err(Error::at(
-            "INDAT",
-            line,
-            format!(
-                "{} = {} makes the first step dt = {:e} go from time {} past tmax = {}: \
-                 the run would be that one step and write no frame ({}; check dt, \
-                 CFL_number and tmax in the case file)",
-                what,
-                v,
-                after - c.clock.time,
-                c.clock.time,
-                c.clock.tmax,
-                why
-            ),
-        ))
+/// Whether the first step of a run from IPART (time `after` once it is
+/// done) passes tmax without writing a frame: the whole run would be
+/// that one step, with nothing but EPART to show for it. An error
+/// naming the INDAT value that made the step so long.
+pub fn check_first_step(
+    clock: &Clock,
+    indat_reals: &[(&'static str, usize, f32)],
+    after: f32,
+) -> Result<()> {
+    let frame = (clock.time - clock.trec_ini) - clock.out * (clock.ngrab as f32) >= clock.out;
+    if clock.itime != 0 || frame || after <= clock.tmax || clock.time >= clock.tmax {
+        return Ok(());
     }
+    let (what, why) = if clock.ivar_dt == 1 {
+        (
+            "CFL_number",
+            "the variable time step CFL_number * min(sqrt(h/|a|), h/c)",
+        )
+    } else {
+        ("dt", "the fixed time step (ivar_dt = 0)")
+    };
+    let (line, v) = indat_reals
+        .iter()
+        .find(|(w, _, _)| *w == what)
+        .map(|&(_, l, v)| (l, v))
+        .unwrap_or((0, f32::NAN));
+    Err(Error::at(
+        "INDAT",
+        line,
+        format!(
+            "{} = {} makes the first step dt = {:e} go from time {} past tmax = {}: \
+             the run would be that one step and write no frame ({}; check dt, \
+             CFL_number and tmax in the case file)",
+            what,
+            v,
+            after - clock.time,
+            clock.time,
+            clock.tmax,
+            why
+        ),
+    ))
 }

@@ -197,17 +197,27 @@ impl<X: Real> Sph<X> {
             // A fixed step is known before it is taken; a variable one once
             // the step has computed it (before anything of it is written).
             if self.c.clock.ivar_dt == 0 {
-                self.check_first_step(self.c.clock.time + self.c.clock.dt)?;
+                health::check_first_step(
+                    &self.c.clock,
+                    &self.indat_reals,
+                    self.c.clock.time + self.c.clock.dt,
+                )?;
             }
             self.step()?;
-            self.check_first_step(self.c.clock.time + self.c.clock.dt)?;
+            health::check_first_step(
+                &self.c.clock,
+                &self.indat_reals,
+                self.c.clock.time + self.c.clock.dt,
+            )?;
 
             self.c.clock.itime += 1;
             self.c.clock.time += self.c.clock.dt;
             if let Some(p) = self.progress.as_mut() {
                 p(self.c.clock.time, self.c.clock.tmax, self.c.clock.itime);
             }
-            self.check_health(time_before)?;
+            let c = &self.c;
+            self.health
+                .check_health(&c.clock, &c.part, &c.phys, &c.cells, time_before)?;
 
             self.write_frame_or_count()?;
 

@@ -71,228 +71,247 @@ pub(super) fn grid_too_large<X: Real>(
 impl<X: Real> Sph<X> {
     /// Domain limits from the particles and the cell grid over them.
     pub(super) fn domain_and_cell_grid(&mut self, dx0: f32) -> Result<()> {
-        self.container_limits(dx0)?;
-        self.fluid_limits()?;
-        self.cell_counts()?;
-        self.cell_grid()
+        let (c, io) = (&mut self.c, &mut self.io);
+        container_limits(&mut c.cells, &c.part, &c.phys, io, dx0)?;
+        fluid_limits(&mut c.cells, &mut c.kern, &c.part, &c.phys, &c.moving, io)?;
+        cell_counts(&mut c.cells, &c.part, &c.phys, &c.kern, io)?;
+        cell_grid(&mut c.cells, &mut c.clock, &c.part, &c.phys, &c.kern, io)
+    }
+}
+
+/// domain_and_cell_grid, the container: the limits of the boundary particles (and the periodic container's).
+pub(super) fn container_limits<X: Real>(
+    cells: &mut Cells,
+    part: &Particles<X>,
+    phys: &Physics,
+    io: &mut Io,
+    dx0: f32,
+) -> Result<()> {
+    // Domain limits from the boundary particles.
+    cells.xmin = part.xp[1].r4();
+    cells.xmax = part.xp[1].r4();
+    cells.zmin = part.zp[1].r4();
+    cells.zmax = part.zp[1].r4();
+    for i in 2..=phys.nb as usize {
+        if part.xp[i] > X::w(cells.xmax) {
+            cells.xmax = part.xp[i].r4();
+        }
+        if part.xp[i] < X::w(cells.xmin) {
+            cells.xmin = part.xp[i].r4();
+        }
+        if part.zp[i] > X::w(cells.zmax) {
+            cells.zmax = part.zp[i].r4();
+        }
+        if part.zp[i] < X::w(cells.zmin) {
+            cells.zmin = part.zp[i].r4();
+        }
     }
 
-    /// domain_and_cell_grid, the container: the limits of the boundary particles (and the periodic container's).
-    pub(super) fn container_limits(&mut self, dx0: f32) -> Result<()> {
-        let io = &mut self.io;
-        let c = &mut self.c;
-        // Domain limits from the boundary particles.
-        c.cells.xmin = c.part.xp[1].r4();
-        c.cells.xmax = c.part.xp[1].r4();
-        c.cells.zmin = c.part.zp[1].r4();
-        c.cells.zmax = c.part.zp[1].r4();
-        for i in 2..=c.phys.nb as usize {
-            if c.part.xp[i] > X::w(c.cells.xmax) {
-                c.cells.xmax = c.part.xp[i].r4();
-            }
-            if c.part.xp[i] < X::w(c.cells.xmin) {
-                c.cells.xmin = c.part.xp[i].r4();
-            }
-            if c.part.zp[i] > X::w(c.cells.zmax) {
-                c.cells.zmax = c.part.zp[i].r4();
-            }
-            if c.part.zp[i] < X::w(c.cells.zmin) {
-                c.cells.zmin = c.part.zp[i].r4();
-            }
+    cells.xmax_container = cells.xmax;
+    cells.xmin_container = cells.xmin;
+    cells.zmin_container = cells.zmin;
+
+    if cells.i_periodicOBs[0] == 1 {
+        cells.xmax_container = cells.xmax + cells.vnorm_mass * dx0;
+    }
+    cells.xmax_container_double = cells.xmax_container as f64;
+    cells.xmin_container_double = cells.xmin_container as f64;
+
+    let l1 = [
+        Item::S("xmin_container, xmax_container = "),
+        Item::R4(cells.xmin_container),
+        Item::R4(cells.xmax_container),
+    ];
+    let l2 = [Item::S("zmin_container = "), Item::R4(cells.zmin)];
+    io.log(&[Item::S(" ")])?;
+    io.log(&l1)?;
+    io.log(&l2)?;
+    io.log(&[Item::S(" ")])?;
+    io.say(&[Item::S(" ")]);
+    io.say(&l1);
+    io.say(&l2);
+    io.say(&[Item::S(" ")]);
+    Ok(())
+}
+
+/// domain_and_cell_grid, the domain: widened to the fluid particles, by 0.1 h, and for a piston-flap paddle's stroke; 1/h and 1/2h.
+pub(super) fn fluid_limits<X: Real>(
+    cells: &mut Cells,
+    kern: &mut Kern,
+    part: &Particles<X>,
+    phys: &Physics,
+    moving: &Moving,
+    io: &mut Io,
+) -> Result<()> {
+    for i in phys.nbp1 as usize..=phys.np as usize {
+        if part.xp[i] > X::w(cells.xmax) {
+            cells.xmax = part.xp[i].r4();
         }
-
-        c.cells.xmax_container = c.cells.xmax;
-        c.cells.xmin_container = c.cells.xmin;
-        c.cells.zmin_container = c.cells.zmin;
-
-        if c.cells.i_periodicOBs[0] == 1 {
-            c.cells.xmax_container = c.cells.xmax + c.cells.vnorm_mass * dx0;
+        if part.xp[i] < X::w(cells.xmin) {
+            cells.xmin = part.xp[i].r4();
         }
-        c.cells.xmax_container_double = c.cells.xmax_container as f64;
-        c.cells.xmin_container_double = c.cells.xmin_container as f64;
-
-        let l1 = [
-            Item::S("xmin_container, xmax_container = "),
-            Item::R4(c.cells.xmin_container),
-            Item::R4(c.cells.xmax_container),
-        ];
-        let l2 = [Item::S("zmin_container = "), Item::R4(c.cells.zmin)];
-        io.log(&[Item::S(" ")])?;
-        io.log(&l1)?;
-        io.log(&l2)?;
-        io.log(&[Item::S(" ")])?;
-        io.say(&[Item::S(" ")]);
-        io.say(&l1);
-        io.say(&l2);
-        io.say(&[Item::S(" ")]);
-        Ok(())
+        if part.zp[i] > X::w(cells.zmax) {
+            cells.zmax = part.zp[i].r4();
+        }
+        if part.zp[i] < X::w(cells.zmin) {
+            cells.zmin = part.zp[i].r4();
+        }
     }
 
-    /// domain_and_cell_grid, the domain: widened to the fluid particles, by 0.1 h, and for a piston-flap paddle's stroke; 1/h and 1/2h.
-    pub(super) fn fluid_limits(&mut self) -> Result<()> {
-        let io = &mut self.io;
-        let c = &mut self.c;
-        for i in c.phys.nbp1 as usize..=c.phys.np as usize {
-            if c.part.xp[i] > X::w(c.cells.xmax) {
-                c.cells.xmax = c.part.xp[i].r4();
-            }
-            if c.part.xp[i] < X::w(c.cells.xmin) {
-                c.cells.xmin = c.part.xp[i].r4();
-            }
-            if c.part.zp[i] > X::w(c.cells.zmax) {
-                c.cells.zmax = c.part.zp[i].r4();
-            }
-            if c.part.zp[i] < X::w(c.cells.zmin) {
-                c.cells.zmin = c.part.zp[i].r4();
-            }
+    if cells.i_periodicOBs[0] != 1 {
+        cells.xmax += 0.1 * kern.h;
+    }
+    cells.xmin -= 0.1 * kern.h;
+    cells.zmax += 0.1 * kern.h;
+    cells.zmin -= 0.1 * kern.h;
+
+    if moving.iopt_wavemaker == 1 && moving.i_paddleType == 2 {
+        io.say(&[Item::S("Correcting xmin for paddle ")]);
+        io.say(&[Item::S("Current xmin   = "), Item::R4(cells.xmin)]);
+        io.say(&[
+            Item::S("X_PaddleCentre = "),
+            Item::R4(moving.X_PaddleCentre),
+        ]);
+        io.say(&[Item::S("stroke         = "), Item::R4(moving.stroke)]);
+        io.say(&[]);
+        let xmin_check = moving.X_PaddleCentre - 1.5 * moving.stroke;
+        if xmin_check < cells.xmin {
+            cells.xmin = xmin_check;
         }
-
-        if c.cells.i_periodicOBs[0] != 1 {
-            c.cells.xmax += 0.1 * c.kern.h;
-        }
-        c.cells.xmin -= 0.1 * c.kern.h;
-        c.cells.zmax += 0.1 * c.kern.h;
-        c.cells.zmin -= 0.1 * c.kern.h;
-
-        if c.moving.iopt_wavemaker == 1 && c.moving.i_paddleType == 2 {
-            io.say(&[Item::S("Correcting xmin for paddle ")]);
-            io.say(&[Item::S("Current xmin   = "), Item::R4(c.cells.xmin)]);
-            io.say(&[
-                Item::S("X_PaddleCentre = "),
-                Item::R4(c.moving.X_PaddleCentre),
-            ]);
-            io.say(&[Item::S("stroke         = "), Item::R4(c.moving.stroke)]);
-            io.say(&[]);
-            let xmin_check = c.moving.X_PaddleCentre - 1.5 * c.moving.stroke;
-            if xmin_check < c.cells.xmin {
-                c.cells.xmin = xmin_check;
-            }
-        }
-
-        c.cells.zmax_ini = c.cells.zmax;
-        c.cells.xtrash = 2.0 * c.cells.xmax;
-        c.cells.ztrash = 0.0;
-
-        c.kern.one_over_h = 1.0 / c.kern.h;
-        c.kern.one_over_2h = 1.0 / (2.0 * c.kern.h);
-        Ok(())
     }
 
-    /// domain_and_cell_grid, the cell counts (corrected for X-periodicity), after refusing a particle too far away to count cells for.
-    pub(super) fn cell_counts(&mut self) -> Result<()> {
-        let io = &mut self.io;
-        let c = &mut self.c;
-        // A particle far away (x = 1e30) makes the cell counts overflow an
-        // integer before any estimate can be made: refuse it here, naming it.
-        let span_x = (c.cells.xmax as f64 - c.cells.xmin as f64) * c.kern.one_over_2h as f64;
-        let span_z = (c.cells.zmax as f64 - c.cells.zmin as f64) * c.kern.one_over_2h as f64;
-        let fits = |s: f64| s.is_finite() && s < 1e9;
-        if !(fits(span_x) && fits(span_z)) {
-            let (axis, far) = if fits(span_z) {
-                ("x", &c.part.xp)
-            } else {
-                ("z", &c.part.zp)
-            };
-            let i = (1..=c.phys.np as usize)
-                .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
-                .unwrap_or(1);
-            return Err(Error::at(
-                "IPART",
+    cells.zmax_ini = cells.zmax;
+    cells.xtrash = 2.0 * cells.xmax;
+    cells.ztrash = 0.0;
+
+    kern.one_over_h = 1.0 / kern.h;
+    kern.one_over_2h = 1.0 / (2.0 * kern.h);
+    Ok(())
+}
+
+/// domain_and_cell_grid, the cell counts (corrected for X-periodicity), after refusing a particle too far away to count cells for.
+pub(super) fn cell_counts<X: Real>(
+    cells: &mut Cells,
+    part: &Particles<X>,
+    phys: &Physics,
+    kern: &Kern,
+    io: &mut Io,
+) -> Result<()> {
+    // A particle far away (x = 1e30) makes the cell counts overflow an
+    // integer before any estimate can be made: refuse it here, naming it.
+    let span_x = (cells.xmax as f64 - cells.xmin as f64) * kern.one_over_2h as f64;
+    let span_z = (cells.zmax as f64 - cells.zmin as f64) * kern.one_over_2h as f64;
+    let fits = |s: f64| s.is_finite() && s < 1e9;
+    if !(fits(span_x) && fits(span_z)) {
+        let (axis, far) = if fits(span_z) {
+            ("x", &part.xp)
+        } else {
+            ("z", &part.zp)
+        };
+        let i = (1..=phys.np as usize)
+            .max_by(|&a, &b| far[a].dble().abs().total_cmp(&far[b].dble().abs()))
+            .unwrap_or(1);
+        return Err(Error::at(
+            "IPART",
+            i,
+            format!(
+                "{} = {:e} (particle {}) makes the cell grid more than 1e9 cells of 2h = {:e} \
+                 wide: more than the solver can index or hold in memory",
+                axis,
+                far[i].r4(),
                 i,
-                format!(
-                    "{} = {:e} (particle {}) makes the cell grid more than 1e9 cells of 2h = {:e} \
-                     wide: more than the solver can index or hold in memory",
-                    axis,
-                    far[i].r4(),
-                    i,
-                    2.0 * c.kern.h
-                ),
-            ));
-        }
-        c.cells.ncx = int32((c.cells.xmax - c.cells.xmin) * c.kern.one_over_2h) + 1;
-        c.cells.ncz = int32((c.cells.zmax - c.cells.zmin) * c.kern.one_over_2h) + 1;
-
-        c.cells.zcontrol = c.cells.zmin + ((c.cells.ncz * 2) as f32) * c.kern.h;
-        io.log(&[
-            Item::S("zcontrol "),
-            Item::R4(c.cells.zcontrol),
-            Item::R4(c.cells.zmax_ini),
-        ])?;
-
-        if c.cells.i_periodicOBs[0] == 1 {
-            let ncx_min = int32((c.cells.xmax_container - c.cells.xmin) * c.kern.one_over_2h);
-            if c.cells.ncx > ncx_min {
-                c.cells.ncx = ncx_min;
-            }
-            io.log(&[Item::S("Corrected ncx for X-Periodicity")])?;
-            io.say(&[Item::S("Corrected ncx for X-Periodicity")]);
-            io.say(&[
-                Item::S("ncx, ncx_min"),
-                Item::I(c.cells.ncx),
-                Item::I(ncx_min),
-            ]);
-            io.say(&[
-                Item::S("xmin, xmax_container"),
-                Item::R4(c.cells.xmin),
-                Item::R4(c.cells.xmax_container),
-            ]);
-            io.say(&[
-                Item::S("xmin_container_double, xmax_container_double "),
-                Item::R8(c.cells.xmin_container_double),
-                Item::R8(c.cells.xmax_container_double),
-            ]);
-        }
-        Ok(())
+                2.0 * kern.h
+            ),
+        ));
     }
+    cells.ncx = int32((cells.xmax - cells.xmin) * kern.one_over_2h) + 1;
+    cells.ncz = int32((cells.zmax - cells.zmin) * kern.one_over_2h) + 1;
 
-    /// domain_and_cell_grid, the grid: its size against the memory limit, then its constants and cells.
-    pub(super) fn cell_grid(&mut self) -> Result<()> {
-        let io = &mut self.io;
-        let c = &mut self.c;
-        // Before the grid is made (and before ncx*ncz, which can overflow):
-        // one far-away particle makes it arbitrarily large.
-        let cells = (c.cells.ncx.max(0) as u64) * (c.cells.ncz.max(0) as u64);
-        let cells_bytes = cells.saturating_mul(crate::solver::limits::BYTES_PER_CELL);
-        let too_many = cells > i32::MAX as u64;
-        if too_many || crate::solver::limits::check("", None, cells_bytes, "").is_err() {
-            return grid_too_large(&c.part, &c.cells, &c.phys, &c.kern, cells_bytes);
+    cells.zcontrol = cells.zmin + ((cells.ncz * 2) as f32) * kern.h;
+    io.log(&[
+        Item::S("zcontrol "),
+        Item::R4(cells.zcontrol),
+        Item::R4(cells.zmax_ini),
+    ])?;
+
+    if cells.i_periodicOBs[0] == 1 {
+        let ncx_min = int32((cells.xmax_container - cells.xmin) * kern.one_over_2h);
+        if cells.ncx > ncx_min {
+            cells.ncx = ncx_min;
         }
-        c.cells.nct = c.cells.ncx * c.cells.ncz;
-        if c.cells.ncx < 1 || c.cells.ncz < 1 {
-            return Err(Error::file(
-                "IPART",
-                format!(
-                    "the particles span no cell (ncx = {}, ncz = {}): check the positions and h",
-                    c.cells.ncx, c.cells.ncz
-                ),
-            ));
-        }
-        c.cells.ncz_ini = c.cells.ncz;
-        c.cells.nct_ini = c.cells.nct;
-
-        io.log(&[
-            Item::S("xmin, xmax = "),
-            Item::R4(c.cells.xmin),
-            Item::R4(c.cells.xmax),
-        ])?;
-        io.log(&[
-            Item::S("zmin, zmax = "),
-            Item::R4(c.cells.zmin),
-            Item::R4(c.cells.zmax),
-        ])?;
-        io.log(&[
-            Item::S("ncx/z    = "),
-            Item::I(c.cells.ncx),
-            Item::I(c.cells.ncz),
-        ])?;
-        io.log(&[Item::S("nct= "), Item::I(c.cells.nct)])?;
-
-        c.clock.ncall11 = 1 - c.cells.ncx;
-        c.clock.ncall12 = c.cells.ncx - 1 + c.cells.ncx;
-        c.clock.ncall13 = c.cells.ncx + 1 - c.cells.ncx;
-
-        let nct = c.cells.nct as usize;
-        c.ensure_cells(nct);
-        Ok(())
+        io.log(&[Item::S("Corrected ncx for X-Periodicity")])?;
+        io.say(&[Item::S("Corrected ncx for X-Periodicity")]);
+        io.say(&[
+            Item::S("ncx, ncx_min"),
+            Item::I(cells.ncx),
+            Item::I(ncx_min),
+        ]);
+        io.say(&[
+            Item::S("xmin, xmax_container"),
+            Item::R4(cells.xmin),
+            Item::R4(cells.xmax_container),
+        ]);
+        io.say(&[
+            Item::S("xmin_container_double, xmax_container_double "),
+            Item::R8(cells.xmin_container_double),
+            Item::R8(cells.xmax_container_double),
+        ]);
     }
+    Ok(())
+}
+
+/// domain_and_cell_grid, the grid: its size against the memory limit, then its constants and cells.
+pub(super) fn cell_grid<X: Real>(
+    cells: &mut Cells,
+    clock: &mut Clock,
+    part: &Particles<X>,
+    phys: &Physics,
+    kern: &Kern,
+    io: &mut Io,
+) -> Result<()> {
+    // Before the grid is made (and before ncx*ncz, which can overflow):
+    // one far-away particle makes it arbitrarily large.
+    let n_cells = (cells.ncx.max(0) as u64) * (cells.ncz.max(0) as u64);
+    let cells_bytes = n_cells.saturating_mul(crate::solver::limits::BYTES_PER_CELL);
+    let too_many = n_cells > i32::MAX as u64;
+    if too_many || crate::solver::limits::check("", None, cells_bytes, "").is_err() {
+        return grid_too_large(part, cells, phys, kern, cells_bytes);
+    }
+    cells.nct = cells.ncx * cells.ncz;
+    if cells.ncx < 1 || cells.ncz < 1 {
+        return Err(Error::file(
+            "IPART",
+            format!(
+                "the particles span no cell (ncx = {}, ncz = {}): check the positions and h",
+                cells.ncx, cells.ncz
+            ),
+        ));
+    }
+    cells.ncz_ini = cells.ncz;
+    cells.nct_ini = cells.nct;
+
+    io.log(&[
+        Item::S("xmin, xmax = "),
+        Item::R4(cells.xmin),
+        Item::R4(cells.xmax),
+    ])?;
+    io.log(&[
+        Item::S("zmin, zmax = "),
+        Item::R4(cells.zmin),
+        Item::R4(cells.zmax),
+    ])?;
+    io.log(&[
+        Item::S("ncx/z    = "),
+        Item::I(cells.ncx),
+        Item::I(cells.ncz),
+    ])?;
+    io.log(&[Item::S("nct= "), Item::I(cells.nct)])?;
+
+    clock.ncall11 = 1 - cells.ncx;
+    clock.ncall12 = cells.ncx - 1 + cells.ncx;
+    clock.ncall13 = cells.ncx + 1 - cells.ncx;
+
+    let nct = cells.nct as usize;
+    cells.ensure_cells(nct);
+    Ok(())
 }

@@ -87,40 +87,41 @@ pub(super) fn wendland_constants(kern: &mut Kern, adh: &mut f32, io: &mut Io) ->
     Ok(())
 }
 
-impl<X: Real> Sph<X> {
-    /// pi, the multiples of h and the constants of the chosen kernel.
-    pub(super) fn kernel_constants(&mut self) -> Result<()> {
-        let io = &mut self.io;
-        let c = &mut self.c;
-        // pi = 4.d0*datan(1.d0), stored in a REAL(4).
-        c.kern.pi = (4.0f64 * 1.0f64.atan()) as f32;
-        c.kern.twopi = 2.0 * c.kern.pi;
+/// pi, the multiples of h and the constants of the chosen kernel.
+pub(super) fn kernel_constants(
+    kern: &mut Kern,
+    filter: &mut Filters,
+    phys: &mut Physics,
+    io: &mut Io,
+) -> Result<()> {
+    // pi = 4.d0*datan(1.d0), stored in a REAL(4).
+    kern.pi = (4.0f64 * 1.0f64.atan()) as f32;
+    kern.twopi = 2.0 * kern.pi;
 
-        io.log(&[Item::S(" ")])?;
-        io.log(&[Item::S(" -- Kernel Information --")])?;
-        io.log(&[Item::S("Kernel Choice = "), Item::I(c.phys.i_kernel)])?;
-        io.log(&[Item::S(" ")])?;
+    io.log(&[Item::S(" ")])?;
+    io.log(&[Item::S(" -- Kernel Information --")])?;
+    io.log(&[Item::S("Kernel Choice = "), Item::I(phys.i_kernel)])?;
+    io.log(&[Item::S(" ")])?;
 
-        c.kern.two_h = 2.0 * c.kern.h;
-        c.kern.four_h = 4.0 * c.kern.h;
-        c.kern.six_h = 6.0 * c.kern.h;
-        c.kern.h_over_100 = 0.01 * c.kern.h;
-        c.kern.h_over_1000 = 0.001 * c.kern.h;
+    kern.two_h = 2.0 * kern.h;
+    kern.four_h = 4.0 * kern.h;
+    kern.six_h = 6.0 * kern.h;
+    kern.h_over_100 = 0.01 * kern.h;
+    kern.h_over_1000 = 0.001 * kern.h;
 
-        c.kern.h2 = c.kern.h * c.kern.h;
-        c.kern.fourh2 = 4.0 * c.kern.h2;
+    kern.h2 = kern.h * kern.h;
+    kern.fourh2 = 4.0 * kern.h2;
 
-        let (pi, adh) = (c.kern.pi, &mut c.filter.adh);
-        match c.phys.i_kernel {
-            1 => gaussian_constants(&mut c.kern, adh, pi, io)?,
-            2 => quadratic_constants(&mut c.kern, adh, pi, io)?,
-            3 => cubic_constants(&mut c.kern, adh, pi, io)?,
-            5 => wendland_constants(&mut c.kern, adh, io)?,
-            _ => unreachable!("kernel validated by Options::select"),
-        }
-
-        c.phys.eta = 0.1 * c.kern.h;
-        c.phys.eta2 = c.phys.eta * c.phys.eta;
-        Ok(())
+    let (pi, adh) = (kern.pi, &mut filter.adh);
+    match phys.i_kernel {
+        1 => gaussian_constants(kern, adh, pi, io)?,
+        2 => quadratic_constants(kern, adh, pi, io)?,
+        3 => cubic_constants(kern, adh, pi, io)?,
+        5 => wendland_constants(kern, adh, io)?,
+        _ => unreachable!("kernel validated by Options::select"),
     }
+
+    phys.eta = 0.1 * kern.h;
+    phys.eta2 = phys.eta * phys.eta;
+    Ok(())
 }

@@ -2,7 +2,7 @@
 //! frame), NORMALS.init, the moving-object files, the kernel constants and
 //! the cell grid.
 
-use super::common::{Cells, Kern, Moving, Particles, Physics};
+use super::common::{Cells, Clock, Filters, Kern, Moving, Particles, Physics};
 use super::output::Io;
 use super::parameters::Options;
 use super::real::Real;
@@ -117,7 +117,8 @@ impl<X: Real> Sph<X> {
         self.derived_constants(coef)?;
         self.read_initial_image()?;
         self.sub_particle_scale_constants(dx0, dz0);
-        self.kernel_constants()?;
+        let c = &mut self.c;
+        kernel::kernel_constants(&mut c.kern, &mut c.filter, &mut c.phys, &mut self.io)?;
         self.domain_and_cell_grid(dx0)
     }
 
@@ -347,7 +348,8 @@ impl<X: Real> Sph<X> {
     /// and the moving-object files.
     fn read_initial_image(&mut self) -> Result<()> {
         // Initial image: a new run reads IPART, a restart the last frame.
-        let (name_ini, MovingObjectsFile) = self.restart_choice()?;
+        let (name_ini, MovingObjectsFile) =
+            particles::restart_choice(&mut self.c.clock, &mut self.io)?;
         let normals_ini = "NORMALS.init";
         let io = &mut self.io;
         let c = &self.c;

@@ -2,6 +2,9 @@
 //! and the repulsive-force walls' normals.
 
 use super::*;
+use crate::solver::calculations::Eos;
+use crate::solver::common::{Conservative, Marching};
+use crate::solver::parameters::EquationOfState;
 
 /// One record of IPART (or of a restart frame), format 7e16.8: x and z at
 /// the positions' precision, then u, w, rho, p and mass, each checked
@@ -90,114 +93,113 @@ pub(super) fn restart_fields(line: &str) -> ([f64; 4], bool) {
     (vals, true)
 }
 
-impl<X: Real> Sph<X> {
-    /// The restart logic of getdata: which particle file and which
-    /// floating-body file to read.
-    pub(super) fn restart_choice(&mut self) -> Result<(String, String)> {
-        let fresh = |c: &mut crate::solver::Common<X>| {
-            c.clock.itime = 0;
-            c.clock.ngrab = 0;
-            c.clock.grab_P = 0.0;
-            c.clock.grab_E = 0.0;
-            ("IPART".to_string(), "Floating_Bodies.txt".to_string())
-        };
-        let r = if self.c.clock.i_restartRun >= 1 {
-            self.read_restart_record()?;
-            if self.c.clock.itime > 0 {
-                let supp = crate::fortran::edit::im(self.c.clock.ngrab, 4, 4);
-                let name = format!("PART_{}", supp);
-                self.io.say(&[Item::S(&format!("{:<40}", name))]);
-                (name, "Floating_Bodies.RESTART".to_string())
-            } else {
-                let r = fresh(&mut self.c);
-                self.io.say(&[Item::S(&format!("{:<40}", r.0))]);
-                r
-            }
+/// The restart logic of getdata: which particle file and which
+/// floating-body file to read.
+pub(super) fn restart_choice(clock: &mut Clock, io: &mut Io) -> Result<(String, String)> {
+    let fresh = |clock: &mut Clock| {
+        clock.itime = 0;
+        clock.ngrab = 0;
+        clock.grab_P = 0.0;
+        clock.grab_E = 0.0;
+        ("IPART".to_string(), "Floating_Bodies.txt".to_string())
+    };
+    let r = if clock.i_restartRun >= 1 {
+        read_restart_record(clock, io)?;
+        if clock.itime > 0 {
+            let supp = crate::fortran::edit::im(clock.ngrab, 4, 4);
+            let name = format!("PART_{}", supp);
+            io.say(&[Item::S(&format!("{:<40}", name))]);
+            (name, "Floating_Bodies.RESTART".to_string())
         } else {
-            let r = fresh(&mut self.c);
-            self.io.say(&[Item::S(&format!("{:<40}", r.0))]);
+            let r = fresh(clock);
+            io.say(&[Item::S(&format!("{:<40}", r.0))]);
             r
-        };
-        Ok(r)
-    }
+        }
+    } else {
+        let r = fresh(clock);
+        io.say(&[Item::S(&format!("{:<40}", r.0))]);
+        r
+    };
+    Ok(r)
+}
 
-    /// restart_choice, the record: RESTART's first line read as the
-    /// original's (i8,e16.8,i8,e16.8) into itime, time, ngrab and dt, each
-    /// checked against the table of input values.
-    pub(super) fn read_restart_record(&mut self) -> Result<()> {
-        let line = self.restart_line()?;
-        let (vals, ok) = restart_fields(&line);
-        // Exact: each value came from an i32 or an f32.
-        self.c.clock.itime = vals[0] as i32;
-        self.c.clock.time = vals[1] as f32;
-        self.c.clock.ngrab = vals[2] as i32;
-        self.c.clock.dt = vals[3] as f32;
-        // The original's READ takes the err= branch on a field that is
-        // no number and starts afresh from IPART without a word; a
-        // restart the user asked for then silently is not one.
-        if !ok {
-            return Err(Error::at(
+/// restart_choice, the record: RESTART's first line read as the
+/// original's (i8,e16.8,i8,e16.8) into itime, time, ngrab and dt, each
+/// checked against the table of input values.
+pub(super) fn read_restart_record(clock: &mut Clock, io: &Io) -> Result<()> {
+    let line = restart_line(io, clock)?;
+    let (vals, ok) = restart_fields(&line);
+    // Exact: each value came from an i32 or an f32.
+    clock.itime = vals[0] as i32;
+    clock.time = vals[1] as f32;
+    clock.ngrab = vals[2] as i32;
+    clock.dt = vals[3] as f32;
+    // The original's READ takes the err= branch on a field that is
+    // no number and starts afresh from IPART without a word; a
+    // restart the user asked for then silently is not one.
+    if !ok {
+        return Err(Error::at(
+            "RESTART",
+            1,
+            format!(
+                "'{}' is not a restart record (itime, time, ngrab, dt in format \
+                 i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
+                crate::fortran::listread::excerpt(line.trim()),
+                clock.i_restartRun
+            ),
+        ));
+    }
+    // A time or dt that is no finite number (NaN, Infinity, or a
+    // number out of range) would run on into DT and ENERGY as NaN,
+    // or end the run at once without a word.
+    for (what, v, cols) in [
+        ("itime", clock.itime as f64, "1-8"),
+        ("time", clock.time as f64, "9-24"),
+        ("ngrab", clock.ngrab as f64, "25-32"),
+        ("dt", clock.dt as f64, "33-48"),
+    ] {
+        crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
+            Error::at(
                 "RESTART",
                 1,
                 format!(
-                    "'{}' is not a restart record (itime, time, ngrab, dt in format \
-                     i8,e16.8,i8,e16.8), and i_restartRun = {} reads it",
+                    "{} (columns {} of the restart record '{}'), and i_restartRun = {} \
+                     reads it",
+                    m,
+                    cols,
                     crate::fortran::listread::excerpt(line.trim()),
-                    self.c.clock.i_restartRun
-                ),
-            ));
-        }
-        // A time or dt that is no finite number (NaN, Infinity, or a
-        // number out of range) would run on into DT and ENERGY as NaN,
-        // or end the run at once without a word.
-        let c = &self.c;
-        for (what, v, cols) in [
-            ("itime", c.clock.itime as f64, "1-8"),
-            ("time", c.clock.time as f64, "9-24"),
-            ("ngrab", c.clock.ngrab as f64, "25-32"),
-            ("dt", c.clock.dt as f64, "33-48"),
-        ] {
-            crate::inputs::check_one(File::Restart, what, v).map_err(|m| {
-                Error::at(
-                    "RESTART",
-                    1,
-                    format!(
-                        "{} (columns {} of the restart record '{}'), and i_restartRun = {} \
-                         reads it",
-                        m,
-                        cols,
-                        crate::fortran::listread::excerpt(line.trim()),
-                        c.clock.i_restartRun
-                    ),
-                )
-            })?;
-        }
-        Ok(())
-    }
-
-    /// RESTART's first line (the restart record), or why there is none.
-    pub(super) fn restart_line(&self) -> Result<String> {
-        let p = self.io.dir.join("RESTART");
-        let text = std::fs::read(&p).map_err(|e| {
-            Error::file(
-                "RESTART",
-                format!(
-                    "i_restartRun = {} but RESTART cannot be read: {}",
-                    self.c.clock.i_restartRun, e
+                    clock.i_restartRun
                 ),
             )
         })?;
-        let text = String::from_utf8_lossy(&text);
-        match text.split('\n').next() {
-            Some(l) if !text.is_empty() => Ok(l.trim_end_matches('\r').to_string()),
-            _ => Err(Error::at(
-                "RESTART",
-                1,
-                "the file is empty (the original stops at end of file here)",
-            )),
-        }
     }
+    Ok(())
+}
 
+/// RESTART's first line (the restart record), or why there is none.
+pub(super) fn restart_line(io: &Io, clock: &Clock) -> Result<String> {
+    let p = io.dir.join("RESTART");
+    let text = std::fs::read(&p).map_err(|e| {
+        Error::file(
+            "RESTART",
+            format!(
+                "i_restartRun = {} but RESTART cannot be read: {}",
+                clock.i_restartRun, e
+            ),
+        )
+    })?;
+    let text = String::from_utf8_lossy(&text);
+    match text.split('\n').next() {
+        Some(l) if !text.is_empty() => Ok(l.trim_end_matches('\r').to_string()),
+        _ => Err(Error::at(
+            "RESTART",
+            1,
+            "the file is empty (the original stops at end of file here)",
+        )),
+    }
+}
+
+impl<X: Real> Sph<X> {
     /// The particle loop of getdata: `(7e16.8)` records, the equation of
     /// state, and the per-algorithm initial copies.
     pub(super) fn read_particles(&mut self, name: &str) -> Result<()> {
@@ -244,66 +246,15 @@ impl<X: Real> Sph<X> {
             .iter()
             .map(|k| crate::inputs::entries(File::Ipart, k, 0).collect())
             .collect();
+        let eos = self.opt.eos;
         for i in 1..=np {
             let (pos, rest) = particle_record::<X>(name, i, np, lines[i - 1], &columns)?;
-            self.set_particle(i, &pos, &rest);
+            let c = &mut self.c;
+            let (part, march, cells) = (&mut c.part, &mut c.march, &mut c.cells);
+            let (filter, cons, phys) = (&mut c.filter, &mut c.cons, &c.phys);
+            set_particle(part, march, cells, filter, cons, phys, eos, i, &pos, &rest);
         }
         Ok(())
-    }
-
-    /// Particle i's state from its IPART record, and what each time-stepping
-    /// scheme starts from.
-    pub(super) fn set_particle(&mut self, i: usize, pos: &[X], rest: &[f32]) {
-        let c = &mut self.c;
-        c.part.xp[i] = pos[0];
-        c.part.zp[i] = pos[1];
-        c.part.up[i] = rest[0];
-        c.part.wp[i] = rest[1];
-        c.part.rhop[i] = rest[2];
-        c.part.p[i] = rest[3];
-        c.part.pm[i] = rest[4];
-        let (pp, cs) = crate::solver::calculations::equation_of_state(
-            &self.c,
-            self.opt.eos,
-            self.c.part.rhop[i],
-            self.c.part.TEp[i],
-        );
-        let c = &mut self.c;
-        c.part.p[i] = pp;
-        c.part.cs[i] = cs;
-
-        if c.phys.i_algorithm == 2 {
-            c.part.xo[i] = c.part.xp[i];
-            c.part.zo[i] = c.part.zp[i];
-            c.part.rhoo[i] = c.part.rhop[i];
-            c.part.uo[i] = c.part.up[i];
-            c.part.wo[i] = c.part.wp[i];
-            c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
-            c.part.TEo[i] = c.part.TEp[i];
-        } else if c.phys.i_algorithm == 4 {
-            c.part.udot[i] = 0.0;
-            c.part.wdot[i] = 0.0;
-            c.march.udoto[i] = 0.0;
-            c.march.wdoto[i] = 0.0;
-            c.march.udotm1[i] = 0.0;
-            c.march.wdotm1[i] = 0.0;
-            c.part.rdot[i] = 0.0;
-            c.march.rdoto[i] = 0.0;
-            c.march.rdotm1[i] = 0.0;
-        }
-
-        c.cells.iflag[i] = 1;
-        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-
-        if c.cons.iRiemannSolver == 1 {
-            c.cons.Volrho[i] = c.part.pm[i];
-            c.cons.Volrhou[i] = c.filter.pVol[i] * c.part.rhop[i] * c.part.up[i];
-            c.cons.Volrhow[i] = c.filter.pVol[i] * c.part.rhop[i] * c.part.wp[i];
-            c.cons.TotalE[i] = c.part.rhop[i]
-                * (c.part.TEp[i]
-                    + 0.5 * (c.part.up[i] * c.part.up[i] + c.part.wp[i] * c.part.wp[i]));
-            c.cons.VolTotalE[i] = c.filter.pVol[i] * c.cons.TotalE[i];
-        }
     }
 
     /// NORMALS.init of the repulsive-force boundary (iBC = 1).
@@ -351,5 +302,63 @@ impl<X: Real> Sph<X> {
         c.bp.one_over_rNum_h = 1.0 / c.bp.rNum_h;
         c.bp.one_over_r_ij_dot_n = 1.3 / c.kern.h;
         Ok(())
+    }
+}
+
+/// Particle i's state from its IPART record, and what each time-stepping
+/// scheme starts from.
+pub(super) fn set_particle<X: Real>(
+    part: &mut Particles<X>,
+    march: &mut Marching,
+    cells: &mut Cells,
+    filter: &mut Filters,
+    cons: &mut Conservative,
+    phys: &Physics,
+    eos: EquationOfState,
+    i: usize,
+    pos: &[X],
+    rest: &[f32],
+) {
+    part.xp[i] = pos[0];
+    part.zp[i] = pos[1];
+    part.up[i] = rest[0];
+    part.wp[i] = rest[1];
+    part.rhop[i] = rest[2];
+    part.p[i] = rest[3];
+    part.pm[i] = rest[4];
+    let (pp, cs) = Eos::from_phys(phys, eos).eval(part.rhop[i], part.TEp[i]);
+    part.p[i] = pp;
+    part.cs[i] = cs;
+
+    if phys.i_algorithm == 2 {
+        part.xo[i] = part.xp[i];
+        part.zo[i] = part.zp[i];
+        part.rhoo[i] = part.rhop[i];
+        part.uo[i] = part.up[i];
+        part.wo[i] = part.wp[i];
+        part.pr[i] = part.p[i] / (part.rhop[i] * part.rhop[i]);
+        part.TEo[i] = part.TEp[i];
+    } else if phys.i_algorithm == 4 {
+        part.udot[i] = 0.0;
+        part.wdot[i] = 0.0;
+        march.udoto[i] = 0.0;
+        march.wdoto[i] = 0.0;
+        march.udotm1[i] = 0.0;
+        march.wdotm1[i] = 0.0;
+        part.rdot[i] = 0.0;
+        march.rdoto[i] = 0.0;
+        march.rdotm1[i] = 0.0;
+    }
+
+    cells.iflag[i] = 1;
+    filter.pVol[i] = part.pm[i] / part.rhop[i];
+
+    if cons.iRiemannSolver == 1 {
+        cons.Volrho[i] = part.pm[i];
+        cons.Volrhou[i] = filter.pVol[i] * part.rhop[i] * part.up[i];
+        cons.Volrhow[i] = filter.pVol[i] * part.rhop[i] * part.wp[i];
+        cons.TotalE[i] = part.rhop[i]
+            * (part.TEp[i] + 0.5 * (part.up[i] * part.up[i] + part.wp[i] * part.wp[i]));
+        cons.VolTotalE[i] = filter.pVol[i] * cons.TotalE[i];
     }
 }
