@@ -3,7 +3,7 @@
 //! pre_self/pre_celij_MLS_2D, LU_decomposition_2D), densityFilter_NONE_2D.
 
 use super::calculations::equation_of_state;
-use super::common::Common;
+use super::common::{Common, Filters, Kern, Particles, Physics};
 use super::kernels::Kernel;
 use super::parameters::DensityFilter;
 use super::real::Real;
@@ -289,7 +289,8 @@ impl<X: Real> Sph<X> {
     /// Port of densityFilter_MLS_2D: first-order moving-least-squares
     /// density re-initialisation of the fluid (Colagrossi & Landrini 2003).
     pub fn densityFilter_MLS(&mut self) -> Result<()> {
-        mls_clear(&mut self.c);
+        let c = &mut self.c;
+        mls_clear(&mut c.filter, &mut c.kern, &c.part, &c.phys);
         self.ac_MLS();
 
         let mut i_singularMatrix_count = 0;
@@ -372,16 +373,16 @@ impl<X: Real> Sph<X> {
 
 /// densityFilter_MLS_2D's start: the fluid's volumes, its sums and moment
 /// matrices cleared, and the MLS sweep set to its first part.
-fn mls_clear<X: Real>(c: &mut Common<X>) {
-    c.filter.nstart_MLS = c.phys.nbp1;
-    for i in c.filter.nstart_MLS.max(1) as usize..=c.phys.np as usize {
-        c.filter.pVol[i] = c.part.pm[i] / c.part.rhop[i];
-        c.kern.sum_wab[i] = 0.0;
-        c.kern.rhop_sum[i] = 0.0;
-        c.filter.rhop_sum_MLS[i] = 0.0;
-        c.filter.A_MLS[i] = [[0.0; 3]; 3];
+fn mls_clear<X: Real>(filter: &mut Filters, kern: &mut Kern, part: &Particles<X>, phys: &Physics) {
+    filter.nstart_MLS = phys.nbp1;
+    for i in filter.nstart_MLS.max(1) as usize..=phys.np as usize {
+        filter.pVol[i] = part.pm[i] / part.rhop[i];
+        kern.sum_wab[i] = 0.0;
+        kern.rhop_sum[i] = 0.0;
+        filter.rhop_sum_MLS[i] = 0.0;
+        filter.A_MLS[i] = [[0.0; 3]; 3];
     }
-    c.filter.i_MLS_part = 1;
+    filter.i_MLS_part = 1;
 }
 
 /// densityFilter_MLS_2D: the inverse of a particle's moment matrix, column

@@ -3,7 +3,7 @@
 //! too).
 
 use super::calculations::{self, Eos};
-use super::common::Common;
+use super::common::{Common, Particles};
 use super::linklist;
 use super::parameters::TimeStepping;
 use super::real::Real;
@@ -132,7 +132,7 @@ impl<X: Real> Sph<X> {
             }
         }
 
-        half_motion(c, fluid.clone(), &self.par);
+        half_motion(&mut c.part, c.clock.dt2, fluid.clone(), &self.par);
 
         self.movingObjects(0)?;
 
@@ -144,17 +144,29 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         let walls = 1..c.phys.nb as usize + 1;
         let par = &self.par;
-        half_density_only(c, fluid.clone(), false, par);
+        half_density_only(
+            &mut c.part,
+            (c.clock.dt2, c.phys.rho0),
+            fluid.clone(),
+            false,
+            par,
+        );
         if iDBC == 1 {
-            half_density_only(c, walls.clone(), true, par);
+            half_density_only(
+                &mut c.part,
+                (c.clock.dt2, c.phys.rho0),
+                walls.clone(),
+                true,
+                par,
+            );
         }
-        half_motion(c, fluid.clone(), par);
+        half_motion(&mut c.part, c.clock.dt2, fluid.clone(), par);
 
         extrapolate_density(c, fluid.clone(), false, &eos, par);
         if iDBC == 1 {
             extrapolate_density(c, walls, true, &eos, par);
         }
-        extrapolate_motion(c, fluid, par);
+        extrapolate_motion(&mut c.part, fluid, par);
 
         self.movingObjects(1)?;
         Ok(())
@@ -262,10 +274,15 @@ pub fn half_density<X: Real>(
 
 /// [`half_density`] without pVol and the equation of state (the
 /// corrector's first pass).
-pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: bool, par: &Par) {
-    let (dt2, rho0) = (c.clock.dt2, c.phys.rho0);
-    let (rhop, TEp) = (&mut *c.part.rhop, &mut *c.part.TEp);
-    let (rhoo, rdot, TEo, TEdot) = (&*c.part.rhoo, &*c.part.rdot, &*c.part.TEo, &*c.part.TEdot);
+pub fn half_density_only<X: Real>(
+    part: &mut Particles<X>,
+    (dt2, rho0): (f32, f32),
+    r: Range<usize>,
+    clamp: bool,
+    par: &Par,
+) {
+    let (rhop, TEp) = (&mut *part.rhop, &mut *part.TEp);
+    let (rhoo, rdot, TEo, TEdot) = (&*part.rhoo, &*part.rdot, &*part.TEo, &*part.TEdot);
     crate::par_slices!(par, r, mut [rhop, TEp], [rhoo, rdot, TEo, TEdot], {
         for i in 0..rhop.len() {
             rhop[i] = floor(rhoo[i] + dt2 * rdot[i], clamp, rho0);
@@ -275,16 +292,10 @@ pub fn half_density_only<X: Real>(c: &mut Common<X>, r: Range<usize>, clamp: boo
 }
 
 /// `xp = xo + dt2 xdot` (and z), `up = uo + dt2 udot` (and w).
-pub fn half_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
-    let dt2 = c.clock.dt2;
-    let (xp, zp, up, wp) = (
-        &mut *c.part.xp,
-        &mut *c.part.zp,
-        &mut *c.part.up,
-        &mut *c.part.wp,
-    );
-    let (xo, zo, xdot, zdot) = (&*c.part.xo, &*c.part.zo, &*c.part.xdot, &*c.part.zdot);
-    let (uo, wo, udot, wdot) = (&*c.part.uo, &*c.part.wo, &*c.part.udot, &*c.part.wdot);
+pub fn half_motion<X: Real>(part: &mut Particles<X>, dt2: f32, r: Range<usize>, par: &Par) {
+    let (xp, zp, up, wp) = (&mut *part.xp, &mut *part.zp, &mut *part.up, &mut *part.wp);
+    let (xo, zo, xdot, zdot) = (&*part.xo, &*part.zo, &*part.xdot, &*part.zdot);
+    let (uo, wo, udot, wdot) = (&*part.uo, &*part.wo, &*part.udot, &*part.wdot);
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, xdot, zdot, uo, wo, udot, wdot], {
         for i in 0..xp.len() {
             xp[i] = xo[i] + X::w(dt2 * xdot[i]);
@@ -326,14 +337,9 @@ fn extrapolate_density<X: Real>(
 }
 
 /// The corrector's end: `xp = 2 xp - xo` (and z, u, w).
-fn extrapolate_motion<X: Real>(c: &mut Common<X>, r: Range<usize>, par: &Par) {
-    let (xp, zp, up, wp) = (
-        &mut *c.part.xp,
-        &mut *c.part.zp,
-        &mut *c.part.up,
-        &mut *c.part.wp,
-    );
-    let (xo, zo, uo, wo) = (&*c.part.xo, &*c.part.zo, &*c.part.uo, &*c.part.wo);
+fn extrapolate_motion<X: Real>(part: &mut Particles<X>, r: Range<usize>, par: &Par) {
+    let (xp, zp, up, wp) = (&mut *part.xp, &mut *part.zp, &mut *part.up, &mut *part.wp);
+    let (xo, zo, uo, wo) = (&*part.xo, &*part.zo, &*part.uo, &*part.wo);
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo], {
         for i in 0..xp.len() {
             xp[i] = X::w(2.0) * xp[i] - xo[i];

@@ -38,7 +38,8 @@ impl<X: Real> Sph<X> {
         self.step_banner()?;
 
         self.lists()?;
-        keep_old(&mut self.c);
+        let c = &mut self.c;
+        keep_old(&mut c.part, &mut c.march, (c.bp.nstart, c.phys.np));
 
         // Predictor.
         self.interact()?;
@@ -87,18 +88,18 @@ impl<X: Real> Sph<X> {
 
 /// step_beeman_2D: the values of the step before (the rates of the one
 /// before that) kept.
-fn keep_old<X: Real>(c: &mut Common<X>) {
-    for i in c.bp.nstart.max(1) as usize..=c.phys.np as usize {
-        c.march.udotm1[i] = c.march.udoto[i];
-        c.march.wdotm1[i] = c.march.wdoto[i];
-        c.march.rdotm1[i] = c.march.rdoto[i];
-        c.part.xo[i] = c.part.xp[i];
-        c.part.zo[i] = c.part.zp[i];
-        c.part.uo[i] = c.part.up[i];
-        c.part.wo[i] = c.part.wp[i];
-        c.part.po[i] = c.part.p[i];
-        c.part.rhoo[i] = c.part.rhop[i];
-        c.part.TEo[i] = c.part.TEp[i];
+fn keep_old<X: Real>(part: &mut Particles<X>, march: &mut Marching, (nstart, np): (i32, i32)) {
+    for i in nstart.max(1) as usize..=np as usize {
+        march.udotm1[i] = march.udoto[i];
+        march.wdotm1[i] = march.wdoto[i];
+        march.rdotm1[i] = march.rdoto[i];
+        part.xo[i] = part.xp[i];
+        part.zo[i] = part.zp[i];
+        part.uo[i] = part.up[i];
+        part.wo[i] = part.wp[i];
+        part.po[i] = part.p[i];
+        part.rhoo[i] = part.rhop[i];
+        part.TEo[i] = part.TEp[i];
     }
 }
 

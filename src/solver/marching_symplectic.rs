@@ -4,7 +4,7 @@
 //! accelerations at the midpoint, then the full step.
 
 use super::calculations::Eos;
-use super::common::Common;
+use super::common::{Common, Particles};
 use super::marching::{half_density, half_motion, settle, Density};
 use super::real::Real;
 use super::sweep::Par;
@@ -38,7 +38,7 @@ impl<X: Real> Sph<X> {
             }
         }
 
-        half_motion(c, fluid.clone(), &self.par);
+        half_motion(&mut c.part, c.clock.dt2, fluid.clone(), &self.par);
 
         self.movingObjects(0)?;
 
@@ -51,7 +51,7 @@ impl<X: Real> Sph<X> {
         if iDBC == 1 {
             full_density(c, walls, true, &eos, &self.par);
         }
-        full_motion(c, fluid, &self.par);
+        full_motion(&mut c.part, (c.clock.dt, c.clock.dt2), fluid, &self.par);
 
         self.movingObjects(1)?;
 
@@ -96,21 +96,20 @@ fn full_density<X: Real>(
 }
 
 /// `up = uo + dt udot` (and w), then the positions from the mean velocity.
-fn full_motion<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>, par: &Par) {
-    let (dt, dt2) = (c.clock.dt, c.clock.dt2);
-    let (xp, zp, up, wp) = (
-        &mut *c.part.xp,
-        &mut *c.part.zp,
-        &mut *c.part.up,
-        &mut *c.part.wp,
-    );
+fn full_motion<X: Real>(
+    part: &mut Particles<X>,
+    (dt, dt2): (f32, f32),
+    r: std::ops::Range<usize>,
+    par: &Par,
+) {
+    let (xp, zp, up, wp) = (&mut *part.xp, &mut *part.zp, &mut *part.up, &mut *part.wp);
     let (xo, zo, uo, wo, udot, wdot) = (
-        &*c.part.xo,
-        &*c.part.zo,
-        &*c.part.uo,
-        &*c.part.wo,
-        &*c.part.udot,
-        &*c.part.wdot,
+        &*part.xo,
+        &*part.zo,
+        &*part.uo,
+        &*part.wo,
+        &*part.udot,
+        &*part.wdot,
     );
     crate::par_slices!(par, r, mut [xp, zp, up, wp], [xo, zo, uo, wo, udot, wdot], {
         for i in 0..xp.len() {

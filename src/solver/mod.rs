@@ -164,7 +164,7 @@ impl<X: Real> Sph<X> {
             );
         }
 
-        self.poute(33, "EPART")?;
+        output::poute(&self.c, self.opt.conservative, &mut self.io, 33, "EPART")?;
         self.io.both(&[Item::S("End ")])?;
         self.remove_checkpoint()
     }
@@ -273,7 +273,7 @@ impl<X: Real> Sph<X> {
             if self.c.visc.i_vort == 1 {
                 self.io.open_unit(24, &format!("VORT_{}", supp))?;
             }
-            self.poute(23, &name)?;
+            output::poute(&self.c, self.opt.conservative, &mut self.io, 23, &name)?;
             self.io.close_unit(24)?;
 
             let restart = format!(
@@ -303,7 +303,7 @@ impl<X: Real> Sph<X> {
             *ngrabdet += 1;
             let name = format!("DETPART_{}", crate::fortran::edit::im(*ngrabdet, 4, 4));
             self.io.say(&[Item::S(&format!("{:<40}", name))]);
-            self.poute(53, &name)?;
+            output::poute(&self.c, self.opt.conservative, &mut self.io, 53, &name)?;
         }
         Ok(())
     }

@@ -5,9 +5,8 @@
 //! except by the i_vort quirk below), 23/33/53 = PART_nnnn / EPART /
 //! DETPART_nnnn, 24 = VORT_nnnn, nf+2 = Floating_Bodies.RESTART.
 
-use super::common::{Moving, Physics, RigidBodies, Viscous};
+use super::common::{Common, Moving, Physics, RigidBodies, Viscous};
 use super::real::Real;
-use super::Sph;
 use crate::error::{Error, Result};
 use crate::fortran::edit;
 use crate::fortran::listwrite::{self, Item};
@@ -397,76 +396,77 @@ fn floating_bodies_restart<X: Real>(rigid: &RigidBodies<X>, moving: &Moving) -> 
     fb
 }
 
-impl<X: Real> Sph<X> {
-    /// Port of poute_2D and poute_Conservative_2D: the frame on unit `nf` (file `name`), a DT line,
-    /// the vorticity (i_vort = 1) on unit nf+1, Floating_Bodies.RESTART and
-    /// the sph.out / screen lines.
-    pub fn poute(&mut self, nf: i32, name: &str) -> Result<()> {
-        let c = &self.c;
-        // poute_Conservative_2D writes the mass of the conservative
-        // variables (Volrho) in the last column, poute_2D pm.
-        let m = if self.opt.conservative {
-            &c.cons.Volrho
-        } else {
-            &c.part.pm
-        };
-        // Formatted and written a block of particles at a time: the whole
-        // frame (113 bytes a particle) was the largest allocation of a run.
-        const BLOCK: usize = 4096;
-        self.io.write_file_with(name, |w| {
-            let mut buf = String::with_capacity(BLOCK * 113);
-            let np = c.phys.np.max(0) as usize;
-            for lo in (1..=np).step_by(BLOCK) {
-                buf.clear();
-                for i in lo..=(lo + BLOCK - 1).min(np) {
-                    push_e168(
-                        &mut buf,
-                        c.part.xp[i],
-                        c.part.zp[i],
-                        [
-                            c.part.up[i],
-                            c.part.wp[i],
-                            c.part.rhop[i],
-                            c.part.p[i],
-                            m[i],
-                        ],
-                    );
-                }
-                w.write_all(buf.as_bytes())?;
+/// Port of poute_2D and poute_Conservative_2D: the frame on unit `nf` (file `name`), a DT line,
+/// the vorticity (i_vort = 1) on unit nf+1, Floating_Bodies.RESTART and
+/// the sph.out / screen lines.
+pub fn poute<X: Real>(
+    c: &Common<X>,
+    conservative: bool,
+    io: &mut Io,
+    nf: i32,
+    name: &str,
+) -> Result<()> {
+    // poute_Conservative_2D writes the mass of the conservative
+    // variables (Volrho) in the last column, poute_2D pm.
+    let m = if conservative {
+        &c.cons.Volrho
+    } else {
+        &c.part.pm
+    };
+    // Formatted and written a block of particles at a time: the whole
+    // frame (113 bytes a particle) was the largest allocation of a run.
+    const BLOCK: usize = 4096;
+    io.write_file_with(name, |w| {
+        let mut buf = String::with_capacity(BLOCK * 113);
+        let np = c.phys.np.max(0) as usize;
+        for lo in (1..=np).step_by(BLOCK) {
+            buf.clear();
+            for i in lo..=(lo + BLOCK - 1).min(np) {
+                push_e168(
+                    &mut buf,
+                    c.part.xp[i],
+                    c.part.zp[i],
+                    [
+                        c.part.up[i],
+                        c.part.wp[i],
+                        c.part.rhop[i],
+                        c.part.p[i],
+                        m[i],
+                    ],
+                );
             }
-            Ok(())
-        })?;
-
-        let rec = listwrite::record(&[
-            Item::R4(c.clock.time),
-            Item::R4(c.clock.dt_1),
-            Item::R4(c.clock.dt_2),
-            Item::R4(c.clock.dt_new),
-        ]);
-        self.io.dt_unit()?.rec(&rec)?;
-
-        if self.c.visc.i_vort == 1 {
-            let v = vorticity_lines(&self.c.phys, &self.c.visc);
-            for line in v.split('\n') {
-                self.io.unit_rec(nf + 1, line)?;
-            }
+            w.write_all(buf.as_bytes())?;
         }
+        Ok(())
+    })?;
 
-        let fb = floating_bodies_restart(&self.c.rigid, &self.c.moving);
-        self.io
-            .write_file("Floating_Bodies.RESTART", fb.as_bytes())?;
+    let rec = listwrite::record(&[
+        Item::R4(c.clock.time),
+        Item::R4(c.clock.dt_1),
+        Item::R4(c.clock.dt_2),
+        Item::R4(c.clock.dt_new),
+    ]);
+    io.dt_unit()?.rec(&rec)?;
 
-        let (itime, time, dt) = (self.c.clock.itime, self.c.clock.time, self.c.clock.dt);
-        self.io
-            .both(&[Item::S("In poute_2D, itime = "), Item::I(itime)])?;
-        self.io.both(&[
-            Item::S("time, dt  "),
-            Item::R4(time),
-            Item::R4(dt),
-            Item::S("  ok"),
-        ])?;
-        // Live output: sph.out and the screen reach their file or terminal
-        // at every frame (the same bytes, only sooner), so `tail -f` works.
-        self.io.flush_live()
+    if c.visc.i_vort == 1 {
+        let v = vorticity_lines(&c.phys, &c.visc);
+        for line in v.split('\n') {
+            io.unit_rec(nf + 1, line)?;
+        }
     }
+
+    let fb = floating_bodies_restart(&c.rigid, &c.moving);
+    io.write_file("Floating_Bodies.RESTART", fb.as_bytes())?;
+
+    let (itime, time, dt) = (c.clock.itime, c.clock.time, c.clock.dt);
+    io.both(&[Item::S("In poute_2D, itime = "), Item::I(itime)])?;
+    io.both(&[
+        Item::S("time, dt  "),
+        Item::R4(time),
+        Item::R4(dt),
+        Item::S("  ok"),
+    ])?;
+    // Live output: sph.out and the screen reach their file or terminal
+    // at every frame (the same bytes, only sooner), so `tail -f` works.
+    io.flush_live()
 }
