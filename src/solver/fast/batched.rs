@@ -193,7 +193,7 @@ fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &
     }
 }
 
-/// The [`super::scalar::Terms`] of the batch's first `n` pairs: the same
+/// The `Terms` of [`super::scalar`] of the batch's first `n` pairs: the same
 /// operations as the scalar walk's pair, over the batch's arrays, in loops
 /// without branches or indexed reads that the compiler turns into vector
 /// code. Three loops, so that each runs in one precision where it can: the

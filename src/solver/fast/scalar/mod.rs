@@ -32,110 +32,36 @@
 //! the two arrangements compute the same terms. They add them in other
 //! orders than the faithful sweep, so the sums round differently: fast mode
 //! promises the physics and thread independence, not the faithful bits.
+//!
+//! The shared pair terms are in [`terms`], the density diffusion in
+//! [`delta`], the per-particle walk of a periodic boundary in [`gather`].
 
 use crate::fortran::intrinsics::fmax;
-use crate::solver::calc_viscosity::{Grad, ViscArgs, Viscosity};
+use crate::solver::calc_viscosity::Viscosity;
 use crate::solver::calculations::{gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
-use crate::solver::particle_interaction::monaghan::{
-    fluid_wall_ops, pressure_term, pressure_term_values,
-};
+use crate::solver::particle_interaction::monaghan::fluid_wall_ops;
 use crate::solver::particle_interaction::monaghan_bc::BodyOps;
 use crate::solver::particle_interaction::SphAcc;
-use crate::solver::particle_interaction::{pair_start_terms, pair_start_values, PairStart, Side};
+use crate::solver::particle_interaction::{pair_start_terms, Side};
 use crate::solver::real::Real;
-use crate::solver::sweep::{support, Pair, Par};
+use crate::solver::sweep::{support, Par};
 
 use super::verlet::{filed_kinds, Later, Offset, Offsets, Verlet};
 
-/// One neighbour m of particle k: the distance vector from m to k and r^2.
-#[derive(Clone, Copy)]
-pub(super) struct Nb<X> {
-    m: u32,
-    drx: X,
-    drz: X,
-    rr2: f32,
-}
+mod delta;
+mod gather;
+mod terms;
 
-/// Each particle's neighbours in pair-list order (so the order is fixed by
-/// the positions alone), cut into consecutive particle ranges of about
-/// equal neighbour counts, one per worker thread: the thread that gathers a
-/// range also fills its list, so the fill runs on threads without sharing
-/// a buffer.
-pub(super) struct Neighbours<X> {
-    /// Particle k's entries are `seg[r][start[k] - start[lo_r]..]` up to
-    /// `start[k + 1] - start[lo_r]`, for the range r = (lo_r, hi_r) holding k.
-    start: Vec<u32>,
-    ranges: Vec<(usize, usize)>,
-    seg: Vec<Vec<Nb<X>>>,
-}
-
-impl<X: Real> Neighbours<X> {
-    pub(super) fn new(pairs: &[Pair<X>], np: usize, par: &Par) -> Self {
-        let n = np + 1;
-        let mut start = vec![0u32; n + 1];
-        for p in pairs {
-            start[p.i as usize + 1] += 1;
-            start[p.j as usize + 1] += 1;
-        }
-        for k in 0..n {
-            start[k + 1] += start[k];
-        }
-        let ranges = super::balanced_ranges(&start, par.threads.max(1));
-        let fill_range = |(lo, hi): (usize, usize)| {
-            let base = start[lo] as usize;
-            let len = start[hi] as usize - base;
-            let mut fill: Vec<u32> = start[lo..hi].iter().map(|&s| s - base as u32).collect();
-            let zero = Nb {
-                m: 0,
-                drx: X::w(0.0),
-                drz: X::w(0.0),
-                rr2: 0.0,
-            };
-            let mut seg = vec![zero; len];
-            for p in pairs {
-                let (i, j) = (p.i as usize, p.j as usize);
-                if lo <= i && i < hi {
-                    let f = &mut fill[i - lo];
-                    seg[*f as usize] = Nb {
-                        m: p.j,
-                        drx: p.drx,
-                        drz: p.drz,
-                        rr2: p.rr2,
-                    };
-                    *f += 1;
-                }
-                if lo <= j && j < hi {
-                    // Exact: x_j - x_i is -(x_i - x_j) in floating point.
-                    let f = &mut fill[j - lo];
-                    seg[*f as usize] = Nb {
-                        m: p.i,
-                        drx: -p.drx,
-                        drz: -p.drz,
-                        rr2: p.rr2,
-                    };
-                    *f += 1;
-                }
-            }
-            seg
-        };
-        let seg = if ranges.len() <= 1 {
-            vec![fill_range(ranges[0])]
-        } else {
-            par.map(ranges.len(), |r| fill_range(ranges[r]))
-        };
-        Neighbours { start, ranges, seg }
-    }
-
-    /// Particle k's neighbours; k must lie in range r.
-    #[inline(always)]
-    pub(super) fn of(&self, r: usize, k: usize) -> &[Nb<X>] {
-        let base = self.start[self.ranges[r].0];
-        &self.seg[r][(self.start[k] - base) as usize..(self.start[k + 1] - base) as usize]
-    }
-}
+pub(super) use delta::Delta;
+pub(super) use gather::{sweep, Neighbours};
+use terms::{apply, pair_terms};
+pub(super) use terms::{forces, pair_terms_from, Six};
+// `Neighbours::new` (in gather) calls `super::balanced_ranges`, which
+// from there names this import.
+use super::balanced_ranges;
 
 /// One particle's sums: the six every run needs, and the CSPH gradients and
 /// vorticity terms the scalar walks add when the run reads them.
@@ -163,180 +89,6 @@ pub(super) struct Reads {
     /// [`crate::solver::numerics::DensityDiffusion`]): δ h c0, 0.01 h², and for the
     /// hydrostatic form ρ0, ρ0 g / B and 1/γ.
     pub(super) delta: Option<Delta>,
-}
-
-#[derive(Clone, Copy)]
-pub(super) struct Delta {
-    dhc: f32,
-    eta2: f32,
-    /// The hydrostatic form: ρ0, ρ0 g / B and the coefficients of the
-    /// series of (1 + x)^(1/γ) - 1 to x³ (see [`Delta::terms_of`]); zeros
-    /// without it (the correction is then exactly 0, with no branch in the
-    /// pair loop).
-    hydro: (f32, f32, [f32; 3]),
-}
-
-impl Delta {
-    pub(super) fn of<X: Real>(
-        d: crate::solver::numerics::DensityDiffusion,
-        c: &Common<X>,
-    ) -> Option<Delta> {
-        (d.delta > 0.0).then(|| Delta {
-            dhc: d.delta * c.kern.h * c.phys.cs0,
-            eta2: 0.01 * c.kern.h * c.kern.h,
-            hydro: if d.hydrostatic {
-                let g = c.phys.grx.hypot(c.phys.grz);
-                let a = 1.0 / c.phys.gamma;
-                let series = [a, 0.5 * a * (a - 1.0), a * (a - 1.0) * (a - 2.0) / 6.0];
-                (c.phys.rho0, c.phys.rho0 * g / c.phys.B, series)
-            } else {
-                (0.0, 0.0, [0.0; 3])
-            },
-        })
-    }
-
-    /// The pair's additions to the continuity sums of i and j; `e` holds
-    /// x_i - x_j and r², `fr` is ∇_i W.
-    #[inline(always)]
-    fn terms<X: Real>(
-        &self,
-        c: &Common<X>,
-        i: usize,
-        j: usize,
-        e: &Near<X>,
-        fr: (f32, f32),
-    ) -> (f32, f32) {
-        self.terms_of(
-            e,
-            [c.part.rhop[i], c.part.rhop[j]],
-            [c.part.pm[i], c.part.pm[j]],
-            fr,
-        )
-    }
-
-    /// [`Delta::terms_of`] of a batch's pair: its distance vector and r²,
-    /// the two sides' densities and masses, ∇_i W.
-    #[inline(always)]
-    pub(super) fn batch_terms<X: Real>(
-        &self,
-        (drx, drz, rr2): (X, X, f32),
-        rho: [f32; 2],
-        pm: [f32; 2],
-        fr: (f32, f32),
-    ) -> (f32, f32) {
-        let e = Near {
-            b: 0,
-            j: 0,
-            drx,
-            drz,
-            rr2,
-        };
-        self.terms_of(&e, rho, pm, fr)
-    }
-
-    /// [`Delta::terms`] from the densities and masses of i and j.
-    #[inline(always)]
-    pub(super) fn terms_of<X: Real>(
-        &self,
-        e: &Near<X>,
-        [ri, rj]: [f32; 2],
-        [pmi, pmj]: [f32; 2],
-        fr: (f32, f32),
-    ) -> (f32, f32) {
-        let (drx, drz) = (e.drx.r4(), e.drz.r4());
-        let mut d = rj - ri;
-        // ρ^H_j - ρ^H_i: j is deeper (denser) by ρ0 ((1 + x)^(1/γ) - 1),
-        // x = ρ0 g (z_i - z_j) / B. Within a kernel's reach x is small
-        // (about 0.01 in the flume at dx = 0.02), and the power's series to
-        // x³ leaves an error of order x⁴ (1e-6 kg/m³ there, under the
-        // densities' f32 spacing), without a power per pair. Without the
-        // hydrostatic form the coefficients are 0 and so is the correction
-        // (d - 0 = d exactly).
-        let (rho0, k, [a1, a2, a3]) = self.hydro;
-        let x = k * drz;
-        d -= rho0 * (x * (a1 + x * (a2 + x * a3)));
-        // (x_j - x_i)·∇_i W ≥ 0
-        let q = -(drx * fr.0 + drz * fr.1) / (e.rr2 + self.eta2);
-        let t = self.dhc * 2.0 * d * q;
-        (t * pmj / rj, -t * pmi / ri)
-    }
-}
-
-/// Particle k's sums over its neighbours, and the largest visc_dt term.
-#[inline(always)]
-pub(super) fn gather<X: Real, K: Kernel, V: Viscosity>(
-    c: &Common<X>,
-    k: usize,
-    nbs: &[Nb<X>],
-    rd: Reads,
-) -> (Sums, f32) {
-    let mut s = Sums::default();
-    let mut visc_dt = f32::NEG_INFINITY;
-    let i = k;
-    let nb = c.phys.nb as usize;
-    for e in nbs {
-        let j = e.m as usize;
-        let (drx, drz, rr2) = (e.drx, e.drz, e.rr2);
-        let st = pair_start_terms::<X, K>(c, KernelCorrection::None, i, j, drx, drz, rr2);
-        let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
-        let (frx, frz) = (g.frxi, g.frzi);
-        let one_over_rhobar = st.one_over_rhobar;
-        visc_dt = fmax(st.visc_dt, visc_dt);
-
-        let p_v = pressure_term::<X, K>(c, i, j, Wab);
-        let pmj = c.part.pm[j];
-        s.six.ax -= pmj * p_v * frx;
-        s.six.az -= pmj * p_v * frz;
-        if rd.grad {
-            let gt = gradients_terms(c, i, j, dux, duz, &g);
-            for (a, t) in s.grad.iter_mut().zip(gt[0]) {
-                *a -= t;
-            }
-        }
-        let (visc, term2i, _) = V::terms(c, &st.visc, i, j, &g);
-        V::add_i(&mut s.six.ax, &mut s.six.az, &visc);
-        let term1i = 0.5 * p_v * (frx * dux + frz * duz);
-        s.six.aTE += pmj * (term1i + term2i);
-        s.six.ar += pmj * (dux * frx + duz * frz);
-        let w = pmj * Wab * one_over_rhobar;
-        s.six.ux -= dux * w;
-        s.six.wx -= duz * w;
-        if rd.curl && i > nb && j > nb {
-            let cu = vorticity_terms(c, i, j, dux, duz, &g);
-            s.curl[0] += cu[0];
-            s.curl[1] += cu[1];
-        }
-    }
-    (s, visc_dt)
-}
-
-/// Every particle's sums, on the worker threads by particle range, each
-/// written into `acc` by the thread that gathers it (particles 1..=np);
-/// the largest visc_dt term.
-pub(super) fn sweep<X: Real, K: Kernel, V: Viscosity>(
-    c: &Common<X>,
-    nbs: &Neighbours<X>,
-    par: &Par,
-    rd: Reads,
-    acc: &SphAcc,
-) -> f32 {
-    let run = |r: usize| {
-        let (lo, hi) = nbs.ranges[r];
-        let mut m = f32::NEG_INFINITY;
-        for k in lo.max(1)..hi {
-            let (s, vd) = gather::<X, K, V>(c, k, nbs.of(r, k), rd);
-            m = fmax(vd, m);
-            // SAFETY: the ranges are disjoint; this thread owns k.
-            unsafe { put_sums(acc, k, &s, rd) };
-        }
-        m
-    };
-    let parts = if nbs.ranges.len() <= 1 {
-        vec![run(0)]
-    } else {
-        par.map(nbs.ranges.len(), run)
-    };
-    largest(parts)
 }
 
 /// The largest of the workers' visc_dt terms, in range order (the maximum
@@ -391,160 +143,11 @@ pub(super) fn inside<X: Real, D: Offset>(
     n
 }
 
-/// What one pair inside the support gives its two particles i and j, apart
-/// from the CSPH gradients and the vorticity (which read the state by
-/// index, so [`pair`] adds them itself): each a product the scalar code
-/// adds to a sum, computed by the faithful formulas from the sides'
-/// values ([`pair_start_values`], [`pressure_term_values`],
-/// [`Viscosity::terms`]).
-#[derive(Clone, Copy, Default)]
-pub(super) struct Terms<VT> {
-    /// pm(j) p_v (frx, frz), which i loses, and pm(i) p_v (frx, frz), which
-    /// j gains.
-    pub(super) pres: [f32; 4],
-    pub(super) visc: VT,
-    /// The thermal-energy terms of i and j.
-    pub(super) te: [f32; 2],
-    /// The continuity terms of i and j.
-    pub(super) ar: [f32; 2],
-    /// The XSPH terms: (dux, duz) pm(j) Wab / rhobar, which i loses, and
-    /// (dux, duz) pm(i) Wab / rhobar, which j gains.
-    pub(super) xsph: [f32; 4],
-    /// The pair's visc_dt term.
-    pub(super) vd: f32,
-}
-
-/// The [`Terms`] of the pair (i, j) with the sides' values `a`, `b` and
-/// the distance vector from j to i; also the pair's start terms, for the
-/// CSPH gradients. `i` and `j` only reach the viscosity (the SPS stresses
-/// are read by index; the other viscosities ignore them).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub(super) fn pair_terms<X: Real, K: Kernel, V: Viscosity>(
-    c: &Common<X>,
-    a: &Side,
-    b: &Side,
-    drx: X,
-    drz: X,
-    rr2: f32,
-    i: usize,
-    j: usize,
-) -> (Terms<V::T>, PairStart<X>) {
-    pair_terms_by::<X, K, V::T>(c, a, b, drx, drz, rr2, |va, g| V::terms(c, va, i, j, g))
-}
-
-/// [`pair_terms`] with the viscosity's terms from `visc` (the batched
-/// repulsive-force walk gives them from values it carries).
-#[inline(always)]
-pub(super) fn pair_terms_by<X: Real, K: Kernel, VT>(
-    c: &Common<X>,
-    a: &Side,
-    b: &Side,
-    drx: X,
-    drz: X,
-    rr2: f32,
-    visc: impl FnOnce(&ViscArgs<X>, &Grad) -> (VT, f32, f32),
-) -> (Terms<VT>, PairStart<X>) {
-    let st = pair_start_values::<X, K>(c, a, b, drx, drz, rr2);
-    pair_terms_from::<X, K, VT>(c, a, b, st, visc)
-}
-
-/// [`pair_terms_by`] from the pair's start terms `st`.
-#[inline(always)]
-pub(super) fn pair_terms_from<X: Real, K: Kernel, VT>(
-    c: &Common<X>,
-    a: &Side,
-    b: &Side,
-    st: PairStart<X>,
-    visc: impl FnOnce(&ViscArgs<X>, &Grad) -> (VT, f32, f32),
-) -> (Terms<VT>, PairStart<X>) {
-    let (dux, duz, Wab, g) = (st.dux, st.duz, st.Wab, st.g);
-    let (frx, frz) = (g.frxi, g.frzi);
-    let p_v = pressure_term_values::<X, K>(c, a, b, Wab);
-    let (pmi, pmj) = (a.pm, b.pm);
-    let (visc, term2i, term2j) = visc(&st.visc, &g);
-    let term1 = 0.5 * p_v * (frx * dux + frz * duz);
-    let dot2 = dux * frx + duz * frz;
-    let wi = pmj * Wab * st.one_over_rhobar;
-    let wj = pmi * Wab * st.one_over_rhobar;
-    let t = Terms {
-        pres: [
-            pmj * p_v * frx,
-            pmj * p_v * frz,
-            pmi * p_v * frx,
-            pmi * p_v * frz,
-        ],
-        visc,
-        te: [pmj * (term1 + term2i), pmi * (term1 + term2j)],
-        ar: [pmj * dot2, pmi * dot2],
-        xsph: [dux * wi, duz * wi, dux * wj, duz * wj],
-        vd: st.visc_dt,
-    };
-    (t, st)
-}
-
-/// The six sums every run needs, of one particle (in this memory order:
-/// the AVX2 walk adds them as lanes).
-#[derive(Clone, Copy, Default)]
-#[repr(C)]
-pub(super) struct Six {
-    pub(super) ax: f32,
-    pub(super) az: f32,
-    pub(super) ar: f32,
-    pub(super) aTE: f32,
-    pub(super) ux: f32,
-    pub(super) wx: f32,
-}
-
-/// The pair's additions to the (ax, az) of i and of j: the pressure and
-/// the viscous force added together first, so that each of a particle's
-/// (ax, az) sums gets one addition per pair instead of the faithful body's
-/// two (the chains of a particle's sums bound the walk's speed).
-#[inline(always)]
-pub(super) fn forces<V: Viscosity>(t: &Terms<V::T>) -> [f32; 4] {
-    let (mut fxi, mut fzi) = (-t.pres[0], -t.pres[1]);
-    let (mut fxj, mut fzj) = (t.pres[2], t.pres[3]);
-    V::add_i(&mut fxi, &mut fzi, &t.visc);
-    V::add_j(&mut fxj, &mut fzj, &t.visc);
-    [fxi, fzi, fxj, fzj]
-}
-
-/// Adds a pair's terms to i's sums (`si`) and j's: the [`forces`] `f`,
-/// then the thermal-energy, continuity and XSPH terms as [`Terms`] holds
-/// them.
-#[inline(always)]
-pub(super) fn add(
-    si: &mut Six,
-    sj: &mut Six,
-    f: [f32; 4],
-    te: [f32; 2],
-    ar: [f32; 2],
-    xsph: [f32; 4],
-) {
-    si.ax += f[0];
-    si.az += f[1];
-    sj.ax += f[2];
-    sj.az += f[3];
-    si.aTE += te[0];
-    sj.aTE += te[1];
-    si.ar += ar[0];
-    sj.ar += ar[1];
-    si.ux -= xsph[0];
-    si.wx -= xsph[1];
-    sj.ux += xsph[2];
-    sj.wx += xsph[3];
-}
-
-/// Adds pair terms `t` to i's sums and j's ([`forces`], then [`add`]).
-#[inline(always)]
-pub(super) fn apply<V: Viscosity>(si: &mut Six, sj: &mut Six, t: &Terms<V::T>) {
-    add(si, sj, forces::<V>(t), t.te, t.ar, t.xsph);
-}
-
 /// Both sides of pair `e` of particle i (inside the support): i's terms
 /// added to `si`, j's to `sj`, the visc_dt term into `vd`. The terms are
-/// those [`gather`] sums from either end (the distance vector from j's end
-/// is the exact negation of this one), each computed once.
+/// those [`gather`](gather::gather) sums from either end (the distance
+/// vector from j's end is the exact negation of this one), each computed
+/// once.
 #[inline(always)]
 pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
     c: &Common<X>,
