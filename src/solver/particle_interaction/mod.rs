@@ -1,7 +1,9 @@
 //! The particle interactions: ac_NONE_2D / ac_2D (`ac`, `ac_main`),
 //! ac_Conservative_2D, and the pair routines of each boundary condition
 //! ([`dalrymple`], [`monaghan`], [`riemann`]) with their shared pieces
-//! ([`correction`], [`monaghan_bc`]).
+//! ([`correction`], [`monaghan_bc`]). What the pair routines compute
+//! first for a pair is in [`pair_start`], what the sweep collects in
+//! [`sums`].
 //!
 //! Every sweep visits its pairs in the original's order through
 //! [`crate::solver::sweep::terms`]; see that module for how the terms are
@@ -13,14 +15,24 @@ pub mod monaghan;
 pub mod monaghan_bc;
 pub mod riemann;
 
-use super::calculations::GradSums;
+mod pair_start;
+mod sums;
+
+pub use pair_start::{
+    approach, pair_start_terms, pair_start_values, pair_start_with, xsph_terms, PairStart, Side,
+};
+pub use sums::{AcGlobal, SphAcc};
+
 use super::common::Common;
 use super::parameters::{Boundary, KernelCorrection, Riemann};
 use super::real::Real;
-use super::sweep::{terms, Kinds, PairKey};
+use super::sweep::{terms, Kinds};
 use super::Sph;
-use crate::accumulators;
 use crate::error::{Error, Result};
+// The pair-start items (moved whole into pair_start) name their types as
+// `super::calc_viscosity::...` and `super::kernels::Kernel`: from there,
+// these.
+use super::{calc_viscosity, kernels};
 
 /// The ordered (ax, az) updates of one particle in one pair, for the pair
 /// bodies whose updates depend on the pair's branch (fluid-wall, wall-wall):
@@ -67,305 +79,6 @@ impl AxOps {
                 *ax += s.0;
                 *az += s.1;
             }
-        }
-    }
-}
-
-/// What the repulsive-force pair routines (plain and Riemann) compute
-/// first for a pair within 2h: the velocity difference, the kernel and its
-/// corrected gradients, the mean density and sound speed, the viscosity
-/// arguments, KC's Shepard terms and the pair's visc_dt term.
-pub struct PairStart<X: Real> {
-    pub dux: f32,
-    pub duz: f32,
-    pub Wab: f32,
-    pub g: super::calc_viscosity::Grad,
-    pub one_over_rhobar: f32,
-    pub visc: super::calc_viscosity::ViscArgs<X>,
-    pub kc: [Option<(f32, f32)>; 2],
-    pub visc_dt: f32,
-}
-
-/// The state of one particle of a pair as the pair formulas read it,
-/// taken by value: the formulas then need no index into the state, so fast
-/// mode can run them over packed copies in a loop the compiler vectorises
-/// ([`crate::solver::fast::dalrymple`]). The faithful routines load it from
-/// the arrays ([`Side::of`]); the values, and so the bits, are the same.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Side {
-    pub up: f32,
-    pub wp: f32,
-    pub rhop: f32,
-    pub cs: f32,
-    /// p / rho^2 (`pr`, set at the start of `ac`).
-    pub pr: f32,
-    pub p: f32,
-    pub pm: f32,
-}
-
-impl Side {
-    /// Particle k's values.
-    #[inline(always)]
-    pub fn of<X: Real>(c: &Common<X>, k: usize) -> Side {
-        Side {
-            up: c.part.up[k],
-            wp: c.part.wp[k],
-            rhop: c.part.rhop[k],
-            cs: c.part.cs[k],
-            pr: c.part.pr[k],
-            p: c.part.p[k],
-            pm: c.part.pm[k],
-        }
-    }
-
-    /// Particle k's values that [`pair_start_values`] reads (the others
-    /// zero): the faithful routines load no more than before.
-    #[inline(always)]
-    pub fn start<X: Real>(c: &Common<X>, k: usize) -> Side {
-        Side {
-            up: c.part.up[k],
-            wp: c.part.wp[k],
-            rhop: c.part.rhop[k],
-            cs: c.part.cs[k],
-            pm: c.part.pm[k],
-            ..Side::default()
-        }
-    }
-
-    /// Particle k's values that the pressure term reads (the others zero).
-    #[inline(always)]
-    pub fn pressure<X: Real>(c: &Common<X>, k: usize) -> Side {
-        Side {
-            pr: c.part.pr[k],
-            p: c.part.p[k],
-            ..Side::default()
-        }
-    }
-}
-
-/// See [`PairStart`]; reads the state only.
-#[inline(always)]
-pub fn pair_start_terms<X: Real, K: super::kernels::Kernel>(
-    c: &Common<X>,
-    corr: KernelCorrection,
-    i: usize,
-    j: usize,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) -> PairStart<X> {
-    let mut s = pair_start_values::<X, K>(c, &Side::start(c, i), &Side::start(c, j), drx, drz, rr2);
-    if corr == KernelCorrection::Kc {
-        s.kc = correction::kc_terms(c, i, j, s.Wab);
-    }
-    // Uncorrected, g holds the kernel gradient itself.
-    s.g = correction::corrected_gradient(c, corr, i, j, s.g.frxi, s.g.frzi);
-    s
-}
-
-/// [`pair_start_terms`] of the pair (a, b) from its two sides' values,
-/// without kernel correction (`g` the kernel gradient, no KC terms).
-#[inline(always)]
-pub fn pair_start_values<X: Real, K: super::kernels::Kernel>(
-    c: &Common<X>,
-    a: &Side,
-    b: &Side,
-    drx: X,
-    drz: X,
-    rr2: f32,
-) -> PairStart<X> {
-    let kern = K::kernel(c, drx, drz, rr2);
-    let dot = approach(a, b, drx, drz);
-    pair_start_with(c, a, b, drx, drz, rr2, kern, dot)
-}
-
-/// The pair's r . (u_a - u_b) in the positions' precision, rounded to
-/// REAL(4) (the `dot` of the viscosity and visc_dt).
-#[inline(always)]
-pub fn approach<X: Real>(a: &Side, b: &Side, drx: X, drz: X) -> f32 {
-    (drx * X::w(a.up - b.up) + drz * X::w(a.wp - b.wp)).r4()
-}
-
-/// [`pair_start_values`] with the kernel's (Wab, frx, frz) and the pair's
-/// [`approach`] given: fast mode's batched walks compute those in loops of
-/// their own (each loop of one precision, which the compiler vectorises).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub fn pair_start_with<X: Real>(
-    c: &Common<X>,
-    a: &Side,
-    b: &Side,
-    drx: X,
-    drz: X,
-    rr2: f32,
-    (Wab, frx, frz): (f32, f32, f32),
-    dot: f32,
-) -> PairStart<X> {
-    let dux = a.up - b.up;
-    let duz = a.wp - b.wp;
-    let g = super::calc_viscosity::Grad {
-        frxi: frx,
-        frzi: frz,
-        frxj: frx,
-        frzj: frz,
-    };
-
-    let robar = 0.5 * (a.rhop + b.rhop);
-    let one_over_rhobar = 2.0 / (a.rhop + b.rhop);
-    let cbar = 0.5 * (a.cs + b.cs);
-
-    PairStart {
-        dux,
-        duz,
-        Wab,
-        g,
-        one_over_rhobar,
-        visc: super::calc_viscosity::ViscArgs {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-            pmi: a.pm,
-            pmj: b.pm,
-        },
-        kc: [None, None],
-        visc_dt: dot / (rr2 + c.phys.eta2),
-    }
-}
-
-/// The XSPH terms of a fluid pair: (ux, wx) taken from i, weighed with
-/// pm(j), and given to j, weighed with `pmi` (pm(i), except where a
-/// routine of the original weighs it otherwise).
-#[inline(always)]
-pub fn xsph_terms<X: Real>(c: &Common<X>, j: usize, s: &PairStart<X>, pmi: f32) -> [f32; 4] {
-    let pmj_Wab_over_rhobar = c.part.pm[j] * s.Wab * s.one_over_rhobar;
-    let pmi_Wab_over_rhobar = pmi * s.Wab * s.one_over_rhobar;
-    [
-        s.dux * pmj_Wab_over_rhobar,
-        s.duz * pmj_Wab_over_rhobar,
-        s.dux * pmi_Wab_over_rhobar,
-        s.duz * pmi_Wab_over_rhobar,
-    ]
-}
-
-accumulators!(
-    /// The per-particle sums of the ac sweep's pair bodies (dynamic and
-    /// repulsive-force boundaries).
-    SphAcc {
-        part.ax, part.az, part.ar, part.aTE, part.ux, part.wx,
-        visc.dudx_CSPH, visc.dudz_CSPH, visc.dwdx_CSPH, visc.dwdz_CSPH,
-        visc.drhodx_CSPH, visc.drhodz_CSPH, visc.dTEdx_CSPH, visc.dTEdz_CSPH,
-        visc.curl3y_a, visc.curl3y_b, kern.sum_wab, kern.rhop_sum,
-    }
-);
-
-impl SphAcc {
-    /// Particle k's gradient sums.
-    ///
-    /// # Safety
-    /// The caller owns index k.
-    #[inline(always)]
-    pub unsafe fn grads(&self, k: usize) -> GradSums<'_> {
-        GradSums {
-            dudx: self.dudx_CSPH.at(k),
-            dudz: self.dudz_CSPH.at(k),
-            dwdx: self.dwdx_CSPH.at(k),
-            dwdz: self.dwdz_CSPH.at(k),
-            drhodx: self.drhodx_CSPH.at(k),
-            drhodz: self.drhodz_CSPH.at(k),
-            dTEdx: self.dTEdx_CSPH.at(k),
-            dTEdz: self.dTEdz_CSPH.at(k),
-        }
-    }
-
-    /// Add KC's Shepard terms to particle k when there are some.
-    ///
-    /// # Safety
-    /// The caller owns index k.
-    #[inline(always)]
-    pub unsafe fn add_kc(&self, k: usize, t: Option<(f32, f32)>) {
-        if let Some((w, r)) = t {
-            *self.sum_wab.at(k) += w;
-            *self.rhop_sum.at(k) += r;
-        }
-    }
-}
-
-/// What a thread collects in the ac sweep besides the particle sums: the
-/// largest visc_dt term, and the floating-body additions of its pairs with
-/// their place in the pair list.
-pub struct AcGlobal {
-    pub visc_dt: f32,
-    pub bodies: Vec<(PairKey, monaghan_bc::BodyOps)>,
-    /// The first pair (place, i, j) whose Riemann problem had no solution.
-    pub problem: Option<(PairKey, usize, usize)>,
-    /// The places of the pairs that write the unit-146 debugging record.
-    pub fort146: Vec<PairKey>,
-}
-
-impl Default for AcGlobal {
-    fn default() -> Self {
-        AcGlobal {
-            visc_dt: f32::NEG_INFINITY,
-            bodies: Vec::new(),
-            problem: None,
-            fort146: Vec::new(),
-        }
-    }
-}
-
-impl AcGlobal {
-    /// Fold one pair in.
-    #[inline(always)]
-    pub fn add(&mut self, k: PairKey, visc_dt: f32, body: &monaghan_bc::BodyOps) {
-        self.visc_dt = crate::fortran::intrinsics::fmax(visc_dt, self.visc_dt);
-        if !body.is_empty() {
-            self.bodies.push((k, *body));
-        }
-    }
-
-    /// Combine the threads' collections into `c`: the body additions in
-    /// pair order. The visc_dt maximum does not depend on the order its
-    /// terms arrive in: a NaN term never wins `fmax`, equal non-zero floats
-    /// have the same bits, and visc_dt starts every step at +0, which a -0
-    /// term cannot displace.
-    pub fn finish<X: Real>(c: &mut Common<X>, gs: Vec<AcGlobal>) {
-        let mut bodies = Vec::new();
-        let mut problem: Option<(PairKey, usize, usize)> = None;
-        let mut n146 = 0;
-        for g in gs {
-            c.clock.visc_dt = crate::fortran::intrinsics::fmax(g.visc_dt, c.clock.visc_dt);
-            bodies.extend(g.bodies);
-            if let Some(p) = g.problem {
-                if problem.is_none_or(|q| p.0 < q.0) {
-                    problem = Some(p);
-                }
-            }
-            n146 += g.fort146.len();
-        }
-        bodies.sort_by_key(|b| b.0);
-        for (_, b) in bodies {
-            b.apply(c);
-        }
-        if let Some((_, i, j)) = problem {
-            c.riemann_problem.get_or_insert((c.clock.itime, i, j));
-        }
-        // The debugging record holds the pair's densities, which no pair
-        // term changes.
-        for _ in 0..n146 {
-            let (i, j) = (8496, 8504);
-            let rec = crate::fortran::listwrite::record(&[
-                crate::fortran::listwrite::Item::S("antes"),
-                crate::fortran::listwrite::Item::I(c.clock.itime),
-                crate::fortran::listwrite::Item::R4(c.part.rhop[i]),
-                crate::fortran::listwrite::Item::R4(c.part.rhop[j]),
-            ]);
-            c.fort146.push(rec);
         }
     }
 }
