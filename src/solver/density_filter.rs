@@ -5,6 +5,7 @@
 use super::calculations::equation_of_state;
 use super::common::{Common, Filters, Kern, Particles, Physics};
 use super::kernels::Kernel;
+use super::output::Io;
 use super::parameters::DensityFilter;
 use super::real::Real;
 use super::sweep::{terms, Col, Kinds, Pair, PairKey, PairTerms};
@@ -293,64 +294,9 @@ impl<X: Real> Sph<X> {
         mls_clear(&mut c.filter, &mut c.kern, &c.part, &c.phys);
         self.ac_MLS();
 
-        let mut i_singularMatrix_count = 0;
-        let length = 3usize;
-        // Locals of densityFilter that LU_decomposition fills in its first
-        // call and reads in the second.
-        let mut A_LU_equivalent_matrix = [[0f32; 3]; 3];
-        let mut b_input_vector = [0f32; 3];
-        let mut x_solution = [0f32; 3];
-        let mut A_MLS_inverse = [[0f32; 3]; 3];
         let nstart = self.c.filter.nstart_MLS.max(1) as usize;
-        for i in nstart..=self.c.phys.np as usize {
-            let c = &mut self.c;
-            c.filter.A_MLS[i][0][0] += c.filter.adh * c.part.pm[i] / c.part.rhop[i];
-            let A_MLS_11 = c.filter.A_MLS[i][0][0];
-            c.filter.A_MLS[i][1][0] = c.filter.A_MLS[i][0][1];
-            c.filter.A_MLS[i][2][0] = c.filter.A_MLS[i][0][2];
-            c.filter.A_MLS[i][2][1] = c.filter.A_MLS[i][1][2];
-            let A_input_matrix = c.filter.A_MLS[i];
-            let mut i_Singular = 0;
-            LU_decomposition(
-                &A_input_matrix,
-                &b_input_vector,
-                length,
-                &mut A_LU_equivalent_matrix,
-                1,
-                &mut i_Singular,
-                &mut x_solution,
-            );
-            if i_Singular > 0 {
-                if A_MLS_11 == 0.0 {
-                    self.io.log(&[Item::S("A_MLS_11.eq.0.0")])?;
-                    return Err(Error::file(
-                        "sph.out",
-                        format!(
-                            "MLS density filter: empty moment matrix for particle {} at step {}",
-                            i, self.c.clock.itime
-                        ),
-                    ));
-                }
-                i_singularMatrix_count += 1;
-                let c = &mut self.c;
-                c.filter.beta0_MLS[i] = 1.0 / A_MLS_11;
-                c.filter.beta1x_MLS[i] = 0.0;
-                c.filter.beta1z_MLS[i] = 0.0;
-            } else {
-                invert_by_columns(
-                    &A_input_matrix,
-                    &mut A_LU_equivalent_matrix,
-                    &mut b_input_vector,
-                    &mut x_solution,
-                    &mut A_MLS_inverse,
-                );
-                let c = &mut self.c;
-                c.filter.beta0_MLS[i] = A_MLS_inverse[0][0];
-                c.filter.beta1x_MLS[i] = A_MLS_inverse[1][0];
-                c.filter.beta1z_MLS[i] = A_MLS_inverse[2][0];
-            }
-        }
-        let _ = i_singularMatrix_count;
+        let c = &mut self.c;
+        mls_coefficients(&mut c.filter, &c.part, &c.phys, c.clock.itime, &mut self.io)?;
 
         let c = &mut self.c;
         c.kern.sum_wab.iter_mut().for_each(|v| *v = 0.0);
@@ -369,6 +315,77 @@ impl<X: Real> Sph<X> {
         }
         Ok(())
     }
+}
+
+/// densityFilter_MLS_2D's correction coefficients (beta0, beta1x, beta1z)
+/// of every fluid particle from its moment matrix: the inverse's first
+/// column, or for a singular matrix the Shepard weight alone; an empty
+/// matrix stops the run (the original's A_MLS_11.eq.0.0). The
+/// LU_decomposition locals are kept from particle to particle, as in the
+/// original.
+fn mls_coefficients<X: Real>(
+    filter: &mut Filters,
+    part: &Particles<X>,
+    phys: &Physics,
+    itime: i32,
+    io: &mut Io,
+) -> Result<()> {
+    let mut i_singularMatrix_count = 0;
+    let length = 3usize;
+    // Locals of densityFilter that LU_decomposition fills in its first
+    // call and reads in the second.
+    let mut A_LU_equivalent_matrix = [[0f32; 3]; 3];
+    let mut b_input_vector = [0f32; 3];
+    let mut x_solution = [0f32; 3];
+    let mut A_MLS_inverse = [[0f32; 3]; 3];
+    let nstart = filter.nstart_MLS.max(1) as usize;
+    for i in nstart..=phys.np as usize {
+        filter.A_MLS[i][0][0] += filter.adh * part.pm[i] / part.rhop[i];
+        let A_MLS_11 = filter.A_MLS[i][0][0];
+        filter.A_MLS[i][1][0] = filter.A_MLS[i][0][1];
+        filter.A_MLS[i][2][0] = filter.A_MLS[i][0][2];
+        filter.A_MLS[i][2][1] = filter.A_MLS[i][1][2];
+        let A_input_matrix = filter.A_MLS[i];
+        let mut i_Singular = 0;
+        LU_decomposition(
+            &A_input_matrix,
+            &b_input_vector,
+            length,
+            &mut A_LU_equivalent_matrix,
+            1,
+            &mut i_Singular,
+            &mut x_solution,
+        );
+        if i_Singular > 0 {
+            if A_MLS_11 == 0.0 {
+                io.log(&[Item::S("A_MLS_11.eq.0.0")])?;
+                return Err(Error::file(
+                    "sph.out",
+                    format!(
+                        "MLS density filter: empty moment matrix for particle {} at step {}",
+                        i, itime
+                    ),
+                ));
+            }
+            i_singularMatrix_count += 1;
+            filter.beta0_MLS[i] = 1.0 / A_MLS_11;
+            filter.beta1x_MLS[i] = 0.0;
+            filter.beta1z_MLS[i] = 0.0;
+        } else {
+            invert_by_columns(
+                &A_input_matrix,
+                &mut A_LU_equivalent_matrix,
+                &mut b_input_vector,
+                &mut x_solution,
+                &mut A_MLS_inverse,
+            );
+            filter.beta0_MLS[i] = A_MLS_inverse[0][0];
+            filter.beta1x_MLS[i] = A_MLS_inverse[1][0];
+            filter.beta1z_MLS[i] = A_MLS_inverse[2][0];
+        }
+    }
+    let _ = i_singularMatrix_count;
+    Ok(())
 }
 
 /// densityFilter_MLS_2D's start: the fluid's volumes, its sums and moment

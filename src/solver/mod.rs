@@ -46,6 +46,7 @@ pub mod output;
 pub mod parameters;
 pub mod particle_interaction;
 pub mod real;
+pub mod routines;
 pub mod sweep;
 
 use crate::error::{Error, Result};
@@ -194,21 +195,7 @@ impl<X: Real> Sph<X> {
             };
 
             let time_before = self.c.clock.time;
-            // A fixed step is known before it is taken; a variable one once
-            // the step has computed it (before anything of it is written).
-            if self.c.clock.ivar_dt == 0 {
-                health::check_first_step(
-                    &self.c.clock,
-                    &self.indat_reals,
-                    self.c.clock.time + self.c.clock.dt,
-                )?;
-            }
-            self.step()?;
-            health::check_first_step(
-                &self.c.clock,
-                &self.indat_reals,
-                self.c.clock.time + self.c.clock.dt,
-            )?;
+            self.step_checked()?;
 
             self.c.clock.itime += 1;
             self.c.clock.time += self.c.clock.dt;
@@ -257,6 +244,26 @@ impl<X: Real> Sph<X> {
         }
         *main_loop = checkpoint::LoopState { tdetail, ngrabdet };
         Ok(())
+    }
+
+    /// One step, refused when its first time step is one the run cannot
+    /// take (`health::check_first_step`): a fixed step is known before it
+    /// is taken, a variable one once the step has computed it (before
+    /// anything of it is written).
+    fn step_checked(&mut self) -> Result<()> {
+        if self.c.clock.ivar_dt == 0 {
+            health::check_first_step(
+                &self.c.clock,
+                &self.indat_reals,
+                self.c.clock.time + self.c.clock.dt,
+            )?;
+        }
+        self.step()?;
+        health::check_first_step(
+            &self.c.clock,
+            &self.indat_reals,
+            self.c.clock.time + self.c.clock.dt,
+        )
     }
 
     /// The main loop after a step: a frame (PART_nnnn, and VORT_nnnn with

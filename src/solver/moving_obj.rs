@@ -317,6 +317,45 @@ pub fn movingWedge<X: Real>(
     }
 }
 
+/// Boundary particle i's position and the points before and after it
+/// along its chain, (xp_previous, zp_previous, xp_next, zp_next): its two
+/// neighbours, or at an end of the chain (i its own neighbour) the other
+/// neighbour mirrored through i.
+#[inline]
+fn chain_neighbours<X: Real>(
+    bp: &BoundaryNormals,
+    part: &Particles<X>,
+    i: usize,
+) -> (f32, f32, [f32; 4]) {
+    let xp_i = part.xp[i].r4();
+    let zp_i = part.zp[i].r4();
+    let iminus1_neighbour = bp.iBP_Pointer_Info[i][2] as usize;
+    let iplus1_neighbour = bp.iBP_Pointer_Info[i][3] as usize;
+    let xp_BP_iminus1 = part.xp[iminus1_neighbour].r4();
+    let zp_BP_iminus1 = part.zp[iminus1_neighbour].r4();
+    let xp_BP_iplus1 = part.xp[iplus1_neighbour].r4();
+    let zp_BP_iplus1 = part.zp[iplus1_neighbour].r4();
+
+    let (xp_previous, zp_previous, xp_next, zp_next);
+    if i == iminus1_neighbour {
+        xp_previous = xp_i - (xp_BP_iplus1 - xp_i);
+        zp_previous = zp_i - (zp_BP_iplus1 - zp_i);
+        xp_next = xp_BP_iplus1;
+        zp_next = zp_BP_iplus1;
+    } else if i == iplus1_neighbour {
+        xp_previous = xp_BP_iminus1;
+        zp_previous = zp_BP_iminus1;
+        xp_next = xp_i + (xp_i - xp_BP_iminus1);
+        zp_next = zp_i + (zp_i - zp_BP_iminus1);
+    } else {
+        xp_previous = xp_BP_iminus1;
+        zp_previous = zp_BP_iminus1;
+        xp_next = xp_BP_iplus1;
+        zp_next = zp_BP_iplus1;
+    }
+    (xp_i, zp_i, [xp_previous, zp_previous, xp_next, zp_next])
+}
+
 /// Port of updateNormals_2D: normals, tangents and spacings of boundary
 /// particles i_start..=i_stop from their neighbours.
 pub fn updateNormals_2D<X: Real>(
@@ -329,32 +368,8 @@ pub fn updateNormals_2D<X: Real>(
     i_stop: i32,
 ) {
     for i in i_start.max(1) as usize..=i_stop.max(0) as usize {
-        let xp_i = part.xp[i].r4();
-        let zp_i = part.zp[i].r4();
-        let iminus1_neighbour = bp.iBP_Pointer_Info[i][2] as usize;
-        let iplus1_neighbour = bp.iBP_Pointer_Info[i][3] as usize;
-        let xp_BP_iminus1 = part.xp[iminus1_neighbour].r4();
-        let zp_BP_iminus1 = part.zp[iminus1_neighbour].r4();
-        let xp_BP_iplus1 = part.xp[iplus1_neighbour].r4();
-        let zp_BP_iplus1 = part.zp[iplus1_neighbour].r4();
-
-        let (xp_previous, zp_previous, xp_next, zp_next);
-        if i == iminus1_neighbour {
-            xp_previous = xp_i - (xp_BP_iplus1 - xp_i);
-            zp_previous = zp_i - (zp_BP_iplus1 - zp_i);
-            xp_next = xp_BP_iplus1;
-            zp_next = zp_BP_iplus1;
-        } else if i == iplus1_neighbour {
-            xp_previous = xp_BP_iminus1;
-            zp_previous = zp_BP_iminus1;
-            xp_next = xp_i + (xp_i - xp_BP_iminus1);
-            zp_next = zp_i + (zp_i - zp_BP_iminus1);
-        } else {
-            xp_previous = xp_BP_iminus1;
-            zp_previous = zp_BP_iminus1;
-            xp_next = xp_BP_iplus1;
-            zp_next = zp_BP_iplus1;
-        }
+        let (xp_i, zp_i, [xp_previous, zp_previous, xp_next, zp_next]) =
+            chain_neighbours(bp, part, i);
 
         let mut dxn_forward = xp_next - xp_i;
         let dzn_forward = zp_next - zp_i;

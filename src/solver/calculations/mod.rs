@@ -9,8 +9,7 @@ use super::common::{BoundaryNormals, Cells, Clock, Common, Moving, Particles, Ph
 use super::output::Io;
 use super::parameters::{Boundary, EquationOfState};
 use super::real::Real;
-use super::sweep::Par;
-use super::Sph;
+use super::sweep::par::Par;
 use crate::error::{Error, Result};
 use crate::fortran::edit;
 use crate::fortran::intrinsics::{fmax, fmin, int32, powc32, powi_rt32, powr32};
@@ -126,51 +125,22 @@ pub fn nstart_VTS(bc: Boundary, bp: &BoundaryNormals, phys: &Physics) -> i32 {
     }
 }
 
-impl<X: Real> Sph<X> {
-    /// `call correct`: correct_Conservative_2D in the conservative formulation,
-    /// else correct_SPS_2D with the SPS viscosity, else correct_2D.
-    pub fn correct(&mut self) {
-        if self.opt.conservative {
-            let c = &mut self.c;
-            super::marching_conservative::correct_Conservative(
-                &mut c.part,
-                &c.filter,
-                &c.cons,
-                &c.phys,
-                &c.cells,
-            );
-        } else if self.opt.viscosity == super::parameters::ViscosityKind::LaminarSps {
-            let c = &mut self.c;
-            correct_SPS(&mut c.part, &mut c.visc, &c.phys, &c.cells, &self.par);
-        } else {
-            let c = &mut self.c;
-            correct_2D(&mut c.part, &c.phys, &c.cells, &self.par);
-        }
-    }
-
-    /// Port of variable_time_step_2D (Monaghan 1989; Monaghan & Kos 1999):
-    /// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
-    pub fn variable_time_step(&mut self) {
-        if self.opt.conservative {
-            return super::marching_conservative::variable_time_step_Conservative(
-                &mut self.c,
-                self.opt.bc,
-            );
-        }
-        let nstart_VTS = nstart_VTS(self.opt.bc, &self.c.bp, &self.c.phys);
-        variable_time_step_with(
-            &mut self.c,
-            nstart_VTS,
-            |c, i| (c.part.ax[i] * c.part.ax[i] + c.part.az[i] * c.part.az[i]).sqrt(),
-            |c, i| (powc32(c.part.ax[i], 2) + powc32(c.part.az[i], 2)).sqrt() / c.part.pm[i],
-            |c, k| {
-                powr32(
-                    powc32(c.part.ax[k] + c.phys.grx, 2) + powc32(c.part.az[k] + c.phys.grz, 2),
-                    0.25,
-                )
-            },
-        );
-    }
+/// Port of variable_time_step_2D (Monaghan 1989; Monaghan & Kos 1999):
+/// sets dt_1 (force), dt_2 (sound speed and viscosity), dt_new.
+pub fn variable_time_step_2D<X: Real>(c: &mut Common<X>, bc: Boundary) {
+    let nstart_VTS = nstart_VTS(bc, &c.bp, &c.phys);
+    variable_time_step_with(
+        c,
+        nstart_VTS,
+        |c, i| (c.part.ax[i] * c.part.ax[i] + c.part.az[i] * c.part.az[i]).sqrt(),
+        |c, i| (powc32(c.part.ax[i], 2) + powc32(c.part.az[i], 2)).sqrt() / c.part.pm[i],
+        |c, k| {
+            powr32(
+                powc32(c.part.ax[k] + c.phys.grx, 2) + powc32(c.part.az[k] + c.phys.grz, 2),
+                0.25,
+            )
+        },
+    );
 }
 
 /// The body of variable_time_step_2D and variable_time_step_Conservative_2D,

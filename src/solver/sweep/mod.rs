@@ -39,7 +39,7 @@ use super::real::Real;
 use rayon::prelude::*;
 use std::sync::Arc;
 
-mod par;
+pub mod par;
 
 use pairs::*;
 pub use par::Par;
