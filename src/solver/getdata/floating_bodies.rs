@@ -37,8 +37,10 @@ impl<X: Real> Sph<X> {
     /// read_moving_objects, the floating-body file: each body's mass, inertia, size, motion and particles; then the moving-objects summary.
     #[allow(non_snake_case)]
     pub(super) fn read_floating_bodies_file(&mut self, MovingObjectsFile: &str) -> Result<()> {
-        let mut r =
-            crate::inputs::Reader::new(self.open_input(MovingObjectsFile)?, File::FloatingBodies);
+        let mut r = crate::inputs::Reader::new(
+            open_input(&self.io, MovingObjectsFile)?,
+            File::FloatingBodies,
+        );
         let c = &mut self.c;
         r.read(
             &mut [Slot::I(&mut c.rigid.iopt_FloatingBodies)],
@@ -100,7 +102,7 @@ impl<X: Real> Sph<X> {
         }
         self.opt.floating_bodies = self.c.rigid.iopt_FloatingBodies == 1;
 
-        self.moving_objects_summary()
+        moving_objects::moving_objects_summary(&mut self.io, &mut self.c.moving, &self.c.rigid)
     }
 
     /// read_floating_bodies_file, one body's record k: its mass, inertia,

@@ -20,17 +20,18 @@ mod kernel;
 mod moving_objects;
 mod particles;
 
-impl<X: Real> Sph<X> {
-    fn open_input(&self, name: &str) -> Result<ListReader> {
-        let p = self.io.dir.join(name);
-        let bytes = std::fs::read(&p)
-            .map_err(|e| Error::file(name, format!("cannot open input file: {}", e)))?;
-        Ok(ListReader::new(name, &String::from_utf8_lossy(&bytes)))
-    }
+/// An input file of the case folder, for list-directed reading.
+fn open_input(io: &Io, name: &str) -> Result<ListReader> {
+    let p = io.dir.join(name);
+    let bytes = std::fs::read(&p)
+        .map_err(|e| Error::file(name, format!("cannot open input file: {}", e)))?;
+    Ok(ListReader::new(name, &String::from_utf8_lossy(&bytes)))
+}
 
+impl<X: Real> Sph<X> {
     /// Port of getdata.
     pub fn getdata(&mut self) -> Result<()> {
-        let mut r = self.open_input("INDAT")?;
+        let mut r = open_input(&self.io, "INDAT")?;
         {
             let c = &mut self.c;
             #[rustfmt::skip]

@@ -259,7 +259,7 @@ impl<X: Real> Sph<X> {
 
     /// NORMALS.init of the repulsive-force boundary (iBC = 1).
     pub(super) fn read_normals(&mut self, name: &str) -> Result<()> {
-        let mut r = self.open_input(name)?;
+        let mut r = open_input(&self.io, name)?;
         for i in 1..=self.c.phys.nb as usize {
             let c = &mut self.c;
             let [a, b, cc, d] = &mut c.bp.iBP_Pointer_Info[i];
