@@ -833,3 +833,162 @@ fn the_kernel_is_a_numerics_key() {
     );
     common::cleanup(&d);
 }
+
+/// `[structure] kind = "wall"`: a plain vertical wall, the preset that
+/// sets the toe's three lengths and the platform's length to 0 and keeps
+/// the platform level as the wall's top; with no `[[transducer]]` written
+/// the default list keeps its wall transducers only. The same description
+/// with the four zeros written out and the default kind builds the same
+/// particles.
+#[test]
+fn the_wall_kind_is_a_plain_wall_without_toe_or_platform() {
+    let f = flume::parse("w.toml", "[structure]\nkind = \"wall\"\n").unwrap();
+    let s = &f.structure;
+    assert_eq!(s.kind, flume::STRUCTURE_WALL);
+    assert_eq!(
+        (s.toe_length, s.toe_height, s.toe_crest, s.platform_length),
+        (0.0, 0.0, 0.0, 0.0)
+    );
+    assert_eq!(s.platform_level, flume::Structure::default().platform_level);
+    assert_eq!(s.thickness, flume::Structure::default().thickness);
+    assert_eq!(f.transducer.len(), 10, "the ten default wall transducers");
+    assert!(f.transducer.iter().all(|t| t.on == "wall"));
+    // a written zero is accepted; written transducers are kept as written
+    let f = flume::parse(
+        "w.toml",
+        "[structure]\nkind = \"wall\"\ntoe_height = 0.0\nplatform_level = 0.7\n\
+         [[transducer]]\nname = \"W1\"\non = \"wall\"\nlevel = 0.0\ndiameter = 0.01\n\
+         [[transducer]]\nname = \"W2\"\non = \"wall\"\nlevel = 0.7\ndiameter = 0.01\n",
+    )
+    .unwrap();
+    assert_eq!(f.structure.platform_level, 0.7);
+    assert_eq!(f.transducer.len(), 2);
+    // the default is the thesis's structure
+    assert_eq!(Flume::default().structure.kind, flume::STRUCTURE_AAU);
+
+    // built: the same particles as the four zeros written out
+    let d = common::fresh_dir("flume-wall");
+    let base = "dx = 0.04\ntmax = 0.04\nout = 0.04\n[paddle]\ndistance = 3.0\n\
+                regular = { height = 0.06, period = 2.0, ramp = 2.0 }\n\
+                [[gauge]]\nname = \"G\"\nposition = 1.0\n\
+                [[transducer]]\nname = \"W\"\non = \"wall\"\nlevel = 0.0\ndiameter = 0.01\n";
+    let preset = format!("{base}[structure]\nkind = \"wall\"\nplatform_level = 0.6\n");
+    let zeros = format!(
+        "{base}[structure]\ntoe_length = 0.0\ntoe_height = 0.0\ntoe_crest = 0.0\n\
+         platform_length = 0.0\nplatform_level = 0.6\n"
+    );
+    for (name, text) in [("preset", &preset), ("zeros", &zeros)] {
+        std::fs::write(d.join(format!("{name}.toml")), text).unwrap();
+        let out = sphysics(&["flume", "build", &format!("{name}.toml"), name], &d);
+        assert!(out.status.success(), "{name}: {:?}", out);
+    }
+    let ipart = |n: &str| std::fs::read_to_string(d.join(n).join("IPART")).unwrap();
+    assert_eq!(ipart("preset"), ipart("zeros"));
+    let case = d.join("preset");
+    let f = flume::parse("preset.toml", &preset).unwrap();
+    let geo = flume::geometry(&f, f.paddle.x);
+    let indat = std::fs::read_to_string(case.join("INDAT")).unwrap();
+    let nbf: usize = indat.lines().nth(27).unwrap().trim().parse().unwrap();
+    let (_, xz) = frame_xz(&case, "IPART");
+    let fixed = &xz[..nbf];
+    let eps = 1e-6;
+    // the wall's face: one particle a spacing from the bed up to its top
+    let face: Vec<f64> = fixed
+        .iter()
+        .filter(|p| (p.0 - geo.x_wall).abs() < eps && p.1 > -eps && p.1 < 0.6 - eps)
+        .map(|p| p.1)
+        .collect();
+    assert_eq!(face.len(), 15, "{face:?}");
+    for (k, z) in face.iter().enumerate() {
+        assert!(
+            (z - 0.04 * k as f64).abs() < eps,
+            "face particle {k} at z = {z}"
+        );
+    }
+    // nothing of the structure stands in the water: every fixed particle
+    // above the bed is at or behind the wall's face
+    for p in fixed {
+        assert!(
+            p.1 < eps || p.0 > geo.x_wall - eps || p.0 < geo.x_paddle + eps,
+            "a boundary particle in the water at {p:?}"
+        );
+    }
+    // no two boundary particles on top of each other (the cap of a plain
+    // wall has no rows of its own that would run down onto the face)
+    for (i, p) in fixed.iter().enumerate() {
+        for q in &fixed[i + 1..] {
+            let r = (p.0 - q.0).hypot(p.1 - q.1);
+            assert!(
+                r > 0.2 * 0.04,
+                "boundary particles {r} m apart at {p:?}, {q:?}"
+            );
+        }
+    }
+    // the wall's foot: the square behind the wall and under the bed holds
+    // the rows' staggered lattice (6 rows at this h: 21 particles)
+    let foot = fixed
+        .iter()
+        .filter(|p| p.0 > geo.x_wall - eps && p.1 < -eps)
+        .count();
+    assert_eq!(foot, 21);
+    // the water reaches the wall (half a spacing off its face) on a flat bed
+    let water = &xz[nb_of(&indat)..];
+    let last = water.iter().map(|p| p.0).fold(f64::MIN, f64::max);
+    assert!(
+        (geo.x_wall - last - 0.04).abs() < 0.5 * 0.04,
+        "last water x {last}"
+    );
+    let lowest = water.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+    assert!((lowest - 0.04).abs() < eps, "bottom water row at {lowest}");
+    // transducers at the bed and at the wall's top are on the wall
+    let probes = std::fs::read_to_string(case.join(flume::PROBES_FILE)).unwrap();
+    assert!(probes.contains("normal = [-1.0, 0.0]"), "{probes}");
+    common::cleanup(&d);
+}
+
+/// INDAT's total boundary count (line 27).
+fn nb_of(indat: &str) -> usize {
+    indat.lines().nth(26).unwrap().trim().parse().unwrap()
+}
+
+/// A `kind` that is not a structure, a toe or platform length with the
+/// plain wall, and a platform transducer on it are refused with the key,
+/// the value and the line.
+#[test]
+fn a_bad_structure_kind_is_refused_with_key_and_value() {
+    let cases: Vec<(&str, usize, &[&str])> = vec![
+        (
+            "dx = 0.02\n[structure]\nkind = \"tower\"\n",
+            3,
+            &["structure.kind = \"tower\"", "\"aau\"", "\"wall\""],
+        ),
+        (
+            "[structure]\nkind = \"wall\"\ntoe_length = 0.3\n",
+            3,
+            &["structure.toe_length = 0.3", "kind = \"wall\"", "no toe"],
+        ),
+        (
+            "[structure]\nplatform_length = 0.2\nkind = \"wall\"\n",
+            2,
+            &["structure.platform_length = 0.2", "kind = \"wall\""],
+        ),
+        (
+            "[structure]\nkind = \"wall\"\n[[transducer]]\nname = \"Q\"\non = \"platform\"\n\
+             distance = 0.0\ndiameter = 0.01\n",
+            5,
+            &["transducer Q", "on = \"platform\"", "kind = \"wall\""],
+        ),
+    ];
+    for (text, line, want) in cases {
+        let e = flume::parse("bad.toml", text).unwrap_err();
+        assert_eq!(e.file, "bad.toml");
+        assert_eq!(e.line, Some(line), "{text}: {e}");
+        for w in want {
+            assert!(
+                e.message.contains(w),
+                "{text}: expected {w:?} in {}",
+                e.message
+            );
+        }
+    }
+}

@@ -117,6 +117,33 @@ impl Flume {
     /// check_text: the structure's dimensions against each other, the paddle's distance and the depth.
     pub(super) fn check_structure(&self, p: &Place) -> Result<()> {
         let s = &self.structure;
+        if s.kind != STRUCTURE_AAU && s.kind != STRUCTURE_WALL {
+            return Err(p.locate(
+                "structure.kind",
+                format!(
+                    "structure.kind = {:?} is not valid: it must be \"{}\" (the thesis's toe, \
+                     wall and platform) or \"{}\" (a plain vertical wall up to \
+                     structure.platform_level, no toe, no platform)",
+                    s.kind, STRUCTURE_AAU, STRUCTURE_WALL
+                ),
+            ));
+        }
+        if s.kind == STRUCTURE_WALL {
+            for (key, v) in s.wall_zero_values() {
+                if v != 0.0 {
+                    let what = format!("structure.{}", key);
+                    return p.bad(
+                        &what,
+                        v,
+                        &format!(
+                            "structure.kind = \"{}\" is a plain wall (no toe, no \
+                             platform): leave {} out (or write 0)",
+                            STRUCTURE_WALL, key
+                        ),
+                    );
+                }
+            }
+        }
         for (what, v) in [
             ("dx", self.dx),
             ("depth", self.depth),
@@ -316,6 +343,16 @@ impl Flume {
                          (structure.toe_height = {}) up to the platform \
                          (structure.platform_level = {})",
                         t.level, s.toe_height, s.platform_level
+                    ),
+                );
+            }
+            if t.on == "platform" && s.kind == STRUCTURE_WALL {
+                return bad_t(
+                    "on",
+                    format!(
+                        "on = \"platform\" needs a platform, and structure.kind = \"{}\" \
+                         has none: put it on the wall",
+                        STRUCTURE_WALL
                     ),
                 );
             }

@@ -38,6 +38,8 @@ distance = {pd:?}   # paddle to wall ("approximately 17 m")
 top = {pt:?}         # height of the paddle: no water spills behind it (inferred)
 
 [structure]
+kind = "{kind}"           # "aau": the thesis's toe, wall and platform; "wall": a plain vertical
+                       # wall from the bed to platform_level (toe and platform lengths 0)
 toe_length = {tl:?}       # the toe of pebbles (stones about 20 mm)
 toe_height = {th:?}       # inferred
 toe_crest = {tc:?}        # flat top of the toe in front of the wall (inferred)
@@ -105,6 +107,7 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         px = p.x,
         pd = p.distance,
         pt = p.top,
+        kind = s.kind,
         tl = s.toe_length,
         th = s.toe_height,
         tc = s.toe_crest,

@@ -276,10 +276,16 @@ pub struct Regular {
 }
 
 /// The structure: pebble toe, vertical wall and the platform reaching out
-/// from the top of the wall toward the paddle.
+/// from the top of the wall toward the paddle; or, with `kind = "wall"`, the
+/// wall alone.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Structure {
+    /// Which structure: [`STRUCTURE_AAU`] (the thesis's toe, wall and
+    /// platform, the default) or [`STRUCTURE_WALL`] (a plain vertical wall
+    /// from the bed up to `platform_level`: no toe, no platform; the four
+    /// toe and platform lengths are 0, and a non-zero one is refused).
+    pub kind: String,
     /// Length of the toe of pebbles along the bed, m (seed: 0.30).
     pub toe_length: f64,
     /// Height of the toe, m (inferred).
@@ -293,6 +299,23 @@ pub struct Structure {
     pub platform_length: f64,
     /// Thickness of the wall and the platform, m (seed: 20 mm plywood).
     pub thickness: f64,
+}
+
+/// `[structure] kind` of the thesis's structure: toe, wall and platform.
+pub const STRUCTURE_AAU: &str = "aau";
+/// `[structure] kind` of a plain vertical wall: no toe, no platform.
+pub const STRUCTURE_WALL: &str = "wall";
+
+impl Structure {
+    /// The four lengths a plain wall has none of, by key.
+    pub fn wall_zero_values(&self) -> [(&'static str, f64); 4] {
+        [
+            ("toe_length", self.toe_length),
+            ("toe_height", self.toe_height),
+            ("toe_crest", self.toe_crest),
+            ("platform_length", self.platform_length),
+        ]
+    }
 }
 
 /// A wave gauge.
@@ -375,6 +398,7 @@ impl Default for Regular {
 impl Default for Structure {
     fn default() -> Self {
         Structure {
+            kind: STRUCTURE_AAU.to_string(),
             toe_length: 0.30,
             toe_height: 0.10,
             toe_crest: 0.10,
@@ -439,11 +463,45 @@ pub fn default_transducers() -> Vec<Transducer> {
 pub fn parse(name: &str, text: &str) -> Result<Flume> {
     let mut f: Flume = toml::from_str(text).map_err(|e| Error::toml(name, text, &e))?;
     f.numerics.settle_defaults(text);
+    f.settle_structure(text);
     f.check_text(name, Some(text))?;
     Ok(f)
 }
 
 impl Flume {
+    /// The preset of `[structure] kind = "wall"` for a description parsed
+    /// from `text`: the toe and platform lengths it does not write become 0
+    /// (one it writes keeps its value, and [`Flume::check`] refuses it
+    /// unless it is 0), and where it writes no `[[transducer]]` the default
+    /// list keeps only its wall transducers (the platform ones have no
+    /// platform to sit on).
+    fn settle_structure(&mut self, text: &str) {
+        if self.structure.kind != STRUCTURE_WALL {
+            return;
+        }
+        let table = text.parse::<toml::Table>().ok();
+        let written = |key: &str| {
+            table
+                .as_ref()
+                .and_then(|t| t.get("structure").and_then(|s| s.get(key)))
+                .is_some()
+        };
+        let s = &mut self.structure;
+        for (key, v) in [
+            ("toe_length", &mut s.toe_length),
+            ("toe_height", &mut s.toe_height),
+            ("toe_crest", &mut s.toe_crest),
+            ("platform_length", &mut s.platform_length),
+        ] {
+            if !written(key) {
+                *v = 0.0;
+            }
+        }
+        if !table.as_ref().is_some_and(|t| t.contains_key("transducer")) {
+            self.transducer.retain(|t| t.on == "wall");
+        }
+    }
+
     /// The regular waves the paddle makes: the ones given, or the default
     /// when no series is given either.
     pub fn regular(&self) -> Option<Regular> {

@@ -343,9 +343,47 @@ impl Gen {
     /// up to the platform, the platform's underside out from the wall, its
     /// seaward edge and its top back over the wall, where the domain ends so
     /// that water going over the wall leaves the computation).
+    ///
+    /// Without a platform (`platform_length` 0: a plain wall) the top is
+    /// only the wall's cap, one thickness wide, and it takes no rows behind
+    /// it: they would run down through the wall's own rows onto its face
+    /// (at dx = 0.02 exactly onto its three top particles, doubling them;
+    /// at dx = 0.04 between them), and the rows behind the wall and the
+    /// edge already fill the cap from below. The thesis's structure (a
+    /// platform) is built as before.
+    ///
+    /// A wall standing on the bed itself (no toe) gets its foot filled: the
+    /// bed's rows run under the water up to the wall's face and the wall's
+    /// rows behind it down to the bed, which leaves the square behind both
+    /// (behind the wall, under the bed) empty, a gap in the boundary within
+    /// the kernel's reach of the water in the corner. The fill is the rows'
+    /// own lattice (half a spacing, staggered) continued into that square.
+    /// (Measured, the standing wave of scripts/standing_wave.sh at
+    /// dx = 0.02: the pressure amplitude 0.05 m above the bed 2.5 % higher
+    /// with it, the others within 1 %, the readings at rest the same.) The
+    /// thesis's structure (a toe) is built as before.
     pub fn Boundaries_right_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
+        if self.c.normals.iBC == 2 && geo.toe_length == 0.0 && geo.toe_height == 0.0 {
+            let (hx, hz) = (
+                0.5 * self.c.domain.dpx as f64,
+                0.5 * self.c.domain.dpz as f64,
+            );
+            let r = geo.rows_behind as i64;
+            for a in 0..=r {
+                for b in 1..=r {
+                    if (a + b) % 2 == 0 {
+                        self.place_at_rest(nn, geo.x_wall + a as f64 * hx, 0.0, -(b as f64) * hz);
+                    }
+                }
+            }
+        }
         for (k, piece) in geo.pieces().into_iter().enumerate().skip(4) {
-            self.flume_piece(nn, piece, k == 7, geo.rows_behind);
+            let rows = if k == 7 && geo.platform_length == 0.0 {
+                0
+            } else {
+                geo.rows_behind
+            };
+            self.flume_piece(nn, piece, k == 7, rows);
         }
     }
 
