@@ -114,8 +114,9 @@ impl Flume {
         Ok(())
     }
 
-    /// check_text: the structure's dimensions against each other, the paddle's distance and the depth.
-    pub(super) fn check_structure(&self, p: &Place) -> Result<()> {
+    /// check_text: the structure's kind, and for a plain wall no toe or
+    /// platform written beside it.
+    fn check_structure_kind(&self, p: &Place) -> Result<()> {
         let s = &self.structure;
         if s.kind != STRUCTURE_AAU && s.kind != STRUCTURE_WALL {
             return Err(p.locate(
@@ -144,6 +145,13 @@ impl Flume {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// check_text: the structure's dimensions against each other, the paddle's distance and the depth.
+    pub(super) fn check_structure(&self, p: &Place) -> Result<()> {
+        let s = &self.structure;
+        self.check_structure_kind(p)?;
         for (what, v) in [
             ("dx", self.dx),
             ("depth", self.depth),
