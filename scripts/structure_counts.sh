@@ -2,8 +2,9 @@
 # The structure figures the architecture issue asks for, measured from the
 # source tree (not part of `cargo test`): the public struct with the most
 # public fields, the functions longer than 80 lines, the files longer than
-# 600 lines, the faithful solver modules that import fast mode, and the
-# README's length. Functions are counted from their `fn` line to the line
+# 600 lines, the faithful solver modules that import fast mode, the solver
+# methods that take the whole state (`&mut self` in an `impl Sph`), the
+# free functions that take it whole (`&mut Common`), and the README's length. Functions are counted from their `fn` line to the line
 # that closes them at the same indentation (rustfmt's layout).
 #
 # usage: scripts/structure_counts.sh [--list]   (--list names every function and file)
@@ -44,6 +45,31 @@ for p in files:
             if j - i + 1 > 80:
                 long_fns.append((j - i + 1, p, m.group(7)))
         i += 1
+
+# Methods of the solver (`impl ... Sph<X>` blocks) that take `&mut self`,
+# i.e. the whole state, and free functions that take `&mut Common<X>` whole
+# (the pair sweeps' take/restore/finish hooks left out: they hand the state
+# to the sweep by design).
+sph_mut = []         # (file, name)
+common_mut = []      # (file, name)
+for p in files:
+    lines = open(p, encoding="utf-8").read().split("\n")
+    depth, in_sph = 0, False
+    for l in lines:
+        if not in_sph and re.match(r"^impl(<[^>]*>)?\s+(crate::solver::)?Sph<", l):
+            in_sph, depth = True, 0
+        if in_sph:
+            m = re.search(r"fn (\w+)\s*(<[^>]*>)?\(\s*&mut self", l)
+            if m and depth == 1:
+                sph_mut.append((p, m.group(1)))
+            depth += l.count("{") - l.count("}")
+            if depth <= 0 and "}" in l:
+                in_sph = False
+    if not p.startswith("src/solver/common/"):
+        text = open(p, encoding="utf-8").read()
+        for m in re.finditer(r"fn (\w+)\s*(<[^(]*?>)?\(([^)]*)\)", text):
+            if m.group(1) not in ("take", "restore", "finish") and "&mut Common<" in m.group(3):
+                common_mut.append((p, m.group(1)))
 
 faithful_fast = []
 for p in files:
@@ -132,6 +158,9 @@ print(f"files over 600 lines: {len(long_files)}"
       + (f" (longest {long_files[0][1]}, {long_files[0][0]} lines)" if long_files else ""))
 print(f"faithful solver modules that name fast mode: {len(faithful_fast)}")
 print(f"import circles (groups of modules that import each other): {len(sccs)}")
+print(f"solver methods taking the whole state (&mut self on Sph): {len(sph_mut)}"
+      f" in {len(set(p for p, _ in sph_mut))} files;"
+      f" free functions taking &mut Common: {len(common_mut)}")
 print(f"README lines: {readme}")
 if listing:
     print("\nfunctions over 80 lines:")
@@ -143,6 +172,12 @@ if listing:
     print("\nfaithful solver modules that name fast mode:")
     for p in faithful_fast:
         print(f"  {p}")
+    print("\nsolver methods taking the whole state:")
+    for p, n in sph_mut:
+        print(f"  {p}  {n}")
+    print("\nfree functions taking &mut Common:")
+    for p, n in common_mut:
+        print(f"  {p}  {n}")
     print("\nimport circles:")
     for c in sccs:
         print("  " + " <-> ".join(c))
