@@ -131,7 +131,11 @@ print(f"designed H = {H} m, T = {T} s, depth {h} m, dx = {dx} m; L = {L:.4f} m, 
 print(f"{np_} particles; run {wall:.0f} s wall, {user + sys_:.0f} s CPU")
 print(f"window {t0:.2f} - {t1:.2f} s")
 print(f"sphysics reflect: Hi = {hi:.4f} m, Hr = {hr:.4f} m, Kr = {kr:.3f}  (bound: Kr >= 0.9)")
-print("transducer,z_m,mean_Pa,first_harmonic_Pa,half_peak_to_peak_Pa,linear_Pa,ratio")
+# linear_Pa is the issue's theory, full reflection (a standing wave of
+# height 2 Hi); linear_partial_Pa the same for the reflection measured,
+# a wall amplitude of (Hi + Hr) / 2, for information.
+print("transducer,z_m,mean_Pa,first_harmonic_Pa,half_peak_to_peak_Pa,linear_Pa,ratio,"
+      "linear_partial_Pa,ratio_partial")
 for j, n in enumerate(names):
     z = -float(n[1:])
     series = [(r[0], r[j + 1]) for r in data]
@@ -139,7 +143,10 @@ for j, n in enumerate(names):
     mean = sum(p) / len(p)
     a1 = 0.5 * h1(series, w)
     hpp = 0.5 * (max(p) - min(p))
-    lin = rho * g * hi * math.cosh(k * (h + z)) / math.cosh(k * h)
+    depth_factor = math.cosh(k * (h + z)) / math.cosh(k * h)
+    lin = rho * g * hi * depth_factor
+    part = rho * g * 0.5 * (hi + hr) * depth_factor
     note = "  (emerges in troughs: linear theory does not hold)" if lin > rho * g * -z else ""
-    print(f"{n},{z:.2f},{mean:.1f},{a1:.1f},{hpp:.1f},{lin:.1f},{a1 / lin:.3f}{note}")
+    print(f"{n},{z:.2f},{mean:.1f},{a1:.1f},{hpp:.1f},{lin:.1f},{a1 / lin:.3f},"
+          f"{part:.1f},{a1 / part:.3f}{note}")
 EOF
