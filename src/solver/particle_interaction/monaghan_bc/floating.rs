@@ -110,10 +110,7 @@ fn body_i_friction<X: Real>(
 /// sliding faces.
 pub struct FloatingBodies;
 impl MonaghanBc for FloatingBodies {
-    // Not inlined: the wall routines do not depend on the kernel or the
-    // viscosity, so one copy per position type serves every pair loop
-    // (inlining them into each loop multiplied the build time).
-    #[inline(never)]
+    #[inline(never)] // see MonaghanBc
     fn bc<X: Real>(
         c: &Common<X>,
         fr: &mut BodyOps,
@@ -285,10 +282,7 @@ pub(super) fn corner_partner<X: Real>(
 /// fluid particles get the angular-momentum correction.
 pub struct FloatingBodiesAngMom;
 impl MonaghanBc for FloatingBodiesAngMom {
-    // Not inlined: the wall routines do not depend on the kernel or the
-    // viscosity, so one copy per position type serves every pair loop
-    // (inlining them into each loop multiplied the build time).
-    #[inline(never)]
+    #[inline(never)] // see MonaghanBc
     fn bc<X: Real>(
         c: &Common<X>,
         fr: &mut BodyOps,
@@ -302,7 +296,7 @@ impl MonaghanBc for FloatingBodiesAngMom {
         let nb = c.phys.nb as usize;
         let nbp1 = c.phys.nbp1 as usize;
         let (pdot3, xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
-        let xpp = off_the_edge(c, jjp, xpp, deltappt);
+        let xpp = off_the_edge(c, jjp, xpp, deltappt, (0.999, 0.001));
         let Prx = xpp.abs() / deltappt;
         let q = wall_q(c, pdot3);
         if !(q < 1.0 && ((iip > nb && pdot3 > 0.0) || iip < nbp1)) {
@@ -346,31 +340,6 @@ impl MonaghanBc for FloatingBodiesAngMom {
         }
         (fxbp, fzbp)
     }
-}
-
-/// The projection xpp of iip on the wall moved a thousandth off the ends
-/// of jjp's segment (inward just past the end, outward from its middle),
-/// to the side gravity points along the wall.
-#[inline(always)]
-fn off_the_edge<X: Real>(c: &Common<X>, jjp: usize, mut xpp: f32, deltappt: f32) -> f32 {
-    let g_dot_t = c.phys.grx * c.bp.xtb[jjp] + c.phys.grz * c.bp.ztb[jjp];
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    if !(xpp.abs() < deltappt) {
-        if g_dot_t > 0.0 {
-            if xpp > 0.0 {
-                xpp *= 0.999;
-            }
-        } else if xpp < 0.0 {
-            xpp *= 0.999;
-        }
-    } else if !(xpp.abs() > 0.0) {
-        if g_dot_t > 0.0 {
-            xpp -= 0.001 * deltappt;
-        } else {
-            xpp += 0.001 * deltappt;
-        }
-    }
-    xpp
 }
 
 /// The frame of one contact of monaghanBC_FloatingBodies_AngMomCorrection_2D:

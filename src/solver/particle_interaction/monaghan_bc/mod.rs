@@ -110,6 +110,11 @@ impl BodyOps {
 }
 
 /// A repulsive-force wall routine (`subroutine monaghanBC`).
+///
+/// Each variant's `bc` is `#[inline(never)]`: the wall routines do not
+/// depend on the kernel or the viscosity, so one copy per position type
+/// serves every pair loop (inlining them into each loop multiplied the
+/// build time).
 pub trait MonaghanBc {
     fn bc<X: Real>(
         c: &Common<X>,
@@ -206,10 +211,7 @@ fn velocity_correction<X: Real>(c: &Common<X>, u_normal: f32) -> f32 {
 /// Port of monaghanBC_2D.
 pub struct Plain;
 impl MonaghanBc for Plain {
-    // Not inlined: the wall routines do not depend on the kernel or the
-    // viscosity, so one copy per position type serves every pair loop
-    // (inlining them into each loop multiplied the build time).
-    #[inline(never)]
+    #[inline(never)] // see MonaghanBc
     fn bc<X: Real>(
         c: &Common<X>,
         _fr: &mut BodyOps,
@@ -269,14 +271,45 @@ fn ang_mom_f_tb<X: Real>(
     f_tb
 }
 
+/// The angular-momentum variants' nudge of the projection xpp of iip on
+/// the wall: a particle at or beyond an end of jjp's segment (on the side
+/// gravity points along the wall) is scaled by `shrink`, one exactly on the
+/// normal moved by `step` of the spacing towards the downhill side.
+/// monaghanBC_AngMomCorrection_2D nudges by a hundredth (0.99, 0.01), its
+/// floating-body form by a thousandth (0.999, 0.001).
+#[inline(always)]
+fn off_the_edge<X: Real>(
+    c: &Common<X>,
+    jjp: usize,
+    mut xpp: f32,
+    deltappt: f32,
+    (shrink, step): (f32, f32),
+) -> f32 {
+    let g_dot_t = c.phys.grx * c.bp.xtb[jjp] + c.phys.grz * c.bp.ztb[jjp];
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(xpp.abs() < deltappt) {
+        if g_dot_t > 0.0 {
+            if xpp > 0.0 {
+                xpp *= shrink;
+            }
+        } else if xpp < 0.0 {
+            xpp *= shrink;
+        }
+    } else if !(xpp.abs() > 0.0) {
+        if g_dot_t > 0.0 {
+            xpp -= step * deltappt;
+        } else {
+            xpp += step * deltappt;
+        }
+    }
+    xpp
+}
+
 /// Port of monaghanBC_AngMomCorrection_2D (no generated makefile links it;
 /// see [`crate::solver::particle_interaction::monaghan`]).
 pub struct AngMom;
 impl MonaghanBc for AngMom {
-    // Not inlined: the wall routines do not depend on the kernel or the
-    // viscosity, so one copy per position type serves every pair loop
-    // (inlining them into each loop multiplied the build time).
-    #[inline(never)]
+    #[inline(never)] // see MonaghanBc
     fn bc<X: Real>(
         c: &Common<X>,
         _fr: &mut BodyOps,
@@ -287,26 +320,9 @@ impl MonaghanBc for AngMom {
         duxp: f32,
         duzp: f32,
     ) -> (f32, f32) {
-        let (pdot3, mut xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
-        // A particle exactly at deltappt (or exactly on the normal) is
-        // nudged towards the downhill side.
+        let (pdot3, xpp, deltappt) = wall_geometry(c, jjp, drx, drz);
         let g_dot_t = c.phys.grx * c.bp.xtb[jjp] + c.phys.grz * c.bp.ztb[jjp];
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        if !(xpp.abs() < deltappt) {
-            if g_dot_t > 0.0 {
-                if xpp > 0.0 {
-                    xpp *= 0.99;
-                }
-            } else if xpp < 0.0 {
-                xpp *= 0.99;
-            }
-        } else if !(xpp.abs() > 0.0) {
-            if g_dot_t > 0.0 {
-                xpp -= 0.01 * deltappt;
-            } else {
-                xpp += 0.01 * deltappt;
-            }
-        }
+        let xpp = off_the_edge(c, jjp, xpp, deltappt, (0.99, 0.01));
         let q = wall_q(c, pdot3);
         if q < 1.0 && pdot3 > 0.0 && xpp.abs() < deltappt {
             let u_normal = duxp * c.bp.xnb[jjp] + duzp * c.bp.znb[jjp];
