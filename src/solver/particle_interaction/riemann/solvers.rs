@@ -231,6 +231,41 @@ struct Interface {
     e_ji: f32,
 }
 
+impl Interface {
+    /// The two sides in the pair frame, with the energies `energies` gives
+    /// from the rotated velocities (u_L, w_L, u_R, w_R) as [E_L, E_R, TE_L,
+    /// TE_R], and the mean velocity (u_0, w_0) whose normal part is the
+    /// HLLC's sampling speed.
+    #[inline(always)]
+    fn sides(
+        &self,
+        cos_theta: f32,
+        sin_theta: f32,
+        energies: impl FnOnce(f32, f32, f32, f32) -> [f32; 4],
+    ) -> (Sides, f32, f32) {
+        let (u_L, w_L) = to_pair_frame(self.u_ij, self.w_ij, cos_theta, sin_theta);
+        let (u_R, w_R) = to_pair_frame(self.u_ji, self.w_ji, cos_theta, sin_theta);
+        let u_0 = 0.5 * (self.u_ij + self.u_ji);
+        let w_0 = 0.5 * (self.w_ij + self.w_ji);
+        let (u_0_R, _) = to_pair_frame(u_0, w_0, cos_theta, sin_theta);
+        let [E_L, E_R, TE_L, TE_R] = energies(u_L, w_L, u_R, w_R);
+        let s = Sides {
+            u_L,
+            w_L,
+            u_R,
+            w_R,
+            rho_L: self.rho_ij,
+            rho_R: self.rho_ji,
+            E_L,
+            E_R,
+            TE_L,
+            TE_R,
+            u_0_R,
+        };
+        (s, u_0, w_0)
+    }
+}
+
 /// approx_RiemannSolver_Conservative_2D's interface states, from the
 /// conserved variables' gradients (the differences `d` = drho, drhou,
 /// drhow, dTotalE of j minus i).
@@ -364,46 +399,22 @@ pub fn approx_RiemannSolver_Conservative<X: Real>(
     dTotalE: f32,
 ) -> Option<[f32; 7]> {
     let (cos_theta, sin_theta) = axis(drx, drz, rr2);
-    let Interface {
-        u_ij,
-        w_ij,
-        u_ji,
-        w_ji,
-        rho_ij,
-        rho_ji,
-        e_ij: E_ij,
-        e_ji: E_ji,
-    } = conservative_interface(c, i, j, [drho, drhou, drhow, dTotalE]);
-    let (u_L, w_L) = to_pair_frame(u_ij, w_ij, cos_theta, sin_theta);
-    let (u_R, w_R) = to_pair_frame(u_ji, w_ji, cos_theta, sin_theta);
-    let (rho_L, rho_R, E_L, E_R) = (rho_ij, rho_ji, E_ij, E_ji);
-    let u_0 = 0.5 * (u_ij + u_ji);
-    let w_0 = 0.5 * (w_ij + w_ji);
-    let (u_0_R, _) = to_pair_frame(u_0, w_0, cos_theta, sin_theta);
+    let f = conservative_interface(c, i, j, [drho, drhou, drhow, dTotalE]);
     // Water: the equation of state is called with the total energy in the
     // thermal-energy slot (the Tait and Morris forms ignore it); the ideal
     // gas gets the thermal energy of each side.
-    let (TE_L, TE_R) = if eos != EquationOfState::IdealGas {
-        (E_L, E_R)
-    } else {
-        (
-            E_L / rho_L - 0.5 * (u_L * u_L + w_L * w_L),
-            E_R / rho_R - 0.5 * (u_R * u_R + w_R * w_R),
-        )
-    };
-    let s = Sides {
-        u_L,
-        w_L,
-        u_R,
-        w_R,
-        rho_L,
-        rho_R,
-        E_L,
-        E_R,
-        TE_L,
-        TE_R,
-        u_0_R,
-    };
+    let (s, u_0, w_0) = f.sides(cos_theta, sin_theta, |u_L, w_L, u_R, w_R| {
+        let (rho_L, rho_R, E_L, E_R) = (f.rho_ij, f.rho_ji, f.e_ij, f.e_ji);
+        let (TE_L, TE_R) = if eos != EquationOfState::IdealGas {
+            (E_L, E_R)
+        } else {
+            (
+                E_L / rho_L - 0.5 * (u_L * u_L + w_L * w_L),
+                E_R / rho_R - 0.5 * (u_R * u_R + w_R * w_R),
+            )
+        };
+        [E_L, E_R, TE_L, TE_R]
+    });
     let (rho_a, u_a, w_a, E_a, p_a, _TE_a) = hllc(c, eos, &s, cos_theta, sin_theta)?;
     Some([u_a, w_a, rho_a, p_a, E_a, u_0, w_0])
 }
@@ -421,37 +432,13 @@ pub fn approx_RiemannSolver_NonConservative<X: Real>(
     rr2: f32,
 ) -> Option<[f32; 5]> {
     let (cos_theta, sin_theta) = axis(drx, drz, rr2);
-    let Interface {
-        u_ij,
-        w_ij,
-        u_ji,
-        w_ji,
-        rho_ij,
-        rho_ji,
-        e_ij: TE_ij,
-        e_ji: TE_ji,
-    } = nonconservative_interface(c, i, j);
-    let (u_L, w_L) = to_pair_frame(u_ij, w_ij, cos_theta, sin_theta);
-    let (u_R, w_R) = to_pair_frame(u_ji, w_ji, cos_theta, sin_theta);
-    let (rho_L, rho_R, TE_L, TE_R) = (rho_ij, rho_ji, TE_ij, TE_ji);
-    let TotalE_L = rho_L * (TE_L + 0.5 * (u_L * u_L + w_L * w_L));
-    let TotalE_R = rho_R * (TE_R + 0.5 * (u_R * u_R + w_R * w_R));
-    let u_0 = 0.5 * (u_ij + u_ji);
-    let w_0 = 0.5 * (w_ij + w_ji);
-    let (u_0_R, _) = to_pair_frame(u_0, w_0, cos_theta, sin_theta);
-    let s = Sides {
-        u_L,
-        w_L,
-        u_R,
-        w_R,
-        rho_L,
-        rho_R,
-        E_L: TotalE_L,
-        E_R: TotalE_R,
-        TE_L,
-        TE_R,
-        u_0_R,
-    };
+    let f = nonconservative_interface(c, i, j);
+    let (s, _, _) = f.sides(cos_theta, sin_theta, |u_L, w_L, u_R, w_R| {
+        let (rho_L, rho_R, TE_L, TE_R) = (f.rho_ij, f.rho_ji, f.e_ij, f.e_ji);
+        let TotalE_L = rho_L * (TE_L + 0.5 * (u_L * u_L + w_L * w_L));
+        let TotalE_R = rho_R * (TE_R + 0.5 * (u_R * u_R + w_R * w_R));
+        [TotalE_L, TotalE_R, TE_L, TE_R]
+    });
     let (rho_a, u_a, w_a, _TotalE_a, p_a, TE_a) = hllc(c, eos, &s, cos_theta, sin_theta)?;
     Some([u_a, w_a, rho_a, p_a, TE_a])
 }
