@@ -12,6 +12,8 @@
 #   env: H (designed height, m, default 0.08), T (period, s, default 2.0),
 #        DIST (paddle to wall, m, default 8.0), RAMP (s, default T),
 #        WAVES (periods analysed, default 2), DEPTH (m, default 0.40),
+#        NUMERICS (lines of the description's [numerics] table, e.g.
+#        NUMERICS='wall_pressure = "extrapolated"'),
 #        SPHYSICS_THREADS (solver workers), OUT (folder, default
 #        target/standing_wave/dxDX), CARGO_TARGET_DIR (where the release
 #        binaries are built).
@@ -100,6 +102,9 @@ ZS="-0.05 -0.10 -0.15 -0.25 -0.35"
     printf '[[transducer]]\nname = "W%s"\non = "wall"\nlevel = %s\ndiameter = 0.019\n' \
       "${z#-}" "$(python3 -c "print(round($DEPTH + $z, 6))")"
   done
+  if [ -n "${NUMERICS:-}" ]; then
+    printf '[numerics]\n%s\n' "$NUMERICS"
+  fi
 } >FLUME.toml
 "$bin/sphysics" flume build FLUME.toml case >build.log
 np=$(awk '$1 == "particles" {print $2; exit}' build.log)

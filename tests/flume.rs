@@ -427,7 +427,8 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             "[[transducer]]\nname = \"{name}\"\non = \"wall\"\nlevel = {level}\ndiameter = {d}\n"
         )
     };
-    let cases: Vec<(String, usize, &[&str])> = vec![
+    let cases: Vec<(String, usize, &[&str])> =
+        vec![
         (
             gauge("A", "50.0"),
             3,
@@ -482,6 +483,21 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             "[numerics]\nwall_viscosity = 2.0\n".to_string(),
             2,
             &["numerics.wall_viscosity = 2", "from 0 to 1"],
+        ),
+        (
+            "[numerics]\nboundary = \"repulsive\"\nwall_pressure = \"extrapolated\"\n".to_string(),
+            3,
+            &["numerics.wall_pressure = \"extrapolated\"", "boundary = \"dynamic\""],
+        ),
+        (
+            "[numerics]\nmode = \"faithful\"\nwall_pressure = \"extrapolated\"\n".to_string(),
+            3,
+            &["numerics.wall_pressure = \"extrapolated\"", "needs numerics.mode = \"fast\""],
+        ),
+        (
+            "[numerics]\nwall_pressure = \"mirrored\"\n".to_string(),
+            2,
+            &["unknown variant"],
         ),
         (
             "\n\ndepth = 0.5\n".to_string(),

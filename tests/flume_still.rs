@@ -410,3 +410,118 @@ fn density_diffusion_off_its_walk_is_refused() {
     );
     common::cleanup(&case);
 }
+
+/// The short still flume of [`the_default_flume_at_rest_reads_level_hydrostatic_and_dry`]
+/// with `wall_pressure = "extrapolated"` (the fixed walls' pressure raised
+/// to what the fluid within reach extrapolates to, Adami et al. 2012): no
+/// particle leaves through a wall and the issue's still-flume bounds hold.
+/// The pure replacement (the walls' pressure set to the extrapolation, not
+/// raised to it) let the water out through the toe's corners within 0.3 s
+/// (gauges -16 to -26 mm by 1.5 s), which this test would catch. Measured
+/// (1.5 s, from 0.5 s): gauges' mean +1.84, -0.26, -1.31 mm, extremes
+/// 4.31 mm; P002 -0.29 %, std 0.95 %; P003 -1.50 %, 1.46 %; P006 +3.41 %,
+/// 3.37 %; dry 0 (the continuity equation's: -0.69 %, -1.98 %, +3.05 %).
+#[test]
+fn extrapolated_wall_pressure_holds_the_still_flume() {
+    let text = flume_text(
+        0.02,
+        1.5,
+        2.0,
+        &[1.5, 1.0, 0.6],
+        "",
+        "[numerics]\nwall_pressure = \"extrapolated\"\n",
+    );
+    let d = common::fresh_dir("flume-still-extrapolated");
+    std::fs::write(d.join("FLUME.toml"), &text).unwrap();
+    std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .args(["flume", "build", "FLUME.toml", "case"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{out:?}");
+    let case = d.join("case");
+    let run = |threads: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+            .args(["-q", "--threads", threads])
+            .current_dir(&case)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(out.status.success(), "{err}");
+        err
+    };
+    let err = run("2");
+    assert!(err.contains("extrapolated from the fluid"), "{err}");
+    assert!(!err.contains("left the box"), "{err}");
+    check(&case, &Bounds::of_issue(2e-3, 5e-3));
+    common::cleanup(&d);
+}
+
+/// The extrapolated wall pressure gives the same bytes at one and two
+/// threads (its sums follow the list's walk, not the workers): a 0.1 s run
+/// of the short still flume.
+#[test]
+fn extrapolated_wall_pressure_is_the_same_at_any_thread_count() {
+    let text = flume_text(
+        0.02,
+        0.1,
+        2.0,
+        &[1.0],
+        "",
+        "[numerics]\nwall_pressure = \"extrapolated\"\n",
+    );
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let d = common::fresh_dir(&format!("flume-extrapolated-threads{threads}"));
+        std::fs::write(d.join("FLUME.toml"), &text).unwrap();
+        std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+            .args(["flume", "build", "FLUME.toml", "case"])
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{out:?}");
+        let case = d.join("case");
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+            .args(["-q", "--threads", threads])
+            .current_dir(&case)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{out:?}");
+        let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
+            .iter()
+            .map(|f| std::fs::read(case.join(f)).unwrap())
+            .collect();
+        outs.push(files);
+        common::cleanup(&d);
+    }
+    assert!(outs[0] == outs[1], "1 and 2 threads differ");
+}
+
+/// `wall_pressure = "extrapolated"` lives in fast mode's dynamic-boundary
+/// walk only: a case on another path (kernel correction, on the faithful
+/// sweep) is refused before any frame is written, and so is `--faithful`.
+#[test]
+fn extrapolated_wall_pressure_off_its_walk_is_refused() {
+    let own = common::own_golden_dir().join("gauss_verlet");
+    let case = common::generate_file(&own, &own.join("case.txt"), "wall-pressure-kc");
+    std::fs::write(case.join("NUMERICS"), "wall_pressure = \"extrapolated\"\n").unwrap();
+    for flags in [&["-q"][..], &["-q", "--faithful"][..]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+            .args(flags)
+            .current_dir(&case)
+            .env_remove("SPHYSICS_FAST_DELTA")
+            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
+        assert!(err.contains("wall_pressure = \"extrapolated\""), "{err}");
+        assert!(
+            !case.join("PART_0001").exists(),
+            "no frame before the refusal"
+        );
+    }
+    common::cleanup(&case);
+}

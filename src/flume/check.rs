@@ -94,6 +94,18 @@ impl Flume {
     pub(super) fn check_numerics(&self, p: &Place) -> Result<()> {
         self.numerics.solver().check(p.name, p.text, "numerics.")?;
         let n = &self.numerics;
+        if n.wall_pressure != crate::solver::numerics::WallPressure::Continuity
+            && n.boundary != super::Boundary::Dynamic
+        {
+            return Err(p.locate(
+                "numerics.wall_pressure",
+                format!(
+                    "numerics.wall_pressure = \"{}\" needs numerics.boundary = \"dynamic\" (it sets the \
+                     dynamic boundary's particles' pressure; the repulsive-force walls have none)",
+                    n.wall_pressure.name()
+                ),
+            ));
+        }
         if !(n.alpha.is_finite() && n.alpha > 0.0 && n.alpha <= 1.0) {
             return p.bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
         }

@@ -57,6 +57,8 @@ mode = "{mode}"         # "fast" or "faithful" (the original's numerics, byte fo
 density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: off; fast mode only
                           # (left out: 0.1 with the dynamic boundary in fast mode, else 0)
 density_diffusion_hydrostatic = {ddh}  # the hydrostatic-corrected form (Fourtakas et al. 2019)
+wall_pressure = "{wp}"  # the dynamic boundary's pressure: "continuity" (Dalrymple & Knio 2001)
+                       # or "extrapolated" from the fluid (Adami et al. 2012); fast mode only
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
@@ -73,6 +75,7 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         },
         dd = d.numerics.density_diffusion,
         ddh = d.numerics.density_diffusion_hydrostatic,
+        wp = d.numerics.wall_pressure.name(),
         visc = match d.numerics.viscosity {
             Viscosity::Artificial => "artificial",
             Viscosity::Laminar => "laminar",

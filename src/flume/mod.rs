@@ -153,6 +153,10 @@ pub struct FlumeNumerics {
     pub mode: numerics::Mode,
     pub density_diffusion: f64,
     pub density_diffusion_hydrostatic: bool,
+    /// The dynamic boundary's pressure: the continuity equation, or
+    /// extrapolated from the fluid (Adami et al. 2012; fast mode's dynamic
+    /// boundary only).
+    pub wall_pressure: numerics::WallPressure,
     pub viscosity: Viscosity,
     /// α of the artificial viscosity (read with `viscosity = "artificial"`).
     pub alpha: f64,
@@ -180,6 +184,7 @@ impl Default for FlumeNumerics {
             // at dx = 0.02 (docs/flume.md)
             density_diffusion: 0.1,
             density_diffusion_hydrostatic: true,
+            wall_pressure: numerics::WallPressure::Continuity,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -225,6 +230,7 @@ impl FlumeNumerics {
             mode: self.mode,
             density_diffusion: self.density_diffusion,
             density_diffusion_hydrostatic: self.density_diffusion_hydrostatic,
+            wall_pressure: self.wall_pressure,
         }
     }
 

@@ -12,6 +12,7 @@
 use super::calculations;
 use super::density_filter::FilterPair;
 use super::fast;
+use super::numerics::WallPressure;
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -72,6 +73,16 @@ impl<X: Real> Sph<X> {
                 "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \
                  or 2, without floating bodies, kernel correction, Riemann solver or \
                  periodicity); this case takes another path",
+            ));
+        }
+        if self.par.wall_pressure != WallPressure::Continuity
+            && !(dynamic && self.c.cells.i_periodicOBs[0] != 1)
+        {
+            return Err(Error::file(
+                "NUMERICS",
+                "wall_pressure = \"extrapolated\" runs only in fast mode's dynamic-boundary \
+                 walk (--fast, iBC = 2, without floating bodies, kernel correction, Riemann \
+                 solver or periodicity); this case takes another path",
             ));
         }
         if dynamic {

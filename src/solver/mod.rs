@@ -418,13 +418,14 @@ fn run_kind<X: Real, O: observer::Observers>(
     s.par = sweep::Par::new(sw.threads).map_err(|e| Error::file("sphysics2d", e))?;
     // The mode and density diffusion: the flags, the folder's NUMERICS
     // (a flume case's), the environment.
-    let (fast, delta, said) = numerics::choose(dir, sw.fast, sw.faithful)?;
-    if let Some(line) = said {
+    let chosen = numerics::choose(dir, sw.fast, sw.faithful)?;
+    if let Some(line) = &chosen.line {
         let _ = writeln!(std::io::stderr(), "sphysics2d: {line}");
     }
-    s.switches.fast = fast;
-    s.par.fast = fast;
-    s.par.delta = delta;
+    s.switches.fast = chosen.fast;
+    s.par.fast = chosen.fast;
+    s.par.delta = chosen.delta;
+    s.par.wall_pressure = chosen.wall_pressure;
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");

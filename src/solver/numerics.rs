@@ -13,7 +13,11 @@
 //! - `density_diffusion`: δ of the Molteni & Colagrossi (2009) density
 //!   diffusion term, 0 (default: off) to 1 (DualSPHysics' usual 0.1);
 //! - `density_diffusion_hydrostatic`: the hydrostatic-corrected form of
-//!   Fourtakas et al. (2019) (needs δ > 0).
+//!   Fourtakas et al. (2019) (needs δ > 0);
+//! - `wall_pressure`: `"continuity"` (default: the dynamic boundary's
+//!   particles follow the continuity equation, as the original's do) or
+//!   `"extrapolated"` (their pressure from the fluid within reach, Adami,
+//!   Hu & Adams 2012: [`WallPressure`]).
 //!
 //! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
 //! are the way to try a δ on a folder without the file; with the file they
@@ -83,6 +87,31 @@ pub enum Mode {
     Fast,
 }
 
+/// How the dynamic boundary's particles get their pressure in fast mode.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WallPressure {
+    /// Dalrymple & Knio (2001): their density follows the continuity
+    /// equation, as the fluid's does (the original's dynamic boundary).
+    #[default]
+    Continuity,
+    /// Adami, Hu & Adams (2012): set before every interaction from the
+    /// fluid within reach, with the fluid's weight for the distance
+    /// (`crate::solver::fast::wall_pressure`). Fast mode's dynamic boundary
+    /// only.
+    Extrapolated,
+}
+
+impl WallPressure {
+    /// The key's value as NUMERICS writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            WallPressure::Continuity => "continuity",
+            WallPressure::Extrapolated => "extrapolated",
+        }
+    }
+}
+
 /// The contents of `NUMERICS` (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(default, deny_unknown_fields)]
@@ -92,6 +121,8 @@ pub struct Numerics {
     pub density_diffusion: f64,
     /// The hydrostatic-corrected form of the density diffusion.
     pub density_diffusion_hydrostatic: bool,
+    /// The dynamic boundary's pressure.
+    pub wall_pressure: WallPressure,
 }
 
 impl Default for Numerics {
@@ -100,6 +131,7 @@ impl Default for Numerics {
             mode: Mode::Fast,
             density_diffusion: 0.0,
             density_diffusion_hydrostatic: false,
+            wall_pressure: WallPressure::Continuity,
         }
     }
 }
@@ -152,6 +184,16 @@ impl Numerics {
                 ),
             ));
         }
+        if self.mode == Mode::Faithful && self.wall_pressure != WallPressure::Continuity {
+            return Err(err(
+                "wall_pressure",
+                format!(
+                    "{table}wall_pressure = \"{}\" needs {table}mode = \"fast\": the faithful \
+                     mode runs the original's numerics only",
+                    self.wall_pressure.name()
+                ),
+            ));
+        }
         Ok(())
     }
 
@@ -184,8 +226,11 @@ impl Numerics {
              # --faithful choose the mode over it.\n\
              mode = \"{mode}\"\n\
              density_diffusion = {:?}   # delta of Molteni & Colagrossi (2009); 0: off\n\
-             density_diffusion_hydrostatic = {}   # Fourtakas et al. (2019) form\n",
-            self.density_diffusion, self.density_diffusion_hydrostatic
+             density_diffusion_hydrostatic = {}   # Fourtakas et al. (2019) form\n\
+             wall_pressure = \"{}\"   # continuity, or extrapolated (Adami et al. 2012)\n",
+            self.density_diffusion,
+            self.density_diffusion_hydrostatic,
+            self.wall_pressure.name()
         )
     }
 
@@ -198,15 +243,23 @@ impl Numerics {
     }
 }
 
-/// The mode and the density diffusion a run takes, from the flags
-/// (`--fast`, `--faithful`), the folder's `NUMERICS` and the environment;
-/// and the line that says so (None: a folder without `NUMERICS`, where
-/// nothing new is said).
-pub fn choose(
-    dir: &Path,
-    fast_flag: bool,
-    faithful_flag: bool,
-) -> Result<(bool, DensityDiffusion, Option<String>)> {
+/// What a run takes from the flags, the folder's `NUMERICS` and the
+/// environment ([`choose`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chosen {
+    /// Fast mode.
+    pub fast: bool,
+    pub delta: DensityDiffusion,
+    pub wall_pressure: WallPressure,
+    /// The line that says so (None: a folder without `NUMERICS`, where
+    /// nothing new is said).
+    pub line: Option<String>,
+}
+
+/// The mode, the density diffusion and the wall pressure a run takes, from
+/// the flags (`--fast`, `--faithful`), the folder's `NUMERICS` and the
+/// environment (see [`Chosen`]).
+pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen> {
     if fast_flag && faithful_flag {
         return Err(Error::file(
             "sphysics2d",
@@ -217,7 +270,12 @@ pub fn choose(
     let Some(n) = Numerics::read(dir)? else {
         let fast = fast_flag;
         let d = if fast { env()? } else { Default::default() };
-        return Ok((fast, d, None));
+        return Ok(Chosen {
+            fast,
+            delta: d,
+            wall_pressure: WallPressure::Continuity,
+            line: None,
+        });
     };
     if std::env::var_os("SPHYSICS_FAST_DELTA").is_some()
         || std::env::var_os("SPHYSICS_FAST_DELTA_HYDROSTATIC").is_some()
@@ -231,6 +289,16 @@ pub fn choose(
     let fast = if fast_flag {
         true
     } else if faithful_flag {
+        if n.wall_pressure != WallPressure::Continuity {
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "wall_pressure = \"{}\" needs fast mode: run without --faithful, or set \
+                     wall_pressure = \"continuity\" in NUMERICS",
+                    n.wall_pressure.name()
+                ),
+            ));
+        }
         if n.density_diffusion > 0.0 {
             return Err(Error::file(
                 FILE,
@@ -272,7 +340,22 @@ pub fn choose(
     } else {
         line.push_str(", no density diffusion");
     }
-    Ok((fast, d, Some(line)))
+    let wall_pressure = if fast {
+        n.wall_pressure
+    } else {
+        WallPressure::Continuity
+    };
+    if wall_pressure == WallPressure::Extrapolated {
+        line.push_str(
+            ", the dynamic boundary's pressure extrapolated from the fluid (Adami et al. 2012)",
+        );
+    }
+    Ok(Chosen {
+        fast,
+        delta: d,
+        wall_pressure,
+        line: Some(line),
+    })
 }
 
 #[cfg(test)]
@@ -287,6 +370,7 @@ mod tests {
             mode: Mode::Fast,
             density_diffusion: 0.1,
             density_diffusion_hydrostatic: true,
+            wall_pressure: WallPressure::Extrapolated,
         };
         assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
     }
@@ -310,6 +394,12 @@ mod tests {
                 2,
                 "needs mode = \"fast\"",
             ),
+            (
+                "mode = \"faithful\"\nwall_pressure = \"extrapolated\"\n",
+                2,
+                "needs mode = \"fast\"",
+            ),
+            ("wall_pressure = \"mirror\"\n", 1, "unknown variant"),
             ("mode = \"quick\"\n", 1, "unknown variant"),
             ("\nspeed = 1\n", 2, "unknown field"),
         ] {

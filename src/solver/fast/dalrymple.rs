@@ -17,6 +17,7 @@
 
 use crate::error::Result;
 use crate::fortran::intrinsics::fmax;
+use crate::solver::numerics::WallPressure;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
 use crate::solver::particle_interaction::{ac_main_end, SphAcc};
 use crate::solver::real::Real;
@@ -41,6 +42,17 @@ impl<X: Real> Sph<X> {
     /// `ac_main`'s inputs and outputs, the sums by gather.
     pub fn ac_fast_dalrymple(&mut self) -> Result<()> {
         let np = self.c.phys.np.max(0) as usize;
+        // The walls' pressure raised to the fluid's, before pr reads it
+        // (backend::interact refuses it with a periodic boundary), and put
+        // back after the interaction.
+        let kept = if self.par.wall_pressure == WallPressure::Extrapolated {
+            let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
+            Some(crate::with_kernel!(self.opt.kernel, K => {
+                super::wall_pressure::raise::<X, K>(&mut self.c, v, &self.par, self.opt.eos)
+            })?)
+        } else {
+            None
+        };
         {
             let c = &mut self.c;
             // getdata sets nstart = 1 for the dynamic boundary, so ac_main's
@@ -125,6 +137,9 @@ impl<X: Real> Sph<X> {
         }
         c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
         ac_main_end(c);
+        if let Some(k) = kept {
+            k.restore(c);
+        }
         Ok(())
     }
 }

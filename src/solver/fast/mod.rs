@@ -29,6 +29,7 @@ pub mod filter;
 pub mod repulsive;
 pub mod scalar;
 pub mod verlet;
+pub mod wall_pressure;
 
 /// Fast mode's caches, kept by the solver from step to step (one field of
 /// [`crate::solver::Sph`]); the faithful mode leaves them empty.

@@ -27,6 +27,10 @@ pub struct Par {
     /// Fast mode's density diffusion (see
     /// [`crate::solver::numerics::DensityDiffusion`]); off by default.
     pub delta: crate::solver::numerics::DensityDiffusion,
+    /// Fast mode's dynamic-boundary pressure (see
+    /// [`crate::solver::numerics::WallPressure`]); the continuity equation
+    /// by default.
+    pub wall_pressure: crate::solver::numerics::WallPressure,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -83,6 +87,7 @@ impl Par {
             fast_wide: false,
             fast_portable: false,
             delta: Default::default(),
+            wall_pressure: Default::default(),
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -120,6 +125,7 @@ impl Par {
             fast_wide: false,
             fast_portable: false,
             delta: Default::default(),
+            wall_pressure: Default::default(),
             pool: None,
             spare: Spare::default(),
         }
