@@ -27,6 +27,18 @@
 #   BENCH_CASES="1 3" BENCH_FORTRAN=... scripts/bench.sh
 # Knobs: BENCH_REPEAT (default 3), BENCH_THREADS (default "1 2"),
 # BENCH_TMAX_<N> (simulated seconds).
+#
+#   PYSPH=1 BENCH_CASES=1 scripts/bench.sh
+#       also times PySPH 1.0b2 (installed on first use into PYSPH_VENV,
+#       default target/pysph-venv, from PyPI) on its own example of the same
+#       dam break as case 1 (dam_break_2d, Gomez-Gesteira et al. 2010):
+#       `pysph run dam_break_2d --tf PYSPH_TF --openmp --disable-output`,
+#       PYSPH_TF default 0.2 s, OMP_NUM_THREADS the largest of BENCH_THREADS,
+#       after one untimed run that compiles its kernels; BENCH_REPEAT runs,
+#       medians. Prints ns per particle-step of the whole process and of its
+#       own "Run took" time, and microseconds per particle per simulated
+#       second beside fast mode's on case 1 (the two take different time
+#       steps).
 # Needs the golden data ($SPHYSICS_GOLDEN, default ../shared/golden).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -106,6 +118,12 @@ for n in $cases; do
     # the median (the lower middle one of an even count)
     best[$l]=$(printf '%s\n' ${all[$l]} | sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}')
   done
+  if [ "$n" = 1 ]; then
+    # for the PySPH comparison below: fast mode at the most threads
+    maxt=$(printf '%s\n' $threads | sort -n | tail -1)
+    case1_fast="${best[fast-t$maxt]:-}"
+    case1_np=$np case1_steps=$steps case1_tmax=$tmax
+  fi
   echo "case$n: np = $np, $steps steps (tmax $tmax s), median of $repeat interleaved rounds"
   [ -n "$ref" ] && echo "  original: $ref"
   serial="${best[rust-t1]:-}"
@@ -121,3 +139,46 @@ for n in $cases; do
   done
   unset best all
 done
+
+median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+
+if [ "${PYSPH:-0}" = 1 ]; then
+  venv="${PYSPH_VENV:-$here/target/pysph-venv}"
+  if [ ! -x "$venv/bin/pysph" ]; then
+    echo "bench: installing PySPH 1.0b2 into $venv" >&2
+    python3 -m venv "$venv"
+    "$venv/bin/pip" install --quiet "pysph==1.0b2" >&2
+  fi
+  tf="${PYSPH_TF:-0.2}"
+  omp=$(printf '%s\n' $threads | sort -n | tail -1)
+  pysph() { OMP_NUM_THREADS=$omp "$venv/bin/pysph" run dam_break_2d --openmp --disable-output "$@"; }
+  # compiles its kernels into PySPH's cache: not timed
+  pysph --tf 0.001 -d "$work/pysph0" > "$work/pysph0.log" 2>&1 ||
+    { cat "$work/pysph0.log" >&2; echo "bench: PySPH did not run" >&2; exit 1; }
+  walls=(); owns=()
+  for _ in $(seq "$repeat"); do
+    out="$work/pysph"
+    rm -rf "$out"
+    t0=$(date +%s.%N)
+    pysph --tf "$tf" -d "$out" > "$work/pysph.log" 2>&1
+    t1=$(date +%s.%N)
+    walls+=("$(echo "$t1 - $t0" | bc -l)")
+    owns+=("$(sed -n 's/.*Run took: \([0-9.]*\) secs.*/\1/p' "$work/pysph.log" | tail -1)")
+  done
+  pnp=$(sed -n 's/^ *Total: \([0-9]*\).*/\1/p' "$work/pysph.log" | head -1)
+  # one acceleration evaluation per step
+  psteps=$(awk -F, '$3 == "acceleration_eval_0" {print $4}' "$out/profile_info.csv")
+  [ -n "$pnp" ] && [ -n "$psteps" ] || { echo "bench: no particle or step count in PySPH's output" >&2; exit 1; }
+  w=$(median "${walls[@]}")
+  o=$(median "${owns[@]}")
+  echo "pysph dam_break_2d (PySPH 1.0b2, $omp OpenMP threads): np = $pnp, $psteps steps (tf $tf s), median of $repeat runs"
+  printf "  %-10s %8.3f s  %6.0f ns/particle-step  %7.2f us per particle per simulated second\n" \
+    "whole" "$w" "$(echo "1000000000 * $w / ($psteps * $pnp)" | bc -l)" "$(echo "1000000 * $w / ($tf * $pnp)" | bc -l)"
+  printf "  %-10s %8.3f s  %6.0f ns/particle-step  %7.2f us per particle per simulated second\n" \
+    "its run" "$o" "$(echo "1000000000 * $o / ($psteps * $pnp)" | bc -l)" "$(echo "1000000 * $o / ($tf * $pnp)" | bc -l)"
+  if [ -n "${case1_fast:-}" ]; then
+    printf "  %-10s %8.3f s  %6.0f ns/particle-step  %7.2f us per particle per simulated second (case 1, whole process)\n" \
+      "fast-t$omp" "$case1_fast" "$(echo "1000000000 * $case1_fast / ($case1_steps * $case1_np)" | bc -l)" \
+      "$(echo "1000000 * $case1_fast / ($case1_tmax * $case1_np)" | bc -l)"
+  fi
+fi
