@@ -270,12 +270,13 @@ impl<X: Real> Verlet<X> {
         let support = (c.kern.fourh2 as f64).sqrt();
         let side = support * (1.0 + SKIN);
         let side2 = side * side;
-        let members: Vec<u32> = (1..kind.len() as u32)
-            .filter(|&k| kind[k as usize] != 0)
-            .collect();
+        // The particles of the list are those `kind` files, taken in
+        // ascending number wherever they are walked (no list of them is
+        // kept: the build's own arrays are most of its peak memory).
+        let members = || (1..kind.len() as u32).filter(|&k| kind[k as usize] != 0);
         let (mut xlo, mut zlo) = (f64::INFINITY, f64::INFINITY);
         let (mut xhi, mut zhi) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-        for &k in &members {
+        for k in members() {
             let (x, z) = (c.part.xp[k as usize].dble(), c.part.zp[k as usize].dble());
             xlo = xlo.min(x);
             xhi = xhi.max(x);
@@ -290,28 +291,33 @@ impl<X: Real> Verlet<X> {
             }
         };
         let (nx, nz) = (cells_along(xlo, xhi), cells_along(zlo, zhi));
-        let cell_of = |k: u32| -> usize {
+        // Each place's cell is kept in four bytes (a grid of 2^32 cells
+        // or more could not be held anyway: its starts alone are 16 GiB).
+        let ncells = u32::try_from(nx * nz).expect("a Verlet grid of fewer than 2^32 cells");
+        let cell_of = |k: u32| -> u32 {
             let (x, z) = (c.part.xp[k as usize].dble(), c.part.zp[k as usize].dble());
             let cx = (((x - xlo) / side) as usize).min(nx - 1);
             let cz = (((z - zlo) / side) as usize).min(nz - 1);
-            cx + cz * nx
+            (cx + cz * nx) as u32
         };
-        // Counting sort by cell, stable in particle number.
-        let cells: Vec<usize> = members.iter().map(|&k| cell_of(k)).collect();
-        let mut cell_start = vec![0u32; nx * nz + 1];
-        for &cl in &cells {
-            cell_start[cl + 1] += 1;
+        // Counting sort by cell, stable in particle number (each
+        // particle's cell found again in the second pass rather than
+        // kept).
+        let mut cell_start = vec![0u32; ncells as usize + 1];
+        for k in members() {
+            cell_start[cell_of(k) as usize + 1] += 1;
         }
-        for k in 0..nx * nz {
+        for k in 0..ncells as usize {
             cell_start[k + 1] += cell_start[k];
         }
-        let n = members.len();
+        let n = cell_start[ncells as usize] as usize;
         let mut order = vec![0u32; n];
-        let mut cell_at = vec![0usize; n];
+        let mut cell_at = vec![0u32; n];
         {
             let mut fill = cell_start.clone();
-            for (&k, &cl) in members.iter().zip(&cells) {
-                let f = &mut fill[cl];
+            for k in members() {
+                let cl = cell_of(k);
+                let f = &mut fill[cl as usize];
                 order[*f as usize] = k;
                 cell_at[*f as usize] = cl;
                 *f += 1;
@@ -325,7 +331,7 @@ impl<X: Real> Verlet<X> {
         // x (consecutive places), then the three cells above it (consecutive
         // too); those of them inside the list's radius.
         let later = |a: usize| {
-            let cl = cell_at[a];
+            let cl = cell_at[a] as usize;
             let (cx, cz) = (cl % nx, cl / nx);
             let end1 = cell_start[if cx + 1 < nx { cl + 2 } else { cl + 1 }] as usize;
             let mut runs = [(a + 1, end1), (0, 0)];
@@ -351,23 +357,34 @@ impl<X: Real> Verlet<X> {
         let chunks = threads.min(n.max(1));
         let per = n.div_ceil(chunks).max(1);
         let span = |t: usize| (t * per).min(n)..((t + 1) * per).min(n);
-        // The counts, and the largest offset (each place's last one).
-        let counts: Vec<(Vec<u32>, usize)> = par.map(chunks, |t| {
-            let mut far = 0usize;
-            let m = span(t)
-                .map(|a| {
-                    let (m, last) = later(a).fold((0u32, a), |(m, _), b| (m + 1, b as usize));
+        // Each place's count written where the prefix sum then runs (no
+        // list of counts beside `start`), and the largest offset (each
+        // place's last one).
+        let mut start = vec![0u32; n + 1];
+        let far = {
+            let mut parts = Vec::with_capacity(chunks);
+            let mut rest = &mut start[1..];
+            for t in 0..chunks {
+                let (part, tail) = rest.split_at_mut(span(t).len());
+                parts.push(std::sync::Mutex::new(part));
+                rest = tail;
+            }
+            par.map(chunks, |t| {
+                let mut part = parts[t].lock().expect("one worker per part");
+                let mut far = 0usize;
+                for (m, a) in part.iter_mut().zip(span(t)) {
+                    let (count, last) = later(a).fold((0u32, a), |(m, _), b| (m + 1, b as usize));
                     far = far.max(last - a);
-                    m
-                })
-                .collect();
-            (m, far)
-        });
-        let far = counts.iter().map(|p| p.1).max().unwrap_or(0);
-        let mut start = Vec::with_capacity(n + 1);
-        start.push(0u32);
-        for m in counts.into_iter().flat_map(|p| p.0) {
-            start.push(start.last().unwrap() + m);
+                    *m = count;
+                }
+                far
+            })
+            .into_iter()
+            .max()
+            .unwrap_or(0)
+        };
+        for a in 0..n {
+            start[a + 1] += start[a];
         }
         fn fill<D: Offset, I: Iterator<Item = u32>>(
             start: &[u32],
