@@ -96,16 +96,17 @@ impl<X: Real> Sph<X> {
                 sweep::<X, K, V>(&self.c, &nbs, &self.par, rd, &acc)
             }))
         } else {
-            let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
+            let cur = current_list(&mut self.fast, &self.c, &self.par);
+            let (v, places) = (cur.v, cur.places);
             use crate::solver::calc_viscosity::{Artificial, Laminar};
             use crate::solver::parameters::ViscosityKind as VK;
             let batched = !grad && !curl && !self.par.fast_scalar;
             match self.opt.viscosity {
                 VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, &mut self.fast.places, rd.delta)
+                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, places, rd.delta)
                 }),
                 VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, &mut self.fast.places, rd.delta)
+                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, places, rd.delta)
                 }),
                 _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
                     self.opt.viscosity,

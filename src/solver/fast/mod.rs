@@ -58,6 +58,18 @@ impl<X: crate::solver::real::Real> Default for State<X> {
     }
 }
 
+impl<X: crate::solver::real::Real> State<X> {
+    /// Frees the place-ordered values (only kept so that the sweeps do not
+    /// allocate them each time: the next sweep fills them again). Done
+    /// before the list is rebuilt and before a density filter's sweeps,
+    /// the two moments that need room for arrays of their own, so those
+    /// arrays do not add to them at the run's peak memory.
+    pub(crate) fn release_places(&mut self) {
+        self.places = Default::default();
+        self.wall_places = Default::default();
+    }
+}
+
 /// `n` consecutive ranges of the particles 0..start.len()-1 with about
 /// equal entry counts (`start`: the prefix sums of the per-particle
 /// counts), so each worker thread gets about the same work.

@@ -453,7 +453,8 @@ impl<X: Real> Sph<X> {
             walls: Some(self.opt.monaghan_ang_mom),
             delta: Delta::of(self.par.delta, &self.c),
         };
-        let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
+        let cur = current_list(&mut self.fast, &self.c, &self.par);
+        let (v, places) = (cur.v, cur.wall_places);
         // The walls receive no term, and ac_main_start zeroed every sum
         // (the sums start from +0 too): only the particles from the start
         // of ac_2D's second span on are written, those in no cell list
@@ -466,7 +467,6 @@ impl<X: Real> Sph<X> {
                 V => sweep_verlet::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start)
             ))
         } else {
-            let places = &mut self.fast.wall_places;
             crate::with_kernel_static!(self.opt.kernel, K => crate::with_viscosity!(
                 self.opt.viscosity,
                 V => sweep_repulsive::<X, K, V>(&self.c, v, &self.par, rd, &acc, all.start, places)

@@ -49,6 +49,8 @@ use crate::solver::particle_interaction::{pair_start_terms, Side};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
+use super::State;
+
 use super::verlet::{filed_kinds, Later, Offset, Offsets, Verlet};
 
 mod delta;
@@ -408,27 +410,45 @@ pub(super) fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
 /// The Verlet list for the current positions and filing (`kind`: see
 /// [`super::State::kind`]; the cell lists' own when there is none): `list`
 /// kept while it is still valid, rebuilt otherwise, its worker ranges
-/// fitted to the thread count.
+/// fitted to the thread count; with it the place-ordered values the walks
+/// keep between sweeps.
 pub(super) fn current_list<'a, X: Real>(
-    list: &'a mut Option<Verlet<X>>,
-    kind: &Option<Vec<u8>>,
+    fast: &'a mut State<X>,
     c: &Common<X>,
     par: &Par,
-) -> &'a Verlet<X> {
+) -> Current<'a, X> {
     let owned;
-    let kind = match kind {
+    let kind = match &fast.kind {
         Some(k) => k,
         None => {
             owned = filed_kinds(c);
             &owned
         }
     };
-    if !matches!(list, Some(v) if v.valid(c, kind, par)) {
-        // The old list goes first: the two never coexist.
-        *list = None;
-        *list = Some(Verlet::build(c, kind.clone(), par));
+    if !matches!(&fast.list, Some(v) if v.valid(c, kind, par)) {
+        // The old list goes first, and the place-ordered values with it
+        // (their next sweep fills them again, for the new order anyway):
+        // the build then runs beside neither, which keeps the run's peak
+        // memory down.
+        let kind = kind.clone();
+        fast.list = None;
+        fast.release_places();
+        fast.list = Some(Verlet::build(c, kind, par));
     }
-    let v = list.as_mut().expect("built above");
+    let v = fast.list.as_mut().expect("built above");
     v.fit_threads(par);
-    v
+    Current {
+        v,
+        places: &mut fast.places,
+        wall_places: &mut fast.wall_places,
+    }
+}
+
+/// What [`current_list`] gives: the list, and the walks' place-ordered
+/// values beside it (borrowed at once, as the walks read the one and fill
+/// the others).
+pub(super) struct Current<'a, X: Real> {
+    pub v: &'a Verlet<X>,
+    pub places: &'a mut super::batched::Places<X>,
+    pub wall_places: &'a mut super::repulsive::WallPlaces<X>,
 }
