@@ -31,3 +31,26 @@ pub fn return_large_frees() {
         }
     }
 }
+
+/// Sets every value of `v` to +0.0, writing only those that are not +0.0
+/// already (compared by their bits, so a -0.0 is written too: the result
+/// is the same as writing them all). A page of a fresh (calloc'ed) array
+/// that is only read stays unmapped and costs no memory; writing zeros
+/// over it would make it resident. For arrays the original clears but a
+/// run never uses (the Shepard sums in an MLS run).
+pub fn zero_f32(v: &mut [f32]) {
+    for x in v {
+        if x.to_bits() != 0 {
+            *x = 0.0;
+        }
+    }
+}
+
+/// [`zero_f32`] for integers.
+pub fn zero_i32(v: &mut [i32]) {
+    for x in v {
+        if *x != 0 {
+            *x = 0;
+        }
+    }
+}

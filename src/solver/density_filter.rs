@@ -291,6 +291,9 @@ impl<X: Real> Sph<X> {
     /// density re-initialisation of the fluid (Colagrossi & Landrini 2003).
     pub fn densityFilter_MLS(&mut self) -> Result<()> {
         let c = &mut self.c;
+        // The MLS arrays exist only while the filter runs (see
+        // `Filters::alloc_mls`).
+        c.filter.alloc_mls(c.phys.np.max(0) as usize + 1);
         mls_clear(&mut c.filter, &mut c.kern, &c.part, &c.phys);
         self.ac_MLS();
 
@@ -299,8 +302,10 @@ impl<X: Real> Sph<X> {
         mls_coefficients(&mut c.filter, &c.part, &c.phys, c.clock.itime, &mut self.io)?;
 
         let c = &mut self.c;
-        c.kern.sum_wab.iter_mut().for_each(|v| *v = 0.0);
-        c.kern.rhop_sum.iter_mut().for_each(|v| *v = 0.0);
+        // The Shepard sums, which the MLS filter clears but never reads:
+        // cleared without writing the zeros already there.
+        crate::memory::zero_f32(&mut c.kern.sum_wab);
+        crate::memory::zero_f32(&mut c.kern.rhop_sum);
         c.filter.i_MLS_part = 2;
         self.ac_MLS();
 
@@ -313,6 +318,7 @@ impl<X: Real> Sph<X> {
             c.part.p[i] = p;
             c.part.cs[i] = cs;
         }
+        c.filter.free_mls();
         Ok(())
     }
 }
@@ -392,10 +398,14 @@ fn mls_coefficients<X: Real>(
 /// matrices cleared, and the MLS sweep set to its first part.
 fn mls_clear<X: Real>(filter: &mut Filters, kern: &mut Kern, part: &Particles<X>, phys: &Physics) {
     filter.nstart_MLS = phys.nbp1;
-    for i in filter.nstart_MLS.max(1) as usize..=phys.np as usize {
+    let lo = filter.nstart_MLS.max(1) as usize;
+    let fluid = lo..(phys.np.max(0) as usize + 1).max(lo);
+    // The Shepard sums are cleared as the original does, without writing
+    // the zeros already there (the MLS filter never reads them).
+    crate::memory::zero_f32(&mut (*kern.sum_wab)[fluid.clone()]);
+    crate::memory::zero_f32(&mut (*kern.rhop_sum)[fluid.clone()]);
+    for i in fluid {
         filter.pVol[i] = part.pm[i] / part.rhop[i];
-        kern.sum_wab[i] = 0.0;
-        kern.rhop_sum[i] = 0.0;
         filter.rhop_sum_MLS[i] = 0.0;
         filter.A_MLS[i] = [[0.0; 3]; 3];
     }

@@ -161,7 +161,9 @@ pub struct Filters {
     pub one_over_rhop: PArr<f32>,
     // /Shepard/
     pub nstart_Shepard: i32,
-    // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`
+    // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`;
+    // the arrays are allocated only while the filter runs
+    // ([`Filters::alloc_mls`]).
     pub nstart_MLS: i32,
     pub i_MLS_part: i32,
     pub beta0_MLS: PArr<f32>,
@@ -282,19 +284,41 @@ impl Marching {
 }
 
 impl Filters {
-    /// Zero the per-particle arrays for `n` slots.
+    /// Zero the per-particle arrays for `n` slots (the MLS filter's
+    /// allocates its own: [`Filters::alloc_mls`]).
     pub(super) fn alloc(&mut self, n: usize) {
-        zeroed_p!(
-            self,
-            n,
-            pVol,
-            one_over_rhop,
-            beta0_MLS,
-            beta1x_MLS,
-            beta1z_MLS,
-            rhop_sum_MLS,
-            A_MLS
-        );
+        zeroed_p!(self, n, pVol, one_over_rhop);
+    }
+
+    /// The MLS filter's arrays (moments, coefficients, corrected sums),
+    /// zero, for `n` slots, where they are not of that size already (a
+    /// checkpoint may hold them). The filter clears or computes every
+    /// value it reads of them each time, from the fluid's first particle
+    /// on (the slots before it stay zero), so they need not live from one
+    /// filtering to the next: [`Filters::free_mls`] frees them after each,
+    /// and the run's memory between filterings (when the neighbour list is
+    /// rebuilt, say) is some 52 bytes a particle smaller.
+    pub fn alloc_mls(&mut self, n: usize) {
+        if self.A_MLS.len() != n {
+            zeroed_p!(
+                self,
+                n,
+                beta0_MLS,
+                beta1x_MLS,
+                beta1z_MLS,
+                rhop_sum_MLS,
+                A_MLS
+            );
+        }
+    }
+
+    /// Frees what [`Filters::alloc_mls`] allocated.
+    pub fn free_mls(&mut self) {
+        self.beta0_MLS = PArr::default();
+        self.beta1x_MLS = PArr::default();
+        self.beta1z_MLS = PArr::default();
+        self.rhop_sum_MLS = PArr::default();
+        self.A_MLS = PArr::default();
     }
 }
 

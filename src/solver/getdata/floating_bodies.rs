@@ -46,9 +46,9 @@ impl<X: Real> Sph<X> {
             &mut [Slot::I(&mut c.rigid.iopt_FloatingBodies)],
             "iopt_FloatingBodies",
         )?;
-        for v in c.rigid.i_FB_Pointer_Info.iter_mut() {
-            *v = 0;
-        }
+        // Cleared without writing the zeros that are there already: a case
+        // without floating bodies never reads the array again.
+        crate::memory::zero_i32(&mut c.rigid.i_FB_Pointer_Info);
         if c.rigid.iopt_FloatingBodies == 1 {
             r.read(&mut [Slot::I(&mut c.moving.nbfm)], "nbfm")?;
             self.io.say(&[]);
