@@ -48,6 +48,13 @@ impl<X: Real> Sph<X> {
         calculations::check_limits_2D(&mut self.c, &mut self.io)?;
         if let Some(kind) = fast::verlet::unfiled_kinds(&self.c, &self.par) {
             self.fast.kind = Some(kind);
+            // Nothing reads the fluid's cell lists unless they are filed
+            // again (below, or by a later filing, whose ini_divide makes
+            // them anew): the lists of the first filing are freed, some
+            // 20-30 bytes a particle (a list per cell).
+            if !self.c.cells.ibox[1].is_empty() {
+                self.c.cells.ibox[1] = Vec::new();
+            }
             return Ok(());
         }
         self.file_lists()?;
