@@ -389,10 +389,16 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
 ) -> f32 {
     let (c, v, l, xz, rows) = (w.c, w.v, w.l, w.xz, w.rows);
     let (walk, lo, hi) = v.ranges[r];
-    let m = hi - lo;
-    // One more than the places owned: where the pairs with a later range's
+    // The sums of the places being added, in a window of places (see
+    // [`Window`]), and one more slot where the pairs with a later range's
     // places put j's terms (dropped).
-    let mut own = vec![Six::default(); m + 1];
+    let window = Window::new(v.far(), hi - lo);
+    let mut own = vec![Six::default(); window.len() + 1];
+    let out = Out {
+        acc: w.acc,
+        order: &v.order,
+        window,
+    };
     let mut bt = Batch::<X>::new();
     // The pieces of places in the batch. A place whose candidates do not
     // fit goes on in the next batch.
@@ -471,9 +477,9 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
                 // Called through an opaque pointer: the compiler inlined it
                 // (ignoring its inline(never)) and then kept the place's
                 // sums on the stack.
-                let add: unsafe fn(Rows, &[Piece], &mut [Six], usize, usize, &mut Open) =
+                let add: unsafe fn(Rows, &[Piece], &mut [Six], &Out, usize, usize, &mut Open) =
                     lanes::add_pieces;
-                std::hint::black_box(add)(rows, &pieces, &mut own, lo, hi, &mut st);
+                std::hint::black_box(add)(rows, &pieces, &mut own, &out, lo, hi, &mut st);
             }
             continue;
         }
@@ -487,13 +493,69 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
         if let (true, Some(d)) = (DELTA, &w.delta) {
             batch_delta(d, &mut bt, n);
         }
-        add_pieces(&bt, &pieces, &mut own, lo, hi, &mut st);
-    }
-    for (k, s) in v.order[lo..hi].iter().zip(&own) {
-        // SAFETY: each place, and so each particle, has one owner.
-        unsafe { put_six(w.acc, *k as usize, s) };
+        add_pieces(&bt, &pieces, &mut own, &out, lo, hi, &mut st);
     }
     st.vd
+}
+
+/// Where [`batched_range`] keeps the sums of its places while they are
+/// added: a ring of slots, place a's at `(a - lo) & mask`. A place receives
+/// terms only from itself and from earlier places at most the list's
+/// largest offset before it (the list holds later neighbours only), so
+/// once the walk is done with a place its sums are final: they are written
+/// out to the particle arrays then and the slot cleared for the place a
+/// ring's length later. The ring needs only more slots than the largest
+/// offset (a row of cells of the list's grid, a few thousand places),
+/// instead of one per place of the range (24 bytes a particle, at the
+/// run's peak memory).
+#[derive(Clone, Copy)]
+pub(super) struct Window {
+    mask: usize,
+}
+
+impl Window {
+    /// A ring for offsets up to `far` over `m` places.
+    fn new(far: usize, m: usize) -> Window {
+        let n = (far + 1)
+            .next_power_of_two()
+            .min(m.max(1).next_power_of_two());
+        Window { mask: n - 1 }
+    }
+
+    /// The number of slots.
+    fn len(&self) -> usize {
+        self.mask + 1
+    }
+
+    /// The slot of place `b` of a range from `lo` to `hi`: the ring's
+    /// extra slot (dropped terms) for a place after the range.
+    #[inline(always)]
+    pub(super) fn slot(&self, b: usize, lo: usize, hi: usize) -> usize {
+        if b < hi {
+            (b - lo) & self.mask
+        } else {
+            self.mask + 1
+        }
+    }
+}
+
+/// Where a range's finished sums go: the particle arrays, by the list's
+/// order, through the range's [`Window`].
+pub(super) struct Out<'a> {
+    acc: &'a SphAcc,
+    order: &'a [u32],
+    pub(super) window: Window,
+}
+
+impl Out<'_> {
+    /// Place a's sums `s`, final: written to its particle.
+    ///
+    /// # Safety
+    /// Place a belongs to the calling worker's range.
+    #[inline(always)]
+    pub(super) unsafe fn put(&self, a: usize, s: &Six) {
+        put_six(self.acc, self.order[a] as usize, s);
+    }
 }
 
 /// Place a's candidates `cs` inside the support packed into the batch from
@@ -544,24 +606,30 @@ fn as_real<'a, X: Real, T: 'static>(
 }
 
 /// Adds the batch's pairs place by place in order: a place starts from its
-/// sums so far (j's terms of the earlier places' pairs; nothing for a place
-/// of an earlier range) unless it goes on from the previous batch (`st`),
-/// and its sums are stored after its last pair. `own[m]` takes the j terms
-/// of the places after the range.
+/// sums so far (j's terms of the earlier places' pairs, in its slot of
+/// `own`; nothing for a place of an earlier range) unless it goes on from
+/// the previous batch (`st`), and its sums are written out after its last
+/// pair ([`Window`]). The last slot of `own` takes the j terms of the
+/// places after the range.
 #[inline(always)]
 fn add_pieces<X>(
     bt: &Batch<X>,
     pieces: &[Piece],
     own: &mut [Six],
+    out: &Out,
     lo: usize,
     hi: usize,
     st: &mut Open,
 ) {
     let o = &bt.out;
-    let m = hi - lo;
+    let w = out.window;
     for &(a, k0, k1, done) in pieces {
         if !st.open {
-            st.si = if a >= lo { own[a - lo] } else { Six::default() };
+            st.si = if a >= lo {
+                own[w.slot(a, lo, hi)]
+            } else {
+                Six::default()
+            };
         }
         st.open = !done;
         for k in k0..k1 {
@@ -574,7 +642,7 @@ fn add_pieces<X>(
             si.wx += o[5][k];
             st.vd = fmax(o[6][k], st.vd);
             let b = bt.b[k] as usize;
-            let sj = &mut own[if b < hi { b - lo } else { m }];
+            let sj = &mut own[w.slot(b, lo, hi)];
             sj.ax += o[OUT_I][k];
             sj.az += o[OUT_I + 1][k];
             sj.ar += o[OUT_I + 2][k];
@@ -583,7 +651,9 @@ fn add_pieces<X>(
             sj.wx += o[OUT_I + 5][k];
         }
         if done && a >= lo {
-            own[a - lo] = st.si;
+            own[w.slot(a, lo, hi)] = Six::default();
+            // SAFETY: a is one of this range's places (lo..hi).
+            unsafe { out.put(a, &st.si) };
         }
     }
 }

@@ -63,6 +63,10 @@ pub struct Verlet<X: Real> {
     threads: usize,
     /// The largest displacement allowed before a rebuild.
     max_disp: f64,
+    /// The largest offset in `nb` (found again for a list read from a
+    /// checkpoint, which does not hold it): see [`Verlet::far`].
+    #[serde(skip)]
+    far: std::sync::OnceLock<usize>,
 }
 
 /// The neighbour offsets of a [`Verlet`] list: two bytes each where every
@@ -442,7 +446,25 @@ impl<X: Real> Verlet<X> {
             kind,
             threads,
             max_disp: 0.5 * SKIN_USE * SKIN * support,
+            far: far.into(),
         }
+    }
+
+    /// The largest offset of a neighbour from its place (the batched walk
+    /// keeps its sums in a window of places that long: see
+    /// [`super::batched`]).
+    pub(super) fn far(&self) -> usize {
+        fn largest<D: Offset>(l: Later<D>, n: usize) -> usize {
+            (0..n)
+                .filter_map(|a| l.of(a).last().map(|d| d.get()))
+                .max()
+                .unwrap_or(0)
+        }
+        let n = self.order.len();
+        *self.far.get_or_init(|| match &self.nb {
+            Offsets::Narrow(nb) => largest(self.later(nb), n),
+            Offsets::Wide(nb) => largest(self.later(nb), n),
+        })
     }
 
     /// The particles 1..=np in no cell list at the build (not in the

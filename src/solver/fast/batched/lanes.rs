@@ -4,7 +4,7 @@
 //! operations as the portable steps of [`super`]. Each function is
 //! compiled for AVX2 and is called only where the processor has it.
 
-use super::{Batch, Offset, Open, Piece, Row, Rows, Six, BATCH, FIELDS, OUT_I, OUT_J};
+use super::{Batch, Offset, Open, Out, Piece, Row, Rows, Six, BATCH, FIELDS, OUT_I, OUT_J};
 use std::arch::x86_64::*;
 
 /// Rows to columns (and back): lane f of `r[i]` becomes lane i of the
@@ -390,17 +390,18 @@ pub(super) fn add_pieces(
     bt: Rows,
     pieces: &[Piece],
     own: &mut [Six],
+    out: &Out,
     lo: usize,
     hi: usize,
     st: &mut Open,
 ) {
-    let m = hi - lo;
+    let w = out.window;
     let mut si = load_six!(&st.si);
     let mut vd = _mm256_set1_ps(st.vd);
     for &(a, k0, k1, done) in pieces {
         if !st.open {
             si = if a >= lo {
-                load_six!(&own[a - lo])
+                load_six!(&own[w.slot(a, lo, hi)])
             } else {
                 _mm256_setzero_ps()
             };
@@ -412,7 +413,7 @@ pub(super) fn add_pieces(
             si = _mm256_add_ps(si, ri);
             vd = _mm256_max_ps(ri, vd);
             let b = bt.b[k] as usize;
-            let sj = &mut own[if b < hi { b - lo } else { m }];
+            let sj = &mut own[w.slot(b, lo, hi)];
             let p = (sj as *mut Six).cast::<f32>();
             let q = bt.rj[k].0.as_ptr();
             // SAFETY: Six is six f32 (repr C), a Row eight.
@@ -426,7 +427,13 @@ pub(super) fn add_pieces(
             }
         }
         if done && a >= lo {
-            store_six!(&mut own[a - lo], si);
+            // The place is done: its sums go out, its slot is cleared for
+            // the place a ring's length later (see super::Window).
+            let mut s = Six::default();
+            store_six!(&mut s, si);
+            own[w.slot(a, lo, hi)] = Six::default();
+            // SAFETY: a is one of this range's places (lo..hi).
+            unsafe { out.put(a, &s) };
         }
     }
     store_six!(&mut st.si, si);
