@@ -557,10 +557,10 @@ fn damaged_checkpoint_is_refused() {
     let mut old = b"sphysics-rs checkpoint, version 0.1.0\n".to_vec();
     old.extend_from_slice(&data[data.iter().position(|&b| b == b'\n').unwrap() + 1..]);
     std::fs::write(&p, &old).unwrap();
-    let e = failed_naming(&resume(&d), &["CHECKPOINT", "format 1", "only format 3"]);
+    let e = failed_naming(&resume(&d), &["CHECKPOINT", "format 1", "only format 4"]);
     assert!(e.contains("i_restartRun"), "{}", e);
     // Another version of the same format is refused too.
-    let mut other = b"sphysics-rs checkpoint, format 3, version 0.0.0\n".to_vec();
+    let mut other = b"sphysics-rs checkpoint, format 4, version 0.0.0\n".to_vec();
     other.extend_from_slice(&old[old.iter().position(|&b| b == b'\n').unwrap() + 1..]);
     std::fs::write(&p, &other).unwrap();
     failed_naming(

@@ -43,14 +43,15 @@ const HEADER_START: &str = "sphysics-rs checkpoint, ";
 /// The encoding of the body: raised whenever the way the state is written
 /// changes. Format 1 (no `format` field in its header) was bincode 1.3;
 /// format 2 the state as one struct of all COMMON blocks, before it was
-/// split into parts (the same values in another order).
-const FORMAT: u32 = 3;
+/// split into parts (the same values in another order); format 3 the MLS
+/// moment matrices as 3 x 3 (now their upper triangles).
+const FORMAT: u32 = 4;
 
 /// The first bytes of a checkpoint: the format, raised whenever the state's
 /// layout changes (a test holds the layout's fingerprint), and the
 /// program's version.
 const MAGIC: &[u8] = concat!(
-    "sphysics-rs checkpoint, format 3, version ",
+    "sphysics-rs checkpoint, format 4, version ",
     env!("CARGO_PKG_VERSION"),
     "\n"
 )
@@ -315,7 +316,7 @@ mod tests {
         // the header in MAGIC), then put the new fingerprint here.
         assert_eq!(
             (FORMAT, layout_fingerprint().as_str()),
-            (3, "31335d5a3a9999d2"),
+            (4, "31335d5a3a9999d2"),
             "the state's layout changed: raise checkpoint::FORMAT"
         );
         assert!(std::str::from_utf8(MAGIC)

@@ -90,7 +90,7 @@ struct MlsSide<X> {
 
 impl FilterPair for MlsMatrixPair {
     type T<X: Real> = [MlsSide<X>; 2];
-    type Acc = Col<[[f32; 3]; 3]>;
+    type Acc = Col<[f32; 6]>;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.filter.nstart_MLS.max(0) as usize
@@ -121,20 +121,22 @@ impl FilterPair for MlsMatrixPair {
     }
     #[inline(always)]
     unsafe fn apply<X: Real>(acc: &Self::Acc, k: usize, side: usize, t: &Self::T<X>) {
+        // The upper triangle: A(1,1), A(1,2), A(1,3), A(2,2), A(2,3),
+        // A(3,3) (see `Filters::A_MLS`).
         let a = acc.at(k);
         let t = &t[side];
-        a[0][0] += t.a00;
+        a[0] += t.a00;
         // The first moments point from j to i: j's enter with a minus.
         if side == 0 {
-            a[0][1] = (X::w(a[0][1]) + t.x[0]).r4();
-            a[0][2] = (X::w(a[0][2]) + t.x[1]).r4();
+            a[1] = (X::w(a[1]) + t.x[0]).r4();
+            a[2] = (X::w(a[2]) + t.x[1]).r4();
         } else {
-            a[0][1] = (X::w(a[0][1]) - t.x[0]).r4();
-            a[0][2] = (X::w(a[0][2]) - t.x[1]).r4();
+            a[1] = (X::w(a[1]) - t.x[0]).r4();
+            a[2] = (X::w(a[2]) - t.x[1]).r4();
         }
-        a[1][1] = (X::w(a[1][1]) + t.x[2]).r4();
-        a[1][2] = (X::w(a[1][2]) + t.x[3]).r4();
-        a[2][2] = (X::w(a[2][2]) + t.x[4]).r4();
+        a[3] = (X::w(a[3]) + t.x[2]).r4();
+        a[4] = (X::w(a[4]) + t.x[3]).r4();
+        a[5] = (X::w(a[5]) + t.x[4]).r4();
     }
 }
 
@@ -346,12 +348,12 @@ fn mls_coefficients<X: Real>(
     let mut A_MLS_inverse = [[0f32; 3]; 3];
     let nstart = filter.nstart_MLS.max(1) as usize;
     for i in nstart..=phys.np as usize {
-        filter.A_MLS[i][0][0] += filter.adh * part.pm[i] / part.rhop[i];
-        let A_MLS_11 = filter.A_MLS[i][0][0];
-        filter.A_MLS[i][1][0] = filter.A_MLS[i][0][1];
-        filter.A_MLS[i][2][0] = filter.A_MLS[i][0][2];
-        filter.A_MLS[i][2][1] = filter.A_MLS[i][1][2];
-        let A_input_matrix = filter.A_MLS[i];
+        filter.A_MLS[i][0] += filter.adh * part.pm[i] / part.rhop[i];
+        let a = filter.A_MLS[i];
+        let A_MLS_11 = a[0];
+        // The lower triangle mirrors the upper, as the original copies
+        // A(1,2) to A(2,1), A(1,3) to A(3,1) and A(2,3) to A(3,2).
+        let A_input_matrix = [[a[0], a[1], a[2]], [a[1], a[3], a[4]], [a[2], a[4], a[5]]];
         let mut i_Singular = 0;
         LU_decomposition(
             &A_input_matrix,
@@ -407,7 +409,7 @@ fn mls_clear<X: Real>(filter: &mut Filters, kern: &mut Kern, part: &Particles<X>
     for i in fluid {
         filter.pVol[i] = part.pm[i] / part.rhop[i];
         filter.rhop_sum_MLS[i] = 0.0;
-        filter.A_MLS[i] = [[0.0; 3]; 3];
+        filter.A_MLS[i] = [0.0; 6];
     }
     filter.i_MLS_part = 1;
 }

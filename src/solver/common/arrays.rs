@@ -161,8 +161,7 @@ pub struct Filters {
     pub one_over_rhop: PArr<f32>,
     // /Shepard/
     pub nstart_Shepard: i32,
-    // /MovingLeastSquares/: `A_MLS(i,1:3,1:3)` as `A_MLS[i][0..3][0..3]`;
-    // the arrays are allocated only while the filter runs
+    // /MovingLeastSquares/, allocated only while the filter runs
     // ([`Filters::alloc_mls`]).
     pub nstart_MLS: i32,
     pub i_MLS_part: i32,
@@ -170,7 +169,12 @@ pub struct Filters {
     pub beta1x_MLS: PArr<f32>,
     pub beta1z_MLS: PArr<f32>,
     pub rhop_sum_MLS: PArr<f32>,
-    pub A_MLS: PArr<[[f32; 3]; 3]>,
+    /// `A_MLS(i,1:3,1:3)`, symmetric, as its upper triangle
+    /// `A_MLS[i] = [A(1,1), A(1,2), A(1,3), A(2,2), A(2,3), A(3,3)]`: the
+    /// original fills the lower triangle from it just before the matrix
+    /// is inverted, which the filter does on a copy (24 bytes a particle
+    /// instead of 36).
+    pub A_MLS: PArr<[f32; 6]>,
 }
 
 /// The repulsive-force walls' normals and the particles' pointers to their wall
