@@ -103,6 +103,15 @@ impl<X: Real> Sph<X> {
         true
     }
 
+    /// Before a density filter, which allocates arrays of its own (the
+    /// MLS moments): fast mode frees the interaction's place-ordered
+    /// values first (a cache the next interaction fills again), so the
+    /// two never add up at the run's peak memory. Nothing in the faithful
+    /// mode.
+    pub(crate) fn make_room_for_filter(&mut self) {
+        self.fast.release_places();
+    }
+
     /// Take what fast mode keeps across an interrupt (for the checkpoint;
     /// give it back with [`Sph::restore_saved`]).
     pub(crate) fn take_saved(&mut self) -> Saved<X> {

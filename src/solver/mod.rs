@@ -213,6 +213,7 @@ impl<X: Real> Sph<X> {
                     * self.c.filter.ndt_FilterPerform
                     == self.c.clock.itime
             {
+                self.make_room_for_filter();
                 self.density_filter()?;
             }
 

@@ -28,9 +28,8 @@ use super::verlet::{Later, Offset, Offsets, Verlet};
 /// (the filter's first particle), into the arrays `F` adds to.
 pub(crate) fn sweep<X: Real, K: Kernel, F: FilterPair>(s: &mut Sph<X>, ns: usize) {
     let acc = F::take(&mut s.c);
-    // The filter's own arrays (the MLS moments, the Shepard sums) are
-    // written now: the interaction's place-ordered values make room.
-    s.fast.release_places();
+    // The interaction's place-ordered values were freed before the filter
+    // allocated its arrays (`Sph::make_room_for_filter`).
     let v = current_list(&mut s.fast, &s.c, &s.par).v;
     match &v.nb {
         Offsets::Narrow(nb) => walk::<X, K, F, _>(&s.c, v, v.later(nb), &s.par, &acc, ns),

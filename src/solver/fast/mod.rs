@@ -61,9 +61,9 @@ impl<X: crate::solver::real::Real> Default for State<X> {
 impl<X: crate::solver::real::Real> State<X> {
     /// Frees the place-ordered values (only kept so that the sweeps do not
     /// allocate them each time: the next sweep fills them again). Done
-    /// before the list is rebuilt and before a density filter's sweeps,
-    /// the two moments that need room for arrays of their own, so those
-    /// arrays do not add to them at the run's peak memory.
+    /// before the list is rebuilt and before a density filter, the two
+    /// moments that need room for arrays of their own, so those arrays do
+    /// not add to them at the run's peak memory.
     pub(crate) fn release_places(&mut self) {
         self.places = Default::default();
         self.wall_places = Default::default();
