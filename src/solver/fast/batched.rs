@@ -477,8 +477,7 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
                 // Called through an opaque pointer: the compiler inlined it
                 // (ignoring its inline(never)) and then kept the place's
                 // sums on the stack.
-                let add: unsafe fn(Rows, &[Piece], &mut [Six], &Out, usize, usize, &mut Open) =
-                    lanes::add_pieces;
+                let add: AddPieces = lanes::add_pieces;
                 std::hint::black_box(add)(rows, &pieces, &mut own, &out, lo, hi, &mut st);
             }
             continue;
@@ -497,6 +496,11 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
     }
     st.vd
 }
+
+/// The AVX2 [`lanes::add_pieces`], as the opaque pointer
+/// [`batched_range`] calls it through.
+#[cfg(target_arch = "x86_64")]
+type AddPieces = unsafe fn(Rows, &[Piece], &mut [Six], &Out, usize, usize, &mut Open);
 
 /// Where [`batched_range`] keeps the sums of its places while they are
 /// added: a ring of slots, place a's at `(a - lo) & mask`. A place receives
