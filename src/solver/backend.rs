@@ -49,6 +49,13 @@ impl<X: Real> Sph<X> {
         calculations::check_limits_2D(&mut self.c, &mut self.io)?;
         if let Some(kind) = fast::verlet::unfiled_kinds(&self.c, &self.par) {
             self.fast.kind = Some(kind);
+            // Nothing reads the fluid's cell lists unless they are filed
+            // again (below, or by a later filing, whose ini_divide makes
+            // them anew): the lists of the first filing are freed, some
+            // 20-30 bytes a particle (a list per cell).
+            if !self.c.cells.ibox[1].is_empty() {
+                self.c.cells.ibox[1] = Vec::new();
+            }
             return Ok(());
         }
         self.file_lists()?;
@@ -105,6 +112,15 @@ impl<X: Real> Sph<X> {
             fast::filter::sweep::<X, K, F>(self, ns)
         });
         true
+    }
+
+    /// Before a density filter, which allocates arrays of its own (the
+    /// MLS moments): fast mode frees the interaction's place-ordered
+    /// values first (a cache the next interaction fills again), so the
+    /// two never add up at the run's peak memory. Nothing in the faithful
+    /// mode.
+    pub(crate) fn make_room_for_filter(&mut self) {
+        self.fast.release_places();
     }
 
     /// Take what fast mode keeps across an interrupt (for the checkpoint;

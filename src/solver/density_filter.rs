@@ -90,7 +90,7 @@ struct MlsSide<X> {
 
 impl FilterPair for MlsMatrixPair {
     type T<X: Real> = [MlsSide<X>; 2];
-    type Acc = Col<[[f32; 3]; 3]>;
+    type Acc = Col<[f32; 6]>;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.filter.nstart_MLS.max(0) as usize
@@ -121,20 +121,22 @@ impl FilterPair for MlsMatrixPair {
     }
     #[inline(always)]
     unsafe fn apply<X: Real>(acc: &Self::Acc, k: usize, side: usize, t: &Self::T<X>) {
+        // The upper triangle: A(1,1), A(1,2), A(1,3), A(2,2), A(2,3),
+        // A(3,3) (see `Filters::A_MLS`).
         let a = acc.at(k);
         let t = &t[side];
-        a[0][0] += t.a00;
+        a[0] += t.a00;
         // The first moments point from j to i: j's enter with a minus.
         if side == 0 {
-            a[0][1] = (X::w(a[0][1]) + t.x[0]).r4();
-            a[0][2] = (X::w(a[0][2]) + t.x[1]).r4();
+            a[1] = (X::w(a[1]) + t.x[0]).r4();
+            a[2] = (X::w(a[2]) + t.x[1]).r4();
         } else {
-            a[0][1] = (X::w(a[0][1]) - t.x[0]).r4();
-            a[0][2] = (X::w(a[0][2]) - t.x[1]).r4();
+            a[1] = (X::w(a[1]) - t.x[0]).r4();
+            a[2] = (X::w(a[2]) - t.x[1]).r4();
         }
-        a[1][1] = (X::w(a[1][1]) + t.x[2]).r4();
-        a[1][2] = (X::w(a[1][2]) + t.x[3]).r4();
-        a[2][2] = (X::w(a[2][2]) + t.x[4]).r4();
+        a[3] = (X::w(a[3]) + t.x[2]).r4();
+        a[4] = (X::w(a[4]) + t.x[3]).r4();
+        a[5] = (X::w(a[5]) + t.x[4]).r4();
     }
 }
 
@@ -291,6 +293,9 @@ impl<X: Real> Sph<X> {
     /// density re-initialisation of the fluid (Colagrossi & Landrini 2003).
     pub fn densityFilter_MLS(&mut self) -> Result<()> {
         let c = &mut self.c;
+        // The MLS arrays exist only while the filter runs (see
+        // `Filters::alloc_mls`).
+        c.filter.alloc_mls(c.phys.np.max(0) as usize + 1);
         mls_clear(&mut c.filter, &mut c.kern, &c.part, &c.phys);
         self.ac_MLS();
 
@@ -299,8 +304,10 @@ impl<X: Real> Sph<X> {
         mls_coefficients(&mut c.filter, &c.part, &c.phys, c.clock.itime, &mut self.io)?;
 
         let c = &mut self.c;
-        c.kern.sum_wab.iter_mut().for_each(|v| *v = 0.0);
-        c.kern.rhop_sum.iter_mut().for_each(|v| *v = 0.0);
+        // The Shepard sums, which the MLS filter clears but never reads:
+        // cleared without writing the zeros already there.
+        crate::memory::zero_f32(&mut c.kern.sum_wab);
+        crate::memory::zero_f32(&mut c.kern.rhop_sum);
         c.filter.i_MLS_part = 2;
         self.ac_MLS();
 
@@ -313,6 +320,7 @@ impl<X: Real> Sph<X> {
             c.part.p[i] = p;
             c.part.cs[i] = cs;
         }
+        c.filter.free_mls();
         Ok(())
     }
 }
@@ -340,12 +348,12 @@ fn mls_coefficients<X: Real>(
     let mut A_MLS_inverse = [[0f32; 3]; 3];
     let nstart = filter.nstart_MLS.max(1) as usize;
     for i in nstart..=phys.np as usize {
-        filter.A_MLS[i][0][0] += filter.adh * part.pm[i] / part.rhop[i];
-        let A_MLS_11 = filter.A_MLS[i][0][0];
-        filter.A_MLS[i][1][0] = filter.A_MLS[i][0][1];
-        filter.A_MLS[i][2][0] = filter.A_MLS[i][0][2];
-        filter.A_MLS[i][2][1] = filter.A_MLS[i][1][2];
-        let A_input_matrix = filter.A_MLS[i];
+        filter.A_MLS[i][0] += filter.adh * part.pm[i] / part.rhop[i];
+        let a = filter.A_MLS[i];
+        let A_MLS_11 = a[0];
+        // The lower triangle mirrors the upper, as the original copies
+        // A(1,2) to A(2,1), A(1,3) to A(3,1) and A(2,3) to A(3,2).
+        let A_input_matrix = [[a[0], a[1], a[2]], [a[1], a[3], a[4]], [a[2], a[4], a[5]]];
         let mut i_Singular = 0;
         LU_decomposition(
             &A_input_matrix,
@@ -392,12 +400,16 @@ fn mls_coefficients<X: Real>(
 /// matrices cleared, and the MLS sweep set to its first part.
 fn mls_clear<X: Real>(filter: &mut Filters, kern: &mut Kern, part: &Particles<X>, phys: &Physics) {
     filter.nstart_MLS = phys.nbp1;
-    for i in filter.nstart_MLS.max(1) as usize..=phys.np as usize {
+    let lo = filter.nstart_MLS.max(1) as usize;
+    let fluid = lo..(phys.np.max(0) as usize + 1).max(lo);
+    // The Shepard sums are cleared as the original does, without writing
+    // the zeros already there (the MLS filter never reads them).
+    crate::memory::zero_f32(&mut (*kern.sum_wab)[fluid.clone()]);
+    crate::memory::zero_f32(&mut (*kern.rhop_sum)[fluid.clone()]);
+    for i in fluid {
         filter.pVol[i] = part.pm[i] / part.rhop[i];
-        kern.sum_wab[i] = 0.0;
-        kern.rhop_sum[i] = 0.0;
         filter.rhop_sum_MLS[i] = 0.0;
-        filter.A_MLS[i] = [[0.0; 3]; 3];
+        filter.A_MLS[i] = [0.0; 6];
     }
     filter.i_MLS_part = 1;
 }
