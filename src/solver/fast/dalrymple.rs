@@ -46,7 +46,7 @@ impl<X: Real> Sph<X> {
         // (backend::interact refuses it with a periodic boundary), and put
         // back after the interaction.
         let kept = if self.par.wall_pressure == WallPressure::Extrapolated {
-            let v = current_list(&mut self.fast.list, &self.fast.kind, &self.c, &self.par);
+            let v = current_list(&mut self.fast, &self.c, &self.par).v;
             Some(crate::with_kernel!(self.opt.kernel, K => {
                 super::wall_pressure::raise::<X, K>(&mut self.c, v, &self.par, self.opt.eos)
             })?)
