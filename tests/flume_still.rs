@@ -79,9 +79,9 @@ fn flume_text(
 /// The `[numerics]` of the seed's flume.
 const REPULSIVE: &str = "[numerics]\nboundary = \"repulsive\"\nviscosity = \"laminar_sps\"\n";
 
-/// Builds and runs the flume of `text` in fast mode in a fresh folder;
+/// Builds the flume of `text` (its paddle held at rest) in a fresh folder;
 /// returns the folder and the case.
-fn build_and_run(tag: &str, text: &str) -> (PathBuf, PathBuf) {
+fn build(tag: &str, text: &str) -> (PathBuf, PathBuf) {
     let d = common::fresh_dir(tag);
     std::fs::write(d.join("FLUME.toml"), text).unwrap();
     // two samples of the rest position: the paddle then holds it
@@ -97,16 +97,29 @@ fn build_and_run(tag: &str, text: &str) -> (PathBuf, PathBuf) {
         String::from_utf8_lossy(&out.stderr)
     );
     let case = d.join("case");
+    (d, case)
+}
+
+/// Runs `sphysics2d args` in `case` (without the environment's density
+/// diffusion, so the case's NUMERICS decides); its stderr.
+fn solve(case: &Path, args: &[&str]) -> String {
     let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .args(["--fast", "-q"])
-        .current_dir(&case)
+        .args(args)
+        .current_dir(case)
+        .env_remove("SPHYSICS_FAST_DELTA")
+        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "{err}");
+    err
+}
+
+/// Builds and runs the flume of `text` in fast mode in a fresh folder;
+/// returns the folder and the case.
+fn build_and_run(tag: &str, text: &str) -> (PathBuf, PathBuf) {
+    let (d, case) = build(tag, text);
+    solve(&case, &["--fast", "-q"]);
     (d, case)
 }
 
@@ -309,37 +322,14 @@ fn still_flume_full_length_defaults() {
 /// wall transducers' (mean error, standard deviation) as parts of
 /// rho g (h - z), by name.
 fn with_diffusion(tag: &str, hydrostatic: bool) -> Vec<(String, f64, f64)> {
-    let d = common::fresh_dir(tag);
     let text = format!(
         "{}\nmode = \"fast\"\ndensity_diffusion = 0.1\n\
          density_diffusion_hydrostatic = {hydrostatic}\n",
         description(0.02, 1.5, 2.0, &[1.0])
     );
-    std::fs::write(d.join("FLUME.toml"), text).unwrap();
-    std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-        .args(["flume", "build", "FLUME.toml", "case"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{out:?}");
-    let case = d.join("case");
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .args(["-q"])
-        .current_dir(&case)
-        .env_remove("SPHYSICS_FAST_DELTA")
-        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        String::from_utf8_lossy(&out.stderr).contains("density diffusion δ = 0.1"),
-        "{out:?}"
-    );
+    let (d, case) = build(tag, &text);
+    let err = solve(&case, &["-q"]);
+    assert!(err.contains("density diffusion δ = 0.1"), "{err}");
     let (ph, p) = series(&case.join("pressure.csv"), 0.5);
     let list = transducers(&case);
     let mut v = Vec::new();
@@ -431,27 +421,8 @@ fn extrapolated_wall_pressure_holds_the_still_flume() {
         "",
         "[numerics]\nwall_pressure = \"extrapolated\"\n",
     );
-    let d = common::fresh_dir("flume-still-extrapolated");
-    std::fs::write(d.join("FLUME.toml"), &text).unwrap();
-    std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-        .args(["flume", "build", "FLUME.toml", "case"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{out:?}");
-    let case = d.join("case");
-    let run = |threads: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-            .args(["-q", "--threads", threads])
-            .current_dir(&case)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr).into_owned();
-        assert!(out.status.success(), "{err}");
-        err
-    };
-    let err = run("2");
+    let (d, case) = build("flume-still-extrapolated", &text);
+    let err = solve(&case, &["-q", "--threads", "2"]);
     assert!(err.contains("extrapolated from the fluid"), "{err}");
     assert!(!err.contains("left the box"), "{err}");
     check(&case, &Bounds::of_issue(2e-3, 5e-3));
@@ -473,22 +444,8 @@ fn extrapolated_wall_pressure_is_the_same_at_any_thread_count() {
     );
     let mut outs = Vec::new();
     for threads in ["1", "2"] {
-        let d = common::fresh_dir(&format!("flume-extrapolated-threads{threads}"));
-        std::fs::write(d.join("FLUME.toml"), &text).unwrap();
-        std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-            .args(["flume", "build", "FLUME.toml", "case"])
-            .current_dir(&d)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{out:?}");
-        let case = d.join("case");
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-            .args(["-q", "--threads", threads])
-            .current_dir(&case)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{out:?}");
+        let (d, case) = build(&format!("flume-extrapolated-threads{threads}"), &text);
+        solve(&case, &["-q", "--threads", threads]);
         let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
             .iter()
             .map(|f| std::fs::read(case.join(f)).unwrap())
