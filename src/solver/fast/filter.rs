@@ -18,7 +18,7 @@ use crate::solver::common::Common;
 use crate::solver::density_filter::FilterPair;
 use crate::solver::kernels::Kernel;
 use crate::solver::real::Real;
-use crate::solver::sweep::{support, Par};
+use crate::solver::sweep::Par;
 use crate::solver::Sph;
 
 use super::scalar::current_list;
@@ -48,38 +48,27 @@ fn walk<X: Real, K: Kernel, F: FilterPair, D: Offset>(
     ns: usize,
 ) {
     let run = |r: usize| {
-        let (walk, lo, hi) = v.ranges[r];
-        for a in walk..hi {
-            let i = v.order[a] as usize;
-            if i < ns {
-                continue;
-            }
-            for &d in l.walked(a, lo, hi) {
-                let b = a + d.get();
-                let j = v.order[b] as usize;
-                if j < ns {
-                    continue;
-                }
-                let drx = c.part.xp[i] - c.part.xp[j];
-                let drz = c.part.zp[i] - c.part.zp[j];
-                let (rr2, within) = support(c, drx, drz);
-                if !within {
-                    continue;
-                }
-                let (Wab, _, _) = K::kernel(c, drx, drz, rr2);
-                let t = F::terms(c, i, j, drx, drz, Wab);
+        v.owned_pairs(
+            c,
+            l,
+            r,
+            |i| i >= ns,
+            |_, j| j >= ns,
+            |m| {
+                let (Wab, _, _) = K::kernel(c, m.drx, m.drz, m.rr2);
+                let t = F::terms(c, m.i, m.j, m.drx, m.drz, Wab);
                 // SAFETY: each place, and so each particle, has one owner:
-                // this range's places are lo..hi.
+                // the worker that owns its place.
                 unsafe {
-                    if a >= lo {
-                        F::apply(acc, i, 0, &t);
+                    if m.own_i {
+                        F::apply(acc, m.i, 0, &t);
                     }
-                    if b < hi {
-                        F::apply(acc, j, 1, &t);
+                    if m.own_j {
+                        F::apply(acc, m.j, 1, &t);
                     }
                 }
-            }
-        }
+            },
+        )
     };
     if v.ranges.len() <= 1 {
         run(0);

@@ -29,7 +29,7 @@ use super::balanced_ranges;
 use crate::solver::common::Common;
 use crate::solver::linklist::cell_of;
 use crate::solver::real::Real;
-use crate::solver::sweep::Par;
+use crate::solver::sweep::{support, Par};
 
 /// The skin, as a fraction of the support radius 2h: a longer list per
 /// evaluation against fewer rebuilds.
@@ -137,6 +137,75 @@ impl<D: Offset> Later<'_, D> {
             &later[first..last]
         } else {
             later
+        }
+    }
+}
+
+/// A pair inside the support met by [`Verlet::owned_pairs`]: places
+/// a < b, their particles i and j, the distance vector from j to i and
+/// r², and which sides the walking worker owns.
+#[derive(Clone, Copy)]
+pub(super) struct Met<X> {
+    pub(super) a: usize,
+    pub(super) b: usize,
+    pub(super) i: usize,
+    pub(super) j: usize,
+    pub(super) drx: X,
+    pub(super) drz: X,
+    pub(super) rr2: f32,
+    /// The worker owns place a (i's side is its to add).
+    pub(super) own_i: bool,
+    /// The worker owns place b (j's side is its to add).
+    pub(super) own_j: bool,
+}
+
+impl<X: Real> Verlet<X> {
+    /// The pairs worker range r walks inside the support, in the order of
+    /// one walk over all places (see [`Later::walked`]): `met` for each,
+    /// with the sides the worker owns. A place whose particle fails
+    /// `row(i)` is skipped whole, a pair failing `pair(i, j)` before its
+    /// distance is computed. For the walks that add the sums of some pairs
+    /// only (the density filters', the extrapolated wall pressure's).
+    #[inline(always)]
+    pub(super) fn owned_pairs<D: Offset>(
+        &self,
+        c: &Common<X>,
+        l: Later<D>,
+        r: usize,
+        row: impl Fn(usize) -> bool,
+        pair: impl Fn(usize, usize) -> bool,
+        mut met: impl FnMut(Met<X>),
+    ) {
+        let (walk, lo, hi) = self.ranges[r];
+        for a in walk..hi {
+            let i = self.order[a] as usize;
+            if !row(i) {
+                continue;
+            }
+            for &d in l.walked(a, lo, hi) {
+                let b = a + d.get();
+                let j = self.order[b] as usize;
+                if !pair(i, j) {
+                    continue;
+                }
+                let drx = c.part.xp[i] - c.part.xp[j];
+                let drz = c.part.zp[i] - c.part.zp[j];
+                let (rr2, within) = support(c, drx, drz);
+                if !within {
+                    continue;
+                }
+                met(Met {
+                    a,
+                    b,
+                    i,
+                    j,
+                    drx,
+                    drz,
+                    rr2,
+                    own_i: a >= lo,
+                    own_j: b < hi,
+                });
+            }
         }
     }
 }

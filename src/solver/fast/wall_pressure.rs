@@ -38,7 +38,7 @@ use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::EquationOfState;
 use crate::solver::real::Real;
-use crate::solver::sweep::{support, Par};
+use crate::solver::sweep::Par;
 
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
@@ -139,35 +139,27 @@ fn walk<X: Real, K: Kernel, D: Offset>(
     // doc for the moving ones.
     let nbf = (c.moving.nbf.max(0) as usize).min(nb);
     let run = |r: usize| {
-        let (walk, lo, hi) = v.ranges[r];
+        let (_, lo, hi) = v.ranges[r];
         let mut own = vec![Sums::default(); hi - lo];
-        for a in walk..hi {
-            let i = v.order[a] as usize;
-            let i_wall = i <= nb;
-            for &d in l.walked(a, lo, hi) {
-                let b = a + d.get();
-                let j = v.order[b] as usize;
-                // The list holds no boundary-boundary pair; a fluid-fluid
-                // one adds nothing here.
-                if i_wall == (j <= nb) {
-                    continue;
-                }
-                let drx = c.part.xp[i] - c.part.xp[j];
-                let drz = c.part.zp[i] - c.part.zp[j];
-                let (rr2, within) = support(c, drx, drz);
-                if !within {
-                    continue;
-                }
-                let (w, _) = K::w_fac(c, rr2);
-                if i_wall {
-                    if a >= lo {
-                        own[a - lo].add(c, j, w, drx, drz);
+        // The list holds no boundary-boundary pair; a fluid-fluid one adds
+        // nothing here.
+        v.owned_pairs(
+            c,
+            l,
+            r,
+            |_| true,
+            |i, j| (i <= nb) != (j <= nb),
+            |m| {
+                let (w, _) = K::w_fac(c, m.rr2);
+                if m.i <= nb {
+                    if m.own_i {
+                        own[m.a - lo].add(c, m.j, w, m.drx, m.drz);
                     }
-                } else if (lo..hi).contains(&b) {
-                    own[b - lo].add(c, i, w, -drx, -drz);
+                } else if m.own_j {
+                    own[m.b - lo].add(c, m.i, w, -m.drx, -m.drz);
                 }
-            }
-        }
+            },
+        );
         v.order[lo..hi]
             .iter()
             .zip(own)
