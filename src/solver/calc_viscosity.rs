@@ -38,6 +38,10 @@ pub struct ViscArgs<X: Real> {
 pub trait Viscosity: Send + Sync {
     /// The force terms of one pair.
     type T: Copy + Send + Sync + 'static;
+    /// Whether a run with this viscosity reads the CSPH velocity gradients
+    /// the pair sweeps sum (the SPS stresses of correct_SPS_2D do; nothing
+    /// else outside the Riemann solver reads them).
+    const READS_VELOCITY_GRADIENTS: bool = false;
     /// The terms, and (term2i, term2j) for the thermal-energy equation.
     fn terms<X: Real>(
         c: &Common<X>,
@@ -148,6 +152,7 @@ impl Viscosity for Laminar {
 /// Port of viscosity_laminar+SPS_2D.
 pub struct LaminarSps;
 impl Viscosity for LaminarSps {
+    const READS_VELOCITY_GRADIENTS: bool = true;
     /// The SPS stress terms, then the laminar ones (i gains, j loses).
     type T = [[f32; 4]; 2];
     #[inline(always)]

@@ -321,6 +321,42 @@ pub fn gradients_terms<X: Real>(
     ]
 }
 
+/// The first four of [`gradients_terms`] for each side (dudx, dudz, dwdx,
+/// dwdz), with the same operations: the velocity gradients, all that the
+/// repulsive-force and dynamic-boundary sweeps' runs read (the SPS stresses;
+/// the density and energy gradients are read by the Riemann solver only,
+/// whose sweep has pair terms of its own).
+#[inline(always)]
+pub fn velocity_gradients_terms<X: Real>(
+    c: &Common<X>,
+    i: usize,
+    j: usize,
+    dux: f32,
+    duz: f32,
+    g: &Grad,
+) -> [[f32; 4]; 2] {
+    let Vj = c.filter.pVol[j];
+    let frx_norm_i = Vj * g.frxi;
+    let frz_norm_i = Vj * g.frzi;
+    let Vi = c.filter.pVol[i];
+    let frx_norm_j = Vi * g.frxj;
+    let frz_norm_j = Vi * g.frzj;
+    [
+        [
+            dux * frx_norm_i,
+            dux * frz_norm_i,
+            duz * frx_norm_i,
+            duz * frz_norm_i,
+        ],
+        [
+            dux * frx_norm_j,
+            dux * frz_norm_j,
+            duz * frx_norm_j,
+            duz * frz_norm_j,
+        ],
+    ]
+}
+
 /// The eight CSPH gradient sums of one particle.
 pub struct GradSums<'a> {
     pub dudx: &'a mut f32,
@@ -345,6 +381,15 @@ impl GradSums<'_> {
         *self.drhodz -= t[5];
         *self.dTEdx -= t[6];
         *self.dTEdz -= t[7];
+    }
+
+    /// Subtract one side of [`velocity_gradients_terms`].
+    #[inline(always)]
+    pub fn sub_velocity(self, t: &[f32; 4]) {
+        *self.dudx -= t[0];
+        *self.dudz -= t[1];
+        *self.dwdx -= t[2];
+        *self.dwdz -= t[3];
     }
 }
 

@@ -12,7 +12,7 @@
 use super::monaghan::pressure_term;
 use super::{pair_start_terms, AcGlobal, SphAcc};
 use crate::solver::calc_viscosity::Viscosity;
-use crate::solver::calculations::{gradients_terms, vorticity_terms};
+use crate::solver::calculations::{velocity_gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
@@ -36,7 +36,9 @@ pub struct DalrympleT<VT> {
     press_i: Option<(f32, f32)>,
     press_j: Option<(f32, f32)>,
     visc: VT,
-    grad: [[f32; 8]; 2],
+    /// The CSPH velocity gradients' terms (zero where the viscosity does
+    /// not read them: [`Viscosity::READS_VELOCITY_GRADIENTS`]).
+    grad: [[f32; 4]; 2],
     aTE: [f32; 2],
     ar: [f32; 2],
     /// XSPH (ux, wx): taken from i, given to j.
@@ -94,7 +96,11 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
             (Some(plain_i), Some(plain_j))
         };
 
-        let grad = gradients_terms(c, i, j, dux, duz, &g);
+        let grad = if V::READS_VELOCITY_GRADIENTS {
+            velocity_gradients_terms(c, i, j, dux, duz, &g)
+        } else {
+            [[0.0; 4]; 2]
+        };
 
         let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
 
@@ -141,7 +147,9 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
             *ax -= x;
             *az -= z;
         }
-        a.grads(i).sub(&t.grad[0]);
+        if V::READS_VELOCITY_GRADIENTS {
+            a.grads(i).sub_velocity(&t.grad[0]);
+        }
         V::add_i(ax, az, &t.visc);
         *a.aTE.at(i) += t.aTE[0];
         *a.ar.at(i) += t.ar[0];
@@ -162,7 +170,9 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for DalrympleTerms<K, V> {
             *ax += x;
             *az += z;
         }
-        a.grads(j).sub(&t.grad[1]);
+        if V::READS_VELOCITY_GRADIENTS {
+            a.grads(j).sub_velocity(&t.grad[1]);
+        }
         V::add_j(ax, az, &t.visc);
         *a.aTE.at(j) += t.aTE[1];
         *a.ar.at(j) += t.ar[1];

@@ -24,7 +24,7 @@ use super::monaghan_bc::{
 };
 use super::{pair_start_terms, xsph_terms, AcGlobal, AxOps, Side, SphAcc};
 use crate::solver::calc_viscosity::Viscosity;
-use crate::solver::calculations::{gradients_terms, vorticity_terms};
+use crate::solver::calculations::{velocity_gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{KernelCorrection, Options};
@@ -158,7 +158,9 @@ pub struct MonaghanT<VT> {
 #[derive(Clone, Copy)]
 struct FluidT<VT> {
     visc: VT,
-    grad: [[f32; 8]; 2],
+    /// The CSPH velocity gradients' terms (zero where the viscosity does
+    /// not read them: [`Viscosity::READS_VELOCITY_GRADIENTS`]).
+    grad: [[f32; 4]; 2],
     ar: [f32; 2],
     aTE: [f32; 2],
     /// XSPH: (ux, wx) taken from i, then given to j.
@@ -217,7 +219,11 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
             ops_i.sub(c.part.pm[j] * p_v * frxi, c.part.pm[j] * p_v * frzi);
             ops_j.add(c.part.pm[i] * p_v * frxj, c.part.pm[i] * p_v * frzj);
 
-            let grad = gradients_terms(c, i, j, dux, duz, &g);
+            let grad = if V::READS_VELOCITY_GRADIENTS {
+                velocity_gradients_terms(c, i, j, dux, duz, &g)
+            } else {
+                [[0.0; 4]; 2]
+            };
 
             let (visc, term2i, term2j) = V::terms(c, &st.visc, i, j, &g);
 
@@ -298,7 +304,9 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
         let (ax, az) = (a.ax.at(i), a.az.at(i));
         t.ops_i.apply(ax, az);
         if let Some(f) = &t.fluid {
-            a.grads(i).sub(&f.grad[0]);
+            if V::READS_VELOCITY_GRADIENTS {
+                a.grads(i).sub_velocity(&f.grad[0]);
+            }
             V::add_i(ax, az, &f.visc);
             *a.ar.at(i) += f.ar[0];
             *a.aTE.at(i) += f.aTE[0];
@@ -318,7 +326,9 @@ impl<X: Real, K: Kernel, V: Viscosity> PairTerms<X> for MonaghanTerms<K, V> {
         let (ax, az) = (a.ax.at(j), a.az.at(j));
         t.ops_j.apply(ax, az);
         if let Some(f) = &t.fluid {
-            a.grads(j).sub(&f.grad[1]);
+            if V::READS_VELOCITY_GRADIENTS {
+                a.grads(j).sub_velocity(&f.grad[1]);
+            }
             V::add_j(ax, az, &f.visc);
             *a.ar.at(j) += f.ar[1];
             *a.aTE.at(j) += f.aTE[1];
