@@ -248,7 +248,8 @@ impl<X: Real> Sph<X> {
         match self.opt.bc {
             Boundary::Dalrymple => {
                 let corr = self.opt.correction;
-                crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
+                // One compiled copy per kernel, as in sweep_monaghan.
+                crate::with_kernel_static!(self.opt.kernel, K => crate::with_viscosity!(self.opt.viscosity, V => {
                     let p = dalrymple::DalrympleTerms::<K, V> { corr, fb, _t: Default::default() };
                     terms(&mut self.c, kinds, &p, &self.par);
                 }));

@@ -393,7 +393,11 @@ pub(super) fn wall_wall_terms<X: Real>(
 /// floating-body forms (the pair's `celij` flag picks the routine).
 pub fn sweep_monaghan<X: Real>(c: &mut Common<X>, kinds: Kinds, opt: &Options, par: &Par) {
     let (corr, amc) = (opt.correction, opt.monaghan_ang_mom);
-    crate::with_kernel!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
+    // One compiled copy per kernel: these two sweeps (with the dynamic
+    // boundary's, in `ac_main`) are most of a faithful run, and choosing
+    // the kernel pair by pair cost golden case 3 about a sixth of its time
+    // (ARCHITECTURE.md, "Compile time").
+    crate::with_kernel_static!(opt.kernel, K => crate::with_viscosity!(opt.viscosity, V => {
         let fb = opt.floating_bodies;
         let p = MonaghanTerms::<K, V> { corr, fb, amc, _t: std::marker::PhantomData };
         terms(c, kinds, &p, par);
