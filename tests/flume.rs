@@ -495,6 +495,11 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             &["numerics.wall_pressure = \"extrapolated\"", "needs numerics.mode = \"fast\""],
         ),
         (
+            "[numerics]\nmode = \"faithful\"\n\ndensity_filter_hydrostatic = true\n".to_string(),
+            4,
+            &["numerics.density_filter_hydrostatic = true", "needs numerics.mode = \"fast\""],
+        ),
+        (
             "[numerics]\nwall_pressure = \"mirrored\"\n".to_string(),
             2,
             &["unknown variant"],

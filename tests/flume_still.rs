@@ -482,3 +482,93 @@ fn extrapolated_wall_pressure_off_its_walk_is_refused() {
     }
     common::cleanup(&case);
 }
+
+/// The `[numerics]` of the hydrostatic-corrected Shepard filter.
+const FILTER_HYDROSTATIC: &str = "[numerics]\ndensity_filter_hydrostatic = true\n";
+
+/// The short still flume of [`the_default_flume_at_rest_reads_level_hydrostatic_and_dry`]
+/// with `density_filter_hydrostatic = true` (the Shepard filter's sums of
+/// the density's departure from the hydrostatic profile): the issue's
+/// still-flume bounds hold, and the stderr line names it. Measured (1.5 s,
+/// from 0.5 s): see docs/flume.md, "The water's pressure at rest drifts".
+#[test]
+fn hydrostatic_shepard_filter_holds_the_still_flume() {
+    let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", FILTER_HYDROSTATIC);
+    let (d, case) = build("flume-still-filter-hydrostatic", &text);
+    let numerics = std::fs::read_to_string(case.join("NUMERICS")).unwrap();
+    assert!(
+        numerics.contains("density_filter_hydrostatic = true"),
+        "{numerics}"
+    );
+    let err = solve(&case, &["-q", "--threads", "2"]);
+    assert!(
+        err.contains("the Shepard filter hydrostatic-corrected"),
+        "{err}"
+    );
+    check(&case, &Bounds::of_issue(2e-3, 5e-3));
+    common::cleanup(&d);
+}
+
+/// The hydrostatic-corrected Shepard filter gives the same bytes at one and
+/// two threads (its sums follow the list's walk): a 0.1 s run of the short
+/// still flume (a dozen filter passes).
+#[test]
+fn hydrostatic_shepard_filter_is_the_same_at_any_thread_count() {
+    let text = flume_text(0.02, 0.1, 2.0, &[1.0], "", FILTER_HYDROSTATIC);
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let (d, case) = build(&format!("flume-filter-hydrostatic-threads{threads}"), &text);
+        solve(&case, &["-q", "--threads", threads]);
+        let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
+            .iter()
+            .map(|f| std::fs::read(case.join(f)).unwrap())
+            .collect();
+        outs.push(files);
+        common::cleanup(&d);
+    }
+    assert!(outs[0] == outs[1], "1 and 2 threads differ");
+}
+
+/// `density_filter_hydrostatic = true` lives in fast mode's filter walk
+/// only: a case on another path (kernel correction, on the faithful sweep)
+/// is refused before any frame is written, and so is `--faithful`; so is a
+/// flume case whose INDAT asks for the MLS filter instead of Shepard's.
+#[test]
+fn hydrostatic_shepard_filter_off_its_walk_is_refused() {
+    let own = common::own_golden_dir().join("gauss_verlet");
+    let case = common::generate_file(&own, &own.join("case.txt"), "filter-hydrostatic-kc");
+    std::fs::write(case.join("NUMERICS"), "density_filter_hydrostatic = true\n").unwrap();
+    let refused = |case: &Path, flags: &[&str], what: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+            .args(flags)
+            .current_dir(case)
+            .env_remove("SPHYSICS_FAST_DELTA")
+            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
+        assert!(err.contains(what), "{err}");
+        assert!(
+            !case.join("PART_0001").exists(),
+            "no frame before the refusal"
+        );
+    };
+    refused(
+        &case,
+        &["-q"],
+        "density_filter_hydrostatic = true runs only",
+    );
+    refused(&case, &["-q", "--faithful"], "needs fast mode");
+    common::cleanup(&case);
+    // the flume's INDAT with the MLS filter (its third line)
+    let text = flume_text(0.02, 0.05, 2.0, &[1.0], "", FILTER_HYDROSTATIC);
+    let (d, case) = build("flume-filter-hydrostatic-mls", &text);
+    let indat = std::fs::read_to_string(case.join("INDAT")).unwrap();
+    let mut lines: Vec<&str> = indat.lines().collect();
+    assert_eq!(lines[2].trim(), "1", "INDAT's filter line: {indat}");
+    lines[2] = "           2";
+    std::fs::write(case.join("INDAT"), lines.join("\n") + "\n").unwrap();
+    refused(&case, &["-q"], "with the Shepard filter");
+    common::cleanup(&d);
+}

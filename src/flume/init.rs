@@ -59,6 +59,8 @@ density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: o
 density_diffusion_hydrostatic = {ddh}  # the hydrostatic-corrected form (Fourtakas et al. 2019)
 wall_pressure = "{wp}"  # the dynamic boundary's pressure: "continuity" (Dalrymple & Knio 2001)
                        # or "extrapolated" from the fluid (Adami et al. 2012); fast mode only
+density_filter_hydrostatic = {dfh}  # the Shepard filter of the density's departure from the
+                       # hydrostatic profile (docs/flume.md); fast mode only
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
@@ -76,6 +78,7 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         dd = d.numerics.density_diffusion,
         ddh = d.numerics.density_diffusion_hydrostatic,
         wp = d.numerics.wall_pressure.name(),
+        dfh = d.numerics.density_filter_hydrostatic,
         visc = match d.numerics.viscosity {
             Viscosity::Artificial => "artificial",
             Viscosity::Laminar => "laminar",

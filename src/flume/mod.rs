@@ -157,6 +157,9 @@ pub struct FlumeNumerics {
     /// extrapolated from the fluid (Adami et al. 2012; fast mode's dynamic
     /// boundary only).
     pub wall_pressure: numerics::WallPressure,
+    /// The Shepard filter with the hydrostatic profile taken out of its
+    /// sums (fast mode only).
+    pub density_filter_hydrostatic: bool,
     pub viscosity: Viscosity,
     /// α of the artificial viscosity (read with `viscosity = "artificial"`).
     pub alpha: f64,
@@ -185,6 +188,7 @@ impl Default for FlumeNumerics {
             density_diffusion: 0.1,
             density_diffusion_hydrostatic: true,
             wall_pressure: numerics::WallPressure::Continuity,
+            density_filter_hydrostatic: false,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -231,6 +235,7 @@ impl FlumeNumerics {
             density_diffusion: self.density_diffusion,
             density_diffusion_hydrostatic: self.density_diffusion_hydrostatic,
             wall_pressure: self.wall_pressure,
+            density_filter_hydrostatic: self.density_filter_hydrostatic,
         }
     }
 

@@ -13,6 +13,7 @@ use super::calculations;
 use super::density_filter::FilterPair;
 use super::fast;
 use super::numerics::WallPressure;
+use super::parameters::DensityFilter;
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -92,6 +93,16 @@ impl<X: Real> Sph<X> {
                  solver or periodicity); this case takes another path",
             ));
         }
+        // The hydrostatic-corrected Shepard filter lives in fast mode's
+        // filter walk only (the same walks as the interaction's).
+        if self.par.filter_hydrostatic
+            && !(self.fast_walks() && self.opt.filter == DensityFilter::Shepard)
+        {
+            return Err(Error::file(
+                "NUMERICS",
+                "density_filter_hydrostatic = true runs only with the Shepard filter                  (i_densityFilter = 1) in fast mode's Verlet-list walks (--fast, iBC = 1 or 2,                  without floating bodies, kernel correction, Riemann solver or periodicity);                  this case takes another path",
+            ));
+        }
         if dynamic {
             return self.ac_fast_dalrymple();
         }
@@ -109,7 +120,11 @@ impl<X: Real> Sph<X> {
             return false;
         }
         crate::with_kernel!(self.opt.kernel, K => {
-            fast::filter::sweep::<X, K, F>(self, ns)
+            if F::SHEPARD && self.par.filter_hydrostatic {
+                fast::filter::sweep::<X, K, fast::filter::ShepardHydrostatic>(self, ns)
+            } else {
+                fast::filter::sweep::<X, K, F>(self, ns)
+            }
         });
         true
     }

@@ -21,6 +21,9 @@ pub(crate) trait FilterPair: Send + Sync + Sized {
     type T<X: Real>: Copy + Send + Sync + 'static;
     /// The arrays the filter's sweep adds to.
     type Acc: Sync;
+    /// The Shepard filter's sums (fast mode can take them hydrostatic-corrected:
+    /// NUMERICS' `density_filter_hydrostatic`).
+    const SHEPARD: bool = false;
     /// The first particle taking part (nstart_MLS / nstart_Shepard).
     fn nstart<X: Real>(c: &Common<X>) -> usize;
     fn take<X: Real>(c: &mut Common<X>) -> Self::Acc;
@@ -44,6 +47,7 @@ impl FilterPair for ShepardPair {
     /// (sum_wab, rhop_sum) terms of i and of j, where the partner counts.
     type T<X: Real> = [Option<(f32, f32)>; 2];
     type Acc = ShepardAcc;
+    const SHEPARD: bool = true;
     #[inline(always)]
     fn nstart<X: Real>(c: &Common<X>) -> usize {
         c.filter.nstart_Shepard.max(0) as usize

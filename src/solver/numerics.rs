@@ -17,7 +17,10 @@
 //! - `wall_pressure`: `"continuity"` (default: the dynamic boundary's
 //!   particles follow the continuity equation, as the original's do) or
 //!   `"extrapolated"` (their pressure from the fluid within reach, Adami,
-//!   Hu & Adams 2012: [`WallPressure`]).
+//!   Hu & Adams 2012: [`WallPressure`]);
+//! - `density_filter_hydrostatic`: the Shepard filter's sums taken of the
+//!   density's departure from the hydrostatic profile (fast mode's walk:
+//!   `crate::solver::fast::filter::ShepardHydrostatic`); false by default.
 //!
 //! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
 //! are the way to try a δ on a folder without the file; with the file they
@@ -123,6 +126,8 @@ pub struct Numerics {
     pub density_diffusion_hydrostatic: bool,
     /// The dynamic boundary's pressure.
     pub wall_pressure: WallPressure,
+    /// The Shepard filter hydrostatic-corrected (fast mode).
+    pub density_filter_hydrostatic: bool,
 }
 
 impl Default for Numerics {
@@ -132,6 +137,7 @@ impl Default for Numerics {
             density_diffusion: 0.0,
             density_diffusion_hydrostatic: false,
             wall_pressure: WallPressure::Continuity,
+            density_filter_hydrostatic: false,
         }
     }
 }
@@ -194,6 +200,15 @@ impl Numerics {
                 ),
             ));
         }
+        if self.mode == Mode::Faithful && self.density_filter_hydrostatic {
+            return Err(err(
+                "density_filter_hydrostatic",
+                format!(
+                    "{table}density_filter_hydrostatic = true needs {table}mode = \"fast\": the \
+                     faithful mode runs the original's numerics only"
+                ),
+            ));
+        }
         Ok(())
     }
 
@@ -231,7 +246,13 @@ impl Numerics {
             self.density_diffusion,
             self.density_diffusion_hydrostatic,
             self.wall_pressure.name()
-        )
+        ) + if self.density_filter_hydrostatic {
+            // written only when set, so that the files of before stay as
+            // they were
+            "density_filter_hydrostatic = true   # the Shepard filter hydrostatic-corrected\n"
+        } else {
+            ""
+        }
     }
 
     /// The density diffusion switch of fast mode.
@@ -251,6 +272,8 @@ pub struct Chosen {
     pub fast: bool,
     pub delta: DensityDiffusion,
     pub wall_pressure: WallPressure,
+    /// The Shepard filter hydrostatic-corrected (fast mode).
+    pub filter_hydrostatic: bool,
     /// The line that says so (None: a folder without `NUMERICS`, where
     /// nothing new is said).
     pub line: Option<String>,
@@ -274,6 +297,7 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             fast,
             delta: d,
             wall_pressure: WallPressure::Continuity,
+            filter_hydrostatic: false,
             line: None,
         });
     };
@@ -297,6 +321,13 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
                      wall_pressure = \"continuity\" in NUMERICS",
                     n.wall_pressure.name()
                 ),
+            ));
+        }
+        if n.density_filter_hydrostatic {
+            return Err(Error::file(
+                FILE,
+                "density_filter_hydrostatic = true needs fast mode: run without --faithful, or \
+                 set density_filter_hydrostatic = false in NUMERICS",
             ));
         }
         if n.density_diffusion > 0.0 {
@@ -350,10 +381,15 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             ", the dynamic boundary's pressure extrapolated from the fluid (Adami et al. 2012)",
         );
     }
+    let filter_hydrostatic = fast && n.density_filter_hydrostatic;
+    if filter_hydrostatic {
+        line.push_str(", the Shepard filter hydrostatic-corrected");
+    }
     Ok(Chosen {
         fast,
         delta: d,
         wall_pressure,
+        filter_hydrostatic,
         line: Some(line),
     })
 }
@@ -371,8 +407,13 @@ mod tests {
             density_diffusion: 0.1,
             density_diffusion_hydrostatic: true,
             wall_pressure: WallPressure::Extrapolated,
+            density_filter_hydrostatic: true,
         };
         assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
+        // written only when set: the files of before keep their bytes
+        assert!(!Numerics::default()
+            .to_text()
+            .contains("density_filter_hydrostatic"));
     }
 
     #[test]
@@ -396,6 +437,11 @@ mod tests {
             ),
             (
                 "mode = \"faithful\"\nwall_pressure = \"extrapolated\"\n",
+                2,
+                "needs mode = \"fast\"",
+            ),
+            (
+                "mode = \"faithful\"\ndensity_filter_hydrostatic = true\n",
                 2,
                 "needs mode = \"fast\"",
             ),

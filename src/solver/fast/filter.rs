@@ -76,3 +76,73 @@ fn walk<X: Real, K: Kernel, F: FilterPair, D: Offset>(
         par.map(v.ranges.len(), run);
     }
 }
+
+crate::accumulators!(
+    /// The Shepard sums of [`ShepardHydrostatic`].
+    HydroAcc { kern.sum_wab, kern.rhop_sum }
+);
+
+/// The Shepard filter's pair with the hydrostatic profile taken out of the
+/// neighbour's density (NUMERICS' `density_filter_hydrostatic`): particle i
+/// sums V_j W_ij and V_j (ρ_j - ρ^H_ji) W_ij, ρ^H_ji = ρ^H(z_j) - ρ^H(z_i) =
+/// ρ0 ((1 + x)^(1/γ) - 1), x = ρ0 g (z_i - z_j) / B (the density
+/// difference of water at rest, as the hydrostatic-corrected density
+/// diffusion of Fourtakas et al. 2019 takes it, by its series to x³). So
+/// the filter's mean is of the density's departure from the hydrostatic
+/// profile, which the one-sided sums at the bed and at the free surface
+/// cannot flatten (the plain filter gives a particle there the density of
+/// its neighbours' mean height: lower at the bed, higher at the surface).
+/// The fluid's pairs only, as the plain filter's (nstart_Shepard on).
+pub(crate) struct ShepardHydrostatic;
+
+impl ShepardHydrostatic {
+    /// ρ^H_ji for z_i - z_j = `dz` (see the type).
+    #[inline(always)]
+    fn rho_h<X: Real>(c: &Common<X>, dz: f32) -> f32 {
+        let g = c.phys.grx.hypot(c.phys.grz);
+        let a = 1.0 / c.phys.gamma;
+        let (a1, a2, a3) = (a, 0.5 * a * (a - 1.0), a * (a - 1.0) * (a - 2.0) / 6.0);
+        let x = c.phys.rho0 * g / c.phys.B * dz;
+        c.phys.rho0 * (x * (a1 + x * (a2 + x * a3)))
+    }
+}
+
+impl FilterPair for ShepardHydrostatic {
+    /// (sum_wab, rhop_sum) terms of i and of j, where the partner counts.
+    type T<X: Real> = [Option<(f32, f32)>; 2];
+    type Acc = HydroAcc;
+    const SHEPARD: bool = true;
+    #[inline(always)]
+    fn nstart<X: Real>(c: &Common<X>) -> usize {
+        c.filter.nstart_Shepard.max(0) as usize
+    }
+    fn take<X: Real>(c: &mut Common<X>) -> HydroAcc {
+        HydroAcc::take(c)
+    }
+    fn restore<X: Real>(c: &mut Common<X>, acc: HydroAcc) {
+        acc.restore(c)
+    }
+    #[inline(always)]
+    fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, _drx: X, drz: X, Wab: f32) -> Self::T<X> {
+        let ns = c.filter.nstart_Shepard.max(0) as usize;
+        let dz = drz.r4();
+        // what `to` sums from `from`; `dz` = z_to - z_from
+        let side = |to: usize, from: usize, dz: f32| {
+            if to >= ns && from >= ns {
+                let v = c.filter.pVol[from];
+                let r = c.part.pm[from] - v * Self::rho_h(c, dz);
+                Some((Wab * v, r * Wab))
+            } else {
+                None
+            }
+        };
+        [side(i, j, dz), side(j, i, -dz)]
+    }
+    #[inline(always)]
+    unsafe fn apply<X: Real>(a: &HydroAcc, k: usize, side: usize, t: &Self::T<X>) {
+        if let Some((w, r)) = t[side] {
+            *a.sum_wab.at(k) += w;
+            *a.rhop_sum.at(k) += r;
+        }
+    }
+}

@@ -31,6 +31,9 @@ pub struct Par {
     /// [`crate::solver::numerics::WallPressure`]); the continuity equation
     /// by default.
     pub wall_pressure: crate::solver::numerics::WallPressure,
+    /// Fast mode's Shepard filter with the hydrostatic profile taken out of
+    /// its sums (NUMERICS' `density_filter_hydrostatic`); off by default.
+    pub filter_hydrostatic: bool,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -88,6 +91,7 @@ impl Par {
             fast_portable: false,
             delta: Default::default(),
             wall_pressure: Default::default(),
+            filter_hydrostatic: false,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -126,6 +130,7 @@ impl Par {
             fast_portable: false,
             delta: Default::default(),
             wall_pressure: Default::default(),
+            filter_hydrostatic: false,
             pool: None,
             spare: Spare::default(),
         }
