@@ -490,7 +490,10 @@ const FILTER_HYDROSTATIC: &str = "[numerics]\ndensity_filter_hydrostatic = true\
 /// with `density_filter_hydrostatic = true` (the Shepard filter's sums of
 /// the density's departure from the hydrostatic profile): the issue's
 /// still-flume bounds hold, and the stderr line names it. Measured (1.5 s,
-/// from 0.5 s): see docs/flume.md, "The water's pressure at rest drifts".
+/// from 0.5 s): gauges' mean +1.84, -0.10, -0.96 mm, extremes 4.50 mm;
+/// P002 +2.04 %, std 0.69 %; P003 -1.41 %, 1.29 %; P006 +4.1 %, 3.2 %; dry
+/// 0 (the drift it takes away shows over seconds: docs/flume.md, "What
+/// makes the pressure at rest drift").
 #[test]
 fn hydrostatic_shepard_filter_holds_the_still_flume() {
     let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", FILTER_HYDROSTATIC);
