@@ -100,6 +100,24 @@ fn build(tag: &str, text: &str) -> (PathBuf, PathBuf) {
     (d, case)
 }
 
+/// Builds the flume `text` twice (folders `{tag}-threads1`, `-threads2`),
+/// runs it at one and at two threads, and asserts that EPART, the probes'
+/// files and DT are the same bytes.
+fn same_at_one_and_two_threads(tag: &str, text: &str) {
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let (d, case) = build(&format!("{tag}-threads{threads}"), text);
+        solve(&case, &["-q", "--threads", threads]);
+        let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
+            .iter()
+            .map(|f| std::fs::read(case.join(f)).unwrap())
+            .collect();
+        outs.push(files);
+        common::cleanup(&d);
+    }
+    assert!(outs[0] == outs[1], "1 and 2 threads differ");
+}
+
 /// Runs `sphysics2d args` in `case` (without the environment's density
 /// diffusion, so the case's NUMERICS decides); its stderr.
 fn solve(case: &Path, args: &[&str]) -> String {
@@ -442,18 +460,7 @@ fn extrapolated_wall_pressure_is_the_same_at_any_thread_count() {
         "",
         "[numerics]\nwall_pressure = \"extrapolated\"\n",
     );
-    let mut outs = Vec::new();
-    for threads in ["1", "2"] {
-        let (d, case) = build(&format!("flume-extrapolated-threads{threads}"), &text);
-        solve(&case, &["-q", "--threads", threads]);
-        let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
-            .iter()
-            .map(|f| std::fs::read(case.join(f)).unwrap())
-            .collect();
-        outs.push(files);
-        common::cleanup(&d);
-    }
-    assert!(outs[0] == outs[1], "1 and 2 threads differ");
+    same_at_one_and_two_threads("flume-extrapolated", &text);
 }
 
 /// `wall_pressure = "extrapolated"` lives in fast mode's dynamic-boundary
@@ -518,18 +525,7 @@ fn hydrostatic_shepard_filter_holds_the_still_flume() {
 #[test]
 fn hydrostatic_shepard_filter_is_the_same_at_any_thread_count() {
     let text = flume_text(0.02, 0.1, 2.0, &[1.0], "", FILTER_HYDROSTATIC);
-    let mut outs = Vec::new();
-    for threads in ["1", "2"] {
-        let (d, case) = build(&format!("flume-filter-hydrostatic-threads{threads}"), &text);
-        solve(&case, &["-q", "--threads", threads]);
-        let files: Vec<Vec<u8>> = ["EPART", "gauges.csv", "pressure.csv", "DT"]
-            .iter()
-            .map(|f| std::fs::read(case.join(f)).unwrap())
-            .collect();
-        outs.push(files);
-        common::cleanup(&d);
-    }
-    assert!(outs[0] == outs[1], "1 and 2 threads differ");
+    same_at_one_and_two_threads("flume-filter-hydrostatic", &text);
 }
 
 /// `density_filter_hydrostatic = true` lives in fast mode's filter walk

@@ -289,34 +289,31 @@ pub fn gradients_terms<X: Real>(
     duz: f32,
     g: &Grad,
 ) -> [[f32; 8]; 2] {
+    let [vi, vj] = velocity_gradients_terms(c, i, j, dux, duz, g);
     let Vj = c.filter.pVol[j];
-    let frx_norm_i = Vj * g.frxi;
-    let frz_norm_i = Vj * g.frzi;
     let Vi = c.filter.pVol[i];
-    let frx_norm_j = Vi * g.frxj;
-    let frz_norm_j = Vi * g.frzj;
     let drho = c.part.rhop[i] - c.part.rhop[j];
     let dTE = c.part.TEp[i] - c.part.TEp[j];
     [
         [
-            dux * frx_norm_i,
-            dux * frz_norm_i,
-            duz * frx_norm_i,
-            duz * frz_norm_i,
-            drho * frx_norm_i,
-            drho * frz_norm_i,
-            dTE * frx_norm_i,
-            dTE * frz_norm_i,
+            vi[0],
+            vi[1],
+            vi[2],
+            vi[3],
+            drho * (Vj * g.frxi),
+            drho * (Vj * g.frzi),
+            dTE * (Vj * g.frxi),
+            dTE * (Vj * g.frzi),
         ],
         [
-            dux * frx_norm_j,
-            dux * frz_norm_j,
-            duz * frx_norm_j,
-            duz * frz_norm_j,
-            drho * frx_norm_j,
-            drho * frz_norm_j,
-            dTE * frx_norm_j,
-            dTE * frz_norm_j,
+            vj[0],
+            vj[1],
+            vj[2],
+            vj[3],
+            drho * (Vi * g.frxj),
+            drho * (Vi * g.frzj),
+            dTE * (Vi * g.frxj),
+            dTE * (Vi * g.frzj),
         ],
     ]
 }
