@@ -100,6 +100,25 @@ fn build(tag: &str, text: &str) -> (PathBuf, PathBuf) {
     (d, case)
 }
 
+/// Runs sphysics2d with `flags` in `case` and asserts that it is refused
+/// (exit status 1, `what` on stderr) before any frame is written.
+fn refused(case: &Path, flags: &[&str], what: &str) {
+    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
+        .args(flags)
+        .current_dir(case)
+        .env_remove("SPHYSICS_FAST_DELTA")
+        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
+    assert!(err.contains(what), "{err}");
+    assert!(
+        !case.join("PART_0001").exists(),
+        "no frame before the refusal"
+    );
+}
+
 /// Builds the flume `text` twice (folders `{tag}-threads1`, `-threads2`),
 /// runs it at one and at two threads, and asserts that EPART, the probes'
 /// files and DT are the same bytes.
@@ -472,20 +491,7 @@ fn extrapolated_wall_pressure_off_its_walk_is_refused() {
     let case = common::generate_file(&own, &own.join("case.txt"), "wall-pressure-kc");
     std::fs::write(case.join("NUMERICS"), "wall_pressure = \"extrapolated\"\n").unwrap();
     for flags in [&["-q"][..], &["-q", "--faithful"][..]] {
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-            .args(flags)
-            .current_dir(&case)
-            .env_remove("SPHYSICS_FAST_DELTA")
-            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
-        assert!(err.contains("wall_pressure = \"extrapolated\""), "{err}");
-        assert!(
-            !case.join("PART_0001").exists(),
-            "no frame before the refusal"
-        );
+        refused(&case, flags, "wall_pressure = \"extrapolated\"");
     }
     common::cleanup(&case);
 }
@@ -537,22 +543,6 @@ fn hydrostatic_shepard_filter_off_its_walk_is_refused() {
     let own = common::own_golden_dir().join("gauss_verlet");
     let case = common::generate_file(&own, &own.join("case.txt"), "filter-hydrostatic-kc");
     std::fs::write(case.join("NUMERICS"), "density_filter_hydrostatic = true\n").unwrap();
-    let refused = |case: &Path, flags: &[&str], what: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-            .args(flags)
-            .current_dir(case)
-            .env_remove("SPHYSICS_FAST_DELTA")
-            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
-        assert!(err.contains(what), "{err}");
-        assert!(
-            !case.join("PART_0001").exists(),
-            "no frame before the refusal"
-        );
-    };
     refused(
         &case,
         &["-q"],
