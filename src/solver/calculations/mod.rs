@@ -290,31 +290,26 @@ pub fn gradients_terms<X: Real>(
     g: &Grad,
 ) -> [[f32; 8]; 2] {
     let [vi, vj] = velocity_gradients_terms(c, i, j, dux, duz, g);
-    let Vj = c.filter.pVol[j];
-    let Vi = c.filter.pVol[i];
     let drho = c.part.rhop[i] - c.part.rhop[j];
     let dTE = c.part.TEp[i] - c.part.TEp[j];
+    // One side: its velocity terms, then the density and energy terms
+    // with the other particle's volume times this side's gradient.
+    let side = |v: [f32; 4], vol: f32, frx: f32, frz: f32| {
+        let (frx_norm, frz_norm) = (vol * frx, vol * frz);
+        [
+            v[0],
+            v[1],
+            v[2],
+            v[3],
+            drho * frx_norm,
+            drho * frz_norm,
+            dTE * frx_norm,
+            dTE * frz_norm,
+        ]
+    };
     [
-        [
-            vi[0],
-            vi[1],
-            vi[2],
-            vi[3],
-            drho * (Vj * g.frxi),
-            drho * (Vj * g.frzi),
-            dTE * (Vj * g.frxi),
-            dTE * (Vj * g.frzi),
-        ],
-        [
-            vj[0],
-            vj[1],
-            vj[2],
-            vj[3],
-            drho * (Vi * g.frxj),
-            drho * (Vi * g.frzj),
-            dTE * (Vi * g.frxj),
-            dTE * (Vi * g.frzj),
-        ],
+        side(vi, c.filter.pVol[j], g.frxi, g.frzi),
+        side(vj, c.filter.pVol[i], g.frxj, g.frzj),
     ]
 }
 
