@@ -18,6 +18,8 @@ use crate::solver::common::Common;
 use crate::solver::density_filter::FilterPair;
 use crate::solver::kernels::Kernel;
 use crate::solver::real::Real;
+
+use super::scalar::Hydrostatic;
 use crate::solver::sweep::Par;
 use crate::solver::Sph;
 
@@ -95,18 +97,6 @@ crate::accumulators!(
 /// The fluid's pairs only, as the plain filter's (nstart_Shepard on).
 pub(crate) struct ShepardHydrostatic;
 
-impl ShepardHydrostatic {
-    /// ρ^H_ji for z_i - z_j = `dz` (see the type).
-    #[inline(always)]
-    fn rho_h<X: Real>(c: &Common<X>, dz: f32) -> f32 {
-        let g = c.phys.grx.hypot(c.phys.grz);
-        let a = 1.0 / c.phys.gamma;
-        let (a1, a2, a3) = (a, 0.5 * a * (a - 1.0), a * (a - 1.0) * (a - 2.0) / 6.0);
-        let x = c.phys.rho0 * g / c.phys.B * dz;
-        c.phys.rho0 * (x * (a1 + x * (a2 + x * a3)))
-    }
-}
-
 impl FilterPair for ShepardHydrostatic {
     /// (sum_wab, rhop_sum) terms of i and of j, where the partner counts.
     type T<X: Real> = [Option<(f32, f32)>; 2];
@@ -125,12 +115,13 @@ impl FilterPair for ShepardHydrostatic {
     #[inline(always)]
     fn terms<X: Real>(c: &Common<X>, i: usize, j: usize, _drx: X, drz: X, Wab: f32) -> Self::T<X> {
         let ns = c.filter.nstart_Shepard.max(0) as usize;
+        let hydro = Hydrostatic::of(c);
         let dz = drz.r4();
         // what `to` sums from `from`; `dz` = z_to - z_from
         let side = |to: usize, from: usize, dz: f32| {
             if to >= ns && from >= ns {
                 let v = c.filter.pVol[from];
-                let r = c.part.pm[from] - v * Self::rho_h(c, dz);
+                let r = c.part.pm[from] - v * hydro.difference(dz);
                 Some((Wab * v, r * Wab))
             } else {
                 None

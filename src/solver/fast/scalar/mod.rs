@@ -57,7 +57,7 @@ mod delta;
 mod gather;
 mod terms;
 
-pub(super) use delta::Delta;
+pub(super) use delta::{Delta, Hydrostatic};
 pub(super) use gather::{sweep, Neighbours};
 use terms::{apply, pair_terms};
 pub(super) use terms::{forces, pair_terms_from, Six};
