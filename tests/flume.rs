@@ -500,6 +500,21 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             &["numerics.density_filter_hydrostatic = true", "needs numerics.mode = \"fast\""],
         ),
         (
+            "[numerics]\nboundary = \"repulsive\"\nboundary_viscosity_factor = 0.0\n".to_string(),
+            3,
+            &["numerics.boundary_viscosity_factor = 0", "boundary = \"dynamic\""],
+        ),
+        (
+            "[numerics]\nmode = \"faithful\"\nboundary_viscosity_factor = 0.5\n".to_string(),
+            3,
+            &["numerics.boundary_viscosity_factor = 0.5", "needs numerics.mode = \"fast\""],
+        ),
+        (
+            "[numerics]\nboundary_viscosity_factor = -1.0\n".to_string(),
+            2,
+            &["numerics.boundary_viscosity_factor = -1", "0 (no friction"],
+        ),
+        (
             "[numerics]\nwall_pressure = \"mirrored\"\n".to_string(),
             2,
             &["unknown variant"],
@@ -725,13 +740,14 @@ fn frame_xz(case: &Path, name: &str) -> (usize, Vec<(f64, f64)>) {
 /// the water. Fast mode runs it (the dynamic boundary's batched walk) and
 /// stays with the faithful mode: measured 2.6e-4 dx apart after 0.5 s at
 /// dx = 0.04; held here to 0.01 dx after 0.2 s (without the density
-/// diffusion the faithful mode cannot run).
+/// diffusion and with the original's viscosity at the walls: the faithful
+/// mode cannot run either).
 #[test]
 fn the_dynamic_boundary_flume_builds_and_runs() {
     let d = common::fresh_dir("flume-dbc");
     let text = "dx = 0.04\ntmax = 0.2\nout = 0.2\n[paddle]\nregular = { height = 0.1, period = 2.0, ramp = 0.5 }\n\
                 [numerics]\nboundary = \"dynamic\"\nviscosity = \"artificial\"\nalpha = 0.01\n\
-                density_diffusion = 0.0\n";
+                density_diffusion = 0.0\nboundary_viscosity_factor = 1.0\n";
     std::fs::write(d.join("F.toml"), text).unwrap();
     let out = sphysics(&["flume", "build", "F.toml", "fast"], &d);
     assert!(out.status.success(), "{:?}", out);

@@ -290,7 +290,8 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
 
 /// The flume's default numerics at rest (the dynamic boundary six rows
 /// deep, h coefficient 1.2, artificial viscosity α = 0.01, density
-/// diffusion δ = 0.1 in the hydrostatic form, sound-speed coefficient 12),
+/// diffusion δ = 0.1 in the hydrostatic form, sound-speed coefficient 12,
+/// no viscosity between the water and the boundary),
 /// the short flume of [`still_flume_reads_level_hydrostatic_and_dry`]: the
 /// issue's bounds for the transducers 0.1 m and more under the surface and
 /// the dry ones; the gauges' means within 2 mm (G1 stands 0.5 m from the
@@ -299,7 +300,10 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
 /// -0.49 mm, extremes 3.77 mm; P002 -1.01 %, std 1.12 %; P003 -1.67 %,
 /// 1.49 %; P006 (0.065 m under) +3.62 %, 2.71 %; P007 -16 %, 17.6 %; dry 0.
 /// This test's 1.5 s: gauges' mean +1.63, -0.46, -1.19 mm, extremes
-/// 3.77 mm; P002 -0.69 %, std 1.08 %; P003 -1.98 %, 1.56 %; dry 0.
+/// 3.77 mm; P002 -0.69 %, std 1.08 %; P003 -1.98 %, 1.56 %; dry 0. (Those
+/// figures are of the walls with the viscosity's friction; without it, the
+/// default since: gauges' mean +1.90, -0.47, -1.54 mm, extremes 4.12 mm;
+/// P002 -0.65 %, std 1.01 %; P003 -2.68 %, 1.69 %; dry 0.)
 /// With the seed's h coefficient 0.92 the standard deviations were
 /// 2.1-2.3 %, with the original's two staggered rows 5.3-6.6 %, and
 /// without the density diffusion 3.4-4.5 % (docs/flume.md).
@@ -309,6 +313,10 @@ fn the_default_flume_at_rest_reads_level_hydrostatic_and_dry() {
     let (d, case) = build_and_run("flume-still-default", &text);
     let numerics = std::fs::read_to_string(case.join("NUMERICS")).unwrap();
     assert!(numerics.contains("density_diffusion = 0.1"), "{numerics}");
+    assert!(
+        numerics.contains("boundary_viscosity_factor = 0.0"),
+        "{numerics}"
+    );
     check(&case, &Bounds::of_issue(2e-3, 5e-3));
     common::cleanup(&d);
 }
@@ -438,6 +446,13 @@ fn density_diffusion_off_its_walk_is_refused() {
     common::cleanup(&case);
 }
 
+/// The `[numerics]` of the extrapolated wall pressure (with the walls'
+/// friction of the flume's defaults when it was measured, before
+/// `boundary_viscosity_factor`: without it G1, 0.5 m from the paddle, reads
+/// +2.03 mm against the 2 mm bound).
+const EXTRAPOLATED: &str =
+    "[numerics]\nwall_pressure = \"extrapolated\"\nboundary_viscosity_factor = 1.0\n";
+
 /// The short still flume of [`the_default_flume_at_rest_reads_level_hydrostatic_and_dry`]
 /// with `wall_pressure = "extrapolated"` (the fixed walls' pressure raised
 /// to what the fluid within reach extrapolates to, Adami et al. 2012): no
@@ -450,14 +465,7 @@ fn density_diffusion_off_its_walk_is_refused() {
 /// 3.37 %; dry 0 (the continuity equation's: -0.69 %, -1.98 %, +3.05 %).
 #[test]
 fn extrapolated_wall_pressure_holds_the_still_flume() {
-    let text = flume_text(
-        0.02,
-        1.5,
-        2.0,
-        &[1.5, 1.0, 0.6],
-        "",
-        "[numerics]\nwall_pressure = \"extrapolated\"\n",
-    );
+    let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", EXTRAPOLATED);
     let (d, case) = build("flume-still-extrapolated", &text);
     let err = solve(&case, &["-q", "--threads", "2"]);
     assert!(err.contains("extrapolated from the fluid"), "{err}");
@@ -471,14 +479,7 @@ fn extrapolated_wall_pressure_holds_the_still_flume() {
 /// of the short still flume.
 #[test]
 fn extrapolated_wall_pressure_is_the_same_at_any_thread_count() {
-    let text = flume_text(
-        0.02,
-        0.1,
-        2.0,
-        &[1.0],
-        "",
-        "[numerics]\nwall_pressure = \"extrapolated\"\n",
-    );
+    let text = flume_text(0.02, 0.1, 2.0, &[1.0], "", EXTRAPOLATED);
     same_at_one_and_two_threads("flume-extrapolated", &text);
 }
 
@@ -496,8 +497,12 @@ fn extrapolated_wall_pressure_off_its_walk_is_refused() {
     common::cleanup(&case);
 }
 
-/// The `[numerics]` of the hydrostatic-corrected Shepard filter.
-const FILTER_HYDROSTATIC: &str = "[numerics]\ndensity_filter_hydrostatic = true\n";
+/// The `[numerics]` of the hydrostatic-corrected Shepard filter (with the
+/// walls' friction of the flume's defaults when it was measured, before
+/// `boundary_viscosity_factor`: without it G1, 0.5 m from the paddle, reads
+/// +2.17 mm against the 2 mm bound).
+const FILTER_HYDROSTATIC: &str =
+    "[numerics]\ndensity_filter_hydrostatic = true\nboundary_viscosity_factor = 1.0\n";
 
 /// The short still flume of [`the_default_flume_at_rest_reads_level_hydrostatic_and_dry`]
 /// with `density_filter_hydrostatic = true` (the Shepard filter's sums of
@@ -560,4 +565,92 @@ fn hydrostatic_shepard_filter_off_its_walk_is_refused() {
     std::fs::write(case.join("INDAT"), lines.join("\n") + "\n").unwrap();
     refused(&case, &["-q"], "with the Shepard filter");
     common::cleanup(&d);
+}
+
+/// The `[numerics]` of walls and bed without friction (the viscosity
+/// between the water and the dynamic boundary's particles times 0).
+const FREE_SLIP: &str = "[numerics]\nboundary_viscosity_factor = 0.0\n";
+
+/// Walls without friction give the same bytes at one and two threads, on
+/// the scalar walk (`SPHYSICS_FAST_SCALAR=1`) as on the batched one, and
+/// with the portable steps as with the AVX2 ones, and not those of the
+/// walls with friction: a 0.2 s run of the short flume with
+/// its paddle moving (so that the water slides along the bed).
+#[test]
+fn free_slip_walls_are_the_same_on_every_walk() {
+    let run = |tag: &str, numerics: &str, threads: &str, switch: Option<&str>| -> Vec<Vec<u8>> {
+        let mut t = flume_text(0.02, 0.2, 2.0, &[1.0], "", numerics);
+        // a moving paddle: a ramp from rest to 2 cm and back
+        t = t.replace(
+            "series = \"still.txt\"",
+            "series = \"stroke.txt\"\nrate = 20.0",
+        );
+        let d = common::fresh_dir(tag);
+        std::fs::write(d.join("FLUME.toml"), &t).unwrap();
+        std::fs::write(d.join("stroke.txt"), "0\n0.005\n0.01\n0.02\n0.01\n0\n").unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
+            .args(["flume", "build", "FLUME.toml", "case"])
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let case = d.join("case");
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+        cmd.args(["-q", "--threads", threads])
+            .current_dir(&case)
+            .env_remove("SPHYSICS_FAST_DELTA")
+            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
+            .env_remove("SPHYSICS_FAST_SCALAR")
+            .env_remove("SPHYSICS_FAST_PORTABLE");
+        if let Some(v) = switch {
+            cmd.env(v, "1");
+        }
+        let out = cmd.output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let files = ["EPART", "gauges.csv", "DT"]
+            .iter()
+            .map(|f| std::fs::read(case.join(f)).unwrap())
+            .collect();
+        common::cleanup(&d);
+        files
+    };
+    let one = run("free-slip-1", FREE_SLIP, "1", None);
+    let same = |tag, threads, switch| one == run(tag, FREE_SLIP, threads, switch);
+    assert!(same("free-slip-2", "2", None), "1 and 2 threads differ");
+    assert!(
+        same("free-slip-scalar", "1", Some("SPHYSICS_FAST_SCALAR")),
+        "scalar and batched walks differ"
+    );
+    assert!(
+        same("free-slip-portable", "1", Some("SPHYSICS_FAST_PORTABLE")),
+        "AVX2 and portable steps differ"
+    );
+    // the flume's default for the dynamic boundary in fast mode is 0: the
+    // factor 1 written out is the original's viscosity at the walls
+    let with_friction = "[numerics]\nboundary_viscosity_factor = 1.0\n";
+    assert!(
+        one != run("free-slip-off", with_friction, "1", None),
+        "the factor changed nothing"
+    );
+}
+
+/// `boundary_viscosity_factor` lives in fast mode's dynamic-boundary walk
+/// only: a case on another path (kernel correction, on the faithful sweep)
+/// is refused before any frame is written, and so is `--faithful`.
+#[test]
+fn free_slip_walls_off_their_walk_are_refused() {
+    let own = common::own_golden_dir().join("gauss_verlet");
+    let case = common::generate_file(&own, &own.join("case.txt"), "free-slip-kc");
+    std::fs::write(case.join("NUMERICS"), "boundary_viscosity_factor = 0.0\n").unwrap();
+    refused(&case, &["-q"], "boundary_viscosity_factor = 0 runs only");
+    refused(&case, &["-q", "--faithful"], "needs fast mode");
+    common::cleanup(&case);
 }

@@ -106,6 +106,17 @@ impl Flume {
                 ),
             ));
         }
+        if n.boundary_viscosity_factor != 1.0 && n.boundary != super::Boundary::Dynamic {
+            return Err(p.locate(
+                "numerics.boundary_viscosity_factor",
+                format!(
+                    "numerics.boundary_viscosity_factor = {} needs numerics.boundary = \"dynamic\" \
+                     (it scales the viscosity between the water and the dynamic boundary's \
+                     particles; the repulsive-force walls' friction is numerics.wall_viscosity)",
+                    n.boundary_viscosity_factor
+                ),
+            ));
+        }
         if !(n.alpha.is_finite() && n.alpha > 0.0 && n.alpha <= 1.0) {
             return p.bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
         }

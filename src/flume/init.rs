@@ -61,6 +61,9 @@ wall_pressure = "{wp}"  # the dynamic boundary's pressure: "continuity" (Dalrymp
                        # or "extrapolated" from the fluid (Adami et al. 2012); fast mode only
 density_filter_hydrostatic = {dfh}  # the Shepard filter of the density's departure from the
                        # hydrostatic profile (docs/flume.md); fast mode only
+boundary_viscosity_factor = {bvf:?}  # the viscosity between water and the dynamic boundary, times
+                       # this (0: no friction at the bed and walls); fast mode only
+                       # (left out: 0 with the dynamic boundary in fast mode, else 1)
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
@@ -79,6 +82,7 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         ddh = d.numerics.density_diffusion_hydrostatic,
         wp = d.numerics.wall_pressure.name(),
         dfh = d.numerics.density_filter_hydrostatic,
+        bvf = d.numerics.boundary_viscosity_factor,
         visc = match d.numerics.viscosity {
             Viscosity::Artificial => "artificial",
             Viscosity::Laminar => "laminar",

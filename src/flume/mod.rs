@@ -160,6 +160,11 @@ pub struct FlumeNumerics {
     /// The Shepard filter with the hydrostatic profile taken out of its
     /// sums (fast mode only).
     pub density_filter_hydrostatic: bool,
+    /// The factor of the viscosity between the water and the dynamic
+    /// boundary's particles (DualSPHysics' ViscoBoundFactor; fast mode's
+    /// dynamic boundary only): 1 the original's, 0 walls and bed without
+    /// friction.
+    pub boundary_viscosity_factor: f64,
     pub viscosity: Viscosity,
     /// α of the artificial viscosity (read with `viscosity = "artificial"`).
     pub alpha: f64,
@@ -189,6 +194,12 @@ impl Default for FlumeNumerics {
             density_diffusion_hydrostatic: true,
             wall_pressure: numerics::WallPressure::Continuity,
             density_filter_hydrostatic: false,
+            // with the dynamic boundary in fast mode (settled as the
+            // diffusion is): the water slides along the bed and the walls
+            // without the artificial viscosity's friction, which took
+            // most of the waves' height along the flume (docs/flume.md,
+            // "Where the height goes")
+            boundary_viscosity_factor: 0.0,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -207,10 +218,11 @@ impl Default for FlumeNumerics {
 
 impl FlumeNumerics {
     /// The defaults that follow the other choices, for a `[numerics]`
-    /// table parsed from `text`: density diffusion runs with the dynamic
-    /// boundary in fast mode only unless the table names it, so the
-    /// faithful mode and the seed's repulsive-force numerics stay as they
-    /// were (no diffusion) without a word.
+    /// table parsed from `text`: density diffusion and the walls without
+    /// the viscosity's friction run with the dynamic boundary in fast mode
+    /// only unless the table names them, so the faithful mode and the
+    /// seed's repulsive-force numerics stay as they were (no diffusion,
+    /// the original's viscosity at the walls) without a word.
     fn settle_defaults(&mut self, text: &str) {
         let written = |key: &str| {
             text.parse::<toml::Table>()
@@ -226,6 +238,10 @@ impl FlumeNumerics {
         if self.density_diffusion == 0.0 && !written("density_diffusion_hydrostatic") {
             self.density_diffusion_hydrostatic = false;
         }
+        // the walls without friction: the same runs as the diffusion
+        if !diffusion && !written("boundary_viscosity_factor") {
+            self.boundary_viscosity_factor = 1.0;
+        }
     }
 
     /// What the case's `NUMERICS` holds.
@@ -236,6 +252,7 @@ impl FlumeNumerics {
             density_diffusion_hydrostatic: self.density_diffusion_hydrostatic,
             wall_pressure: self.wall_pressure,
             density_filter_hydrostatic: self.density_filter_hydrostatic,
+            boundary_viscosity_factor: self.boundary_viscosity_factor,
         }
     }
 

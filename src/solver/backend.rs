@@ -93,6 +93,17 @@ impl<X: Real> Sph<X> {
                  solver or periodicity); this case takes another path",
             ));
         }
+        if self.par.visc_bound != 1.0 && !(dynamic && self.c.cells.i_periodicOBs[0] != 1) {
+            return Err(Error::file(
+                "NUMERICS",
+                format!(
+                    "boundary_viscosity_factor = {} runs only in fast mode's dynamic-boundary \
+                     walk (--fast, iBC = 2, without floating bodies, kernel correction, Riemann \
+                     solver or periodicity); this case takes another path",
+                    self.par.visc_bound
+                ),
+            ));
+        }
         // The hydrostatic-corrected Shepard filter lives in fast mode's
         // filter walk only (the same walks as the interaction's).
         if self.par.filter_hydrostatic

@@ -54,6 +54,16 @@ pub trait Viscosity: Send + Sync {
     fn add_i(ax: &mut f32, az: &mut f32, t: &Self::T);
     /// Add the terms to particle j's acceleration.
     fn add_j(ax: &mut f32, az: &mut f32, t: &Self::T);
+    /// The terms times `s` (fast mode's factor of the viscosity between
+    /// the water and the dynamic boundary; the faithful mode never calls
+    /// it).
+    fn scaled(t: Self::T, s: f32) -> Self::T;
+}
+
+/// Each of four terms times `s`.
+#[inline(always)]
+fn times4(t: [f32; 4], s: f32) -> [f32; 4] {
+    [t[0] * s, t[1] * s, t[2] * s, t[3] * s]
 }
 
 /// Port of viscosity_artificial_2D (Monaghan 1994).
@@ -94,6 +104,10 @@ impl Viscosity for Artificial {
     fn add_j(ax: &mut f32, az: &mut f32, t: &[f32; 4]) {
         *ax += t[2];
         *az += t[3];
+    }
+    #[inline(always)]
+    fn scaled(t: [f32; 4], s: f32) -> [f32; 4] {
+        times4(t, s)
     }
 }
 
@@ -147,6 +161,10 @@ impl Viscosity for Laminar {
         *ax -= t[2];
         *az -= t[3];
     }
+    #[inline(always)]
+    fn scaled(t: [f32; 4], s: f32) -> [f32; 4] {
+        times4(t, s)
+    }
 }
 
 /// Port of viscosity_laminar+SPS_2D.
@@ -183,6 +201,10 @@ impl Viscosity for LaminarSps {
         *az -= t[0][3];
         *ax -= t[1][2];
         *az -= t[1][3];
+    }
+    #[inline(always)]
+    fn scaled(t: [[f32; 4]; 2], s: f32) -> [[f32; 4]; 2] {
+        [times4(t[0], s), times4(t[1], s)]
     }
 }
 

@@ -20,7 +20,11 @@
 //!   Hu & Adams 2012: [`WallPressure`]);
 //! - `density_filter_hydrostatic`: the Shepard filter's sums taken of the
 //!   density's departure from the hydrostatic profile (fast mode's walk:
-//!   `crate::solver::fast::filter::ShepardHydrostatic`); false by default.
+//!   `crate::solver::fast::filter::ShepardHydrostatic`); false by default;
+//! - `boundary_viscosity_factor`: the factor of the viscosity between the
+//!   water and the dynamic boundary's particles (DualSPHysics'
+//!   `ViscoBoundFactor`): 1 (default) the original's, 0 a wall without
+//!   friction (fast mode's dynamic-boundary walk).
 //!
 //! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
 //! are the way to try a δ on a folder without the file; with the file they
@@ -128,6 +132,9 @@ pub struct Numerics {
     pub wall_pressure: WallPressure,
     /// The Shepard filter hydrostatic-corrected (fast mode).
     pub density_filter_hydrostatic: bool,
+    /// The factor of the viscosity between the water and the dynamic
+    /// boundary (fast mode; 1: the original's).
+    pub boundary_viscosity_factor: f64,
 }
 
 impl Default for Numerics {
@@ -138,6 +145,7 @@ impl Default for Numerics {
             density_diffusion_hydrostatic: false,
             wall_pressure: WallPressure::Continuity,
             density_filter_hydrostatic: false,
+            boundary_viscosity_factor: 1.0,
         }
     }
 }
@@ -200,6 +208,25 @@ impl Numerics {
                 ),
             ));
         }
+        let f = self.boundary_viscosity_factor;
+        if !(f.is_finite() && f >= 0.0) {
+            return Err(err(
+                "boundary_viscosity_factor",
+                format!(
+                    "{table}boundary_viscosity_factor = {f} is not valid: the factor must be 0 \
+                     (no friction at the walls) or more (1: the original's)"
+                ),
+            ));
+        }
+        if self.mode == Mode::Faithful && f != 1.0 {
+            return Err(err(
+                "boundary_viscosity_factor",
+                format!(
+                    "{table}boundary_viscosity_factor = {f} needs {table}mode = \"fast\": the \
+                     faithful mode runs the original's numerics only"
+                ),
+            ));
+        }
         if self.mode == Mode::Faithful && self.density_filter_hydrostatic {
             return Err(err(
                 "density_filter_hydrostatic",
@@ -252,6 +279,15 @@ impl Numerics {
             "density_filter_hydrostatic = true   # the Shepard filter hydrostatic-corrected\n"
         } else {
             ""
+        } + &if self.boundary_viscosity_factor != 1.0 {
+            // the same
+            format!(
+                "boundary_viscosity_factor = {:?}   # the viscosity between water and boundary, \
+                 times\n",
+                self.boundary_viscosity_factor
+            )
+        } else {
+            String::new()
         }
     }
 
@@ -274,6 +310,8 @@ pub struct Chosen {
     pub wall_pressure: WallPressure,
     /// The Shepard filter hydrostatic-corrected (fast mode).
     pub filter_hydrostatic: bool,
+    /// The factor of the viscosity between water and the dynamic boundary.
+    pub visc_bound: f32,
     /// The line that says so (None: a folder without `NUMERICS`, where
     /// nothing new is said).
     pub line: Option<String>,
@@ -298,6 +336,7 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             delta: d,
             wall_pressure: WallPressure::Continuity,
             filter_hydrostatic: false,
+            visc_bound: 1.0,
             line: None,
         });
     };
@@ -328,6 +367,16 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
                 FILE,
                 "density_filter_hydrostatic = true needs fast mode: run without --faithful, or \
                  set density_filter_hydrostatic = false in NUMERICS",
+            ));
+        }
+        if n.boundary_viscosity_factor != 1.0 {
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "boundary_viscosity_factor = {} needs fast mode: run without --faithful, or \
+                     set boundary_viscosity_factor = 1 in NUMERICS",
+                    n.boundary_viscosity_factor
+                ),
             ));
         }
         if n.density_diffusion > 0.0 {
@@ -385,11 +434,22 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
     if filter_hydrostatic {
         line.push_str(", the Shepard filter hydrostatic-corrected");
     }
+    let visc_bound = if fast {
+        n.boundary_viscosity_factor as f32
+    } else {
+        1.0
+    };
+    if visc_bound != 1.0 {
+        line.push_str(&format!(
+            ", the viscosity between water and boundary times {visc_bound}"
+        ));
+    }
     Ok(Chosen {
         fast,
         delta: d,
         wall_pressure,
         filter_hydrostatic,
+        visc_bound,
         line: Some(line),
     })
 }
@@ -408,12 +468,13 @@ mod tests {
             density_diffusion_hydrostatic: true,
             wall_pressure: WallPressure::Extrapolated,
             density_filter_hydrostatic: true,
+            boundary_viscosity_factor: 0.0,
         };
         assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
         // written only when set: the files of before keep their bytes
-        assert!(!Numerics::default()
-            .to_text()
-            .contains("density_filter_hydrostatic"));
+        let d = Numerics::default().to_text();
+        assert!(!d.contains("density_filter_hydrostatic"));
+        assert!(!d.contains("boundary_viscosity_factor"));
     }
 
     #[test]
@@ -444,6 +505,16 @@ mod tests {
                 "mode = \"faithful\"\ndensity_filter_hydrostatic = true\n",
                 2,
                 "needs mode = \"fast\"",
+            ),
+            (
+                "mode = \"faithful\"\nboundary_viscosity_factor = 0.0\n",
+                2,
+                "needs mode = \"fast\"",
+            ),
+            (
+                "\nboundary_viscosity_factor = -1.0\n",
+                2,
+                "boundary_viscosity_factor = -1 is not valid",
             ),
             ("wall_pressure = \"mirror\"\n", 1, "unknown variant"),
             ("mode = \"quick\"\n", 1, "unknown variant"),

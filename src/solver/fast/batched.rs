@@ -28,7 +28,7 @@ use crate::solver::particle_interaction::{approach, pair_start_with, Side, SphAc
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 
-use super::scalar::{by_ranges, forces, pair_terms_from, put_six, Delta, Six};
+use super::scalar::{by_ranges, forces, pair_terms_from, put_six, visc_times, Delta, Six};
 use super::verlet::{Later, Offset, Offsets, Verlet};
 
 #[cfg(target_arch = "x86_64")]
@@ -202,7 +202,12 @@ fn fill_side(v: &mut [[f32; BATCH + 8]; FIELDS], r: std::ops::Range<usize>, s: &
 /// the two was left scalar by the compiler's cost model), then the terms.
 /// Each pair's kernel gradient stays in `fr` (for [`batch_delta`]).
 #[inline(always)]
-fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
+fn batch_terms<X: Real, K: Kernel, V: ByValue, const BOUND: bool>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+    visc_bound: f32,
+) {
     let n = n.min(BATCH);
     for k in 0..n {
         let (w, fac) = K::w_fac_lanes(c, bt.rr2[k]);
@@ -223,7 +228,19 @@ fn batch_terms<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>,
         let (drx, drz, rr2) = (bt.drx[k], bt.drz[k], bt.rr2[k]);
         let kern = (bt.wab[k], bt.fr[0][k], bt.fr[1][k]);
         let st = pair_start_with(c, &a, &b, drx, drz, rr2, kern, bt.dot[k]);
-        let (t, _) = pair_terms_from::<X, K, V::T>(c, &a, &b, st, |va, g| V::terms(c, va, 0, 0, g));
+        // The factor of the viscosity between water and boundary, chosen
+        // without a branch (1 between two water particles); `BOUND`: it is
+        // not 1 (a copy of the loop without the products otherwise).
+        let both = bt.si[FLUID][k] > 0.0 && bt.sj[FLUID][k] > 0.0;
+        let s = if both { 1.0 } else { visc_bound };
+        let (t, _) = pair_terms_from::<X, K, V::T>(c, &a, &b, st, |va, g| {
+            let v = V::terms(c, va, 0, 0, g);
+            if BOUND {
+                visc_times::<V>(v, s)
+            } else {
+                v
+            }
+        });
         let f = forces::<V>(&t);
         let o = &mut bt.out;
         o[0][k] = f[0];
@@ -270,8 +287,17 @@ fn batch_delta<X: Real>(d: &Delta, bt: &mut Batch<X>, n: usize) {
 /// bit for bit those of the plain build.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batch<X>, n: usize) {
-    batch_terms::<X, K, V>(c, bt, n)
+fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(
+    c: &Common<X>,
+    bt: &mut Batch<X>,
+    n: usize,
+    visc_bound: f32,
+) {
+    if visc_bound == 1.0 {
+        batch_terms::<X, K, V, false>(c, bt, n, visc_bound)
+    } else {
+        batch_terms::<X, K, V, true>(c, bt, n, visc_bound)
+    }
 }
 
 /// The fast dynamic-boundary sweep for the runs without CSPH gradients or
@@ -284,20 +310,22 @@ fn batch_terms_avx2<X: Real, K: Kernel, V: ByValue>(c: &Common<X>, bt: &mut Batc
 /// of the places it owns in one array ([`Six`]) and writes them into `acc`
 /// at the end. The largest visc_dt term. With `delta` the fluid-fluid
 /// pairs' continuity terms carry the density diffusion, as the scalar
-/// walk's do.
+/// walk's do; the viscous terms of the pairs of water with boundary
+/// particles are multiplied by `visc_bound` (1: the original's).
 pub(super) fn sweep_batched<X: Real, K: Kernel, V: ByValue>(
     c: &Common<X>,
     v: &Verlet<X>,
     par: &Par,
     acc: &SphAcc,
     places: &mut Places<X>,
-    delta: Option<Delta>,
+    (delta, visc_bound): (Option<Delta>, f32),
 ) -> f32 {
+    let terms = (delta, visc_bound);
     match &v.nb {
         Offsets::Narrow(nb) => {
-            batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, delta)
+            batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, terms)
         }
-        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, delta),
+        Offsets::Wide(nb) => batched_walk::<X, K, V, _>(c, v, v.later(nb), par, acc, places, terms),
     }
 }
 
@@ -309,7 +337,7 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
     par: &Par,
     acc: &SphAcc,
     places: &mut Places<X>,
-    delta: Option<Delta>,
+    (delta, visc_bound): (Option<Delta>, f32),
 ) -> f32 {
     #[cfg(target_arch = "x86_64")]
     let avx2 = !par.fast_portable && std::arch::is_x86_feature_detected!("avx2");
@@ -325,6 +353,7 @@ fn batched_walk<X: Real, K: Kernel, V: ByValue, D: Offset>(
         rows: &sides,
         acc,
         delta,
+        visc_bound,
     };
     let run = |r: usize| {
         #[cfg(target_arch = "x86_64")]
@@ -355,6 +384,8 @@ struct Walk<'a, X: Real, D> {
     acc: &'a SphAcc,
     /// The density diffusion, where it is on.
     delta: Option<Delta>,
+    /// The factor of the viscosity between water and boundary.
+    visc_bound: f32,
 }
 
 /// [`batched_range`] compiled for AVX2, with its AVX2 steps.
@@ -464,7 +495,7 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
             // it.
             unsafe {
                 lanes::rows_in(&mut bt, rows, n);
-                batch_terms_avx2::<X, K, V>(c, &mut bt, n);
+                batch_terms_avx2::<X, K, V>(c, &mut bt, n, w.visc_bound);
                 if let (true, Some(d)) = (DELTA, &w.delta) {
                     batch_delta(d, &mut bt, n);
                 }
@@ -488,7 +519,11 @@ fn batched_range<X: Real, K: Kernel, V: ByValue, D: Offset, const AVX2: bool, co
                 f[k] = *x;
             }
         }
-        batch_terms::<X, K, V>(c, &mut bt, n);
+        if w.visc_bound == 1.0 {
+            batch_terms::<X, K, V, false>(c, &mut bt, n, w.visc_bound);
+        } else {
+            batch_terms::<X, K, V, true>(c, &mut bt, n, w.visc_bound);
+        }
         if let (true, Some(d)) = (DELTA, &w.delta) {
             batch_delta(d, &mut bt, n);
         }

@@ -77,6 +77,7 @@ impl<X: Real> Sph<X> {
             curl,
             walls: None,
             delta: Delta::of(self.par.delta, &self.c),
+            visc_bound: self.par.visc_bound,
         };
         // getdata sets nstart = 1 for the dynamic boundary: ac_main's
         // ranges are every particle, 1..=np.
@@ -115,10 +116,10 @@ impl<X: Real> Sph<X> {
             let batched = !grad && !curl && !self.par.fast_scalar;
             match self.opt.viscosity {
                 VK::Artificial if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, places, rd.delta)
+                    batched::sweep_batched::<X, K, Artificial>(&self.c, v, &self.par, &acc, places, (rd.delta, rd.visc_bound))
                 }),
                 VK::Laminar if batched => crate::with_kernel_static!(self.opt.kernel, K => {
-                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, places, rd.delta)
+                    batched::sweep_batched::<X, K, Laminar>(&self.c, v, &self.par, &acc, places, (rd.delta, rd.visc_bound))
                 }),
                 _ => crate::with_kernel!(self.opt.kernel, K => crate::with_viscosity!(
                     self.opt.viscosity,

@@ -452,6 +452,8 @@ impl<X: Real> Sph<X> {
             curl,
             walls: Some(self.opt.monaghan_ang_mom),
             delta: Delta::of(self.par.delta, &self.c),
+            // the walls' friction is their own (wall_viscosity)
+            visc_bound: 1.0,
         };
         let cur = current_list(&mut self.fast, &self.c, &self.par);
         let (v, places) = (cur.v, cur.wall_places);

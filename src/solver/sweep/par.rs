@@ -34,6 +34,10 @@ pub struct Par {
     /// Fast mode's Shepard filter with the hydrostatic profile taken out of
     /// its sums (NUMERICS' `density_filter_hydrostatic`); off by default.
     pub filter_hydrostatic: bool,
+    /// Fast mode's factor of the viscosity between the water and the
+    /// dynamic boundary (NUMERICS' `boundary_viscosity_factor`); 1, the
+    /// original's, by default.
+    pub visc_bound: f32,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -92,6 +96,7 @@ impl Par {
             delta: Default::default(),
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
+            visc_bound: 1.0,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -131,6 +136,7 @@ impl Par {
             delta: Default::default(),
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
+            visc_bound: 1.0,
             pool: None,
             spare: Spare::default(),
         }

@@ -59,8 +59,8 @@ mod terms;
 
 pub(super) use delta::{Delta, Hydrostatic};
 pub(super) use gather::{sweep, Neighbours};
-use terms::{apply, pair_terms};
-pub(super) use terms::{forces, pair_terms_from, Six};
+use terms::{apply, pair_terms, pair_terms_by};
+pub(super) use terms::{forces, pair_terms_from, visc_times, Six};
 // `Neighbours::new` (in gather) calls `super::balanced_ranges`, which
 // from there names this import.
 use super::balanced_ranges;
@@ -91,6 +91,9 @@ pub(super) struct Reads {
     /// [`crate::solver::numerics::DensityDiffusion`]): δ h c0, 0.01 h², and for the
     /// hydrostatic form ρ0, ρ0 g / B and 1/γ.
     pub(super) delta: Option<Delta>,
+    /// The factor of the viscosity between water and the dynamic
+    /// boundary (NUMERICS' `boundary_viscosity_factor`; 1: the original's).
+    pub(super) visc_bound: f32,
 }
 
 /// The largest of the workers' visc_dt terms, in range order (the maximum
@@ -193,16 +196,15 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
             return;
         }
     }
-    let (mut t, st) = pair_terms::<X, K, V>(
-        c,
-        &Side::of(c, i),
-        &Side::of(c, j),
-        e.drx,
-        e.drz,
-        e.rr2,
-        i,
-        j,
-    );
+    let (a, b) = (Side::of(c, i), Side::of(c, j));
+    let (mut t, st) = if rd.visc_bound != 1.0 && (i <= nb || j <= nb) {
+        let s = rd.visc_bound;
+        pair_terms_by::<X, K, V::T>(c, &a, &b, e.drx, e.drz, e.rr2, |va, g| {
+            visc_times::<V>(V::terms(c, va, i, j, g), s)
+        })
+    } else {
+        pair_terms::<X, K, V>(c, &a, &b, e.drx, e.drz, e.rr2, i, j)
+    };
     *vd = fmax(t.vd, *vd);
     // With the dynamic boundary the diffusion joins the pair's continuity
     // term before it is added (the batched walk adds it so); the

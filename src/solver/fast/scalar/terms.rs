@@ -51,6 +51,18 @@ pub(in crate::solver::fast) fn pair_terms<X: Real, K: Kernel, V: Viscosity>(
     pair_terms_by::<X, K, V::T>(c, a, b, drx, drz, rr2, |va, g| V::terms(c, va, i, j, g))
 }
 
+/// A pair's viscous terms (the force and both thermal-energy terms) times
+/// `s`: NUMERICS' `boundary_viscosity_factor` for a pair of a water
+/// particle with a dynamic-boundary one (DualSPHysics' ViscoBoundFactor),
+/// 1 elsewhere (a product with 1 is the same bits).
+#[inline(always)]
+pub(in crate::solver::fast) fn visc_times<V: Viscosity>(
+    (t, term2i, term2j): (V::T, f32, f32),
+    s: f32,
+) -> (V::T, f32, f32) {
+    (V::scaled(t, s), term2i * s, term2j * s)
+}
+
 /// [`pair_terms`] with the viscosity's terms from `visc` (the batched
 /// repulsive-force walk gives them from values it carries).
 #[inline(always)]
