@@ -82,10 +82,15 @@ const REPULSIVE: &str = "[numerics]\nboundary = \"repulsive\"\nviscosity = \"lam
 /// Builds the flume of `text` (its paddle held at rest) in a fresh folder;
 /// returns the folder and the case.
 fn build(tag: &str, text: &str) -> (PathBuf, PathBuf) {
+    // two samples of the rest position: the paddle then holds it
+    build_with(tag, text, "0\n0\n")
+}
+
+/// [`build`] with `series` as the paddle's series file (`still.txt`).
+fn build_with(tag: &str, text: &str, series: &str) -> (PathBuf, PathBuf) {
     let d = common::fresh_dir(tag);
     std::fs::write(d.join("FLUME.toml"), text).unwrap();
-    // two samples of the rest position: the paddle then holds it
-    std::fs::write(d.join("still.txt"), "0\n0\n").unwrap();
+    std::fs::write(d.join("still.txt"), series).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
         .args(["flume", "build", "FLUME.toml", "case"])
         .current_dir(&d)
@@ -140,13 +145,26 @@ fn same_at_one_and_two_threads(tag: &str, text: &str) {
 /// Runs `sphysics2d args` in `case` (without the environment's density
 /// diffusion, so the case's NUMERICS decides); its stderr.
 fn solve(case: &Path, args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics2d"))
-        .args(args)
-        .current_dir(case)
-        .env_remove("SPHYSICS_FAST_DELTA")
-        .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
-        .output()
-        .unwrap();
+    solve_with(case, args, None)
+}
+
+/// [`solve`] with the environment's `switch` (e.g. `SPHYSICS_FAST_SCALAR`)
+/// set to 1; the walks' other switches unset.
+fn solve_with(case: &Path, args: &[&str], switch: Option<&str>) -> String {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
+    cmd.args(args).current_dir(case);
+    for v in [
+        "SPHYSICS_FAST_DELTA",
+        "SPHYSICS_FAST_DELTA_HYDROSTATIC",
+        "SPHYSICS_FAST_SCALAR",
+        "SPHYSICS_FAST_PORTABLE",
+    ] {
+        cmd.env_remove(v);
+    }
+    if let Some(v) = switch {
+        cmd.env(v, "1");
+    }
+    let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(out.status.success(), "{err}");
     err
@@ -579,42 +597,13 @@ const FREE_SLIP: &str = "[numerics]\nboundary_viscosity_factor = 0.0\n";
 #[test]
 fn free_slip_walls_are_the_same_on_every_walk() {
     let run = |tag: &str, numerics: &str, threads: &str, switch: Option<&str>| -> Vec<Vec<u8>> {
-        let mut t = flume_text(0.02, 0.2, 2.0, &[1.0], "", numerics);
-        // a moving paddle: a ramp from rest to 2 cm and back
-        t = t.replace(
+        // a moving paddle: from rest to 2 cm and back
+        let t = flume_text(0.02, 0.2, 2.0, &[1.0], "", numerics).replace(
             "series = \"still.txt\"",
-            "series = \"stroke.txt\"\nrate = 20.0",
+            "series = \"still.txt\"\nrate = 20.0",
         );
-        let d = common::fresh_dir(tag);
-        std::fs::write(d.join("FLUME.toml"), &t).unwrap();
-        std::fs::write(d.join("stroke.txt"), "0\n0.005\n0.01\n0.02\n0.01\n0\n").unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-            .args(["flume", "build", "FLUME.toml", "case"])
-            .current_dir(&d)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let case = d.join("case");
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_sphysics2d"));
-        cmd.args(["-q", "--threads", threads])
-            .current_dir(&case)
-            .env_remove("SPHYSICS_FAST_DELTA")
-            .env_remove("SPHYSICS_FAST_DELTA_HYDROSTATIC")
-            .env_remove("SPHYSICS_FAST_SCALAR")
-            .env_remove("SPHYSICS_FAST_PORTABLE");
-        if let Some(v) = switch {
-            cmd.env(v, "1");
-        }
-        let out = cmd.output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let (d, case) = build_with(tag, &t, "0\n0.005\n0.01\n0.02\n0.01\n0\n");
+        solve_with(&case, &["-q", "--threads", threads], switch);
         let files = ["EPART", "gauges.csv", "DT"]
             .iter()
             .map(|f| std::fs::read(case.join(f)).unwrap())
