@@ -118,6 +118,12 @@ fn refused(case: &Path, flags: &[&str], what: &str) {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{flags:?}: {err}");
     assert!(err.contains(what), "{err}");
+    // a message broken over source lines without its continuation reads
+    // with a run of spaces in the middle of a sentence
+    assert!(
+        !err.contains("  "),
+        "a run of spaces in the message: {err:?}"
+    );
     assert!(
         !case.join("PART_0001").exists(),
         "no frame before the refusal"

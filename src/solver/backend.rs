@@ -70,12 +70,15 @@ impl<X: Real> Sph<X> {
     pub fn interact(&mut self) -> Result<()> {
         let repulsive = self.par.fast && fast::repulsive::supports_repulsive(&self.opt, &self.c);
         let dynamic = self.par.fast && fast::dalrymple::supports(&self.opt);
+        // The dynamic boundary's Verlet-list walk (periodicity takes the
+        // faithful sweep): the one path with the options below.
+        let dynamic_walk = dynamic && self.c.cells.i_periodicOBs[0] != 1;
+        const DYNAMIC_WALK: &str = "fast mode's dynamic-boundary walk (--fast, iBC = 2, without \
+             floating bodies, kernel correction, Riemann solver or periodicity); this case takes \
+             another path";
         // Density diffusion lives in fast mode's two Verlet-list walks
         // only: any other path would run without it and say nothing.
-        if self.par.delta.delta > 0.0
-            && !repulsive
-            && !(dynamic && self.c.cells.i_periodicOBs[0] != 1)
-        {
+        if self.par.delta.delta > 0.0 && !repulsive && !dynamic_walk {
             return Err(Error::file(
                 "sphysics2d",
                 "density diffusion runs only in fast mode's Verlet-list walks (--fast, iBC = 1 \
@@ -83,23 +86,17 @@ impl<X: Real> Sph<X> {
                  periodicity); this case takes another path",
             ));
         }
-        if self.par.wall_pressure != WallPressure::Continuity
-            && !(dynamic && self.c.cells.i_periodicOBs[0] != 1)
-        {
+        if self.par.wall_pressure != WallPressure::Continuity && !dynamic_walk {
             return Err(Error::file(
                 "NUMERICS",
-                "wall_pressure = \"extrapolated\" runs only in fast mode's dynamic-boundary \
-                 walk (--fast, iBC = 2, without floating bodies, kernel correction, Riemann \
-                 solver or periodicity); this case takes another path",
+                format!("wall_pressure = \"extrapolated\" runs only in {DYNAMIC_WALK}"),
             ));
         }
-        if self.par.visc_bound != 1.0 && !(dynamic && self.c.cells.i_periodicOBs[0] != 1) {
+        if self.par.visc_bound != 1.0 && !dynamic_walk {
             return Err(Error::file(
                 "NUMERICS",
                 format!(
-                    "boundary_viscosity_factor = {} runs only in fast mode's dynamic-boundary \
-                     walk (--fast, iBC = 2, without floating bodies, kernel correction, Riemann \
-                     solver or periodicity); this case takes another path",
+                    "boundary_viscosity_factor = {} runs only in {DYNAMIC_WALK}",
                     self.par.visc_bound
                 ),
             ));
@@ -111,7 +108,10 @@ impl<X: Real> Sph<X> {
         {
             return Err(Error::file(
                 "NUMERICS",
-                "density_filter_hydrostatic = true runs only with the Shepard filter                  (i_densityFilter = 1) in fast mode's Verlet-list walks (--fast, iBC = 1 or 2,                  without floating bodies, kernel correction, Riemann solver or periodicity);                  this case takes another path",
+                "density_filter_hydrostatic = true runs only with the Shepard filter \
+                 (i_densityFilter = 1) in fast mode's Verlet-list walks (--fast, iBC = 1 or 2, \
+                 without floating bodies, kernel correction, Riemann solver or periodicity); \
+                 this case takes another path",
             ));
         }
         if dynamic {
