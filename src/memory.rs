@@ -32,6 +32,46 @@ pub fn return_large_frees() {
     }
 }
 
+/// Runs `f` (the allocation of the particle arrays) with glibc's top pad
+/// at 0, then puts the pad back at glibc's default, 128 KiB.
+///
+/// glibc grows its heap by each request plus the pad, and calloc clears
+/// the part of a new block that lay in the old top, the pad it mapped at
+/// the last growth, written or not: each of a run of zeroed arrays got
+/// some 140 KiB of pages made resident that the run may never touch. The
+/// seed's flume at dx = 0.01 (74,788 particles) in fast mode, one thread,
+/// peaked at 45.6 MB, 38.3 MB with the pad at 0 (`MALLOC_TOP_PAD_=0`); at
+/// two threads it peaked at 38.5 MB either way. With the pad at 0 the heap
+/// grows by exactly each array and calloc clears nothing it need not.
+/// Afterwards the default pad again, so that the blocks every step frees
+/// and takes again at the heap's top do not each cost a call to the
+/// system. Elsewhere (no glibc) `f` just runs. The allocator's choices
+/// move no value.
+pub fn untouched_zeros<R>(f: impl FnOnce() -> R) -> R {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        extern "C" {
+            fn mallopt(param: i32, value: i32) -> i32;
+        }
+        /// glibc's M_TOP_PAD (malloc.h) and its default (DEFAULT_TOP_PAD).
+        const M_TOP_PAD: i32 = -2;
+        const DEFAULT_TOP_PAD: i32 = 128 * 1024;
+        // SAFETY: mallopt only sets an allocator parameter (under the
+        // allocator's lock).
+        unsafe {
+            mallopt(M_TOP_PAD, 0);
+        }
+        let r = f();
+        // SAFETY: as above.
+        unsafe {
+            mallopt(M_TOP_PAD, DEFAULT_TOP_PAD);
+        }
+        r
+    }
+    #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+    f()
+}
+
 /// Sets every value of `v` to +0.0, writing only those that are not +0.0
 /// already (compared by their bits, so a -0.0 is written too: the result
 /// is the same as writing them all). A page of a fresh (calloc'ed) array

@@ -91,7 +91,10 @@ impl<X: Real> Common<X> {
     /// slots), all zero; the boundary-only arrays get the same size so any
     /// boundary index is valid.
     pub fn alloc(&mut self, np: usize) {
-        let n = np + 1;
+        crate::memory::untouched_zeros(|| self.alloc_all(np + 1));
+    }
+
+    fn alloc_all(&mut self, n: usize) {
         self.part.alloc(n);
         self.cons.alloc(n);
         self.cells.alloc(n);

@@ -554,7 +554,7 @@ pub(super) struct Window {
 
 impl Window {
     /// A ring for offsets up to `far` over `m` places.
-    fn new(far: usize, m: usize) -> Window {
+    pub(super) fn new(far: usize, m: usize) -> Window {
         let n = (far + 1)
             .next_power_of_two()
             .min(m.max(1).next_power_of_two());
@@ -562,7 +562,7 @@ impl Window {
     }
 
     /// The number of slots.
-    fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.mask + 1
     }
 

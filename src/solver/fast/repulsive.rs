@@ -32,12 +32,13 @@ use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscA
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::{ac_main_end, ac_main_spans, ac_main_start};
+use crate::solver::particle_interaction::{ac_fast_repulsive_start, ac_main_end, ac_main_spans};
 use crate::solver::particle_interaction::{Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
 use crate::solver::Sph;
 
+use super::batched::Window;
 use super::scalar::{by_ranges, pair, put_sums, Near, Reads, Sums};
 use super::scalar::{current_list, sweep_verlet, Delta};
 use super::verlet::{Later, Offset, Offsets, Verlet};
@@ -244,10 +245,12 @@ fn range_avx2<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize)
 fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f32 {
     let (c, v, l, rows) = (w.c, w.v, w.l, w.rows);
     let (walk, lo, hi) = v.ranges[r];
-    let m = hi - lo;
-    // One more than the places owned: where the pairs with a later range's
-    // places put j's terms (dropped).
-    let mut own = vec![Sums::default(); m + 1];
+    // The sums of the places being added, in a window of places (the
+    // dynamic boundary's [`Window`]: written out as each place is done),
+    // and one more slot where the pairs with a later range's places put
+    // j's terms (dropped).
+    let window = Window::new(v.far(), hi - lo);
+    let mut own = vec![Sums::default(); window.len() + 1];
     let mut bt = Batch::<X>::new();
     let mut pieces: Vec<Piece> = Vec::new();
     let mut st = Open {
@@ -286,14 +289,7 @@ fn range<X: Real, K: Kernel, V: ByTau, D: Offset>(w: &Walk<X, D>, r: usize) -> f
         if let Some(d) = &w.rd.delta {
             batch_delta(d, &mut bt, n);
         }
-        add_pieces::<X, K, V, D>(w, &bt, &pieces, &mut own, lo, hi, &mut st);
-    }
-    for (k, s) in v.order[lo..hi].iter().zip(&own) {
-        let k = *k as usize;
-        if k >= w.first {
-            // SAFETY: each place, and so each particle, has one owner.
-            unsafe { put_sums(w.acc, k, s, w.rd) };
-        }
+        add_pieces::<X, K, V, D>(w, &bt, &pieces, &mut own, window, lo, hi, &mut st);
     }
     st.vd
 }
@@ -351,13 +347,17 @@ struct Open {
 
 /// Adds the batch's pairs place by place in the scalar walk's order; a
 /// wall pair through the scalar walk's `pair`, a fluid pair from the
-/// batch's terms in the order `pair` adds them.
+/// batch's terms in the order `pair` adds them. A place's sums are
+/// written out to its particle (from particle `first` on) after its last
+/// pair, and its slot of the window cleared.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
     w: &Walk<X, D>,
     bt: &Batch<X>,
     pieces: &[Piece],
     own: &mut [Sums],
+    window: Window,
     lo: usize,
     hi: usize,
     st: &mut Open,
@@ -365,11 +365,10 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
     let (c, order, rd) = (w.c, &w.v.order, w.rd);
     let nb = c.phys.nb as usize;
     let o = &bt.out;
-    let m = hi - lo;
     for &(a, k0, k1, done) in pieces {
         if !st.open {
             st.si = if a >= lo {
-                own[a - lo]
+                own[window.slot(a, lo, hi)]
             } else {
                 Sums::default()
             };
@@ -379,7 +378,7 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
         let i_wall = i <= nb;
         for k in k0..k1 {
             let b = bt.b[k] as usize;
-            let sj = &mut own[if b < hi { b - lo } else { m }];
+            let sj = &mut own[window.slot(b, lo, hi)];
             let si = &mut st.si;
             if i_wall || bt.sj[WALL][k] != 0.0 {
                 let e = Near {
@@ -417,7 +416,12 @@ fn add_pieces<X: Real, K: Kernel, V: ByTau, D: Offset>(
             }
         }
         if done && a >= lo {
-            own[a - lo] = st.si;
+            own[window.slot(a, lo, hi)] = Sums::default();
+            let k = order[a] as usize;
+            if k >= w.first {
+                // SAFETY: each place, and so each particle, has one owner.
+                unsafe { put_sums(w.acc, k, &st.si, rd) };
+            }
         }
     }
 }
@@ -444,7 +448,7 @@ impl<X: Real> Sph<X> {
     /// wall force and the wall viscosity ([`fluid_wall_ops`]); the walls
     /// receive nothing, as in the faithful routine.
     pub fn ac_fast_repulsive(&mut self) -> Result<()> {
-        ac_main_start(&mut self.c);
+        ac_fast_repulsive_start(&mut self.c);
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.clock.ipoute == 1 && self.c.visc.i_vort == 1;
         let rd = Reads {
@@ -457,7 +461,7 @@ impl<X: Real> Sph<X> {
         };
         let cur = current_list(&mut self.fast, &self.c, &self.par);
         let (v, places) = (cur.v, cur.wall_places);
-        // The walls receive no term, and ac_main_start zeroed every sum
+        // The walls receive no term, and ac_fast_repulsive_start zeroed every sum
         // (the sums start from +0 too): only the particles from the start
         // of ac_2D's second span on are written, those in no cell list
         // keep their zeros.

@@ -192,6 +192,50 @@ pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
     }
 }
 
+/// [`ac_main_start`] for fast mode's repulsive-force walk, where no
+/// Riemann solver runs: the same sums zeroed and `pr`, without what only
+/// the Riemann solver reads (1/rhop and the CSPH gradients' previous
+/// values, `_CSPHo`), and with the density and energy gradients, which
+/// that walk never sums, set to zero only where they are not (so their
+/// pages, never written, take no memory: 8 arrays, 32 bytes a particle).
+pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
+    clear_body_sums(c);
+    let [walls, all] = ac_main_spans(c);
+    for r in [walls.clone(), all.clone()] {
+        for i in r {
+            c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
+        }
+    }
+    zero!(c, walls, part.ax, part.az, part.ar, part.ux, part.wx, part.aTE);
+    zero!(
+        c,
+        all,
+        part.ax,
+        part.az,
+        part.ar,
+        part.ux,
+        part.wx,
+        part.aTE,
+        kern.sum_wab,
+        kern.rhop_sum,
+        visc.dudx_CSPH,
+        visc.dudz_CSPH,
+        visc.dwdx_CSPH,
+        visc.dwdz_CSPH
+    );
+    for a in [
+        &mut c.visc.drhodx_CSPH,
+        &mut c.visc.drhodz_CSPH,
+        &mut c.visc.dTEdx_CSPH,
+        &mut c.visc.dTEdz_CSPH,
+    ] {
+        crate::memory::zero_f32(&mut (**a)[all.clone()]);
+    }
+    if c.clock.ipoute == 1 && c.visc.i_vort == 1 {
+        zero!(c, all, visc.curl3y_a, visc.curl3y_b);
+    }
+}
+
 /// What ac_2D does after its sweep: the rates the time stepping reads.
 pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
     let r = span(c.bp.nstart.max(1) as usize, c.phys.np as usize);
