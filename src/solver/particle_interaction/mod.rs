@@ -171,9 +171,20 @@ pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
     // operations as in the original's loop.
     let [walls, all] = ac_main_spans(c);
     pressure_terms(c, walls.clone());
-    zero!(c, walls, part.ax, part.az, part.ar, part.ux, part.wx, part.aTE);
-    let clear_vort = c.clock.ipoute == 1 && c.visc.i_vort == 1;
     pressure_terms(c, all.clone());
+    zero_ac_sums(c, walls, all.clone());
+    save_and_clear_gradients(c, all, false);
+}
+
+/// The sums ac_2D zeroes before its sweep: the walls' six, the other
+/// particles' six and the Shepard sums, and their vorticity terms on a
+/// step that writes them (see [`ac_main_spans`] for the two ranges).
+fn zero_ac_sums<X: Real>(
+    c: &mut Common<X>,
+    walls: std::ops::Range<usize>,
+    all: std::ops::Range<usize>,
+) {
+    zero!(c, walls, part.ax, part.az, part.ar, part.ux, part.wx, part.aTE);
     zero!(
         c,
         all,
@@ -186,8 +197,7 @@ pub(crate) fn ac_main_start<X: Real>(c: &mut Common<X>) {
         kern.sum_wab,
         kern.rhop_sum
     );
-    save_and_clear_gradients(c, all.clone(), false);
-    if clear_vort {
+    if c.clock.ipoute == 1 && c.visc.i_vort == 1 {
         zero!(c, all, visc.curl3y_a, visc.curl3y_b);
     }
 }
@@ -206,18 +216,10 @@ pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
             c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
         }
     }
-    zero!(c, walls, part.ax, part.az, part.ar, part.ux, part.wx, part.aTE);
+    zero_ac_sums(c, walls, all.clone());
     zero!(
         c,
         all,
-        part.ax,
-        part.az,
-        part.ar,
-        part.ux,
-        part.wx,
-        part.aTE,
-        kern.sum_wab,
-        kern.rhop_sum,
         visc.dudx_CSPH,
         visc.dudz_CSPH,
         visc.dwdx_CSPH,
@@ -230,9 +232,6 @@ pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
         &mut c.visc.dTEdz_CSPH,
     ] {
         crate::memory::zero_f32(&mut (**a)[all.clone()]);
-    }
-    if c.clock.ipoute == 1 && c.visc.i_vort == 1 {
-        zero!(c, all, visc.curl3y_a, visc.curl3y_b);
     }
 }
 
