@@ -65,9 +65,7 @@ impl<X: Real> Sph<X> {
             let pr = &mut *c.part.pr;
             let (p, rhop) = (&*c.part.p, &*c.part.rhop);
             crate::par_slices!(&self.par, 1..np + 1, mut [pr], [p, rhop], {
-                for i in 0..pr.len() {
-                    pr[i] = p[i] / (rhop[i] * rhop[i]);
-                }
+                crate::solver::particle_interaction::pr_of(pr, p, rhop);
             });
         }
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;

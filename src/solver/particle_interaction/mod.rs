@@ -113,10 +113,27 @@ macro_rules! zero {
     };
 }
 
+/// pr = p / rhop^2, element by element: the pressure term of ac_2D's
+/// start, which every interaction writes before its sweep.
+pub(crate) fn pr_of(pr: &mut [f32], p: &[f32], rhop: &[f32]) {
+    for ((pr, p), rhop) in pr.iter_mut().zip(p).zip(rhop) {
+        *pr = p / (rhop * rhop);
+    }
+}
+
+/// [`pr_of`] over the range of `c`'s particles.
+fn pr_over<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
+    pr_of(
+        &mut (*c.part.pr)[r.clone()],
+        &(*c.part.p)[r.clone()],
+        &(*c.part.rhop)[r],
+    );
+}
+
 /// pr = p / rhop^2 and 1/rhop over the range (ac_2D's start).
 fn pressure_terms<X: Real>(c: &mut Common<X>, r: std::ops::Range<usize>) {
+    pr_over(c, r.clone());
     for i in r {
-        c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
         c.filter.one_over_rhop[i] = 1.0 / c.part.rhop[i];
     }
 }
@@ -211,11 +228,8 @@ fn zero_ac_sums<X: Real>(
 pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
     clear_body_sums(c);
     let [walls, all] = ac_main_spans(c);
-    for r in [walls.clone(), all.clone()] {
-        for i in r {
-            c.part.pr[i] = c.part.p[i] / (c.part.rhop[i] * c.part.rhop[i]);
-        }
-    }
+    pr_over(c, walls.clone());
+    pr_over(c, all.clone());
     zero_ac_sums(c, walls, all.clone());
     zero!(
         c,
