@@ -15,7 +15,8 @@
 #        target/flume_study/dxDX_NAME), EDIT (a shell command run in the
 #        built case folder before the run, for options the description has
 #        no key for, e.g. EDIT="sed -i '15s/.*/0.0/' INDAT": XSPH off),
-#        TOP (top-level description lines, e.g. TOP='h_coefficient = 1.2').
+#        TOP (top-level description lines, e.g. TOP='h_coefficient = 1.2'),
+#        CARGO_TARGET_DIR (where the release build goes; default target).
 # Prints one table row (markdown) and leaves study.txt in the folder.
 #
 # Each group's window is computed from linear theory: the full-height wave
@@ -37,7 +38,7 @@ OUT="${OUT:-$root/target/flume_study/dx${DX}_$NAME}"
 
 cd "$root"
 cargo build --release --quiet
-bin="$root/target/release"
+bin="${CARGO_TARGET_DIR:-$root/target}/release"
 rm -rf "$OUT"
 mkdir -p "$OUT"
 cd "$OUT"

@@ -36,7 +36,7 @@ DEPTH=0.43 # the description's default still-water depth
 
 cd "$root"
 cargo build --release --quiet
-bin="$root/target/release"
+bin="${CARGO_TARGET_DIR:-$root/target}/release"
 
 rm -rf "$OUT"
 mkdir -p "$OUT"
