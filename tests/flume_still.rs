@@ -649,3 +649,54 @@ fn free_slip_walls_off_their_walk_are_refused() {
     refused(&case, &["-q", "--faithful"], "needs fast mode");
     common::cleanup(&case);
 }
+
+/// The `[numerics]` of particle shifting (A = 2, the usual coefficient).
+const SHIFTING: &str = "[numerics]\nshifting = 2.0\n";
+
+/// Particle shifting gives the same bytes at one and two threads (its sums
+/// follow the list's walk), and moves the water (not the bytes without it):
+/// a 0.2 s run of the short flume with its paddle moving.
+#[test]
+fn shifting_is_the_same_at_any_thread_count_and_moves_the_water() {
+    let run = |tag: &str, numerics: &str, threads: &str| -> Vec<Vec<u8>> {
+        let t = flume_text(0.02, 0.2, 2.0, &[1.0], "", numerics).replace(
+            "series = \"still.txt\"",
+            "series = \"still.txt\"\nrate = 20.0",
+        );
+        let (d, case) = build_with(tag, &t, "0\n0.005\n0.01\n0.02\n0.01\n0\n");
+        let err = solve(&case, &["-q", "--threads", threads]);
+        assert!(
+            numerics.is_empty() || err.contains("particle shifting A = 2"),
+            "{err}"
+        );
+        let files = ["EPART", "gauges.csv", "DT"]
+            .iter()
+            .map(|f| std::fs::read(case.join(f)).unwrap())
+            .collect();
+        common::cleanup(&d);
+        files
+    };
+    let one = run("shifting-1", SHIFTING, "1");
+    assert!(
+        one == run("shifting-2", SHIFTING, "2"),
+        "1 and 2 threads differ"
+    );
+    assert!(
+        one != run("shifting-off", "", "1"),
+        "shifting changed nothing"
+    );
+}
+
+/// `shifting` lives in fast mode's dynamic-boundary walk with symplectic
+/// stepping only: a case on another path (kernel correction, on the
+/// faithful sweep) is refused before any frame is written, and so is
+/// `--faithful`.
+#[test]
+fn shifting_off_its_walk_is_refused() {
+    let own = common::own_golden_dir().join("gauss_verlet");
+    let case = common::generate_file(&own, &own.join("case.txt"), "shifting-kc");
+    std::fs::write(case.join("NUMERICS"), "shifting = 2.0\n").unwrap();
+    refused(&case, &["-q"], "shifting = 2 runs only");
+    refused(&case, &["-q", "--faithful"], "needs fast mode");
+    common::cleanup(&case);
+}
