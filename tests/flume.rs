@@ -515,21 +515,6 @@ fn nonsense_descriptions_are_refused_with_line_and_value() {
             &["numerics.boundary_viscosity_factor = -1", "0 (no friction"],
         ),
         (
-            "[numerics]\nboundary = \"repulsive\"\nshifting = 2.0\n".to_string(),
-            3,
-            &["numerics.shifting = 2", "boundary = \"dynamic\""],
-        ),
-        (
-            "[numerics]\nmode = \"faithful\"\nshifting = 2.0\n".to_string(),
-            3,
-            &["numerics.shifting = 2", "needs numerics.mode = \"fast\""],
-        ),
-        (
-            "[numerics]\nshifting_surface = 2.5\n".to_string(),
-            2,
-            &["numerics.shifting_surface = 2.5", "under 2"],
-        ),
-        (
             "[numerics]\nwall_pressure = \"mirrored\"\n".to_string(),
             2,
             &["unknown variant"],

@@ -117,16 +117,6 @@ impl Flume {
                 ),
             ));
         }
-        if n.shifting > 0.0 && n.boundary != super::Boundary::Dynamic {
-            return Err(p.locate(
-                "numerics.shifting",
-                format!(
-                    "numerics.shifting = {} needs numerics.boundary = \"dynamic\" (it is taken \
-                     over fast mode's dynamic-boundary walk)",
-                    n.shifting
-                ),
-            ));
-        }
         if !(n.alpha.is_finite() && n.alpha > 0.0 && n.alpha <= 1.0) {
             return p.bad("numerics.alpha", n.alpha, "the artificial viscosity's alpha must be above 0 and at most 1 (0.01 to 0.1 are usual)");
         }

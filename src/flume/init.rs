@@ -64,10 +64,6 @@ density_filter_hydrostatic = {dfh}  # the Shepard filter of the density's depart
 boundary_viscosity_factor = {bvf:?}  # the viscosity between water and the dynamic boundary, times
                        # this (0: no friction at the bed and walls); fast mode only
                        # (left out: 0 with the dynamic boundary in fast mode, else 1)
-shifting = {sh:?}  # particle shifting's coefficient A (Lind et al. 2012, Skillen et al. 2013),
-                       # 0: off, 2 usual; the dynamic boundary in fast mode only
-shifting_surface = {shs:?}  # no shift where the divergence of position is under this (the free
-                       # surface; 0: no such test)
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
@@ -87,8 +83,6 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         wp = d.numerics.wall_pressure.name(),
         dfh = d.numerics.density_filter_hydrostatic,
         bvf = d.numerics.boundary_viscosity_factor,
-        sh = d.numerics.shifting,
-        shs = d.numerics.shifting_surface,
         visc = match d.numerics.viscosity {
             Viscosity::Artificial => "artificial",
             Viscosity::Laminar => "laminar",

@@ -165,12 +165,6 @@ pub struct FlumeNumerics {
     /// dynamic boundary only): 1 the original's, 0 walls and bed without
     /// friction.
     pub boundary_viscosity_factor: f64,
-    /// Particle shifting's coefficient (Lind et al. 2012; fast mode's
-    /// dynamic boundary only): 0 off, 2 the usual value.
-    pub shifting: f64,
-    /// The divergence of position under which shifting takes a particle to
-    /// be at the free surface and leaves it.
-    pub shifting_surface: f64,
     pub viscosity: Viscosity,
     /// α of the artificial viscosity (read with `viscosity = "artificial"`).
     pub alpha: f64,
@@ -206,8 +200,6 @@ impl Default for FlumeNumerics {
             // most of the waves' height along the flume (docs/flume.md,
             // "Where the height goes")
             boundary_viscosity_factor: 0.0,
-            shifting: n.shifting,
-            shifting_surface: n.shifting_surface,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -261,8 +253,6 @@ impl FlumeNumerics {
             wall_pressure: self.wall_pressure,
             density_filter_hydrostatic: self.density_filter_hydrostatic,
             boundary_viscosity_factor: self.boundary_viscosity_factor,
-            shifting: self.shifting,
-            shifting_surface: self.shifting_surface,
         }
     }
 

@@ -13,7 +13,7 @@ use super::calculations;
 use super::density_filter::FilterPair;
 use super::fast;
 use super::numerics::WallPressure;
-use super::parameters::{DensityFilter, TimeStepping};
+use super::parameters::DensityFilter;
 use super::real::Real;
 use super::Sph;
 use crate::error::{Error, Result};
@@ -98,20 +98,6 @@ impl<X: Real> Sph<X> {
                 format!(
                     "boundary_viscosity_factor = {} runs only in {DYNAMIC_WALK}",
                     self.par.visc_bound
-                ),
-            ));
-        }
-        // Particle shifting is taken over the dynamic boundary's list at
-        // the symplectic step's midpoint (fast::shifting).
-        if self.par.shifting.on()
-            && !(dynamic_walk && self.opt.stepping == TimeStepping::Symplectic)
-        {
-            return Err(Error::file(
-                "NUMERICS",
-                format!(
-                    "shifting = {} runs only with symplectic stepping (i_algorithm = 4) in \
-                     {DYNAMIC_WALK}",
-                    self.par.shifting.coefficient
                 ),
             ));
         }

@@ -44,9 +44,6 @@ impl<X: Real> Sph<X> {
 
         // Accelerations at the midpoint.
         self.rates()?;
-        // Particle shifting from the midpoint's arrangement (interact
-        // refuses it off the dynamic boundary's walk).
-        let shifts = self.shifts();
 
         // Full step.
         let c = &mut self.c;
@@ -54,37 +51,12 @@ impl<X: Real> Sph<X> {
         if iDBC == 1 {
             full_density(c, walls, true, &eos, &self.par);
         }
-        full_motion(
-            &mut c.part,
-            (c.clock.dt, c.clock.dt2),
-            fluid.clone(),
-            &self.par,
-        );
-        if let Some(d) = shifts {
-            for i in fluid {
-                c.part.xp[i] += X::w(d[i].0);
-                c.part.zp[i] += X::w(d[i].1);
-            }
-        }
+        full_motion(&mut c.part, (c.clock.dt, c.clock.dt2), fluid, &self.par);
 
         self.movingObjects(1)?;
 
         self.corrector_dt();
         Ok(())
-    }
-}
-
-impl<X: Real> Sph<X> {
-    /// The particle shifts of fast mode's shifting (NUMERICS' `shifting`)
-    /// for the positions and velocities now, the step's dt; None when off.
-    fn shifts(&self) -> Option<Vec<(f32, f32)>> {
-        if !self.par.shifting.on() {
-            return None;
-        }
-        let v = self.fast.list.as_ref()?;
-        Some(crate::with_kernel!(self.opt.kernel, K => {
-            super::fast::shifting::shifts::<X, K>(&self.c, v, &self.par, self.par.shifting, self.c.clock.dt)
-        }))
     }
 }
 

@@ -24,14 +24,7 @@
 //! - `boundary_viscosity_factor`: the factor of the viscosity between the
 //!   water and the dynamic boundary's particles (DualSPHysics'
 //!   `ViscoBoundFactor`): 1 (default) the original's, 0 a wall without
-//!   friction (fast mode's dynamic-boundary walk);
-//! - `shifting`: the coefficient A of particle shifting (Lind et al. 2012,
-//!   Skillen et al. 2013; DualSPHysics' `ShiftCoef` is -A): 0 (default)
-//!   off, 2 the usual value (fast mode's dynamic-boundary walk, symplectic
-//!   stepping: `crate::solver::fast::shifting`);
-//! - `shifting_surface`: the divergence of position under which a particle
-//!   counts as at the free surface and is not shifted (DualSPHysics'
-//!   `ShiftTFS`): 1.5 by default, 0 for no such test.
+//!   friction (fast mode's dynamic-boundary walk).
 //!
 //! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
 //! are the way to try a δ on a folder without the file; with the file they
@@ -142,10 +135,6 @@ pub struct Numerics {
     /// The factor of the viscosity between the water and the dynamic
     /// boundary (fast mode; 1: the original's).
     pub boundary_viscosity_factor: f64,
-    /// The particle shifting's coefficient (fast mode; 0: off).
-    pub shifting: f64,
-    /// The free surface's threshold of the divergence of position.
-    pub shifting_surface: f64,
 }
 
 impl Default for Numerics {
@@ -157,8 +146,6 @@ impl Default for Numerics {
             wall_pressure: WallPressure::Continuity,
             density_filter_hydrostatic: false,
             boundary_viscosity_factor: 1.0,
-            shifting: 0.0,
-            shifting_surface: 1.5,
         }
     }
 }
@@ -240,36 +227,6 @@ impl Numerics {
                 ),
             ));
         }
-        let a = self.shifting;
-        if !(a.is_finite() && (0.0..=10.0).contains(&a)) {
-            return Err(err(
-                "shifting",
-                format!(
-                    "{table}shifting = {a} is not valid: the coefficient must be from 0 (off) to \
-                     10 (2 is the usual value)"
-                ),
-            ));
-        }
-        let tfs = self.shifting_surface;
-        if !(tfs.is_finite() && (0.0..2.0).contains(&tfs)) {
-            return Err(err(
-                "shifting_surface",
-                format!(
-                    "{table}shifting_surface = {tfs} is not valid: the threshold must be at least \
-                     0 (no free-surface test) and under 2 (the divergence inside the water; 1.5 \
-                     is the usual value)"
-                ),
-            ));
-        }
-        if self.mode == Mode::Faithful && a > 0.0 {
-            return Err(err(
-                "shifting",
-                format!(
-                    "{table}shifting = {a} needs {table}mode = \"fast\": the faithful mode runs \
-                     the original's numerics only"
-                ),
-            ));
-        }
         if self.mode == Mode::Faithful && self.density_filter_hydrostatic {
             return Err(err(
                 "density_filter_hydrostatic",
@@ -331,23 +288,6 @@ impl Numerics {
             )
         } else {
             String::new()
-        } + &if self.shifting > 0.0 {
-            // the same
-            format!(
-                "shifting = {:?}   # particle shifting's coefficient (Lind et al. 2012); 0: off\n\
-                 shifting_surface = {:?}   # no shift where the divergence of position is under\n",
-                self.shifting, self.shifting_surface
-            )
-        } else {
-            String::new()
-        }
-    }
-
-    /// The particle shifting switch of fast mode.
-    pub fn shift(&self) -> crate::solver::fast::shifting::Shifting {
-        crate::solver::fast::shifting::Shifting {
-            coefficient: self.shifting as f32,
-            surface: self.shifting_surface as f32,
         }
     }
 
@@ -372,8 +312,6 @@ pub struct Chosen {
     pub filter_hydrostatic: bool,
     /// The factor of the viscosity between water and the dynamic boundary.
     pub visc_bound: f32,
-    /// Fast mode's particle shifting.
-    pub shifting: crate::solver::fast::shifting::Shifting,
     /// The line that says so (None: a folder without `NUMERICS`, where
     /// nothing new is said).
     pub line: Option<String>,
@@ -399,7 +337,6 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             wall_pressure: WallPressure::Continuity,
             filter_hydrostatic: false,
             visc_bound: 1.0,
-            shifting: Default::default(),
             line: None,
         });
     };
@@ -439,16 +376,6 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
                     "boundary_viscosity_factor = {} needs fast mode: run without --faithful, or \
                      set boundary_viscosity_factor = 1 in NUMERICS",
                     n.boundary_viscosity_factor
-                ),
-            ));
-        }
-        if n.shifting > 0.0 {
-            return Err(Error::file(
-                FILE,
-                format!(
-                    "shifting = {} needs fast mode: run without --faithful, or set shifting = 0 \
-                     in NUMERICS",
-                    n.shifting
                 ),
             ));
         }
@@ -517,28 +444,12 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             ", the viscosity between water and boundary times {visc_bound}"
         ));
     }
-    let shifting = if fast { n.shift() } else { Default::default() };
-    if shifting.on() {
-        line.push_str(&format!(
-            ", particle shifting A = {} (Lind et al. 2012){}",
-            shifting.coefficient,
-            if shifting.surface > 0.0 {
-                format!(
-                    ", none where the divergence of position is under {}",
-                    shifting.surface
-                )
-            } else {
-                String::new()
-            }
-        ));
-    }
     Ok(Chosen {
         fast,
         delta: d,
         wall_pressure,
         filter_hydrostatic,
         visc_bound,
-        shifting,
         line: Some(line),
     })
 }
@@ -558,15 +469,12 @@ mod tests {
             wall_pressure: WallPressure::Extrapolated,
             density_filter_hydrostatic: true,
             boundary_viscosity_factor: 0.0,
-            shifting: 2.0,
-            shifting_surface: 1.25,
         };
         assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
         // written only when set: the files of before keep their bytes
         let d = Numerics::default().to_text();
         assert!(!d.contains("density_filter_hydrostatic"));
         assert!(!d.contains("boundary_viscosity_factor"));
-        assert!(!d.contains("shifting"));
     }
 
     #[test]
@@ -607,17 +515,6 @@ mod tests {
                 "\nboundary_viscosity_factor = -1.0\n",
                 2,
                 "boundary_viscosity_factor = -1 is not valid",
-            ),
-            (
-                "mode = \"faithful\"\nshifting = 2.0\n",
-                2,
-                "needs mode = \"fast\"",
-            ),
-            ("\nshifting = -2.0\n", 2, "shifting = -2 is not valid"),
-            (
-                "\n\nshifting_surface = 2.0\n",
-                3,
-                "shifting_surface = 2 is not valid",
             ),
             ("wall_pressure = \"mirror\"\n", 1, "unknown variant"),
             ("mode = \"quick\"\n", 1, "unknown variant"),

@@ -28,7 +28,6 @@ pub mod dalrymple;
 pub mod filter;
 pub mod repulsive;
 pub mod scalar;
-pub mod shifting;
 pub mod verlet;
 pub mod wall_pressure;
 
