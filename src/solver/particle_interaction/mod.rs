@@ -223,8 +223,9 @@ fn zero_ac_sums<X: Real>(
 /// Riemann solver runs: the same sums zeroed and `pr`, without what only
 /// the Riemann solver reads (1/rhop and the CSPH gradients' previous
 /// values, `_CSPHo`), and with the density and energy gradients, which
-/// that walk never sums, set to zero only where they are not (so their
-/// pages, never written, take no memory: 8 arrays, 32 bytes a particle).
+/// that walk never sums, set to zero only where they are not. Their four
+/// arrays, the eight `_CSPHo` copies and 1/rhop are then never written, so
+/// their pages take no memory.
 pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
     clear_body_sums(c);
     let [walls, all] = ac_main_spans(c);
