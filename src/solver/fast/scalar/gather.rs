@@ -4,7 +4,7 @@
 
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::Viscosity;
-use crate::solver::calculations::{gradients_terms, vorticity_terms};
+use crate::solver::calculations::{velocity_gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
@@ -128,7 +128,7 @@ pub(in crate::solver::fast) fn gather<X: Real, K: Kernel, V: Viscosity>(
         s.six.ax -= pmj * p_v * frx;
         s.six.az -= pmj * p_v * frz;
         if rd.grad {
-            let gt = gradients_terms(c, i, j, dux, duz, &g);
+            let gt = velocity_gradients_terms(c, i, j, dux, duz, &g);
             for (a, t) in s.grad.iter_mut().zip(gt[0]) {
                 *a -= t;
             }

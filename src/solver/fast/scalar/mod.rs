@@ -38,7 +38,7 @@
 
 use crate::fortran::intrinsics::fmax;
 use crate::solver::calc_viscosity::Viscosity;
-use crate::solver::calculations::{gradients_terms, vorticity_terms};
+use crate::solver::calculations::{velocity_gradients_terms, vorticity_terms};
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::KernelCorrection;
@@ -65,12 +65,15 @@ pub(super) use terms::{forces, pair_terms_from, visc_times, Six};
 // from there names this import.
 use super::balanced_ranges;
 
-/// One particle's sums: the six every run needs, and the CSPH gradients and
-/// vorticity terms the scalar walks add when the run reads them.
+/// One particle's sums: the six every run needs, and the CSPH velocity
+/// gradients and vorticity terms the scalar walks add when the run reads
+/// them. Of the eight CSPH gradients only the velocity ones: the density
+/// and energy ones are read by the Riemann solver alone, which no fast
+/// walk runs, so their arrays are never written (and take no memory).
 #[derive(Clone, Copy, Default)]
 pub(super) struct Sums {
     pub(super) six: Six,
-    pub(super) grad: [f32; 8],
+    pub(super) grad: [f32; 4],
     pub(super) curl: [f32; 2],
 }
 
@@ -216,7 +219,7 @@ pub(super) fn pair<X: Real, K: Kernel, V: Viscosity>(
         t.ar[1] += aj;
     }
     if rd.grad {
-        let gt = gradients_terms(c, i, j, st.dux, st.duz, &st.g);
+        let gt = velocity_gradients_terms(c, i, j, st.dux, st.duz, &st.g);
         for (a, t) in si.grad.iter_mut().zip(gt[0]) {
             *a -= t;
         }
@@ -348,8 +351,8 @@ pub(super) unsafe fn put_six(acc: &SphAcc, k: usize, s: &Six) {
     *acc.aTE.at(k) = s.aTE;
 }
 
-/// Writes particle k's sums: the six, and the CSPH gradients and the
-/// vorticity terms where `rd` summed them.
+/// Writes particle k's sums: the six, and the CSPH velocity gradients and
+/// the vorticity terms where `rd` summed them.
 ///
 /// # Safety
 /// The caller owns index k of `acc`'s arrays.
@@ -362,10 +365,6 @@ pub(super) unsafe fn put_sums(acc: &SphAcc, k: usize, s: &Sums, rd: Reads) {
             &acc.dudz_CSPH,
             &acc.dwdx_CSPH,
             &acc.dwdz_CSPH,
-            &acc.drhodx_CSPH,
-            &acc.drhodz_CSPH,
-            &acc.dTEdx_CSPH,
-            &acc.dTEdz_CSPH,
         ];
         for (a, v) in g.iter().zip(s.grad) {
             *a.at(k) = v;
@@ -395,10 +394,6 @@ pub(super) fn zero_sums<X: Real>(c: &mut Common<X>, k: usize, rd: Reads) {
             &mut c.visc.dudz_CSPH,
             &mut c.visc.dwdx_CSPH,
             &mut c.visc.dwdz_CSPH,
-            &mut c.visc.drhodx_CSPH,
-            &mut c.visc.drhodz_CSPH,
-            &mut c.visc.dTEdx_CSPH,
-            &mut c.visc.dTEdz_CSPH,
         ] {
             a[k] = 0.0;
         }
