@@ -32,7 +32,8 @@ use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscA
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::{ac_fast_repulsive_start, ac_main_end, ac_main_spans};
+use crate::solver::particle_interaction::{ac_fast_repulsive_end, ac_fast_repulsive_start};
+use crate::solver::particle_interaction::{ac_main_spans, swap_direct_rates};
 use crate::solver::particle_interaction::{Side, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{support, Par};
@@ -448,6 +449,9 @@ impl<X: Real> Sph<X> {
     /// wall force and the wall viscosity ([`fluid_wall_ops`]); the walls
     /// receive nothing, as in the faithful routine.
     pub fn ac_fast_repulsive(&mut self) -> Result<()> {
+        // ar, aTE, ux and wx summed in rdot's, TEdot's, xcor's and zcor's
+        // buffers: four arrays fewer written (16 bytes a particle)
+        swap_direct_rates(&mut self.c);
         ac_fast_repulsive_start(&mut self.c);
         let grad = self.opt.viscosity == ViscosityKind::LaminarSps;
         let curl = self.c.clock.ipoute == 1 && self.c.visc.i_vort == 1;
@@ -481,7 +485,8 @@ impl<X: Real> Sph<X> {
         acc.restore(&mut self.c);
         let c = &mut self.c;
         c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
-        ac_main_end(c);
+        swap_direct_rates(c);
+        ac_fast_repulsive_end(c);
         Ok(())
     }
 }

@@ -226,12 +226,17 @@ fn zero_ac_sums<X: Real>(
 /// that walk never sums, set to zero only where they are not. Their four
 /// arrays, the eight `_CSPHo` copies and 1/rhop are then never written, so
 /// their pages take no memory.
+///
+/// It runs with ar, aTE, ux and wx holding the rates' buffers
+/// ([`swap_direct_rates`]): of the moving walls' sums it zeroes ax and az
+/// only, the others being the rates' own values there.
 pub(crate) fn ac_fast_repulsive_start<X: Real>(c: &mut Common<X>) {
     clear_body_sums(c);
     let [walls, all] = ac_main_spans(c);
     pr_over(c, walls.clone());
     pr_over(c, all.clone());
-    zero_ac_sums(c, walls, all.clone());
+    zero!(c, walls, part.ax, part.az);
+    zero_ac_sums(c, 0..0, all.clone());
     zero!(
         c,
         all,
@@ -268,6 +273,44 @@ pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
     }
     for (d, w) in (*c.phys.zcor)[r.clone()].iter_mut().zip(&(*c.part.wx)[r]) {
         *d = eps * w;
+    }
+}
+
+/// Exchanges the buffers of ar and rdot, aTE and TEdot, ux and xcor, wx
+/// and zcor. Called before and after fast mode's repulsive-force sweep:
+/// the sweep's zeroing and sums then land in the rates' own arrays, and
+/// ar, aTE, ux and wx, which nothing else in such a run reads (the time
+/// step reads ax and az; the floating bodies, kernel correction and the
+/// conservative form, their readers, run the faithful sweep), are never
+/// written and take no memory.
+///
+/// Every array holds the values of ac_2D's: from ac_2D's second span on
+/// (nstart..=np) the sums, which [`ac_main_end`] would copy
+/// ([`ac_fast_repulsive_end`]); the moving walls' before it, which ac_2D
+/// zeroes in ar, aTE, ux and wx and never copies, keep the rates' own
+/// values there (`ac_fast_repulsive_start` leaves them) and the zeros
+/// ar, aTE, ux and wx were allocated with.
+pub(crate) fn swap_direct_rates<X: Real>(c: &mut Common<X>) {
+    std::mem::swap(&mut c.part.ar, &mut c.part.rdot);
+    std::mem::swap(&mut c.part.aTE, &mut c.part.TEdot);
+    std::mem::swap(&mut c.part.ux, &mut c.phys.xcor);
+    std::mem::swap(&mut c.part.wx, &mut c.phys.zcor);
+}
+
+/// [`ac_main_end`] after a sweep whose sums went straight into the rates
+/// ([`swap_direct_rates`]): udot and wdot copied from ax and az, and the
+/// XSPH terms already in xcor and zcor scaled by eps in place (IEEE
+/// multiplication commutes: the same bits as eps times ux).
+pub(crate) fn ac_fast_repulsive_end<X: Real>(c: &mut Common<X>) {
+    let r = span(c.bp.nstart.max(1) as usize, c.phys.np as usize);
+    (*c.part.udot)[r.clone()].copy_from_slice(&(*c.part.ax)[r.clone()]);
+    (*c.part.wdot)[r.clone()].copy_from_slice(&(*c.part.az)[r.clone()]);
+    let eps = c.phys.eps;
+    for d in (*c.phys.xcor)[r.clone()].iter_mut() {
+        *d *= eps;
+    }
+    for d in (*c.phys.zcor)[r].iter_mut() {
+        *d *= eps;
     }
 }
 
