@@ -112,7 +112,7 @@ impl<X: Real> Sph<X> {
 
         let dbc = self.opt.bc == crate::solver::parameters::Boundary::Dalrymple;
         let c = &mut self.c;
-        super::marching::save_old(c, false);
+        super::marching::save_old(c, false, !self.par.fast);
 
         let eos = Eos::of(c, self.opt.eos);
         let fluid = c.phys.nbp1 as usize..c.phys.np as usize + 1;
@@ -354,7 +354,11 @@ fn extrapolate_motion<X: Real>(part: &mut Particles<X>, r: Range<usize>, par: &P
 /// schemes (xo = xp, ..., for particles nstart..np; `conservative`: the
 /// volume-weighted conserved variables too), array by array (a single loop
 /// over all the arrays at once was several times slower).
-pub fn save_old<X: Real>(c: &mut Common<X>, conservative: bool) {
+///
+/// `keep_po`: whether p is kept in po. Nothing reads po (the original
+/// keeps it and never reads it back), so fast mode leaves it out and its
+/// array is never written (4 bytes a particle); the faithful mode keeps it.
+pub fn save_old<X: Real>(c: &mut Common<X>, conservative: bool, keep_po: bool) {
     let (lo, hi) = (c.bp.nstart.max(1) as usize, c.phys.np as usize);
     if hi < lo {
         return;
@@ -365,7 +369,11 @@ pub fn save_old<X: Real>(c: &mut Common<X>, conservative: bool) {
             $( (*c.$go.$old)[r.clone()].copy_from_slice(&(*c.$gn.$now)[r.clone()]); )+
         };
     }
-    keep!(part.xp => part.xo, part.zp => part.zo, part.up => part.uo, part.wp => part.wo, part.p => part.po, part.rhop => part.rhoo, part.TEp => part.TEo);
+    keep!(part.xp => part.xo, part.zp => part.zo, part.up => part.uo, part.wp => part.wo);
+    if keep_po {
+        keep!(part.p => part.po);
+    }
+    keep!(part.rhop => part.rhoo, part.TEp => part.TEo);
     if conservative {
         keep!(filter.pVol => cons.Volo, cons.Volrho => cons.Volrhoo, cons.Volrhou => cons.Volrhouo, cons.Volrhow => cons.Volrhowo, cons.VolTotalE => cons.VolTotalEo);
     }

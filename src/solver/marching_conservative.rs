@@ -67,7 +67,7 @@ pub fn variable_time_step_Conservative<X: Real>(c: &mut Common<X>, bc: Boundary)
 
 /// The start-of-step copies of both step routines.
 fn save_old_Conservative<X: Real>(c: &mut Common<X>) {
-    super::marching::save_old(c, true);
+    super::marching::save_old(c, true, true);
 }
 
 /// Half a step from the saved state with the current rates (the

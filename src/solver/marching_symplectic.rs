@@ -22,7 +22,7 @@ impl<X: Real> Sph<X> {
         let eos = Eos::of(c, self.opt.eos);
         let fluid = c.phys.nbp1 as usize..c.phys.np as usize + 1;
         let walls = 1..c.phys.nb as usize + 1;
-        super::marching::save_old(c, false);
+        super::marching::save_old(c, false, !self.par.fast);
         half_density(c, fluid.clone(), false, &eos, &self.par);
 
         // iDBC: 0 unless the dynamic boundary updates this step. The
