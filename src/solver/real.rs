@@ -19,6 +19,7 @@ use std::str::FromStr;
 pub trait Real:
     Copy
     + Default
+    + bytemuck::Zeroable
     + PartialOrd
     + Debug
     + Add<Output = Self>

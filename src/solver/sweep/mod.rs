@@ -230,7 +230,7 @@ pub struct Col<T> {
 unsafe impl<T: Send> Send for Col<T> {}
 unsafe impl<T: Send> Sync for Col<T> {}
 
-impl<T: Copy + Default> Col<T> {
+impl<T: Copy + bytemuck::Zeroable> Col<T> {
     /// Take `a` out of its place (leaving an empty array there).
     pub fn take(a: &mut PArr<T>) -> Col<T> {
         let mut arr = std::mem::take(a);
