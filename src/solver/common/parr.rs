@@ -56,7 +56,7 @@ const MAP_BYTES: usize = 64 * 1024;
 /// memory only once written: of the solver's hundred and fifty-odd
 /// particle arrays a run writes some forty, and from the C allocator's
 /// heap each unwritten one still cost about three resident pages (its
-/// header and what calloc cleared around it), some 0.9 MB at 75,000
+/// header and what calloc cleared around it), some 0.6 MB at 75,000
 /// particles. Smaller ones, and where a mapping fails, in a boxed slice.
 struct Store<T> {
     ptr: NonNull<T>,
