@@ -19,7 +19,7 @@ use crate::error::Result;
 use crate::fortran::intrinsics::fmax;
 use crate::solver::numerics::WallPressure;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::{ac_main_end, SphAcc};
+use crate::solver::particle_interaction::{ac_direct_end, swap_direct_rates, SphAcc};
 use crate::solver::real::Real;
 use crate::solver::sweep::{pair_list, Kinds};
 use crate::solver::Sph;
@@ -94,7 +94,9 @@ impl<X: Real> Sph<X> {
                   visc.dwdx_CSPH => visc.dwdx_CSPHo, visc.dwdz_CSPH => visc.dwdz_CSPHo);
         }
         // The sums are written straight into their arrays by the workers,
-        // taken out of Common meanwhile.
+        // taken out of Common meanwhile; ar, aTE, ux and wx into the rates'
+        // (swap_direct_rates).
+        swap_direct_rates(&mut self.c);
         let acc = SphAcc::take(&mut self.c);
         let visc_dt = if self.c.cells.i_periodicOBs[0] == 1 {
             // Through the periodic boundary the faithful sweep corrects
@@ -136,7 +138,8 @@ impl<X: Real> Sph<X> {
             }
         }
         c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
-        ac_main_end(c);
+        swap_direct_rates(c);
+        ac_direct_end(c);
         if let Some(k) = kept {
             k.restore(c);
         }

@@ -32,7 +32,7 @@ use crate::solver::calc_viscosity::{Artificial, Grad, Laminar, LaminarSps, ViscA
 use crate::solver::common::Common;
 use crate::solver::kernels::Kernel;
 use crate::solver::parameters::{Boundary, KernelCorrection, Options, Riemann, ViscosityKind};
-use crate::solver::particle_interaction::{ac_fast_repulsive_end, ac_fast_repulsive_start};
+use crate::solver::particle_interaction::{ac_direct_end, ac_fast_repulsive_start};
 use crate::solver::particle_interaction::{ac_main_spans, swap_direct_rates};
 use crate::solver::particle_interaction::{Side, SphAcc};
 use crate::solver::real::Real;
@@ -486,7 +486,7 @@ impl<X: Real> Sph<X> {
         let c = &mut self.c;
         c.clock.visc_dt = fmax(visc_dt, c.clock.visc_dt);
         swap_direct_rates(c);
-        ac_fast_repulsive_end(c);
+        ac_direct_end(c);
         Ok(())
     }
 }

@@ -277,7 +277,9 @@ pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
 }
 
 /// Exchanges the buffers of ar and rdot, aTE and TEdot, ux and xcor, wx
-/// and zcor. Called before and after fast mode's repulsive-force sweep:
+/// and zcor. Called before and after fast mode's sweeps (the
+/// repulsive-force walls' and the dynamic boundary's, whose ranges are
+/// every particle: getdata sets nstart = 1 for it):
 /// the sweep's zeroing and sums then land in the rates' own arrays, and
 /// ar, aTE, ux and wx, which nothing else in such a run reads (the time
 /// step reads ax and az; the floating bodies, kernel correction and the
@@ -286,7 +288,7 @@ pub(crate) fn ac_main_end<X: Real>(c: &mut Common<X>) {
 ///
 /// Every array holds the values of ac_2D's: from ac_2D's second span on
 /// (nstart..=np) the sums, which [`ac_main_end`] would copy
-/// ([`ac_fast_repulsive_end`]); the moving walls' before it, which ac_2D
+/// ([`ac_direct_end`]); the moving walls' before it, which ac_2D
 /// zeroes in ar, aTE, ux and wx and never copies, keep the rates' own
 /// values there (`ac_fast_repulsive_start` leaves them) and the zeros
 /// ar, aTE, ux and wx were allocated with.
@@ -301,7 +303,7 @@ pub(crate) fn swap_direct_rates<X: Real>(c: &mut Common<X>) {
 /// ([`swap_direct_rates`]): udot and wdot copied from ax and az, and the
 /// XSPH terms already in xcor and zcor scaled by eps in place (IEEE
 /// multiplication commutes: the same bits as eps times ux).
-pub(crate) fn ac_fast_repulsive_end<X: Real>(c: &mut Common<X>) {
+pub(crate) fn ac_direct_end<X: Real>(c: &mut Common<X>) {
     let r = span(c.bp.nstart.max(1) as usize, c.phys.np as usize);
     (*c.part.udot)[r.clone()].copy_from_slice(&(*c.part.ax)[r.clone()]);
     (*c.part.wdot)[r.clone()].copy_from_slice(&(*c.part.az)[r.clone()]);
