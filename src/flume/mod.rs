@@ -31,6 +31,7 @@ use std::path::Path;
 
 mod build;
 mod check;
+mod ghosts;
 mod init;
 
 pub use build::{build, build_file, geometry, paddle_series, probes_text, Counts};

@@ -26,6 +26,7 @@
 pub mod batched;
 pub mod dalrymple;
 pub mod filter;
+pub mod mirror;
 pub mod repulsive;
 pub mod scalar;
 pub mod verlet;
