@@ -243,15 +243,6 @@ pub(super) fn build_in(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
         &dir.join(numerics::FILE),
         f.numerics.solver().to_text().as_bytes(),
     )?;
-    let ghosts_file = dir.join(numerics::GHOSTS_FILE);
-    if f.numerics.wall_pressure == numerics::WallPressure::Mirrored {
-        let nbf = g.c.moving.nbf.max(0) as usize;
-        let gh = super::ghosts::ghosts(&geo, &g.c.part.xp, &g.c.part.zp, nbf);
-        crate::gen::write_atomic(&ghosts_file, gh.to_text().as_bytes())?;
-    } else if ghosts_file.exists() {
-        // a folder built before with other numerics
-        std::fs::remove_file(&ghosts_file).map_err(|e| Error::io(&ghosts_file, e))?;
-    }
     let c = &g.c;
     Ok(Counts {
         np: c.domain.np,

@@ -58,8 +58,7 @@ density_diffusion = {dd:?}  # delta of Molteni & Colagrossi (2009), 0 to 1; 0: o
                           # (left out: 0.1 with the dynamic boundary in fast mode, else 0)
 density_diffusion_hydrostatic = {ddh}  # the hydrostatic-corrected form (Fourtakas et al. 2019)
 wall_pressure = "{wp}"  # the dynamic boundary's pressure: "continuity" (Dalrymple & Knio 2001)
-                       # or "extrapolated" from the fluid (Adami et al. 2012) or "mirrored"
-                       # from ghost nodes in the water (mDBC, English et al. 2022); fast mode only
+                       # or "extrapolated" from the fluid (Adami et al. 2012); fast mode only
 density_filter_hydrostatic = {dfh}  # the Shepard filter of the density's departure from the
                        # hydrostatic profile (docs/flume.md); fast mode only
 boundary_viscosity_factor = {bvf:?}  # the viscosity between water and the dynamic boundary, times

@@ -31,7 +31,6 @@ use std::path::Path;
 
 mod build;
 mod check;
-mod ghosts;
 mod init;
 
 pub use build::{build, build_file, geometry, paddle_series, probes_text, Counts};

@@ -89,10 +89,7 @@ impl<X: Real> Sph<X> {
         if self.par.wall_pressure != WallPressure::Continuity && !dynamic_walk {
             return Err(Error::file(
                 "NUMERICS",
-                format!(
-                    "wall_pressure = \"{}\" runs only in {DYNAMIC_WALK}",
-                    self.par.wall_pressure.name()
-                ),
+                format!("wall_pressure = \"extrapolated\" runs only in {DYNAMIC_WALK}"),
             ));
         }
         if self.par.visc_bound != 1.0 && !dynamic_walk {

@@ -429,7 +429,6 @@ fn run_kind<X: Real, O: observer::Observers>(
     s.par.wall_pressure = chosen.wall_pressure;
     s.par.filter_hydrostatic = chosen.filter_hydrostatic;
     s.par.visc_bound = chosen.visc_bound;
-    s.par.ghosts = chosen.ghosts.clone();
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");

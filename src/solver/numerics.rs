@@ -17,9 +17,7 @@
 //! - `wall_pressure`: `"continuity"` (default: the dynamic boundary's
 //!   particles follow the continuity equation, as the original's do) or
 //!   `"extrapolated"` (their pressure from the fluid within reach, Adami,
-//!   Hu & Adams 2012) or `"mirrored"` (their density mirrored from a
-//!   ghost node in the water, the modified dynamic boundary of English et
-//!   al. 2022, which needs the folder's [`GHOSTS_FILE`]): [`WallPressure`];
+//!   Hu & Adams 2012: [`WallPressure`]);
 //! - `density_filter_hydrostatic`: the Shepard filter's sums taken of the
 //!   density's departure from the hydrostatic profile (fast mode's walk:
 //!   `crate::solver::fast::filter::ShepardHydrostatic`); false by default;
@@ -109,16 +107,6 @@ pub enum WallPressure {
     /// (`crate::solver::fast::wall_pressure`). Fast mode's dynamic boundary
     /// only.
     Extrapolated,
-    /// English, Domínguez, Vacondio, Crespo, Stansby, Lind, Chiapponi &
-    /// Gómez-Gesteira (2022), "Modified dynamic boundary conditions
-    /// (mDBC) for general-purpose smoothed particle hydrodynamics (SPH):
-    /// application to tank sloshing, dam break and fish pass problems",
-    /// Comp. Part. Mech. 9, 1-15: each fixed boundary particle's density
-    /// set before every interaction from the water around its ghost node,
-    /// its mirror image across the wall's face (the folder's
-    /// [`GHOSTS_FILE`]), by a first-order corrected interpolation
-    /// (`crate::solver::fast::mirror`). Fast mode's dynamic boundary only.
-    Mirrored,
 }
 
 impl WallPressure {
@@ -127,75 +115,7 @@ impl WallPressure {
         match self {
             WallPressure::Continuity => "continuity",
             WallPressure::Extrapolated => "extrapolated",
-            WallPressure::Mirrored => "mirrored",
         }
-    }
-}
-
-/// The file of a case folder that gives [`WallPressure::Mirrored`] its
-/// ghost nodes: `sphysics flume build` writes it for a flume whose
-/// `[numerics]` asks for `wall_pressure = "mirrored"`.
-pub const GHOSTS_FILE: &str = "GHOSTS";
-
-/// Each fixed boundary particle's vector to its ghost node (metres, x and
-/// z), in particle order from particle 1: [`GHOSTS_FILE`], one line
-/// `gx gz` per particle after comment lines starting with `#`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Ghosts {
-    pub to: Vec<[f64; 2]>,
-}
-
-impl Ghosts {
-    /// The file's text.
-    pub fn to_text(&self) -> String {
-        let mut s = String::from(
-            "# each fixed boundary particle's vector to its ghost node (x, z; m), from particle 1\n",
-        );
-        for [x, z] in &self.to {
-            s.push_str(&format!("{x:e} {z:e}\n"));
-        }
-        s
-    }
-
-    /// Reads `GHOSTS` from `dir`; the error names the file, line and value.
-    pub fn read(dir: &Path) -> Result<Ghosts> {
-        let path = dir.join(GHOSTS_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            Error::file(
-                GHOSTS_FILE,
-                format!(
-                    "wall_pressure = \"mirrored\" needs the ghost nodes of {}: {e} (sphysics flume \
-                     build writes it)",
-                    path.display()
-                ),
-            )
-        })?;
-        Ghosts::parse(&text)
-    }
-
-    fn parse(text: &str) -> Result<Ghosts> {
-        let mut to = Vec::new();
-        for (n, line) in text.lines().enumerate() {
-            let t = line.trim();
-            if t.is_empty() || t.starts_with('#') {
-                continue;
-            }
-            let v: Vec<&str> = t.split_whitespace().collect();
-            let num = |s: &str| -> Result<f64> {
-                s.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| {
-                    Error::at(GHOSTS_FILE, n + 1, format!("{s:?} is not a finite number"))
-                })
-            };
-            if v.len() != 2 {
-                return Err(Error::at(
-                    GHOSTS_FILE,
-                    n + 1,
-                    format!("{t:?}: a line holds two numbers, gx and gz"),
-                ));
-            }
-            to.push([num(v[0])?, num(v[1])?]);
-        }
-        Ok(Ghosts { to })
     }
 }
 
@@ -349,7 +269,7 @@ impl Numerics {
              mode = \"{mode}\"\n\
              density_diffusion = {:?}   # delta of Molteni & Colagrossi (2009); 0: off\n\
              density_diffusion_hydrostatic = {}   # Fourtakas et al. (2019) form\n\
-             wall_pressure = \"{}\"   # continuity, extrapolated (Adami et al. 2012) or mirrored (English et al. 2022)\n",
+             wall_pressure = \"{}\"   # continuity, or extrapolated (Adami et al. 2012)\n",
             self.density_diffusion,
             self.density_diffusion_hydrostatic,
             self.wall_pressure.name()
@@ -392,8 +312,6 @@ pub struct Chosen {
     pub filter_hydrostatic: bool,
     /// The factor of the viscosity between water and the dynamic boundary.
     pub visc_bound: f32,
-    /// The ghost nodes of [`WallPressure::Mirrored`] (None otherwise).
-    pub ghosts: Option<std::sync::Arc<Ghosts>>,
     /// The line that says so (None: a folder without `NUMERICS`, where
     /// nothing new is said).
     pub line: Option<String>,
@@ -419,7 +337,6 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             wall_pressure: WallPressure::Continuity,
             filter_hydrostatic: false,
             visc_bound: 1.0,
-            ghosts: None,
             line: None,
         });
     };
@@ -513,14 +430,6 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             ", the dynamic boundary's pressure extrapolated from the fluid (Adami et al. 2012)",
         );
     }
-    let ghosts = if wall_pressure == WallPressure::Mirrored {
-        line.push_str(
-            ", the dynamic boundary's density mirrored from ghost nodes (mDBC, English et al. 2022)",
-        );
-        Some(std::sync::Arc::new(Ghosts::read(dir)?))
-    } else {
-        None
-    };
     let filter_hydrostatic = fast && n.density_filter_hydrostatic;
     if filter_hydrostatic {
         line.push_str(", the Shepard filter hydrostatic-corrected");
@@ -541,7 +450,6 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
         wall_pressure,
         filter_hydrostatic,
         visc_bound,
-        ghosts,
         line: Some(line),
     })
 }

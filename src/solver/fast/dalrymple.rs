@@ -45,19 +45,6 @@ impl<X: Real> Sph<X> {
         // The walls' pressure raised to the fluid's, before pr reads it
         // (backend::interact refuses it with a periodic boundary), and put
         // back after the interaction.
-        if self.par.wall_pressure == WallPressure::Mirrored {
-            // the fixed walls' density from their ghost nodes, before pr
-            // reads it; kept (their continuity sums are not read)
-            let ghosts = self.par.ghosts.clone().ok_or_else(|| {
-                crate::error::Error::file(
-                    crate::solver::numerics::GHOSTS_FILE,
-                    "wall_pressure = \"mirrored\" without ghost nodes",
-                )
-            })?;
-            crate::with_kernel!(self.opt.kernel, K => {
-                super::mirror::apply::<X, K>(&mut self.c, &ghosts, &self.par, self.opt.eos)
-            })?;
-        }
         let kept = if self.par.wall_pressure == WallPressure::Extrapolated {
             let v = current_list(&mut self.fast, &self.c, &self.par).v;
             Some(crate::with_kernel!(self.opt.kernel, K => {

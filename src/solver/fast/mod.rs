@@ -26,7 +26,6 @@
 pub mod batched;
 pub mod dalrymple;
 pub mod filter;
-pub mod mirror;
 pub mod repulsive;
 pub mod scalar;
 pub mod verlet;

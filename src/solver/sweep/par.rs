@@ -38,9 +38,6 @@ pub struct Par {
     /// dynamic boundary (NUMERICS' `boundary_viscosity_factor`); 1, the
     /// original's, by default.
     pub visc_bound: f32,
-    /// The ghost nodes of the mirrored wall pressure
-    /// ([`crate::solver::numerics::WallPressure::Mirrored`]); None otherwise.
-    pub ghosts: Option<Arc<crate::solver::numerics::Ghosts>>,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -100,7 +97,6 @@ impl Par {
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
             visc_bound: 1.0,
-            ghosts: None,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -141,7 +137,6 @@ impl Par {
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
             visc_bound: 1.0,
-            ghosts: None,
             pool: None,
             spare: Spare::default(),
         }
