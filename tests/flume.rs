@@ -101,10 +101,11 @@ fn particle_counts_at_the_seed_spacing_and_coarse() {
     assert_eq!(c.water, 4230);
     assert_eq!(c.samples, 101);
     // the default numerics: the dynamic boundary, six rows behind each
-    // fixed face (at the default h coefficient 1.2)
+    // fixed face (at the default h coefficient 1.2), those of the platform
+    // above its underside (62 fewer than when they ran under it)
     let f = flume::parse("d.toml", "dx = 0.04\ntmax = 0.1\nout = 0.1\n").unwrap();
     let c = flume::build(&f, &d, &d.join("d04")).unwrap();
-    assert_eq!((c.np, c.nb, c.water), (7530, 3300, 4230));
+    assert_eq!((c.np, c.nb, c.water), (7468, 3238, 4230));
     common::cleanup(&d);
 }
 
@@ -297,6 +298,69 @@ fn sampled_paddle_holds_its_last_position_at_rest() {
     assert_eq!((h.x, h.u), (0.3, 0.0));
     let before = s.at(-1.0);
     assert_eq!((before.x, before.u, before.past_end), (0.2, 0.0, false));
+}
+
+/// A series delayed for the damped start rests at its first position
+/// first: a series at a rate gets whole samples of it in front, a
+/// (time, x) series its times moved on; no delay gives the series itself.
+#[test]
+fn a_delayed_series_rests_at_its_first_position_first() {
+    let s = parse_series("p", "0.1\n0.2\n0.4\n", Some(1000.0)).unwrap();
+    let d = s.delayed(0.002);
+    assert_eq!(d.layout, Layout::Rate(1000.0));
+    assert_eq!(d.x, vec![0.1, 0.1, 0.1, 0.2, 0.4]);
+    assert_eq!(d.time.len(), 5);
+    let rest = d.at(0.001);
+    assert_eq!((rest.x, rest.u), (0.1, 0.0));
+    assert!(abs_diff_eq!(d.at(0.004).x, 0.4, epsilon = 1e-12));
+    let t = parse_series("p", &format!("{HEADER} time,x\n0 0.1\n0.5 0.2\n"), None).unwrap();
+    let dt = t.delayed(0.3);
+    assert_eq!(
+        (dt.time.clone(), dt.x.clone()),
+        (vec![0.3, 0.8], vec![0.1, 0.2])
+    );
+    let early = dt.at(0.1);
+    assert_eq!((early.x, early.u), (0.1, 0.0));
+    assert!(abs_diff_eq!(dt.at(0.55).x, 0.15, epsilon = 1e-12));
+    assert_eq!(s.delayed(0.0), s);
+}
+
+/// The damped start (`[numerics] settle_time`, 0.3 s by default with the
+/// dynamic boundary in fast mode, `crate::solver::settle`): NUMERICS
+/// carries it, the case's paddle series waits for it (300 samples of the
+/// rest position at 1000 Hz in front of the designed motion) and the
+/// solver names it. `settle_time = 0` gives the series without the wait
+/// and a NUMERICS without the key; the seed's numerics have none unless
+/// asked.
+#[test]
+fn the_paddle_waits_for_the_damped_start() {
+    let d = common::fresh_dir("flume-settle");
+    let base = "dx = 0.04\ntmax = 0.01\nout = 0.01\n[paddle]\nregular = { ramp = 0.5 }\n";
+    std::fs::write(d.join("A.toml"), base).unwrap();
+    std::fs::write(
+        d.join("B.toml"),
+        format!("{base}[numerics]\nsettle_time = 0.0\n"),
+    )
+    .unwrap();
+    for (f, c) in [("A.toml", "a"), ("B.toml", "b")] {
+        let out = sphysics(&["flume", "build", f, c], &d);
+        assert!(out.status.success(), "{:?}", out);
+    }
+    let read = |c: &str, f: &str| std::fs::read_to_string(d.join(c).join(f)).unwrap();
+    assert!(read("a", "NUMERICS").contains("settle_time = 0.3"));
+    assert!(!read("b", "NUMERICS").contains("settle_time"));
+    let a = parse_series("a", &read("a", flume::SERIES_FILE), None).unwrap();
+    let b = parse_series("b", &read("b", flume::SERIES_FILE), None).unwrap();
+    assert_eq!(a.len(), b.len() + 300);
+    assert!(a.x[..301].iter().all(|&x| x == b.x[0]), "{:?}", &a.x[..4]);
+    assert_eq!(a.x[300..], b.x[..]);
+    assert!(b.x[1] != b.x[0], "the designed motion starts at once");
+    let r = common::run_solver(&d.join("a"));
+    assert!(r.stderr.contains("a damped start of 0.3 s"), "{}", r.stderr);
+    let r = common::run_solver(&d.join("b"));
+    assert!(!r.stderr.contains("damped start"), "{}", r.stderr);
+    assert_eq!(coarse(0.04, 0.01).numerics.settle_time, 0.0);
+    common::cleanup(&d);
 }
 
 #[test]
@@ -740,14 +804,14 @@ fn frame_xz(case: &Path, name: &str) -> (usize, Vec<(f64, f64)>) {
 /// the water. Fast mode runs it (the dynamic boundary's batched walk) and
 /// stays with the faithful mode: measured 2.6e-4 dx apart after 0.5 s at
 /// dx = 0.04; held here to 0.01 dx after 0.2 s (without the density
-/// diffusion and with the original's viscosity at the walls: the faithful
-/// mode cannot run either).
+/// diffusion and the damped start, and with the original's viscosity at
+/// the walls: the faithful mode cannot run any of them).
 #[test]
 fn the_dynamic_boundary_flume_builds_and_runs() {
     let d = common::fresh_dir("flume-dbc");
     let text = "dx = 0.04\ntmax = 0.2\nout = 0.2\n[paddle]\nregular = { height = 0.1, period = 2.0, ramp = 0.5 }\n\
                 [numerics]\nboundary = \"dynamic\"\nviscosity = \"artificial\"\nalpha = 0.01\n\
-                density_diffusion = 0.0\nboundary_viscosity_factor = 1.0\n";
+                density_diffusion = 0.0\nboundary_viscosity_factor = 1.0\nsettle_time = 0.0\n";
     std::fs::write(d.join("F.toml"), text).unwrap();
     let out = sphysics(&["flume", "build", "F.toml", "fast"], &d);
     assert!(out.status.success(), "{:?}", out);
@@ -1026,6 +1090,71 @@ fn a_bad_structure_kind_is_refused_with_key_and_value() {
                 "{text}: expected {w:?} in {}",
                 e.message
             );
+        }
+    }
+}
+
+/// The dynamic boundary's platform: the rows behind its underside, edge
+/// and top stay above the underside (they ran down under it into the gap
+/// over the water before: to z = 0.41 m at dx = 0.02, 0.35 m at 0.04), and
+/// no two of its particles share a place.
+#[test]
+fn the_platform_rows_stay_above_its_underside() {
+    for dx in [0.04, 0.02] {
+        let d = common::fresh_dir(&format!("flume-platform-{dx}"));
+        std::fs::write(
+            d.join("F.toml"),
+            format!("dx = {dx}\ntmax = 0.01\nout = 0.01\n"),
+        )
+        .unwrap();
+        let out = sphysics(&["flume", "build", "F.toml", "case"], &d);
+        assert!(out.status.success(), "{:?}", out);
+        let case = d.join("case");
+        let indat = std::fs::read_to_string(case.join("INDAT")).unwrap();
+        assert_eq!(indat.lines().nth(4).unwrap().trim(), "2", "iBC");
+        let nbf: usize = indat.lines().nth(27).unwrap().trim().parse().unwrap();
+        let (_, xz) = frame_xz(&case, "IPART");
+        let f = Flume::default();
+        let s = &f.structure;
+        let x_wall = f.paddle.x + f.paddle.distance;
+        let x_tip = x_wall - s.platform_length;
+        let (under, top) = (s.platform_level, s.platform_level + s.thickness);
+        let fixed = &xz[..nbf];
+        let below: Vec<_> = fixed
+            .iter()
+            .filter(|p| p.0 > x_tip - 0.25 * dx && p.0 < x_wall - 1e-9)
+            .filter(|p| p.1 > under - 0.15 && p.1 < under - 1e-9)
+            .collect();
+        assert!(
+            below.is_empty(),
+            "dx {dx}: boundary particles under the platform: {below:?}"
+        );
+        // the underside and the top are there, a spacing apart along x
+        let on = |z: f64| {
+            fixed
+                .iter()
+                .filter(|p| (p.1 - z).abs() < 1e-9 && p.0 > x_tip - 1e-9 && p.0 < x_wall)
+                .count()
+        };
+        let n = (s.platform_length / dx).round() as usize;
+        assert!(
+            on(under) >= n && on(top) >= n,
+            "dx {dx}: {} and {}",
+            on(under),
+            on(top)
+        );
+        let slab: Vec<_> = fixed
+            .iter()
+            .filter(|p| p.0 > x_tip - dx && p.1 > under - 1e-9)
+            .collect();
+        for (i, a) in slab.iter().enumerate() {
+            for b in &slab[i + 1..] {
+                let r = (a.0 - b.0).hypot(a.1 - b.1);
+                assert!(
+                    r > 0.25 * dx,
+                    "dx {dx}: particles {a:?} and {b:?} {r} m apart"
+                );
+            }
         }
     }
 }

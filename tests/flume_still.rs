@@ -327,7 +327,13 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
 /// 3.77 mm; P002 -0.69 %, std 1.08 %; P003 -1.98 %, 1.56 %; dry 0. (Those
 /// figures are of the walls with the viscosity's friction; without it, the
 /// default since: gauges' mean +1.90, -0.47, -1.54 mm, extremes 4.12 mm;
-/// P002 -0.65 %, std 1.01 %; P003 -2.68 %, 1.69 %; dry 0.)
+/// P002 -0.65 %, std 1.01 %; P003 -2.68 %, 1.69 %; dry 0.) Those are of
+/// the platform whose rows ran under its underside, a lid over the water
+/// by the wall; with the rows above it and the damped start (0.3 s, the
+/// defaults since): gauges' mean -0.62, -1.44, -1.38 mm, extremes 2.24 mm;
+/// P002 -1.35 %, std 1.02 %; P003 -1.61 %, 1.80 %; P006 +0.48 %, 0.76 %;
+/// dry 0. Without the damped start the column rings in its acoustic mode
+/// and P003's std is 3.52 % (docs/flume.md, "a damped start").
 /// With the seed's h coefficient 0.92 the standard deviations were
 /// 2.1-2.3 %, with the original's two staggered rows 5.3-6.6 %, and
 /// without the density diffusion 3.4-4.5 % (docs/flume.md).
@@ -341,6 +347,7 @@ fn the_default_flume_at_rest_reads_level_hydrostatic_and_dry() {
         numerics.contains("boundary_viscosity_factor = 0.0"),
         "{numerics}"
     );
+    assert!(numerics.contains("settle_time = 0.3"), "{numerics}");
     check(&case, &Bounds::of_issue(2e-3, 5e-3));
     common::cleanup(&d);
 }
@@ -374,7 +381,10 @@ fn still_flume_full_length() {
 /// -1.07 to -1.17 mm on average (extremes to -1.76 mm), the other six
 /// -0.17 to -0.43 mm (extremes -0.92 to +0.49 mm); P002 -0.9 %, std 1.4 %;
 /// P003 -1.5 %, std 1.5 %; P006 +3.9 %, std 3.1 % (not checked); every
-/// dry transducer 0.
+/// dry transducer 0. With the platform's rows above its underside and the
+/// damped start: gauges' means -0.34 to -0.97 mm, but a trough from the
+/// paddle reaches -2.37 mm at G1A (1.3 s) and -1.22 mm at G3C; P002
+/// -1.49 %, std 1.09 %; P003 -1.76 %, 1.68 %; P006 +1.25 %, 1.13 %; dry 0.
 #[test]
 #[ignore]
 fn still_flume_full_length_defaults() {
@@ -487,6 +497,10 @@ const EXTRAPOLATED: &str =
 /// (1.5 s, from 0.5 s): gauges' mean +1.84, -0.26, -1.31 mm, extremes
 /// 4.31 mm; P002 -0.29 %, std 0.95 %; P003 -1.50 %, 1.46 %; P006 +3.41 %,
 /// 3.37 %; dry 0 (the continuity equation's: -0.69 %, -1.98 %, +3.05 %).
+/// With the platform's rows above its underside and the damped start:
+/// gauges' mean -0.67, -1.44, -1.25 mm, extremes 2.28 mm; P002 -0.82 %,
+/// std 0.79 %; P003 -1.09 %, 1.36 %; P006 +1.33 %, 1.42 % (one thread;
+/// 3.19 % P003 std without the damped start).
 #[test]
 fn extrapolated_wall_pressure_holds_the_still_flume() {
     let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", EXTRAPOLATED);
@@ -535,7 +549,10 @@ const FILTER_HYDROSTATIC: &str =
 /// from 0.5 s): gauges' mean +1.84, -0.10, -0.96 mm, extremes 4.50 mm;
 /// P002 +2.04 %, std 0.69 %; P003 -1.41 %, 1.29 %; P006 +4.1 %, 3.2 %; dry
 /// 0 (the drift it takes away shows over seconds: docs/flume.md, "What
-/// makes the pressure at rest drift").
+/// makes the pressure at rest drift"). With the platform's rows above its
+/// underside and the damped start: gauges' mean -0.65, -1.05, -1.02 mm,
+/// extremes 1.77 mm; P002 +1.21 %, std 0.35 %; P003 -1.11 %, 1.53 %; P006
+/// +1.13 %, 0.74 % (one thread; 3.46 % P003 std without the damped start).
 #[test]
 fn hydrostatic_shepard_filter_holds_the_still_flume() {
     let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", FILTER_HYDROSTATIC);

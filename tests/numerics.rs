@@ -272,3 +272,31 @@ fn density_diffusion_runs_on_the_dynamic_boundary() {
         "the diffusion changes the run"
     );
 }
+
+/// The damped start (`settle_time`) is fast mode's: `--faithful` on a
+/// folder whose NUMERICS asks for it is refused before any frame is
+/// written, the plain run names it, and a negative length is refused with
+/// its line. (Asked for, it runs with the seed's repulsive-force walls too.)
+#[test]
+fn the_damped_start_needs_fast_mode() {
+    let case = built("numerics-settle", "settle_time = 0.3\n");
+    let text = std::fs::read_to_string(case.join("NUMERICS")).unwrap();
+    assert!(text.contains("settle_time = 0.3"), "{text}");
+    let out = solver(&["-q", "--faithful"], &case, &[]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("settle_time = 0.3 needs fast mode"), "{err}");
+    assert!(!case.join("PART_0001").exists());
+    let out = solver(&["-q"], &case, &[]);
+    assert!(out.status.success(), "{:?}", out);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("a damped start of 0.3 s"), "{err}");
+    std::fs::write(case.join("NUMERICS"), "mode = \"fast\"\nsettle_time = -1\n").unwrap();
+    let out = solver(&["-q"], &case, &[]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("NUMERICS:2") && err.contains("not valid"),
+        "{err}"
+    );
+}

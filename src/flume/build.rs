@@ -226,7 +226,9 @@ pub(super) fn build_in(f: &Flume, base: &Path, dir: &Path) -> Result<Counts> {
         Boundary::Repulsive => f.paddle.x,
         Boundary::Dynamic => f.paddle.x - 0.5 * f.dx,
     };
-    crate::gen::write_atomic(&dir.join(SERIES_FILE), s.to_text(x_series).as_bytes())?;
+    // the paddle waits for the damped start (NUMERICS' settle_time)
+    let delayed = s.delayed(f.numerics.settle_time);
+    crate::gen::write_atomic(&dir.join(SERIES_FILE), delayed.to_text(x_series).as_bytes())?;
     let geo = geometry(f, x_start);
     let log = std::fs::File::create(dir.join("gen.log")).map_err(|e| Error::io(dir, e))?;
     let mut g = Gen::new(

@@ -64,6 +64,9 @@ density_filter_hydrostatic = {dfh}  # the Shepard filter of the density's depart
 boundary_viscosity_factor = {bvf:?}  # the viscosity between water and the dynamic boundary, times
                        # this (0: no friction at the bed and walls); fast mode only
                        # (left out: 0 with the dynamic boundary in fast mode, else 1)
+settle_time = {st:?}  # s of a damped start: the water settles at rest, then the paddle
+                       # starts; fast mode only (left out: 0.3 with the dynamic boundary in
+                       # fast mode, else 0)
 viscosity = "{visc}"  # "laminar_sps" (the seed's), "laminar" or "artificial"
 alpha = {alpha:?}        # alpha of the artificial viscosity (Monaghan 1992)
 nu = {nu:?}          # nu of the laminar viscosities, m^2/s
@@ -83,6 +86,7 @@ kernel = "{kernel}"   # "cubic" (Monaghan & Lattanzio 1985, the seed's), "wendla
         wp = d.numerics.wall_pressure.name(),
         dfh = d.numerics.density_filter_hydrostatic,
         bvf = d.numerics.boundary_viscosity_factor,
+        st = d.numerics.settle_time,
         visc = match d.numerics.viscosity {
             Viscosity::Artificial => "artificial",
             Viscosity::Laminar => "laminar",

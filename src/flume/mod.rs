@@ -165,6 +165,9 @@ pub struct FlumeNumerics {
     /// dynamic boundary only): 1 the original's, 0 walls and bed without
     /// friction.
     pub boundary_viscosity_factor: f64,
+    /// Seconds of a damped start before the paddle moves (fast mode only:
+    /// [`crate::solver::settle`]); 0: none.
+    pub settle_time: f64,
     pub viscosity: Viscosity,
     /// α of the artificial viscosity (read with `viscosity = "artificial"`).
     pub alpha: f64,
@@ -200,6 +203,11 @@ impl Default for FlumeNumerics {
             // most of the waves' height along the flume (docs/flume.md,
             // "Where the height goes")
             boundary_viscosity_factor: 0.0,
+            // with the dynamic boundary in fast mode (settled as the
+            // diffusion is): the still flume's water column rings in its
+            // acoustic mode for a second without it, past the issue's 3 %
+            // (docs/flume.md, "A damped start")
+            settle_time: 0.3,
             // the measured study of docs/flume.md ("Why the waves lose
             // height"): the dynamic boundary with a small artificial
             // viscosity keeps the designed wave best, and runs fastest
@@ -242,6 +250,10 @@ impl FlumeNumerics {
         if !diffusion && !written("boundary_viscosity_factor") {
             self.boundary_viscosity_factor = 1.0;
         }
+        // the damped start: the same runs again
+        if !diffusion && !written("settle_time") {
+            self.settle_time = 0.0;
+        }
     }
 
     /// What the case's `NUMERICS` holds.
@@ -253,6 +265,7 @@ impl FlumeNumerics {
             wall_pressure: self.wall_pressure,
             density_filter_hydrostatic: self.density_filter_hydrostatic,
             boundary_viscosity_factor: self.boundary_viscosity_factor,
+            settle_time: self.settle_time,
         }
     }
 

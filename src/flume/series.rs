@@ -288,6 +288,30 @@ impl PaddleSeries {
         }
     }
 
+    /// The series `by` seconds later: the paddle holds its first position
+    /// until then (a flume's damped start, [`crate::solver::settle`]). A
+    /// series at a rate gets that many seconds of its first sample in
+    /// front (rounded to whole samples); a (time, x) series its times moved
+    /// on, the paddle resting at its first position before them.
+    pub fn delayed(&self, by: f64) -> PaddleSeries {
+        if by <= 0.0 {
+            return self.clone();
+        }
+        match self.layout {
+            Layout::Rate(r) => {
+                let n = (by * r).round() as usize;
+                let mut x = vec![self.x[0]; n];
+                x.extend_from_slice(&self.x);
+                let time = (0..x.len()).map(|k| k as f64 / r).collect();
+                PaddleSeries::new(self.layout, time, x)
+            }
+            Layout::Time => {
+                let time = self.time.iter().map(|t| t + by).collect();
+                PaddleSeries::new(self.layout, time, self.x.clone())
+            }
+        }
+    }
+
     /// The series as a case-folder file: the header line, then the samples
     /// in the layout they came in (shifted by `offset` metres), each written
     /// so that it reads back to the same f64.

@@ -272,6 +272,19 @@ impl FlumeGeometry {
     }
 }
 
+/// The platform's slab, for the rows behind its three pieces (underside,
+/// edge, top): they stay above the underside, so that the water under the
+/// platform meets its underside where the description puts it (the top's
+/// rows, as deep as the kernel's reach, ran through a slab thinner than
+/// that and down under it), and each place gets one particle.
+#[derive(Clone, Copy)]
+struct Platform {
+    underside: f64,
+    top: f64,
+    /// The first particle of the underside.
+    first: usize,
+}
+
 impl Gen {
     /// One straight boundary piece from `a` to `b`, about one spacing
     /// between particles; its end point is left to the next piece (or
@@ -282,6 +295,7 @@ impl Gen {
         (name, a, b): (&str, (f64, f64), (f64, f64)),
         last: bool,
         rows_behind: u32,
+        platform: Option<Platform>,
     ) {
         let (lx, lz) = (b.0 - a.0, b.1 - a.1);
         let n = ((lx.abs() / self.c.domain.dpx as f64).round() as i64)
@@ -318,15 +332,29 @@ impl Gen {
                 };
                 for k in 0..count {
                     let f = (k as f64 + half) / n as f64;
-                    self.place_at_rest(
-                        nn,
-                        a.0 + f * lx + ox * l as f64,
-                        0.0,
-                        a.1 + f * lz + oz * l as f64,
-                    );
+                    let (x, z) = (a.0 + f * lx + ox * l as f64, a.1 + f * lz + oz * l as f64);
+                    if platform.is_some_and(|pl| !self.inside_platform(pl, *nn, x, z)) {
+                        continue;
+                    }
+                    self.place_at_rest(nn, x, 0.0, z);
                 }
             }
         }
+    }
+
+    /// Whether a row point behind one of the platform's pieces at (x, z)
+    /// is kept: above the underside and off the top face (the faces have
+    /// their own particles), and not where a row of another of its pieces
+    /// already put a particle (closer than a quarter spacing).
+    fn inside_platform(&self, pl: Platform, nn: i32, x: f64, z: f64) -> bool {
+        let dz = self.c.domain.dpz as f64;
+        let tol = 1e-6 * dz;
+        if z <= pl.underside + tol || (z - pl.top).abs() <= tol {
+            return false;
+        }
+        let close = 0.25 * self.c.domain.dpx as f64;
+        let p = &self.c.part;
+        !(pl.first..=nn.max(0) as usize).any(|k| (p.xp[k] - x).hypot(p.zp[k] - z) < close)
     }
 
     /// Port of Boundaries_bottom_flume (seed, Appendix B.4): the bed of the
@@ -334,7 +362,7 @@ impl Gen {
     /// the flume, up the toe's slope and along its crest to the wall).
     pub fn Boundaries_bottom_flume(&mut self, nn: &mut i32, geo: &FlumeGeometry) {
         for piece in geo.pieces().into_iter().take(4) {
-            self.flume_piece(nn, piece, false, geo.rows_behind);
+            self.flume_piece(nn, piece, false, geo.rows_behind, None);
         }
     }
 
@@ -343,6 +371,14 @@ impl Gen {
     /// up to the platform, the platform's underside out from the wall, its
     /// seaward edge and its top back over the wall, where the domain ends so
     /// that water going over the wall leaves the computation).
+    ///
+    /// With a platform, the rows behind its underside, edge and top stay
+    /// inside it and above its underside, one particle to a place
+    /// ([`Platform`]): the slab (0.02 m by default) is thinner than the rows
+    /// behind a piece, and the top's rows ran down under the underside
+    /// into the air gap over the water (to z = 0.41 m at dx = 0.02 under
+    /// an underside at 0.45 m), where the waves' impact from beneath is
+    /// measured. The underside's rows still run up past the top.
     ///
     /// Without a platform (`platform_length` 0: a plain wall) the top is
     /// only the wall's cap, one thickness wide, and it takes no rows behind
@@ -377,13 +413,21 @@ impl Gen {
                 }
             }
         }
+        let mut platform = None;
         for (k, piece) in geo.pieces().into_iter().enumerate().skip(4) {
             let rows = if k == 7 && geo.platform_length == 0.0 {
                 0
             } else {
                 geo.rows_behind
             };
-            self.flume_piece(nn, piece, k == 7, rows);
+            if k == 5 && geo.platform_length > 0.0 {
+                platform = Some(Platform {
+                    underside: geo.platform_z,
+                    top: geo.platform_z + geo.thickness,
+                    first: (*nn + 1).max(0) as usize,
+                });
+            }
+            self.flume_piece(nn, piece, k == 7, rows, platform);
         }
     }
 

@@ -47,6 +47,7 @@ pub mod parameters;
 pub mod particle_interaction;
 pub mod real;
 pub mod routines;
+pub mod settle;
 pub mod sweep;
 
 use crate::error::{Error, Result};
@@ -196,6 +197,7 @@ impl<X: Real> Sph<X> {
 
             let time_before = self.c.clock.time;
             self.step_checked()?;
+            settle::damp(&mut self.c, self.par.settle_time, time_before);
 
             self.c.clock.itime += 1;
             self.c.clock.time += self.c.clock.dt;
@@ -429,6 +431,7 @@ fn run_kind<X: Real, O: observer::Observers>(
     s.par.wall_pressure = chosen.wall_pressure;
     s.par.filter_hydrostatic = chosen.filter_hydrostatic;
     s.par.visc_bound = chosen.visc_bound;
+    s.par.settle_time = chosen.settle_time;
     s.par.fast_scalar = std::env::var("SPHYSICS_FAST_SCALAR").is_ok_and(|v| v.trim() == "1");
     s.par.fast_wide = std::env::var("SPHYSICS_FAST_WIDE").is_ok_and(|v| v.trim() == "1");
     s.par.fast_portable = std::env::var("SPHYSICS_FAST_PORTABLE").is_ok_and(|v| v.trim() == "1");

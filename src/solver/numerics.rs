@@ -24,7 +24,12 @@
 //! - `boundary_viscosity_factor`: the factor of the viscosity between the
 //!   water and the dynamic boundary's particles (DualSPHysics'
 //!   `ViscoBoundFactor`): 1 (default) the original's, 0 a wall without
-//!   friction (fast mode's dynamic-boundary walk).
+//!   friction (fast mode's dynamic-boundary walk);
+//! - `settle_time`: seconds of a damped start, 0 (default: none) or more
+//!   (fast mode): the fluid's velocities decay at
+//!   [`crate::solver::settle::DAMPING`] per second until then, so that the
+//!   water at rest settles onto its boundary without ringing
+//!   ([`crate::solver::settle`]); a flume's paddle waits for it.
 //!
 //! The environment's `SPHYSICS_FAST_DELTA` / `SPHYSICS_FAST_DELTA_HYDROSTATIC`
 //! are the way to try a δ on a folder without the file; with the file they
@@ -135,6 +140,8 @@ pub struct Numerics {
     /// The factor of the viscosity between the water and the dynamic
     /// boundary (fast mode; 1: the original's).
     pub boundary_viscosity_factor: f64,
+    /// Seconds of a damped start (fast mode; 0: none).
+    pub settle_time: f64,
 }
 
 impl Default for Numerics {
@@ -146,6 +153,7 @@ impl Default for Numerics {
             wall_pressure: WallPressure::Continuity,
             density_filter_hydrostatic: false,
             boundary_viscosity_factor: 1.0,
+            settle_time: 0.0,
         }
     }
 }
@@ -236,6 +244,25 @@ impl Numerics {
                 ),
             ));
         }
+        let st = self.settle_time;
+        if !(st.is_finite() && st >= 0.0) {
+            return Err(err(
+                "settle_time",
+                format!(
+                    "{table}settle_time = {st} is not valid: the damped start lasts 0 (none) \
+                     or more seconds"
+                ),
+            ));
+        }
+        if self.mode == Mode::Faithful && st > 0.0 {
+            return Err(err(
+                "settle_time",
+                format!(
+                    "{table}settle_time = {st} needs {table}mode = \"fast\": the faithful mode \
+                     runs the original's numerics only"
+                ),
+            ));
+        }
         Ok(())
     }
 
@@ -288,6 +315,15 @@ impl Numerics {
             )
         } else {
             String::new()
+        } + &if self.settle_time > 0.0 {
+            // the same
+            format!(
+                "settle_time = {:?}   # s of a damped start (the water settles, the paddle \
+                 waits)\n",
+                self.settle_time
+            )
+        } else {
+            String::new()
         }
     }
 
@@ -312,6 +348,8 @@ pub struct Chosen {
     pub filter_hydrostatic: bool,
     /// The factor of the viscosity between water and the dynamic boundary.
     pub visc_bound: f32,
+    /// Seconds of the damped start (fast mode; 0: none).
+    pub settle_time: f32,
     /// The line that says so (None: a folder without `NUMERICS`, where
     /// nothing new is said).
     pub line: Option<String>,
@@ -337,6 +375,7 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             wall_pressure: WallPressure::Continuity,
             filter_hydrostatic: false,
             visc_bound: 1.0,
+            settle_time: 0.0,
             line: None,
         });
     };
@@ -386,6 +425,16 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
                     "density_diffusion = {} needs fast mode: run without --faithful, or set \
                      density_diffusion = 0 in NUMERICS",
                     n.density_diffusion
+                ),
+            ));
+        }
+        if n.settle_time > 0.0 {
+            return Err(Error::file(
+                FILE,
+                format!(
+                    "settle_time = {} needs fast mode: run without --faithful, or set \
+                     settle_time = 0 in NUMERICS",
+                    n.settle_time
                 ),
             ));
         }
@@ -444,12 +493,20 @@ pub fn choose(dir: &Path, fast_flag: bool, faithful_flag: bool) -> Result<Chosen
             ", the viscosity between water and boundary times {visc_bound}"
         ));
     }
+    let settle_time = if fast { n.settle_time as f32 } else { 0.0 };
+    if settle_time > 0.0 {
+        line.push_str(&format!(
+            ", a damped start of {settle_time} s (velocities decay at {}/s)",
+            crate::solver::settle::DAMPING
+        ));
+    }
     Ok(Chosen {
         fast,
         delta: d,
         wall_pressure,
         filter_hydrostatic,
         visc_bound,
+        settle_time,
         line: Some(line),
     })
 }
@@ -469,12 +526,14 @@ mod tests {
             wall_pressure: WallPressure::Extrapolated,
             density_filter_hydrostatic: true,
             boundary_viscosity_factor: 0.0,
+            settle_time: 0.3,
         };
         assert_eq!(Numerics::parse("NUMERICS", &m.to_text()).unwrap(), m);
         // written only when set: the files of before keep their bytes
         let d = Numerics::default().to_text();
         assert!(!d.contains("density_filter_hydrostatic"));
         assert!(!d.contains("boundary_viscosity_factor"));
+        assert!(!d.contains("settle_time"));
     }
 
     #[test]
@@ -515,6 +574,16 @@ mod tests {
                 "\nboundary_viscosity_factor = -1.0\n",
                 2,
                 "boundary_viscosity_factor = -1 is not valid",
+            ),
+            (
+                "mode = \"faithful\"\nsettle_time = 0.3\n",
+                2,
+                "needs mode = \"fast\"",
+            ),
+            (
+                "\n\nsettle_time = -0.1\n",
+                3,
+                "settle_time = -0.1 is not valid",
             ),
             ("wall_pressure = \"mirror\"\n", 1, "unknown variant"),
             ("mode = \"quick\"\n", 1, "unknown variant"),

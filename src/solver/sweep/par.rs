@@ -38,6 +38,9 @@ pub struct Par {
     /// dynamic boundary (NUMERICS' `boundary_viscosity_factor`); 1, the
     /// original's, by default.
     pub visc_bound: f32,
+    /// Fast mode's damped start, s (NUMERICS' `settle_time`,
+    /// [`crate::solver::settle`]); 0, none, by default.
+    pub settle_time: f32,
     pool: Option<Arc<rayon::ThreadPool>>,
     /// Pair-list buffers of finished sweeps, kept for the next ones: a
     /// fresh list of that size costs page faults and regrowth copies on
@@ -97,6 +100,7 @@ impl Par {
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
             visc_bound: 1.0,
+            settle_time: 0.0,
             pool: Some(Arc::new(pool)),
             spare: Spare::default(),
         })
@@ -137,6 +141,7 @@ impl Par {
             wall_pressure: Default::default(),
             filter_hydrostatic: false,
             visc_bound: 1.0,
+            settle_time: 0.0,
             pool: None,
             spare: Spare::default(),
         }
