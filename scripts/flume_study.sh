@@ -65,7 +65,9 @@ for grp in ("G1", "G2", "G3"):
     t1 = t0 + waves * T
     assert t1 < (2 * dist + d_near) / cg, f"{grp}: window reaches the paddle's re-reflection"
     wins.append(f"{grp}:{','.join(names)}:{','.join(str(pos[n]) for n in names)}:{t0:.3f}:{t1:.3f}")
-tmax = math.ceil(max(float(w.split(':')[4]) for w in wins) * 10) / 10 + 0.1
+# 0.3 s more: room for the flume's damped start (settle_time), which the
+# windows are moved by once the case is built
+tmax = math.ceil(max(float(w.split(':')[4]) for w in wins) * 10) / 10 + 0.4
 print(f"{tmax:.1f} {' '.join(wins)}")
 EOF
 )
@@ -82,6 +84,9 @@ EOF
   for line in "$@"; do echo "$line"; done
 } >FLUME.toml
 "$bin/sphysics" flume build FLUME.toml case >build.log
+# the paddle starts after the flume's damped start (NUMERICS' settle_time):
+# the windows move with it
+START=$(sed -n 's/^settle_time = \([0-9.eE+-]*\).*/\1/p' case/NUMERICS)
 cd case
 if [ -n "${EDIT:-}" ]; then bash -c "$EDIT"; fi
 TIMEFORMAT='%R %U %S'
@@ -93,6 +98,7 @@ np=$(awk '$1 == "particles" {print $2 " particles"; exit}' build.log)
 row="| $NAME | $DX |"
 for w in $WIN; do
   IFS=: read -r grp names xs t0 t1 <<<"$w"
+  read -r t0 t1 < <(python3 -c "print(f'{$t0 + ${START:-0}:.3f} {$t1 + ${START:-0}:.3f}')")
   hi=$("$bin/sphysics" reflect case/gauges.csv --gauges "$names" --x "$xs" \
     --depth "$(python3 -c "import tomllib; print(tomllib.load(open('defaults.toml','rb'))['depth'])")" \
     --period "$T" --start "$t0" --end "$t1" | tee "reflect_$grp.txt" |

@@ -74,7 +74,8 @@ t0 = ramp + (dist + far) / cg + T / 2
 t1 = t0 + waves * T
 back = (3 * dist - far) / cg
 assert t1 < back, f"the window {t0:.2f}-{t1:.2f} s reaches the paddle's re-reflection at {back:.2f} s: lengthen DIST"
-print(f"{math.ceil(t1 * 10) / 10 + 0.1:.1f} {t0:.3f} {t1:.3f} {','.join(f'{x:.3f}' for x in xs)}")
+# (0.3 s more in tmax: room for the flume's damped start, settle_time)
+print(f"{math.ceil(t1 * 10) / 10 + 0.4:.1f} {t0:.3f} {t1:.3f} {','.join(f'{x:.3f}' for x in xs)}")
 EOF
 )
 IFS=, read -r X1 X2 X3 <<<"$XS"
@@ -107,6 +108,10 @@ ZS="-0.05 -0.10 -0.15 -0.25 -0.35"
   fi
 } >FLUME.toml
 "$bin/sphysics" flume build FLUME.toml case >build.log
+# the paddle starts after the flume's damped start (NUMERICS' settle_time):
+# the windows move with it
+START=$(sed -n 's/^settle_time = \([0-9.eE+-]*\).*/\1/p' case/NUMERICS)
+read -r T0 T1 < <(python3 -c "print(f'{$T0 + ${START:-0}:.3f} {$T1 + ${START:-0}:.3f}')")
 np=$(awk '$1 == "particles" {print $2; exit}' build.log)
 cd case
 TIMEFORMAT='%R %U %S'

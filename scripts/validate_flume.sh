@@ -72,7 +72,8 @@ near = [dist - gauges[n] for n in ("G1A", "G1B", "G1C")]  # distance from the pa
 t0 = ramp + max(near) / cg + T
 t1 = t0 + waves * T
 tref = (dist + min(gauges[n] for n in ("G1A", "G1B", "G1C"))) / cg
-tmax = math.ceil(t1 * 10) / 10 + 0.1
+# 0.3 s more: room for the flume's damped start (settle_time)
+tmax = math.ceil(t1 * 10) / 10 + 0.4
 print(f"{2 * math.pi / k:.4f} {cg:.4f} {t0:.3f} {t1:.3f} {tref:.2f} {tmax:.1f}")
 EOF
 )
@@ -94,6 +95,10 @@ out = 1.0
 regular = { height = $H, period = $T, ramp = $RAMP }
 EOF
 "$bin/sphysics" flume build FLUME.toml case | tee build.log
+# the paddle starts after the flume's damped start (NUMERICS' settle_time):
+# the windows move with it
+START=$(sed -n 's/^settle_time = \([0-9.eE+-]*\).*/\1/p' case/NUMERICS)
+read -r T0 T1 < <(python3 -c "print(f'{$T0 + ${START:-0}:.3f} {$T1 + ${START:-0}:.3f}')")
 cd case
 TIMEFORMAT='%R %U %S'
 times=$( { time "$bin/sphysics2d" >run.stdout 2>run.stderr; } 2>&1 )

@@ -18,6 +18,8 @@
 //! comes back to the paddle, which reflects it again; that reaches the
 //! station at `(2 L + d_near) / cg` (L: paddle to wall), and the window
 //! must end before it. These are the windows of `scripts/flume_study.sh`.
+//! Both are counted from the paddle's start, which a flume's damped start
+//! (`settle_time`, [`crate::solver::settle`]) puts that late in the run.
 
 use super::reflect::{analyse, Records, Separated, Setup};
 use super::{wavenumber, G};
@@ -30,6 +32,8 @@ pub struct Design {
     pub height: Option<f64>,
     /// Wave period (s).
     pub period: f64,
+    /// When the paddle starts, s of the run (the flume's `settle_time`).
+    pub start: f64,
     /// Duration of the paddle's start-up ramp (s).
     pub ramp: f64,
     /// Still-water depth (m).
@@ -58,9 +62,9 @@ impl Design {
     /// the paddle's re-reflection.
     pub fn window(&self, d_near: f64, d_far: f64, waves: f64) -> Result<(f64, f64), String> {
         let cg = self.cg();
-        let t0 = self.ramp + d_far / cg + self.period;
+        let t0 = self.start + self.ramp + d_far / cg + self.period;
         let t1 = t0 + waves * self.period;
-        let back = (2.0 * self.paddle_to_wall + d_near) / cg;
+        let back = self.start + (2.0 * self.paddle_to_wall + d_near) / cg;
         if t1 >= back {
             return Err(format!(
                 "its window ({:.2} to {:.2} s) reaches the wave the paddle reflects back, \
@@ -194,6 +198,7 @@ mod tests {
         Design {
             height: Some(0.1),
             period: 2.0,
+            start: 0.0,
             ramp: 2.0,
             depth: 0.43,
             paddle_to_wall: 17.0,
@@ -240,6 +245,10 @@ mod tests {
         assert!((t1 - t0 - 6.0).abs() < 1e-12);
         let e = d.window(1.27, 1.57, 30.0).unwrap_err();
         assert!(e.contains("reflects back"), "{}", e);
+        // a damped start moves the window by its length
+        let late = Design { start: 0.3, ..d };
+        let (s0, s1) = late.window(1.27, 1.57, 3.0).unwrap();
+        assert!((s0 - t0 - 0.3).abs() < 1e-12 && (s1 - t1 - 0.3).abs() < 1e-12);
     }
 
     /// Records of an incident wave whose height falls linearly along the

@@ -475,6 +475,9 @@ fn design_of(
     let d = sphysics::waves::profile::Design {
         height,
         period,
+        // the paddle waits for the damped start (the builder delays its
+        // series by it)
+        start: f.numerics.settle_time,
         ramp,
         depth: f.depth,
         paddle_to_wall: f.paddle.distance,
