@@ -234,3 +234,18 @@ proptest! {
         let _ = sphysics::flume::series::parse_series("paddle.txt", &mutate(text, m.0, m.1, m.2), rate);
     }
 }
+
+/// The fuzzer's find: an h coefficient of 1e-30 (line 36 of the dam break
+/// replaced) sent the particle check's cell count out of range and its
+/// cell offsets into an integer overflow; now the generator refuses it
+/// with a message naming the grid and h.
+#[test]
+fn a_tiny_h_is_refused_with_a_message() {
+    limit_memory();
+    let text = mutate(CASE, 4, 3573681804291568784, 17276769917965306504);
+    assert!(text.lines().nth(35) == Some("1e-30"), "{text}");
+    let d = fresh_dir("gen-tiny-h");
+    let e = sphysics::gen::run("case.txt", &text, Box::new(std::io::sink()), &d).unwrap_err();
+    let _ = std::fs::remove_dir_all(&d);
+    assert!(e.to_string().contains("particle check"), "{e}");
+}

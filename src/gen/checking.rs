@@ -28,12 +28,51 @@ impl Gen {
         self.c.check.zGC_min = 0.0f32 - 4.0f32 * h;
         let zGC_max = self.c.domain.vlz;
 
-        self.c.check.ncx = int32((xGC_max - self.c.check.xGC_min) * self.c.check.one_over_2h) + 1;
-        self.c.check.ncz = int32((zGC_max - self.c.check.zGC_min) * self.c.check.one_over_2h) + 1;
+        // (wrapping: a tiny h sends the conversion out of range, refused below)
+        self.c.check.ncx =
+            int32((xGC_max - self.c.check.xGC_min) * self.c.check.one_over_2h).wrapping_add(1);
+        self.c.check.ncz =
+            int32((zGC_max - self.c.check.zGC_min) * self.c.check.one_over_2h).wrapping_add(1);
 
         self.c.check.nsheet = self.c.check.ncx.wrapping_mul(self.c.check.ncz);
         let nct = self.c.check.nsheet;
-        if nct < 1 {
+        let (ncx, ncz) = (self.c.check.ncx, self.c.check.ncz);
+        let cells = ncx as i64 * ncz as i64;
+        if ncx >= 1 && ncz >= 1 {
+            // a grid the cell offsets below cannot address, or that memory
+            // cannot hold: h far too small for the tank (an h coefficient of
+            // 1e-30 makes ncx overflow)
+            let bytes = cells as u64 * crate::solver::limits::BYTES_PER_CELL;
+            let over = crate::solver::limits::limit()
+                .ok()
+                .flatten()
+                .filter(|&(lim, _)| bytes > lim);
+            if cells > (i32::MAX / 2) as i64 || over.is_some() {
+                return Err(Error::file(
+                    self.inp.name(),
+                    format!(
+                        "the particle check's grid of 2h cells would have {} cells (ncx = {}, \
+                         ncz = {}; vlx = {}, vlz = {}, h = {}), more than {}: h is too small \
+                         for the tank",
+                        cells,
+                        ncx,
+                        ncz,
+                        self.c.domain.vlx,
+                        self.c.domain.vlz,
+                        h,
+                        match over {
+                            Some((lim, whose)) => format!(
+                                "{} of memory allows ({})",
+                                crate::solver::limits::human(lim),
+                                whose
+                            ),
+                            None => "the cell offsets can address".to_string(),
+                        }
+                    ),
+                ));
+            }
+        }
+        if nct < 1 || ncx < 1 || ncz < 1 {
             return Err(Error::file(
                 self.inp.name(),
                 format!(
