@@ -481,6 +481,59 @@ fn the_solver_moves_the_paddle_along_the_series() {
     common::cleanup(&d);
 }
 
+/// The dynamic boundary's paddle is two staggered layers half a spacing
+/// apart; moving along the series, the layer in front keeps its offset
+/// (it used to jump back onto the other at the first step, and the water
+/// by the paddle fell into the gap: the full-length still flume's gauges
+/// 1.3-1.6 m from it read down to -2.37 mm, -1.40 mm since).
+#[test]
+fn the_dynamic_boundary_paddle_keeps_its_two_layers() {
+    let d = common::fresh_dir("flume-move-dbc");
+    std::fs::write(d.join("p.txt"), "0 0\n1 0.1\n").unwrap();
+    std::fs::write(
+        d.join("F.toml"),
+        "dx = 0.04\ntmax = 0.02\nout = 0.01\n[paddle]\nseries = \"p.txt\"\n\
+         [numerics]\nsettle_time = 0.0\n",
+    )
+    .unwrap();
+    let c = flume::build_file(&d.join("F.toml"), &d.join("case")).unwrap();
+    let case = d.join("case");
+    common::run_solver(&case);
+    let xs = |f: &str| -> Vec<f64> {
+        std::fs::read_to_string(case.join(f))
+            .unwrap()
+            .lines()
+            .skip(c.nbf as usize)
+            .take(c.paddle as usize)
+            .map(|l| l.split_whitespace().next().unwrap().parse().unwrap())
+            .collect()
+    };
+    let (start, moved) = (xs("IPART"), xs("PART_0001"));
+    let back = start.iter().cloned().fold(f64::MAX, f64::min);
+    let layers = start
+        .iter()
+        .filter(|&&x| (x - back - 0.02).abs() < 1e-6)
+        .count();
+    assert!(
+        layers > 5,
+        "{layers} particles in the front layer: {start:?}"
+    );
+    // the series moves the back layer to 0.48 + 0.1 t (the paddle stands
+    // half a spacing behind its rest position x = 0.5)
+    let t_back = moved.iter().cloned().fold(f64::MAX, f64::min) - back;
+    assert!(
+        t_back > 0.001 - 1e-6 && t_back < 0.0011,
+        "moved by {t_back}"
+    );
+    for (x0, x1) in start.iter().zip(&moved) {
+        assert!(
+            abs_diff_eq!(x1 - x0, t_back, epsilon = 1e-6),
+            "{x0} -> {x1}: not a rigid move of {t_back}"
+        );
+    }
+    common::cleanup(&d);
+}
+
 /// What the solver would refuse (or run on wrongly) is refused by the
 /// builder itself, naming file, line and value (issue 27).
 #[test]

@@ -333,7 +333,10 @@ fn still_flume_reads_level_hydrostatic_and_dry() {
 /// defaults since): gauges' mean -0.62, -1.44, -1.38 mm, extremes 2.24 mm;
 /// P002 -1.35 %, std 1.02 %; P003 -1.61 %, 1.80 %; P006 +0.48 %, 0.76 %;
 /// dry 0. Without the damped start the column rings in its acoustic mode
-/// and P003's std is 3.52 % (docs/flume.md, "a damped start").
+/// and P003's std is 3.52 % (docs/flume.md, "a damped start"). With the
+/// paddle's front layer kept in front (the default since): gauges' mean
+/// -0.75, -0.97, -1.05 mm, extremes 1.88 mm; P002 -1.21 %, std 0.96 %;
+/// P003 -1.33 %, 1.63 %; P006 +0.92 %, 0.84 %.
 /// With the seed's h coefficient 0.92 the standard deviations were
 /// 2.1-2.3 %, with the original's two staggered rows 5.3-6.6 %, and
 /// without the density diffusion 3.4-4.5 % (docs/flume.md).
@@ -385,6 +388,9 @@ fn still_flume_full_length() {
 /// damped start: gauges' means -0.34 to -0.97 mm, but a trough from the
 /// paddle reaches -2.37 mm at G1A (1.3 s) and -1.22 mm at G3C; P002
 /// -1.49 %, std 1.09 %; P003 -1.76 %, 1.68 %; P006 +1.25 %, 1.13 %; dry 0.
+/// With the paddle's front layer kept in front: means -0.43 to -0.84 mm,
+/// extremes -1.42 mm (G1C), -1.14 mm (G2A), -1.09 mm (G3); P002 -1.47 %,
+/// std 1.08 %; P003 -1.74 %, 1.67 %; P006 +1.29 %, 1.10 %; dry 0.
 #[test]
 #[ignore]
 fn still_flume_full_length_defaults() {
@@ -500,7 +506,9 @@ const EXTRAPOLATED: &str =
 /// With the platform's rows above its underside and the damped start:
 /// gauges' mean -0.67, -1.44, -1.25 mm, extremes 2.28 mm; P002 -0.82 %,
 /// std 0.79 %; P003 -1.09 %, 1.36 %; P006 +1.33 %, 1.42 % (one thread;
-/// 3.19 % P003 std without the damped start).
+/// 3.19 % P003 std without the damped start); with the paddle's front
+/// layer kept: gauges' mean -0.82, -0.85, -0.85 mm, extremes 1.55 mm;
+/// P002 -0.66 %, std 0.77 %; P003 -0.79 %, 1.16 %; P006 +1.83 %, 1.61 %.
 #[test]
 fn extrapolated_wall_pressure_holds_the_still_flume() {
     let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", EXTRAPOLATED);
@@ -552,7 +560,10 @@ const FILTER_HYDROSTATIC: &str =
 /// makes the pressure at rest drift"). With the platform's rows above its
 /// underside and the damped start: gauges' mean -0.65, -1.05, -1.02 mm,
 /// extremes 1.77 mm; P002 +1.21 %, std 0.35 %; P003 -1.11 %, 1.53 %; P006
-/// +1.13 %, 0.74 % (one thread; 3.46 % P003 std without the damped start).
+/// +1.13 %, 0.74 % (one thread; 3.46 % P003 std without the damped start);
+/// with the paddle's front layer kept: gauges' mean -0.65, -0.55,
+/// -0.67 mm, extremes 1.11 mm; P002 +1.37 %, std 0.33 %; P003 -0.80 %,
+/// 1.28 %; P006 +1.59 %, 0.92 %.
 #[test]
 fn hydrostatic_shepard_filter_holds_the_still_flume() {
     let text = flume_text(0.02, 1.5, 2.0, &[1.5, 1.0, 0.6], "", FILTER_HYDROSTATIC);

@@ -256,17 +256,25 @@ pub fn movingGate<X: Real>(part: &mut Particles<X>, moving: &Moving, clock: &Clo
 
 /// movingPaddle, a sampled paddle series: linear between samples, held
 /// at the last position (at rest) after the last sample, which is said
-/// once on stderr.
+/// once on stderr. The series gives the first paddle particle's x; the
+/// others keep their start's offset from it (`xp_ini`), so the dynamic
+/// boundary's staggered layer half a spacing in front stays there (the
+/// original's table, [`paddle_table`], puts every particle at the table's
+/// x, and that layer jumped back onto the other at the first step,
+/// leaving the water a gap to fall into). A single layer's offsets are 0,
+/// and its positions the series' own.
 fn sampled_paddle_moves<X: Real>(
     sampled_paddle: &mut Option<SampledPaddle>,
     part: &mut Particles<X>,
+    moving: &Moving,
     clock: &Clock,
     (ini, end): (usize, usize),
 ) {
     if let Some(sp) = sampled_paddle.as_mut() {
         let st = sp.series.at(clock.time as f64);
         for ii in ini..=end {
-            part.xp[ii] = X::of_f64(st.x);
+            let offset = moving.xp_ini[ii] - moving.xp_ini[ini];
+            part.xp[ii] = X::of_f64(st.x + offset as f64);
             part.up[ii] = st.u as f32;
         }
         if st.past_end && !sp.told_end {
@@ -451,9 +459,13 @@ impl<X: Real> Sph<X> {
         match c.moving.i_paddleType {
             1 => piston(&mut c.part, &mut c.moving, time, pi, range),
             2 => piston_flap(&mut c.part, &c.moving, time, pi, range),
-            3 if self.sampled_paddle.is_some() => {
-                sampled_paddle_moves(&mut self.sampled_paddle, &mut c.part, &c.clock, range)
-            }
+            3 if self.sampled_paddle.is_some() => sampled_paddle_moves(
+                &mut self.sampled_paddle,
+                &mut c.part,
+                &c.moving,
+                &c.clock,
+                range,
+            ),
             3 => paddle_table(&mut c.part, &c.moving, time, range),
             _ => {}
         }
