@@ -8,10 +8,10 @@
 //! velocities decay at [`DAMPING`] per second (after each step, by
 //! exp(-DAMPING dt)): the settling ends at rest and the ringing with it.
 //! A flume's paddle holds still over that time (`sphysics flume build`
-//! delays its series), so no wave is damped. The same idea as the initial
-//! damping of DualSPHysics' and GPUSPH's users, and as the body force ramp
-//! of Adami, Hu & Adams (2012, J. Comput. Phys. 231, 7057), which starts the
-//! water at uniform density instead.
+//! delays its series), so no wave is damped. The body force ramp of Adami,
+//! Hu & Adams (2012, J. Comput. Phys. 231, 7057) serves the same end for
+//! water started at uniform density; this water starts hydrostatic, so its
+//! velocities are damped instead.
 //!
 //! Measured (docs/flume.md, "A damped start"): the short still flume's
 //! wall transducers ring with a standard deviation of 3.5 % of the
